@@ -1,0 +1,2 @@
+# One folder per command-line tool; each main() is thin: parse, load config, call libfp, report.
+add_subdirectory(fp-match)

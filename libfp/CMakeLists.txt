@@ -1,0 +1,20 @@
+# libfp: the fingerprint library. Sources follow the data flow:
+# features → fingerprints → matching → (localization → mapping, to come).
+add_library(fp
+  src/feature.cpp
+  src/fingerprint.cpp
+  src/fingerprint_io.cpp
+  src/atomic_file.cpp
+  src/uncertainty.cpp
+  src/fingerprint_builder.cpp
+  src/cost_model.cpp
+  src/matcher.cpp
+  src/global_alignment.cpp
+  src/min_energy.cpp
+  src/json_writer.cpp
+  src/config.cpp
+  src/match_report.cpp
+  src/truth_io.cpp
+)
+target_include_directories(fp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(fp PUBLIC mrpt::config mrpt::system)

@@ -1,0 +1,26 @@
+// The tools' configuration: one MRPT INI file whose sections configure each stage. Every app
+// ships a commented sample (apps/<tool>/<tool>.ini) that lists every key with its default.
+#pragma once
+
+#include <string>
+
+#include "fp/cost_model.h"
+#include "fp/fingerprint_builder.h"
+#include "fp/uncertainty.h"
+
+namespace fp {
+
+struct Config {
+  UncertaintyModel uncertainty;           ///< [uncertainty]
+  FingerprintBuilderOptions fingerprint;  ///< [fingerprint]
+  CostOptions matching;                   ///< [matching]
+};
+
+/// Defaults overridden by the INI file at `path`; an empty path gives the defaults. Throws
+/// fp::Error "PATH: reason" for a missing file or an invalid value (naming the key).
+Config LoadConfig(const std::string& path);
+
+/// The configuration as INI text (every key, as loaded), e.g. to record what a run used.
+std::string FormatConfig(const Config& config);
+
+}  // namespace fp

@@ -1,0 +1,94 @@
+// One feature of a fingerprint: a symbol of the paper's alphabet seen at a bearing around the
+// robot, with the uncertainty u of paper §3 (the probability that the feature is there again
+// when the robot passes by) and the extraction value u was computed from.
+//
+// Alphabet (paper §2.1 and Figure 1):
+//   'v'        vertical edge (camera)
+//   'A'..'P'   hue patch, 16 hue bins of 22.5° each, 'A' centred on red (camera)
+//   'c'        corner: intersection of two laser line segments (laser)
+//   'e'        segment end: a free extremity of a laser segment at a depth jump (laser). The
+//              paper's Figure 1 string uses 'e' without defining it in §2.1; we read it as the
+//              segment extremities that §3 names next to corners.
+//   'b'        beacon: a reflector seen in the laser's intensity channel (laser)
+//   'f'        virtual feature: a corner and a vertical edge at the same bearing (both)
+//   'n'        empty space: one per 20° of angle between two consecutive features
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+namespace fp {
+
+/// Which sensor a feature comes from; matching across modalities is expensive (DESIGN.md §5).
+enum class Modality : std::uint8_t { kCamera, kLaser, kFused, kEmptySpace };
+
+/// The kind of a feature; hue patches share one kind and differ by their bin.
+enum class FeatureType : std::uint8_t {
+  kVerticalEdge,
+  kHue,
+  kCorner,
+  kSegmentEnd,
+  kBeacon,
+  kVirtual,
+  kEmptySpace
+};
+
+/// Number of distinct symbols: 'v', 16 hues, 'c', 'e', 'b', 'f', 'n'.
+inline constexpr int kSymbolCount = 22;
+/// Number of hue bins ('A'..'P').
+inline constexpr int kHueBins = 16;
+
+/// True when `symbol` belongs to the alphabet above.
+bool IsValidSymbol(char symbol);
+
+/// Dense index of a valid symbol in [0, kSymbolCount); used to index cost tables.
+/// Precondition: IsValidSymbol(symbol).
+int SymbolIndex(char symbol);
+
+/// Inverse of SymbolIndex.
+char SymbolAt(int index);
+
+/// The kind of a valid symbol. Precondition: IsValidSymbol(symbol).
+FeatureType TypeOf(char symbol);
+
+/// The modality of a valid symbol. Precondition: IsValidSymbol(symbol).
+Modality ModalityOf(char symbol);
+
+/// Hue bin 0..15 of 'A'..'P'; std::nullopt for any other symbol.
+std::optional<int> HueBin(char symbol);
+
+/// 'A' + bin for a bin in [0, 16); the bin is taken modulo 16.
+char HueSymbol(int bin);
+
+/// Wraps an angle into [0, 2π).
+double WrapBearing(double radians);
+
+/// Smallest absolute angle between two bearings, in [0, π].
+double AngularDistance(double a, double b);
+
+/// Stable name of a type, as used in configs and reports ("edge", "hue", "corner", ...).
+std::string_view TypeName(FeatureType type);
+
+/// One feature. A plain value type; a Fingerprint keeps them in angular order.
+struct Feature {
+  char symbol = 'n';
+  /// Bearing in the robot frame, radians in [0, 2π), counter-clockwise from the robot's front.
+  double bearing = 0.0;
+  /// Uncertainty u in [0, 1] (paper §3): probability that the feature is re-observed.
+  double u = 1.0;
+  /// The extraction value u came from: gradient for 'v', saturation·value strength for hues,
+  /// distance to the robot (m) for 'c'/'e'/'f', reflected intensity for 'b', gap (rad) for 'n'.
+  double value = 0.0;
+
+  FeatureType type() const { return TypeOf(symbol); }
+  Modality modality() const { return ModalityOf(symbol); }
+
+  friend bool operator==(const Feature& a, const Feature& b) {
+    return a.symbol == b.symbol && a.bearing == b.bearing && a.u == b.u && a.value == b.value;
+  }
+  friend bool operator!=(const Feature& a, const Feature& b) { return !(a == b); }
+};
+
+}  // namespace fp

@@ -1,0 +1,94 @@
+#include "fp/matcher.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fp/error.h"
+#include "fp/global_alignment.h"
+#include "fp/min_energy.h"
+
+namespace fp {
+
+std::string_view MatcherName(MatcherKind kind) {
+  switch (kind) {
+    case MatcherKind::kMinimumEnergy:
+      return "min_energy";
+    case MatcherKind::kGlobalAlignment:
+      return "global_alignment";
+    case MatcherKind::kGlobalAlignmentWithUncertainty:
+      break;
+  }
+  return "global_alignment_uncertainty";
+}
+
+std::optional<MatcherKind> ParseMatcherName(std::string_view name) {
+  for (MatcherKind k : AllMatcherKinds()) {
+    if (MatcherName(k) == name) return k;
+  }
+  return std::nullopt;
+}
+
+std::vector<MatcherKind> AllMatcherKinds() {
+  return {MatcherKind::kMinimumEnergy, MatcherKind::kGlobalAlignment,
+          MatcherKind::kGlobalAlignmentWithUncertainty};
+}
+
+std::unique_ptr<Matcher> MakeMatcher(MatcherKind kind, const CostOptions& options) {
+  switch (kind) {
+    case MatcherKind::kMinimumEnergy:
+      return std::make_unique<MinimumEnergy>(options);
+    case MatcherKind::kGlobalAlignment:
+      return std::make_unique<GlobalAlignment>(CostModel(options), false);
+    case MatcherKind::kGlobalAlignmentWithUncertainty:
+      break;
+  }
+  return std::make_unique<GlobalAlignment>(CostModel(options), true);
+}
+
+double MatchLikelihood(double cost, double temperature) {
+  return std::exp(-cost / temperature);
+}
+
+std::vector<RankedReference> RankReferences(const Matcher& matcher,
+                                            const std::vector<Fingerprint>& references,
+                                            const Fingerprint& query, double temperature) {
+  std::vector<RankedReference> ranked(references.size());
+  double total = 0.0;
+  for (std::size_t i = 0; i < references.size(); ++i) {
+    ranked[i].index = i;
+    ranked[i].match = matcher.Match(references[i], query);
+    ranked[i].likelihood = MatchLikelihood(ranked[i].match.cost, temperature);
+    total += ranked[i].likelihood;
+  }
+  for (auto& r : ranked) r.probability = total > 0.0 ? r.likelihood / total : 0.0;
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const RankedReference& a, const RankedReference& b) {
+                     return a.match.cost < b.match.cost;
+                   });
+  return ranked;
+}
+
+double HeadingFromPath(const Fingerprint& reference, const Fingerprint& query,
+                       const std::vector<AlignedPair>& path) {
+  double s_same = 0.0, c_same = 0.0, s_all = 0.0, c_all = 0.0;
+  int same = 0, all = 0;
+  for (const AlignedPair& p : path) {
+    if (p.reference < 0 || p.query < 0) continue;
+    const Feature& a = reference.features[p.reference];
+    const Feature& b = query.features[p.query];
+    const double d = a.bearing - b.bearing;
+    s_all += std::sin(d);
+    c_all += std::cos(d);
+    ++all;
+    if (a.symbol == b.symbol) {
+      s_same += std::sin(d);
+      c_same += std::cos(d);
+      ++same;
+    }
+  }
+  if (same > 0) return WrapBearing(std::atan2(s_same, c_same));
+  if (all > 0) return WrapBearing(std::atan2(s_all, c_all));
+  return 0.0;
+}
+
+}  // namespace fp

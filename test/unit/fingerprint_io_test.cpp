@@ -1,0 +1,106 @@
+#include "fp/fingerprint_io.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "fp/atomic_file.h"
+#include "fp/error.h"
+
+namespace fp {
+namespace {
+
+Fingerprint RandomFingerprint(std::mt19937& rng) {
+  std::uniform_int_distribution<int> len(0, 40);
+  std::uniform_int_distribution<int> sym(0, kSymbolCount - 1);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Fingerprint f;
+  f.id = "place " + std::to_string(rng() % 1000) + "%=x";
+  f.label = (rng() % 2) ? "room_" + std::to_string(rng() % 9) : "";
+  if (rng() % 2) f.pose = Pose2D{unit(rng) * 100 - 50, unit(rng) * 1e-7, unit(rng) * 6};
+  const int n = len(rng);
+  std::vector<double> bearings;
+  for (int i = 0; i < n; ++i) bearings.push_back(WrapBearing(unit(rng) * 2 * M_PI));
+  std::sort(bearings.begin(), bearings.end());
+  for (int i = 0; i < n; ++i) {
+    f.features.push_back(Feature{SymbolAt(sym(rng)), bearings[i], unit(rng), unit(rng) * 300});
+  }
+  return f;
+}
+
+TEST(FingerprintIo, ParseOfFormatIsIdentity) {
+  std::mt19937 rng(7);
+  for (int t = 0; t < 500; ++t) {
+    const Fingerprint f = RandomFingerprint(rng);
+    const std::string line = FormatFingerprint(f);
+    EXPECT_EQ(ParseFingerprint(line), f) << line;
+  }
+}
+
+TEST(FingerprintIo, ReadsFileWithCommentsAndBlankLines) {
+  std::istringstream in(
+      "# header\n\n"
+      "id=a label=r1 symbols=cn u=0.5,0.2 bearing=0,3 value=1,3\n"
+      "   # indented comment\n"
+      "symbols= u= bearing=\n");
+  const auto fps = ReadFingerprints(in, "mem.fp");
+  ASSERT_EQ(fps.size(), 2u);
+  EXPECT_EQ(fps[0].symbols(), "cn");
+  EXPECT_EQ(fps[0].label, "r1");
+  EXPECT_TRUE(fps[1].empty());
+}
+
+void ExpectParseError(const std::string& line, const std::string& reason) {
+  std::istringstream in("# first\n" + line + "\n");
+  try {
+    ReadFingerprints(in, "bad.fp");
+    FAIL() << "no error for: " << line;
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("bad.fp:2: ", 0), 0u) << what;
+    EXPECT_NE(what.find(reason), std::string::npos) << what;
+  }
+}
+
+TEST(FingerprintIo, MalformedLinesNameFileLineAndReason) {
+  ExpectParseError("symbols=cc u=1 bearing=0,1", "'u' has 1 numbers for 2 symbols");
+  ExpectParseError("symbols=cx u=1,1 bearing=0,1", "symbol 'x' is not in the alphabet");
+  ExpectParseError("symbols=c u=1.5 bearing=0", "uncertainty outside [0, 1]");
+  ExpectParseError("symbols=c u=1 bearing=7", "bearing outside");
+  ExpectParseError("symbols=cc u=1,1 bearing=2,1", "not in increasing order");
+  ExpectParseError("symbols=c u=abc bearing=0", "is not a number");
+  ExpectParseError("symbols=c u=nan bearing=0", "non-finite");
+  ExpectParseError("symbols=c bearing=0", "missing field 'u'");
+  ExpectParseError("symbols=c u=1 bearing=0 colour=red", "unknown field 'colour'");
+  ExpectParseError("symbols=c u=1 u=1 bearing=0", "repeated");
+  ExpectParseError("symbols=c u=1 bearing=0 pose=1,2", "'pose' needs 3 numbers");
+  ExpectParseError("hello", "expected key=value");
+  ExpectParseError("id=a%4 symbols= u= bearing=", "bad %XX escape");
+}
+
+TEST(FingerprintIo, MissingFileIsNamed) {
+  try {
+    ReadFingerprintFile("/nonexistent/x.fp");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/x.fp"), std::string::npos);
+  }
+}
+
+TEST(FingerprintIo, WriteIsAtomicAndReadsBack) {
+  const std::string path = ::testing::TempDir() + "fp_io_test.fp";
+  std::mt19937 rng(3);
+  std::vector<Fingerprint> fps = {RandomFingerprint(rng), RandomFingerprint(rng)};
+  WriteFingerprintFile(path, fps);
+  EXPECT_EQ(ReadFingerprintFile(path), fps);
+  // A failed write (folder missing) leaves nothing behind and throws naming the path.
+  EXPECT_THROW(WriteFileAtomically("/nonexistent-dir/x.fp", "x"), Error);
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace fp
