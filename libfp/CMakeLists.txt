@@ -15,6 +15,7 @@ add_library(fp
   src/config.cpp
   src/match_report.cpp
   src/truth_io.cpp
+  src/panorama_geometry.cpp
 )
 target_include_directories(fp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fp PUBLIC mrpt::config mrpt::system)
