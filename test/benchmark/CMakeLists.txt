@@ -1,0 +1,22 @@
+# Google Benchmark programs (speed is measured here, never in tests).
+find_library(PARASAIL_LIBRARY parasail)
+find_path(PARASAIL_INCLUDE_DIR parasail.h)
+
+add_executable(matchers_benchmark matchers_benchmark.cpp)
+target_link_libraries(matchers_benchmark PRIVATE fp benchmark::benchmark)
+if(PARASAIL_LIBRARY AND PARASAIL_INCLUDE_DIR)
+  # parasail is the peer baseline: a SIMD Needleman-Wunsch, run once per rotation.
+  target_compile_definitions(matchers_benchmark PRIVATE FP_HAVE_PARASAIL=1)
+  target_include_directories(matchers_benchmark PRIVATE ${PARASAIL_INCLUDE_DIR})
+  target_link_libraries(matchers_benchmark PRIVATE ${PARASAIL_LIBRARY})
+else()
+  message(WARNING "parasail not found: matchers_benchmark runs without the peer baseline")
+endif()
+
+if(FP_BUILD_TESTS)
+  # Not a timing test: checks that the benchmark runs and that parasail agrees with our costs.
+  add_test(NAME matchers_benchmark_smoke
+           COMMAND matchers_benchmark --benchmark_min_time=0.001 --benchmark_filter=/20$)
+  set_tests_properties(matchers_benchmark_smoke PROPERTIES LABELS bench
+                       FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
+endif()

@@ -1,0 +1,169 @@
+// Throughput of the three matchers on all-rotation matching of fingerprint pairs, against
+// parasail's SIMD Needleman–Wunsch (int16, anti-diagonal `nw_diag_16`) run once per rotation
+// on the same pairs with an integer matrix derived from the same costs — the peer baseline,
+// measured in the same run. Before timing, parasail's costs are checked against ours; its
+// striped variant (`nw_striped_16`) failed that check on these inputs (parasail 2.6), its
+// scan and diagonal variants pass, and diagonal is the faster of the two here.
+//
+// Benchmarks are named pairs/<impl>/<length>: impl `fp` is ours with uncertainty on,
+// `fp_plain` without, `min_energy` the baseline, `parasail` the peer. Counters:
+// pairs_per_second and cell_updates_per_second (m·n cells per rotation, n rotations).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "fp/global_alignment.h"
+#include "fp/min_energy.h"
+
+#ifdef FP_HAVE_PARASAIL
+#include <parasail.h>
+#endif
+
+namespace {
+
+constexpr int kPairs = 64;
+
+// Symbols drawn with frequencies like those of extracted fingerprints (mostly empty space,
+// corners and edges, fewer hues, rare beacons), u uniform in [0.3, 1].
+fp::Fingerprint RandomFingerprint(std::mt19937& rng, int length) {
+  static const std::string kPool = "nnnnnnnnnnnnnnccccccccvvvvvvvfffeeeAABCDEGGHJKLMNPbb";
+  std::uniform_int_distribution<std::size_t> pick(0, kPool.size() - 1);
+  std::uniform_real_distribution<double> u(0.3, 1.0);
+  fp::Fingerprint f;
+  for (int i = 0; i < length; ++i) {
+    f.features.push_back({kPool[pick(rng)], 2 * M_PI * i / length, u(rng), 0.0});
+  }
+  return f;
+}
+
+struct PairSet {
+  std::vector<fp::Fingerprint> a, b;
+};
+
+const PairSet& Pairs(int length) {
+  static std::vector<std::pair<int, PairSet>> cache;
+  for (auto& [len, set] : cache) {
+    if (len == length) return set;
+  }
+  std::mt19937 rng(1234 + length);
+  PairSet s;
+  for (int i = 0; i < kPairs; ++i) {
+    s.a.push_back(RandomFingerprint(rng, length));
+    s.b.push_back(RandomFingerprint(rng, length));
+  }
+  cache.emplace_back(length, std::move(s));
+  return cache.back().second;
+}
+
+void SetCounters(benchmark::State& state, int length) {
+  const double pairs = static_cast<double>(state.iterations());
+  state.counters["pairs_per_second"] = benchmark::Counter(pairs, benchmark::Counter::kIsRate);
+  state.counters["cell_updates_per_second"] =
+      benchmark::Counter(pairs * length * length * length, benchmark::Counter::kIsRate);
+}
+
+void RunMatcher(benchmark::State& state, const fp::Matcher& matcher) {
+  const int length = static_cast<int>(state.range(0));
+  const PairSet& p = Pairs(length);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(matcher.Cost(p.a[i], p.b[i]));
+    i = (i + 1) % kPairs;
+  }
+  SetCounters(state, length);
+}
+
+void BM_Fp(benchmark::State& state) {
+  RunMatcher(state, fp::GlobalAlignment(fp::CostModel(), true));
+}
+void BM_FpPlain(benchmark::State& state) {
+  RunMatcher(state, fp::GlobalAlignment(fp::CostModel(), false));
+}
+void BM_MinEnergy(benchmark::State& state) {
+  RunMatcher(state, fp::MinimumEnergy(fp::CostOptions()));
+}
+
+BENCHMARK(BM_Fp)->Name("pairs/fp")->Arg(20)->Arg(50)->Arg(80);
+BENCHMARK(BM_FpPlain)->Name("pairs/fp_plain")->Arg(20)->Arg(50)->Arg(80);
+BENCHMARK(BM_MinEnergy)->Name("pairs/min_energy")->Arg(20)->Arg(50)->Arg(80);
+
+#ifdef FP_HAVE_PARASAIL
+// Costs are multiples of 0.1, so 10·cost is an exact integer; parasail maximises a score, so
+// its matrix holds −10·cost and the gap penalty is 10·occlusion (open = extend: linear gaps).
+constexpr int kScale = 10;
+
+struct Parasail {
+  parasail_matrix_t* matrix = nullptr;
+  std::string alphabet;
+  int gap = 0;
+  Parasail() {
+    const fp::CostModel costs;
+    for (int i = 0; i < fp::kSymbolCount; ++i) alphabet.push_back(fp::SymbolAt(i));
+    matrix = parasail_matrix_create_case_sensitive(alphabet.c_str(), 0, 0);
+    for (int i = 0; i < fp::kSymbolCount; ++i) {
+      for (int j = 0; j < fp::kSymbolCount; ++j) {
+        parasail_matrix_set_value(
+            matrix, i, j, -static_cast<int>(std::lround(kScale * costs.SubstitutionByIndex(i, j))));
+      }
+    }
+    gap = static_cast<int>(std::lround(kScale * costs.Occlusion()));
+  }
+  ~Parasail() { parasail_matrix_free(matrix); }
+
+  // Minimum cost over all rotations of b, in units of 1/kScale.
+  int AllRotations(const std::string& a, const std::string& doubled_b, int n) const {
+    int best = std::numeric_limits<int>::min();
+    for (int k = 0; k < std::max(n, 1); ++k) {
+      parasail_result_t* r = parasail_nw_diag_16(a.data(), static_cast<int>(a.size()),
+                                                 doubled_b.data() + k, n, gap, gap, matrix);
+      best = std::max(best, parasail_result_get_score(r));
+      parasail_result_free(r);
+    }
+    return -best;
+  }
+};
+
+const Parasail& ParasailSetup() {
+  static const Parasail p;
+  return p;
+}
+
+void BM_Parasail(benchmark::State& state) {
+  const int length = static_cast<int>(state.range(0));
+  const PairSet& p = Pairs(length);
+  const Parasail& ps = ParasailSetup();
+  std::vector<std::string> as, bs;
+  for (int i = 0; i < kPairs; ++i) {
+    as.push_back(p.a[i].symbols());
+    bs.push_back(p.b[i].symbols() + p.b[i].symbols());
+  }
+  // The peer must compute the same thing: check its costs against ours (without uncertainty).
+  const fp::GlobalAlignment plain(fp::CostModel(), false);
+  for (int i = 0; i < 4; ++i) {
+    const int theirs = ps.AllRotations(as[i], bs[i], length);
+    const long ours = std::lround(kScale * plain.Cost(p.a[i], p.b[i]));
+    if (theirs != ours) {
+      state.SkipWithError(
+          ("parasail cost " + std::to_string(theirs) + " != ours " + std::to_string(ours)).c_str());
+      return;
+    }
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(ps.AllRotations(as[i], bs[i], length));
+    i = (i + 1) % kPairs;
+  }
+  SetCounters(state, length);
+}
+BENCHMARK(BM_Parasail)->Name("pairs/parasail")->Arg(20)->Arg(50)->Arg(80);
+#endif
+
+}  // namespace
+
+BENCHMARK_MAIN();
