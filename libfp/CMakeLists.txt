@@ -16,6 +16,13 @@ add_library(fp
   src/match_report.cpp
   src/truth_io.cpp
   src/panorama_geometry.cpp
+  src/place.cpp
+  src/topo_map.cpp
+  src/map_io.cpp
+  src/pomdp.cpp
+  src/fingerprint_update.cpp
+  src/topo_slam.cpp
+  src/slam_evaluation.cpp
 )
 target_include_directories(fp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fp PUBLIC mrpt::config mrpt::system)

@@ -7,6 +7,7 @@ add_executable(fp_unit_tests
   global_alignment_test.cpp
   min_energy_test.cpp
   matcher_test.cpp
+  topo_slam_test.cpp
 )
 target_link_libraries(fp_unit_tests PRIVATE fp GTest::gtest GTest::gtest_main)
 target_compile_definitions(fp_unit_tests PRIVATE FP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -41,13 +41,15 @@ TEST(GlobalAlignment, PapersFigure4UncertainFeatureCostsLess) {
   const std::vector<AlignedPair> expected = {{0, 0}, {1, 1}, {2, -1}, {3, 2}, {4, 3}};
   EXPECT_EQ(m1.path, expected);
   EXPECT_EQ(m2.path, expected);
-  // With the default τ = 2 the likelihoods are 97.0 % and 74.1 % (the paper reports 95 % and
-  // 75 %; it does not give its mapping).
+  // With the default τ = 1 the likelihoods exp(-cost/τ) are 94.2 % and 54.9 %; the paper
+  // reports 95 % and 75 % without giving its mapping (τ = 2 would give 97.0 % and 74.1 %).
   const double p1 = MatchLikelihood(m1.cost, CostOptions().probability_temperature);
   const double p2 = MatchLikelihood(m2.cost, CostOptions().probability_temperature);
   EXPECT_GT(p1, p2);
-  EXPECT_NEAR(p1, 0.970, 0.001);
-  EXPECT_NEAR(p2, 0.741, 0.001);
+  EXPECT_NEAR(p1, 0.942, 0.001);
+  EXPECT_NEAR(p2, 0.549, 0.001);
+  EXPECT_NEAR(MatchLikelihood(m1.cost, 2.0), 0.970, 0.001);
+  EXPECT_NEAR(MatchLikelihood(m2.cost, 2.0), 0.741, 0.001);
 }
 
 // A robot turned by θ sees every feature at bearing − θ: the fingerprint is the original

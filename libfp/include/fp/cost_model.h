@@ -31,8 +31,11 @@ struct CostOptions : public mrpt::config::CLoadableOptions {
   double segment_end_cost = 0.3;
   double same_modality_cost = 0.8;
   double cross_modality_cost = 1.0;
-  /// τ of the likelihood exp(-cost / τ) (see MatchLikelihood in matcher.h).
-  double probability_temperature = 2.0;
+  /// τ of the likelihood exp(-cost / τ) (see MatchLikelihood in matcher.h). 1 rather than 2:
+  /// with τ = 2 the POMDP did not recognise a revisit (cost ≈ 1) over the motion model's
+  /// choice of a neighbour (cost ≈ 6) in the synthetic loop of topo_slam_test. To be fitted
+  /// from labelled data.
+  double probability_temperature = 1.0;
   /// Minimum energy baseline: energy of an occluded feature, of a symbol mismatch, and the
   /// weight of the angular displacement term (energy per π radians of displacement).
   double min_energy_occlusion = 0.6;

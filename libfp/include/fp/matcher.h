@@ -63,7 +63,7 @@ class Matcher {
 std::unique_ptr<Matcher> MakeMatcher(MatcherKind kind, const CostOptions& options);
 
 /// The documented cost → probability mapping: the likelihood exp(-cost / τ) of the query being
-/// taken at the reference's place (τ = CostOptions::probability_temperature, 2 by default).
+/// taken at the reference's place (τ = CostOptions::probability_temperature, 1 by default).
 /// It is 1 at cost 0 and halves every τ·ln 2 of cost; normalised over the map it is the POMDP's
 /// observation model.
 double MatchLikelihood(double cost, double temperature);
