@@ -23,6 +23,8 @@ add_library(fp
   src/fingerprint_update.cpp
   src/topo_slam.cpp
   src/slam_evaluation.cpp
+  src/place_topology.cpp
+  src/place_recognition.cpp
 )
 target_include_directories(fp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fp PUBLIC mrpt::config mrpt::system)

@@ -1,0 +1,78 @@
+#include "fp/place_recognition.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fp/global_alignment.h"
+
+namespace fp {
+namespace {
+
+Fingerprint Labelled(const std::string& symbols, const std::string& label, double phi = 0.0) {
+  Fingerprint f = FingerprintFromSymbols(symbols);
+  f.label = label;
+  f.pose = Pose2D{0, 0, phi};
+  return f;
+}
+
+TEST(PlaceRecognition, PerfectRankerScoresAsThePaperCounts) {
+  const std::vector<Fingerprint> refs = {Labelled("cccvvA", "a"), Labelled("bbGGKn", "b"),
+                                         Labelled("AAAvcb", "c")};
+  // Queries: two of 'a', one of 'b' turned by two features (heading 2·60° = 120°), one of 'c'
+  // with a feature missing.
+  std::vector<Fingerprint> queries = {refs[0], refs[0], refs[1], refs[2]};
+  queries[1].features.erase(queries[1].features.begin());      // "ccvvA"
+  queries[3].features.erase(queries[3].features.begin() + 1);  // "AAvcb"
+  // "bbGGKn" turned so that the robot's heading is +120°: every bearing is 120° smaller.
+  queries[2] = refs[1];
+  for (Feature& f : queries[2].features) f.bearing = WrapBearing(f.bearing - 2 * M_PI / 3);
+  std::stable_sort(queries[2].features.begin(), queries[2].features.end(),
+                   [](const Feature& x, const Feature& y) { return x.bearing < y.bearing; });
+  queries[2].pose = Pose2D{0, 0, 2 * M_PI / 3};
+  const GlobalAlignment ga(CostModel(), true);
+  const RecognitionResult r =
+      EvaluateRecognition("ga", refs, queries, MatcherRanker(ga, refs, queries));
+  EXPECT_EQ(r.right, 4);
+  EXPECT_DOUBLE_EQ(r.success_rate, 1.0);
+  EXPECT_DOUBLE_EQ(r.mean_rank, 1.0);
+  EXPECT_DOUBLE_EQ(r.recall_at[0], 1.0);
+  EXPECT_EQ(r.confusion[0][0], 2);
+  EXPECT_EQ(r.confusion[1][1], 1);
+  EXPECT_EQ(r.heading_samples, 4);
+  EXPECT_LT(r.heading_error_median_deg, 1e-6);
+  ASSERT_TRUE(r.fitted_temperature.has_value());
+  EXPECT_GT(*r.fitted_temperature, 0.0);
+}
+
+TEST(PlaceRecognition, RanksCountFromTheWrongSide) {
+  const std::vector<Fingerprint> refs = {Labelled("c", "a"), Labelled("v", "b"),
+                                         Labelled("b", "c")};
+  const std::vector<Fingerprint> queries = {Labelled("c", "a"), Labelled("c", "b"),
+                                            Labelled("c", "zzz")};
+  // A ranker that prefers a, then b, then c for every query.
+  const Ranker fixed = [](std::size_t) { return QueryScores{{1.0, 2.0, 3.0}, {}}; };
+  const RecognitionResult r = EvaluateRecognition("fixed", refs, queries, fixed);
+  ASSERT_EQ(r.ranks.size(), 3u);
+  EXPECT_EQ(r.ranks[0], 1);
+  EXPECT_EQ(r.ranks[1], 2);
+  EXPECT_EQ(r.ranks[2], 4);  // no reference for 'zzz': R + 1
+  EXPECT_NEAR(r.success_rate, 1.0 / 3, 1e-12);
+  EXPECT_NEAR(r.mean_rank, 7.0 / 3, 1e-12);
+  EXPECT_EQ(r.heading_samples, 0);
+}
+
+TEST(PlaceRecognition, FirstPerLabelSplit) {
+  std::vector<Fingerprint> refs, queries;
+  SplitFirstPerLabel({Labelled("c", "a"), Labelled("v", "a"), Labelled("b", "b"), Labelled("n", ""),
+                      Labelled("f", "b")},
+                     &refs, &queries);
+  ASSERT_EQ(refs.size(), 2u);
+  EXPECT_EQ(refs[0].symbols(), "c");
+  EXPECT_EQ(refs[1].symbols(), "b");
+  ASSERT_EQ(queries.size(), 2u);
+  EXPECT_EQ(queries[1].symbols(), "f");
+}
+
+}  // namespace
+}  // namespace fp
