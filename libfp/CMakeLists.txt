@@ -25,6 +25,10 @@ add_library(fp
   src/slam_evaluation.cpp
   src/place_topology.cpp
   src/place_recognition.cpp
+  src/slam_report.cpp
+  src/slam_plots.cpp
 )
 target_include_directories(fp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(fp PUBLIC mrpt::config mrpt::system)
+target_link_libraries(fp PUBLIC mrpt::config mrpt::system ${OpenCV_LIBS})
+# MRPT's targets do not carry OpenCV's include directories (DESIGN.md §10).
+target_include_directories(fp PUBLIC ${OpenCV_INCLUDE_DIRS})
