@@ -27,8 +27,9 @@ add_library(fp
   src/place_recognition.cpp
   src/slam_report.cpp
   src/slam_plots.cpp
+  src/calibration.cpp
 )
 target_include_directories(fp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(fp PUBLIC mrpt::config mrpt::system ${OpenCV_LIBS})
+target_link_libraries(fp PUBLIC mrpt::config mrpt::system ${OpenCV_LIBS} Ceres::ceres)
 # MRPT's targets do not carry OpenCV's include directories (DESIGN.md §10).
 target_include_directories(fp PUBLIC ${OpenCV_INCLUDE_DIRS})

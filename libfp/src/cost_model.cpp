@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "fp/error.h"
+#include "fp/ini_value.h"
 
 namespace fp {
 
@@ -52,17 +53,17 @@ void CostOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c, con
 }
 
 void CostOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const {
-  c.write(s, "occlusion_cost", occlusion_cost);
-  c.write(s, "hue_step_cost", hue_step_cost);
-  c.write(s, "hue_max_cost", hue_max_cost);
-  c.write(s, "virtual_partial_cost", virtual_partial_cost);
-  c.write(s, "segment_end_cost", segment_end_cost);
-  c.write(s, "same_modality_cost", same_modality_cost);
-  c.write(s, "cross_modality_cost", cross_modality_cost);
-  c.write(s, "probability_temperature", probability_temperature);
-  c.write(s, "min_energy_occlusion", min_energy_occlusion);
-  c.write(s, "min_energy_mismatch", min_energy_mismatch);
-  c.write(s, "min_energy_displacement_weight", min_energy_displacement_weight);
+  WriteExactDouble(c, s, "occlusion_cost", occlusion_cost);
+  WriteExactDouble(c, s, "hue_step_cost", hue_step_cost);
+  WriteExactDouble(c, s, "hue_max_cost", hue_max_cost);
+  WriteExactDouble(c, s, "virtual_partial_cost", virtual_partial_cost);
+  WriteExactDouble(c, s, "segment_end_cost", segment_end_cost);
+  WriteExactDouble(c, s, "same_modality_cost", same_modality_cost);
+  WriteExactDouble(c, s, "cross_modality_cost", cross_modality_cost);
+  WriteExactDouble(c, s, "probability_temperature", probability_temperature);
+  WriteExactDouble(c, s, "min_energy_occlusion", min_energy_occlusion);
+  WriteExactDouble(c, s, "min_energy_mismatch", min_energy_mismatch);
+  WriteExactDouble(c, s, "min_energy_displacement_weight", min_energy_displacement_weight);
 }
 
 CostModel::CostModel(const CostOptions& o) : occlusion_(o.occlusion_cost) {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "fp/error.h"
+#include "fp/ini_value.h"
 
 namespace fp {
 namespace {
@@ -43,8 +44,8 @@ void FingerprintBuilderOptions::loadFromConfigFile(const mrpt::config::CConfigFi
 
 void FingerprintBuilderOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c,
                                                  const std::string& s) const {
-  c.write(s, "fusion_tolerance_deg", fusion_tolerance_deg);
-  c.write(s, "empty_space_step_deg", empty_space_step_deg);
+  WriteExactDouble(c, s, "fusion_tolerance_deg", fusion_tolerance_deg);
+  WriteExactDouble(c, s, "empty_space_step_deg", empty_space_step_deg);
 }
 
 FingerprintBuilder::FingerprintBuilder(FingerprintBuilderOptions options, UncertaintyModel model)

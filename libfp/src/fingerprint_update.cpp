@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "fp/error.h"
+#include "fp/ini_value.h"
 
 namespace fp {
 
@@ -33,9 +34,9 @@ void MapUpdateOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c
 
 void MapUpdateOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c,
                                         const std::string& s) const {
-  c.write(s, "unseen_u_decrease", unseen_u_decrease);
-  c.write(s, "min_u", min_u);
-  c.write(s, "new_node_dissimilarity", new_node_dissimilarity);
+  WriteExactDouble(c, s, "unseen_u_decrease", unseen_u_decrease);
+  WriteExactDouble(c, s, "min_u", min_u);
+  WriteExactDouble(c, s, "new_node_dissimilarity", new_node_dissimilarity);
 }
 
 double Dissimilarity(double cost, std::size_t m, std::size_t n) {

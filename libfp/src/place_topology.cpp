@@ -7,6 +7,7 @@
 
 #include "fp/error.h"
 #include "fp/feature.h"
+#include "fp/ini_value.h"
 
 namespace fp {
 namespace {
@@ -90,17 +91,17 @@ void PlaceTopologyOptions::loadFromConfigFile(const mrpt::config::CConfigFileBas
 
 void PlaceTopologyOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c,
                                             const std::string& s) const {
-  c.write(s, "sectors", sectors);
-  c.write(s, "max_range", max_range);
-  c.write(s, "passage_range", passage_range);
-  c.write(s, "room_open_fraction", room_open_fraction);
-  c.write(s, "max_passage_deg", max_passage_deg);
-  c.write(s, "junction_max_wall_range", junction_max_wall_range);
-  c.write(s, "corridor_straightness_deg", corridor_straightness_deg);
-  c.write(s, "door_jump", door_jump);
-  c.write(s, "door_min_width", door_min_width);
-  c.write(s, "door_max_width", door_max_width);
-  c.write(s, "partly_open_min_width", partly_open_min_width);
+  WriteExactDouble(c, s, "sectors", sectors);
+  WriteExactDouble(c, s, "max_range", max_range);
+  WriteExactDouble(c, s, "passage_range", passage_range);
+  WriteExactDouble(c, s, "room_open_fraction", room_open_fraction);
+  WriteExactDouble(c, s, "max_passage_deg", max_passage_deg);
+  WriteExactDouble(c, s, "junction_max_wall_range", junction_max_wall_range);
+  WriteExactDouble(c, s, "corridor_straightness_deg", corridor_straightness_deg);
+  WriteExactDouble(c, s, "door_jump", door_jump);
+  WriteExactDouble(c, s, "door_min_width", door_min_width);
+  WriteExactDouble(c, s, "door_max_width", door_max_width);
+  WriteExactDouble(c, s, "partly_open_min_width", partly_open_min_width);
 }
 
 std::vector<double> RangeProfile(const std::vector<ScanPoint>& points,

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "fp/error.h"
+#include "fp/ini_value.h"
 
 namespace fp {
 
@@ -42,11 +43,11 @@ void LocalizationOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase
 
 void LocalizationOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c,
                                            const std::string& s) const {
-  c.write(s, "unmodelled_move_probability", unmodelled_move_probability);
-  c.write(s, "odometry_sigma", odometry_sigma);
-  c.write(s, "odometry_sigma_relative", odometry_sigma_relative);
-  c.write(s, "place_type_agreement", place_type_agreement);
-  c.write(s, "entropy_threshold", entropy_threshold);
+  WriteExactDouble(c, s, "unmodelled_move_probability", unmodelled_move_probability);
+  WriteExactDouble(c, s, "odometry_sigma", odometry_sigma);
+  WriteExactDouble(c, s, "odometry_sigma_relative", odometry_sigma_relative);
+  WriteExactDouble(c, s, "place_type_agreement", place_type_agreement);
+  WriteExactDouble(c, s, "entropy_threshold", entropy_threshold);
 }
 
 double Entropy(const std::vector<double>& belief) {

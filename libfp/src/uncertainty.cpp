@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "fp/error.h"
+#include "fp/ini_value.h"
 
 namespace fp {
 
@@ -98,10 +99,10 @@ void LoadBounds(const mrpt::config::CConfigFileBase& c, const std::string& s, co
 void SaveBounds(mrpt::config::CConfigFileBase& c, const std::string& s, const char* prefix,
                 const UncertaintyBounds& b) {
   const std::string p(prefix);
-  c.write(s, p + "_low_bound", b.low_bound);
-  c.write(s, p + "_high_bound", b.high_bound);
-  c.write(s, p + "_min", b.min_u);
-  c.write(s, p + "_max", b.max_u);
+  WriteExactDouble(c, s, p + "_low_bound", b.low_bound);
+  WriteExactDouble(c, s, p + "_high_bound", b.high_bound);
+  WriteExactDouble(c, s, p + "_min", b.min_u);
+  WriteExactDouble(c, s, p + "_max", b.max_u);
 }
 }  // namespace
 
@@ -121,9 +122,9 @@ void UncertaintyModel::saveToConfigFile(mrpt::config::CConfigFileBase& c,
   SaveBounds(c, s, "edge", edge);
   SaveBounds(c, s, "hue", hue);
   SaveBounds(c, s, "corner", corner);
-  c.write(s, "beacon_u", beacon_u);
-  c.write(s, "empty_gap_for_max_deg", empty_gap_for_max_deg);
-  c.write(s, "empty_max_u", empty_max_u);
+  WriteExactDouble(c, s, "beacon_u", beacon_u);
+  WriteExactDouble(c, s, "empty_gap_for_max_deg", empty_gap_for_max_deg);
+  WriteExactDouble(c, s, "empty_max_u", empty_max_u);
 }
 
 }  // namespace fp

@@ -11,6 +11,7 @@ add_executable(fp_unit_tests
   place_topology_test.cpp
   place_recognition_test.cpp
   slam_report_test.cpp
+  calibration_test.cpp
 )
 target_link_libraries(fp_unit_tests PRIVATE fp GTest::gtest GTest::gtest_main)
 target_compile_definitions(fp_unit_tests PRIVATE FP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,20 @@
+// Writing numbers into MRPT INI configs exactly: CConfigFileBase::write(double) keeps a few
+// significant digits, so a saved and reloaded config would differ from the one in memory.
+#pragma once
+
+#include <mrpt/config/CConfigFileBase.h>
+
+#include <charconv>
+#include <string>
+
+namespace fp {
+
+/// Writes `value` in the shortest text that reads back to the same double.
+inline void WriteExactDouble(mrpt::config::CConfigFileBase& c, const std::string& section,
+                             const std::string& key, double value) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), value);
+  c.write(section, key, std::string(buf, r.ptr));
+}
+
+}  // namespace fp

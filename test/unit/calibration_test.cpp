@@ -1,0 +1,96 @@
+#include "fp/calibration.h"
+
+#include <gtest/gtest.h>
+#include <mrpt/config/CConfigFileMemory.h>
+
+#include <random>
+
+namespace fp {
+namespace {
+
+std::vector<ReobservationSample> Draw(FeatureType type, const UncertaintyBounds& truth, int n,
+                                      double lo, double hi, std::mt19937& rng) {
+  std::uniform_real_distribution<double> value(lo, hi);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<ReobservationSample> out;
+  for (int i = 0; i < n; ++i) {
+    const double v = value(rng);
+    out.push_back({type, v, unit(rng) < truth.Evaluate(v)});
+  }
+  return out;
+}
+
+TEST(Calibration, RecoversKnownBoundsFromSyntheticExperience) {
+  std::mt19937 rng(99);
+  const UncertaintyBounds truth{15.0, 45.0, 0.3, 0.95};
+  const auto samples = Draw(FeatureType::kVerticalEdge, truth, 20000, 0.0, 80.0, rng);
+  // Start far from the truth; min and max fixed at the true values.
+  UncertaintyBounds start{30.0, 70.0, 0.3, 0.95};
+  const TypeCalibration c =
+      CalibrateType(FeatureType::kVerticalEdge, samples, start, CalibrationOptions());
+  ASSERT_TRUE(c.fitted) << c.message;
+  EXPECT_NEAR(c.after.low_bound, truth.low_bound, 3.0);
+  EXPECT_NEAR(c.after.high_bound, truth.high_bound, 3.0);
+  EXPECT_GT(c.log_likelihood_after, c.log_likelihood_before);
+  EXPECT_GE(c.log_likelihood_after, LogLikelihood(samples, truth) - 5.0);
+  // The fitted model is reliable: in every bin, predicted ≈ observed.
+  for (const ReliabilityBin& b : c.reliability_after) {
+    if (b.samples > 500) {
+      EXPECT_NEAR(b.observed_rate, b.mean_predicted, 0.05);
+    }
+  }
+}
+
+TEST(Calibration, AlsoFitsMinAndMax) {
+  std::mt19937 rng(5);
+  const UncertaintyBounds truth{1.0, 3.0, 0.4, 0.9};
+  const auto samples = Draw(FeatureType::kCorner, truth, 30000, 0.0, 5.0, rng);
+  CalibrationOptions o;
+  o.fit_min_max = true;
+  const TypeCalibration c =
+      CalibrateType(FeatureType::kCorner, samples, UncertaintyBounds{0.5, 3.0, 0.6, 0.99}, o);
+  ASSERT_TRUE(c.fitted) << c.message;
+  EXPECT_NEAR(c.after.low_bound, 1.0, 0.3);
+  EXPECT_NEAR(c.after.high_bound, 3.0, 0.3);
+  EXPECT_NEAR(c.after.min_u, 0.4, 0.03);
+  EXPECT_NEAR(c.after.max_u, 0.9, 0.03);
+  EXPECT_TRUE(c.after.IsValid());
+}
+
+TEST(Calibration, DegenerateInputKeepsTheDefaultsAndSaysWhy) {
+  const UncertaintyBounds base{20, 60, 0.6, 0.99};
+  std::vector<ReobservationSample> all_seen, none_seen;
+  for (int i = 0; i < 50; ++i) {
+    all_seen.push_back({FeatureType::kHue, 0.01 * i, true});
+    none_seen.push_back({FeatureType::kHue, 0.01 * i, false});
+  }
+  for (const auto* s : {&all_seen, &none_seen}) {
+    const TypeCalibration c = CalibrateType(FeatureType::kHue, *s, base, CalibrationOptions());
+    EXPECT_FALSE(c.fitted);
+    EXPECT_EQ(c.after, base);
+    EXPECT_NE(c.message.find("re-observed"), std::string::npos) << c.message;
+  }
+  const TypeCalibration empty = CalibrateType(FeatureType::kHue, {}, base, CalibrationOptions());
+  EXPECT_FALSE(empty.fitted);
+  EXPECT_NE(empty.message.find("0 samples"), std::string::npos) << empty.message;
+}
+
+TEST(Calibration, CalibratedModelRoundTripsThroughItsIniSection) {
+  std::mt19937 rng(1);
+  auto samples = Draw(FeatureType::kVerticalEdge, {10, 30, 0.6, 0.99}, 3000, 0, 50, rng);
+  std::vector<TypeCalibration> per_type;
+  const UncertaintyModel m =
+      Calibrate(samples, UncertaintyModel(), CalibrationOptions(), &per_type);
+  ASSERT_EQ(per_type.size(), 3u);
+  EXPECT_TRUE(per_type[0].fitted);
+  EXPECT_FALSE(per_type[1].fitted);  // no hue samples
+  EXPECT_EQ(m.hue, UncertaintyModel().hue);
+  mrpt::config::CConfigFileMemory ini;
+  m.saveToConfigFile(ini, UncertaintyModel::kSection);
+  UncertaintyModel back;
+  back.loadFromConfigFile(ini, UncertaintyModel::kSection);
+  EXPECT_EQ(back, m);
+}
+
+}  // namespace
+}  // namespace fp
