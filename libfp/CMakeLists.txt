@@ -28,6 +28,8 @@ add_library(fp
   src/slam_report.cpp
   src/slam_plots.cpp
   src/calibration.cpp
+  src/experience.cpp
+  src/calibration_report.cpp
 )
 target_include_directories(fp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fp PUBLIC mrpt::config mrpt::system ${OpenCV_LIBS} Ceres::ceres)

@@ -1,0 +1,97 @@
+// fp-calibrate: fits the uncertainty bounds of paper §3 from experience (passes through the same
+// places) by maximum likelihood with Ceres, and writes them into a config the other tools read.
+// Thin: parse, load, call libfp, report.
+#include <mrpt/3rdparty/tclap/CmdLine.h>
+#include <mrpt/config/CConfigFileMemory.h>
+
+#include <iostream>
+
+#include "fp/atomic_file.h"
+#include "fp/calibration_report.h"
+#include "fp/config.h"
+#include "fp/error.h"
+#include "fp/experience.h"
+#include "fp/fingerprint_io.h"
+
+int main(int argc, char** argv) {
+  try {
+    TCLAP::CmdLine cmd(
+        "fp-calibrate: fits low/high (and optionally min/max) of the uncertainty model per "
+        "feature type from experience: a time-ordered fingerprint file (.fp) in which places are "
+        "passed more than once.",
+        ' ', "0.1");
+    TCLAP::ValueArg<std::string> input("i", "input", "Experience: time-ordered fingerprints (.fp)",
+                                       true, "", "EXPERIENCE.fp", cmd);
+    TCLAP::ValueArg<std::string> config("c", "config", "Base INI config", false, "", "BASE.ini",
+                                        cmd);
+    TCLAP::ValueArg<std::string> output("o", "output", "Calibrated INI config to write", true, "",
+                                        "CALIBRATED.ini", cmd);
+    TCLAP::ValueArg<std::string> json("", "json", "Write the report as JSON", false, "",
+                                      "REPORT.json", cmd);
+    TCLAP::ValueArg<std::string> plot("", "plot", "Write the fitted curves as PNG", false, "",
+                                      "FIT.png", cmd);
+    TCLAP::SwitchArg fit_min_max("", "fit-min-max", "Also fit min and max per type", cmd);
+    TCLAP::ValueArg<std::string> associate(
+        "", "associate", "Same place by 'label' (default) or by 'pose' (within --radius)", false,
+        "label", "label|pose", cmd);
+    TCLAP::ValueArg<double> radius("", "radius", "Same-place radius for --associate pose (m)",
+                                   false, 0.5, "M", cmd);
+    TCLAP::ValueArg<int> apart("", "min-frames-apart",
+                               "--associate pose: frames between two passes", false, 10, "K", cmd);
+    cmd.parse(argc, argv);
+
+    const std::string& in = input.getValue();
+    if (in.size() >= 7 && in.compare(in.size() - 7, 7, ".rawlog") == 0) {
+      throw fp::Error(in +
+                      ": rawlog input is not supported yet: extract fingerprints with "
+                      "fp-extract and pass the .fp file");
+    }
+    const fp::Config cfg = fp::LoadConfig(config.getValue());
+    fp::ExperienceOptions eo;
+    if (associate.getValue() == "pose") {
+      eo.association = fp::ExperienceOptions::Association::kByPose;
+    } else if (associate.getValue() != "label") {
+      throw fp::Error("--associate: '" + associate.getValue() + "' is neither label nor pose");
+    }
+    eo.same_place_radius = radius.getValue();
+    eo.min_frames_apart = apart.getValue();
+    const auto sequence = fp::ReadFingerprintFile(in);
+    const auto samples = fp::CollectExperience(sequence, eo, cfg.matching);
+    std::cerr << "fp-calibrate: " << sequence.size() << " fingerprints, " << samples.size()
+              << " re-observation samples\n";
+    if (samples.empty()) {
+      throw fp::Error(in + ": no place is passed twice (check --associate), nothing to fit");
+    }
+    fp::CalibrationOptions co;
+    co.fit_min_max = fit_min_max.getValue();
+    std::vector<fp::TypeCalibration> per_type;
+    const fp::UncertaintyModel calibrated = fp::Calibrate(samples, cfg.uncertainty, co, &per_type);
+
+    // The base config with its [uncertainty] section replaced (the whole default config when
+    // there is no base), so the other sections the user set are kept.
+    mrpt::config::CConfigFileMemory ini;
+    if (!config.getValue().empty()) {
+      ini.setContent(fp::ReadWholeFile(config.getValue()));
+    } else {
+      ini.setContent(fp::FormatConfig(cfg));
+    }
+    calibrated.saveToConfigFile(ini, fp::UncertaintyModel::kSection);
+    std::string content;
+    ini.getContent(content);
+    fp::WriteFileAtomically(output.getValue(), content);
+
+    std::cout << fp::FormatCalibrationText(per_type);
+    if (!json.getValue().empty()) {
+      fp::WriteFileAtomically(json.getValue(), fp::FormatCalibrationJson(per_type));
+    }
+    if (!plot.getValue().empty()) {
+      fp::WriteFileAtomically(plot.getValue(), fp::RenderCalibrationPng(per_type, samples));
+    }
+    return 0;
+  } catch (const TCLAP::ArgException& e) {
+    std::cerr << "fp-calibrate: " << e.argId() << ": " << e.error() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "fp-calibrate: " << e.what() << "\n";
+  }
+  return 1;
+}
