@@ -38,7 +38,10 @@ int main(int argc, char** argv) {
     TCLAP::CmdLine cmd(
         "fp-eval: place recognition as in the paper's Table 1. Either --references REFS.fp "
         "--queries QUERIES.fp, or -i LABELLED.fp --references first-per-label (the first "
-        "fingerprint of each label is its reference, the others are queries).",
+        "fingerprint of each label is its reference, the others are queries); adding "
+        "--queries OTHER.fp to the latter takes the queries from OTHER.fp instead (its "
+        "fingerprints that are not the first of their label), e.g. the same places in a "
+        "changed world.",
         ' ', "0.1");
     TCLAP::ValueArg<std::string> input("i", "input", "Labelled fingerprints (.fp)", false, "",
                                        "LABELLED.fp", cmd);
