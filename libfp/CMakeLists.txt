@@ -19,3 +19,19 @@ add_library(fp
 )
 target_include_directories(fp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fp PUBLIC mrpt::config mrpt::system)
+
+# Feature extraction from real sensor data (issue 4): rawlogs, laser and camera features,
+# panoramas, the appearance-histogram baseline and the evaluation protocol.
+target_sources(fp PRIVATE
+  src/rawlog_io.cpp
+  src/laser_features.cpp
+  src/panorama.cpp
+  src/vision_features.cpp
+  src/appearance_histogram.cpp
+  src/place_recognition_eval.cpp
+  src/extract_options.cpp
+  src/place_extractor.cpp
+  src/image_list.cpp
+)
+target_link_libraries(fp PUBLIC mrpt::obs mrpt::maps ${OpenCV_LIBS})
+target_include_directories(fp PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -17,6 +17,11 @@ Config LoadConfig(const std::string& path) {
     c.uncertainty.loadFromConfigFile(ini, UncertaintyModel::kSection);
     c.fingerprint.loadFromConfigFile(ini, FingerprintBuilderOptions::kSection);
     c.matching.loadFromConfigFile(ini, CostOptions::kSection);
+    c.rawlog.loadFromConfigFile(ini, RawlogOptions::kSection);
+    c.laser.loadFromConfigFile(ini, LaserOptions::kSection);
+    c.panorama.loadFromConfigFile(ini, PanoramaOptions::kSection);
+    c.camera.loadFromConfigFile(ini, VisionOptions::kSection);
+    c.extract.loadFromConfigFile(ini, ExtractOptions::kSection);
   } catch (const Error& e) {
     throw Error(path + ": " + e.what());
   } catch (const std::exception& e) {
@@ -30,6 +35,11 @@ std::string FormatConfig(const Config& c) {
   c.uncertainty.saveToConfigFile(ini, UncertaintyModel::kSection);
   c.fingerprint.saveToConfigFile(ini, FingerprintBuilderOptions::kSection);
   c.matching.saveToConfigFile(ini, CostOptions::kSection);
+  c.rawlog.saveToConfigFile(ini, RawlogOptions::kSection);
+  c.laser.saveToConfigFile(ini, LaserOptions::kSection);
+  c.panorama.saveToConfigFile(ini, PanoramaOptions::kSection);
+  c.camera.saveToConfigFile(ini, VisionOptions::kSection);
+  c.extract.saveToConfigFile(ini, ExtractOptions::kSection);
   std::string out;
   ini.getContent(out);
   return out;

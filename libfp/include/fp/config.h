@@ -7,6 +7,12 @@
 #include "fp/cost_model.h"
 #include "fp/fingerprint_builder.h"
 #include "fp/uncertainty.h"
+// Extraction (issue 4): sensors → features.
+#include "fp/extract_options.h"
+#include "fp/laser_features.h"
+#include "fp/panorama.h"
+#include "fp/rawlog_io.h"
+#include "fp/vision_features.h"
 
 namespace fp {
 
@@ -14,6 +20,12 @@ struct Config {
   UncertaintyModel uncertainty;           ///< [uncertainty]
   FingerprintBuilderOptions fingerprint;  ///< [fingerprint]
   CostOptions matching;                   ///< [matching]
+  // Feature extraction (fp-extract).
+  RawlogOptions rawlog;      ///< [rawlog]
+  LaserOptions laser;        ///< [laser]
+  PanoramaOptions panorama;  ///< [panorama]
+  VisionOptions camera;      ///< [camera]
+  ExtractOptions extract;    ///< [extract]
 };
 
 /// Defaults overridden by the INI file at `path`; an empty path gives the defaults. Throws

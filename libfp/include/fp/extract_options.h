@@ -1,0 +1,34 @@
+// Options of the extraction as a whole (INI section [extract]): which sensors are used and which
+// frames of a rawlog become places (paper §5: fingerprints are taken at places along the path).
+#pragma once
+
+#include <mrpt/config/CLoadableOptions.h>
+
+#include <string>
+
+namespace fp {
+
+enum class PlaceMode { kEveryFrame, kDistance };
+
+/// INI section [extract].
+struct ExtractOptions : public mrpt::config::CLoadableOptions {
+  static constexpr const char* kSection = "extract";
+  /// "frame": one fingerprint per sensory frame; "distance": one per place event, the first
+  /// frame and then each frame whose odometry moved place_distance_m from the last event
+  /// (frames without odometry are then all places).
+  PlaceMode place_mode = PlaceMode::kEveryFrame;
+  double place_distance_m = 1.0;
+  bool use_laser = true;
+  bool use_camera = true;
+  /// Frames whose fingerprint has no feature are skipped (else written as empty fingerprints).
+  bool skip_empty = false;
+
+  /// Throws fp::Error naming the key of an invalid value.
+  void Validate() const;
+  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
+                          const std::string& section) override;
+  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
+                        const std::string& section) const override;
+};
+
+}  // namespace fp

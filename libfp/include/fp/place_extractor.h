@@ -1,0 +1,57 @@
+// From a sensory frame to a fingerprint (paper §2.2): the laser's and the camera's features of
+// one place, fused by fp::FingerprintBuilder ('f' where a corner and an edge coincide, 'n' in
+// the gaps). Also decides which frames are places: every frame, or one place event every
+// `place_distance_m` of odometry (paper §5: fingerprints are taken at places along the path).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "fp/config.h"
+#include "fp/extract_options.h"
+#include "fp/fingerprint.h"
+#include "fp/fingerprint_builder.h"
+#include "fp/laser_features.h"
+#include "fp/panorama.h"
+#include "fp/rawlog_io.h"
+#include "fp/vision_features.h"
+
+namespace fp {
+
+class PlaceExtractor {
+ public:
+  /// Throws fp::Error on invalid options.
+  explicit PlaceExtractor(const Config& config);
+
+  /// The fingerprint of one frame (laser + camera), id = the frame index, no label/pose.
+  /// `source` names the rawlog in errors (e.g. a camera image that cannot be loaded).
+  Fingerprint FromFrame(const SensorFrame& frame, const std::string& source) const;
+  /// A vision-only fingerprint of a panorama.
+  Fingerprint FromPanorama(const Panorama& panorama) const;
+  /// Laser features only / camera features only (for tests and benchmarks).
+  std::vector<Feature> LaserFeatures(const SensorFrame& frame) const;
+  std::vector<Feature> CameraFeatures(const Panorama& panorama) const;
+
+  const Config& config() const { return config_; }
+
+ private:
+  Config config_;
+  LaserFeatureExtractor laser_;
+  VisionFeatureExtractor vision_;
+  FingerprintBuilder builder_;
+};
+
+/// Decides which frames are places, per ExtractOptions (stateful: feed frames in order).
+class PlaceEventDetector {
+ public:
+  explicit PlaceEventDetector(const ExtractOptions& options) : options_(options) {}
+  /// True when the frame with this odometry (if any) is a place.
+  bool IsPlace(const std::optional<Pose2D>& odometry);
+
+ private:
+  ExtractOptions options_;
+  std::optional<Pose2D> last_;
+  bool first_ = true;
+};
+
+}  // namespace fp
