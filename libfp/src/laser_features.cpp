@@ -351,36 +351,43 @@ std::vector<Feature> LaserFeatureExtractor::ExtractFromPoints(
     const auto line_of = [&](const LaserSegment& s) {
       return FitLine(points, run, s.first, s.last);
     };
-    for (std::size_t k = 0; k + 1 < segments.size(); ++k) {
-      const Line a = line_of(segments[k]);
-      const Line b = line_of(segments[k + 1]);
+    // Neighbours within the same scan (wrapping around a 360° scan).
+    const auto neighbour = [&](int i, int step) {
+      int j = i + step;
+      const bool full = points[i].full_circle;
+      if (j < 0 || j >= np || points[j].scan != points[i].scan) {
+        if (!full) return -1;
+        j = i;  // walk to the other end of this scan
+        while (j - step >= 0 && j - step < np && points[j - step].scan == points[i].scan) {
+          j -= step;
+        }
+      }
+      return j == i ? -1 : j;
+    };
+    // A run that closes on itself (a 360° scan without any jump) has no free end, and its last
+    // and first segments meet too.
+    const int across = neighbour(run.back(), +1);
+    const bool closed = across == run.front() && !IsGap(points[run.back()], points[across]) &&
+                        !IsJump(points[run.back()], points[across]);
+    const std::size_t pairs = segments.size() < 2 ? 0 : segments.size() - (closed ? 0 : 1);
+    for (std::size_t k = 0; k < pairs; ++k) {
+      const LaserSegment& s_a = segments[k];
+      const LaserSegment& s_b = segments[(k + 1) % segments.size()];
+      const Line a = line_of(s_a);
+      const Line b = line_of(s_b);
       if (LineAngle(a, b) < options_.corner_min_angle_deg * kDeg) continue;
       double x = 0, y = 0;
       if (!Intersect(a, b, x, y)) continue;
-      const double da = std::hypot(x - segments[k].x1, y - segments[k].y1);
-      const double db = std::hypot(x - segments[k + 1].x0, y - segments[k + 1].y0);
+      const double da = std::hypot(x - s_a.x1, y - s_a.y1);
+      const double db = std::hypot(x - s_b.x0, y - s_b.y0);
       if (da > options_.corner_max_distance_m || db > options_.corner_max_distance_m) continue;
       add('c', x, y, std::hypot(x, y));
     }
-    if (options_.segment_ends && !segments.empty() && np > 1) {
+    if (options_.segment_ends && !closed && !segments.empty() && np > 1) {
       // The neighbour across the run's boundary must be close in bearing (not the edge of the
       // field of view) and farther away (this run occludes it).
-      const auto occluding = [&](int own, int neighbour) {
-        return !IsGap(points[own], points[neighbour]) &&
-               points[neighbour].range > points[own].range;
-      };
-      // Neighbours within the same scan (wrapping around a 360° scan).
-      const auto neighbour = [&](int i, int step) {
-        int j = i + step;
-        const bool full = points[i].full_circle;
-        if (j < 0 || j >= np || points[j].scan != points[i].scan) {
-          if (!full) return -1;
-          j = i;  // walk to the other end of this scan
-          while (j - step >= 0 && j - step < np && points[j - step].scan == points[i].scan) {
-            j -= step;
-          }
-        }
-        return j == i ? -1 : j;
+      const auto occluding = [&](int own, int other) {
+        return !IsGap(points[own], points[other]) && points[other].range > points[own].range;
       };
       const auto& s0 = segments.front();
       const int before = neighbour(run.front(), -1);

@@ -46,6 +46,9 @@ void VisionOptions::Validate() const {
   if (!(hue_min_saturation >= 0.0 && hue_min_saturation <= 1.0)) {
     throw bad("hue_min_saturation", hue_min_saturation, "must be in [0, 1]");
   }
+  if (!(hue_relative_saturation >= 0.0)) {
+    throw bad("hue_relative_saturation", hue_relative_saturation, "must be >= 0");
+  }
   if (!(hue_min_value >= 0.0 && hue_min_value < hue_max_value && hue_max_value <= 1.0)) {
     throw bad("hue_min_value", hue_min_value, "need 0 <= hue_min_value < hue_max_value <= 1");
   }
@@ -75,6 +78,7 @@ void VisionOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
   edge_max = c.read_int(s, "edge_max", edge_max);
   white_balance = c.read_bool(s, "white_balance", white_balance);
   hue_min_saturation = c.read_double(s, "hue_min_saturation", hue_min_saturation);
+  hue_relative_saturation = c.read_double(s, "hue_relative_saturation", hue_relative_saturation);
   hue_min_value = c.read_double(s, "hue_min_value", hue_min_value);
   hue_max_value = c.read_double(s, "hue_max_value", hue_max_value);
   hue_column_fraction = c.read_double(s, "hue_column_fraction", hue_column_fraction);
@@ -99,6 +103,7 @@ void VisionOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std
   c.write(s, "edge_max", edge_max);
   c.write(s, "white_balance", white_balance);
   c.write(s, "hue_min_saturation", hue_min_saturation);
+  c.write(s, "hue_relative_saturation", hue_relative_saturation);
   c.write(s, "hue_min_value", hue_min_value);
   c.write(s, "hue_max_value", hue_max_value);
   c.write(s, "hue_column_fraction", hue_column_fraction);
@@ -119,6 +124,7 @@ VisionOptions NaiveVisionOptions() {
   o.edge_max = 0;
   o.white_balance = false;
   o.hue_min_saturation = 0.1;
+  o.hue_relative_saturation = 0.0;
   o.hue_min_value = 0.0;
   o.hue_max_value = 1.0;
   o.hue_column_fraction = 0.3;
@@ -271,6 +277,20 @@ std::vector<Feature> VisionFeatureExtractor::ExtractHues(const Panorama& pano) c
   cv::Mat hsv;
   cv::cvtColor(f, hsv, cv::COLOR_BGR2HSV);  // float: H in [0, 360), S and V in [0, 1]
 
+  double min_saturation = options_.hue_min_saturation;
+  if (options_.hue_relative_saturation > 0.0) {
+    std::vector<double> sats;
+    sats.reserve(static_cast<std::size_t>(w) * h);
+    for (int r = 0; r < h; ++r) {
+      const cv::Vec3f* row = hsv.ptr<cv::Vec3f>(r);
+      for (int c = 0; c < w; ++c) {
+        if (row[c][2] >= options_.hue_min_value && row[c][2] <= options_.hue_max_value) {
+          sats.push_back(row[c][1]);
+        }
+      }
+    }
+    min_saturation = std::max(min_saturation, options_.hue_relative_saturation * Median(sats));
+  }
   std::vector<std::array<int, kHueBins>> counts(w);
   std::vector<std::array<double, kHueBins>> sat(w);
   for (auto& c : counts) c.fill(0);
@@ -279,8 +299,7 @@ std::vector<Feature> VisionFeatureExtractor::ExtractHues(const Panorama& pano) c
     const cv::Vec3f* row = hsv.ptr<cv::Vec3f>(r);
     for (int c = 0; c < w; ++c) {
       const float hue = row[c][0], s = row[c][1], v = row[c][2];
-      if (s < options_.hue_min_saturation || v < options_.hue_min_value ||
-          v > options_.hue_max_value) {
+      if (s < min_saturation || v < options_.hue_min_value || v > options_.hue_max_value) {
         continue;
       }
       const int bin = static_cast<int>(std::floor((hue + 11.25) / 22.5)) % kHueBins;

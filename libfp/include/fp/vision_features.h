@@ -55,16 +55,20 @@ struct VisionOptions : public mrpt::config::CLoadableOptions {
   double edge_mad_factor = 4.0;
   double edge_min_threshold = 4.0;
   double edge_nms_deg = 3.0;
-  int edge_max = 24;
+  int edge_max = 12;
   /// Hues: grey-world white balance before HSV.
-  bool white_balance = true;
-  double hue_min_saturation = 0.25;
+  bool white_balance = false;
+  double hue_min_saturation = 0.08;
+  /// Adaptive saturation gate: a pixel must also reach this multiple of the band's median
+  /// saturation (0 = off), so colour that stands out of a grey room counts, a tinted room's
+  /// ubiquitous tint does not.
+  double hue_relative_saturation = 1.5;
   double hue_min_value = 0.12;
   double hue_max_value = 0.97;
-  double hue_column_fraction = 0.3;
+  double hue_column_fraction = 0.2;
   double hue_merge_gap_deg = 2.0;
   double hue_min_width_deg = 4.0;
-  int hue_max = 12;
+  int hue_max = 10;
 
   /// Throws fp::Error naming the key of an invalid value.
   void Validate() const;

@@ -1,0 +1,385 @@
+// Unit tests of the feature extraction (issue 4): laser corners of a synthetic room, camera edges
+// and hues of a synthetic panorama, panorama and CSV input checks, the evaluation protocol.
+#include <gtest/gtest.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/poses/CPose3D.h>
+#include <mrpt/system/filesystem.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+
+#include "fp/appearance_histogram.h"
+#include "fp/error.h"
+#include "fp/fingerprint_builder.h"
+#include "fp/image_list.h"
+#include "fp/laser_features.h"
+#include "fp/panorama.h"
+#include "fp/place_recognition_eval.h"
+#include "fp/rawlog_io.h"
+#include "fp/vision_features.h"
+
+namespace fp {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+using ScanPtr = std::shared_ptr<const mrpt::obs::CObservation2DRangeScan>;
+
+// An axis-aligned rectangular room [0, w] × [0, h]; the robot at (rx, ry) heading rphi.
+struct Room {
+  double w = 6.0, h = 4.0;
+  double rx = 2.0, ry = 1.5, rphi = 0.3;
+};
+
+// Distance from (x, y) (inside the room) along angle a to the first wall.
+double Cast(const Room& room, double x, double y, double a) {
+  const double dx = std::cos(a), dy = std::sin(a);
+  double t = std::numeric_limits<double>::infinity();
+  if (dx > 1e-12) t = std::min(t, (room.w - x) / dx);
+  if (dx < -1e-12) t = std::min(t, -x / dx);
+  if (dy > 1e-12) t = std::min(t, (room.h - y) / dy);
+  if (dy < -1e-12) t = std::min(t, -y / dy);
+  return t;
+}
+
+// A scan of the room from a sensor at (sx, sy, syaw) on the robot.
+ScanPtr MakeScan(const Room& room, double sx, double sy, double syaw, std::size_t rays,
+                 double aperture, bool right_to_left) {
+  auto scan = std::make_shared<mrpt::obs::CObservation2DRangeScan>();
+  scan->aperture = static_cast<float>(aperture);
+  scan->rightToLeft = right_to_left;
+  scan->maxRange = 30.0f;
+  scan->sensorPose = mrpt::poses::CPose3D(sx, sy, 0.2, syaw, 0, 0);
+  scan->resizeScan(rays);
+  const double gx = room.rx + sx * std::cos(room.rphi) - sy * std::sin(room.rphi);
+  const double gy = room.ry + sx * std::sin(room.rphi) + sy * std::cos(room.rphi);
+  const double step = aperture / static_cast<double>(rays - 1);
+  for (std::size_t i = 0; i < rays; ++i) {
+    double a = -0.5 * aperture + step * static_cast<double>(i);
+    if (!right_to_left) a = -a;
+    const double r = Cast(room, gx, gy, room.rphi + syaw + a);
+    scan->setScanRange(i, static_cast<float>(r));
+    scan->setScanRangeValidity(i, true);
+  }
+  return scan;
+}
+
+// Bearings (robot frame) and distances of the room's four corners.
+std::vector<std::pair<double, double>> RoomCorners(const Room& room) {
+  std::vector<std::pair<double, double>> out;
+  for (const auto& [cx, cy] :
+       std::vector<std::pair<double, double>>{{0, 0}, {room.w, 0}, {room.w, room.h}, {0, room.h}}) {
+    const double dx = cx - room.rx, dy = cy - room.ry;
+    out.emplace_back(WrapBearing(std::atan2(dy, dx) - room.rphi), std::hypot(dx, dy));
+  }
+  return out;
+}
+
+void ExpectCornersFound(const std::vector<Feature>& features, const Room& room) {
+  std::vector<Feature> corners;
+  for (const auto& f : features) {
+    if (f.symbol == 'c') corners.push_back(f);
+  }
+  EXPECT_EQ(corners.size(), 4u);
+  for (const auto& [bearing, distance] : RoomCorners(room)) {
+    bool found = false;
+    for (const auto& c : corners) {
+      if (AngularDistance(c.bearing, bearing) < 1.0 * kDeg && std::abs(c.value - distance) < 0.05) {
+        found = true;
+        EXPECT_GT(c.u, 0.0);
+        EXPECT_LE(c.u, 1.0);
+      }
+    }
+    EXPECT_TRUE(found) << "corner at bearing " << bearing / kDeg << "° not found";
+  }
+}
+
+TEST(LaserFeatures, CornersOfASyntheticRoomFrom360Scan) {
+  const Room room;
+  const double step = 2 * M_PI / 720;
+  const auto scan = MakeScan(room, 0.0, 0.0, 0.0, 720, 2 * M_PI - step, true);
+  const LaserFeatureExtractor ex{LaserOptions(), UncertaintyModel()};
+  const auto features = ex.Extract({scan});
+  ExpectCornersFound(features, room);
+  // A convex room has no depth jump: no segment ends.
+  for (const auto& f : features) EXPECT_NE(f.symbol, 'e');
+}
+
+TEST(LaserFeatures, CornersOfASyntheticRoomFromTwoOffsetScansEitherDirection) {
+  const Room room;
+  // A front laser scanning right-to-left and a rear one scanning left-to-right.
+  const auto front = MakeScan(room, 0.3, 0.0, 0.0, 361, M_PI, true);
+  const auto rear = MakeScan(room, -0.3, 0.05, M_PI, 181, M_PI, false);
+  const LaserFeatureExtractor ex{LaserOptions(), UncertaintyModel()};
+  ExpectCornersFound(ex.Extract({front, rear}), room);
+}
+
+TEST(LaserFeatures, OccludingBoxGivesSegmentEndsAtItsSides) {
+  // A 360° scan of the room with a box in front of the robot: its visible face ends at two
+  // depth jumps, which are reported as 'e' at the box's corners.
+  Room room;
+  room.rphi = 0.0;
+  const double step = 2 * M_PI / 720;
+  auto scan = std::make_shared<mrpt::obs::CObservation2DRangeScan>(
+      *MakeScan(room, 0, 0, 0, 720, 2 * M_PI - step, true));
+  const double box_x = room.rx + 1.0;  // face at x = 3, spanning y in [1.0, 2.0]
+  for (std::size_t i = 0; i < scan->getScanSize(); ++i) {
+    const double ang = -0.5 * scan->aperture + step * static_cast<double>(i);
+    if (std::cos(ang) <= 0) continue;
+    const double t = (box_x - room.rx) / std::cos(ang);
+    const double y = room.ry + t * std::sin(ang);
+    if (y >= 1.0 && y <= 2.0 && t < scan->getScanRange(i)) {
+      scan->setScanRange(i, static_cast<float>(t));
+    }
+  }
+  const LaserFeatureExtractor ex{LaserOptions(), UncertaintyModel()};
+  const auto features = ex.Extract({scan});
+  int ends = 0;
+  for (const auto& f : features) {
+    if (f.symbol != 'e') continue;
+    ++ends;
+    const double b1 = std::atan2(1.0 - room.ry, 1.0), b2 = std::atan2(2.0 - room.ry, 1.0);
+    EXPECT_TRUE(AngularDistance(f.bearing, WrapBearing(b1)) < 1.5 * kDeg ||
+                AngularDistance(f.bearing, WrapBearing(b2)) < 1.5 * kDeg)
+        << f.bearing / kDeg;
+  }
+  EXPECT_EQ(ends, 2);
+}
+
+TEST(LaserFeatures, InvalidNanAndEmptyScansGiveNoFeatures) {
+  auto nan_scan = std::make_shared<mrpt::obs::CObservation2DRangeScan>();
+  nan_scan->resizeScan(181);
+  for (std::size_t i = 0; i < 181; ++i) {
+    nan_scan->setScanRange(i, std::numeric_limits<float>::quiet_NaN());
+    nan_scan->setScanRangeValidity(i, true);
+  }
+  auto empty_scan = std::make_shared<mrpt::obs::CObservation2DRangeScan>();
+  auto max_range = std::make_shared<mrpt::obs::CObservation2DRangeScan>();
+  max_range->resizeScan(181);
+  for (std::size_t i = 0; i < 181; ++i) {
+    max_range->setScanRange(i, max_range->maxRange);
+    max_range->setScanRangeValidity(i, true);
+  }
+  const LaserFeatureExtractor ex{LaserOptions(), UncertaintyModel()};
+  EXPECT_TRUE(ex.Extract({nan_scan, empty_scan, max_range}).empty());
+  EXPECT_TRUE(ex.Extract({}).empty());
+  EXPECT_TRUE(MergeScans({nan_scan}, LaserOptions()).empty());
+}
+
+TEST(LaserFeatures, BeaconsFromIntensity) {
+  Room room;
+  const double step = 2 * M_PI / 720;
+  auto scan = std::make_shared<mrpt::obs::CObservation2DRangeScan>(
+      *MakeScan(room, 0, 0, 0, 720, 2 * M_PI - step, true));
+  scan->setScanHasIntensity(true);
+  for (std::size_t i = 0; i < scan->getScanSize(); ++i) scan->setScanIntensity(i, 0);
+  for (std::size_t i = 100; i < 104; ++i) scan->setScanIntensity(i, 200);
+  LaserOptions o;
+  o.beacon_min_intensity = 100;
+  const LaserFeatureExtractor ex(o, UncertaintyModel());
+  int beacons = 0;
+  for (const auto& f : ex.Extract({scan})) {
+    if (f.symbol != 'b') continue;
+    ++beacons;
+    const double a = -0.5 * scan->aperture + step * 101.5;
+    EXPECT_LT(AngularDistance(f.bearing, WrapBearing(a)), 1.0 * kDeg);
+    EXPECT_DOUBLE_EQ(f.value, 200.0);
+  }
+  EXPECT_EQ(beacons, 1);
+}
+
+TEST(LaserOptions, ValidateNamesTheKey) {
+  LaserOptions o;
+  o.corner_min_angle_deg = 120;
+  try {
+    o.Validate();
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("corner_min_angle_deg"), std::string::npos);
+  }
+}
+
+// A grey 1024×512 panorama with a dark vertical band (two edges), a red and a blue patch.
+cv::Mat SyntheticPanorama() {
+  cv::Mat img(512, 1024, CV_8UC3, cv::Scalar(150, 150, 150));
+  img.colRange(300, 340).setTo(cv::Scalar(40, 40, 40));
+  img(cv::Rect(600, 180, 60, 150)).setTo(cv::Scalar(30, 30, 220));  // red (BGR)
+  img(cv::Rect(850, 180, 60, 150)).setTo(cv::Scalar(220, 60, 30));  // blue
+  cv::GaussianBlur(img, img, cv::Size(3, 3), 0);
+  return img;
+}
+
+TEST(VisionFeatures, EdgesAndHuesOfASyntheticPanoramaAtTheRightAzimuths) {
+  const Panorama pano = MakePanorama(SyntheticPanorama(), PanoramaOptions(), "synthetic");
+  const VisionFeatureExtractor ex{VisionOptions(), UncertaintyModel()};
+  const auto features = ex.Extract(pano);
+  const auto bearing = [&](double column) { return pano.geometry.ColumnToBearing(column, 1024); };
+  // Expected edges at the dark band's borders and at the patches' borders.
+  const std::vector<double> edge_columns{299.5, 339.5, 599.5, 659.5, 849.5, 909.5};
+  int edges = 0;
+  for (const auto& f : features) {
+    if (f.symbol != 'v') continue;
+    ++edges;
+    bool near = false;
+    for (double c : edge_columns) near |= AngularDistance(f.bearing, bearing(c)) < 1.5 * kDeg;
+    EXPECT_TRUE(near) << "spurious edge at " << f.bearing / kDeg << "°";
+    EXPECT_GE(f.u, 0.6);
+  }
+  EXPECT_GE(edges, 2);
+  EXPECT_LE(edges, 6);
+  bool red = false, blue = false;
+  for (const auto& f : features) {
+    if (f.symbol == 'A') {
+      red = true;
+      EXPECT_LT(AngularDistance(f.bearing, bearing(629.5)), 1.5 * kDeg);
+      EXPECT_GT(f.value, 0.5);
+    } else if (f.symbol == 'L') {  // 225° blue: bin floor((225 + 11.25) / 22.5) = 10 'K'?
+      blue = true;
+      EXPECT_LT(AngularDistance(f.bearing, bearing(879.5)), 1.5 * kDeg);
+    } else if (f.symbol == 'K') {
+      blue = true;
+      EXPECT_LT(AngularDistance(f.bearing, bearing(879.5)), 1.5 * kDeg);
+    } else {
+      EXPECT_EQ(f.symbol, 'v') << "unexpected hue " << f.symbol;
+    }
+  }
+  EXPECT_TRUE(red);
+  EXPECT_TRUE(blue);
+}
+
+TEST(VisionFeatures, ExposureChangeKeepsTheEdges) {
+  // Log-intensity gradients: halving the exposure leaves the edges where they are.
+  const cv::Mat bright = SyntheticPanorama();
+  cv::Mat dark;
+  bright.convertTo(dark, -1, 0.5);
+  const VisionFeatureExtractor ex{VisionOptions(), UncertaintyModel()};
+  const auto a = ex.ExtractEdges(MakePanorama(bright, PanoramaOptions(), "bright"));
+  const auto b = ex.ExtractEdges(MakePanorama(dark, PanoramaOptions(), "dark"));
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_LT(AngularDistance(a[i].bearing, b[i].bearing), 0.5 * kDeg);
+  }
+}
+
+TEST(VisionFeatures, UniformImageHasNoFeatures) {
+  const cv::Mat grey(512, 1024, CV_8UC3, cv::Scalar(128, 128, 128));
+  const VisionFeatureExtractor ex{VisionOptions(), UncertaintyModel()};
+  EXPECT_TRUE(ex.Extract(MakePanorama(grey, PanoramaOptions(), "grey")).empty());
+}
+
+TEST(Panorama, EquirectangularMustBeTwoToOne) {
+  const cv::Mat square(512, 512, CV_8UC3, cv::Scalar(0, 0, 0));
+  try {
+    MakePanorama(square, PanoramaOptions(), "square.jpg");
+    FAIL();
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("square.jpg"), std::string::npos);
+    EXPECT_NE(m.find("not 2:1"), std::string::npos);
+  }
+  EXPECT_THROW(LoadImageFile("/nonexistent/x.jpg"), Error);
+}
+
+TEST(Panorama, OmniUnwrapPutsAMarkAtItsBearing) {
+  // A red dot at 90° counter-clockwise from image-up (the image's left) on the mirror ring.
+  cv::Mat omni(500, 500, CV_8UC3, cv::Scalar(120, 120, 120));
+  cv::circle(omni, cv::Point(250 - 150, 250), 12, cv::Scalar(0, 0, 255), cv::FILLED);
+  PanoramaOptions o;
+  o.projection = PanoramaProjection::kOmni;
+  o.omni_inner_radius = 50;
+  o.omni_outer_radius = 240;
+  const Panorama pano = MakePanorama(omni, o, "omni");
+  ASSERT_EQ(pano.image.cols, o.omni_width);
+  cv::Mat hsv;
+  cv::cvtColor(pano.image, hsv, cv::COLOR_BGR2HSV);
+  double best = -1, best_col = -1;
+  for (int c = 0; c < pano.image.cols; ++c) {
+    double s = cv::sum(hsv.col(c))[1];
+    if (s > best) {
+      best = s;
+      best_col = c;
+    }
+  }
+  EXPECT_LT(AngularDistance(pano.geometry.ColumnToBearing(best_col, pano.image.cols), M_PI / 2),
+            2.0 * kDeg);
+}
+
+TEST(ImageList, ParsesAndReportsBadLinesWithTheirNumber) {
+  const std::string dir = mrpt::system::getTempFileName() + "_csv";
+  mrpt::system::createDirectory(dir);
+  {
+    std::ofstream f(dir + "/ok.csv");
+    f << "file,place\n# comment\na.jpg,room1\n/abs/b.png,room2,1,2,0.5\n";
+  }
+  const auto list = ReadImageList(dir + "/ok.csv");
+  ASSERT_EQ(list.size(), 2u);
+  EXPECT_NE(list[0].path.find(dir), std::string::npos);
+  EXPECT_EQ(list[0].label, "room1");
+  EXPECT_EQ(list[1].path, "/abs/b.png");
+  ASSERT_TRUE(list[1].pose);
+  EXPECT_DOUBLE_EQ(list[1].pose->y, 2.0);
+  {
+    std::ofstream f(dir + "/bad.csv");
+    f << "a.jpg,room1\nb.jpg,room2,1,x,3\n";
+  }
+  try {
+    ReadImageList(dir + "/bad.csv");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.csv:2:"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ReadImageList(dir + "/missing.csv"), Error);
+  mrpt::system::deleteFilesInDirectory(dir, true);
+}
+
+TEST(RawlogReader, MissingAndCorruptFilesNameTheFile) {
+  try {
+    RawlogReader r("/nonexistent/log.rawlog");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/log.rawlog"), std::string::npos);
+  }
+  const std::string path = mrpt::system::getTempFileName() + ".rawlog";
+  {
+    std::ofstream f(path, std::ios::binary);
+    f << "this is not a rawlog at all, just some text to look like garbage bytes";
+  }
+  try {
+    RawlogReader r(path);
+    SensorFrame frame;
+    while (r.Next(frame)) {
+    }
+    FAIL() << "no error on a corrupt rawlog";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+  mrpt::system::deleteFile(path);
+}
+
+TEST(Evaluation, ScoresSuccessAndMeanRank) {
+  const std::vector<std::string> labels{"a", "b", "a", "c", "b"};
+  const PlaceSplit split = SplitFirstPerLabel(labels);
+  EXPECT_EQ(split.references, (std::vector<std::size_t>{0, 1, 3}));
+  EXPECT_EQ(split.queries, (std::vector<std::size_t>{2, 4}));
+  // Query "a" ranks a first; query "b" ranks c, then b.
+  const auto s = ScoreRecognition({{0.1, 0.5, 0.9}, {0.7, 0.4, 0.2}}, {"a", "b", "c"}, {"a", "b"});
+  EXPECT_DOUBLE_EQ(s.success_rate, 0.5);
+  EXPECT_DOUBLE_EQ(s.mean_rank, 1.5);
+}
+
+TEST(AppearanceHistogram, IdenticalImagesAreClosestAndRotationInvariant) {
+  const cv::Mat a = SyntheticPanorama();
+  cv::Mat rotated;
+  cv::hconcat(a.colRange(400, 1024), a.colRange(0, 400), rotated);
+  cv::Mat other(512, 1024, CV_8UC3, cv::Scalar(30, 200, 30));
+  const cv::Mat ha = AppearanceHistogram(a), hr = AppearanceHistogram(rotated);
+  const cv::Mat ho = AppearanceHistogram(other);
+  EXPECT_NEAR(HistogramDissimilarity(ha, hr, HistogramDistance::kIntersection), 0.0, 1e-6);
+  EXPECT_GT(HistogramDissimilarity(ha, ho, HistogramDistance::kIntersection), 0.5);
+  EXPECT_GT(HistogramDissimilarity(ha, ho, HistogramDistance::kChiSquare),
+            HistogramDissimilarity(ha, hr, HistogramDistance::kChiSquare));
+}
+
+}  // namespace
+}  // namespace fp
