@@ -1,2 +1,3 @@
 include(GoogleTest)
 add_subdirectory(unit)
+add_subdirectory(dataset)

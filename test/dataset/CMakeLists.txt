@@ -1,0 +1,6 @@
+# Tests on real data (label "dataset"): /usr/share/mrpt/datasets and ../shared/datasets.
+add_executable(fp_extract_dataset_tests extraction_dataset_test.cpp)
+target_link_libraries(fp_extract_dataset_tests PRIVATE fp GTest::gtest GTest::gtest_main)
+target_compile_definitions(fp_extract_dataset_tests PRIVATE
+  FP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+gtest_discover_tests(fp_extract_dataset_tests PROPERTIES LABELS dataset DISCOVERY_TIMEOUT 60)

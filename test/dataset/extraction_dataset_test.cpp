@@ -1,0 +1,200 @@
+// Extraction on real data (label "dataset"): the SENA rawlog of Debian's mrpt-common (laser
+// corners re-found between consecutive frames) and the real 360° photos of
+// ../shared/datasets/panoramas (place recognition vs a naive extractor and the hue–saturation
+// histogram baseline). Skipped when the data is not installed.
+#include <gtest/gtest.h>
+#include <mrpt/poses/CPose2D.h>
+#include <mrpt/system/filesystem.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "fp/appearance_histogram.h"
+#include "fp/config.h"
+#include "fp/error.h"
+#include "fp/image_list.h"
+#include "fp/matcher.h"
+#include "fp/place_extractor.h"
+#include "fp/place_recognition_eval.h"
+#include "fp/rawlog_io.h"
+
+namespace fp {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+const std::string kSena =
+    "/usr/share/mrpt/datasets/2006-01ENE-21-SENA_Telecom Faculty_one_loop_only.rawlog";
+const std::string kPanoramas = std::string(FP_SHARED_DIR) + "/datasets/panoramas/labels.csv";
+
+TEST(SenaRawlog, FingerprintsNonEmptyAndCornersReFoundBetweenConsecutiveFrames) {
+  if (!mrpt::system::fileExists(kSena)) GTEST_SKIP() << kSena << " not installed";
+  const auto frames = ReadRawlog(kSena);
+  ASSERT_GT(frames.size(), 100u);
+  const Config cfg;
+  const PlaceExtractor extractor(cfg);
+  std::size_t non_empty = 0, with_corners = 0;
+  std::vector<std::vector<Feature>> laser;
+  for (const auto& f : frames) {
+    laser.push_back(extractor.LaserFeatures(f));
+    const Fingerprint fp = extractor.FromFrame(f, kSena);
+    non_empty += fp.empty() ? 0 : 1;
+    bool corner = false;
+    for (const auto& x : laser.back()) corner |= x.symbol == 'c';
+    with_corners += corner ? 1 : 0;
+  }
+  EXPECT_EQ(non_empty, frames.size());
+  // Corners re-found: for consecutive frames moving little (< 0.25 m, < 5°), each corner of
+  // frame k predicted into frame k+1 by the odometry increment must have a corner of frame k+1
+  // within 3° of bearing.
+  std::size_t corners = 0, refound = 0, pairs = 0;
+  for (std::size_t k = 0; k + 1 < frames.size(); ++k) {
+    if (!frames[k].odometry || !frames[k + 1].odometry) continue;
+    const auto& a = *frames[k].odometry;
+    const auto& b = *frames[k + 1].odometry;
+    const mrpt::poses::CPose2D delta =
+        mrpt::poses::CPose2D(b.x, b.y, b.phi) - mrpt::poses::CPose2D(a.x, a.y, a.phi);
+    if (std::hypot(delta.x(), delta.y()) > 0.25 || std::abs(delta.phi()) > 5 * kDeg) continue;
+    ++pairs;
+    for (const auto& c : laser[k]) {
+      if (c.symbol != 'c') continue;
+      // The corner's point in frame k, seen from frame k+1.
+      const double x = c.value * std::cos(c.bearing), y = c.value * std::sin(c.bearing);
+      double lx = 0, ly = 0;
+      delta.inverseComposePoint(x, y, lx, ly);
+      const double predicted = WrapBearing(std::atan2(ly, lx));
+      if (lx < 0.2) continue;  // now behind the 180° laser
+      ++corners;
+      for (const auto& d : laser[k + 1]) {
+        if (d.symbol == 'c' && AngularDistance(d.bearing, predicted) < 3.0 * kDeg) {
+          ++refound;
+          break;
+        }
+      }
+    }
+  }
+  const double rate = corners ? static_cast<double>(refound) / corners : 0.0;
+  std::printf(
+      "SENA: %zu frames, %zu with corners, %zu low-speed pairs, %zu corners, %.1f%% "
+      "re-found within 3°\n",
+      frames.size(), with_corners, pairs, corners, 100.0 * rate);
+  ASSERT_GT(corners, 50u);
+  // Measured at the defaults: 225 frames, 49 low-speed pairs, 64 corners, 75.0% re-found
+  // within 3°; a regression below 65% fails.
+  EXPECT_GE(rate, 0.65);
+}
+
+TEST(SenaRawlog, TruncatedCopyIsReportedAsTruncated) {
+  if (!mrpt::system::fileExists(kSena)) GTEST_SKIP() << kSena << " not installed";
+  const std::string path = mrpt::system::getTempFileName() + "_truncated.rawlog";
+  {
+    std::ifstream in(kSena, std::ios::binary);
+    std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream out(path, std::ios::binary);
+    out.write(content.data(), static_cast<std::streamsize>(content.size() / 2));
+  }
+  std::string message;
+  std::size_t read = 0;
+  try {
+    RawlogReader reader(path);
+    SensorFrame frame;
+    while (reader.Next(frame)) ++read;
+  } catch (const Error& e) {
+    message = e.what();
+  }
+  mrpt::system::deleteFile(path);
+  EXPECT_GT(read, 10u);
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("truncated"), std::string::npos) << message;
+}
+
+struct Table {
+  RecognitionScore naive[3], robust[3], intersection, chi2;
+};
+
+Table EvaluatePanoramas() {
+  const auto entries = ReadImageList(kPanoramas);
+  std::vector<std::string> labels;
+  std::vector<cv::Mat> images;
+  for (const auto& e : entries) {
+    labels.push_back(e.label);
+    images.push_back(LoadImageFile(e.path));
+  }
+  const PlaceSplit split = SplitFirstPerLabel(labels);
+  std::vector<std::string> ref_labels, query_labels;
+  for (auto i : split.references) ref_labels.push_back(labels[i]);
+  for (auto i : split.queries) query_labels.push_back(labels[i]);
+
+  Table t;
+  const auto run = [&](const Config& cfg, RecognitionScore* out) {
+    const PlaceExtractor ex(cfg);
+    std::vector<Fingerprint> fps;
+    for (const auto& im : images)
+      fps.push_back(ex.FromPanorama(MakePanorama(im, cfg.panorama, "")));
+    std::vector<Fingerprint> refs;
+    for (auto i : split.references) refs.push_back(fps[i]);
+    int k = 0;
+    for (const auto kind : AllMatcherKinds()) {
+      const auto m = MakeMatcher(kind, cfg.matching);
+      std::vector<std::vector<double>> d;
+      for (auto q : split.queries) {
+        std::vector<double> row;
+        for (const auto& r : refs) row.push_back(m->Cost(r, fps[q]));
+        d.push_back(row);
+      }
+      out[k++] = ScoreRecognition(d, ref_labels, query_labels);
+    }
+  };
+  Config robust;
+  Config naive;
+  naive.camera = NaiveVisionOptions();
+  run(naive, t.naive);
+  run(robust, t.robust);
+  std::vector<cv::Mat> hist;
+  for (const auto& im : images) hist.push_back(AppearanceHistogram(im));
+  for (const auto dist : {HistogramDistance::kIntersection, HistogramDistance::kChiSquare}) {
+    std::vector<std::vector<double>> d;
+    for (auto q : split.queries) {
+      std::vector<double> row;
+      for (auto r : split.references) row.push_back(HistogramDissimilarity(hist[r], hist[q], dist));
+      d.push_back(row);
+    }
+    (dist == HistogramDistance::kIntersection ? t.intersection : t.chi2) =
+        ScoreRecognition(d, ref_labels, query_labels);
+  }
+  std::printf("Panoramas: %zu references, %zu queries\n", split.references.size(),
+              split.queries.size());
+  const auto kinds = AllMatcherKinds();
+  for (int k = 0; k < 3; ++k) {
+    const std::string name(MatcherName(kinds[k]));
+    std::printf("  naive  %-30s success %.3f  mean rank %5.2f\n", name.c_str(),
+                t.naive[k].success_rate, t.naive[k].mean_rank);
+  }
+  for (int k = 0; k < 3; ++k) {
+    const std::string name(MatcherName(kinds[k]));
+    std::printf("  fp     %-30s success %.3f  mean rank %5.2f\n", name.c_str(),
+                t.robust[k].success_rate, t.robust[k].mean_rank);
+  }
+  std::printf("  histogram intersection                success %.3f  mean rank %5.2f\n",
+              t.intersection.success_rate, t.intersection.mean_rank);
+  std::printf("  histogram chi2                        success %.3f  mean rank %5.2f\n",
+              t.chi2.success_rate, t.chi2.mean_rank);
+  return t;
+}
+
+TEST(Panoramas, RobustExtractionBeatsNaiveAndHistogramRank) {
+  if (!mrpt::system::fileExists(kPanoramas)) GTEST_SKIP() << kPanoramas << " not available";
+  const Table t = EvaluatePanoramas();
+  ASSERT_EQ(t.robust[0].queries, 19u);
+  // Measured at the defaults (see README): global alignment 0.263 success, mean rank 7.58;
+  // every matcher has a lower mean rank than the naive extractor and than the histogram.
+  EXPECT_GE(t.robust[1].success_rate, 0.25);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_LT(t.robust[k].mean_rank, t.naive[k].mean_rank);
+    EXPECT_LT(t.robust[k].mean_rank, std::min(t.intersection.mean_rank, t.chi2.mean_rank));
+    EXPECT_LE(t.robust[k].mean_rank, 8.0);
+  }
+}
+
+}  // namespace
+}  // namespace fp
