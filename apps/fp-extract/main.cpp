@@ -80,6 +80,10 @@ std::vector<fp::Fingerprint> FromRawlog(const std::string& path, const std::stri
     progress.Report(reader.Progress(), out.size(), "fingerprints");
   }
   progress.Done();
+  std::cerr << "fp-extract: " << path << ": "
+            << (reader.format() == fp::RawlogFormat::kObservationsOnly ? "observations-only"
+                                                                       : "actions/sensory-frames")
+            << " rawlog\n";
   return out;
 }
 

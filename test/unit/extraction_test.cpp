@@ -9,8 +9,10 @@
 #include <fstream>
 #include <limits>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 
 #include "fp/appearance_histogram.h"
+#include "fp/config.h"
 #include "fp/error.h"
 #include "fp/fingerprint_builder.h"
 #include "fp/image_list.h"
@@ -379,6 +381,34 @@ TEST(AppearanceHistogram, IdenticalImagesAreClosestAndRotationInvariant) {
   EXPECT_GT(HistogramDissimilarity(ha, ho, HistogramDistance::kIntersection), 0.5);
   EXPECT_GT(HistogramDissimilarity(ha, ho, HistogramDistance::kChiSquare),
             HistogramDissimilarity(ha, hr, HistogramDistance::kChiSquare));
+}
+
+}  // namespace
+}  // namespace fp
+
+namespace fp {
+namespace {
+
+TEST(ExtractConfig, SampleIniListsTheDefaults) {
+  const Config defaults;
+  const Config sample = LoadConfig(std::string(FP_SOURCE_DIR) + "/apps/fp-extract/fp-extract.ini");
+  EXPECT_EQ(FormatConfig(sample), FormatConfig(defaults));
+  // Every key of the sections fp-extract reads is written out in the sample.
+  std::ifstream in(std::string(FP_SOURCE_DIR) + "/apps/fp-extract/fp-extract.ini");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::stringstream formatted(FormatConfig(defaults));
+  std::string line, section;
+  int keys = 0;
+  while (std::getline(formatted, line)) {
+    if (!line.empty() && line[0] == '[') section = line;
+    const auto eq = line.find('=');
+    if (eq == std::string::npos || section == "[matching]") continue;
+    std::string key = line.substr(0, eq);
+    key.erase(key.find_last_not_of(" \t") + 1);
+    EXPECT_NE(text.find("\n" + key + " ="), std::string::npos) << key << " missing";
+    ++keys;
+  }
+  EXPECT_GT(keys, 50);
 }
 
 }  // namespace
