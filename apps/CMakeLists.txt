@@ -2,3 +2,4 @@
 add_subdirectory(fp-match)
 add_subdirectory(fp-eval)
 add_subdirectory(fp-calibrate)
+add_subdirectory(fp-extract)
