@@ -4,9 +4,37 @@
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/system/filesystem.h>
 
+#include <algorithm>
+
 #include "fp/error.h"
 
 namespace fp {
+
+namespace {
+
+// Every section and key a config may hold: those the defaults save.
+void CheckKnownKeys(const mrpt::config::CConfigFileBase& ini, const std::string& path) {
+  mrpt::config::CConfigFileMemory known;
+  known.setContent(FormatConfig(Config()));
+  std::vector<std::string> sections;
+  ini.getAllSections(sections);
+  for (const std::string& section : sections) {
+    if (section.empty()) continue;
+    if (!known.sectionExists(section)) {
+      throw Error(path + ": unknown section [" + section + "]");
+    }
+    std::vector<std::string> keys, known_keys;
+    ini.getAllKeys(section, keys);
+    known.getAllKeys(section, known_keys);
+    for (const std::string& key : keys) {
+      if (std::find(known_keys.begin(), known_keys.end(), key) == known_keys.end()) {
+        throw Error(path + ": [" + section + "] has no key '" + key + "' (a typo?)");
+      }
+    }
+  }
+}
+
+}  // namespace
 
 Config LoadConfig(const std::string& path) {
   Config c;
@@ -14,6 +42,7 @@ Config LoadConfig(const std::string& path) {
   if (!mrpt::system::fileExists(path)) throw Error(path + ": config file not found");
   try {
     mrpt::config::CConfigFile ini(path);
+    CheckKnownKeys(ini, path);
     c.uncertainty.loadFromConfigFile(ini, UncertaintyModel::kSection);
     c.fingerprint.loadFromConfigFile(ini, FingerprintBuilderOptions::kSection);
     c.matching.loadFromConfigFile(ini, CostOptions::kSection);
@@ -22,8 +51,14 @@ Config LoadConfig(const std::string& path) {
     c.panorama.loadFromConfigFile(ini, PanoramaOptions::kSection);
     c.camera.loadFromConfigFile(ini, VisionOptions::kSection);
     c.extract.loadFromConfigFile(ini, ExtractOptions::kSection);
+    c.topology.loadFromConfigFile(ini, PlaceTopologyOptions::kSection);
+    c.events.loadFromConfigFile(ini, PlaceEventOptions::kSection);
+    c.localization.loadFromConfigFile(ini, LocalizationOptions::kSection);
+    c.mapping.loadFromConfigFile(ini, MapUpdateOptions::kSection);
   } catch (const Error& e) {
-    throw Error(path + ": " + e.what());
+    const std::string what = e.what();
+    if (what.rfind(path + ": ", 0) == 0) throw;
+    throw Error(path + ": " + what);
   } catch (const std::exception& e) {
     throw Error(path + ": cannot read config: " + e.what());
   }
@@ -40,6 +75,10 @@ std::string FormatConfig(const Config& c) {
   c.panorama.saveToConfigFile(ini, PanoramaOptions::kSection);
   c.camera.saveToConfigFile(ini, VisionOptions::kSection);
   c.extract.saveToConfigFile(ini, ExtractOptions::kSection);
+  c.topology.saveToConfigFile(ini, PlaceTopologyOptions::kSection);
+  c.events.saveToConfigFile(ini, PlaceEventOptions::kSection);
+  c.localization.saveToConfigFile(ini, LocalizationOptions::kSection);
+  c.mapping.saveToConfigFile(ini, MapUpdateOptions::kSection);
   std::string out;
   ini.getContent(out);
   return out;

@@ -19,7 +19,8 @@ TopoSlam::TopoSlam(TopoSlamOptions options, TopoMap initial)
     : options_(std::move(options)),
       matcher_(CostModel(options_.matching), /*with_uncertainty=*/true),
       map_(std::move(initial)),
-      belief_(UniformBelief(map_.size())) {
+      belief_(UniformBelief(map_.size())),
+      first_session_node_(static_cast<int>(map_.size())) {
   options_.localization.Validate();
   options_.map_update.Validate();
   options_.matching.Validate();
@@ -46,6 +47,7 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
   out.truth = e.truth;
   const Pose2D drive = last_odometry_ ? RelativePose(*last_odometry_, e.odometry) : Pose2D{};
   const double driven = std::hypot(drive.x, drive.y);
+  const std::optional<Pose2D> last_world = last_odometry_;
   last_odometry_ = e.odometry;
   const LocalizationOptions& lo = options_.localization;
 
@@ -56,31 +58,49 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
       out.best_belief = 1.0;
       out.map_written = out.new_node = true;
       last_node_ = out.best_node;
+      last_node_event_ = out.event;
+      last_node_odometry_ = e.odometry;
     }
     return out;
   }
 
-  // One POMDP step: prediction by the drive, correction by the observation.
-  const std::vector<double> prior = PredictBelief(map_, belief_, driven, lo);
+  // One POMDP step over the nodes and "a place not in the map" (the last state).
+  Drive d;
+  d.distance = driven;
+  if (last_world) {
+    d.has_displacement = true;
+    d.dx = e.odometry.x - last_world->x;
+    d.dy = e.odometry.y - last_world->y;
+  }
+  const BeliefPrediction prediction = PredictBelief(map_, belief_, d, first_session_node_, lo);
+  std::vector<double> prior = prediction.nodes;
+  prior.push_back(prediction.new_place);
   const double tau = options_.matching.probability_temperature;
-  std::vector<double> costs(map_.size());
-  std::vector<double> log_likelihood(map_.size());
-  double best_dissimilarity = std::numeric_limits<double>::infinity();
-  for (std::size_t s = 0; s < map_.size(); ++s) {
+  const std::size_t n = map_.size();
+  std::vector<double> costs(n);
+  std::vector<double> log_likelihood(n + 1);
+  for (std::size_t s = 0; s < n; ++s) {
     const MapNode& node = map_.nodes()[s];
     costs[s] = matcher_.Cost(node.fingerprint, e.fingerprint);
     log_likelihood[s] = -costs[s] / tau + PlaceTypeLogLikelihood(e.place.type, node.place.type, lo);
-    best_dissimilarity = std::min(
-        best_dissimilarity, Dissimilarity(costs[s], node.fingerprint.size(), e.fingerprint.size()));
   }
+  log_likelihood[n] =
+      -options_.map_update.new_node_dissimilarity * static_cast<double>(e.fingerprint.size()) / tau;
   std::vector<double> posterior = UpdateBelief(prior, log_likelihood);
   const double entropy = Entropy(posterior);
-  const bool was_sure = last_node_ >= 0;
+  const double p_new = posterior[n];
+  posterior.pop_back();
+  // The last node the robot was sure of, if that was at most kMaxUnsureEvents events ago: the
+  // drive from there is recorded when the robot is sure again (so a loop closes even when the
+  // first sight of the known place was not yet sure enough).
+  constexpr int kMaxUnsureEvents = 3;
+  const bool was_sure = last_node_ >= 0 && out.event - last_node_event_ <= kMaxUnsureEvents;
+  const Pose2D from_last = was_sure ? RelativePose(last_node_odometry_, e.odometry) : Pose2D{};
 
-  if (options_.mapping && best_dissimilarity > options_.map_update.new_node_dissimilarity) {
-    // Nowhere known looks like this: a new place.
+  if (options_.mapping && p_new > *std::max_element(posterior.begin(), posterior.end())) {
+    // No node matches well enough for this drive: a new place.
     const int id = CreateNode(e);
-    if (was_sure) map_.AddTraversal(last_node_, id, drive);
+    if (was_sure) map_.AddTraversal(last_node_, id, from_last);
     belief_.assign(map_.size(), 0.0);
     belief_[static_cast<std::size_t>(id)] = 1.0;
     out.best_node = id;
@@ -88,9 +108,17 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
     out.entropy = 0.0;
     out.map_written = out.new_node = true;
     last_node_ = id;
+    last_node_event_ = out.event;
+    last_node_odometry_ = e.odometry;
     return out;
   }
 
+  // Off the map (localization only) or not: the belief over the known nodes.
+  double known = 0.0;
+  for (double p : posterior) known += p;
+  if (known > 0.0) {
+    for (double& p : posterior) p /= known;
+  }
   belief_ = std::move(posterior);
   const auto best =
       static_cast<int>(std::max_element(belief_.begin(), belief_.end()) - belief_.begin());
@@ -111,14 +139,18 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
     }
     if (was_sure && last_node_ != best) {
       // A new edge between two nodes already in the (connected) map closes a loop.
-      if (map_.AddTraversal(last_node_, best, drive)) {
+      if (map_.AddTraversal(last_node_, best, from_last)) {
         ++loop_closures_;
         out.loop_closure = true;
       }
     }
     out.map_written = true;
   }
-  last_node_ = sure ? best : -1;
+  if (sure) {
+    last_node_ = best;
+    last_node_event_ = out.event;
+    last_node_odometry_ = e.odometry;
+  }
   return out;
 }
 

@@ -13,6 +13,11 @@
 #include "fp/panorama.h"
 #include "fp/rawlog_io.h"
 #include "fp/vision_features.h"
+// Localization and mapping (topo-slam).
+#include "fp/fingerprint_update.h"
+#include "fp/place_events.h"
+#include "fp/place_topology.h"
+#include "fp/pomdp.h"
 
 namespace fp {
 
@@ -26,10 +31,16 @@ struct Config {
   PanoramaOptions panorama;  ///< [panorama]
   VisionOptions camera;      ///< [camera]
   ExtractOptions extract;    ///< [extract]
+  // Localization and mapping (topo-slam).
+  PlaceTopologyOptions topology;     ///< [topology]
+  PlaceEventOptions events;          ///< [events]
+  LocalizationOptions localization;  ///< [localization]
+  MapUpdateOptions mapping;          ///< [mapping]
 };
 
 /// Defaults overridden by the INI file at `path`; an empty path gives the defaults. Throws
-/// fp::Error "PATH: reason" for a missing file or an invalid value (naming the key).
+/// fp::Error "PATH: reason" for a missing file, an unknown section or key (a typo would
+/// otherwise be silently ignored) or an invalid value (naming the key).
 Config LoadConfig(const std::string& path);
 
 /// The configuration as INI text (every key, as loaded), e.g. to record what a run used.

@@ -2,12 +2,16 @@
 // Kurien 1996): the states are the map's nodes, an action is the odometry driven between two
 // place events, and the belief is updated by
 //   b'(s') ∝ O(o, s', a) · Σ_s T(s, a, s') · b(s).
-// T: from node s the robot either stayed (driven distance 0) or drove along one of s's edges
-// (driven distance = the edge's mean distance); each candidate is weighted by a Gaussian of
-// the driven distance d_a, σ = odometry_sigma + odometry_sigma_relative · d_candidate, the
-// weights are normalised per s, and a share `unmodelled_move_probability` of the mass is
-// spread over all nodes (moves the map does not model; also what re-localizes a kidnapped
-// robot). When no candidate explains the drive at all, T(s, a, ·) is uniform.
+// T: from node s the robot either stayed, or drove along one of s's edges, or drove to a place
+// that is not in the map yet. A move along an edge is weighted by a Gaussian of how far the
+// drive is from the edge's: when both nodes were made in the odometry frame of the drive, of
+// the displacement vector (drive − (pose(s') − pose(s))), else of the driven distance (drive −
+// the edge's mean distance); staying is the same with an expected move of 0; σ =
+// odometry_sigma + odometry_sigma_relative · expected distance. A move the map does not model
+// (to any node, uniformly: what re-localizes a kidnapped robot and closes loops) weighs
+// `unmodelled_move_weight`, a move to a new place `new_place_weight`; the weights of s's
+// candidates are normalised. So a drive that an edge explains goes mostly along it, and one
+// that nothing explains is shared between a new place and a jump to any node.
 // O: the fingerprint likelihood exp(−cost/τ) (matcher.h) times P(place type), which is
 // `place_type_agreement` when the observed type equals the node's, else its complement spread
 // over the other types. Computed in log space, so large costs do not underflow.
@@ -25,10 +29,12 @@ namespace fp {
 /// INI section [localization].
 struct LocalizationOptions : public mrpt::config::CLoadableOptions {
   static constexpr const char* kSection = "localization";
-  double unmodelled_move_probability = 0.05;
+  double unmodelled_move_weight = 0.1;
   double odometry_sigma = 0.5;           ///< metres
   double odometry_sigma_relative = 0.2;  ///< per metre of the candidate move
   double place_type_agreement = 0.8;
+  /// Weight of "drove to a place not in the map" among a node's moves (0: never).
+  double new_place_weight = 0.1;
   /// Entropy threshold α (nats): the map is written only while H(b) < α.
   double entropy_threshold = 0.5;
 
@@ -45,10 +51,27 @@ double Entropy(const std::vector<double>& belief);
 /// The uniform belief over n nodes (global localization starts here).
 std::vector<double> UniformBelief(std::size_t n);
 
-/// Σ_s T(s, a, s') b(s) for every s', for a drive of `driven_distance` metres. `belief` has
-/// one entry per map node.
-std::vector<double> PredictBelief(const TopoMap& map, const std::vector<double>& belief,
-                                  double driven_distance, const LocalizationOptions& options);
+/// The drive between two place events.
+struct Drive {
+  double distance = 0.0;  ///< metres
+  /// Displacement (dx, dy) in the odometry frame, when known.
+  bool has_displacement = false;
+  double dx = 0.0;
+  double dy = 0.0;
+};
+
+/// Σ_s T(s, a, s') b(s) for every node s' and for "a place not in the map".
+struct BeliefPrediction {
+  std::vector<double> nodes;
+  double new_place = 0.0;
+};
+
+/// The prediction step for `drive`. `belief` has one entry per map node; nodes with ids >=
+/// `first_same_frame_node` were made in the drive's odometry frame (their poses compare with
+/// its displacement).
+BeliefPrediction PredictBelief(const TopoMap& map, const std::vector<double>& belief,
+                               const Drive& drive, int first_same_frame_node,
+                               const LocalizationOptions& options);
 
 /// log P(observed type | node type) for one node.
 double PlaceTypeLogLikelihood(PlaceType observed, PlaceType node,

@@ -1,15 +1,19 @@
 // The topological SLAM loop of paper §5 on place events: at each new place the robot has a
 // fingerprint, a place description and the odometry driven since the last place; one POMDP
-// step (pomdp.h) updates the belief over the map's nodes, and the map is written only while
-// the robot is sure where it is (entropy H(b) below α):
-//   - no node matches well enough (best dissimilarity above `new_node_dissimilarity`): a new
-//     node; it is joined by an edge to the previous node when the robot was sure of that one;
-//     the belief moves onto the new node;
-//   - otherwise, H(b) < α: the believed node's fingerprint is updated (fingerprint_update.h)
-//     and the drive from the previous node is recorded; a new edge between two known nodes
-//     closes a loop;
+// step (pomdp.h) updates the belief over the map's nodes and over one more state, "a place
+// not in the map". That state's prior is the share of the drive that the map's edges do not
+// explain; its likelihood is that of a match of dissimilarity `new_node_dissimilarity`
+// (cost = new_node_dissimilarity · n for an observation of n features): a place is new when
+// no node matches well enough for the drive. Then:
+//   - "new place" is the most probable state: a new node (when mapping), joined by an edge to
+//     the previous node when the robot was sure of that one; the robot is now at it;
+//   - otherwise, H(b) < α (entropy over all states, nats): the believed node's fingerprint is
+//     updated (fingerprint_update.h) and the drive from the previous node is recorded; a new
+//     edge between two known nodes closes a loop;
 //   - otherwise no map write: the robot keeps localizing.
-// With an initial map and mapping off this is global localization from a uniform belief.
+// With an initial map and mapping off this is global localization from a uniform belief;
+// nodes of an initial map were made in another odometry frame, so their poses are not compared
+// with this session's drives (only the driven distance is).
 #pragma once
 
 #include <optional>
@@ -82,7 +86,10 @@ class TopoSlam {
   int events_ = 0;
   int loop_closures_ = 0;
   std::optional<Pose2D> last_odometry_;
-  int last_node_ = -1;  ///< node of the previous event when the robot was sure of it
+  int last_node_ = -1;          ///< node of the previous event when the robot was sure of it
+  int first_session_node_ = 0;  ///< nodes from here on were made in this odometry frame
+  int last_node_event_ = -1;    ///< the event at which the robot was last sure (of last_node_)
+  Pose2D last_node_odometry_;   ///< and its odometry then
 };
 
 /// The odometry increment from `a` to `b`, in the frame of `a`.

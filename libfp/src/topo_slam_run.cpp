@@ -1,0 +1,120 @@
+#include "fp/topo_slam_run.h"
+
+#include <chrono>
+
+#include "fp/error.h"
+#include "fp/laser_features.h"
+#include "fp/place_events.h"
+#include "fp/place_extractor.h"
+#include "fp/place_topology.h"
+#include "fp/rawlog_io.h"
+#include "fp/truth_io.h"
+
+namespace fp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Accumulates the time of one stage.
+class StageTimer {
+ public:
+  explicit StageTimer(double& total) : total_(total), start_(Clock::now()) {}
+  ~StageTimer() { total_ += std::chrono::duration<double>(Clock::now() - start_).count(); }
+  StageTimer(const StageTimer&) = delete;
+  StageTimer& operator=(const StageTimer&) = delete;
+
+ private:
+  double& total_;
+  Clock::time_point start_;
+};
+
+}  // namespace
+
+TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
+                              const std::function<void(double, int)>& progress) {
+  double t_read = 0, t_topology = 0, t_extract = 0, t_slam = 0;
+  const auto start = Clock::now();
+  std::vector<TruthRecord> truth;
+  if (!in.truth.empty()) truth = ReadTruthFile(in.truth);
+
+  TopoSlamOptions so;
+  so.mapping = in.mapping;
+  so.localization = cfg.localization;
+  so.map_update = cfg.mapping;
+  so.matching = cfg.matching;
+  TopoSlam slam(so, in.initial);
+  const PlaceExtractor extractor(cfg);
+  PlaceEventTrigger trigger(cfg.events, cfg.matching);
+  RawlogReader reader(in.rawlog, cfg.rawlog);
+
+  TopoSlamRunResult result;
+  SensorFrame frame;
+  Pose2D integrated;  // frames without odometry stay at the origin
+  while (true) {
+    bool more;
+    {
+      StageTimer t(t_read);
+      more = reader.Next(frame);
+    }
+    if (!more) break;
+    if (frame.scans.empty() && frame.images.empty()) continue;
+    if (frame.odometry) integrated = *frame.odometry;
+
+    PlaceDescription place;
+    {
+      StageTimer t(t_topology);
+      std::vector<ScanPoint> points;
+      if (cfg.extract.use_laser) {
+        for (const LaserPoint& p : MergeScans(frame.scans, cfg.laser)) points.push_back({p.x, p.y});
+      }
+      place = DescribePlace(points, cfg.topology);
+    }
+    bool needs_fingerprint = false;
+    bool event = trigger.Decide(frame.odometry, place.type, &needs_fingerprint);
+    if (!event && !needs_fingerprint) continue;
+
+    Fingerprint fingerprint;
+    {
+      StageTimer t(t_extract);
+      fingerprint = extractor.FromFrame(frame, in.rawlog);
+    }
+    if (!event && !trigger.IsDissimilar(fingerprint)) continue;
+    trigger.Accept(frame.odometry, place.type, fingerprint);
+
+    PlaceEvent e;
+    e.timestamp = frame.timestamp;
+    e.odometry = integrated;
+    e.fingerprint = std::move(fingerprint);
+    e.place = place;
+    if (!truth.empty()) {
+      if (frame.index >= truth.size()) {
+        throw Error(in.truth + ": " + std::to_string(truth.size()) + " lines, but " + in.rawlog +
+                    " has a frame " + std::to_string(frame.index + 1));
+      }
+      e.truth = truth[frame.index];
+    }
+    {
+      StageTimer t(t_slam);
+      result.trace.push_back(slam.Process(e));
+    }
+    if (progress) progress(reader.Progress(), static_cast<int>(result.trace.size()));
+  }
+
+  result.map = slam.map();
+  SlamRunSummary& s = result.summary;
+  s.input = in.rawlog;
+  s.events = static_cast<int>(result.trace.size());
+  s.loop_closures = slam.loop_closures();
+  for (const auto& o : result.trace) s.map_writes += o.map_written ? 1 : 0;
+  s.accuracy_radius = in.accuracy_radius;
+  s.evaluation = EvaluateSlam(result.map, result.trace, in.accuracy_radius,
+                              cfg.localization.entropy_threshold);
+  s.timings = {{"read", t_read},
+               {"topology", t_topology},
+               {"extraction", t_extract},
+               {"localization", t_slam},
+               {"total", std::chrono::duration<double>(Clock::now() - start).count()}};
+  return result;
+}
+
+}  // namespace fp
