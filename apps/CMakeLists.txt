@@ -1,2 +1,3 @@
 # One folder per command-line tool; each main() is thin: parse, load config, call libfp, report.
 add_subdirectory(fp-match)
+add_subdirectory(fp-simulate)

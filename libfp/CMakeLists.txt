@@ -19,3 +19,22 @@ add_library(fp
 )
 target_include_directories(fp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fp PUBLIC mrpt::config mrpt::system)
+
+# fp-simulate (issue 3): floor-plan worlds, simulated lasers and panoramic camera, places and
+# tours, CARMEN replay, rawlog writing.
+find_package(ZLIB REQUIRED)
+target_sources(fp PRIVATE
+  src/floorplan_world.cpp
+  src/laser_simulator.cpp
+  src/panorama_renderer.cpp
+  src/odometry_model.cpp
+  src/place_sampler.cpp
+  src/tour_planner.cpp
+  src/carmen_log.cpp
+  src/rawlog_writer.cpp
+  src/sensor_rig.cpp
+  src/simulation.cpp
+)
+target_include_directories(fp PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(fp PUBLIC mrpt::obs
+  ${OpenCV_LIBS} ZLIB::ZLIB)
