@@ -36,5 +36,4 @@ target_sources(fp PRIVATE
   src/simulation.cpp
 )
 target_include_directories(fp PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(fp PUBLIC mrpt::obs
-  ${OpenCV_LIBS} ZLIB::ZLIB)
+target_link_libraries(fp PUBLIC mrpt::obs ${OpenCV_LIBS} PRIVATE ZLIB::ZLIB)

@@ -1,0 +1,223 @@
+// fp-simulate end to end: rawlogs read back, truth, determinism, bad input, CARMEN (issue 3).
+#include "fp/simulation.h"
+
+#include <gtest/gtest.h>
+#include <mrpt/obs/CActionRobotMovement2D.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/obs/CObservationImage.h>
+#include <mrpt/system/filesystem.h>
+
+#include <fstream>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <set>
+#include <sstream>
+
+#include "fp/atomic_file.h"
+#include "fp/carmen_log.h"
+#include "fp/error.h"
+#include "fp/truth_io.h"
+#include "simulate_test_util.h"
+
+namespace fp {
+namespace {
+
+const std::string kOffice = std::string(FP_SOURCE_DIR) + "/datasets/small_office/";
+
+std::string TempPath(const std::string& name) {
+  const std::string dir = mrpt::system::getTempFileName() + "_fpsim";
+  mrpt::system::createDirectory(dir);
+  return dir + "/" + name;
+}
+
+FloorplanRequest OfficeRequest(const std::string& mode, const std::string& out) {
+  FloorplanRequest r;
+  r.floorplan = kOffice + "small_office.png";
+  r.rooms_image = kOffice + "small_office_gt_segmentation.png";
+  r.mode = mode;
+  r.rooms = 3;
+  r.places = 4;
+  r.seed = 42;
+  r.output = out + ".rawlog";
+  r.truth = out + ".truth";
+  return r;
+}
+
+SimulatorConfig SmallConfig() {
+  SimulatorConfig c;
+  c.camera.width = 128;  // small images keep the tests fast
+  c.camera.height = 64;
+  c.laser.rays = 181;
+  return c;
+}
+
+std::set<std::string> Labels(const mrpt::obs::CSensoryFrame& sf) {
+  std::set<std::string> labels;
+  for (const auto& o : sf) labels.insert(o->sensorLabel);
+  return labels;
+}
+
+TEST(SimulateFloorplan, PlacesRawlogReadsBackWithCountsLabelsAndTruth) {
+  const std::string base = TempPath("places");
+  const FloorplanRequest req = OfficeRequest("places", base);
+  const SimulationSummary s = SimulateFloorplan(req, SmallConfig());
+  EXPECT_EQ(s.frames, 12u);
+  EXPECT_EQ(s.rooms_in_world, 7u);  // 3 + 3 rooms and the corridor
+  const auto content = testing::ReadRawlog(req.output);
+  ASSERT_EQ(content.frames.size(), 12u);
+  ASSERT_EQ(content.actions.size(), 12u);
+  EXPECT_EQ(content.other, 0u);
+  const std::set<std::string> expected = {"LASER_FRONT", "LASER_REAR", "CAMERA_PANO"};
+  for (const auto& sf : content.frames) {
+    EXPECT_EQ(sf->size(), 3u);
+    EXPECT_EQ(Labels(*sf), expected);
+    const auto img = sf->getObservationByClass<mrpt::obs::CObservationImage>();
+    ASSERT_TRUE(img);
+    EXPECT_EQ(img->image.getWidth(), 128u);
+    const auto scan = sf->getObservationByClass<mrpt::obs::CObservation2DRangeScan>();
+    ASSERT_TRUE(scan);
+    EXPECT_EQ(scan->getScanSize(), 181u);
+  }
+  for (const auto& a : content.actions) EXPECT_EQ(a->size(), 0u);  // no odometry between places
+  const auto truth = ReadTruthFile(req.truth);
+  ASSERT_EQ(truth.size(), 12u);
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    EXPECT_EQ(truth[i].room, static_cast<int>(i / 4));  // the 3 largest rooms, room-major
+    EXPECT_EQ(truth[i].place, static_cast<int>(i % 4));
+    EXPECT_DOUBLE_EQ(truth[i].phi, 0.0);
+  }
+  EXPECT_LT(truth[0].timestamp, truth[1].timestamp);
+}
+
+TEST(SimulateFloorplan, PathHasOdometryAndRevisitsRooms) {
+  const std::string base = TempPath("path");
+  FloorplanRequest req = OfficeRequest("path", base);
+  SimulatorConfig cfg = SmallConfig();
+  cfg.path.step = 1.0;
+  const SimulationSummary s = SimulateFloorplan(req, cfg);
+  ASSERT_GE(s.room_order.size(), 3u);
+  // Loops: some room is visited twice.
+  const std::set<int> distinct(s.room_order.begin(), s.room_order.end());
+  EXPECT_LT(distinct.size(), s.room_order.size());
+  const auto content = testing::ReadRawlog(req.output);
+  ASSERT_EQ(content.frames.size(), s.frames);
+  ASSERT_GT(s.frames, 20u);
+  EXPECT_EQ(content.actions[0]->size(), 0u);
+  const auto truth = ReadTruthFile(req.truth);
+  ASSERT_EQ(truth.size(), s.frames);
+  for (std::size_t i = 1; i < content.actions.size(); ++i) {
+    ASSERT_EQ(content.actions[i]->size(), 1u);
+    const auto move = content.actions[i]->getBestMovementEstimation();
+    ASSERT_TRUE(move);
+    // The odometry increment is near the true one (noise, but not arbitrary).
+    const double true_step = std::hypot(truth[i].x - truth[i - 1].x, truth[i].y - truth[i - 1].y);
+    const auto inc = move->poseChange->getMeanVal();
+    EXPECT_NEAR(std::hypot(inc.x(), inc.y()), true_step, 0.3) << "frame " << i;
+    EXPECT_LE(true_step, cfg.path.step + 0.05);
+  }
+  // Every truth pose is collision-free.
+  const FloorplanWorld world(req.floorplan, req.rooms_image, "", cfg.world, req.seed);
+  for (const auto& t : truth) {
+    int c = 0, r = 0;
+    ASSERT_TRUE(world.CellOf(t.x, t.y, c, r));
+    EXPECT_GE(world.clearance()[r * world.width() + c], 0.5 * cfg.path.clearance);
+  }
+}
+
+TEST(SimulateFloorplan, SameSeedSameBytesOtherSeedOtherBytes) {
+  const std::string a = TempPath("a"), b = TempPath("b"), c = TempPath("c");
+  SimulatorConfig cfg = SmallConfig();
+  cfg.places.random_heading = true;
+  FloorplanRequest ra = OfficeRequest("places", a);
+  ra.people = 2;
+  FloorplanRequest rb = ra;
+  rb.output = b + ".rawlog";
+  rb.truth = b + ".truth";
+  FloorplanRequest rc = ra;
+  rc.output = c + ".rawlog";
+  rc.truth = c + ".truth";
+  rc.seed = 43;
+  SimulateFloorplan(ra, cfg);
+  SimulateFloorplan(rb, cfg);
+  SimulateFloorplan(rc, cfg);
+  EXPECT_EQ(ReadWholeFile(ra.output), ReadWholeFile(rb.output));
+  EXPECT_EQ(ReadWholeFile(ra.truth), ReadWholeFile(rb.truth));
+  EXPECT_NE(ReadWholeFile(ra.output), ReadWholeFile(rc.output));
+  EXPECT_NE(ReadWholeFile(ra.truth), ReadWholeFile(rc.truth));
+}
+
+TEST(SimulateFloorplan, BadInputGivesOneClearError) {
+  const std::string base = TempPath("bad");
+  const SimulatorConfig cfg = SmallConfig();
+  const auto message = [&](FloorplanRequest r, SimulatorConfig c) -> std::string {
+    try {
+      SimulateFloorplan(r, c);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  FloorplanRequest missing = OfficeRequest("places", base);
+  missing.floorplan = kOffice + "no_such_plan.png";
+  EXPECT_NE(message(missing, cfg).find("no_such_plan.png: floor plan not found"),
+            std::string::npos);
+
+  SimulatorConfig bad_res = cfg;
+  bad_res.world.resolution = 0.0;
+  EXPECT_NE(message(OfficeRequest("places", base), bad_res).find("resolution"), std::string::npos);
+
+  FloorplanRequest unknown_room = OfficeRequest("places", base);
+  unknown_room.room_ids = "1,99";
+  EXPECT_NE(message(unknown_room, cfg).find("room 99 does not exist"), std::string::npos);
+
+  FloorplanRequest too_many = OfficeRequest("places", base);
+  too_many.rooms = 50;
+  EXPECT_NE(message(too_many, cfg).find("only 7 rooms"), std::string::npos);
+
+  const std::string black = base + "_black.png";
+  cv::imwrite(black, cv::Mat(20, 30, CV_8U, cv::Scalar(0)));
+  FloorplanRequest no_free = OfficeRequest("places", base);
+  no_free.floorplan = black;
+  no_free.rooms_image.clear();
+  EXPECT_NE(message(no_free, cfg).find("no free space"), std::string::npos);
+
+  FloorplanRequest bad_mode = OfficeRequest("walk", base);
+  EXPECT_NE(message(bad_mode, cfg).find("--mode"), std::string::npos);
+  // Nothing was left behind under the output name.
+  EXPECT_FALSE(mrpt::system::fileExists(base + ".rawlog"));
+}
+
+TEST(CarmenLog, ParsesFlaserAndNamesTheBadLine) {
+  const std::string log =
+      "# comment\n"
+      "PARAM robot_frontlaser_offset 0.1 nohost 0\n"
+      "FLASER 3 1.0 2.0 50 0.5 0.25 0.1 0 0 0 12.5 host 12.5\n"
+      "ODOM 0 0 0 0 0 0 13 host 13\n"
+      "FLASER 3 1.5 2.5 3.5 0.6 0.25 0.2 0 0 0 13.5 host 13.5\n";
+  const auto scans = ParseCarmenLog(log, "test.log");
+  ASSERT_EQ(scans.size(), 2u);
+  EXPECT_EQ(scans[0].ranges, (std::vector<float>{1.0f, 2.0f, 50.0f}));
+  EXPECT_DOUBLE_EQ(scans[0].pose.x, 0.5);
+  EXPECT_DOUBLE_EQ(scans[0].pose.phi, 0.1);
+  EXPECT_DOUBLE_EQ(scans[0].timestamp, 12.5);
+  EXPECT_DOUBLE_EQ(scans[0].laser.x, 0.1);
+  EXPECT_EQ(scans[1].line, 5u);
+  const auto error_of = [](const std::string& text) -> std::string {
+    try {
+      ParseCarmenLog(text, "bad.log");
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(error_of("ODOM 0 0 0\nFLASER 3 1.0 x 3.0 0 0 0 0 0 0 1\n").find("bad.log:2:"),
+            std::string::npos);
+  EXPECT_NE(error_of("FLASER 3 1.0 2.0\n").find("bad.log:1: FLASER: too few fields"),
+            std::string::npos);
+  EXPECT_NE(error_of("FLASER -3 1 2\n").find("bad.log:1:"), std::string::npos);
+  EXPECT_NE(error_of("ODOM 0 0 0\n").find("no FLASER"), std::string::npos);
+  EXPECT_THROW(ReadCarmenLog("/no/such/log.gz"), Error);
+}
+
+}  // namespace
+}  // namespace fp
