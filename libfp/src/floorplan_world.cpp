@@ -27,6 +27,8 @@ void WorldOptions::Validate() const {
     fail("free_threshold", free_threshold, "must be in [1, 255]");
   if (!(min_room_area >= 0.0)) fail("min_room_area", min_room_area, "must be >= 0");
   if (!(stretch_max_length > 0.0)) fail("stretch_max_length", stretch_max_length, "must be > 0");
+  if (!(min_stretch_length >= 0.0 && min_stretch_length < stretch_max_length))
+    fail("min_stretch_length", min_stretch_length, "must be in [0, stretch_max_length)");
   if (!(reflector_probability >= 0.0 && reflector_probability <= 1.0))
     fail("reflector_probability", reflector_probability, "must be in [0, 1]");
   if (!(reflector_width > 0.0)) fail("reflector_width", reflector_width, "must be > 0");
@@ -40,6 +42,7 @@ void WorldOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
   free_threshold = c.read_int(s, "free_threshold", free_threshold);
   min_room_area = c.read_double(s, "min_room_area", min_room_area);
   stretch_max_length = c.read_double(s, "stretch_max_length", stretch_max_length);
+  min_stretch_length = c.read_double(s, "min_stretch_length", min_stretch_length);
   reflector_probability = c.read_double(s, "reflector_probability", reflector_probability);
   reflector_width = c.read_double(s, "reflector_width", reflector_width);
   furniture_height = c.read_double(s, "furniture_height", furniture_height);
@@ -52,6 +55,7 @@ void WorldOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std:
   c.write(s, "free_threshold", free_threshold);
   c.write(s, "min_room_area", min_room_area);
   c.write(s, "stretch_max_length", stretch_max_length);
+  c.write(s, "min_stretch_length", min_stretch_length);
   c.write(s, "reflector_probability", reflector_probability);
   c.write(s, "reflector_width", reflector_width);
   c.write(s, "furniture_height", furniture_height);
@@ -321,6 +325,62 @@ void FloorplanWorld::BuildAppearance(std::uint32_t seed) {
       stretch_of_cell_[k] = it->second;
       stretch_cells[it->second].push_back(k);
     }
+  }
+  // Jagged or staircase walls of scanned plans give many stretches of a few pixels: they take
+  // the stretch of the nearest long one (breadth-first over 8-connected wall boundary cells);
+  // groups of short ones that touch no long stretch become one stretch each.
+  const std::size_t min_cells = static_cast<std::size_t>(
+      std::max(1.0, std::round(options_.min_stretch_length / options_.resolution)));
+  {
+    std::vector<int> owner(n, -1);
+    std::vector<int> queue;
+    for (std::size_t i = 0; i < n; ++i) {
+      const int st = stretch_of_cell_[i];
+      if (st >= 0 && stretch_cells[st].size() >= min_cells) {
+        owner[i] = st;
+        queue.push_back(static_cast<int>(i));
+      }
+    }
+    const auto spread = [&](std::vector<int>& q) {
+      for (std::size_t head = 0; head < q.size(); ++head) {
+        const int k = q[head];
+        const int c = k % w, r = k / w;
+        for (int rr = r - 1; rr <= r + 1; ++rr) {
+          for (int cc = c - 1; cc <= c + 1; ++cc) {
+            if (cc < 0 || rr < 0 || cc >= w || rr >= h) continue;
+            const int j = rr * w + cc;
+            if (stretch_of_cell_[j] >= 0 && owner[j] < 0) {
+              owner[j] = owner[k];
+              q.push_back(j);
+            }
+          }
+        }
+      }
+    };
+    spread(queue);
+    // Short groups with no long neighbour: one new stretch per connected group.
+    int next = static_cast<int>(stretch_cells.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (stretch_of_cell_[i] >= 0 && owner[i] < 0) {
+        owner[i] = next++;
+        std::vector<int> q = {static_cast<int>(i)};
+        spread(q);
+      }
+    }
+    // Renumber the surviving stretches densely, in order of first cell.
+    std::map<int, int> dense;
+    std::vector<std::vector<int>> merged;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (owner[i] < 0) continue;
+      auto it = dense.find(owner[i]);
+      if (it == dense.end()) {
+        it = dense.emplace(owner[i], static_cast<int>(merged.size())).first;
+        merged.emplace_back();
+      }
+      stretch_of_cell_[i] = it->second;
+      merged[it->second].push_back(static_cast<int>(i));
+    }
+    stretch_cells.swap(merged);
   }
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> hue(0.0, 360.0), sat(0.35, 0.9), val(0.45, 0.95),

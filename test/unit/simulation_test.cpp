@@ -187,6 +187,35 @@ TEST(SimulateFloorplan, BadInputGivesOneClearError) {
   EXPECT_FALSE(mrpt::system::fileExists(base + ".rawlog"));
 }
 
+TEST(SimulatorConfig, SampleIniListsEveryKeyWithItsDefault) {
+  const std::string ini = std::string(FP_SOURCE_DIR) + "/apps/fp-simulate/fp-simulate.ini";
+  const SimulatorConfig loaded = LoadSimulatorConfig(ini);
+  EXPECT_EQ(FormatSimulatorConfig(loaded), FormatSimulatorConfig(SimulatorConfig{}));
+  // Every key the code knows appears in the sample, in its section.
+  const std::string sample = ReadWholeFile(ini);
+  std::istringstream keys(FormatSimulatorConfig(SimulatorConfig{}));
+  std::string line;
+  while (std::getline(keys, line)) {
+    const auto eq = line.find('=');
+    if (line.empty() || line[0] == '[' || eq == std::string::npos) continue;
+    std::string key = line.substr(0, eq);
+    key.erase(key.find_last_not_of(" \t") + 1);
+    EXPECT_NE(sample.find("\n" + key + " = "), std::string::npos) << key;
+  }
+}
+
+TEST(SimulatorConfig, InvalidValueNamesFileAndKey) {
+  const std::string path = TempPath("bad.ini");
+  WriteFileAtomically(path, "[camera]\nwidth = 3\n");
+  try {
+    LoadSimulatorConfig(path);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": [camera] width="), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(CarmenLog, ParsesFlaserAndNamesTheBadLine) {
   const std::string log =
       "# comment\n"

@@ -6,9 +6,10 @@
 // real building would have them, walls are cut into *stretches* — maximal 8-connected runs of wall
 // pixels facing the same way (N/E/S/W) — and each stretch gets its own seeded colour. A corner or
 // a door frame ends a stretch, so it becomes a colour change (a vertical edge) exactly where the
-// laser sees a corner. Long stretches are cut every `stretch_max_length` metres. Reflectors
-// (beacons, 'b') are a seeded sparse set of short wall pieces. Same image + same seed → same
-// world. DESIGN.md §3, §8.
+// laser sees a corner. Long stretches are cut every `stretch_max_length` metres; stretches shorter
+// than `min_stretch_length` (jagged scanned walls, staircase diagonals) merge into a neighbour.
+// Reflectors (beacons, 'b') are a seeded sparse set of short wall pieces. Same image + same seed →
+// same world. DESIGN.md §3, §8.
 //
 // Frame: the map origin is the image's bottom-left corner; x to the right, y up; cell (col, row)
 // with row 0 at the top of the image covers x in [col·res, (col+1)·res), y in
@@ -34,10 +35,11 @@ struct Pose2 {
 /// The world's parameters; INI section [world].
 struct WorldOptions : public mrpt::config::CLoadableOptions {
   static constexpr const char* kSection = "world";
-  double resolution = 0.05;         ///< resolution: metres per pixel (> 0)
-  int free_threshold = 250;         ///< free_threshold: grey >= this is free, darker is occupied
-  double min_room_area = 1.0;       ///< min_room_area: free regions smaller (m²) are no room
-  double stretch_max_length = 4.0;  ///< stretch_max_length: wall stretches cut every (m)
+  double resolution = 0.05;          ///< resolution: metres per pixel (> 0)
+  int free_threshold = 250;          ///< free_threshold: grey >= this is free, darker is occupied
+  double min_room_area = 1.0;        ///< min_room_area: free regions smaller (m²) are no room
+  double stretch_max_length = 4.0;   ///< stretch_max_length: wall stretches cut every (m)
+  double min_stretch_length = 0.25;  ///< min_stretch_length: shorter ones merge into a neighbour
   double reflector_probability = 0.08;  ///< reflector_probability: per stretch, one reflector
   double reflector_width = 0.10;        ///< reflector_width: reflector size along the wall (m)
   double furniture_height = 0.8;        ///< furniture_height: height of changed-plan obstacles (m)
