@@ -2,6 +2,7 @@
 // (issue 3; see README.md here). Thin: parse, load the config, call libfp, report.
 #include <mrpt/3rdparty/tclap/CmdLine.h>
 
+#include <algorithm>
 #include <iostream>
 
 #include "fp/error.h"
@@ -78,7 +79,8 @@ int main(int argc, char** argv) {
     if (!panorama.getValue().empty()) ParseSize(panorama.getValue(), cfg.camera);
 
     const auto progress = [](std::size_t done, std::size_t total) {
-      if (done == total || done % 10 == 0) {
+      const std::size_t every = std::max<std::size_t>(1, total / 10);
+      if (done == total || done % every == 0) {
         std::cerr << "\rfp-simulate: frame " << done << "/" << total << (done == total ? "\n" : "")
                   << std::flush;
       }
@@ -90,6 +92,10 @@ int main(int argc, char** argv) {
       }
       summary = fp::ReplayCarmen(carmen.getValue(), output.getValue(), truth.getValue(),
                                  seed.getValue(), cfg, progress);
+      if (summary.timestamps_fixed > 0) {
+        std::cerr << "fp-simulate: " << carmen.getValue() << ": " << summary.timestamps_fixed
+                  << " scans were not newer than the previous one; re-stamped 0.1 s after it\n";
+      }
     } else {
       if (floorplan.getValue().empty()) throw fp::Error("--floorplan or --carmen is required");
       fp::FloorplanRequest req;

@@ -21,6 +21,8 @@ namespace {
 constexpr double kEpoch = 1700000000.0;
 // Nominal speed of the robot on a tour (m/s), for the time stamps.
 constexpr double kTourSpeed = 0.5;
+// CARMEN scans whose time stamp does not increase are placed this long after the previous (s).
+constexpr double kCarmenFixStep = 0.1;
 
 // Independent random streams per purpose and frame, all from the one seed.
 std::mt19937 Stream(std::uint32_t seed, std::uint32_t purpose, std::uint32_t index) {
@@ -122,9 +124,18 @@ SimulationSummary ReplayCarmen(const std::string& log, const std::string& output
   std::mt19937 odo_rng = Stream(seed, kOdometryStream, 0);
   SimulationSummary summary;
   summary.rooms_in_world = 0;
+  double previous_time = 0.0;
   for (std::size_t i = 0; i < scans.size(); ++i) {
     const CarmenScan& s = scans[i];
-    const auto stamp = mrpt::Clock::fromDouble(s.timestamp);
+    // Some logs (e.g. orebro) stamp every message 0: keep time strictly increasing, as rawlog
+    // readers expect, by placing such a scan kCarmenFixStep after the previous one.
+    double time = s.timestamp;
+    if (i > 0 && !(time > previous_time)) {
+      time = previous_time + kCarmenFixStep;
+      ++summary.timestamps_fixed;
+    }
+    previous_time = time;
+    const auto stamp = mrpt::Clock::fromDouble(time);
     auto scan = std::make_shared<mrpt::obs::CObservation2DRangeScan>();
     scan->sensorLabel = kLaserFrontLabel;
     scan->timestamp = stamp;
@@ -148,7 +159,7 @@ SimulationSummary ReplayCarmen(const std::string& log, const std::string& output
     if (i > 0) {
       const Pose2 inc =
           NoisyIncrement(PoseIncrement(scans[i - 1].pose, s.pose), config.odometry, odo_rng);
-      writer.Append(*MakeOdometryAction(inc, config.odometry, s.timestamp), frame);
+      writer.Append(*MakeOdometryAction(inc, config.odometry, time), frame);
       summary.path_length +=
           std::hypot(s.pose.x - scans[i - 1].pose.x, s.pose.y - scans[i - 1].pose.y);
     } else {

@@ -187,6 +187,31 @@ TEST(SimulateFloorplan, BadInputGivesOneClearError) {
   EXPECT_FALSE(mrpt::system::fileExists(base + ".rawlog"));
 }
 
+TEST(ReplayCarmen, KeepsTimeIncreasingAndPosesAsTruth) {
+  const std::string dir = TempPath("carmen");
+  // Two scans stamped alike (as in the orebro log), then an older one.
+  WriteFileAtomically(dir + ".log",
+                      "FLASER 3 1 2 3 0 0 0 0 0 0 5.0 h 5\n"
+                      "FLASER 3 1 2 3 1 0 0 0 0 0 5.0 h 5\n"
+                      "FLASER 3 1 2 3 2 0 1.5 0 0 0 4.0 h 4\n");
+  const SimulationSummary s =
+      ReplayCarmen(dir + ".log", dir + ".rawlog", dir + ".truth", 1, SimulatorConfig{});
+  EXPECT_EQ(s.frames, 3u);
+  EXPECT_EQ(s.timestamps_fixed, 2u);
+  const auto truth = ReadTruthFile(dir + ".truth");
+  ASSERT_EQ(truth.size(), 3u);
+  EXPECT_NEAR(truth[0].timestamp, 5.0, 1e-6);
+  EXPECT_NEAR(truth[1].timestamp, 5.1, 1e-6);
+  EXPECT_NEAR(truth[2].timestamp, 5.2, 1e-6);
+  EXPECT_DOUBLE_EQ(truth[2].x, 2.0);
+  EXPECT_DOUBLE_EQ(truth[2].phi, 1.5);
+  EXPECT_EQ(truth[2].room, -1);
+  const auto content = testing::ReadRawlog(dir + ".rawlog");
+  ASSERT_EQ(content.actions.size(), 3u);
+  EXPECT_EQ(content.actions[0]->size(), 0u);
+  EXPECT_EQ(content.actions[2]->size(), 1u);
+}
+
 TEST(SimulatorConfig, SampleIniListsEveryKeyWithItsDefault) {
   const std::string ini = std::string(FP_SOURCE_DIR) + "/apps/fp-simulate/fp-simulate.ini";
   const SimulatorConfig loaded = LoadSimulatorConfig(ini);

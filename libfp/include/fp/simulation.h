@@ -39,6 +39,7 @@ struct SimulationSummary {
   double path_length = 0.0;     ///< metres (path mode, CARMEN)
   std::size_t wall_stretches = 0;
   std::size_t reflectors = 0;
+  std::size_t timestamps_fixed = 0;  ///< CARMEN scans re-stamped 0.1 s after a non-older one
 };
 
 /// Called after each frame with (frames done, frames in total).
@@ -50,7 +51,8 @@ SimulationSummary SimulateFloorplan(const FloorplanRequest& request, const Simul
                                     const ProgressFn& progress = {});
 
 /// Replays the CARMEN log `log` as a rawlog at `output` (LASER_FRONT scans, odometry from the
-/// logged poses with [odometry] noise seeded by `seed`) and its poses as truth (room −1).
+/// logged poses with [odometry] noise seeded by `seed`) and its poses as truth (room −1). Time
+/// stamps are the log's; a scan not newer than the previous one is stamped 0.1 s after it.
 SimulationSummary ReplayCarmen(const std::string& log, const std::string& output,
                                const std::string& truth, std::uint32_t seed,
                                const SimulatorConfig& config, const ProgressFn& progress = {});
