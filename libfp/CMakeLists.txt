@@ -34,6 +34,7 @@ target_sources(fp PRIVATE
   src/rawlog_writer.cpp
   src/sensor_rig.cpp
   src/simulation.cpp
+  src/omni_camera.cpp
 )
 target_include_directories(fp PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(fp PUBLIC mrpt::obs ${OpenCV_LIBS} PRIVATE ZLIB::ZLIB)

@@ -58,6 +58,8 @@ int main(int argc, char** argv) {
                                 0, "K", cmd);
     TCLAP::ValueArg<std::string> panorama("", "panorama", "Panorama size WIDTHxHEIGHT", false, "",
                                           "WxH", cmd);
+    TCLAP::SwitchArg omni("", "omni",
+                          "Also a catadioptric omni image CAMERA_OMNI (equiangular mirror)", cmd);
     TCLAP::ValueArg<std::string> carmen("", "carmen", "Replay this CARMEN log (plain or .gz)",
                                         false, "", "LOG", cmd);
     TCLAP::ValueArg<unsigned> seed("s", "seed", "Random seed (same seed = same bytes)", false, 0,
@@ -76,6 +78,7 @@ int main(int argc, char** argv) {
       throw fp::Error("--resolution " + std::to_string(cfg.world.resolution) + ": must be > 0");
     }
     if (random_heading.getValue()) cfg.places.random_heading = true;
+    if (omni.getValue()) cfg.omni.enabled = true;
     if (!panorama.getValue().empty()) ParseSize(panorama.getValue(), cfg.camera);
 
     const auto progress = [](std::size_t done, std::size_t total) {

@@ -40,6 +40,7 @@ SimulatorConfig LoadSimulatorConfig(const std::string& path) {
     c.world.loadFromConfigFile(ini, WorldOptions::kSection);
     c.laser.loadFromConfigFile(ini, LaserOptions::kSection);
     c.camera.loadFromConfigFile(ini, CameraOptions::kSection);
+    c.omni.loadFromConfigFile(ini, OmniOptions::kSection);
     c.places.loadFromConfigFile(ini, PlaceOptions::kSection);
     c.path.loadFromConfigFile(ini, TourOptions::kSection);
     c.odometry.loadFromConfigFile(ini, OdometryNoiseOptions::kSection);
@@ -57,6 +58,7 @@ std::string FormatSimulatorConfig(const SimulatorConfig& c) {
   c.world.saveToConfigFile(ini, WorldOptions::kSection);
   c.laser.saveToConfigFile(ini, LaserOptions::kSection);
   c.camera.saveToConfigFile(ini, CameraOptions::kSection);
+  c.omni.saveToConfigFile(ini, OmniOptions::kSection);
   c.places.saveToConfigFile(ini, PlaceOptions::kSection);
   c.path.saveToConfigFile(ini, TourOptions::kSection);
   c.odometry.saveToConfigFile(ini, OdometryNoiseOptions::kSection);
@@ -84,6 +86,12 @@ std::shared_ptr<mrpt::obs::CSensoryFrame> SenseAt(const FloorplanWorld& world, c
   frame->insert(front);
   frame->insert(rear);
   frame->insert(camera);
+  if (config.omni.enabled) {
+    auto omni = MakeImageObservation(PanoramaToOmni(pano, config.omni), kCameraOmniLabel,
+                                     config.camera.camera_height);
+    omni->timestamp = stamp;
+    frame->insert(omni);
+  }
   return frame;
 }
 

@@ -1,7 +1,7 @@
 // The simulated robot's sensor rig and the tool's whole configuration: the two 180° lasers
 // (front facing forward, rear facing backward) and the panoramic camera of the paper's robot
 // (Tapus et al. 2004, §2), and how one sensory frame is made from a pose. The INI file has one
-// section per part: [world] [laser] [camera] [places] [path] [odometry] [carmen].
+// section per part: [world] [laser] [camera] [omni] [places] [path] [odometry] [carmen].
 #pragma once
 
 #include <memory>
@@ -12,6 +12,7 @@
 #include "fp/floorplan_world.h"
 #include "fp/laser_simulator.h"
 #include "fp/odometry_model.h"
+#include "fp/omni_camera.h"
 #include "fp/panorama_renderer.h"
 #include "fp/place_sampler.h"
 #include "fp/tour_planner.h"
@@ -40,6 +41,7 @@ struct SimulatorConfig {
   WorldOptions world;
   LaserOptions laser;
   CameraOptions camera;
+  OmniOptions omni;
   PlaceOptions places;
   TourOptions path;
   OdometryNoiseOptions odometry;
@@ -56,8 +58,10 @@ std::string FormatSimulatorConfig(const SimulatorConfig& config);
 inline constexpr const char* kLaserFrontLabel = "LASER_FRONT";
 inline constexpr const char* kLaserRearLabel = "LASER_REAR";
 inline constexpr const char* kCameraPanoLabel = "CAMERA_PANO";
+inline constexpr const char* kCameraOmniLabel = "CAMERA_OMNI";
 
-/// One sensory frame at `robot`: LASER_FRONT, LASER_REAR and CAMERA_PANO, all stamped
+/// One sensory frame at `robot`: LASER_FRONT, LASER_REAR, CAMERA_PANO (and CAMERA_OMNI if
+/// [omni] enabled, made from the same panorama), all stamped
 /// `timestamp` (s, UNIX epoch), noise from `rng`, `people` occluding.
 std::shared_ptr<mrpt::obs::CSensoryFrame> SenseAt(const FloorplanWorld& world, const Pose2& robot,
                                                   const SimulatorConfig& config,
