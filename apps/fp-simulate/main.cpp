@@ -47,6 +47,10 @@ int main(int argc, char** argv) {
         "", "changed-floorplan",
         "Changed building (e.g. NAME_furnitures.png): its extra obstacles are sensed", false, "",
         "PLAN.png", cmd);
+    TCLAP::ValueArg<std::string> wall_colours(
+        "", "wall-colours",
+        "Colour image of the plan's size: wall pixels coloured there (not grey) keep that colour",
+        false, "", "COLOURS.png", cmd);
     TCLAP::ValueArg<std::string> mode("m", "mode", "places or path", false, "places", "MODE", cmd);
     TCLAP::ValueArg<int> rooms("", "rooms", "places mode: the N largest rooms", false, 7, "N", cmd);
     TCLAP::ValueArg<std::string> room_ids(
@@ -105,6 +109,7 @@ int main(int argc, char** argv) {
       req.floorplan = floorplan.getValue();
       req.rooms_image = rooms_image.getValue();
       req.changed_plan = changed.getValue();
+      req.wall_colours = wall_colours.getValue();
       req.mode = mode.getValue();
       req.rooms = rooms.getValue();
       req.room_ids = room_ids.getValue();

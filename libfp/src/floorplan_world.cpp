@@ -128,7 +128,7 @@ std::vector<int> Components(int w, int h, const std::vector<std::uint8_t>& mask,
 
 FloorplanWorld::FloorplanWorld(const std::string& floorplan, const std::string& rooms_image,
                                const std::string& changed_plan, const WorldOptions& options,
-                               std::uint32_t seed)
+                               std::uint32_t seed, const std::string& wall_colours)
     : options_(options) {
   options_.Validate();
   const cv::Mat plan = LoadGrey(floorplan, "floor plan");
@@ -178,6 +178,24 @@ FloorplanWorld::FloorplanWorld(const std::string& floorplan, const std::string& 
   int count = 0;
   const std::vector<int> labels = Components(width_, height_, free_mask, count);
   Build(labels, seed);
+  if (!wall_colours.empty()) {
+    if (!mrpt::system::fileExists(wall_colours)) {
+      throw Error(wall_colours + ": wall colours image not found");
+    }
+    const cv::Mat colours = cv::imread(wall_colours, cv::IMREAD_COLOR);
+    if (colours.empty()) throw Error(wall_colours + ": wall colours image is not a readable image");
+    same_size(colours, wall_colours);
+    painted_.assign(n, {0, 0, 0});
+    is_painted_.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& bgr =
+          colours.at<cv::Vec3b>(static_cast<int>(i) / width_, static_cast<int>(i) % width_);
+      if (wall_[i] && !(bgr[0] == bgr[1] && bgr[1] == bgr[2])) {
+        painted_[i] = {bgr[2], bgr[1], bgr[0]};
+        is_painted_[i] = 1;
+      }
+    }
+  }
   if (rooms_.empty() && !rooms_image.empty()) {
     throw Error(rooms_image + ": no free region of at least min_room_area=" +
                 std::to_string(options_.min_room_area) + " m²");
@@ -496,6 +514,7 @@ RayHit FloorplanWorld::CastRay(double x, double y, double angle, double max_rang
 }
 
 std::array<std::uint8_t, 3> FloorplanWorld::CellColour(int cell) const {
+  if (cell >= 0 && !is_painted_.empty() && is_painted_[cell]) return painted_[cell];
   if (cell < 0 || stretch_of_cell_[cell] < 0) return {150, 150, 150};
   return stretch_rgb_[stretch_of_cell_[cell]];
 }

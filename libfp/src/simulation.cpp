@@ -45,7 +45,7 @@ SimulationSummary SimulateFloorplan(const FloorplanRequest& req, const Simulator
   if (req.output.empty()) throw Error("-o: an output rawlog is required");
   if (req.people < 0) throw Error("--people " + std::to_string(req.people) + ": must be >= 0");
   const FloorplanWorld world(req.floorplan, req.rooms_image, req.changed_plan, config.world,
-                             req.seed);
+                             req.seed, req.wall_colours);
   SimulationSummary summary;
   summary.rooms_in_world = world.rooms().size();
   summary.wall_stretches = world.stretch_count();
@@ -109,6 +109,7 @@ SimulationSummary SimulateFloorplan(const FloorplanRequest& req, const Simulator
     auto comment = Header(req.mode + " " + req.floorplan, req.seed);
     if (!req.rooms_image.empty()) comment.push_back("rooms " + req.rooms_image);
     if (!req.changed_plan.empty()) comment.push_back("changed " + req.changed_plan);
+    if (!req.wall_colours.empty()) comment.push_back("wall colours " + req.wall_colours);
     WriteTruthFile(req.truth, truth, comment);
   }
   return summary;

@@ -10,12 +10,16 @@
 #include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <set>
 #include <sstream>
 
 #include "fp/atomic_file.h"
 #include "fp/carmen_log.h"
+#include "fp/colour.h"
 #include "fp/error.h"
+#include "fp/panorama_geometry.h"
+#include "fp/panorama_renderer.h"
 #include "fp/truth_io.h"
 #include "simulate_test_util.h"
 
@@ -210,6 +214,34 @@ TEST(ReplayCarmen, KeepsTimeIncreasingAndPosesAsTruth) {
   ASSERT_EQ(content.actions.size(), 3u);
   EXPECT_EQ(content.actions[0]->size(), 0u);
   EXPECT_EQ(content.actions[2]->size(), 1u);
+}
+
+TEST(FloorplanWorld, WallColoursFromAFile) {
+  // A 5 m box plan; the colours image paints the east wall pure red.
+  const std::string base = TempPath("painted");
+  cv::Mat plan(100, 100, CV_8U, cv::Scalar(255));
+  cv::rectangle(plan, {0, 0}, {99, 99}, cv::Scalar(0), 1);
+  cv::Mat colours(100, 100, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::line(colours, {99, 0}, {99, 99}, cv::Scalar(0, 0, 255), 1);  // BGR red
+  cv::imwrite(base + "_plan.png", plan);
+  cv::imwrite(base + "_colours.png", colours);
+  const FloorplanWorld world(base + "_plan.png", "", "", WorldOptions{}, 3, base + "_colours.png");
+  const RayHit east = world.CastRay(2.5, 2.5, 0.0, 30.0);
+  const RayHit north = world.CastRay(2.5, 2.5, 0.5 * M_PI, 30.0);
+  EXPECT_EQ(world.CellColour(east.cell), (std::array<std::uint8_t, 3>{255, 0, 0}));
+  EXPECT_NE(world.CellColour(north.cell), (std::array<std::uint8_t, 3>{255, 0, 0}));
+  CameraOptions co;
+  co.exposure_noise = 0.0;
+  co.hue_noise_deg = 0.0;
+  std::mt19937 rng(1);
+  const RgbImage pano = RenderPanorama(world, Pose2{2.5, 2.5, 0.0}, co, {}, rng);
+  const auto* p = pano.at(static_cast<int>(PanoramaGeometry{}.BearingToColumn(0.0, pano.width)),
+                          pano.height / 2);
+  const auto hsv = RgbToHsv({p[0], p[1], p[2]});
+  EXPECT_TRUE(hsv[0] < 2.0 || hsv[0] > 358.0) << hsv[0];
+  EXPECT_GT(hsv[1], 0.95);
+  EXPECT_THROW(FloorplanWorld(base + "_plan.png", "", "", WorldOptions{}, 3, base + "_none.png"),
+               Error);
 }
 
 TEST(SimulatorConfig, SampleIniListsEveryKeyWithItsDefault) {

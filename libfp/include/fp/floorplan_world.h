@@ -84,9 +84,12 @@ class FloorplanWorld {
   /// not empty, its extra occupied pixels (furniture) are obstacles for the sensors while rooms
   /// and wall appearance stay those of `floorplan`. `seed` fixes the appearance. Throws fp::Error
   /// naming the file for a missing/unreadable image, a size mismatch or an image with no free
-  /// space, and for invalid options.
+  /// space, and for invalid options. If `wall_colours` is not empty, it is a colour image of the
+  /// plan's size: every wall pixel whose colour there is not a grey (R, G, B not all equal)
+  /// takes that colour instead of its stretch's seeded one ("colours given in a file").
   FloorplanWorld(const std::string& floorplan, const std::string& rooms_image,
-                 const std::string& changed_plan, const WorldOptions& options, std::uint32_t seed);
+                 const std::string& changed_plan, const WorldOptions& options, std::uint32_t seed,
+                 const std::string& wall_colours = "");
 
   /// A world from an occupancy raster (row-major, 1 = occupied, row 0 at the top) and a room
   /// label raster (-1 = none; labels need not be stable ids, they are renumbered). For tests.
@@ -153,6 +156,8 @@ class FloorplanWorld {
   std::vector<int> stretch_of_cell_;  // -1 for non-boundary cells
   std::vector<std::array<std::uint8_t, 3>> stretch_rgb_;
   std::vector<std::uint8_t> reflector_;
+  std::vector<std::array<std::uint8_t, 3>> painted_;  // wall_colours image; empty if none
+  std::vector<std::uint8_t> is_painted_;
   std::size_t reflector_count_ = 0;
 };
 

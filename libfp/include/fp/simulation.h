@@ -21,6 +21,7 @@ struct FloorplanRequest {
   std::string floorplan;        ///< the plan image (dark = occupied)
   std::string rooms_image;      ///< optional ground-truth segmentation (rooms = free regions)
   std::string changed_plan;     ///< optional changed building (e.g. NAME_furnitures.png)
+  std::string wall_colours;     ///< optional image: coloured wall pixels keep that colour
   std::string mode = "places";  ///< "places" or "path"
   int rooms = 7;                ///< places mode: the N largest rooms (if room_ids is empty)
   std::string room_ids;         ///< comma list of room ids (places: those rooms; path: the tour's)
