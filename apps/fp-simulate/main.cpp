@@ -52,7 +52,9 @@ int main(int argc, char** argv) {
         "Colour image of the plan's size: wall pixels coloured there (not grey) keep that colour",
         false, "", "COLOURS.png", cmd);
     TCLAP::ValueArg<std::string> mode("m", "mode", "places or path", false, "places", "MODE", cmd);
-    TCLAP::ValueArg<int> rooms("", "rooms", "places mode: the N largest rooms", false, 7, "N", cmd);
+    TCLAP::ValueArg<std::string> rooms(
+        "", "rooms", "places mode: the N largest rooms, or a comma list of room ids (3,5,8)", false,
+        "7", "N|LIST", cmd);
     TCLAP::ValueArg<std::string> room_ids(
         "", "room-ids", "Comma list of room ids (instead of --rooms)", false, "", "LIST", cmd);
     TCLAP::ValueArg<int> places("", "places", "places mode: places per room", false, 11, "M", cmd);
@@ -111,8 +113,22 @@ int main(int argc, char** argv) {
       req.changed_plan = changed.getValue();
       req.wall_colours = wall_colours.getValue();
       req.mode = mode.getValue();
-      req.rooms = rooms.getValue();
       req.room_ids = room_ids.getValue();
+      if (rooms.getValue().find(',') != std::string::npos) {
+        if (room_ids.isSet()) throw fp::Error("--rooms LIST and --room-ids: give one of them");
+        req.room_ids = rooms.getValue();
+      } else {
+        std::size_t used = 0;
+        try {
+          req.rooms = std::stoi(rooms.getValue(), &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != rooms.getValue().size()) {
+          throw fp::Error("--rooms '" + rooms.getValue() +
+                          "': not a count N nor a comma list of room ids");
+        }
+      }
       req.places = places.getValue();
       req.people = people.getValue();
       req.seed = seed.getValue();

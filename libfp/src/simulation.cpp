@@ -58,7 +58,7 @@ SimulationSummary SimulateFloorplan(const FloorplanRequest& req, const Simulator
   if (req.mode == "places") {
     const std::vector<int> rooms = req.room_ids.empty()
                                        ? LargestRooms(world, req.rooms)
-                                       : ParseRoomIds(world, req.room_ids, "--room-ids");
+                                       : ParseRoomIds(world, req.room_ids, "--rooms/--room-ids");
     std::mt19937 rng = Stream(req.seed, kPlacesStream, 0);
     for (const Place& p : SamplePlaces(world, rooms, req.places, config.places, rng)) {
       poses.push_back(p.pose);
@@ -66,8 +66,9 @@ SimulationSummary SimulateFloorplan(const FloorplanRequest& req, const Simulator
     }
     summary.room_order = rooms;
   } else {
-    const std::vector<int> rooms =
-        req.room_ids.empty() ? std::vector<int>{} : ParseRoomIds(world, req.room_ids, "--room-ids");
+    const std::vector<int> rooms = req.room_ids.empty()
+                                       ? std::vector<int>{}
+                                       : ParseRoomIds(world, req.room_ids, "--rooms/--room-ids");
     const Tour tour = PlanTour(world, rooms, config.path);
     poses = tour.poses;
     place_index.assign(poses.size(), -1);
