@@ -91,6 +91,14 @@ TEST(SimulateFloorplan, PlacesRawlogReadsBackWithCountsLabelsAndTruth) {
     EXPECT_DOUBLE_EQ(truth[i].phi, 0.0);
   }
   EXPECT_LT(truth[0].timestamp, truth[1].timestamp);
+  // Every place keeps min_wall_distance from the walls.
+  const FloorplanWorld world(req.floorplan, req.rooms_image, "", WorldOptions{}, req.seed);
+  for (const auto& t : truth) {
+    int c = 0, r = 0;
+    ASSERT_TRUE(world.CellOf(t.x, t.y, c, r));
+    EXPECT_GE(world.clearance()[r * world.width() + c], PlaceOptions{}.min_wall_distance);
+    EXPECT_EQ(world.RoomAt(t.x, t.y), t.room);
+  }
 }
 
 TEST(SimulateFloorplan, PathHasOdometryAndRevisitsRooms) {
@@ -242,6 +250,48 @@ TEST(FloorplanWorld, WallColoursFromAFile) {
   EXPECT_GT(hsv[1], 0.95);
   EXPECT_THROW(FloorplanWorld(base + "_plan.png", "", "", WorldOptions{}, 3, base + "_none.png"),
                Error);
+}
+
+TEST(FloorplanWorld, ChangedPlanAddsObstaclesKeepsRoomsAndColours) {
+  const std::string base = TempPath("changed");
+  cv::Mat plan(100, 100, CV_8U, cv::Scalar(255));
+  cv::rectangle(plan, {0, 0}, {99, 99}, cv::Scalar(0), 1);
+  cv::Mat changed = plan.clone();
+  cv::rectangle(changed, {70, 45}, {75, 55}, cv::Scalar(0), cv::FILLED);  // a cupboard east
+  cv::imwrite(base + "_plan.png", plan);
+  cv::imwrite(base + "_changed.png", changed);
+  const FloorplanWorld empty(base + "_plan.png", "", "", WorldOptions{}, 9);
+  const FloorplanWorld furnished(base + "_plan.png", "", base + "_changed.png", WorldOptions{}, 9);
+  // The laser sees the cupboard (x from 3.5 m) instead of the wall (4.95 m).
+  EXPECT_NEAR(empty.CastRay(2.5, 2.5, 0.0, 30.0).range, 2.45, 1e-9);
+  const RayHit hit = furnished.CastRay(2.5, 2.5, 0.0, 30.0);
+  EXPECT_NEAR(hit.range, 1.0, 1e-9);
+  EXPECT_TRUE(furnished.IsFurniture(hit.cell));
+  // Same rooms, same wall colours.
+  EXPECT_EQ(empty.rooms().size(), furnished.rooms().size());
+  EXPECT_EQ(empty.RoomAt(4.0, 2.5), furnished.RoomAt(4.0, 2.5));
+  const RayHit north = empty.CastRay(2.5, 2.5, 0.5 * M_PI, 30.0);
+  EXPECT_EQ(empty.CellColour(north.cell), furnished.CellColour(north.cell));
+  // The camera looks over the furniture: the wall behind it is still there.
+  EXPECT_NEAR(furnished.CastRay(2.5, 2.5, 0.0, 30.0, {}, false).range, 2.45, 1e-9);
+}
+
+TEST(FloorplanWorld, PeopleAroundTheRobotOcclude) {
+  WorldOptions wo;
+  const FloorplanWorld world = testing::BoxWorld(200, wo);  // 10 m box
+  const auto people = world.PeopleFor(3, 5, 0, 5.0, 5.0);
+  ASSERT_EQ(people.size(), 3u);
+  for (const Person& p : people) {
+    const double d = std::hypot(p.x - 5.0, p.y - 5.0);
+    EXPECT_GE(d, 1.0);
+    EXPECT_LE(d, 4.0);
+    const RayHit hit = world.CastRay(5.0, 5.0, std::atan2(p.y - 5.0, p.x - 5.0), 30.0, people);
+    EXPECT_GE(hit.person, 0);
+    EXPECT_NEAR(hit.range, d - wo.person_radius, 0.3);
+  }
+  // Other frames, other places; same frame, same places.
+  EXPECT_NE(world.PeopleFor(3, 5, 1, 5.0, 5.0)[0].x, people[0].x);
+  EXPECT_EQ(world.PeopleFor(3, 5, 0, 5.0, 5.0)[0].x, people[0].x);
 }
 
 TEST(SimulatorConfig, SampleIniListsEveryKeyWithItsDefault) {
