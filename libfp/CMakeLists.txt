@@ -35,6 +35,7 @@ target_sources(fp PRIVATE
   src/sensor_rig.cpp
   src/simulation.cpp
   src/omni_camera.cpp
+  src/wall_appearance.cpp
 )
 target_include_directories(fp PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(fp PUBLIC mrpt::obs ${OpenCV_LIBS} PRIVATE ZLIB::ZLIB)

@@ -76,6 +76,11 @@ struct Person {
   std::array<std::uint8_t, 3> rgb{{0, 0, 0}};
 };
 
+/// 4-connected components of the cells where `mask` (row-major, width × height) is non-zero:
+/// labels 0..count−1 in order of first cell, −1 elsewhere.
+std::vector<int> LabelComponents(int width, int height, const std::vector<std::uint8_t>& mask,
+                                 int& count);
+
 class FloorplanWorld {
  public:
   /// Loads the plan `floorplan` (any image OpenCV reads; grey >= free_threshold is free). If
