@@ -2,9 +2,10 @@
 // turned into MRPT rawlogs with ground truth — the paper's places protocol (Tapus et al. 2004,
 // §6) or a tour with loops for SLAM (§5) — and real CARMEN logs replayed with synthetic
 // odometry. Every sensory frame holds LASER_FRONT and LASER_REAR (CObservation2DRangeScan) and
-// CAMERA_PANO (CObservationImage, an unwrapped 360° panorama); CARMEN frames hold LASER_FRONT
-// only. All randomness comes from the seed (world appearance, places, per-frame noise), and
-// time stamps from the frame index, so equal inputs and seed give byte-identical outputs.
+// CAMERA_PANO (CObservationImage, an unwrapped 360° panorama; with [omni] enabled also
+// CAMERA_OMNI, a catadioptric image); CARMEN frames hold LASER_FRONT only. All randomness
+// comes from the seed (world appearance, places, per-frame noise), and time stamps from the
+// frame index (CARMEN: from the log), so equal inputs and seed give byte-identical outputs.
 #pragma once
 
 #include <cstdint>
