@@ -23,7 +23,9 @@ std::string ReadMaybeGz(const std::string& path) {
   char buf[1 << 16];
   int n = 0;
   while ((n = gzread(f, buf, sizeof buf)) > 0) text.append(buf, static_cast<std::size_t>(n));
-  const bool failed = n < 0;
+  int err = Z_OK;
+  gzerror(f, &err);  // a truncated stream ends with Z_BUF_ERROR ("unexpected end of file")
+  const bool failed = n < 0 || (err != Z_OK && err != Z_STREAM_END);
   gzclose(f);
   if (failed) throw Error(path + ": corrupt or truncated (gzip) CARMEN log");
   return text;

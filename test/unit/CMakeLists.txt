@@ -14,16 +14,16 @@ gtest_discover_tests(fp_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # fp-simulate tests (issue 3): synthetic box worlds and the small_office demo world ("unit"),
 # and the CARMEN replay on a real log from ../shared ("dataset").
+find_package(ZLIB REQUIRED)
 add_executable(fp_simulate_tests
   sensor_simulation_test.cpp
   simulation_test.cpp
 )
 target_include_directories(fp_simulate_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(fp_simulate_tests PRIVATE fp GTest::gtest GTest::gtest_main)
+target_link_libraries(fp_simulate_tests PRIVATE fp ZLIB::ZLIB GTest::gtest GTest::gtest_main)
 target_compile_definitions(fp_simulate_tests PRIVATE FP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(fp_simulate_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
-find_package(ZLIB REQUIRED)
 add_executable(fp_simulate_dataset_tests carmen_replay_test.cpp)
 target_link_libraries(fp_simulate_dataset_tests PRIVATE fp ZLIB::ZLIB GTest::gtest GTest::gtest_main)
 target_compile_definitions(fp_simulate_dataset_tests PRIVATE

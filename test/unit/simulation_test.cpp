@@ -6,6 +6,7 @@
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/obs/CObservationImage.h>
 #include <mrpt/system/filesystem.h>
+#include <zlib.h>
 
 #include <fstream>
 #include <opencv2/core.hpp>
@@ -193,6 +194,17 @@ TEST(SimulateFloorplan, BadInputGivesOneClearError) {
   no_free.rooms_image.clear();
   EXPECT_NE(message(no_free, cfg).find("no free space"), std::string::npos);
 
+  const std::string text = base + "_text.png";
+  WriteFileAtomically(text, "not an image\n");
+  FloorplanRequest unreadable = OfficeRequest("places", base);
+  unreadable.floorplan = text;
+  EXPECT_NE(message(unreadable, cfg).find("_text.png: floor plan is not a readable image"),
+            std::string::npos);
+
+  FloorplanRequest other_size = OfficeRequest("places", base);
+  other_size.rooms_image = black;
+  EXPECT_NE(message(other_size, cfg).find("_black.png: image is 30x20"), std::string::npos);
+
   FloorplanRequest bad_mode = OfficeRequest("walk", base);
   EXPECT_NE(message(bad_mode, cfg).find("--mode"), std::string::npos);
   // Nothing was left behind under the output name.
@@ -353,6 +365,24 @@ TEST(CarmenLog, ParsesFlaserAndNamesTheBadLine) {
   EXPECT_NE(error_of("FLASER -3 1 2\n").find("bad.log:1:"), std::string::npos);
   EXPECT_NE(error_of("ODOM 0 0 0\n").find("no FLASER"), std::string::npos);
   EXPECT_THROW(ReadCarmenLog("/no/such/log.gz"), Error);
+  // A truncated gzip file is reported, not silently cut short.
+  const std::string gz = TempPath("cut.log.gz");
+  {
+    gzFile f = gzopen(gz.c_str(), "wb");
+    std::string body;
+    for (int i = 0; i < 2000; ++i)
+      body += "FLASER 3 1 2 3 0 0 0 0 0 0 " + std::to_string(i) + " h 0\n";
+    gzwrite(f, body.data(), static_cast<unsigned>(body.size()));
+    gzclose(f);
+  }
+  const std::string whole = ReadWholeFile(gz);
+  WriteFileAtomically(gz, whole.substr(0, whole.size() / 2));
+  try {
+    ReadCarmenLog(gz);
+    ADD_FAILURE() << "no error for a truncated log";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
