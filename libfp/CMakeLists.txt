@@ -52,3 +52,22 @@ target_sources(fp PRIVATE
 target_link_libraries(fp PUBLIC mrpt::obs mrpt::maps)
 # MRPT's targets do not carry OpenCV's include directories (DESIGN.md §10).
 target_include_directories(fp PUBLIC ${OpenCV_INCLUDE_DIRS})
+# fp-simulate (issue 3): floor-plan worlds, simulated lasers and panoramic camera, places and
+# tours, CARMEN replay, rawlog writing.
+find_package(ZLIB REQUIRED)
+target_sources(fp PRIVATE
+  src/floorplan_world.cpp
+  src/laser_simulator.cpp
+  src/panorama_renderer.cpp
+  src/odometry_model.cpp
+  src/place_sampler.cpp
+  src/tour_planner.cpp
+  src/carmen_log.cpp
+  src/rawlog_writer.cpp
+  src/sensor_rig.cpp
+  src/simulation.cpp
+  src/omni_camera.cpp
+  src/wall_appearance.cpp
+)
+target_include_directories(fp PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(fp PUBLIC mrpt::obs ${OpenCV_LIBS} PRIVATE ZLIB::ZLIB)
