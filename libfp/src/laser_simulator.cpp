@@ -11,7 +11,7 @@
 
 namespace fp {
 
-void LaserOptions::Validate() const {
+void SimulatedLaserOptions::Validate() const {
   const auto fail = [](const std::string& key, double v, const char* need) {
     throw Error("[laser] " + key + "=" + std::to_string(v) + ": " + need);
   };
@@ -23,7 +23,7 @@ void LaserOptions::Validate() const {
   if (!(intensity_noise >= 0.0)) fail("intensity_noise", intensity_noise, "must be >= 0");
 }
 
-void LaserOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
+void SimulatedLaserOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
                                       const std::string& s) {
   rays = c.read_int(s, "rays", rays);
   max_range = c.read_double(s, "max_range", max_range);
@@ -37,7 +37,7 @@ void LaserOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
   Validate();
 }
 
-void LaserOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const {
+void SimulatedLaserOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const {
   c.write(s, "rays", rays);
   c.write(s, "max_range", max_range);
   c.write(s, "range_noise", range_noise);
@@ -51,7 +51,7 @@ void LaserOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std:
 
 std::shared_ptr<mrpt::obs::CObservation2DRangeScan> SimulateScan(
     const FloorplanWorld& world, const Pose2& robot, const Pose2& sensor, const std::string& label,
-    const LaserOptions& o, const std::vector<Person>& people, std::mt19937& rng) {
+    const SimulatedLaserOptions& o, const std::vector<Person>& people, std::mt19937& rng) {
   auto scan = std::make_shared<mrpt::obs::CObservation2DRangeScan>();
   scan->sensorLabel = label;
   scan->aperture = static_cast<float>(M_PI);

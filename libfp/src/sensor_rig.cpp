@@ -38,7 +38,7 @@ SimulatorConfig LoadSimulatorConfig(const std::string& path) {
   try {
     mrpt::config::CConfigFile ini(path);
     c.world.loadFromConfigFile(ini, WorldOptions::kSection);
-    c.laser.loadFromConfigFile(ini, LaserOptions::kSection);
+    c.laser.loadFromConfigFile(ini, SimulatedLaserOptions::kSection);
     c.camera.loadFromConfigFile(ini, CameraOptions::kSection);
     c.omni.loadFromConfigFile(ini, OmniOptions::kSection);
     c.places.loadFromConfigFile(ini, PlaceOptions::kSection);
@@ -56,7 +56,7 @@ SimulatorConfig LoadSimulatorConfig(const std::string& path) {
 std::string FormatSimulatorConfig(const SimulatorConfig& c) {
   mrpt::config::CConfigFileMemory ini;
   c.world.saveToConfigFile(ini, WorldOptions::kSection);
-  c.laser.saveToConfigFile(ini, LaserOptions::kSection);
+  c.laser.saveToConfigFile(ini, SimulatedLaserOptions::kSection);
   c.camera.saveToConfigFile(ini, CameraOptions::kSection);
   c.omni.saveToConfigFile(ini, OmniOptions::kSection);
   c.places.saveToConfigFile(ini, PlaceOptions::kSection);

@@ -402,7 +402,11 @@ TEST(ExtractConfig, SampleIniListsTheDefaults) {
   while (std::getline(formatted, line)) {
     if (!line.empty() && line[0] == '[') section = line;
     const auto eq = line.find('=');
-    if (eq == std::string::npos || section == "[matching]") continue;
+    // Sections fp-extract does not read are documented in topo-slam.ini and fp-match.ini.
+    if (eq == std::string::npos || section == "[matching]" || section == "[topology]" ||
+        section == "[events]" || section == "[localization]" || section == "[mapping]") {
+      continue;
+    }
     std::string key = line.substr(0, eq);
     key.erase(key.find_last_not_of(" \t") + 1);
     EXPECT_NE(text.find("\n" + key + " ="), std::string::npos) << key << " missing";

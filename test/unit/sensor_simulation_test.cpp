@@ -18,8 +18,8 @@ namespace {
 
 constexpr int kSide = 100;  // 5 m box at 0.05 m/px: inner faces at 0.05 m and 4.95 m
 
-LaserOptions NoiselessLaser(int rays) {
-  LaserOptions o;
+SimulatedLaserOptions NoiselessLaser(int rays) {
+  SimulatedLaserOptions o;
   o.rays = rays;
   o.range_noise = 0.0;
   o.intensity_noise = 0.0;
@@ -56,7 +56,7 @@ TEST(LaserSimulator, BoxRangesFromKnownPose) {
 TEST(LaserSimulator, MaxRangeAndDropoutsAreInvalid) {
   const FloorplanWorld world = testing::BoxWorld(kSide, WorldOptions{});
   std::mt19937 rng(3);
-  LaserOptions o = NoiselessLaser(91);
+  SimulatedLaserOptions o = NoiselessLaser(91);
   o.max_range = 2.0;  // only the south face (1.95 m) is within range straight to the right
   const auto scan = SimulateScan(world, Pose2{2.5, 2.0, 0.0}, Pose2{}, "L", o, {}, rng);
   EXPECT_TRUE(scan->getScanRangeValidity(0));
@@ -74,7 +74,7 @@ TEST(LaserSimulator, IntensityHighExactlyOnReflectors) {
   const FloorplanWorld world = testing::BoxWorld(kSide, wo);
   ASSERT_GT(world.reflector_count(), 4u);
   std::mt19937 rng(5);
-  LaserOptions o = NoiselessLaser(721);
+  SimulatedLaserOptions o = NoiselessLaser(721);
   const Pose2 robot{2.5, 2.5, 0.3};
   const auto scan = SimulateScan(world, robot, Pose2{}, "L", o, {}, rng);
   int high = 0;

@@ -22,7 +22,7 @@ class CObservation2DRangeScan;
 namespace fp {
 
 /// Laser parameters; INI section [laser].
-struct LaserOptions : public mrpt::config::CLoadableOptions {
+struct SimulatedLaserOptions : public mrpt::config::CLoadableOptions {
   static constexpr const char* kSection = "laser";
   int rays = 361;                    ///< rays: rays per 180° scan (>= 2)
   double max_range = 30.0;           ///< max_range: m; farther rays are invalid
@@ -47,6 +47,6 @@ struct LaserOptions : public mrpt::config::CLoadableOptions {
 /// `sensor`; its timestamp is left for the caller.
 std::shared_ptr<mrpt::obs::CObservation2DRangeScan> SimulateScan(
     const FloorplanWorld& world, const Pose2& robot, const Pose2& sensor, const std::string& label,
-    const LaserOptions& options, const std::vector<Person>& people, std::mt19937& rng);
+    const SimulatedLaserOptions& options, const std::vector<Person>& people, std::mt19937& rng);
 
 }  // namespace fp

@@ -39,7 +39,7 @@ struct CarmenOptions : public mrpt::config::CLoadableOptions {
 /// Every section of the fp-simulate INI file.
 struct SimulatorConfig {
   WorldOptions world;
-  LaserOptions laser;
+  SimulatedLaserOptions laser;
   CameraOptions camera;
   OmniOptions omni;
   PlaceOptions places;
