@@ -30,6 +30,10 @@ std::optional<SlamEvaluation> EvaluateSlam(const TopoMap& map,
     if (!position) continue;
     ++ev.evaluated_events;
     const bool correct = std::hypot(position->x - o.truth->x, position->y - o.truth->y) <= radius;
+    if (!o.new_node) {
+      ++ev.revisit_events;
+      ev.correct_revisits += correct ? 1 : 0;
+    }
     if (correct) {
       ++ev.correct_events;
       if (!ev.events_to_converge && o.entropy < entropy_threshold) {
@@ -40,6 +44,8 @@ std::optional<SlamEvaluation> EvaluateSlam(const TopoMap& map,
   if (!any_truth) return std::nullopt;
   ev.accuracy =
       ev.evaluated_events ? static_cast<double>(ev.correct_events) / ev.evaluated_events : 0.0;
+  ev.revisit_accuracy =
+      ev.revisit_events ? static_cast<double>(ev.correct_revisits) / ev.revisit_events : 0.0;
 
   for (const MapNode& node : map.nodes()) {
     const auto position = NodeTruthPosition(node);

@@ -43,6 +43,8 @@ std::string FormatSlamReportJson(const TopoMap& map, const SlamRunSummary& s) {
     w.Key("accuracy").Number(e.accuracy);
     w.Key("evaluated_events").Integer(e.evaluated_events);
     w.Key("correct_events").Integer(e.correct_events);
+    w.Key("revisit_accuracy").Number(e.revisit_accuracy);
+    w.Key("revisit_events").Integer(e.revisit_events);
     w.Key("radius_m").Number(s.accuracy_radius);
     w.Key("events_to_converge");
     if (e.events_to_converge) {
@@ -75,6 +77,9 @@ std::string FormatSlamReportText(const TopoMap& map, const SlamRunSummary& s) {
     std::snprintf(line, sizeof(line),
                   "  localization accuracy %.1f %% (%d of %d events within %.1f m)\n",
                   100.0 * e.accuracy, e.correct_events, e.evaluated_events, s.accuracy_radius);
+    out += line;
+    std::snprintf(line, sizeof(line), "  on revisits (events that made no node) %.1f %% (%d of %d)\n",
+                  100.0 * e.revisit_accuracy, e.correct_revisits, e.revisit_events);
     out += line;
     if (e.events_to_converge) {
       std::snprintf(line, sizeof(line), "  converged after %d events\n", *e.events_to_converge);

@@ -2,7 +2,9 @@
 //  - A node's position is the mean true position of the places merged into it.
 //  - An event is correctly localized when its believed node's position is within
 //    `radius` (2 m by default) of the event's true position.
-//  - accuracy = correctly localized events / events with a truth and a believed node.
+//  - accuracy = correctly localized events / events with a truth and a believed node;
+//    revisit accuracy the same over the events that did not make a new node (a new node is
+//    trivially where the robot is).
 //  - events_to_converge = the 1-based index of the first event that is correctly localized
 //    while the belief is sure (H < α); absent if none is.
 //  - node purity = the share of all merged places that belong to their node: in the node's
@@ -21,6 +23,9 @@ struct SlamEvaluation {
   int evaluated_events = 0;  ///< events with a truth and a believed node with a position
   int correct_events = 0;
   double accuracy = 0.0;
+  int revisit_events = 0;
+  int correct_revisits = 0;
+  double revisit_accuracy = 0.0;
   std::optional<int> events_to_converge;
   int places = 0;  ///< merged places with a truth, over all nodes
   int pure_places = 0;
