@@ -79,6 +79,10 @@ TEST(SimulateFloorplan, PlacesRawlogReadsBackWithCountsLabelsAndTruth) {
     const auto img = sf->getObservationByClass<mrpt::obs::CObservationImage>();
     ASSERT_TRUE(img);
     EXPECT_EQ(img->image.getWidth(), 128u);
+    EXPECT_EQ(img->image.getHeight(), 64u);
+    EXPECT_TRUE(img->image.isColor());
+    EXPECT_EQ(img->cameraParams.ncols, 128u);
+    EXPECT_EQ(img->cameraParams.nrows, 64u);
     const auto scan = sf->getObservationByClass<mrpt::obs::CObservation2DRangeScan>();
     ASSERT_TRUE(scan);
     EXPECT_EQ(scan->getScanSize(), 181u);

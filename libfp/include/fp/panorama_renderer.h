@@ -65,7 +65,8 @@ RgbImage RenderPanorama(const FloorplanWorld& world, const Pose2& robot,
                         std::mt19937& rng);
 
 /// `image` as an MRPT CObservationImage labelled `label` (camera pose: robot origin, height
-/// camera_height); its timestamp is left for the caller.
+/// camera_height; cameraParams: the image size, fx = fy = width/2π pixels per radian, principal
+/// point at the centre, no distortion); its timestamp is left for the caller.
 std::shared_ptr<mrpt::obs::CObservationImage> MakeImageObservation(const RgbImage& image,
                                                                    const std::string& label,
                                                                    double camera_height);
