@@ -160,8 +160,8 @@ Tour PlanTour(const FloorplanWorld& world, const std::vector<int>& rooms, const 
     throw Error("path: no room has a cell at clearance=" + std::to_string(o.clearance) +
                 " m from the walls");
   }
-  // Greedy nearest-next order over reachable goals (path length decides among candidates
-  // sorted by straight-line distance, so unreachable rooms are dropped).
+  // Greedy nearest-next order (straight-line distance between goals); a room that A* cannot
+  // reach with the clearance is dropped.
   std::vector<int> remaining;
   for (int r : candidates) {
     if (r != start && goal_ok(r)) remaining.push_back(r);
