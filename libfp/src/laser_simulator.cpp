@@ -13,7 +13,7 @@ namespace fp {
 
 void SimulatedLaserOptions::Validate() const {
   const auto fail = [](const std::string& key, double v, const char* need) {
-    throw Error("[laser] " + key + "=" + std::to_string(v) + ": " + need);
+    throw Error("[simulated_laser] " + key + "=" + std::to_string(v) + ": " + need);
   };
   if (rays < 2) fail("rays", rays, "must be >= 2");
   if (!(max_range > 0.0)) fail("max_range", max_range, "must be > 0");

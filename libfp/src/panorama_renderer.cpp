@@ -17,7 +17,7 @@ namespace fp {
 
 void CameraOptions::Validate() const {
   const auto fail = [](const std::string& key, double v, const char* need) {
-    throw Error("[camera] " + key + "=" + std::to_string(v) + ": " + need);
+    throw Error("[simulated_camera] " + key + "=" + std::to_string(v) + ": " + need);
   };
   if (width < 8 || width > 8192) fail("width", width, "must be in [8, 8192]");
   if (height < 4 || height > 8192) fail("height", height, "must be in [4, 8192]");

@@ -329,12 +329,12 @@ TEST(SimulatorConfig, SampleIniListsEveryKeyWithItsDefault) {
 
 TEST(SimulatorConfig, InvalidValueNamesFileAndKey) {
   const std::string path = TempPath("bad.ini");
-  WriteFileAtomically(path, "[camera]\nwidth = 3\n");
+  WriteFileAtomically(path, "[simulated_camera]\nwidth = 3\n");
   try {
     LoadSimulatorConfig(path);
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ": [camera] width="), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find(path + ": [simulated_camera] width="), std::string::npos)
         << e.what();
   }
 }

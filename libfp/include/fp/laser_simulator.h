@@ -21,9 +21,9 @@ class CObservation2DRangeScan;
 
 namespace fp {
 
-/// Laser parameters; INI section [laser].
+/// Laser parameters; INI section [simulated_laser] (fp-extract's [laser] is another thing).
 struct SimulatedLaserOptions : public mrpt::config::CLoadableOptions {
-  static constexpr const char* kSection = "laser";
+  static constexpr const char* kSection = "simulated_laser";
   int rays = 361;                    ///< rays: rays per 180° scan (>= 2)
   double max_range = 30.0;           ///< max_range: m; farther rays are invalid
   double range_noise = 0.01;         ///< range_noise: std. dev. of the range (m)

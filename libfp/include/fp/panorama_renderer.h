@@ -25,9 +25,9 @@ class CObservationImage;
 
 namespace fp {
 
-/// Camera parameters; INI section [camera].
+/// Camera parameters; INI section [simulated_camera] (fp-extract's [camera] is another thing).
 struct CameraOptions : public mrpt::config::CLoadableOptions {
-  static constexpr const char* kSection = "camera";
+  static constexpr const char* kSection = "simulated_camera";
   int width = 512;                 ///< width: panorama columns (> 0)
   int height = 256;                ///< height: panorama rows (> 0)
   double camera_height = 1.0;      ///< camera_height: above the floor (m)
