@@ -1,0 +1,76 @@
+// topo-slam end to end on the project's own small office (datasets/small_office): a simulated
+// tour with loops is mapped from scratch, then a second tour of the same building, in another
+// room order and with people walking by, is localized globally in that map from a uniform
+// belief (a kidnapped robot). Figures measured with seed 1 are in the comments; thresholds
+// leave room for noise but fail if mapping or localization gets clearly worse.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "fp/config.h"
+#include "fp/map_io.h"
+#include "fp/simulation.h"
+#include "fp/topo_slam_run.h"
+
+namespace fp {
+namespace {
+
+const std::string kWorld = std::string(FP_SOURCE_DIR) + "/datasets/small_office/";
+
+std::string Simulate(const std::string& name, const std::string& room_ids, int people) {
+  FloorplanRequest r;
+  r.floorplan = kWorld + "small_office.png";
+  r.rooms_image = kWorld + "small_office_gt_segmentation.png";
+  r.mode = "path";
+  r.room_ids = room_ids;
+  r.people = people;
+  r.seed = 1;
+  r.output = ::testing::TempDir() + name + ".rawlog";
+  r.truth = ::testing::TempDir() + name + ".truth";
+  SimulateFloorplan(r, SimulatorConfig());
+  return ::testing::TempDir() + name;
+}
+
+TEST(TopoSlamRegression, MapsTheSmallOfficeThenLocalizesAKidnappedRobotInIt) {
+  const Config cfg = LoadConfig(std::string(FP_SOURCE_DIR) + "/apps/topo-slam/topo-slam.ini");
+  const std::string tour = Simulate("office_tour", "", 0);
+  TopoSlamInputs in;
+  in.rawlog = tour + ".rawlog";
+  in.truth = tour + ".truth";
+  const TopoSlamRunResult mapped = RunTopoSlam(cfg, in);
+  // Measured: 50 events, 33 nodes, 35 edges, 3 loop closures, accuracy 100 % (revisits 17/17),
+  // purity 100 %.
+  const SlamEvaluation& m = *mapped.summary.evaluation;
+  EXPECT_GE(mapped.summary.events, 40);
+  EXPECT_GE(mapped.summary.loop_closures, 1);
+  EXPECT_LT(mapped.map.size(), static_cast<std::size_t>(mapped.summary.events));
+  EXPECT_GE(m.revisit_events, 8);
+  EXPECT_GE(m.revisit_accuracy, 0.85);
+  EXPECT_GE(m.node_purity, 0.9);
+
+  // The map survives its file.
+  const std::string map_path = ::testing::TempDir() + "office.map";
+  WriteMapFile(map_path, mapped.map);
+  TopoSlamInputs loc;
+  loc.initial = ReadMapFile(map_path);
+  loc.mapping = false;
+  const std::string other = Simulate("office_tour_2", "5,6,1,4,3,2", 2);
+  loc.rawlog = other + ".rawlog";
+  loc.truth = other + ".truth";
+  const TopoSlamRunResult localized = RunTopoSlam(cfg, loc);
+  // Measured: 37 events, accuracy 91.9 %, converged after 3 events, no map writes.
+  const SlamEvaluation& l = *localized.summary.evaluation;
+  EXPECT_EQ(localized.summary.map_writes, 0);
+  EXPECT_EQ(localized.map.size(), mapped.map.size());
+  ASSERT_TRUE(l.events_to_converge.has_value());
+  EXPECT_LE(*l.events_to_converge, 6);
+  EXPECT_GE(l.accuracy, 0.8);
+  for (const std::string& f :
+       {tour + ".rawlog", tour + ".truth", other + ".rawlog", other + ".truth", map_path}) {
+    std::remove(f.c_str());
+  }
+}
+
+}  // namespace
+}  // namespace fp
