@@ -3,3 +3,19 @@ add_executable(fp_regression_tests topo_slam_regression_test.cpp)
 target_link_libraries(fp_regression_tests PRIVATE fp GTest::gtest GTest::gtest_main)
 target_compile_definitions(fp_regression_tests PRIVATE FP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(fp_regression_tests PROPERTIES LABELS regression DISCOVERY_TIMEOUT 60)
+
+# The paper's Table 1 protocol on every shared floor plan (thresholds inside the script), and
+# the paper's ordering of the three matchers on the mean over plans.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(FP_TABLE1_PLANS office_a office_b office_c lab_intel lab_a_scan Freiburg52_scan)
+foreach(plan ${FP_TABLE1_PLANS})
+  add_test(NAME table1_${plan}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/table1_regression.py run
+                   ${plan} ${CMAKE_CURRENT_BINARY_DIR}/table1)
+  set_tests_properties(table1_${plan} PROPERTIES LABELS regression FIXTURES_SETUP table1
+                       ENVIRONMENT "FP_BIN_DIR=${PROJECT_BINARY_DIR}/apps")
+endforeach()
+add_test(NAME table1_ordering
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/table1_regression.py order
+                 ${CMAKE_CURRENT_BINARY_DIR}/table1)
+set_tests_properties(table1_ordering PROPERTIES LABELS regression FIXTURES_REQUIRED table1)

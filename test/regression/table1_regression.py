@@ -1,0 +1,105 @@
+#!/usr/bin/env python3
+"""The paper's Table 1 protocol on every floor plan of ../shared/datasets/floorplans, kept as a
+regression (ctest label "regression"). Standard library only.
+
+  table1_regression.py run PLAN OUT_DIR   runs scripts/table1 on PLAN (seed 1, both sensors,
+                                          fixed heading), writes OUT_DIR/PLAN.json and checks
+                                          it against the floors measured below
+  table1_regression.py order OUT_DIR      checks the paper's ordering on the mean over plans:
+                                          with uncertainty >= without >= minimum energy
+
+The floors are the figures measured when this test was written, less a margin (5 points of
+success rate, 0.25 of mean rank), so that a change that makes matching clearly worse fails
+while seeds and noise do not. They are not targets: the paper's are 58.82 / 75 / 83.82 %.
+"""
+import json
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+PLANS_DIR = os.path.join(ROOT, "..", "shared", "datasets", "floorplans")
+MATCHERS = ["min_energy", "global_alignment", "global_alignment_uncertainty"]
+PLANS = ["office_a", "office_b", "office_c", "lab_intel", "lab_a_scan", "Freiburg52_scan"]
+
+# Measured (success rate %, mean rank) per plan and matcher: scripts/table1 --seed 1
+# --sensors both, fixed heading, empty world.
+MEASURED = {
+    "office_a": {"min_energy": (55.71, 2.24), "global_alignment": (57.14, 2.17),
+                 "global_alignment_uncertainty": (54.29, 2.11)},
+    "office_b": {"min_energy": (54.29, 2.20), "global_alignment": (65.71, 1.73),
+                 "global_alignment_uncertainty": (71.43, 1.56)},
+    "office_c": {"min_energy": (44.29, 2.23), "global_alignment": (51.43, 2.09),
+                 "global_alignment_uncertainty": (60.00, 1.97)},
+    "lab_intel": {"min_energy": (48.57, 2.37), "global_alignment": (48.57, 2.41),
+                  "global_alignment_uncertainty": (45.71, 2.50)},
+    "lab_a_scan": {"min_energy": (51.43, 2.44), "global_alignment": (51.43, 2.01),
+                   "global_alignment_uncertainty": (60.00, 1.90)},
+    "Freiburg52_scan": {"min_energy": (48.57, 2.46), "global_alignment": (57.14, 1.90),
+                        "global_alignment_uncertainty": (60.00, 1.83)},
+}
+SUCCESS_MARGIN = 5.0
+RANK_MARGIN = 0.25
+
+
+def run(plan, out_dir):
+    os.makedirs(out_dir, exist_ok=True)
+    out = os.path.join(out_dir, plan + ".json")
+    work = os.path.join(out_dir, plan)
+    cmd = ["bash", os.path.join(ROOT, "scripts", "table1"),
+           "--floorplan", os.path.join(PLANS_DIR, plan + ".png"),
+           "--rooms-image", os.path.join(PLANS_DIR, plan + "_gt_segmentation.png"),
+           "--seed", "1", "--sensors", "both", "--work", work, "--json", out]
+    subprocess.run(cmd, check=True)
+    with open(out) as f:
+        report = json.load(f)
+    failures = []
+    for m in MATCHERS:
+        got = report["matchers"][m]
+        success, rank = 100.0 * got["success_rate"], got["mean_rank"]
+        floor_success, ceil_rank = MEASURED[plan][m]
+        print("%s %-30s success %6.2f %% (floor %6.2f)  mean rank %.2f (ceiling %.2f)" %
+              (plan, m, success, floor_success - SUCCESS_MARGIN, rank, ceil_rank + RANK_MARGIN))
+        if success < floor_success - SUCCESS_MARGIN:
+            failures.append("%s: success %.2f %% below %.2f %%" % (m, success,
+                                                                   floor_success - SUCCESS_MARGIN))
+        if rank > ceil_rank + RANK_MARGIN:
+            failures.append("%s: mean rank %.2f above %.2f" % (m, rank, ceil_rank + RANK_MARGIN))
+    return failures
+
+
+def order(out_dir):
+    means = {m: [0.0, 0.0] for m in MATCHERS}
+    for plan in PLANS:
+        with open(os.path.join(out_dir, plan + ".json")) as f:
+            report = json.load(f)
+        for m in MATCHERS:
+            means[m][0] += 100.0 * report["matchers"][m]["success_rate"] / len(PLANS)
+            means[m][1] += report["matchers"][m]["mean_rank"] / len(PLANS)
+    for m in MATCHERS:
+        print("mean over %d plans: %-30s success %6.2f %%  mean rank %.2f" %
+              (len(PLANS), m, means[m][0], means[m][1]))
+    me, ga, gau = (means[m][0] for m in MATCHERS)
+    failures = []
+    if not gau >= ga:
+        failures.append("with uncertainty (%.2f %%) below without (%.2f %%)" % (gau, ga))
+    if not ga >= me:
+        failures.append("global alignment (%.2f %%) below minimum energy (%.2f %%)" % (ga, me))
+    return failures
+
+
+def main():
+    if len(sys.argv) == 4 and sys.argv[1] == "run":
+        failures = run(sys.argv[2], sys.argv[3])
+    elif len(sys.argv) == 3 and sys.argv[1] == "order":
+        failures = order(sys.argv[2])
+    else:
+        sys.exit(__doc__)
+    for f in failures:
+        print("FAIL: " + f)
+    sys.exit(1 if failures else 0)
+
+
+if __name__ == "__main__":
+    main()
