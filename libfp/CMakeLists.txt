@@ -32,6 +32,7 @@ add_library(fp
   src/calibration_report.cpp
   src/place_events.cpp
   src/topo_slam_run.cpp
+  src/place_descriptor.cpp
 )
 target_include_directories(fp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fp PUBLIC mrpt::config mrpt::system ${OpenCV_LIBS} Ceres::ceres)

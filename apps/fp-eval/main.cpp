@@ -3,13 +3,16 @@
 // cost → probability temperature. Thin: parse, load, call libfp, report.
 #include <mrpt/3rdparty/tclap/CmdLine.h>
 
+#include <algorithm>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "fp/atomic_file.h"
 #include "fp/config.h"
 #include "fp/error.h"
 #include "fp/fingerprint_io.h"
+#include "fp/place_descriptor.h"
 #include "fp/place_recognition.h"
 
 namespace {
@@ -58,6 +61,14 @@ int main(int argc, char** argv) {
                                         "CONFIG.ini", cmd);
     TCLAP::ValueArg<std::string> json("", "json", "Also write the report as JSON to FILE", false,
                                       "", "FILE", cmd);
+    TCLAP::ValueArg<std::string> descriptors(
+        "d", "descriptors",
+        "Peer baselines: descriptors (.desc, fp-extract --descriptors) of -i's or --references' "
+        "fingerprints",
+        false, "", "FILE.desc", cmd);
+    TCLAP::ValueArg<std::string> query_descriptors(
+        "", "query-descriptors", "Descriptors of --queries' fingerprints (default: --descriptors)",
+        false, "", "FILE.desc", cmd);
     cmd.parse(argc, argv);
 
     const fp::Config cfg = fp::LoadConfig(config.getValue());
@@ -87,10 +98,44 @@ int main(int argc, char** argv) {
           fp::EvaluateRecognition(std::string(fp::MatcherName(kind)), references, query_list,
                                   fp::MatcherRanker(*matcher, references, query_list)));
     }
+    // The peer baselines, in the same harness, reported apart from the matchers.
+    std::vector<fp::RecognitionResult> baselines;
+    if (!descriptors.getValue().empty()) {
+      const auto ref_desc = fp::ReadDescriptorFile(descriptors.getValue());
+      const auto query_desc = query_descriptors.getValue().empty()
+                                  ? ref_desc
+                                  : fp::ReadDescriptorFile(query_descriptors.getValue());
+      const auto pick = [](const std::vector<fp::PlaceDescriptor>& all,
+                           const std::vector<fp::Fingerprint>& fps, const std::string& file,
+                           bool colour) {
+        std::map<std::string, const fp::PlaceDescriptor*> by_id;
+        for (const auto& d : all) by_id[d.id] = &d;
+        std::vector<std::vector<float>> out;
+        for (const auto& f : fps) {
+          const auto it = by_id.find(f.id);
+          if (it == by_id.end()) throw fp::Error(file + ": no descriptor for fingerprint id '" + f.id + "'");
+          out.push_back(colour ? it->second->colour : it->second->range);
+        }
+        return out;
+      };
+      const std::string qfile = query_descriptors.getValue().empty() ? descriptors.getValue()
+                                                                     : query_descriptors.getValue();
+      for (bool colour : {true, false}) {
+        const auto r = pick(ref_desc, references, descriptors.getValue(), colour);
+        const auto q = pick(query_desc, query_list, qfile, colour);
+        const bool any = std::any_of(r.begin(), r.end(), [](const auto& v) { return !v.empty(); });
+        if (!any) continue;  // that sensor was not used
+        baselines.push_back(fp::EvaluateRecognition(
+            colour ? "colour_histogram" : "range_histogram", references, query_list,
+            fp::DescriptorRanker(r, q)));
+      }
+    }
+    std::vector<fp::RecognitionResult> rows = results;
+    rows.insert(rows.end(), baselines.begin(), baselines.end());
     std::cout << references.size() << " references, " << query_list.size() << " queries\n"
-              << fp::FormatRecognitionTable(results);
+              << fp::FormatRecognitionTable(rows);
     if (!json.getValue().empty()) {
-      fp::WriteFileAtomically(json.getValue(), fp::FormatRecognitionJson(results, {}));
+      fp::WriteFileAtomically(json.getValue(), fp::FormatRecognitionJson(results, baselines));
     }
     return 0;
   } catch (const TCLAP::ArgException& e) {

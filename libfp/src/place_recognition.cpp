@@ -7,6 +7,7 @@
 
 #include "fp/error.h"
 #include "fp/json_writer.h"
+#include "fp/place_descriptor.h"
 
 namespace fp {
 namespace {
@@ -63,6 +64,15 @@ Ranker MatcherRanker(const Matcher& matcher, const std::vector<Fingerprint>& ref
       s.costs.push_back(m.cost);
       s.headings.push_back(m.heading);
     }
+    return s;
+  };
+}
+
+Ranker DescriptorRanker(const std::vector<std::vector<float>>& references,
+                        const std::vector<std::vector<float>>& queries) {
+  return [&references, &queries](std::size_t q) {
+    QueryScores s;
+    for (const auto& r : references) s.costs.push_back(DescriptorDistance(r, queries[q]));
     return s;
   };
 }

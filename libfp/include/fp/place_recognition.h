@@ -61,6 +61,12 @@ RecognitionResult EvaluateRecognition(const std::string& name,
 Ranker MatcherRanker(const Matcher& matcher, const std::vector<Fingerprint>& references,
                      const std::vector<Fingerprint>& queries);
 
+/// The ranker of a peer baseline: the χ² distance between descriptors (place_descriptor.h),
+/// no heading. `references[r]` and `queries[q]` are the descriptors of the r-th reference and
+/// the q-th query.
+Ranker DescriptorRanker(const std::vector<std::vector<float>>& references,
+                        const std::vector<std::vector<float>>& queries);
+
 /// Splits labelled fingerprints: the first of each label becomes its reference, the rest
 /// queries (file order). Unlabelled fingerprints are skipped.
 void SplitFirstPerLabel(const std::vector<Fingerprint>& all, std::vector<Fingerprint>* references,
