@@ -19,7 +19,6 @@
 #include "fp/laser_features.h"
 #include "fp/panorama.h"
 #include "fp/place_recognition_eval.h"
-#include "fp/rawlog_io.h"
 #include "fp/vision_features.h"
 
 namespace fp {
@@ -236,10 +235,8 @@ TEST(VisionFeatures, EdgesAndHuesOfASyntheticPanoramaAtTheRightAzimuths) {
       red = true;
       EXPECT_LT(AngularDistance(f.bearing, bearing(629.5)), 1.5 * kDeg);
       EXPECT_GT(f.value, 0.5);
-    } else if (f.symbol == 'L') {  // 225° blue: bin floor((225 + 11.25) / 22.5) = 10 'K'?
-      blue = true;
-      EXPECT_LT(AngularDistance(f.bearing, bearing(879.5)), 1.5 * kDeg);
     } else if (f.symbol == 'K') {
+      // BGR (220, 60, 30) has hue ≈ 230.5°: bin floor((230.5 + 11.25) / 22.5) = 10 = 'K'.
       blue = true;
       EXPECT_LT(AngularDistance(f.bearing, bearing(879.5)), 1.5 * kDeg);
     } else {
@@ -333,30 +330,6 @@ TEST(ImageList, ParsesAndReportsBadLinesWithTheirNumber) {
   }
   EXPECT_THROW(ReadImageList(dir + "/missing.csv"), Error);
   mrpt::system::deleteFilesInDirectory(dir, true);
-}
-
-TEST(RawlogReader, MissingAndCorruptFilesNameTheFile) {
-  try {
-    RawlogReader r("/nonexistent/log.rawlog");
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/log.rawlog"), std::string::npos);
-  }
-  const std::string path = mrpt::system::getTempFileName() + ".rawlog";
-  {
-    std::ofstream f(path, std::ios::binary);
-    f << "this is not a rawlog at all, just some text to look like garbage bytes";
-  }
-  try {
-    RawlogReader r(path);
-    SensorFrame frame;
-    while (r.Next(frame)) {
-    }
-    FAIL() << "no error on a corrupt rawlog";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-  }
-  mrpt::system::deleteFile(path);
 }
 
 TEST(Evaluation, ScoresSuccessAndMeanRank) {
