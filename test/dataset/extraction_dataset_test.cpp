@@ -6,6 +6,7 @@
 #include <mrpt/poses/CPose2D.h>
 #include <mrpt/system/filesystem.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -182,18 +183,22 @@ Table EvaluatePanoramas() {
   return t;
 }
 
-TEST(Panoramas, RobustExtractionBeatsNaiveAndHistogramRank) {
+TEST(Panoramas, RobustExtractionBeatsNaiveAndTheHistogram) {
   if (!mrpt::system::fileExists(kPanoramas)) GTEST_SKIP() << kPanoramas << " not available";
   const Table t = EvaluatePanoramas();
   ASSERT_EQ(t.robust[0].queries, 19u);
-  // Measured at the defaults (see README): global alignment 0.263 success, mean rank 7.58;
-  // every matcher has a lower mean rank than the naive extractor and than the histogram.
-  EXPECT_GE(t.robust[1].success_rate, 0.25);
+  // Measured at the defaults (README): success 0.316 / 0.316 / 0.421 and mean rank
+  // 5.95 / 5.63 / 5.37 (min_energy / global_alignment / with uncertainty); naive 0.053–0.105,
+  // 10.8–13.3; histogram 0.263 (intersection) and 0.316 (χ²), 12.74.
+  const double best_histogram = std::max(t.intersection.success_rate, t.chi2.success_rate);
   for (int k = 0; k < 3; ++k) {
-    EXPECT_LT(t.robust[k].mean_rank, t.naive[k].mean_rank);
-    EXPECT_LT(t.robust[k].mean_rank, std::min(t.intersection.mean_rank, t.chi2.mean_rank));
-    EXPECT_LE(t.robust[k].mean_rank, 8.0);
+    EXPECT_GE(t.robust[k].success_rate, 0.30) << k;
+    EXPECT_GT(t.robust[k].success_rate, t.naive[k].success_rate) << k;
+    EXPECT_LT(t.robust[k].mean_rank, t.naive[k].mean_rank) << k;
+    EXPECT_LE(t.robust[k].mean_rank, 6.5) << k;
+    EXPECT_LT(t.robust[k].mean_rank, std::min(t.intersection.mean_rank, t.chi2.mean_rank)) << k;
   }
+  EXPECT_GT(t.robust[2].success_rate, best_histogram);
 }
 
 }  // namespace

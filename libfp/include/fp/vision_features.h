@@ -52,10 +52,10 @@ struct VisionOptions : public mrpt::config::CLoadableOptions {
   bool signed_column_sum = true;
   /// Edges: adaptive threshold median + edge_mad_factor·MAD; false: edge_min_threshold alone.
   bool adaptive_threshold = true;
-  double edge_mad_factor = 4.0;
+  double edge_mad_factor = 7.0;
   double edge_min_threshold = 4.0;
   double edge_nms_deg = 3.0;
-  int edge_max = 12;
+  int edge_max = 20;
   /// Hues: grey-world white balance before HSV.
   bool white_balance = false;
   double hue_min_saturation = 0.08;
