@@ -32,6 +32,7 @@ target_sources(fp PRIVATE
   src/extract_options.cpp
   src/place_extractor.cpp
   src/image_list.cpp
+  src/extraction_run.cpp
 )
 target_link_libraries(fp PUBLIC mrpt::obs mrpt::maps ${OpenCV_LIBS})
 target_include_directories(fp PUBLIC ${OpenCV_INCLUDE_DIRS})

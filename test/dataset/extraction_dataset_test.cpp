@@ -14,6 +14,7 @@
 #include "fp/appearance_histogram.h"
 #include "fp/config.h"
 #include "fp/error.h"
+#include "fp/extraction_run.h"
 #include "fp/image_list.h"
 #include "fp/matcher.h"
 #include "fp/place_extractor.h"
@@ -199,6 +200,28 @@ TEST(Panoramas, RobustExtractionBeatsNaiveAndTheHistogram) {
     EXPECT_LT(t.robust[k].mean_rank, std::min(t.intersection.mean_rank, t.chi2.mean_rank)) << k;
   }
   EXPECT_GT(t.robust[2].success_rate, best_histogram);
+}
+
+TEST(Panoramas, ImageListOfTheRealPhotosGivesOneLabelledFingerprintEach) {
+  if (!mrpt::system::fileExists(kPanoramas)) GTEST_SKIP() << kPanoramas << " not available";
+  ExtractionStats stats;
+  const auto fps = ExtractFromImageList(kPanoramas, Config(), stats);
+  const auto entries = ReadImageList(kPanoramas);
+  ASSERT_EQ(fps.size(), 48u);
+  for (std::size_t i = 0; i < fps.size(); ++i) {
+    EXPECT_EQ(fps[i].label, entries[i].label);
+    EXPECT_FALSE(fps[i].empty()) << entries[i].path;
+    for (const auto& f : fps[i].features)
+      EXPECT_EQ(ModalityOf(f.symbol) == Modality::kLaser, false);
+  }
+  // Density limits: no photo floods its fingerprint (20 edges + 10 patches + 'n').
+  std::size_t most = 0;
+  for (const auto& f : fps) {
+    std::size_t real = 0;
+    for (const auto& x : f.features) real += x.symbol != 'n' ? 1 : 0;
+    most = std::max(most, real);
+  }
+  EXPECT_LE(most, 30u);
 }
 
 }  // namespace

@@ -1,0 +1,95 @@
+#include "fp/extraction_run.h"
+
+#include <chrono>
+
+#include "fp/error.h"
+#include "fp/image_list.h"
+#include "fp/place_extractor.h"
+#include "fp/rawlog_io.h"
+#include "fp/truth_io.h"
+
+namespace fp {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::duration d) {
+  return std::chrono::duration<double>(d).count();
+}
+
+void Count(const Fingerprint& f, ExtractionStats& stats) {
+  stats.features += f.size();
+  stats.empty += f.empty() ? 1 : 0;
+}
+}  // namespace
+
+std::vector<Fingerprint> ExtractFromRawlog(const std::string& path, const std::string& truth_path,
+                                           const Config& cfg, ExtractionStats& stats,
+                                           const ProgressCallback& progress) {
+  std::vector<TruthRecord> truth;
+  if (!truth_path.empty()) truth = ReadTruthFile(truth_path);
+  const PlaceExtractor extractor(cfg);
+  PlaceEventDetector places(cfg.extract);
+  RawlogReader reader(path, cfg.rawlog);
+  std::vector<Fingerprint> out;
+  SensorFrame frame;
+  while (reader.Next(frame)) {
+    ++stats.inputs;
+    if (frame.scans.empty() && frame.images.empty()) continue;
+    if (!places.IsPlace(frame.odometry)) continue;
+    const auto t0 = Clock::now();
+    Fingerprint f = extractor.FromFrame(frame, path);
+    stats.extract_seconds += Seconds(Clock::now() - t0);
+    if (!truth_path.empty()) {
+      if (frame.index >= truth.size()) {
+        throw Error(truth_path + ": has " + std::to_string(truth.size()) +
+                    " records but the rawlog has more frames (frame " +
+                    std::to_string(frame.index) + ")");
+      }
+      const TruthRecord& t = truth[frame.index];
+      f.label = t.room >= 0 ? "room_" + std::to_string(t.room) : "";
+      f.pose = Pose2D{t.x, t.y, t.phi};
+    } else if (frame.odometry) {
+      f.pose = frame.odometry;
+    }
+    if (cfg.extract.skip_empty && f.empty()) continue;
+    Count(f, stats);
+    out.push_back(std::move(f));
+    if (progress) progress(reader.Progress(), out.size());
+  }
+  stats.format = reader.format() == RawlogFormat::kObservationsOnly ? "observations-only"
+                                                                    : "actions/sensory-frames";
+  return out;
+}
+
+std::vector<Fingerprint> ExtractFromImageList(const std::string& csv, const Config& cfg,
+                                              ExtractionStats& stats,
+                                              const ProgressCallback& progress) {
+  const auto entries = ReadImageList(csv);
+  const PlaceExtractor extractor(cfg);
+  std::vector<Fingerprint> out;
+  stats.format = "images";
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const auto& e = entries[i];
+    const std::string where = csv + ":" + std::to_string(e.line);
+    cv::Mat image;
+    try {
+      image = LoadImageFile(e.path);
+    } catch (const Error& err) {
+      throw Error(where + ": " + err.what());
+    }
+    ++stats.inputs;
+    const auto t0 = Clock::now();
+    Fingerprint f =
+        extractor.FromPanorama(MakePanorama(image, cfg.panorama, where + ": " + e.path));
+    stats.extract_seconds += Seconds(Clock::now() - t0);
+    f.id = std::to_string(i);
+    f.label = e.label;
+    f.pose = e.pose;
+    Count(f, stats);
+    out.push_back(std::move(f));
+    if (progress) progress(static_cast<double>(i + 1) / entries.size(), out.size());
+  }
+  return out;
+}
+
+}  // namespace fp

@@ -1,0 +1,101 @@
+// Tests of a whole extraction run (what fp-extract does): a rawlog written in code with a truth
+// file, every frame vs place events, labels and poses.
+#include "fp/extraction_run.h"
+
+#include <gtest/gtest.h>
+#include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/obs/CObservationOdometry.h>
+#include <mrpt/serialization/CArchive.h>
+#include <mrpt/system/filesystem.h>
+
+#include <cmath>
+
+#include "fp/error.h"
+#include "fp/truth_io.h"
+
+namespace fp {
+namespace {
+
+// Ten frames 0.4 m apart: odometry, then a 360° scan of a 6 m × 4 m room.
+std::string WriteLog() {
+  const std::string path = mrpt::system::getTempFileName() + "_run.rawlog";
+  mrpt::io::CFileGZOutputStream out(path);
+  auto arch = mrpt::serialization::archiveFrom(out);
+  for (int k = 0; k < 10; ++k) {
+    const double t = 100.0 + k, rx = 1.0 + 0.4 * k, ry = 2.0;
+    auto odo = mrpt::obs::CObservationOdometry::Create();
+    odo->timestamp = mrpt::Clock::fromDouble(t);
+    odo->odometry = mrpt::poses::CPose2D(rx, ry, 0);
+    auto scan = mrpt::obs::CObservation2DRangeScan::Create();
+    scan->timestamp = mrpt::Clock::fromDouble(t + 0.01);
+    const std::size_t rays = 720;
+    const double step = 2 * M_PI / rays;
+    scan->aperture = static_cast<float>(2 * M_PI - step);
+    scan->resizeScan(rays);
+    for (std::size_t i = 0; i < rays; ++i) {
+      const double a = -0.5 * scan->aperture + step * static_cast<double>(i);
+      const double dx = std::cos(a), dy = std::sin(a);
+      double r = 1e9;
+      if (dx > 1e-12) r = std::min(r, (6.0 - rx) / dx);
+      if (dx < -1e-12) r = std::min(r, -rx / dx);
+      if (dy > 1e-12) r = std::min(r, (4.0 - ry) / dy);
+      if (dy < -1e-12) r = std::min(r, -ry / dy);
+      scan->setScanRange(i, static_cast<float>(r));
+      scan->setScanRangeValidity(i, true);
+    }
+    arch << *odo << *scan;
+  }
+  return path;
+}
+
+TEST(ExtractionRun, RawlogWithTruthGivesLabelsPosesAndPlaceEvents) {
+  const std::string log = WriteLog();
+  const std::string truth = mrpt::system::getTempFileName() + ".truth";
+  std::vector<TruthRecord> records;
+  for (int k = 0; k < 10; ++k) {
+    records.push_back({100.0 + k, 10.0 + k, 0.0, 0.0, k < 5 ? 3 : -1, k});
+  }
+  WriteTruthFile(truth, records);
+
+  Config cfg;
+  ExtractionStats stats;
+  const auto every = ExtractFromRawlog(log, truth, cfg, stats);
+  ASSERT_EQ(every.size(), 10u);
+  EXPECT_EQ(stats.inputs, 10u);
+  EXPECT_EQ(stats.format, "observations-only");
+  EXPECT_EQ(every[2].id, "2");
+  EXPECT_EQ(every[2].label, "room_3");
+  EXPECT_EQ(every[7].label, "");
+  ASSERT_TRUE(every[7].pose);
+  EXPECT_DOUBLE_EQ(every[7].pose->x, 17.0);
+  int corners = 0;
+  for (const auto& f : every[0].features) corners += f.symbol == 'c' ? 1 : 0;
+  EXPECT_EQ(corners, 4);
+
+  // One place every 1 m of odometry: frames 0, 3, 6, 9 (0.4 m apart: 1.2 m ≥ 1 m).
+  cfg.extract.place_mode = PlaceMode::kDistance;
+  cfg.extract.place_distance_m = 1.0;
+  ExtractionStats stats2;
+  const auto places = ExtractFromRawlog(log, "", cfg, stats2);
+  ASSERT_EQ(places.size(), 4u);
+  EXPECT_EQ(places[1].id, "3");
+  ASSERT_TRUE(places[1].pose);  // odometry pose without truth
+  EXPECT_NEAR(places[1].pose->x, 2.2, 1e-9);
+
+  // A truth file shorter than the log is an error naming it.
+  records.resize(4);
+  WriteTruthFile(truth, records);
+  ExtractionStats stats3;
+  try {
+    ExtractFromRawlog(log, truth, Config(), stats3);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(truth), std::string::npos);
+  }
+  mrpt::system::deleteFile(log);
+  mrpt::system::deleteFile(truth);
+}
+
+}  // namespace
+}  // namespace fp
