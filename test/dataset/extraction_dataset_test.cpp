@@ -211,8 +211,7 @@ TEST(Panoramas, ImageListOfTheRealPhotosGivesOneLabelledFingerprintEach) {
   for (std::size_t i = 0; i < fps.size(); ++i) {
     EXPECT_EQ(fps[i].label, entries[i].label);
     EXPECT_FALSE(fps[i].empty()) << entries[i].path;
-    for (const auto& f : fps[i].features)
-      EXPECT_EQ(ModalityOf(f.symbol) == Modality::kLaser, false);
+    for (const auto& f : fps[i].features) EXPECT_TRUE(f.modality() != Modality::kLaser);
   }
   // Density limits: no photo floods its fingerprint (20 edges + 10 patches + 'n').
   std::size_t most = 0;
