@@ -76,6 +76,10 @@ void CheckNonNegative(double v, const char* key) {
 }  // namespace
 
 void LaserOptions::Validate() const {
+  if (!(aperture_override_deg >= 0.0 && aperture_override_deg <= 360.0)) {
+    throw Error("[laser] aperture_override_deg=" + std::to_string(aperture_override_deg) +
+                ": must be in [0, 360] (0 = use each scan's aperture)");
+  }
   if (!(max_range_fraction > 0.0 && max_range_fraction <= 1.0)) {
     throw Error("[laser] max_range_fraction=" + std::to_string(max_range_fraction) +
                 ": must be in (0, 1]");
@@ -103,6 +107,7 @@ void LaserOptions::Validate() const {
 
 void LaserOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
                                       const std::string& s) {
+  aperture_override_deg = c.read_double(s, "aperture_override_deg", aperture_override_deg);
   max_range_fraction = c.read_double(s, "max_range_fraction", max_range_fraction);
   jump_distance_m = c.read_double(s, "jump_distance_m", jump_distance_m);
   jump_relative = c.read_double(s, "jump_relative", jump_relative);
@@ -123,6 +128,7 @@ void LaserOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
 }
 
 void LaserOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const {
+  c.write(s, "aperture_override_deg", aperture_override_deg);
   c.write(s, "max_range_fraction", max_range_fraction);
   c.write(s, "jump_distance_m", jump_distance_m);
   c.write(s, "jump_relative", jump_relative);
@@ -150,16 +156,19 @@ std::vector<LaserPoint> MergeScans(
     const std::size_t n = scan->getScanSize();
     const bool intensity = scan->hasIntensity();
     const double max_range = options.max_range_fraction * scan->maxRange;
-    const double step = n > 1 ? scan->aperture / static_cast<double>(n - 1) : 0.0;
+    const double aperture = options.aperture_override_deg > 0.0
+                                ? options.aperture_override_deg * kDeg
+                                : static_cast<double>(scan->aperture);
+    const double step = n > 1 ? aperture / static_cast<double>(n - 1) : 0.0;
     // A 360° scan: the step between its last and first ray is about one ray step.
-    const bool full = n > 2 && scan->aperture + 1.5 * step >= 2.0 * M_PI;
+    const bool full = n > 2 && aperture + 1.5 * step >= 2.0 * M_PI;
     const std::size_t begin = points.size();
     for (std::size_t i = 0; i < n; ++i) {
       const double r = scan->getScanRange(i);
       if (!scan->getScanRangeValidity(i) || !std::isfinite(r) || r <= 0.0 || r >= max_range) {
         continue;
       }
-      double a = n > 1 ? -0.5 * scan->aperture + step * static_cast<double>(i) : 0.0;
+      double a = n > 1 ? -0.5 * aperture + step * static_cast<double>(i) : 0.0;
       if (!scan->rightToLeft) a = -a;
       double gx = 0, gy = 0, gz = 0;
       scan->sensorPose.composePoint(r * std::cos(a), r * std::sin(a), 0.0, gx, gy, gz);

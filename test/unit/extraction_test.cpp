@@ -116,6 +116,20 @@ TEST(LaserFeatures, CornersOfASyntheticRoomFromTwoOffsetScansEitherDirection) {
   ExpectCornersFound(ex.Extract({front, rear}), room);
 }
 
+TEST(LaserFeatures, ApertureOverrideFixesWrongScanMetadata) {
+  // Two 180° scans whose metadata says 90° (as carmen2rawlog writes for CARMEN logs).
+  const Room room;
+  auto front = std::make_shared<mrpt::obs::CObservation2DRangeScan>(
+      *MakeScan(room, 0.3, 0.0, 0.0, 361, M_PI, true));
+  auto rear = std::make_shared<mrpt::obs::CObservation2DRangeScan>(
+      *MakeScan(room, -0.3, 0.05, M_PI, 181, M_PI, false));
+  front->aperture = rear->aperture = static_cast<float>(M_PI / 2);
+  LaserOptions o;
+  o.aperture_override_deg = 180.0;
+  const LaserFeatureExtractor fixed{o, UncertaintyModel()};
+  ExpectCornersFound(fixed.Extract({front, rear}), room);
+}
+
 TEST(LaserFeatures, OccludingBoxGivesSegmentEndsAtItsSides) {
   // A 360° scan of the room with a box in front of the robot: its visible face ends at two
   // depth jumps, which are reported as 'e' at the box's corners.

@@ -36,6 +36,10 @@ namespace fp {
 /// INI section [laser].
 struct LaserOptions : public mrpt::config::CLoadableOptions {
   static constexpr const char* kSection = "laser";
+  /// Field of view to use instead of each scan's `aperture` (degrees; 0 = trust the scan). For
+  /// logs with wrong metadata, e.g. carmen2rawlog writes 90° for the 180° lasers of the CARMEN
+  /// logs (key aperture_override_deg).
+  double aperture_override_deg = 0.0;
   /// Returns at or beyond this fraction of the scan's maxRange are "no return" (key
   /// max_range_fraction).
   double max_range_fraction = 0.99;
