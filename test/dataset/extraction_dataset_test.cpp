@@ -202,6 +202,40 @@ TEST(Panoramas, RobustExtractionBeatsNaiveAndTheHistogram) {
   EXPECT_GT(t.robust[2].success_rate, best_histogram);
 }
 
+TEST(Panoramas, TurningTheCameraRotatesTheFingerprint) {
+  // The same photo rolled by 300 columns (the robot turned by ~105°): its fingerprint must
+  // match the original better than any other photo does, at the turn's heading.
+  if (!mrpt::system::fileExists(kPanoramas)) GTEST_SKIP() << kPanoramas << " not available";
+  const auto entries = ReadImageList(kPanoramas);
+  const Config cfg;
+  const PlaceExtractor ex(cfg);
+  std::vector<Fingerprint> fps;
+  for (const auto& e : entries) {
+    fps.push_back(ex.FromPanorama(MakePanorama(LoadImageFile(e.path), cfg.panorama, e.path)));
+  }
+  const auto matcher = MakeMatcher(MatcherKind::kGlobalAlignment, cfg.matching);
+  int best = 0, heading_ok = 0;
+  for (std::size_t i = 0; i < entries.size(); i += 4) {
+    const cv::Mat img = LoadImageFile(entries[i].path);
+    cv::Mat rolled;
+    cv::hconcat(img.colRange(300, img.cols), img.colRange(0, 300), rolled);
+    const Fingerprint q = ex.FromPanorama(MakePanorama(rolled, cfg.panorama, "rolled"));
+    const double own = matcher->Cost(fps[i], q);
+    bool is_best = true;
+    for (std::size_t j = 0; j < fps.size(); ++j) {
+      if (j != i && matcher->Cost(fps[j], q) <= own) is_best = false;
+    }
+    best += is_best ? 1 : 0;
+    // Rolling left by 300 columns turns the view: the query sees at bearing b what the
+    // reference saw at b − 300/1024·2π (columns turn clockwise).
+    const double expected = WrapBearing(-2 * M_PI * 300.0 / img.cols);
+    const MatchResult m = matcher->Match(fps[i], q);
+    heading_ok += AngularDistance(m.heading, expected) < 3 * kDeg ? 1 : 0;
+  }
+  EXPECT_EQ(best, 12);
+  EXPECT_GE(heading_ok, 11);
+}
+
 TEST(Panoramas, ImageListOfTheRealPhotosGivesOneLabelledFingerprintEach) {
   if (!mrpt::system::fileExists(kPanoramas)) GTEST_SKIP() << kPanoramas << " not available";
   ExtractionStats stats;
