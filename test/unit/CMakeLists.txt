@@ -16,5 +16,5 @@ gtest_discover_tests(fp_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 add_executable(fp_extract_tests extraction_test.cpp rawlog_io_test.cpp place_extractor_test.cpp
   extraction_run_test.cpp)
 target_link_libraries(fp_extract_tests PRIVATE fp GTest::gtest GTest::gtest_main)
-gtest_discover_tests(fp_extract_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 target_compile_definitions(fp_extract_tests PRIVATE FP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(fp_extract_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -8,11 +8,10 @@
 #include "fp/fingerprint_builder.h"
 #include "fp/uncertainty.h"
 // Extraction (issue 4): sensors → features.
+#include "fp/camera_options.h"
 #include "fp/extract_options.h"
 #include "fp/laser_features.h"
-#include "fp/panorama.h"
 #include "fp/rawlog_io.h"
-#include "fp/vision_features.h"
 
 namespace fp {
 

@@ -14,49 +14,15 @@
 // convention the simulator renders with.
 #pragma once
 
-#include <mrpt/config/CLoadableOptions.h>
 #include <mrpt/obs/obs_frwds.h>
 
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "fp/camera_options.h"
 #include "fp/panorama_geometry.h"
 
 namespace fp {
-
-enum class PanoramaProjection { kEquirectangular, kCylindrical, kOmni };
-
-/// INI section [panorama].
-struct PanoramaOptions : public mrpt::config::CLoadableOptions {
-  static constexpr const char* kSection = "panorama";
-  /// "equirectangular", "cylindrical" or "omni" (key projection).
-  PanoramaProjection projection = PanoramaProjection::kEquirectangular;
-  /// Bearing of the centre column (degrees, counter-clockwise from the robot's front).
-  double azimuth_offset_deg = 0.0;
-  /// +1: columns turn clockwise (ordinary photos); -1: counter-clockwise.
-  int direction = +1;
-  /// Equirectangular input must be 2:1 within this relative tolerance.
-  double aspect_tolerance = 0.02;
-  /// Cylindrical: row of the horizon as a fraction of the height (0.5 = middle).
-  double horizon_fraction = 0.5;
-  /// Omni: mirror centre in pixels (negative: the image centre), radii in pixels, and the
-  /// elevations (degrees) the inner and outer radius look at.
-  double omni_center_x = -1.0;
-  double omni_center_y = -1.0;
-  double omni_inner_radius = 40.0;
-  double omni_outer_radius = 230.0;
-  double omni_inner_elevation_deg = -40.0;
-  double omni_outer_elevation_deg = 30.0;
-  /// Omni: width of the unwrapped panorama (its height follows from the elevation span).
-  int omni_width = 1024;
-
-  /// Throws fp::Error naming the key of an invalid value.
-  void Validate() const;
-  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
-                          const std::string& section) override;
-  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
-                        const std::string& section) const override;
-};
 
 /// An unwrapped panorama and how its rows and columns look around the robot.
 struct Panorama {

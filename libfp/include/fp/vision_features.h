@@ -26,61 +26,14 @@
 // comparison.
 #pragma once
 
-#include <mrpt/config/CLoadableOptions.h>
-
 #include <vector>
 
+#include "fp/camera_options.h"
 #include "fp/feature.h"
 #include "fp/panorama.h"
 #include "fp/uncertainty.h"
 
 namespace fp {
-
-/// INI section [camera].
-struct VisionOptions : public mrpt::config::CLoadableOptions {
-  static constexpr const char* kSection = "camera";
-  /// Elevation band (degrees, up > 0) the features are extracted from.
-  double band_low_deg = -15.0;
-  double band_high_deg = 25.0;
-  /// Columns are processed at this width (the panorama is resized; 0 = as is).
-  int work_width = 512;
-  bool vertical_edges = true;
-  bool hue_patches = true;
-  /// Edges: gradient of log intensity (exposure invariant) instead of grey levels.
-  bool log_intensity = true;
-  /// Edges: sum the signed gradient along the column (texture cancels) instead of |gradient|.
-  bool signed_column_sum = true;
-  /// Edges: adaptive threshold median + edge_mad_factor·MAD; false: edge_min_threshold alone.
-  bool adaptive_threshold = true;
-  double edge_mad_factor = 7.0;
-  double edge_min_threshold = 4.0;
-  double edge_nms_deg = 3.0;
-  int edge_max = 20;
-  /// Hues: grey-world white balance before HSV.
-  bool white_balance = false;
-  double hue_min_saturation = 0.08;
-  /// Adaptive saturation gate: a pixel must also reach this multiple of the band's median
-  /// saturation (0 = off), so colour that stands out of a grey room counts, a tinted room's
-  /// ubiquitous tint does not.
-  double hue_relative_saturation = 1.5;
-  double hue_min_value = 0.12;
-  double hue_max_value = 0.97;
-  double hue_column_fraction = 0.2;
-  double hue_merge_gap_deg = 2.0;
-  double hue_min_width_deg = 4.0;
-  int hue_max = 10;
-
-  /// Throws fp::Error naming the key of an invalid value.
-  void Validate() const;
-  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
-                          const std::string& section) override;
-  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
-                        const std::string& section) const override;
-};
-
-/// The naive extractor, for comparison: whole image, grey levels, |gradient|, fixed threshold,
-/// no white balance, weak gating, no density limits.
-VisionOptions NaiveVisionOptions();
 
 class VisionFeatureExtractor {
  public:
