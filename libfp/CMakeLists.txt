@@ -49,6 +49,7 @@ target_sources(fp PRIVATE
   src/extract_options.cpp
   src/place_extractor.cpp
   src/image_list.cpp
+  src/extraction_run.cpp
 )
 target_link_libraries(fp PUBLIC mrpt::obs mrpt::maps)
 # MRPT's targets do not carry OpenCV's include directories (DESIGN.md §10).

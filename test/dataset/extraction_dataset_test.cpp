@@ -6,6 +6,7 @@
 #include <mrpt/poses/CPose2D.h>
 #include <mrpt/system/filesystem.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include "fp/appearance_histogram.h"
 #include "fp/config.h"
 #include "fp/error.h"
+#include "fp/extraction_run.h"
 #include "fp/image_list.h"
 #include "fp/matcher.h"
 #include "fp/place_extractor.h"
@@ -44,44 +46,53 @@ TEST(SenaRawlog, FingerprintsNonEmptyAndCornersReFoundBetweenConsecutiveFrames) 
     with_corners += corner ? 1 : 0;
   }
   EXPECT_EQ(non_empty, frames.size());
-  // Corners re-found: for consecutive frames moving little (< 0.25 m, < 5°), each corner of
-  // frame k predicted into frame k+1 by the odometry increment must have a corner of frame k+1
-  // within 3° of bearing.
-  std::size_t corners = 0, refound = 0, pairs = 0;
-  for (std::size_t k = 0; k + 1 < frames.size(); ++k) {
-    if (!frames[k].odometry || !frames[k + 1].odometry) continue;
-    const auto& a = *frames[k].odometry;
-    const auto& b = *frames[k + 1].odometry;
-    const mrpt::poses::CPose2D delta =
-        mrpt::poses::CPose2D(b.x, b.y, b.phi) - mrpt::poses::CPose2D(a.x, a.y, a.phi);
-    if (std::hypot(delta.x(), delta.y()) > 0.25 || std::abs(delta.phi()) > 5 * kDeg) continue;
-    ++pairs;
-    for (const auto& c : laser[k]) {
-      if (c.symbol != 'c') continue;
-      // The corner's point in frame k, seen from frame k+1.
-      const double x = c.value * std::cos(c.bearing), y = c.value * std::sin(c.bearing);
-      double lx = 0, ly = 0;
-      delta.inverseComposePoint(x, y, lx, ly);
-      const double predicted = WrapBearing(std::atan2(ly, lx));
-      if (lx < 0.2) continue;  // now behind the 180° laser
-      ++corners;
-      for (const auto& d : laser[k + 1]) {
-        if (d.symbol == 'c' && AngularDistance(d.bearing, predicted) < 3.0 * kDeg) {
-          ++refound;
-          break;
+  // Re-found: for consecutive frames moving little (< 0.25 m, < 5°), each feature of frame k
+  // predicted into frame k+1 by the odometry increment must have a feature of the same symbol in
+  // frame k+1 within 3° of bearing.
+  std::size_t pairs = 0;
+  const auto refound_rate = [&](char symbol, std::size_t& total) {
+    std::size_t refound = 0;
+    total = 0;
+    pairs = 0;
+    for (std::size_t k = 0; k + 1 < frames.size(); ++k) {
+      if (!frames[k].odometry || !frames[k + 1].odometry) continue;
+      const auto& a = *frames[k].odometry;
+      const auto& b = *frames[k + 1].odometry;
+      const mrpt::poses::CPose2D delta =
+          mrpt::poses::CPose2D(b.x, b.y, b.phi) - mrpt::poses::CPose2D(a.x, a.y, a.phi);
+      if (std::hypot(delta.x(), delta.y()) > 0.25 || std::abs(delta.phi()) > 5 * kDeg) continue;
+      ++pairs;
+      for (const auto& c : laser[k]) {
+        if (c.symbol != symbol) continue;
+        // The feature's point in frame k, seen from frame k+1.
+        const double x = c.value * std::cos(c.bearing), y = c.value * std::sin(c.bearing);
+        double lx = 0, ly = 0;
+        delta.inverseComposePoint(x, y, lx, ly);
+        if (lx < 0.2) continue;  // now behind the 180° laser
+        const double predicted = WrapBearing(std::atan2(ly, lx));
+        ++total;
+        for (const auto& d : laser[k + 1]) {
+          if (d.symbol == symbol && AngularDistance(d.bearing, predicted) < 3.0 * kDeg) {
+            ++refound;
+            break;
+          }
         }
       }
     }
-  }
-  const double rate = corners ? static_cast<double>(refound) / corners : 0.0;
+    return total ? static_cast<double>(refound) / total : 0.0;
+  };
+  std::size_t corners = 0, ends = 0;
+  const double corner_rate = refound_rate('c', corners);
+  const double end_rate = refound_rate('e', ends);
   std::printf(
-      "SENA: %zu frames, %zu with corners, %zu low-speed pairs, %zu corners, %.1f%% "
-      "re-found within 3°\n",
-      frames.size(), with_corners, pairs, corners, 100.0 * rate);
+      "SENA: %zu frames, %zu with corners, %zu low-speed pairs; %zu corners, %.1f%% re-found "
+      "within 3°; %zu segment ends, %.1f%% re-found\n",
+      frames.size(), with_corners, pairs, corners, 100.0 * corner_rate, ends, 100.0 * end_rate);
   ASSERT_GT(corners, 50u);
-  // Measured at the defaults: 225 frames, 49 low-speed pairs, 64 corners, 75.0% re-found
-  // within 3°; a regression below 65% fails.
-  EXPECT_GE(rate, 0.65);
+  // Measured at the defaults: 225 frames, 49 low-speed pairs, 64 corners of which 75.0% are
+  // re-found within 3°, 272 segment ends of which 64.3%; a regression below 65% / 55% fails.
+  EXPECT_GE(corner_rate, 0.65);
+  EXPECT_GE(end_rate, 0.55);
 }
 
 TEST(SenaRawlog, TruncatedCopyIsReportedAsTruncated) {
@@ -182,18 +193,77 @@ Table EvaluatePanoramas() {
   return t;
 }
 
-TEST(Panoramas, RobustExtractionBeatsNaiveAndHistogramRank) {
+TEST(Panoramas, RobustExtractionBeatsNaiveAndTheHistogram) {
   if (!mrpt::system::fileExists(kPanoramas)) GTEST_SKIP() << kPanoramas << " not available";
   const Table t = EvaluatePanoramas();
   ASSERT_EQ(t.robust[0].queries, 19u);
-  // Measured at the defaults (see README): global alignment 0.263 success, mean rank 7.58;
-  // every matcher has a lower mean rank than the naive extractor and than the histogram.
-  EXPECT_GE(t.robust[1].success_rate, 0.25);
+  // Measured at the defaults (README): success 0.316 / 0.316 / 0.421 and mean rank
+  // 5.95 / 5.63 / 5.37 (min_energy / global_alignment / with uncertainty); naive 0.053–0.105,
+  // 10.8–13.3; histogram 0.263 (intersection) and 0.316 (χ²), 12.74.
+  const double best_histogram = std::max(t.intersection.success_rate, t.chi2.success_rate);
   for (int k = 0; k < 3; ++k) {
-    EXPECT_LT(t.robust[k].mean_rank, t.naive[k].mean_rank);
-    EXPECT_LT(t.robust[k].mean_rank, std::min(t.intersection.mean_rank, t.chi2.mean_rank));
-    EXPECT_LE(t.robust[k].mean_rank, 8.0);
+    EXPECT_GE(t.robust[k].success_rate, 0.30) << k;
+    EXPECT_GT(t.robust[k].success_rate, t.naive[k].success_rate) << k;
+    EXPECT_LT(t.robust[k].mean_rank, t.naive[k].mean_rank) << k;
+    EXPECT_LE(t.robust[k].mean_rank, 6.5) << k;
+    EXPECT_LT(t.robust[k].mean_rank, std::min(t.intersection.mean_rank, t.chi2.mean_rank)) << k;
   }
+  EXPECT_GT(t.robust[2].success_rate, best_histogram);
+}
+
+TEST(Panoramas, TurningTheCameraRotatesTheFingerprint) {
+  // The same photo rolled by 300 columns (the robot turned by ~105°): its fingerprint must
+  // match the original better than any other photo does, at the turn's heading.
+  if (!mrpt::system::fileExists(kPanoramas)) GTEST_SKIP() << kPanoramas << " not available";
+  const auto entries = ReadImageList(kPanoramas);
+  const Config cfg;
+  const PlaceExtractor ex(cfg);
+  std::vector<Fingerprint> fps;
+  for (const auto& e : entries) {
+    fps.push_back(ex.FromPanorama(MakePanorama(LoadImageFile(e.path), cfg.panorama, e.path)));
+  }
+  const auto matcher = MakeMatcher(MatcherKind::kGlobalAlignment, cfg.matching);
+  int best = 0, heading_ok = 0;
+  for (std::size_t i = 0; i < entries.size(); i += 4) {
+    const cv::Mat img = LoadImageFile(entries[i].path);
+    cv::Mat rolled;
+    cv::hconcat(img.colRange(300, img.cols), img.colRange(0, 300), rolled);
+    const Fingerprint q = ex.FromPanorama(MakePanorama(rolled, cfg.panorama, "rolled"));
+    const double own = matcher->Cost(fps[i], q);
+    bool is_best = true;
+    for (std::size_t j = 0; j < fps.size(); ++j) {
+      if (j != i && matcher->Cost(fps[j], q) <= own) is_best = false;
+    }
+    best += is_best ? 1 : 0;
+    // Rolling left by 300 columns turns the view: the query sees at bearing b what the
+    // reference saw at b − 300/1024·2π (columns turn clockwise).
+    const double expected = WrapBearing(-2 * M_PI * 300.0 / img.cols);
+    const MatchResult m = matcher->Match(fps[i], q);
+    heading_ok += AngularDistance(m.heading, expected) < 3 * kDeg ? 1 : 0;
+  }
+  EXPECT_EQ(best, 12);
+  EXPECT_GE(heading_ok, 11);
+}
+
+TEST(Panoramas, ImageListOfTheRealPhotosGivesOneLabelledFingerprintEach) {
+  if (!mrpt::system::fileExists(kPanoramas)) GTEST_SKIP() << kPanoramas << " not available";
+  ExtractionStats stats;
+  const auto fps = ExtractFromImageList(kPanoramas, Config(), stats);
+  const auto entries = ReadImageList(kPanoramas);
+  ASSERT_EQ(fps.size(), 48u);
+  for (std::size_t i = 0; i < fps.size(); ++i) {
+    EXPECT_EQ(fps[i].label, entries[i].label);
+    EXPECT_FALSE(fps[i].empty()) << entries[i].path;
+    for (const auto& f : fps[i].features) EXPECT_TRUE(f.modality() != Modality::kLaser);
+  }
+  // Density limits: no photo floods its fingerprint (20 edges + 10 patches + 'n').
+  std::size_t most = 0;
+  for (const auto& f : fps) {
+    std::size_t real = 0;
+    for (const auto& x : f.features) real += x.symbol != 'n' ? 1 : 0;
+    most = std::max(most, real);
+  }
+  EXPECT_LE(most, 30u);
 }
 
 }  // namespace
