@@ -76,10 +76,15 @@ int main(int argc, char** argv) {
     std::vector<fp::Fingerprint> references, query_list;
     if (refs.getValue() == "first-per-label") {
       if (input.getValue().empty()) throw fp::Error("--references first-per-label needs -i FILE");
-      if (!queries.getValue().empty())
-        throw fp::Error("--queries cannot be used with first-per-label");
       fp::SplitFirstPerLabel(fp::ReadFingerprintFile(input.getValue()), &references, &query_list);
       if (references.empty()) throw fp::Error(input.getValue() + ": no labelled fingerprints");
+      if (!queries.getValue().empty()) {
+        // The same split of another file (e.g. the same places in a changed world): its
+        // non-first fingerprints are the queries.
+        std::vector<fp::Fingerprint> unused;
+        query_list.clear();
+        fp::SplitFirstPerLabel(fp::ReadFingerprintFile(queries.getValue()), &unused, &query_list);
+      }
     } else {
       if (!input.getValue().empty())
         throw fp::Error("-i is only used with --references first-per-label");

@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "fp/atomic_file.h"
 #include "fp/config.h"
 #include "fp/error.h"
 #include "fp/extraction_run.h"
@@ -62,23 +63,32 @@ int main(int argc, char** argv) {
                                         false, "", "CONFIG.ini", cmd);
     TCLAP::ValueArg<std::string> output("o", "output", "Output fingerprint file", true, "",
                                         "OUT.fp", cmd);
+    TCLAP::ValueArg<std::string> descriptors(
+        "", "descriptors",
+        "Also write the peer baselines' descriptors (colour and range histograms) for fp-eval",
+        false, "", "OUT.desc", cmd);
     cmd.parse(argc, argv);
 
     const auto t0 = Clock::now();
     const fp::Config cfg = fp::LoadConfig(config.getValue());
     fp::ExtractionStats stats;
     std::vector<fp::Fingerprint> fps;
+    std::vector<fp::PlaceDescriptor> descs;
+    auto* want = descriptors.getValue().empty() ? nullptr : &descs;
     {
       Progress progress;
       const auto report = [&progress](double f, std::size_t n) { progress(f, n); };
       if (input.isSet()) {
-        fps = fp::ExtractFromRawlog(input.getValue(), truth.getValue(), cfg, stats, report);
+        fps = fp::ExtractFromRawlog(input.getValue(), truth.getValue(), cfg, stats, report, want);
       } else {
         if (truth.isSet()) throw fp::Error("--truth: only with -i (a CSV carries its labels)");
-        fps = fp::ExtractFromImageList(images.getValue(), cfg, stats, report);
+        fps = fp::ExtractFromImageList(images.getValue(), cfg, stats, report, want);
       }
     }
     fp::WriteFingerprintFile(output.getValue(), fps);
+    if (want) {
+      fp::WriteFileAtomically(descriptors.getValue(), fp::FormatDescriptorFile(descs));
+    }
     const double total = std::chrono::duration<double>(Clock::now() - t0).count();
     std::cerr << "fp-extract: " << (input.isSet() ? input.getValue() : images.getValue()) << " ("
               << stats.format << "): " << stats.inputs << (input.isSet() ? " frames" : " images")

@@ -24,7 +24,8 @@ void Count(const Fingerprint& f, ExtractionStats& stats) {
 
 std::vector<Fingerprint> ExtractFromRawlog(const std::string& path, const std::string& truth_path,
                                            const Config& cfg, ExtractionStats& stats,
-                                           const ProgressCallback& progress) {
+                                           const ProgressCallback& progress,
+                                           std::vector<PlaceDescriptor>* descriptors) {
   std::vector<TruthRecord> truth;
   if (!truth_path.empty()) truth = ReadTruthFile(truth_path);
   const PlaceExtractor extractor(cfg);
@@ -52,6 +53,12 @@ std::vector<Fingerprint> ExtractFromRawlog(const std::string& path, const std::s
       f.pose = frame.odometry;
     }
     if (cfg.extract.skip_empty && f.empty()) continue;
+    if (descriptors) {
+      PlaceDescriptor d = DescribeFrame(frame, cfg, path);
+      d.id = f.id;
+      d.label = f.label;
+      descriptors->push_back(std::move(d));
+    }
     Count(f, stats);
     out.push_back(std::move(f));
     if (progress) progress(reader.Progress(), out.size());
@@ -63,7 +70,8 @@ std::vector<Fingerprint> ExtractFromRawlog(const std::string& path, const std::s
 
 std::vector<Fingerprint> ExtractFromImageList(const std::string& csv, const Config& cfg,
                                               ExtractionStats& stats,
-                                              const ProgressCallback& progress) {
+                                              const ProgressCallback& progress,
+                                              std::vector<PlaceDescriptor>* descriptors) {
   const auto entries = ReadImageList(csv);
   const PlaceExtractor extractor(cfg);
   std::vector<Fingerprint> out;
@@ -79,12 +87,13 @@ std::vector<Fingerprint> ExtractFromImageList(const std::string& csv, const Conf
     }
     ++stats.inputs;
     const auto t0 = Clock::now();
-    Fingerprint f =
-        extractor.FromPanorama(MakePanorama(image, cfg.panorama, where + ": " + e.path));
+    const Panorama panorama = MakePanorama(image, cfg.panorama, where + ": " + e.path);
+    Fingerprint f = extractor.FromPanorama(panorama);
     stats.extract_seconds += Seconds(Clock::now() - t0);
     f.id = std::to_string(i);
     f.label = e.label;
     f.pose = e.pose;
+    if (descriptors) descriptors->push_back({f.id, f.label, ColourDescriptor(panorama), {}});
     Count(f, stats);
     out.push_back(std::move(f));
     if (progress) progress(static_cast<double>(i + 1) / entries.size(), out.size());

@@ -96,7 +96,6 @@ std::vector<PlaceDescriptor> ReadDescriptorFile(const std::string& path) {
     std::istringstream ss(line);
     std::string token;
     PlaceDescriptor d;
-    int fields = 0;
     while (ss >> token) {
       const auto eq = token.find('=');
       if (eq == std::string::npos) throw ParseError(path, number, "expected key=value");
@@ -129,7 +128,6 @@ std::vector<PlaceDescriptor> ReadDescriptorFile(const std::string& path) {
       } else {
         throw ParseError(path, number, "unknown field '" + key + "'");
       }
-      ++fields;
     }
     if (d.id.empty()) throw ParseError(path, number, "missing field 'id'");
     out.push_back(std::move(d));

@@ -9,6 +9,7 @@
 
 #include "fp/config.h"
 #include "fp/fingerprint.h"
+#include "fp/place_descriptor.h"
 
 namespace fp {
 
@@ -28,16 +29,20 @@ using ProgressCallback = std::function<void(double fraction, std::size_t fingerp
 /// "room_<id>" (empty for room -1) and the pose the truth pose; without, the pose is the
 /// odometry (when the log has any). The id is the frame index. Throws fp::Error naming the file
 /// for a missing/corrupt rawlog, a bad truth file or one with fewer records than frames.
+/// With `descriptors`, also the peer baselines' descriptors of every place written (same id
+/// and label; place_descriptor.h).
 std::vector<Fingerprint> ExtractFromRawlog(const std::string& rawlog_path,
                                            const std::string& truth_path, const Config& config,
                                            ExtractionStats& stats,
-                                           const ProgressCallback& progress = {});
+                                           const ProgressCallback& progress = {},
+                                           std::vector<PlaceDescriptor>* descriptors = nullptr);
 
 /// Vision-only fingerprints of the photos of a CSV list (fp/image_list.h), id = entry index,
 /// label and pose from the CSV. Throws fp::Error "CSV:LINE: ..." for a missing or unreadable
 /// image or one that is not a panorama of the configured projection (e.g. not 2:1).
 std::vector<Fingerprint> ExtractFromImageList(const std::string& csv_path, const Config& config,
                                               ExtractionStats& stats,
-                                              const ProgressCallback& progress = {});
+                                              const ProgressCallback& progress = {},
+                                              std::vector<PlaceDescriptor>* descriptors = nullptr);
 
 }  // namespace fp
