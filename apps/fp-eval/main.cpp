@@ -15,26 +15,6 @@
 #include "fp/place_descriptor.h"
 #include "fp/place_recognition.h"
 
-namespace {
-
-std::vector<fp::MatcherKind> ParseMatchers(const std::string& list) {
-  if (list == "all") return fp::AllMatcherKinds();
-  std::vector<fp::MatcherKind> kinds;
-  std::stringstream ss(list);
-  std::string name;
-  while (std::getline(ss, name, ',')) {
-    const auto kind = fp::ParseMatcherName(name);
-    if (!kind) {
-      throw fp::Error("--matchers: unknown matcher '" + name +
-                      "' (use all, min_energy, global_alignment, global_alignment_uncertainty)");
-    }
-    kinds.push_back(*kind);
-  }
-  if (kinds.empty()) throw fp::Error("--matchers: empty list");
-  return kinds;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   try {
@@ -72,7 +52,7 @@ int main(int argc, char** argv) {
     cmd.parse(argc, argv);
 
     const fp::Config cfg = fp::LoadConfig(config.getValue());
-    const auto kinds = ParseMatchers(matchers.getValue());
+    const auto kinds = fp::ParseMatcherList(matchers.getValue(), "--matchers");
     std::vector<fp::Fingerprint> references, query_list;
     if (refs.getValue() == "first-per-label") {
       if (input.getValue().empty()) throw fp::Error("--references first-per-label needs -i FILE");

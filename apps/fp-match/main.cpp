@@ -11,26 +11,6 @@
 #include "fp/fingerprint_io.h"
 #include "fp/match_report.h"
 
-namespace {
-
-std::vector<fp::MatcherKind> ParseMatchers(const std::string& list) {
-  if (list == "all") return fp::AllMatcherKinds();
-  std::vector<fp::MatcherKind> kinds;
-  std::stringstream ss(list);
-  std::string name;
-  while (std::getline(ss, name, ',')) {
-    const auto kind = fp::ParseMatcherName(name);
-    if (!kind) {
-      throw fp::Error("--matcher: unknown matcher '" + name +
-                      "' (use all, min_energy, global_alignment, global_alignment_uncertainty)");
-    }
-    kinds.push_back(*kind);
-  }
-  if (kinds.empty()) throw fp::Error("--matcher: empty list");
-  return kinds;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   try {
@@ -55,7 +35,7 @@ int main(int argc, char** argv) {
     cmd.parse(argc, argv);
 
     const fp::Config cfg = fp::LoadConfig(config.getValue());
-    const auto kinds = ParseMatchers(matcher.getValue());
+    const auto kinds = fp::ParseMatcherList(matcher.getValue(), "--matcher");
     const auto references = fp::ReadFingerprintFile(refs.getValue());
     const auto query_list = fp::ReadFingerprintFile(queries.getValue());
     if (references.empty()) throw fp::Error(refs.getValue() + ": no fingerprints in the file");

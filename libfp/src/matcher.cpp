@@ -33,6 +33,26 @@ std::vector<MatcherKind> AllMatcherKinds() {
           MatcherKind::kGlobalAlignmentWithUncertainty};
 }
 
+std::vector<MatcherKind> ParseMatcherList(const std::string& list, const std::string& option) {
+  if (list == "all") return AllMatcherKinds();
+  std::vector<MatcherKind> kinds;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t comma = list.find(',', start);
+    const std::string name =
+        list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const auto kind = ParseMatcherName(name);
+    if (!kind) {
+      throw Error(option + ": unknown matcher '" + name +
+                  "' (use all, min_energy, global_alignment, global_alignment_uncertainty)");
+    }
+    kinds.push_back(*kind);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return kinds;
+}
+
 std::unique_ptr<Matcher> MakeMatcher(MatcherKind kind, const CostOptions& options) {
   switch (kind) {
     case MatcherKind::kMinimumEnergy:

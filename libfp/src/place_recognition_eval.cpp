@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <map>
-#include <numeric>
 
 #include "fp/error.h"
+#include "fp/place_recognition.h"
 
 namespace fp {
 
@@ -29,28 +29,23 @@ RecognitionScore ScoreRecognition(const std::vector<std::vector<double>>& d,
   RecognitionScore score;
   score.queries = d.size();
   if (d.empty()) return score;
-  double successes = 0.0, ranks = 0.0;
-  for (std::size_t q = 0; q < d.size(); ++q) {
+  // The protocol itself lives in place_recognition.h; this adapts a dissimilarity matrix to it.
+  std::vector<Fingerprint> refs(reference_labels.size()), queries(query_labels.size());
+  for (std::size_t r = 0; r < refs.size(); ++r) refs[r].label = reference_labels[r];
+  for (std::size_t q = 0; q < queries.size(); ++q) {
+    queries[q].label = query_labels[q];
     if (d[q].size() != reference_labels.size()) {
       throw Error("ScoreRecognition: one column per reference needed");
     }
-    std::vector<std::size_t> order(reference_labels.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return d[q][a] < d[q][b]; });
-    std::size_t rank = 0;
-    for (std::size_t k = 0; k < order.size(); ++k) {
-      if (reference_labels[order[k]] == query_labels[q]) {
-        rank = k + 1;
-        break;
-      }
+    if (std::find(reference_labels.begin(), reference_labels.end(), query_labels[q]) ==
+        reference_labels.end()) {
+      throw Error("ScoreRecognition: no reference has label " + query_labels[q]);
     }
-    if (rank == 0) throw Error("ScoreRecognition: no reference has label " + query_labels[q]);
-    successes += rank == 1 ? 1.0 : 0.0;
-    ranks += static_cast<double>(rank);
   }
-  score.success_rate = successes / static_cast<double>(d.size());
-  score.mean_rank = ranks / static_cast<double>(d.size());
+  const RecognitionResult r = EvaluateRecognition(
+      "matrix", refs, queries, [&d](std::size_t q) { return QueryScores{d[q], {}}; });
+  score.success_rate = r.success_rate;
+  score.mean_rank = r.mean_rank;
   return score;
 }
 

@@ -23,6 +23,8 @@ std::string_view MatcherName(MatcherKind kind);
 std::optional<MatcherKind> ParseMatcherName(std::string_view name);
 /// The three, in the paper's Table 1 order.
 std::vector<MatcherKind> AllMatcherKinds();
+/// "all" or a comma list of names → kinds; throws fp::Error naming `option` and the bad name.
+std::vector<MatcherKind> ParseMatcherList(const std::string& list, const std::string& option);
 
 /// One step of an alignment: reference feature `reference` aligned with query feature
 /// `query`; -1 on one side is an occlusion (the other side's feature is skipped). Indices
