@@ -11,17 +11,23 @@
 #include "fp/config.h"
 #include "fp/error.h"
 #include "fp/experience.h"
+#include "fp/extraction_run.h"
 #include "fp/fingerprint_io.h"
 
 int main(int argc, char** argv) {
   try {
     TCLAP::CmdLine cmd(
         "fp-calibrate: fits low/high (and optionally min/max) of the uncertainty model per "
-        "feature type from experience: a time-ordered fingerprint file (.fp) in which places are "
-        "passed more than once.",
+        "feature type from experience: a rawlog with revisits (fingerprints are extracted at "
+        "its place events, [extract]) or a time-ordered fingerprint file (.fp), in which places "
+        "are passed more than once.",
         ' ', "0.1");
-    TCLAP::ValueArg<std::string> input("i", "input", "Experience: time-ordered fingerprints (.fp)",
-                                       true, "", "EXPERIENCE.fp", cmd);
+    TCLAP::ValueArg<std::string> input(
+        "i", "input", "Experience: a rawlog, or time-ordered fingerprints (.fp)", true, "",
+        "EXPERIENCE.rawlog", cmd);
+    TCLAP::ValueArg<std::string> truth(
+        "t", "truth", "Rawlog input: its ground truth (passes associated by true pose)", false, "",
+        "T.truth", cmd);
     TCLAP::ValueArg<std::string> config("c", "config", "Base INI config", false, "", "BASE.ini",
                                         cmd);
     TCLAP::ValueArg<std::string> output("o", "output", "Calibrated INI config to write", true, "",
@@ -32,8 +38,10 @@ int main(int argc, char** argv) {
                                       "FIT.png", cmd);
     TCLAP::SwitchArg fit_min_max("", "fit-min-max", "Also fit min and max per type", cmd);
     TCLAP::ValueArg<std::string> associate(
-        "", "associate", "Same place by 'label' (default) or by 'pose' (within --radius)", false,
-        "label", "label|pose", cmd);
+        "", "associate",
+        "Same place by 'label' or by 'pose' (within --radius); default: pose for a rawlog (the "
+        "truth pose, else odometry), label for a .fp file",
+        false, "", "label|pose", cmd);
     TCLAP::ValueArg<double> radius("", "radius", "Same-place radius for --associate pose (m)",
                                    false, 0.5, "M", cmd);
     TCLAP::ValueArg<int> apart("", "min-frames-apart",
@@ -41,21 +49,26 @@ int main(int argc, char** argv) {
     cmd.parse(argc, argv);
 
     const std::string& in = input.getValue();
-    if (in.size() >= 7 && in.compare(in.size() - 7, 7, ".rawlog") == 0) {
-      throw fp::Error(in +
-                      ": rawlog input is not supported yet: extract fingerprints with "
-                      "fp-extract and pass the .fp file");
-    }
+    const bool is_fp = in.size() >= 3 && in.compare(in.size() - 3, 3, ".fp") == 0;
+    if (is_fp && truth.isSet()) throw fp::Error("--truth: only with a rawlog input");
     const fp::Config cfg = fp::LoadConfig(config.getValue());
     fp::ExperienceOptions eo;
-    if (associate.getValue() == "pose") {
+    const std::string how = associate.getValue().empty() ? (is_fp ? "label" : "pose")
+                                                         : associate.getValue();
+    if (how == "pose") {
       eo.association = fp::ExperienceOptions::Association::kByPose;
-    } else if (associate.getValue() != "label") {
-      throw fp::Error("--associate: '" + associate.getValue() + "' is neither label nor pose");
+    } else if (how != "label") {
+      throw fp::Error("--associate: '" + how + "' is neither label nor pose");
     }
     eo.same_place_radius = radius.getValue();
     eo.min_frames_apart = apart.getValue();
-    const auto sequence = fp::ReadFingerprintFile(in);
+    std::vector<fp::Fingerprint> sequence;
+    if (is_fp) {
+      sequence = fp::ReadFingerprintFile(in);
+    } else {
+      fp::ExtractionStats stats;
+      sequence = fp::ExtractFromRawlog(in, truth.getValue(), cfg, stats);
+    }
     const auto samples = fp::CollectExperience(sequence, eo, cfg.matching);
     std::cerr << "fp-calibrate: " << sequence.size() << " fingerprints, " << samples.size()
               << " re-observation samples\n";

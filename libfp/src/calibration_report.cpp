@@ -102,9 +102,13 @@ std::string RenderCalibrationPng(const std::vector<TypeCalibration>& types,
       const FeatureType st = s.type == FeatureType::kSegmentEnd ? FeatureType::kCorner : s.type;
       if (st == t.type) mine.push_back(&s);
     }
+    // The data's range (the fitted bounds may lie far outside it); the bounds without data.
     double lo = std::min(t.before.low_bound, t.after.low_bound);
     double hi = std::max(t.before.high_bound, t.after.high_bound);
-    for (const auto* s : mine) lo = std::min(lo, s->value), hi = std::max(hi, s->value);
+    if (!mine.empty()) {
+      lo = hi = mine.front()->value;
+      for (const auto* s : mine) lo = std::min(lo, s->value), hi = std::max(hi, s->value);
+    }
     const double span = hi - lo > 0 ? hi - lo : 1.0;
     const auto px = [&](double v) {
       return x0 + m + static_cast<int>((v - lo) / span * (pw - 2 * m));
