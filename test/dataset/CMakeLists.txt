@@ -4,3 +4,9 @@ target_link_libraries(fp_extract_dataset_tests PRIVATE fp GTest::gtest GTest::gt
 target_compile_definitions(fp_extract_dataset_tests PRIVATE
   FP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 gtest_discover_tests(fp_extract_dataset_tests PROPERTIES LABELS dataset DISCOVERY_TIMEOUT 60)
+
+add_executable(fp_carmen_extraction_tests carmen_extraction_test.cpp)
+target_link_libraries(fp_carmen_extraction_tests PRIVATE fp GTest::gtest GTest::gtest_main)
+target_compile_definitions(fp_carmen_extraction_tests PRIVATE
+  FP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+gtest_discover_tests(fp_carmen_extraction_tests PROPERTIES LABELS dataset DISCOVERY_TIMEOUT 60)

@@ -20,6 +20,7 @@
 #include "fp/place_extractor.h"
 #include "fp/place_recognition_eval.h"
 #include "fp/rawlog_io.h"
+#include "refound.h"
 
 namespace fp {
 namespace {
@@ -46,48 +47,17 @@ TEST(SenaRawlog, FingerprintsNonEmptyAndCornersReFoundBetweenConsecutiveFrames) 
     with_corners += corner ? 1 : 0;
   }
   EXPECT_EQ(non_empty, frames.size());
-  // Re-found: for consecutive frames moving little (< 0.25 m, < 5°), each feature of frame k
-  // predicted into frame k+1 by the odometry increment must have a feature of the same symbol in
-  // frame k+1 within 3° of bearing.
-  std::size_t pairs = 0;
-  const auto refound_rate = [&](char symbol, std::size_t& total) {
-    std::size_t refound = 0;
-    total = 0;
-    pairs = 0;
-    for (std::size_t k = 0; k + 1 < frames.size(); ++k) {
-      if (!frames[k].odometry || !frames[k + 1].odometry) continue;
-      const auto& a = *frames[k].odometry;
-      const auto& b = *frames[k + 1].odometry;
-      const mrpt::poses::CPose2D delta =
-          mrpt::poses::CPose2D(b.x, b.y, b.phi) - mrpt::poses::CPose2D(a.x, a.y, a.phi);
-      if (std::hypot(delta.x(), delta.y()) > 0.25 || std::abs(delta.phi()) > 5 * kDeg) continue;
-      ++pairs;
-      for (const auto& c : laser[k]) {
-        if (c.symbol != symbol) continue;
-        // The feature's point in frame k, seen from frame k+1.
-        const double x = c.value * std::cos(c.bearing), y = c.value * std::sin(c.bearing);
-        double lx = 0, ly = 0;
-        delta.inverseComposePoint(x, y, lx, ly);
-        if (lx < 0.2) continue;  // now behind the 180° laser
-        const double predicted = WrapBearing(std::atan2(ly, lx));
-        ++total;
-        for (const auto& d : laser[k + 1]) {
-          if (d.symbol == symbol && AngularDistance(d.bearing, predicted) < 3.0 * kDeg) {
-            ++refound;
-            break;
-          }
-        }
-      }
-    }
-    return total ? static_cast<double>(refound) / total : 0.0;
-  };
-  std::size_t corners = 0, ends = 0;
-  const double corner_rate = refound_rate('c', corners);
-  const double end_rate = refound_rate('e', ends);
+  std::vector<std::optional<Pose2D>> poses;
+  for (const auto& f : frames) poses.push_back(f.odometry);
+  const RefoundFigure c = RefoundRate(laser, poses, 'c', true);
+  const RefoundFigure e = RefoundRate(laser, poses, 'e', true);
+  const std::size_t corners = c.features;
+  const double corner_rate = c.rate, end_rate = e.rate;
   std::printf(
       "SENA: %zu frames, %zu with corners, %zu low-speed pairs; %zu corners, %.1f%% re-found "
       "within 3°; %zu segment ends, %.1f%% re-found\n",
-      frames.size(), with_corners, pairs, corners, 100.0 * corner_rate, ends, 100.0 * end_rate);
+      frames.size(), with_corners, c.pairs, corners, 100.0 * corner_rate, e.features,
+      100.0 * end_rate);
   ASSERT_GT(corners, 50u);
   // Measured at the defaults: 225 frames, 49 low-speed pairs, 64 corners of which 75.0% are
   // re-found within 3°, 272 segment ends of which 64.3%; a regression below 65% / 55% fails.

@@ -1,0 +1,63 @@
+// How many laser features of a frame are found again in the next one: for consecutive frames
+// moving little (less than max_move m and max_turn_deg, 0.25 m and 5° by default), each feature of
+// frame k predicted into frame k+1 by the pose increment must have a feature of the same symbol in
+// frame k+1 within 3° of bearing. Features that the move puts behind a front-only 180° laser (x <
+// 0.2 m) are not counted.
+#pragma once
+
+#include <mrpt/poses/CPose2D.h>
+
+#include <cmath>
+#include <optional>
+#include <vector>
+
+#include "fp/feature.h"
+#include "fp/fingerprint.h"
+
+namespace fp {
+
+struct RefoundFigure {
+  std::size_t pairs = 0;     ///< low-speed consecutive pairs
+  std::size_t features = 0;  ///< features of the symbol tested
+  double rate = 0.0;         ///< share re-found
+};
+
+inline RefoundFigure RefoundRate(const std::vector<std::vector<Feature>>& laser,
+                                 const std::vector<std::optional<Pose2D>>& poses, char symbol,
+                                 bool front_only, double max_move = 0.25,
+                                 double max_turn_deg = 5.0) {
+  constexpr double kDeg = M_PI / 180.0;
+  RefoundFigure out;
+  std::size_t refound = 0;
+  for (std::size_t k = 0; k + 1 < laser.size() && k + 1 < poses.size(); ++k) {
+    if (!poses[k] || !poses[k + 1]) continue;
+    const auto& a = *poses[k];
+    const auto& b = *poses[k + 1];
+    const mrpt::poses::CPose2D delta =
+        mrpt::poses::CPose2D(b.x, b.y, b.phi) - mrpt::poses::CPose2D(a.x, a.y, a.phi);
+    if (std::hypot(delta.x(), delta.y()) > max_move ||
+        std::abs(delta.phi()) > max_turn_deg * kDeg) {
+      continue;
+    }
+    ++out.pairs;
+    for (const auto& c : laser[k]) {
+      if (c.symbol != symbol) continue;
+      const double x = c.value * std::cos(c.bearing), y = c.value * std::sin(c.bearing);
+      double lx = 0, ly = 0;
+      delta.inverseComposePoint(x, y, lx, ly);
+      if (front_only && lx < 0.2) continue;
+      const double predicted = WrapBearing(std::atan2(ly, lx));
+      ++out.features;
+      for (const auto& d : laser[k + 1]) {
+        if (d.symbol == symbol && AngularDistance(d.bearing, predicted) < 3.0 * kDeg) {
+          ++refound;
+          break;
+        }
+      }
+    }
+  }
+  out.rate = out.features ? static_cast<double>(refound) / out.features : 0.0;
+  return out;
+}
+
+}  // namespace fp
