@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "fp/error.h"
 
@@ -101,6 +102,7 @@ void LaserOptions::Validate() const {
   }
   CheckPositive(corner_max_distance_m, "corner_max_distance_m");
   CheckNonNegative(beacon_min_intensity, "beacon_min_intensity");
+  CheckNonNegative(beacon_relative_intensity, "beacon_relative_intensity");
   CheckPositive(beacon_cluster_distance_m, "beacon_cluster_distance_m");
   CheckNonNegative(duplicate_bearing_deg, "duplicate_bearing_deg");
 }
@@ -121,6 +123,8 @@ void LaserOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
   corner_max_distance_m = c.read_double(s, "corner_max_distance_m", corner_max_distance_m);
   segment_ends = c.read_bool(s, "segment_ends", segment_ends);
   beacon_min_intensity = c.read_double(s, "beacon_min_intensity", beacon_min_intensity);
+  beacon_relative_intensity =
+      c.read_double(s, "beacon_relative_intensity", beacon_relative_intensity);
   beacon_cluster_distance_m =
       c.read_double(s, "beacon_cluster_distance_m", beacon_cluster_distance_m);
   duplicate_bearing_deg = c.read_double(s, "duplicate_bearing_deg", duplicate_bearing_deg);
@@ -142,6 +146,7 @@ void LaserOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std:
   c.write(s, "corner_max_distance_m", corner_max_distance_m);
   c.write(s, "segment_ends", segment_ends);
   c.write(s, "beacon_min_intensity", beacon_min_intensity);
+  c.write(s, "beacon_relative_intensity", beacon_relative_intensity);
   c.write(s, "beacon_cluster_distance_m", beacon_cluster_distance_m);
   c.write(s, "duplicate_bearing_deg", duplicate_bearing_deg);
 }
@@ -412,6 +417,17 @@ std::vector<Feature> LaserFeatureExtractor::ExtractFromPoints(
     }
   }
   // Beacons: bearing-consecutive high-intensity returns close together form one reflector.
+  // The threshold of each scan: an absolute floor, or a multiple of its median intensity.
+  std::map<int, std::vector<double>> intensities;
+  for (const LaserPoint& p : points) {
+    if (p.has_intensity) intensities[p.scan].push_back(p.intensity);
+  }
+  std::map<int, double> threshold;
+  for (auto& [scan, v] : intensities) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    threshold[scan] = std::max(options_.beacon_min_intensity,
+                               options_.beacon_relative_intensity * v[v.size() / 2]);
+  }
   std::vector<int> cluster;
   const auto flush = [&]() {
     if (cluster.empty()) return;
@@ -428,7 +444,7 @@ std::vector<Feature> LaserFeatureExtractor::ExtractFromPoints(
   for (int i = 0; i < np; ++i) {
     const LaserPoint& p = points[i];
     if (i > 0 && points[i - 1].scan != p.scan) flush();
-    if (!p.has_intensity || p.intensity < options_.beacon_min_intensity) {
+    if (!p.has_intensity || p.intensity < threshold[p.scan]) {
       flush();
       continue;
     }

@@ -46,6 +46,9 @@ void VisionOptions::Validate() const {
   if (!(hue_min_saturation >= 0.0 && hue_min_saturation <= 1.0)) {
     throw bad("hue_min_saturation", hue_min_saturation, "must be in [0, 1]");
   }
+  if (!(hue_saturation_cap >= 0.0 && hue_saturation_cap <= 1.0)) {
+    throw bad("hue_saturation_cap", hue_saturation_cap, "must be in [0, 1]");
+  }
   if (!(hue_relative_saturation >= 0.0)) {
     throw bad("hue_relative_saturation", hue_relative_saturation, "must be >= 0");
   }
@@ -79,6 +82,7 @@ void VisionOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
   white_balance = c.read_bool(s, "white_balance", white_balance);
   hue_min_saturation = c.read_double(s, "hue_min_saturation", hue_min_saturation);
   hue_relative_saturation = c.read_double(s, "hue_relative_saturation", hue_relative_saturation);
+  hue_saturation_cap = c.read_double(s, "hue_saturation_cap", hue_saturation_cap);
   hue_min_value = c.read_double(s, "hue_min_value", hue_min_value);
   hue_max_value = c.read_double(s, "hue_max_value", hue_max_value);
   hue_column_fraction = c.read_double(s, "hue_column_fraction", hue_column_fraction);
@@ -104,6 +108,7 @@ void VisionOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std
   c.write(s, "white_balance", white_balance);
   c.write(s, "hue_min_saturation", hue_min_saturation);
   c.write(s, "hue_relative_saturation", hue_relative_saturation);
+  c.write(s, "hue_saturation_cap", hue_saturation_cap);
   c.write(s, "hue_min_value", hue_min_value);
   c.write(s, "hue_max_value", hue_max_value);
   c.write(s, "hue_column_fraction", hue_column_fraction);
@@ -289,7 +294,9 @@ std::vector<Feature> VisionFeatureExtractor::ExtractHues(const Panorama& pano) c
         }
       }
     }
-    min_saturation = std::max(min_saturation, options_.hue_relative_saturation * Median(sats));
+    min_saturation = std::max(
+        min_saturation,
+        std::min(options_.hue_relative_saturation * Median(sats), options_.hue_saturation_cap));
   }
   std::vector<std::array<int, kHueBins>> counts(w);
   std::vector<std::array<double, kHueBins>> sat(w);

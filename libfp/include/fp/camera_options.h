@@ -71,6 +71,11 @@ struct VisionOptions : public mrpt::config::CLoadableOptions {
   /// saturation (0 = off), so colour that stands out of a grey room counts, a tinted room's
   /// ubiquitous tint does not.
   double hue_relative_saturation = 1.5;
+  /// ... but never more than this (1 = no cap): in a room of coloured walls the median is
+  /// high, and a saturation above the cap is colour whatever the room. Off by default: 0.5
+  /// lifts the camera-only Table 1 on the simulator's brightly painted office_b from 47 % to
+  /// 77 % but drops the real photos (fp-eval on ../shared/datasets/panoramas) from 42 % to 26 %.
+  double hue_saturation_cap = 1.0;
   double hue_min_value = 0.12;
   double hue_max_value = 0.97;
   double hue_column_fraction = 0.2;

@@ -17,7 +17,10 @@
 //    occluding edge: a physical extremity, e.g. a door frame or a pillar). The far side of a
 //    jump is not reported: where a wall disappears behind an obstacle moves with the robot.
 //    Ends at the border of the field of view are not reported either.
-//  - 'b': clusters of returns with intensity >= beacon_min_intensity (scans with intensity).
+//  - 'b': clusters of returns with intensity >= max(beacon_min_intensity,
+//    beacon_relative_intensity × the scan's median intensity) (scans with intensity): intensity
+//    scales differ between lasers (reflectivity levels 0..3, 8-bit, 16-bit counts), and a
+//    reflector is what stands out of its own scan, not a fixed number.
 // Extraction value: distance from the robot (m) for 'c' and 'e' (paper §3), mean intensity for
 // 'b'; u from the UncertaintyModel.
 #pragma once
@@ -64,8 +67,10 @@ struct LaserOptions : public mrpt::config::CLoadableOptions {
   double corner_max_distance_m = 0.4;
   /// Report free segment ends at occluding depth jumps as 'e'.
   bool segment_ends = true;
-  /// Beacons: intensity threshold (scan units) and clustering distance (m).
+  /// Beacons: intensity threshold (scan units), threshold relative to the scan's median
+  /// intensity, and clustering distance (m).
   double beacon_min_intensity = 1.0;
+  double beacon_relative_intensity = 3.0;
   double beacon_cluster_distance_m = 0.2;
   /// Features of one symbol closer in bearing than this (degrees) are reported once.
   double duplicate_bearing_deg = 1.0;
