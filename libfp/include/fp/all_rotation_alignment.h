@@ -1,0 +1,111 @@
+// Exact all-rotation global alignment, fast on one core: the same minimum over every cyclic
+// rotation of the query as GlobalAlignment (Needleman–Wunsch at minimum cost, paper §4.1, with
+// or without uncertainty), bit for bit, including the rotation chosen on ties (lowest k).
+//
+// Two stages. (1) Screening: the pair's costs are quantised to integer steps and the DP of all
+// rotations runs at once, 16 rotations per int16 SIMD vector (AVX2 when the CPU has it,
+// otherwise a portable kernel computing the same integers). The rounding error of one
+// rotation's DP value is at most h = (m + n)/2 + 1/2 steps (each of the <= m + n edges of a
+// path is off by <= 1/2 step; the extra 1/2 step covers the double arithmetic), so
+// [I_k − h, I_k + h]·step encloses the reference's double result D_k. (2) Exact re-scoring:
+// only the rotations whose interval reaches below the best interval's top are run again in
+// double with the reference's operations in the reference's order, so their D_k are the
+// reference's bits; the others are provably worse. Pairs whose bound cannot be certified
+// (saturation, huge lengths) fall back to the exact DP on every rotation.
+//
+// Trade-off against GlobalAlignment: 10–30× faster on 20–80 features and identical costs and
+// rotations, but no alignment path (use GlobalAlignment::MatchAtRotation for that) and a
+// per-query preparation that pays off only when one query meets many references (MapMatcher).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "fp/cost_model.h"
+#include "fp/fingerprint.h"
+
+namespace fp {
+
+/// Which screening kernel runs.
+enum class ScreenKernel {
+  kAuto,      ///< AVX2 when the CPU supports it, unless FP_PORTABLE_KERNEL=1 in the environment
+  kPortable,  ///< the portable kernel, always (tests use it to check the fallback path)
+};
+
+/// Options of AllRotationAlignment, fixed at construction.
+struct AllRotationOptions {
+  /// Uncertainty-weighted costs (paper §4.1) as GlobalAlignment(costs, true); else plain.
+  bool with_uncertainty = true;
+  ScreenKernel kernel = ScreenKernel::kAuto;
+};
+
+/// A reference fingerprint (the DP's rows) in the engine's layout. Built by
+/// AllRotationAlignment::PrepareReference; valid only with the engine that built it.
+struct PreparedReference {
+  int m = 0;
+  std::vector<std::uint8_t> symbol;  ///< SymbolIndex per feature
+  std::vector<double> u;             ///< uncertainty, or 1 when uncertainty is off
+  std::vector<double> gap;           ///< skip cost per feature, as the reference computes it
+  double gap_sum = 0.0;              ///< sum of gap (double)
+};
+
+/// A query fingerprint (the DP's columns, rotated) in the engine's layout: per-column data
+/// repeated cyclically over `width` >= 2n columns so every rotation reads contiguous memory,
+/// and half[σ·width + t] = cost(σ, Q_{t mod n})·0.5 for each of the 22 symbols σ.
+struct PreparedQuery {
+  int n = 0;
+  int width = 0;
+  std::vector<std::uint8_t> symbol;  ///< n entries
+  std::vector<double> u;             ///< width entries
+  std::vector<double> gap;           ///< width entries
+  std::vector<double> half;          ///< kSymbolCount·width entries
+  double gap_sum = 0.0;              ///< sum of the n gaps (double)
+};
+
+/// The result of an all-rotation alignment.
+struct RotationMatch {
+  double cost = 0.0;  ///< == GlobalAlignment::Cost, bit for bit
+  int rotation = 0;   ///< == GlobalAlignment::Match(...).rotation (lowest k on ties)
+  int rescored = 0;   ///< rotations re-run exactly in double (diagnostic)
+};
+
+class AllRotationAlignment {
+ public:
+  explicit AllRotationAlignment(const CostModel& costs,
+                                const AllRotationOptions& options = AllRotationOptions());
+
+  /// The reference in the engine's layout (any size, 0 included).
+  PreparedReference PrepareReference(const Fingerprint& reference) const;
+  /// The query in the engine's layout (any size, 0 included).
+  PreparedQuery PrepareQuery(const Fingerprint& query) const;
+
+  /// Minimum cost over all rotations of the query and the best rotation; equals
+  /// GlobalAlignment(costs, with_uncertainty) exactly. Empty query: rotation 0.
+  RotationMatch Best(const Fingerprint& reference, const Fingerprint& query) const;
+  /// Best(...).cost.
+  double Cost(const Fingerprint& reference, const Fingerprint& query) const;
+
+  /// As Best, on prepared fingerprints, with a limit: returns the exact result when its cost
+  /// is <= limit, std::nullopt when the cost is provably > limit (then nothing exact is run for
+  /// rotations above the limit, and the DP stops early once every rotation is above it).
+  /// limit = +infinity gives Best. Thread-safe (per-thread scratch).
+  std::optional<RotationMatch> BestWithin(const PreparedReference& reference,
+                                          const PreparedQuery& query, double limit) const;
+
+  /// Exact cost of one rotation k in [0, max(n, 1)), the reference's double arithmetic.
+  double ExactRotationCost(const PreparedReference& reference, const PreparedQuery& query,
+                           int rotation) const;
+
+  /// True when the AVX2 kernel runs (CPU support and not forced portable).
+  bool uses_avx2() const { return avx2_; }
+  bool with_uncertainty() const { return options_.with_uncertainty; }
+  const CostModel& costs() const { return costs_; }
+
+ private:
+  CostModel costs_;
+  AllRotationOptions options_;
+  bool avx2_ = false;
+};
+
+}  // namespace fp
