@@ -31,8 +31,9 @@ target_sources(fp PRIVATE
   src/rotation_screen_portable.cpp
   src/rotation_screen_avx2.cpp
 )
-set_source_files_properties(src/all_rotation_alignment.cpp PROPERTIES COMPILE_OPTIONS
-                            -ffp-contract=off)
+set_source_files_properties(src/all_rotation_alignment.cpp src/rotation_screen_portable.cpp
+                            PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 if(FP_COMPILER_HAS_MAVX2)
-  set_source_files_properties(src/rotation_screen_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+  set_source_files_properties(src/rotation_screen_avx2.cpp PROPERTIES COMPILE_OPTIONS
+                              "-mavx2;-ffp-contract=off")
 endif()

@@ -11,10 +11,9 @@ namespace fp {
 namespace {
 
 using detail::kScreenLanes;
-using detail::kScreenSaturated;
 
-// Above this many path edges the int16 resolution gets too coarse to be useful (and h must
-// stay far below 32767): such pairs take the exact path on every rotation.
+// Above this many path edges the uint16 resolution gets too coarse to be useful (and h must
+// stay far below 65535): such pairs take the exact path on every rotation.
 constexpr int kMaxScreenedPathLength = 8000;
 
 bool CpuHasAvx2() {
@@ -32,7 +31,8 @@ bool ForcedPortableByEnvironment() {
 
 // Per-thread scratch of the screening (sizes grow to the largest pair seen).
 struct Scratch {
-  std::vector<std::int16_t> sub, gap_q, gap_r, row;
+  std::vector<std::uint16_t> cost, row;
+  std::vector<std::int32_t> prefix, abandon;
   std::vector<int> screened;    // screened value per rotation
   std::vector<int> candidates;  // rotations to re-score exactly
   std::vector<double> exact_row;
@@ -168,17 +168,24 @@ PreparedQuery AllRotationAlignment::PrepareQuery(const Fingerprint& query) const
   for (const Feature& f : query.features) {
     q.symbol.push_back(static_cast<std::uint8_t>(SymbolIndex(f.symbol)));
   }
-  for (int t = 0; t < q.width && q.n > 0; ++t) {
-    const Feature& f = query.features[t % q.n];
-    q.u[t] = options_.with_uncertainty ? f.u : 1.0;
+  for (int t = 0; t < q.n; ++t) {
+    q.u[t] = options_.with_uncertainty ? query.features[t].u : 1.0;
     q.gap[t] = costs_.Occlusion() * q.u[t];
-    if (t < q.n) q.gap_sum += q.gap[t];
+    q.gap_sum += q.gap[t];
     for (int s = 0; s < kSymbolCount; ++s) {
       // (cost·0.5)·(u_a + u_b) is the reference's SubstitutionWithUncertainty; with u = 1 it is
       // (cost·0.5)·2, exactly cost.
       q.half[static_cast<std::size_t>(s) * q.width + t] =
-          costs_.SubstitutionByIndex(s, q.symbol[t % q.n]) * 0.5;
+          costs_.SubstitutionByIndex(s, q.symbol[t]) * 0.5;
     }
+  }
+  for (int t = q.n; t < q.width; ++t) {  // cyclic columns
+    q.u[t] = q.u[t - q.n];
+    q.gap[t] = q.gap[t - q.n];
+  }
+  for (int s = 0; s < kSymbolCount && q.n > 0; ++s) {
+    double* row = q.half.data() + static_cast<std::size_t>(s) * q.width;
+    for (int t = q.n; t < q.width; ++t) row[t] = row[t - q.n];
   }
   return q;
 }
@@ -218,85 +225,77 @@ std::optional<RotationMatch> AllRotationAlignment::BestWithin(const PreparedRefe
     return finish(ExactBest(r, q, ks, s.exact_row));
   }
 
-  // Upper bound of the best rotation's cost: skipping everything is a path of every rotation;
-  // aligning R_t with Q_t at rotation 0 and skipping the rest is another. The factor covers
-  // the rounding of these double sums.
-  double diagonal = 0.0;
-  const int common = std::min(m, n);
-  for (int t = 0; t < common; ++t) {
-    diagonal += q.half[static_cast<std::size_t>(r.symbol[t]) * q.width + t] * (r.u[t] + q.u[t]);
-  }
-  for (int t = common; t < m; ++t) diagonal += r.gap[t];
-  for (int t = common; t < n; ++t) diagonal += q.gap[t];
-  const double upper = std::min(r.gap_sum + q.gap_sum, diagonal) * (1.0 + 1e-9);
-  const double scope = std::min(upper, limit);
-  if (scope < 0.0) return std::nullopt;  // every cost is >= 0 > limit
-
-  // Quantisation: x = c·inv rounded to the nearest integer (|error| <= 1/2 + 2^-51·(x + 1)
-  // per edge, so <= L/2 + 1e-10 per path of L <= m + n edges, and a DP minimum over paths
-  // inherits the bound). The reference's double D_k differs from the real-number optimum by
-  // < ((1 + 2^-53)^(L+1) − 1)·D_k < 1e-9 steps here. Hence |I_k − D_k·inv| <= h below.
-  const double h = 0.5 * path_length + 0.5;
-  const double room = kScreenSaturated - 2.0 * h - 2.0;
-  // scope·inv <= room keeps any rotation with cost <= scope unsaturated with its interval.
-  const double inv = scope > 0.0 ? std::min(room / scope, 1e200) : 1.0;
+  // Quantisation (see rotation_screen_kernel.h for the shifted DP). G bounds GR + GQ, hence
+  // −V' <= G on every cell, and inv maps G onto the uint16 range with room for the rounding.
+  // Per diagonal edge the integer cost c is within 1/2 + 1e-10 steps of −s'·inv; a path has at
+  // most min(m, n) diagonal edges, so the integer DP of rotation k, I_k = S_k(m,n) − 65535,
+  // satisfies |I_k + C − D_k·inv| <= h with C = (ΣGR + ΣGQ)·inv. The extra 1/2 step of h covers
+  // the double arithmetic: the reference's D_k is within ((1 + 2^-53)^(m+n+1) − 1)·D_k of the
+  // real optimum (< 1e-7 steps for m + n <= 8000), and C is as close.
+  const double gap_total = r.gap_sum + q.gap_sum;
+  const double g = gap_total * (1.0 + 1e-9);
+  const double h = 0.5 * std::min(m, n) + 0.5;
+  const double inv = g > 0.0 ? std::min((detail::kScreenTop - h - 4.0) / g, 1e200) : 1.0;
+  const double offset = gap_total * inv;  // C
   const int w = q.width;
-  s.sub.resize(static_cast<std::size_t>(m) * w);
-  s.gap_q.resize(w);
-  s.gap_r.resize(m);
-  const auto quantise = [inv](double c) {
-    const double x = std::min(c * inv + 0.5, static_cast<double>(kScreenSaturated));
-    return static_cast<std::int16_t>(static_cast<int>(x));  // floor, x >= 0
-  };
-  for (int t = 0; t < n; ++t) s.gap_q[t] = quantise(q.gap[t]);
-  for (int t = n; t < w; ++t) s.gap_q[t] = s.gap_q[t - n];
-  for (int i = 0; i < m; ++i) {
-    s.gap_r[i] = quantise(r.gap[i]);
-    const double ua = r.u[i];
-    const double* hq = q.half.data() + static_cast<std::size_t>(r.symbol[i]) * w;
-    std::int16_t* out = s.sub.data() + static_cast<std::size_t>(i) * w;
-    for (int t = 0; t < n; ++t) {
-      const double x = std::min(hq[t] * (ua + q.u[t]) * inv + 0.5, double{kScreenSaturated});
-      out[t] = static_cast<std::int16_t>(static_cast<int>(x));
-    }
-    for (int t = n; t < w; ++t) out[t] = out[t - n];  // cyclic columns
-  }
+  s.cost.resize(static_cast<std::size_t>(m) * w);
+  detail::QuantiseInput qi;
+  qi.m = m;
+  qi.n = n;
+  qi.width = w;
+  qi.symbol = r.symbol.data();
+  qi.u_r = r.u.data();
+  qi.gap_r = r.gap.data();
+  qi.half = q.half.data();
+  qi.u_q = q.u.data();
+  qi.gap_q = q.gap.data();
+  qi.inv = inv;
+  (avx2_ ? detail::QuantiseAvx2 : detail::QuantisePortable)(qi, s.cost.data());
 
-  // Early abandon above the limit: a rotation whose screened value exceeds limit·inv + h has
-  // D_k > limit.
   detail::ScreenInput in;
   in.m = m;
   in.n = n;
-  in.gap_q = s.gap_q.data();
-  in.gap_r = s.gap_r.data();
-  in.sub = s.sub.data();
   in.width = w;
-  const double limit_steps = limit * inv;  // may be +inf
-  if (limit_steps + h < kScreenSaturated - 1) {
-    in.abandon_above = static_cast<int>(std::floor(limit_steps + h));
+  in.cost = s.cost.data();
+  const double limit_steps = limit * inv - offset;  // the limit in units of I_k; may be +inf
+  if (limit_steps < 1e9) {
+    // Early abandon (see ScreenInput): after row i, a lane whose
+    //   min_j (S(i,j) + P_k(j)) − 65535 + FGR(i) − h − 1/2 > limit_steps + C
+    // has D_k > limit, where P_k(j) <= GQ_k(j)·inv and FGR(i) <= GR(i)·inv are floors.
+    s.prefix.resize(static_cast<std::size_t>(w) + 1);
+    s.abandon.resize(static_cast<std::size_t>(m) + 1);
+    const double down = inv * (1.0 - 1e-12);
+    s.prefix[0] = 0;
+    for (int t = 0; t < w; ++t) {
+      s.prefix[t + 1] = s.prefix[t] + static_cast<std::int32_t>(std::floor(q.gap[t] * down));
+    }
+    double gr_sum = 0.0;
+    s.abandon[0] = 0;
+    for (int i = 1; i <= m; ++i) {
+      gr_sum += r.gap[i - 1];
+      const double fgr = std::floor(gr_sum * down);
+      s.abandon[i] = static_cast<std::int32_t>(
+          std::floor(std::min(limit * inv + detail::kScreenTop - fgr + h + 0.5, 1e9)));
+    }
+    in.gap_prefix = s.prefix.data();
+    in.abandon_above = s.abandon.data();
   }
-  s.row.resize(static_cast<std::size_t>(n + 1) * kScreenLanes);
+  s.row.resize(static_cast<std::size_t>(n + 1) * kScreenLanes * 2);
   std::vector<int>& screened = s.screened;
   screened.resize(n);
   const detail::ScreenFunction screen =
       avx2_ ? detail::ScreenRotationsAvx2 : detail::ScreenRotationsPortable;
   if (!screen(in, s.row.data(), screened.data())) return std::nullopt;
 
-  int lowest = kScreenSaturated;
+  int lowest = detail::kScreenAbandoned;
   for (int k = 0; k < n; ++k) lowest = std::min(lowest, screened[k]);
   if (lowest - h > limit_steps) return std::nullopt;  // every D_k > limit
-  if (lowest + 2.0 * h >= kScreenSaturated - 1) {
-    // Cannot happen by the choice of inv unless the bound above failed; stay exact anyway.
-    ks.clear();
-    for (int k = 0; k < n; ++k) ks.push_back(k);
-    return finish(ExactBest(r, q, ks, s.exact_row));
-  }
-  // Rotation k can be the best only if its interval's bottom reaches the best top, and it
-  // matters only if that bottom is <= limit.
+  // Rotation k can be the best only if the bottom of its interval reaches the top of the best
+  // interval, and it matters only if that bottom is <= limit. Abandoned rotations never are.
   const double cut = std::min(lowest + h, limit_steps);
   ks.clear();
   for (int k = 0; k < n; ++k) {
-    if (screened[k] - h <= cut) ks.push_back(k);
+    if (screened[k] != detail::kScreenAbandoned && screened[k] - h <= cut) ks.push_back(k);
   }
   return finish(ExactBest(r, q, ks, s.exact_row));
 }

@@ -1,15 +1,23 @@
-// Private to libfp: the int16 screening kernel of the all-rotation alignment
-// (all_rotation_alignment.h), written once over a 16-lane vector type `Ops` and instantiated
-// twice: with AVX2 intrinsics (rotation_screen_avx2.cpp, a TU compiled with -mavx2 that holds
-// nothing else) and with plain arrays (rotation_screen_portable.cpp, baseline x86-64/any CPU).
-// Both compute the same integers, so the dispatch cannot change a result.
+// Private to libfp: the uint16 screening kernel of the all-rotation alignment
+// (all_rotation_alignment.h), written once over a 16-lane vector type `Ops`
+// (rotation_screen_kernel.inc) and instantiated twice: with AVX2 intrinsics
+// (rotation_screen_avx2.cpp, a TU compiled with -mavx2 that holds nothing else) and with plain
+// arrays (rotation_screen_portable.cpp, any CPU). Both compute the same integers, so the
+// dispatch cannot change a result.
+//
+// The DP is Needleman–Wunsch at minimum cost in the gap-shifted form
+//   V'(i,j) = V(i,j) − GR(i) − GQ(j),  GR, GQ the prefix sums of the skip costs,
+//   V'(i,j) = min(V'(i−1,j−1) + s'(i,j), V'(i−1,j), V'(i,j−1)),  s' = sub − gap_r − gap_q,
+// whose borders are all 0 and whose skip moves are free: 3 operations per cell instead of 5.
+// s' may be clamped to <= 0 without changing V (if sub > gap_r + gap_q the diagonal move is
+// dominated by skipping both), so the kernel stores S = 65535 + V'·inv as uint16 and the cost
+// as c = −s'·inv >= 0: S(i,j) = min(S(i−1,j−1) ⊖ c(i,j), S(i−1,j), S(i,j−1)) with a
+// saturating subtract ⊖. V' >= −(GR + GQ) and the caller picks inv so that S never reaches 0.
 //
 // Lane l of vector group g is rotation k = 16·g + l of the query (lanes past the last rotation
-// repeat rotations k − n: the tables are cyclic, so they are valid, merely redundant). The DP
-// is Needleman–Wunsch at minimum cost with saturating int16 adds (saturation is min(·, 32767)
-// and commutes with the DP's min/+ since all costs are >= 0). Rows are processed in strips of
-// four so that four independent dependency chains keep the vector units busy and the row
-// buffer is read and written once per strip instead of once per row.
+// repeat rotations k − n: the columns are cyclic, so they are valid, merely redundant). Rows
+// are processed in strips of four: four independent dependency chains per column, and the
+// row buffer is read and written once per strip.
 #pragma once
 
 #include <cstdint>
@@ -17,33 +25,53 @@
 namespace fp {
 namespace detail {
 
-/// Saturation value of the screening DP: "at least this many steps".
-inline constexpr int kScreenSaturated = 32767;
+/// Border value of the shifted DP (V' = 0).
+inline constexpr int kScreenTop = 65535;
 /// Lanes (rotations) per vector group.
 inline constexpr int kScreenLanes = 16;
+/// Marks a rotation whose DP was abandoned (its cost is provably above the limit).
+inline constexpr int kScreenAbandoned = 1 << 30;
 
 /// Inputs of one (reference, query) screening, quantised to integer steps by the caller.
 struct ScreenInput {
-  int m = 0;  ///< reference features (DP rows)
-  int n = 0;  ///< query features (DP columns), >= 1
-  /// Query columns, cyclic, `width` = n + 16·groups entries each: gap_q[t] = skip(Q_{t mod n}).
-  const std::int16_t* gap_q = nullptr;
-  /// gap_r[i] = skip(R_i), m entries.
-  const std::int16_t* gap_r = nullptr;
-  /// sub[i·width + t] = align(R_i, Q_{t mod n}).
-  const std::int16_t* sub = nullptr;
-  int width = 0;
-  /// Early abandon: stop once every cell of some row is > abandon_above (never with 32767).
-  int abandon_above = kScreenSaturated;
+  int m = 0;      ///< reference features (DP rows)
+  int n = 0;      ///< query features (DP columns), >= 1
+  int width = 0;  ///< columns per row of `cost`, >= n + 16·groups
+  /// cost[i·width + t] = c(R_i, Q_{t mod n}) >= 0.
+  const std::uint16_t* cost = nullptr;
+  /// Early abandon (optional, nullptr: never). gap_prefix[t] (t <= width) is a lower bound of
+  /// the quantised sum of the query skips of columns [0, t), cyclic; after row i (1-based) of
+  /// a strip's end, lane k is provably above the limit if
+  ///   min_j (S(i,j) + gap_prefix[k + j] − gap_prefix[k]) > abandon_above[i].
+  const std::int32_t* gap_prefix = nullptr;
+  const std::int32_t* abandon_above = nullptr;
 };
 
-/// Writes out[k] for k in [0, n): the int16 DP value of rotation k (saturated at 32767), or
-/// returns false (out unspecified) when it abandoned because every rotation exceeds
-/// abandon_above. `scratch` holds (n + 1)·16 int16.
-using ScreenFunction = bool (*)(const ScreenInput& in, std::int16_t* scratch, int* out);
+/// Inputs of the quantisation of one pair's costs (see all_rotation_alignment.cpp).
+struct QuantiseInput {
+  int m = 0, n = 0, width = 0;
+  const std::uint8_t* symbol = nullptr;  ///< reference symbols, m
+  const double* u_r = nullptr;           ///< reference u, m
+  const double* gap_r = nullptr;         ///< reference skips, m
+  const double* half = nullptr;          ///< query half-costs, kSymbolCount·width
+  const double* u_q = nullptr;           ///< query u, width
+  const double* gap_q = nullptr;         ///< query skips, width
+  double inv = 1.0;                      ///< steps per cost unit
+};
 
-bool ScreenRotationsPortable(const ScreenInput& in, std::int16_t* scratch, int* out);
-bool ScreenRotationsAvx2(const ScreenInput& in, std::int16_t* scratch, int* out);
+/// cost[i·width + t] = floor(clamp(−s'·inv + 1/2, 0, 65535)) for t < n, then cyclic up to
+/// width, with s' = (half·(u_r + u_q)) − gap_r − gap_q in double (no FMA): the same integers
+/// in both instantiations.
+void QuantisePortable(const QuantiseInput& in, std::uint16_t* cost);
+void QuantiseAvx2(const QuantiseInput& in, std::uint16_t* cost);
+
+/// Writes out[k] for k in [0, n): S_k(m, n) − 65535 (<= 0), or kScreenAbandoned for rotations
+/// abandoned early. Returns false when every rotation was abandoned. `scratch` holds
+/// (n + 1)·16·2 uint16.
+using ScreenFunction = bool (*)(const ScreenInput& in, std::uint16_t* scratch, int* out);
+
+bool ScreenRotationsPortable(const ScreenInput& in, std::uint16_t* scratch, int* out);
+bool ScreenRotationsAvx2(const ScreenInput& in, std::uint16_t* scratch, int* out);
 
 }  // namespace detail
 }  // namespace fp

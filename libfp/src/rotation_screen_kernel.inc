@@ -1,104 +1,132 @@
-// Private to libfp: the body of the int16 screening kernel (see rotation_screen_kernel.h),
-// included inside an anonymous namespace by each instantiating TU after it defines `Ops`, so
-// every instantiation has internal linkage (no ODR clash between the AVX2 and portable code).
+// Private to libfp: the body of the screening kernel (see rotation_screen_kernel.h), included
+// inside an anonymous namespace by each instantiating TU after it defines `Ops`, so every
+// instantiation has internal linkage (no ODR clash between the AVX2 and portable code).
 //
-// Ops provides: V, Load(const int16_t*), Store(int16_t*, V), Set1(int), Adds(V, V),
-// Min(V, V), and Lanes(V, int16_t out[16]).
+// Ops provides: V, Load(const uint16_t*), Store(uint16_t*, V), Set1(int), SubSat(V, V),
+// AddSat(V, V), Min(V, V) (all unsigned 16-bit).
 
-inline int SatAdd(int a, int b) {
-  const int s = a + b;
-  return s < fp::detail::kScreenSaturated ? s : fp::detail::kScreenSaturated;
-}
-
-// Rows i .. i+R-1 (0-based reference features) of one vector group whose first rotation's
-// column offset is k0. H holds the DP row above the strip on entry and its last row on exit.
+// Rows i .. i+R-1 (0-based) of one vector group whose first rotation is k0. H holds the DP row
+// above the strip on entry and the strip's last row on exit.
 template <int R>
-inline typename Ops::V Strip(const fp::detail::ScreenInput& in, int i, int k0, std::int16_t* H,
-                             int* col0) {
+inline void Strip(const fp::detail::ScreenInput& in, int i, int k0, std::uint16_t* H) {
   using V = typename Ops::V;
   constexpr int L = fp::detail::kScreenLanes;
   const int n = in.n;
-  const std::int16_t* gq = in.gap_q + k0;
-  const std::int16_t* s[R];
-  V gr[R];
+  const std::uint16_t* c[R];
   V l[R];
-  int c = *col0;
+  const V top = Ops::Set1(fp::detail::kScreenTop);
   for (int r = 0; r < R; ++r) {
-    s[r] = in.sub + static_cast<long>(i + r) * in.width + k0;
-    gr[r] = Ops::Set1(in.gap_r[i + r]);
-    c = SatAdd(c, in.gap_r[i + r]);
-    l[r] = Ops::Set1(c);  // V(i+r+1, 0): skipping the first i+r+1 reference features
+    c[r] = in.cost + static_cast<long>(i + r) * in.width + k0;
+    l[r] = top;  // column 0 of the shifted DP
   }
-  V d0 = Ops::Load(H);
-  V rowmin = l[R - 1];
+  V d0 = top;
   for (int j = 1; j <= n; ++j) {
-    const V g = Ops::Load(gq + j - 1);
     const V up = Ops::Load(H + j * L);
-    V cur = Ops::Min(Ops::Min(Ops::Adds(d0, Ops::Load(s[0] + j - 1)), Ops::Adds(up, gr[0])),
-                     Ops::Adds(l[0], g));
+    V cur = Ops::Min(Ops::Min(Ops::SubSat(d0, Ops::Load(c[0] + j - 1)), up), l[0]);
     V diag = l[0];
     l[0] = cur;
     for (int r = 1; r < R; ++r) {
-      const V v = Ops::Min(Ops::Min(Ops::Adds(diag, Ops::Load(s[r] + j - 1)), Ops::Adds(cur, gr[r])),
-                           Ops::Adds(l[r], g));
+      const V v = Ops::Min(Ops::Min(Ops::SubSat(diag, Ops::Load(c[r] + j - 1)), cur), l[r]);
       diag = l[r];
       l[r] = v;
       cur = v;
     }
     d0 = up;
     Ops::Store(H + j * L, cur);
-    rowmin = Ops::Min(rowmin, cur);
   }
-  Ops::Store(H, Ops::Set1(c));
-  *col0 = c;
-  return rowmin;
 }
 
-inline bool ScreenImpl(const fp::detail::ScreenInput& in, std::int16_t* H, int* out) {
+// After row `row` (1-based): true when every lane is provably above the limit.
+inline bool AllAbove(const fp::detail::ScreenInput& in, int row, const std::uint16_t* H,
+                     const std::uint16_t* prefix, std::uint16_t* lanes) {
   using V = typename Ops::V;
+  constexpr int L = fp::detail::kScreenLanes;
+  V low = Ops::Load(H);  // column 0: S = 65535, the prefix is 0
+  for (int j = 1; j <= in.n; ++j) {
+    low = Ops::Min(low, Ops::AddSat(Ops::Load(H + j * L), Ops::Load(prefix + j * L)));
+  }
+  Ops::Store(lanes, low);
+  for (int t = 0; t < L; ++t) {
+    if (lanes[t] <= in.abandon_above[row]) return false;
+  }
+  return true;
+}
+
+inline bool ScreenImpl(const fp::detail::ScreenInput& in, std::uint16_t* H, int* out) {
   constexpr int L = fp::detail::kScreenLanes;
   const int m = in.m;
   const int n = in.n;
   const int groups = (n + L - 1) / L;
-  const bool may_abandon = in.abandon_above < fp::detail::kScreenSaturated;
+  const bool may_abandon = in.abandon_above != nullptr;
+  std::uint16_t* prefix = H + (n + 1) * L;  // per lane: gap_prefix[k + j] − gap_prefix[k]
   bool any_kept = false;
-  std::int16_t lanes[L];
+  std::uint16_t lanes[L];
   for (int grp = 0; grp < groups; ++grp) {
     const int k0 = grp * L;
-    // Row 0: V(0, j) skips the first j query features of the rotation.
-    V acc = Ops::Set1(0);
-    Ops::Store(H, acc);
-    for (int j = 1; j <= n; ++j) {
-      acc = Ops::Adds(acc, Ops::Load(in.gap_q + k0 + j - 1));
-      Ops::Store(H + j * L, acc);
+    for (int j = 0; j <= n; ++j) {
+      for (int t = 0; t < L; ++t) H[j * L + t] = fp::detail::kScreenTop;
     }
-    int col0 = 0;
-    bool abandoned = false;
-    V rowmin = acc;
-    for (int i = 0; i < m;) {
-      switch (m - i) {
-        case 1: rowmin = Strip<1>(in, i, k0, H, &col0); i += 1; break;
-        case 2: rowmin = Strip<2>(in, i, k0, H, &col0); i += 2; break;
-        case 3: rowmin = Strip<3>(in, i, k0, H, &col0); i += 3; break;
-        default: rowmin = Strip<4>(in, i, k0, H, &col0); i += 4; break;
-      }
-      if (may_abandon && i < m) {
-        // Every path crosses this row and costs are >= 0, so the row's minimum (per lane) is
-        // a lower bound of that rotation's final value.
-        Ops::Lanes(rowmin, lanes);
-        int lowest = fp::detail::kScreenSaturated;
-        for (int t = 0; t < L; ++t) lowest = lanes[t] < lowest ? lanes[t] : lowest;
-        if (lowest > in.abandon_above) {
-          abandoned = true;
-          break;
+    if (may_abandon) {
+      // Saturating at 65535 only lowers the bound: still a lower bound.
+      for (int j = 0; j <= n; ++j) {
+        for (int t = 0; t < L; ++t) {
+          const std::int32_t d = in.gap_prefix[k0 + t + j] - in.gap_prefix[k0 + t];
+          prefix[j * L + t] = static_cast<std::uint16_t>(d < 65535 ? d : 65535);
         }
       }
     }
-    if (!abandoned) {
-      Ops::Lanes(Ops::Load(H + n * L), lanes);
-      for (int t = 0; t < L; ++t) any_kept |= lanes[t] <= in.abandon_above;
+    bool abandoned = false;
+    for (int i = 0; i < m;) {
+      switch (m - i) {
+        case 1:
+          Strip<1>(in, i, k0, H);
+          i += 1;
+          break;
+        case 2:
+          Strip<2>(in, i, k0, H);
+          i += 2;
+          break;
+        case 3:
+          Strip<3>(in, i, k0, H);
+          i += 3;
+          break;
+        default:
+          Strip<4>(in, i, k0, H);
+          i += 4;
+          break;
+      }
+      // Every path to (m, n) crosses row i and costs are >= 0, so min_j V(i, j) bounds the
+      // rotation's final cost from below.
+      if (may_abandon && i < m && AllAbove(in, i, H, prefix, lanes)) {
+        abandoned = true;
+        break;
+      }
     }
-    for (int t = 0; t < L && k0 + t < n; ++t) out[k0 + t] = lanes[t];
+    Ops::Store(lanes, Ops::Load(H + n * L));
+    for (int t = 0; t < L && k0 + t < n; ++t) {
+      out[k0 + t] = abandoned ? fp::detail::kScreenAbandoned : lanes[t] - fp::detail::kScreenTop;
+    }
+    any_kept |= !abandoned;
   }
   return any_kept;
+}
+
+inline void QuantiseImpl(const fp::detail::QuantiseInput& in, std::uint16_t* cost) {
+  const int n = in.n;
+  const int w = in.width;
+  for (int i = 0; i < in.m; ++i) {
+    const double ua = in.u_r[i];
+    const double gr = in.gap_r[i];
+    const double* hq = in.half + static_cast<long>(in.symbol[i]) * w;
+    std::uint16_t* out = cost + static_cast<long>(i) * w;
+    // Written branch-free so that it vectorises: s' >= 0 gives x <= 1/2, which floors to 0.
+    for (int t = 0; t < n; ++t) {
+      const double shifted = hq[t] * (ua + in.u_q[t]) - gr - in.gap_q[t];
+      double x = 0.5 - shifted * in.inv;
+      x = x > 0.0 ? x : 0.0;
+      x = x < 65535.0 ? x : 65535.0;
+      out[t] = static_cast<std::uint16_t>(static_cast<int>(x));
+    }
+    for (int t = n; t < w; ++t) out[t] = out[t - n];  // cyclic columns
+  }
 }

@@ -5,9 +5,13 @@
 // striped variant (`nw_striped_16`) failed that check on these inputs (parasail 2.6), its
 // scan and diagonal variants pass, and diagonal is the faster of the two here.
 //
-// Benchmarks are named pairs/<impl>/<length>: impl `fp` is ours with uncertainty on,
-// `fp_plain` without, `min_energy` the baseline, `parasail` the peer. Counters:
-// pairs_per_second and cell_updates_per_second (m·n cells per rotation, n rotations).
+// Benchmarks are named pairs/<impl>/<length>: impl `fp` is our fast exact engine
+// (AllRotationAlignment) with uncertainty on, `fp_plain` the same without uncertainty,
+// `fp_reference` the reference GlobalAlignment with uncertainty on (the ground truth the engine
+// equals bit for bit), `min_energy` the baseline, `parasail` the peer. Counters:
+// pairs_per_second and cell_updates_per_second (m·n cells per rotation, n rotations, the
+// nominal work of all-rotation matching whatever the method), and for the engine
+// rescored_per_pair (rotations re-run exactly in double after the int16 screening).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -18,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "fp/all_rotation_alignment.h"
 #include "fp/global_alignment.h"
 #include "fp/min_energy.h"
 
@@ -79,11 +84,32 @@ void RunMatcher(benchmark::State& state, const fp::Matcher& matcher) {
   SetCounters(state, length);
 }
 
+void RunEngine(benchmark::State& state, bool with_uncertainty) {
+  const int length = static_cast<int>(state.range(0));
+  const PairSet& p = Pairs(length);
+  const fp::AllRotationAlignment engine(fp::CostModel(),
+                                        {with_uncertainty, fp::ScreenKernel::kAuto});
+  std::size_t i = 0;
+  double rescored = 0;
+  for (auto _ : state) {
+    const fp::RotationMatch r = engine.Best(p.a[i], p.b[i]);
+    benchmark::DoNotOptimize(r.cost);
+    rescored += r.rescored;
+    i = (i + 1) % kPairs;
+  }
+  SetCounters(state, length);
+  state.counters["rescored_per_pair"] = rescored / std::max<double>(1, state.iterations());
+  state.counters["avx2"] = engine.uses_avx2();
+}
+
 void BM_Fp(benchmark::State& state) {
-  RunMatcher(state, fp::GlobalAlignment(fp::CostModel(), true));
+  RunEngine(state, true);
 }
 void BM_FpPlain(benchmark::State& state) {
-  RunMatcher(state, fp::GlobalAlignment(fp::CostModel(), false));
+  RunEngine(state, false);
+}
+void BM_FpReference(benchmark::State& state) {
+  RunMatcher(state, fp::GlobalAlignment(fp::CostModel(), true));
 }
 void BM_MinEnergy(benchmark::State& state) {
   RunMatcher(state, fp::MinimumEnergy(fp::CostOptions()));
@@ -91,6 +117,7 @@ void BM_MinEnergy(benchmark::State& state) {
 
 BENCHMARK(BM_Fp)->Name("pairs/fp")->Arg(20)->Arg(50)->Arg(80);
 BENCHMARK(BM_FpPlain)->Name("pairs/fp_plain")->Arg(20)->Arg(50)->Arg(80);
+BENCHMARK(BM_FpReference)->Name("pairs/fp_reference")->Arg(20)->Arg(50)->Arg(80);
 BENCHMARK(BM_MinEnergy)->Name("pairs/min_energy")->Arg(20)->Arg(50)->Arg(80);
 
 #ifdef FP_HAVE_PARASAIL
