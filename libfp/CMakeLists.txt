@@ -30,6 +30,8 @@ target_sources(fp PRIVATE
   src/all_rotation_alignment.cpp
   src/rotation_screen_portable.cpp
   src/rotation_screen_avx2.cpp
+  src/alignment_bounds.cpp
+  src/map_matcher.cpp
 )
 set_source_files_properties(src/all_rotation_alignment.cpp src/rotation_screen_portable.cpp
                             PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

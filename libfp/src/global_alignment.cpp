@@ -84,13 +84,17 @@ int GlobalAlignment::BestRotation(const PairTable& t, double* best_cost) const {
   return best_k;
 }
 
-double GlobalAlignment::CostAtRotation(const Fingerprint& reference, const Fingerprint& query,
-                                       int rotation) const {
+void GlobalAlignment::CheckRotation(const Fingerprint& query, int rotation) {
   const int n = static_cast<int>(query.size());
   if (rotation < 0 || (n > 0 && rotation >= n) || (n == 0 && rotation != 0)) {
     throw Error("GlobalAlignment: rotation " + std::to_string(rotation) + " out of range for " +
                 std::to_string(n) + " query features");
   }
+}
+
+double GlobalAlignment::CostAtRotation(const Fingerprint& reference, const Fingerprint& query,
+                                       int rotation) const {
+  CheckRotation(query, rotation);
   std::vector<double> row;
   return RotationCost(Tabulate(reference, query), rotation, row);
 }
@@ -103,8 +107,23 @@ double GlobalAlignment::Cost(const Fingerprint& reference, const Fingerprint& qu
 
 MatchResult GlobalAlignment::Match(const Fingerprint& reference, const Fingerprint& query) const {
   const PairTable t = Tabulate(reference, query);
+  double best = 0.0;
+  const int rotation = BestRotation(t, &best);
+  return Traceback(t, reference, query, rotation);
+}
+
+MatchResult GlobalAlignment::MatchAtRotation(const Fingerprint& reference, const Fingerprint& query,
+                                             int rotation) const {
+  CheckRotation(query, rotation);
+  return Traceback(Tabulate(reference, query), reference, query, rotation);
+}
+
+// The full matrix of one rotation and its traceback. Its V(m, n) is computed with the same
+// operations as RotationCost, so it is that rotation's cost bit for bit.
+MatchResult GlobalAlignment::Traceback(const PairTable& t, const Fingerprint& reference,
+                                       const Fingerprint& query, int rotation) const {
   MatchResult result;
-  result.rotation = BestRotation(t, &result.cost);
+  result.rotation = rotation;
   const int m = t.m;
   const int n = t.n;
   const int k = result.rotation;
@@ -122,6 +141,7 @@ MatchResult GlobalAlignment::Match(const Fingerprint& reference, const Fingerpri
                     v[(i - 1) * w + j] + t.gap_r[i - 1], v[i * w + j - 1] + t.gap_q[qi(j)]});
     }
   }
+  result.cost = v[static_cast<std::size_t>(m) * w + n];
   // Traceback, preferring a diagonal step, then skipping the reference feature, on ties.
   int i = m;
   int j = n;

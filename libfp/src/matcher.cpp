@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 
+#include "fp/all_rotation_alignment.h"
 #include "fp/error.h"
 #include "fp/global_alignment.h"
 #include "fp/min_energy.h"
@@ -54,9 +57,26 @@ std::vector<RankedReference> RankReferences(const Matcher& matcher,
                                             const Fingerprint& query, double temperature) {
   std::vector<RankedReference> ranked(references.size());
   double total = 0.0;
+  // Global alignment: the all-rotation engine finds each reference's exact cost and best
+  // rotation (the reference's bits), and the reference implementation then traces only that
+  // rotation's path, O(m·n) instead of O(m·n²). Same MatchResult as matcher.Match.
+  const auto* global = dynamic_cast<const GlobalAlignment*>(&matcher);
+  std::optional<AllRotationAlignment> engine;
+  std::optional<PreparedQuery> prepared_query;
+  if (global != nullptr) {
+    engine.emplace(global->costs(), AllRotationOptions{global->with_uncertainty()});
+    prepared_query = engine->PrepareQuery(query);
+  }
   for (std::size_t i = 0; i < references.size(); ++i) {
     ranked[i].index = i;
-    ranked[i].match = matcher.Match(references[i], query);
+    if (global != nullptr) {
+      const RotationMatch best =
+          *engine->BestWithin(engine->PrepareReference(references[i]), *prepared_query,
+                              std::numeric_limits<double>::infinity());
+      ranked[i].match = global->MatchAtRotation(references[i], query, best.rotation);
+    } else {
+      ranked[i].match = matcher.Match(references[i], query);
+    }
     ranked[i].likelihood = MatchLikelihood(ranked[i].match.cost, temperature);
     total += ranked[i].likelihood;
   }

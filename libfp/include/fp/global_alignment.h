@@ -23,6 +23,13 @@ class GlobalAlignment : public Matcher {
   MatchResult Match(const Fingerprint& reference, const Fingerprint& query) const override;
   double Cost(const Fingerprint& reference, const Fingerprint& query) const override;
 
+  /// The result of Match restricted to one rotation (cost, path and heading of that rotation):
+  /// Match(r, q) == MatchAtRotation(r, q, Match(r, q).rotation). Callers that already know the
+  /// best rotation (MapMatcher, RankReferences) get the path in O(m·n) instead of O(m·n²).
+  /// Throws fp::Error for a rotation out of range (as CostAtRotation).
+  MatchResult MatchAtRotation(const Fingerprint& reference, const Fingerprint& query,
+                              int rotation) const;
+
   /// Cost of aligning the reference with the query read from its feature `rotation`
   /// (0 <= rotation < query.size(), or 0 for an empty query).
   double CostAtRotation(const Fingerprint& reference, const Fingerprint& query, int rotation) const;
@@ -35,6 +42,9 @@ class GlobalAlignment : public Matcher {
   PairTable Tabulate(const Fingerprint& reference, const Fingerprint& query) const;
   double RotationCost(const PairTable& t, int rotation, std::vector<double>& row) const;
   int BestRotation(const PairTable& t, double* best_cost) const;
+  MatchResult Traceback(const PairTable& t, const Fingerprint& reference, const Fingerprint& query,
+                        int rotation) const;
+  static void CheckRotation(const Fingerprint& query, int rotation);
 
   CostModel costs_;
   bool with_uncertainty_;

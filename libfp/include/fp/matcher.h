@@ -77,6 +77,10 @@ struct RankedReference {
 };
 
 /// Matches `query` against every reference; sorted by increasing cost (ties: lower index).
+/// Each match equals matcher.Match(reference, query); for a GlobalAlignment the cost and
+/// rotation come from the exact all-rotation engine (all_rotation_alignment.h) and only the
+/// best rotation's path is traced, which is much faster with the same results. For one query
+/// against a large map and only the best k, use MapMatcher (map_matcher.h).
 std::vector<RankedReference> RankReferences(const Matcher& matcher,
                                             const std::vector<Fingerprint>& references,
                                             const Fingerprint& query, double temperature);

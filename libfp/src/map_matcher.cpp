@@ -1,0 +1,136 @@
+#include "fp/map_matcher.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+
+namespace fp {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Heap order of the top-k: a is better than b (lower cost, then lower index).
+bool Better(const MapMatch& a, const MapMatch& b) {
+  return a.cost < b.cost || (a.cost == b.cost && a.index < b.index);
+}
+
+std::size_t PreparedBytes(const PreparedReference& p) {
+  return sizeof(p) + p.symbol.capacity() + sizeof(double) * (p.u.capacity() + p.gap.capacity());
+}
+
+}  // namespace
+
+MapMatcher::MapMatcher(std::vector<Fingerprint> nodes, const CostModel& costs,
+                       const MapMatcherOptions& options)
+    : nodes_(std::move(nodes)),
+      options_(options),
+      engine_(costs, {options.with_uncertainty, options.kernel}),
+      bounds_(costs),
+      reference_(costs, options.with_uncertainty) {
+  prepared_.reserve(nodes_.size());
+  profiles_.reserve(nodes_.size());
+  for (const Fingerprint& f : nodes_) {
+    prepared_.push_back(engine_.PrepareReference(f));
+    profiles_.push_back(MakeBoundProfile(f, options_.with_uncertainty));
+  }
+}
+
+double MapMatcher::PreparedBytesPerNode() const {
+  if (nodes_.empty()) return 0.0;
+  double total = 0.0;
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    total += static_cast<double>(PreparedBytes(prepared_[i]) + profiles_[i].bytes());
+  }
+  return total / static_cast<double>(nodes_.size());
+}
+
+std::vector<MapMatch> MapMatcher::AllCosts(const Fingerprint& query) const {
+  const PreparedQuery q = engine_.PrepareQuery(query);
+  std::vector<MapMatch> all(nodes_.size());
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const RotationMatch r = *engine_.BestWithin(prepared_[i], q, kInfinity);
+    all[i] = {i, r.cost, r.rotation};
+  }
+  return all;
+}
+
+TopKResult MapMatcher::TopK(const Fingerprint& query, std::size_t k) const {
+  TopKResult out;
+  MapQueryStats& st = out.stats;
+  st.nodes = nodes_.size();
+  if (k == 0 || nodes_.empty()) {
+    st.pruned_by_bounds = nodes_.size();
+    return out;
+  }
+  const PreparedQuery q = engine_.PrepareQuery(query);
+  // Max-heap of the best k so far: front() is the worst kept match.
+  std::vector<MapMatch>& heap = out.matches;
+  const auto limit = [&] { return heap.size() < k ? kInfinity : heap.front().cost; };
+  const auto offer = [&](std::size_t i) {
+    // BestWithin returns the exact result when cost <= limit (a node tying the k-th cost may
+    // still win on its lower index), nothing when the cost is provably above it.
+    const std::optional<RotationMatch> r = engine_.BestWithin(prepared_[i], q, limit());
+    if (!r) {
+      ++st.pruned_by_screening;
+      return;
+    }
+    ++st.exact;
+    st.rotations_rescored += static_cast<std::size_t>(r->rescored);
+    const MapMatch m{i, r->cost, r->rotation};
+    if (heap.size() < k) {
+      heap.push_back(m);
+      std::push_heap(heap.begin(), heap.end(), Better);
+    } else if (Better(m, heap.front())) {
+      std::pop_heap(heap.begin(), heap.end(), Better);
+      heap.back() = m;
+      std::push_heap(heap.begin(), heap.end(), Better);
+    }
+  };
+
+  if (!options_.prune) {
+    for (std::size_t i = 0; i < nodes_.size(); ++i) offer(i);
+  } else {
+    // Bounds of every node (O(alphabet) each); nodes are then evaluated by increasing bound,
+    // so the k-th best falls fast, and a node whose bound exceeds the k-th best cost so far
+    // cannot enter the top-k (its cost >= its bound > the k-th cost; ties need equality).
+    const BoundProfile qp = MakeBoundProfile(query, options_.with_uncertainty);
+    std::vector<std::pair<double, std::uint32_t>> order(nodes_.size());
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+      order[i] = {bounds_.Bound(profiles_[i], qp), static_cast<std::uint32_t>(i)};
+    }
+    // Seed with the nodes of lowest bound, then keep only the nodes whose bound is <= the
+    // k-th cost reached; sorting just those is cheaper than sorting the map.
+    const std::size_t seed = std::min(order.size(), std::max<std::size_t>(4 * k, 64));
+    std::nth_element(order.begin(), order.begin() + (seed - 1), order.end());
+    std::sort(order.begin(), order.begin() + seed);
+    std::size_t evaluated = 0;
+    for (std::size_t t = 0; t < seed && order[t].first <= limit(); ++t, ++evaluated) {
+      offer(order[t].second);
+    }
+    std::vector<std::pair<double, std::uint32_t>> rest;
+    const double after_seed = limit();
+    for (std::size_t t = seed; t < order.size(); ++t) {
+      if (order[t].first <= after_seed) rest.push_back(order[t]);
+    }
+    std::sort(rest.begin(), rest.end());
+    for (const auto& [bound, i] : rest) {
+      if (bound > limit()) break;
+      offer(i);
+      ++evaluated;
+    }
+    st.pruned_by_bounds = nodes_.size() - evaluated;
+  }
+  std::sort(heap.begin(), heap.end(), Better);
+  return out;
+}
+
+std::vector<std::pair<std::size_t, MatchResult>> MapMatcher::MatchTopK(const Fingerprint& query,
+                                                                       std::size_t k) const {
+  std::vector<std::pair<std::size_t, MatchResult>> out;
+  for (const MapMatch& m : TopK(query, k).matches) {
+    out.emplace_back(m.index, reference_.MatchAtRotation(nodes_[m.index], query, m.rotation));
+  }
+  return out;
+}
+
+}  // namespace fp
