@@ -36,6 +36,7 @@ struct Scratch {
   std::vector<int> screened;    // screened value per rotation
   std::vector<int> candidates;  // rotations to re-score exactly
   std::vector<double> exact_row;
+  std::vector<double> exact_sub;  // the pair's double substitution costs, m × 2n
 };
 
 Scratch& ThreadScratch() {
@@ -50,32 +51,28 @@ Scratch& ThreadScratch() {
 // (a cell's value depends only on its three neighbours). Processing R rows per column sweep
 // gives R independent dependency chains instead of one.
 template <int R>
-void ExactStrip(const PreparedReference& r, const PreparedQuery& q, int k, int i, double* row,
-                double* left_edge) {
+void ExactStrip(const PreparedReference& r, const PreparedQuery& q, const double* sub, int stride,
+                int k, int i, double* row, double* left_edge) {
   const int n = q.n;
-  const double* hq[R];
-  double ua[R], gr[R], l[R];
+  const double* sr[R];
+  double gr[R], l[R];
   double edge = *left_edge;
   for (int s = 0; s < R; ++s) {
-    hq[s] = q.half.data() + static_cast<std::size_t>(r.symbol[i + s]) * q.width + k;
-    ua[s] = r.u[i + s];
+    sr[s] = sub + static_cast<std::size_t>(i + s) * stride + k;
     gr[s] = r.gap[i + s];
     edge += gr[s];  // the reference's left_edge += gr, row after row
     l[s] = edge;
   }
-  const double* uq = q.u.data() + k;
   const double* gq = q.gap.data() + k;
   double d0 = row[0];
   for (int j = 1; j <= n; ++j) {
     const double g = gq[j - 1];
-    const double ub = uq[j - 1];
     const double up = row[j];
-    double cur = std::min(std::min(d0 + hq[0][j - 1] * (ua[0] + ub), up + gr[0]), l[0] + g);
+    double cur = std::min(std::min(d0 + sr[0][j - 1], up + gr[0]), l[0] + g);
     double diag = l[0];
     l[0] = cur;
     for (int s = 1; s < R; ++s) {
-      const double v =
-          std::min(std::min(diag + hq[s][j - 1] * (ua[s] + ub), cur + gr[s]), l[s] + g);
+      const double v = std::min(std::min(diag + sr[s][j - 1], cur + gr[s]), l[s] + g);
       diag = l[s];
       l[s] = v;
       cur = v;
@@ -87,28 +84,41 @@ void ExactStrip(const PreparedReference& r, const PreparedQuery& q, int k, int i
   *left_edge = edge;
 }
 
-double ExactCost(const PreparedReference& r, const PreparedQuery& q, int k,
+// The pair's substitution costs as the reference computes them, (cost·0.5)·(u_a + u_b), for
+// columns [0, 2n) (cyclic), row stride 2n. The quantisation kernels write the same table.
+void BuildExactTable(const PreparedReference& r, const PreparedQuery& q, std::vector<double>& t) {
+  const int stride = 2 * q.n;
+  t.resize(static_cast<std::size_t>(r.m) * stride);
+  for (int i = 0; i < r.m; ++i) {
+    const double* hq = q.half.data() + static_cast<std::size_t>(r.symbol[i]) * q.width;
+    double* out = t.data() + static_cast<std::size_t>(i) * stride;
+    for (int c = 0; c < stride; ++c) out[c] = hq[c] * (r.u[i] + q.u[c]);
+  }
+}
+
+double ExactCost(const PreparedReference& r, const PreparedQuery& q, const double* sub, int k,
                  std::vector<double>& row) {
   const int n = q.n;
+  const int stride = 2 * n;
   row.assign(static_cast<std::size_t>(n) + 1, 0.0);
   for (int j = 1; j <= n; ++j) row[j] = row[j - 1] + q.gap[k + j - 1];
   double edge = 0.0;
   for (int i = 0; i < r.m;) {
     switch (r.m - i) {
       case 1:
-        ExactStrip<1>(r, q, k, i, row.data(), &edge);
+        ExactStrip<1>(r, q, sub, stride, k, i, row.data(), &edge);
         i += 1;
         break;
       case 2:
-        ExactStrip<2>(r, q, k, i, row.data(), &edge);
+        ExactStrip<2>(r, q, sub, stride, k, i, row.data(), &edge);
         i += 2;
         break;
       case 3:
-        ExactStrip<3>(r, q, k, i, row.data(), &edge);
+        ExactStrip<3>(r, q, sub, stride, k, i, row.data(), &edge);
         i += 3;
         break;
       default:
-        ExactStrip<4>(r, q, k, i, row.data(), &edge);
+        ExactStrip<4>(r, q, sub, stride, k, i, row.data(), &edge);
         i += 4;
         break;
     }
@@ -118,12 +128,12 @@ double ExactCost(const PreparedReference& r, const PreparedQuery& q, int k,
 
 // Exact minimum over the rotations in `ks` (ascending), strict < so the lowest k wins ties
 // as in the reference's BestRotation.
-RotationMatch ExactBest(const PreparedReference& r, const PreparedQuery& q,
+RotationMatch ExactBest(const PreparedReference& r, const PreparedQuery& q, const double* sub,
                         const std::vector<int>& ks, std::vector<double>& row) {
   RotationMatch best;
   best.cost = std::numeric_limits<double>::infinity();
   for (int k : ks) {
-    const double c = ExactCost(r, q, k, row);
+    const double c = ExactCost(r, q, sub, k, row);
     ++best.rescored;
     if (c < best.cost) {
       best.cost = c;
@@ -192,8 +202,9 @@ PreparedQuery AllRotationAlignment::PrepareQuery(const Fingerprint& query) const
 
 double AllRotationAlignment::ExactRotationCost(const PreparedReference& reference,
                                                const PreparedQuery& query, int rotation) const {
-  std::vector<double> row;
-  return ExactCost(reference, query, query.n == 0 ? 0 : rotation, row);
+  std::vector<double> row, table;
+  BuildExactTable(reference, query, table);
+  return ExactCost(reference, query, table.data(), query.n == 0 ? 0 : rotation, row);
 }
 
 RotationMatch AllRotationAlignment::Best(const Fingerprint& reference,
@@ -222,7 +233,8 @@ std::optional<RotationMatch> AllRotationAlignment::BestWithin(const PreparedRefe
     // One rotation (or none): nothing to screen. Huge pairs: no certified int16 bound.
     ks.clear();
     for (int k = 0; k < std::max(n, 1); ++k) ks.push_back(k);
-    return finish(ExactBest(r, q, ks, s.exact_row));
+    BuildExactTable(r, q, s.exact_sub);
+    return finish(ExactBest(r, q, s.exact_sub.data(), ks, s.exact_row));
   }
 
   // Quantisation (see rotation_screen_kernel.h for the shifted DP). G bounds GR + GQ, hence
@@ -250,6 +262,8 @@ std::optional<RotationMatch> AllRotationAlignment::BestWithin(const PreparedRefe
   qi.u_q = q.u.data();
   qi.gap_q = q.gap.data();
   qi.inv = inv;
+  s.exact_sub.resize(static_cast<std::size_t>(m) * 2 * n);
+  qi.sub = s.exact_sub.data();
   (avx2_ ? detail::QuantiseAvx2 : detail::QuantisePortable)(qi, s.cost.data());
 
   detail::ScreenInput in;
@@ -297,7 +311,7 @@ std::optional<RotationMatch> AllRotationAlignment::BestWithin(const PreparedRefe
   for (int k = 0; k < n; ++k) {
     if (screened[k] != detail::kScreenAbandoned && screened[k] - h <= cut) ks.push_back(k);
   }
-  return finish(ExactBest(r, q, ks, s.exact_row));
+  return finish(ExactBest(r, q, s.exact_sub.data(), ks, s.exact_row));
 }
 
 }  // namespace fp

@@ -57,11 +57,13 @@ struct QuantiseInput {
   const double* u_q = nullptr;           ///< query u, width
   const double* gap_q = nullptr;         ///< query skips, width
   double inv = 1.0;                      ///< steps per cost unit
+  /// Output for the exact re-scoring: sub[i·2n + t] = half·(u_r + u_q), t in [0, 2n).
+  double* sub = nullptr;
 };
 
 /// cost[i·width + t] = floor(clamp(−s'·inv + 1/2, 0, 65535)) for t < n, then cyclic up to
 /// width, with s' = (half·(u_r + u_q)) − gap_r − gap_q in double (no FMA): the same integers
-/// in both instantiations.
+/// in both instantiations; also writes the double table `sub`.
 void QuantisePortable(const QuantiseInput& in, std::uint16_t* cost);
 void QuantiseAvx2(const QuantiseInput& in, std::uint16_t* cost);
 

@@ -119,14 +119,18 @@ inline void QuantiseImpl(const fp::detail::QuantiseInput& in, std::uint16_t* cos
     const double gr = in.gap_r[i];
     const double* hq = in.half + static_cast<long>(in.symbol[i]) * w;
     std::uint16_t* out = cost + static_cast<long>(i) * w;
+    double* sub = in.sub + static_cast<long>(i) * 2 * n;
     // Written branch-free so that it vectorises: s' >= 0 gives x <= 1/2, which floors to 0.
     for (int t = 0; t < n; ++t) {
-      const double shifted = hq[t] * (ua + in.u_q[t]) - gr - in.gap_q[t];
+      const double exact = hq[t] * (ua + in.u_q[t]);  // the reference's substitution cost
+      sub[t] = exact;
+      const double shifted = exact - gr - in.gap_q[t];
       double x = 0.5 - shifted * in.inv;
       x = x > 0.0 ? x : 0.0;
       x = x < 65535.0 ? x : 65535.0;
       out[t] = static_cast<std::uint16_t>(static_cast<int>(x));
     }
     for (int t = n; t < w; ++t) out[t] = out[t - n];  // cyclic columns
+    for (int t = n; t < 2 * n; ++t) sub[t] = sub[t - n];
   }
 }

@@ -2,7 +2,7 @@
 find_library(PARASAIL_LIBRARY parasail)
 find_path(PARASAIL_INCLUDE_DIR parasail.h)
 
-add_executable(matchers_benchmark matchers_benchmark.cpp)
+add_executable(matchers_benchmark matchers_benchmark.cpp map_benchmark.cpp)
 target_link_libraries(matchers_benchmark PRIVATE fp benchmark::benchmark)
 if(PARASAIL_LIBRARY AND PARASAIL_INCLUDE_DIR)
   # parasail is the peer baseline: a SIMD Needleman-Wunsch, run once per rotation.
@@ -16,7 +16,7 @@ endif()
 if(FP_BUILD_TESTS)
   # Not a timing test: checks that the benchmark runs and that parasail agrees with our costs.
   add_test(NAME matchers_benchmark_smoke
-           COMMAND matchers_benchmark --benchmark_min_time=0.001 --benchmark_filter=/20$)
+           COMMAND matchers_benchmark --benchmark_min_time=0.001 --benchmark_filter=pairs/.*/20$|map/1000$)
   set_tests_properties(matchers_benchmark_smoke PROPERTIES LABELS bench
                        FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
 endif()

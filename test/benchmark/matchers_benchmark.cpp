@@ -193,4 +193,30 @@ BENCHMARK(BM_Parasail)->Name("pairs/parasail")->Arg(20)->Arg(50)->Arg(80);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// Records the CPU model and which screening kernel ran, so that JSON reports say it.
+int main(int argc, char** argv) {
+  std::string cpu = "unknown";
+  if (std::FILE* f = std::fopen("/proc/cpuinfo", "r")) {
+    char line[512];
+    while (std::fgets(line, sizeof line, f)) {
+      const std::string l(line);
+      if (l.rfind("model name", 0) == 0) {
+        cpu = l.substr(l.find(':') + 2);
+        cpu.erase(cpu.find_last_not_of(" \n") + 1);
+        break;
+      }
+    }
+    std::fclose(f);
+  }
+  benchmark::AddCustomContext("cpu_model", cpu);
+#if defined(__x86_64__) || defined(__i386__)
+  benchmark::AddCustomContext("cpu_has_avx2", __builtin_cpu_supports("avx2") ? "yes" : "no");
+#endif
+  benchmark::AddCustomContext(
+      "fp_kernel", fp::AllRotationAlignment(fp::CostModel()).uses_avx2() ? "avx2" : "portable");
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
