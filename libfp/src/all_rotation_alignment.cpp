@@ -90,9 +90,9 @@ void BuildExactTable(const PreparedReference& r, const PreparedQuery& q, std::ve
   const int stride = 2 * q.n;
   t.resize(static_cast<std::size_t>(r.m) * stride);
   for (int i = 0; i < r.m; ++i) {
-    const double* hq = q.half.data() + static_cast<std::size_t>(r.symbol[i]) * q.width;
+    const double* hq = q.half.data() + static_cast<std::size_t>(r.symbol[i]) * q.n;
     double* out = t.data() + static_cast<std::size_t>(i) * stride;
-    for (int c = 0; c < stride; ++c) out[c] = hq[c] * (r.u[i] + q.u[c]);
+    for (int c = 0; c < stride; ++c) out[c] = hq[c % q.n] * (r.u[i] + q.u[c]);
   }
 }
 
@@ -127,18 +127,41 @@ double ExactCost(const PreparedReference& r, const PreparedQuery& q, const doubl
 }
 
 // Exact minimum over the rotations in `ks` (ascending), strict < so the lowest k wins ties
-// as in the reference's BestRotation.
+// as in the reference's BestRotation. With AVX2, four consecutive rotations run per pass (the
+// window starting at the first candidate not yet computed); `rescored` counts passes.
 RotationMatch ExactBest(const PreparedReference& r, const PreparedQuery& q, const double* sub,
-                        const std::vector<int>& ks, std::vector<double>& row) {
+                        const std::vector<int>& ks, bool avx2, std::vector<double>& row) {
   RotationMatch best;
   best.cost = std::numeric_limits<double>::infinity();
-  for (int k : ks) {
-    const double c = ExactCost(r, q, sub, k, row);
-    ++best.rescored;
+  const auto take = [&](int k, double c) {
     if (c < best.cost) {
       best.cost = c;
       best.rotation = k;
     }
+  };
+  if (!avx2 || q.n < 4 || ks.size() < 2) {
+    for (int k : ks) {
+      take(k, ExactCost(r, q, sub, k, row));
+      ++best.rescored;
+    }
+    return best;
+  }
+  detail::ExactInput in;
+  in.m = r.m;
+  in.n = q.n;
+  in.sub = sub;
+  in.gap_r = r.gap.data();
+  in.gap_q = q.gap.data();
+  row.resize(static_cast<std::size_t>(q.n + 1) * 4);
+  double lanes[4] = {0, 0, 0, 0};
+  int window = -1;  // first rotation of the last computed window
+  for (int k : ks) {
+    if (window < 0 || k > window + 3) {
+      window = std::min(k, q.n - 4);
+      detail::ExactRotations4Avx2(in, window, row.data(), lanes);
+      ++best.rescored;
+    }
+    take(k, lanes[k - window]);
   }
   return best;
 }
@@ -174,7 +197,7 @@ PreparedQuery AllRotationAlignment::PrepareQuery(const Fingerprint& query) const
   q.width = std::max(q.n + kScreenLanes * groups, 2 * q.n);
   q.u.resize(q.width);
   q.gap.resize(q.width);
-  q.half.resize(static_cast<std::size_t>(kSymbolCount) * q.width);
+  q.half.resize(static_cast<std::size_t>(kSymbolCount) * q.n);
   for (const Feature& f : query.features) {
     q.symbol.push_back(static_cast<std::uint8_t>(SymbolIndex(f.symbol)));
   }
@@ -185,17 +208,13 @@ PreparedQuery AllRotationAlignment::PrepareQuery(const Fingerprint& query) const
     for (int s = 0; s < kSymbolCount; ++s) {
       // (cost·0.5)·(u_a + u_b) is the reference's SubstitutionWithUncertainty; with u = 1 it is
       // (cost·0.5)·2, exactly cost.
-      q.half[static_cast<std::size_t>(s) * q.width + t] =
+      q.half[static_cast<std::size_t>(s) * q.n + t] =
           costs_.SubstitutionByIndex(s, q.symbol[t]) * 0.5;
     }
   }
   for (int t = q.n; t < q.width; ++t) {  // cyclic columns
     q.u[t] = q.u[t - q.n];
     q.gap[t] = q.gap[t - q.n];
-  }
-  for (int s = 0; s < kSymbolCount && q.n > 0; ++s) {
-    double* row = q.half.data() + static_cast<std::size_t>(s) * q.width;
-    for (int t = q.n; t < q.width; ++t) row[t] = row[t - q.n];
   }
   return q;
 }
@@ -234,7 +253,7 @@ std::optional<RotationMatch> AllRotationAlignment::BestWithin(const PreparedRefe
     ks.clear();
     for (int k = 0; k < std::max(n, 1); ++k) ks.push_back(k);
     BuildExactTable(r, q, s.exact_sub);
-    return finish(ExactBest(r, q, s.exact_sub.data(), ks, s.exact_row));
+    return finish(ExactBest(r, q, s.exact_sub.data(), ks, avx2_, s.exact_row));
   }
 
   // Quantisation (see rotation_screen_kernel.h for the shifted DP). G bounds GR + GQ, hence
@@ -311,7 +330,7 @@ std::optional<RotationMatch> AllRotationAlignment::BestWithin(const PreparedRefe
   for (int k = 0; k < n; ++k) {
     if (screened[k] != detail::kScreenAbandoned && screened[k] - h <= cut) ks.push_back(k);
   }
-  return finish(ExactBest(r, q, s.exact_sub.data(), ks, s.exact_row));
+  return finish(ExactBest(r, q, s.exact_sub.data(), ks, avx2_, s.exact_row));
 }
 
 }  // namespace fp

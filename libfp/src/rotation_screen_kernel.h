@@ -53,7 +53,7 @@ struct QuantiseInput {
   const std::uint8_t* symbol = nullptr;  ///< reference symbols, m
   const double* u_r = nullptr;           ///< reference u, m
   const double* gap_r = nullptr;         ///< reference skips, m
-  const double* half = nullptr;          ///< query half-costs, kSymbolCount·width
+  const double* half = nullptr;          ///< query half-costs, kSymbolCount·n
   const double* u_q = nullptr;           ///< query u, width
   const double* gap_q = nullptr;         ///< query skips, width
   double inv = 1.0;                      ///< steps per cost unit
@@ -66,6 +66,19 @@ struct QuantiseInput {
 /// in both instantiations; also writes the double table `sub`.
 void QuantisePortable(const QuantiseInput& in, std::uint16_t* cost);
 void QuantiseAvx2(const QuantiseInput& in, std::uint16_t* cost);
+
+/// Inputs of the exact double DP of four consecutive rotations (AVX2 only).
+struct ExactInput {
+  int m = 0, n = 0;               ///< n >= 4
+  const double* sub = nullptr;    ///< sub[i·2n + t], t in [0, 2n), the reference's costs
+  const double* gap_r = nullptr;  ///< m
+  const double* gap_q = nullptr;  ///< >= 2n, cyclic
+};
+
+/// out[l] = the reference's double cost of rotation k + l, l in [0, 4), for 0 <= k <= n − 4:
+/// the reference's operations per lane (add, then min; IEEE, no FMA), so each lane holds the
+/// bits of GlobalAlignment's RotationCost. `row` holds (n + 1)·4 doubles.
+void ExactRotations4Avx2(const ExactInput& in, int k, double* row, double* out);
 
 /// Writes out[k] for k in [0, n): S_k(m, n) − 65535 (<= 0), or kScreenAbandoned for rotations
 /// abandoned early. Returns false when every rotation was abandoned. `scratch` holds

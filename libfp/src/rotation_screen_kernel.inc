@@ -117,15 +117,19 @@ inline void QuantiseImpl(const fp::detail::QuantiseInput& in, std::uint16_t* cos
   for (int i = 0; i < in.m; ++i) {
     const double ua = in.u_r[i];
     const double gr = in.gap_r[i];
-    const double* hq = in.half + static_cast<long>(in.symbol[i]) * w;
-    std::uint16_t* out = cost + static_cast<long>(i) * w;
-    double* sub = in.sub + static_cast<long>(i) * 2 * n;
+    // Distinct arrays (restrict) so that the compiler vectorises without alias checks.
+    const double* __restrict hq = in.half + static_cast<long>(in.symbol[i]) * n;
+    const double* __restrict uq = in.u_q;
+    const double* __restrict gq = in.gap_q;
+    std::uint16_t* __restrict out = cost + static_cast<long>(i) * w;
+    double* __restrict sub = in.sub + static_cast<long>(i) * 2 * n;
+    const double inv = in.inv;
     // Written branch-free so that it vectorises: s' >= 0 gives x <= 1/2, which floors to 0.
     for (int t = 0; t < n; ++t) {
-      const double exact = hq[t] * (ua + in.u_q[t]);  // the reference's substitution cost
+      const double exact = hq[t] * (ua + uq[t]);  // the reference's substitution cost
       sub[t] = exact;
-      const double shifted = exact - gr - in.gap_q[t];
-      double x = 0.5 - shifted * in.inv;
+      const double shifted = exact - gr - gq[t];
+      double x = 0.5 - shifted * inv;
       x = x > 0.0 ? x : 0.0;
       x = x < 65535.0 ? x : 65535.0;
       out[t] = static_cast<std::uint16_t>(static_cast<int>(x));

@@ -52,14 +52,14 @@ struct PreparedReference {
 
 /// A query fingerprint (the DP's columns, rotated) in the engine's layout: per-column data
 /// repeated cyclically over `width` >= 2n columns so every rotation reads contiguous memory,
-/// and half[σ·width + t] = cost(σ, Q_{t mod n})·0.5 for each of the 22 symbols σ.
+/// and half[σ·n + t] = cost(σ, Q_t)·0.5 for each of the 22 symbols σ.
 struct PreparedQuery {
   int n = 0;
   int width = 0;
   std::vector<std::uint8_t> symbol;  ///< n entries
   std::vector<double> u;             ///< width entries
   std::vector<double> gap;           ///< width entries
-  std::vector<double> half;          ///< kSymbolCount·width entries
+  std::vector<double> half;          ///< kSymbolCount·n entries
   double gap_sum = 0.0;              ///< sum of the n gaps (double)
 };
 
