@@ -281,15 +281,20 @@ std::optional<RotationMatch> AllRotationAlignment::BestWithin(const PreparedRefe
   qi.u_q = q.u.data();
   qi.gap_q = q.gap.data();
   qi.inv = inv;
-  s.exact_sub.resize(static_cast<std::size_t>(m) * 2 * n);
-  qi.sub = s.exact_sub.data();
-  (avx2_ ? detail::QuantiseAvx2 : detail::QuantisePortable)(qi, s.cost.data());
+  // Without a limit the exact re-scoring always runs: fill its double table in the same pass.
+  // With one, most pairs end in the screening, so the table is built only when needed.
+  const bool exact_table_now = !(limit < std::numeric_limits<double>::infinity());
+  if (exact_table_now) {
+    s.exact_sub.resize(static_cast<std::size_t>(m) * 2 * n);
+    qi.sub = s.exact_sub.data();
+  }
 
   detail::ScreenInput in;
   in.m = m;
   in.n = n;
   in.width = w;
   in.cost = s.cost.data();
+  in.quantise = &qi;
   const double limit_steps = limit * inv - offset;  // the limit in units of I_k; may be +inf
   if (limit_steps < 1e9) {
     // Early abandon (see ScreenInput): after row i, a lane whose
@@ -330,6 +335,7 @@ std::optional<RotationMatch> AllRotationAlignment::BestWithin(const PreparedRefe
   for (int k = 0; k < n; ++k) {
     if (screened[k] != detail::kScreenAbandoned && screened[k] - h <= cut) ks.push_back(k);
   }
+  if (!exact_table_now) BuildExactTable(r, q, s.exact_sub);
   return finish(ExactBest(r, q, s.exact_sub.data(), ks, avx2_, s.exact_row));
 }
 

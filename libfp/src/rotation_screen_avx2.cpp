@@ -36,10 +36,6 @@ bool ScreenRotationsAvx2(const ScreenInput& in, std::uint16_t* scratch, int* out
   return ScreenImpl(in, scratch, out);
 }
 
-void QuantiseAvx2(const QuantiseInput& in, std::uint16_t* cost) {
-  QuantiseImpl(in, cost);
-}
-
 namespace {
 
 // Rows i .. i+R-1 of the exact DP, four rotations in the lanes; as ExactStrip in
@@ -126,10 +122,6 @@ namespace detail {
 
 bool ScreenRotationsAvx2(const ScreenInput& in, std::uint16_t* scratch, int* out) {
   return ScreenRotationsPortable(in, scratch, out);
-}
-
-void QuantiseAvx2(const QuantiseInput& in, std::uint16_t* cost) {
-  QuantisePortable(in, cost);
 }
 
 void ExactRotations4Avx2(const ExactInput&, int, double*, double*) {}  // never selected

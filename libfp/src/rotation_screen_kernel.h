@@ -32,21 +32,6 @@ inline constexpr int kScreenLanes = 16;
 /// Marks a rotation whose DP was abandoned (its cost is provably above the limit).
 inline constexpr int kScreenAbandoned = 1 << 30;
 
-/// Inputs of one (reference, query) screening, quantised to integer steps by the caller.
-struct ScreenInput {
-  int m = 0;      ///< reference features (DP rows)
-  int n = 0;      ///< query features (DP columns), >= 1
-  int width = 0;  ///< columns per row of `cost`, >= n + 16·groups
-  /// cost[i·width + t] = c(R_i, Q_{t mod n}) >= 0.
-  const std::uint16_t* cost = nullptr;
-  /// Early abandon (optional, nullptr: never). gap_prefix[t] (t <= width) is a lower bound of
-  /// the quantised sum of the query skips of columns [0, t), cyclic; after row i (1-based) of
-  /// a strip's end, lane k is provably above the limit if
-  ///   min_j (S(i,j) + gap_prefix[k + j] − gap_prefix[k]) > abandon_above[i].
-  const std::int32_t* gap_prefix = nullptr;
-  const std::int32_t* abandon_above = nullptr;
-};
-
 /// Inputs of the quantisation of one pair's costs (see all_rotation_alignment.cpp).
 struct QuantiseInput {
   int m = 0, n = 0, width = 0;
@@ -57,15 +42,28 @@ struct QuantiseInput {
   const double* u_q = nullptr;           ///< query u, width
   const double* gap_q = nullptr;         ///< query skips, width
   double inv = 1.0;                      ///< steps per cost unit
-  /// Output for the exact re-scoring: sub[i·2n + t] = half·(u_r + u_q), t in [0, 2n).
+  /// Output for the exact re-scoring, or nullptr: sub[i·2n + t] = half·(u_r + u_q), t < 2n.
   double* sub = nullptr;
 };
 
-/// cost[i·width + t] = floor(clamp(−s'·inv + 1/2, 0, 65535)) for t < n, then cyclic up to
-/// width, with s' = (half·(u_r + u_q)) − gap_r − gap_q in double (no FMA): the same integers
-/// in both instantiations; also writes the double table `sub`.
-void QuantisePortable(const QuantiseInput& in, std::uint16_t* cost);
-void QuantiseAvx2(const QuantiseInput& in, std::uint16_t* cost);
+/// Inputs of one (reference, query) screening, quantised to integer steps by the caller.
+struct ScreenInput {
+  int m = 0;      ///< reference features (DP rows)
+  int n = 0;      ///< query features (DP columns), >= 1
+  int width = 0;  ///< columns per row of `cost`, >= n + 16·groups
+  /// cost[i·width + t] = c(R_i, Q_{t mod n}) >= 0: floor(clamp(−s'·inv + 1/2, 0, 65535)),
+  /// s' = (half·(u_r + u_q)) − gap_r − gap_q in double (no FMA). The kernel fills the rows
+  /// from `quantise` as the DP reaches them (an abandoned DP never quantises the rest), the
+  /// same integers in both instantiations.
+  std::uint16_t* cost = nullptr;
+  const QuantiseInput* quantise = nullptr;
+  /// Early abandon (optional, nullptr: never). gap_prefix[t] (t <= width) is a lower bound of
+  /// the quantised sum of the query skips of columns [0, t), cyclic; after row i (1-based) of
+  /// a strip's end, lane k is provably above the limit if
+  ///   min_j (S(i,j) + gap_prefix[k + j] − gap_prefix[k]) > abandon_above[i].
+  const std::int32_t* gap_prefix = nullptr;
+  const std::int32_t* abandon_above = nullptr;
+};
 
 /// Inputs of the exact double DP of four consecutive rotations (AVX2 only).
 struct ExactInput {

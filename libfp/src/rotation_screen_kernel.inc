@@ -5,6 +5,37 @@
 // Ops provides: V, Load(const uint16_t*), Store(uint16_t*, V), Set1(int), SubSat(V, V),
 // AddSat(V, V), Min(V, V) (all unsigned 16-bit).
 
+inline void QuantiseRows(const fp::detail::QuantiseInput& in, std::uint16_t* cost, int begin,
+                         int end) {
+  const int n = in.n;
+  const int w = in.width;
+  for (int i = begin; i < end; ++i) {
+    const double ua = in.u_r[i];
+    const double gr = in.gap_r[i];
+    // Distinct arrays (restrict) so that the compiler vectorises without alias checks.
+    const double* __restrict hq = in.half + static_cast<long>(in.symbol[i]) * n;
+    const double* __restrict uq = in.u_q;
+    const double* __restrict gq = in.gap_q;
+    std::uint16_t* __restrict out = cost + static_cast<long>(i) * w;
+    const double inv = in.inv;
+    // Written branch-free so that it vectorises: s' >= 0 gives x <= 1/2, which floors to 0.
+    for (int t = 0; t < n; ++t) {
+      const double exact = hq[t] * (ua + uq[t]);  // the reference's substitution cost
+      const double shifted = exact - gr - gq[t];
+      double x = 0.5 - shifted * inv;
+      x = x > 0.0 ? x : 0.0;
+      x = x < 65535.0 ? x : 65535.0;
+      out[t] = static_cast<std::uint16_t>(static_cast<int>(x));
+    }
+    for (int t = n; t < w; ++t) out[t] = out[t - n];  // cyclic columns
+    if (in.sub != nullptr) {
+      double* __restrict sub = in.sub + static_cast<long>(i) * 2 * n;
+      for (int t = 0; t < n; ++t) sub[t] = hq[t] * (ua + uq[t]);
+      for (int t = n; t < 2 * n; ++t) sub[t] = sub[t - n];
+    }
+  }
+}
+
 // Rows i .. i+R-1 (0-based) of one vector group whose first rotation is k0. H holds the DP row
 // above the strip on entry and the strip's last row on exit.
 template <int R>
@@ -61,6 +92,7 @@ inline bool ScreenImpl(const fp::detail::ScreenInput& in, std::uint16_t* H, int*
   std::uint16_t* prefix = H + (n + 1) * L;  // per lane: gap_prefix[k + j] − gap_prefix[k]
   bool any_kept = false;
   std::uint16_t lanes[L];
+  int rows_ready = in.quantise != nullptr ? 0 : m;
   for (int grp = 0; grp < groups; ++grp) {
     const int k0 = grp * L;
     for (int j = 0; j <= n; ++j) {
@@ -77,6 +109,11 @@ inline bool ScreenImpl(const fp::detail::ScreenInput& in, std::uint16_t* H, int*
     }
     bool abandoned = false;
     for (int i = 0; i < m;) {
+      const int strip_end = i + (m - i < 4 ? m - i : 4);
+      if (strip_end > rows_ready) {
+        QuantiseRows(*in.quantise, in.cost, rows_ready, strip_end);
+        rows_ready = strip_end;
+      }
       switch (m - i) {
         case 1:
           Strip<1>(in, i, k0, H);
@@ -109,32 +146,4 @@ inline bool ScreenImpl(const fp::detail::ScreenInput& in, std::uint16_t* H, int*
     any_kept |= !abandoned;
   }
   return any_kept;
-}
-
-inline void QuantiseImpl(const fp::detail::QuantiseInput& in, std::uint16_t* cost) {
-  const int n = in.n;
-  const int w = in.width;
-  for (int i = 0; i < in.m; ++i) {
-    const double ua = in.u_r[i];
-    const double gr = in.gap_r[i];
-    // Distinct arrays (restrict) so that the compiler vectorises without alias checks.
-    const double* __restrict hq = in.half + static_cast<long>(in.symbol[i]) * n;
-    const double* __restrict uq = in.u_q;
-    const double* __restrict gq = in.gap_q;
-    std::uint16_t* __restrict out = cost + static_cast<long>(i) * w;
-    double* __restrict sub = in.sub + static_cast<long>(i) * 2 * n;
-    const double inv = in.inv;
-    // Written branch-free so that it vectorises: s' >= 0 gives x <= 1/2, which floors to 0.
-    for (int t = 0; t < n; ++t) {
-      const double exact = hq[t] * (ua + uq[t]);  // the reference's substitution cost
-      sub[t] = exact;
-      const double shifted = exact - gr - gq[t];
-      double x = 0.5 - shifted * inv;
-      x = x > 0.0 ? x : 0.0;
-      x = x < 65535.0 ? x : 65535.0;
-      out[t] = static_cast<std::uint16_t>(static_cast<int>(x));
-    }
-    for (int t = n; t < w; ++t) out[t] = out[t - n];  // cyclic columns
-    for (int t = n; t < 2 * n; ++t) sub[t] = sub[t - n];
-  }
 }

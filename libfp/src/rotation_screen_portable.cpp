@@ -57,9 +57,5 @@ bool ScreenRotationsPortable(const ScreenInput& in, std::uint16_t* scratch, int*
   return ScreenImpl(in, scratch, out);
 }
 
-void QuantisePortable(const QuantiseInput& in, std::uint16_t* cost) {
-  QuantiseImpl(in, cost);
-}
-
 }  // namespace detail
 }  // namespace fp
