@@ -4,20 +4,26 @@
 // best), share_pruned_by_bounds, bytes_per_node (the matcher's prepared data and bounds) and
 // fingerprint_bytes_per_node (the stored Fingerprint objects).
 //
-// Fingerprints are drawn like extracted ones (DESIGN.md §3; no extracted dataset is in the
-// repository yet, so the distribution is modelled on the demo fingerprints and the builder):
-//   length       normal(38, 10) clamped to [12, 70] (typical 20–60);
-//   symbols      'n' 30 % (and a following 'n' with probability 0.4: runs of empty space),
-//                'c' 18 %, 'v' 16 %, 'f' 6 %, 'e' 6 %, hues 22 % (skewed: 'A','G','K' most),
-//                'b' 2 %;
-//   u            per feature: 30 % at the model's floor 0.6, 30 % at its ceiling 0.99, else
-//                uniform in between; 'b' fixed at 0.99; 'n' uniform in [0.3, 1] (gap share).
+// Fingerprints are drawn like extracted ones (DESIGN.md §3). The repository holds no extracted
+// dataset yet; the distribution follows snapshots of the extraction work on this machine
+// (laser-only CARMEN logs: ~20 features, 'n' 72–84 %, 'e' 13–28 %, 'c' 3–7 %; panoramas: ~28
+// features, 'v' 41 %, 'n' 39 %, hues 20 % led by 'B'/'C'), combined for a robot with both
+// sensors:
+//   length       normal(40, 9) clamped to [16, 64] (typical 20–60);
+//   symbols      'n' 42 % (and a following 'n' with probability 0.4: runs of empty space),
+//                'v' 18 %, 'e' 12 %, 'c' 8 %, 'f' 3 %, 'b' 2 % (rare), hues 15 % (led by
+//                'B', 'C', 'K', 'J');
+//   u            'n' 85 % at 0.99, else uniform in [0.22, 0.99] (short gaps); others 40 % at
+//                the model's ceiling 0.99, 10 % at its floor 0.6, else uniform in between;
+//                'b' fixed at 0.99.
 // The map is built like a robot's: places of 10 consecutive nodes, each node an observation
 // of the previous one (10 % of features dropped, 5 % misread, 5 % inserted, u jittered), so
 // neighbouring nodes look alike as they do along a corridor. A query is a fresh observation
 // of a random node, cyclically rotated (unknown heading). map_random/<nodes> uses independent
 // random nodes instead (no near-duplicates: the hardest case for pruning).
 #include <benchmark/benchmark.h>
+
+#include <time.h>
 
 #include <algorithm>
 #include <cmath>
@@ -34,9 +40,9 @@ namespace {
 char DrawSymbol(std::mt19937& rng) {
   static const std::string kPool = [] {
     std::string p;
-    p += std::string(30, 'n') + std::string(18, 'c') + std::string(16, 'v') + std::string(6, 'f') +
-         std::string(6, 'e') + std::string(2, 'b');
-    p += "AAAAGGGGKKKKBCDEHIJLMNOP";  // 24 ≈ 22 % hues
+    p += std::string(42, 'n') + std::string(18, 'v') + std::string(12, 'e') + std::string(8, 'c') +
+         std::string(3, 'f') + std::string(2, 'b');
+    p += "BBBBBCCCCKKJJAD";  // 15 % hues
     return p;
   }();
   return kPool[std::uniform_int_distribution<std::size_t>(0, kPool.size() - 1)(rng)];
@@ -45,16 +51,16 @@ char DrawSymbol(std::mt19937& rng) {
 double DrawU(std::mt19937& rng, char symbol) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   if (symbol == 'b') return 0.99;
-  if (symbol == 'n') return 0.3 + 0.7 * unit(rng);
   const double p = unit(rng);
-  if (p < 0.3) return 0.6;
-  if (p < 0.6) return 0.99;
+  if (symbol == 'n') return p < 0.85 ? 0.99 : 0.22 + 0.77 * unit(rng);
+  if (p < 0.4) return 0.99;
+  if (p < 0.5) return 0.6;
   return 0.6 + 0.39 * unit(rng);
 }
 
 fp::Fingerprint DrawFingerprint(std::mt19937& rng) {
-  std::normal_distribution<double> len(38.0, 10.0);
-  const int n = std::clamp(static_cast<int>(std::lround(len(rng))), 12, 70);
+  std::normal_distribution<double> len(40.0, 9.0);
+  const int n = std::clamp(static_cast<int>(std::lround(len(rng))), 16, 64);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   fp::Fingerprint f;
   while (static_cast<int>(f.size()) < n) {
@@ -76,7 +82,7 @@ fp::Fingerprint Observe(std::mt19937& rng, const fp::Fingerprint& f, bool rotate
     const double p = unit(rng);
     if (p < 0.10) continue;
     if (p < 0.15) x.symbol = DrawSymbol(rng);
-    x.u = std::clamp(x.u + 0.1 * (unit(rng) - 0.5), 0.3, 0.99);
+    x.u = std::clamp(x.u + 0.1 * (unit(rng) - 0.5), 0.22, 0.99);
     q.features.push_back(x);
     if (unit(rng) < 0.05) {
       const char s = DrawSymbol(rng);
@@ -85,6 +91,12 @@ fp::Fingerprint Observe(std::mt19937& rng, const fp::Fingerprint& f, bool rotate
   }
   for (std::size_t i = 0; i < q.size(); ++i) q.features[i].bearing = 2 * M_PI * i / q.size();
   return q;
+}
+
+double ThreadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
 
 struct MapSet {
@@ -124,9 +136,11 @@ void RunMap(benchmark::State& state, bool places) {
   const int nodes = static_cast<int>(state.range(0));
   const MapSet& s = Map(nodes, places);
   std::size_t i = 0;
-  double pruned = 0.0, by_bounds = 0.0, exact = 0.0;
+  double pruned = 0.0, by_bounds = 0.0, exact = 0.0, cpu_ms = 0.0;
   for (auto _ : state) {
+    const double start = ThreadCpuMs();
     const fp::TopKResult r = s.matcher->TopK(s.queries[i], 10);
+    cpu_ms += ThreadCpuMs() - start;
     benchmark::DoNotOptimize(r.matches.data());
     pruned += static_cast<double>(r.stats.pruned_by_bounds + r.stats.pruned_by_screening);
     by_bounds += static_cast<double>(r.stats.pruned_by_bounds);
@@ -135,8 +149,8 @@ void RunMap(benchmark::State& state, bool places) {
   }
   const double queries = static_cast<double>(state.iterations());
   const double evaluated = queries * nodes;
-  state.counters["ms_per_query"] = benchmark::Counter(
-      queries / 1000.0, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  // This thread's CPU time (one core), not wall time: the machine is shared.
+  state.counters["ms_per_query"] = benchmark::Counter(cpu_ms, benchmark::Counter::kAvgIterations);
   state.counters["share_pruned"] = pruned / evaluated;
   state.counters["share_pruned_by_bounds"] = by_bounds / evaluated;
   state.counters["exact_per_query"] = exact / queries;
