@@ -176,7 +176,17 @@ AllRotationAlignment::AllRotationAlignment(const CostModel& costs,
 
 PreparedReference AllRotationAlignment::PrepareReference(const Fingerprint& reference) const {
   PreparedReference r;
+  PrepareReferenceInto(reference, r);
+  return r;
+}
+
+void AllRotationAlignment::PrepareReferenceInto(const Fingerprint& reference,
+                                                PreparedReference& r) const {
   r.m = static_cast<int>(reference.size());
+  r.symbol.clear();
+  r.u.clear();
+  r.gap.clear();
+  r.gap_sum = 0.0;
   for (const Feature& f : reference.features) {
     const double u = options_.with_uncertainty ? f.u : 1.0;
     r.symbol.push_back(static_cast<std::uint8_t>(SymbolIndex(f.symbol)));
@@ -185,12 +195,18 @@ PreparedReference AllRotationAlignment::PrepareReference(const Fingerprint& refe
     r.gap.push_back(costs_.Occlusion() * u);
     r.gap_sum += r.gap.back();
   }
-  return r;
 }
 
 PreparedQuery AllRotationAlignment::PrepareQuery(const Fingerprint& query) const {
   PreparedQuery q;
+  PrepareQueryInto(query, q);
+  return q;
+}
+
+void AllRotationAlignment::PrepareQueryInto(const Fingerprint& query, PreparedQuery& q) const {
   q.n = static_cast<int>(query.size());
+  q.symbol.clear();
+  q.gap_sum = 0.0;
   // Lane l of group g reads column 16g + l + j - 1 <= 16·groups + n - 2, and the exact DP of
   // rotation k reads k + j - 1 <= 2n - 2: width covers both.
   const int groups = (q.n + kScreenLanes - 1) / kScreenLanes;
@@ -216,7 +232,6 @@ PreparedQuery AllRotationAlignment::PrepareQuery(const Fingerprint& query) const
     q.u[t] = q.u[t - q.n];
     q.gap[t] = q.gap[t - q.n];
   }
-  return q;
 }
 
 double AllRotationAlignment::ExactRotationCost(const PreparedReference& reference,
@@ -228,8 +243,12 @@ double AllRotationAlignment::ExactRotationCost(const PreparedReference& referenc
 
 RotationMatch AllRotationAlignment::Best(const Fingerprint& reference,
                                          const Fingerprint& query) const {
-  return *BestWithin(PrepareReference(reference), PrepareQuery(query),
-                     std::numeric_limits<double>::infinity());
+  // Per-thread prepared pair, reused so that a pair costs no allocation once warm.
+  static thread_local PreparedReference r;
+  static thread_local PreparedQuery q;
+  PrepareReferenceInto(reference, r);
+  PrepareQueryInto(query, q);
+  return *BestWithin(r, q, std::numeric_limits<double>::infinity());
 }
 
 double AllRotationAlignment::Cost(const Fingerprint& reference, const Fingerprint& query) const {

@@ -103,6 +103,9 @@ class AllRotationAlignment {
   const CostModel& costs() const { return costs_; }
 
  private:
+  void PrepareReferenceInto(const Fingerprint& reference, PreparedReference& out) const;
+  void PrepareQueryInto(const Fingerprint& query, PreparedQuery& out) const;
+
   CostModel costs_;
   AllRotationOptions options_;
   bool avx2_ = false;
