@@ -32,8 +32,10 @@ target_sources(fp PRIVATE
   src/rotation_screen_avx2.cpp
   src/alignment_bounds.cpp
   src/map_matcher.cpp
+  src/windowed_rotation_bound.cpp
 )
 set_source_files_properties(src/all_rotation_alignment.cpp src/rotation_screen_portable.cpp
+                            src/windowed_rotation_bound.cpp
                             PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 if(FP_COMPILER_HAS_MAVX2)
   set_source_files_properties(src/rotation_screen_avx2.cpp PROPERTIES COMPILE_OPTIONS

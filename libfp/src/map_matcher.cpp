@@ -29,17 +29,30 @@ MapMatcher::MapMatcher(std::vector<Fingerprint> nodes, const CostModel& costs,
       reference_(costs, options.with_uncertainty) {
   prepared_.reserve(nodes_.size());
   profiles_.reserve(nodes_.size());
+  int largest = 0;
+  double u_min = 0.0, u_max = 1.0;
   for (const Fingerprint& f : nodes_) {
     prepared_.push_back(engine_.PrepareReference(f));
     profiles_.push_back(MakeBoundProfile(f, options_.with_uncertainty));
+    largest = std::max(largest, static_cast<int>(f.size()));
+    for (double u : prepared_.back().u) {
+      u_min = std::min(u_min, u);
+      u_max = std::max(u_max, u);
+    }
   }
+  window_ = std::make_unique<WindowedRotationBound>(costs, options_.with_uncertainty,
+                                                    engine_.uses_avx2(), largest, u_min, u_max);
+  window_rows_.reserve(nodes_.size());
+  for (const PreparedReference& p : prepared_) window_rows_.push_back(window_->RowIndex(p));
 }
 
 double MapMatcher::PreparedBytesPerNode() const {
   if (nodes_.empty()) return 0.0;
   double total = 0.0;
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    total += static_cast<double>(PreparedBytes(prepared_[i]) + profiles_[i].bytes());
+    total += static_cast<double>(PreparedBytes(prepared_[i]) + profiles_[i].bytes() +
+                                 sizeof(window_rows_[i]) +
+                                 window_rows_[i].capacity() * sizeof(std::uint16_t));
   }
   return total / static_cast<double>(nodes_.size());
 }
@@ -63,10 +76,16 @@ TopKResult MapMatcher::TopK(const Fingerprint& query, std::size_t k) const {
     return out;
   }
   const PreparedQuery q = engine_.PrepareQuery(query);
+  const WindowedQuery wq = window_->Prepare(q);
   // Max-heap of the best k so far: front() is the worst kept match.
   std::vector<MapMatch>& heap = out.matches;
   const auto limit = [&] { return heap.size() < k ? kInfinity : heap.front().cost; };
   const auto offer = [&](std::size_t i) {
+    if (options_.prune && heap.size() == k &&
+        window_->Above(prepared_[i], window_rows_[i], wq, limit())) {
+      ++st.pruned_by_window;
+      return;
+    }
     // BestWithin returns the exact result when cost <= limit (a node tying the k-th cost may
     // still win on its lower index), nothing when the cost is provably above it.
     const std::optional<RotationMatch> r = engine_.BestWithin(prepared_[i], q, limit());

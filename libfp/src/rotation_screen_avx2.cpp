@@ -36,6 +36,10 @@ bool ScreenRotationsAvx2(const ScreenInput& in, std::uint16_t* scratch, int* out
   return ScreenImpl(in, scratch, out);
 }
 
+int WindowScreenAvx2(const WindowInput& in, std::uint16_t* scratch) {
+  return WindowImpl(in, scratch);
+}
+
 namespace {
 
 // Rows i .. i+R-1 of the exact DP, four rotations in the lanes; as ExactStrip in
@@ -122,6 +126,10 @@ namespace detail {
 
 bool ScreenRotationsAvx2(const ScreenInput& in, std::uint16_t* scratch, int* out) {
   return ScreenRotationsPortable(in, scratch, out);
+}
+
+int WindowScreenAvx2(const WindowInput& in, std::uint16_t* scratch) {
+  return WindowScreenPortable(in, scratch);
 }
 
 void ExactRotations4Avx2(const ExactInput&, int, double*, double*) {}  // never selected

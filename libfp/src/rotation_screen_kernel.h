@@ -86,5 +86,23 @@ using ScreenFunction = bool (*)(const ScreenInput& in, std::uint16_t* scratch, i
 bool ScreenRotationsPortable(const ScreenInput& in, std::uint16_t* scratch, int* out);
 bool ScreenRotationsAvx2(const ScreenInput& in, std::uint16_t* scratch, int* out);
 
+/// Inputs of the windowed screening (windowed_rotation_bound.h): lane l covers the rotations
+/// [W·l, W·l + W) in one DP over n + W − 1 columns, with per-query cost rows shared by all
+/// nodes; cell (i, j) reads rows[row_index[i]·row_stride + offset[j]].
+struct WindowInput {
+  int m = 0;
+  int columns = 0;  ///< n + W − 1
+  const std::uint16_t* rows = nullptr;
+  int row_stride = 0;
+  const std::uint16_t* row_index = nullptr;  ///< m entries
+  const int* offset = nullptr;               ///< columns + 1 entries, offset[0] unused
+};
+
+/// The smallest lane value S(m, columns) − 65535 (<= 0) of the windowed DP. `scratch` holds
+/// (columns + 1)·16 uint16.
+using WindowFunction = int (*)(const WindowInput& in, std::uint16_t* scratch);
+int WindowScreenPortable(const WindowInput& in, std::uint16_t* scratch);
+int WindowScreenAvx2(const WindowInput& in, std::uint16_t* scratch);
+
 }  // namespace detail
 }  // namespace fp

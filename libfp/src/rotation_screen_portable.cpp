@@ -57,5 +57,9 @@ bool ScreenRotationsPortable(const ScreenInput& in, std::uint16_t* scratch, int*
   return ScreenImpl(in, scratch, out);
 }
 
+int WindowScreenPortable(const WindowInput& in, std::uint16_t* scratch) {
+  return WindowImpl(in, scratch);
+}
+
 }  // namespace detail
 }  // namespace fp

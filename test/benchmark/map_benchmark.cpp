@@ -136,13 +136,15 @@ void RunMap(benchmark::State& state, bool places) {
   const int nodes = static_cast<int>(state.range(0));
   const MapSet& s = Map(nodes, places);
   std::size_t i = 0;
-  double pruned = 0.0, by_bounds = 0.0, exact = 0.0, cpu_ms = 0.0;
+  double pruned = 0.0, by_bounds = 0.0, by_window = 0.0, exact = 0.0, cpu_ms = 0.0;
   for (auto _ : state) {
     const double start = ThreadCpuMs();
     const fp::TopKResult r = s.matcher->TopK(s.queries[i], 10);
     cpu_ms += ThreadCpuMs() - start;
     benchmark::DoNotOptimize(r.matches.data());
-    pruned += static_cast<double>(r.stats.pruned_by_bounds + r.stats.pruned_by_screening);
+    pruned += static_cast<double>(r.stats.pruned_by_bounds + r.stats.pruned_by_window +
+                                  r.stats.pruned_by_screening);
+    by_window += static_cast<double>(r.stats.pruned_by_window);
     by_bounds += static_cast<double>(r.stats.pruned_by_bounds);
     exact += static_cast<double>(r.stats.exact);
     i = (i + 1) % s.queries.size();
@@ -153,6 +155,7 @@ void RunMap(benchmark::State& state, bool places) {
   state.counters["ms_per_query"] = benchmark::Counter(cpu_ms, benchmark::Counter::kAvgIterations);
   state.counters["share_pruned"] = pruned / evaluated;
   state.counters["share_pruned_by_bounds"] = by_bounds / evaluated;
+  state.counters["share_pruned_by_window"] = by_window / evaluated;
   state.counters["exact_per_query"] = exact / queries;
   state.counters["bytes_per_node"] = s.matcher->PreparedBytesPerNode();
   state.counters["fingerprint_bytes_per_node"] = s.fingerprint_bytes;

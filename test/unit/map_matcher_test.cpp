@@ -108,7 +108,8 @@ TEST(MapMatcher, PrunedTopKEqualsUnprunedAndReference) {
           if (t % 6 == 0) {
             ASSERT_EQ(a.matches, ReferenceTopK(ga, map, q, k));
           }
-          EXPECT_EQ(a.stats.pruned_by_bounds + a.stats.pruned_by_screening + a.stats.exact,
+          EXPECT_EQ(a.stats.pruned_by_bounds + a.stats.pruned_by_window +
+                        a.stats.pruned_by_screening + a.stats.exact,
                     map.size());
         }
       }

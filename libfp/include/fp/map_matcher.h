@@ -3,8 +3,10 @@
 // GlobalAlignment on each node (costs bit for bit; ties by lower node index, rotations lowest
 // k first), but fast: the nodes are prepared once, each query once, and a node is skipped as
 // soon as a lower bound proves it cannot enter the top-k (alignment_bounds.h: length and
-// symbol-histogram bounds in O(alphabet); then the int16 screening of all rotations, which
-// stops once every rotation is above the current k-th best; see all_rotation_alignment.h).
+// symbol-histogram bounds in O(alphabet); then the windowed rotation bound, one SIMD DP pass
+// over all rotations with per-query rows (windowed_rotation_bound.h); then the uint16
+// screening of all rotations, which stops once every rotation is above the current k-th best;
+// see all_rotation_alignment.h).
 //
 // Trade-off against calling a Matcher per node (RankReferences): much faster for one query
 // against many nodes and the same results, but an immutable node set built up front (about
@@ -13,12 +15,15 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "fp/alignment_bounds.h"
 #include "fp/all_rotation_alignment.h"
 #include "fp/fingerprint.h"
 #include "fp/global_alignment.h"
+#include "fp/windowed_rotation_bound.h"
 
 namespace fp {
 
@@ -46,6 +51,7 @@ struct MapMatch {
 struct MapQueryStats {
   std::size_t nodes = 0;
   std::size_t pruned_by_bounds = 0;     ///< skipped by the length / histogram bound
+  std::size_t pruned_by_window = 0;     ///< rejected by the windowed rotation bound
   std::size_t pruned_by_screening = 0;  ///< screened (or abandoned) above the k-th best
   std::size_t exact = 0;                ///< evaluated to their exact cost
   std::size_t rotations_rescored = 0;   ///< rotations re-run in double
@@ -92,6 +98,8 @@ class MapMatcher {
   GlobalAlignment reference_;
   std::vector<PreparedReference> prepared_;
   std::vector<BoundProfile> profiles_;
+  std::vector<std::vector<std::uint16_t>> window_rows_;
+  std::unique_ptr<WindowedRotationBound> window_;
 };
 
 }  // namespace fp
