@@ -1,6 +1,7 @@
 #include "fp/alignment_bounds.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace fp {
@@ -9,7 +10,31 @@ namespace {
 // Relative safety margin (see alignment_bounds.h).
 constexpr double kMargin = 1.0 - 1e-9;
 
+// The largest float <= x (x >= 0): rounding a prefix sum down keeps the bound a bound.
+float RoundDown(double x) {
+  float f = static_cast<float>(x);
+  if (static_cast<double>(f) > x) f = std::nextafter(f, 0.0f);
+  return f;
+}
+
 }  // namespace
+
+void PackedBoundProfiles::Add(const BoundProfile& p) {
+  Record r;
+  r.offset = static_cast<std::uint32_t>(values_.size());
+  r.symbols = p.symbols;
+  r.size = static_cast<std::uint16_t>(p.size);
+  r.count = p.count;
+  r.start = p.start;
+  for (double v : p.u_prefix) values_.push_back(RoundDown(v));
+  for (double v : p.symbol_prefix) values_.push_back(RoundDown(v));
+  records_.push_back(r);
+}
+
+std::size_t PackedBoundProfiles::bytes(std::size_t i) const {
+  const std::size_t end = i + 1 < records_.size() ? records_[i + 1].offset : values_.size();
+  return sizeof(Record) + sizeof(float) * (end - records_[i].offset);
+}
 
 std::size_t BoundProfile::bytes() const {
   return sizeof(*this) + sizeof(double) * (symbol_prefix.capacity() + u_prefix.capacity());
@@ -84,6 +109,33 @@ double AlignmentLowerBound::Histogram(const BoundProfile& r, const BoundProfile&
 
 double AlignmentLowerBound::Bound(const BoundProfile& r, const BoundProfile& q) const {
   return std::max(Length(r, q), Histogram(r, q)) * kMargin;
+}
+
+}  // namespace fp
+
+namespace fp {
+
+double AlignmentLowerBound::Bound(const PackedBoundProfiles& refs, std::size_t i,
+                                  const BoundProfile& q) const {
+  const PackedBoundProfiles::Record& r = refs.records_[i];
+  const float* u_prefix = refs.values_.data() + r.offset;
+  const float* symbol_prefix = u_prefix + r.size + 1;
+  double length = 0.0;
+  if (r.size > q.size) {
+    length = occlusion_ * u_prefix[r.size - q.size];
+  } else if (q.size > r.size) {
+    length = occlusion_ * q.u_prefix[q.size - r.size];
+  }
+  double sum = 0.0;
+  for (int s = 0; s < kSymbolCount; ++s) {
+    const int excess = static_cast<int>(r.count[s]) - static_cast<int>(q.count[s]);
+    if (excess > 0) {
+      sum += symbol_prefix[r.start[s] + excess] * Delta(s, q.symbols);
+    } else if (excess < 0) {
+      sum += q.symbol_prefix[q.start[s] - excess] * Delta(s, r.symbols);
+    }
+  }
+  return std::max(length, sum) * kMargin;
 }
 
 }  // namespace fp

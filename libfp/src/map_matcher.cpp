@@ -28,12 +28,11 @@ MapMatcher::MapMatcher(std::vector<Fingerprint> nodes, const CostModel& costs,
       bounds_(costs),
       reference_(costs, options.with_uncertainty) {
   prepared_.reserve(nodes_.size());
-  profiles_.reserve(nodes_.size());
   int largest = 0;
   double u_min = 0.0, u_max = 1.0;
   for (const Fingerprint& f : nodes_) {
     prepared_.push_back(engine_.PrepareReference(f));
-    profiles_.push_back(MakeBoundProfile(f, options_.with_uncertainty));
+    profiles_.Add(MakeBoundProfile(f, options_.with_uncertainty));
     largest = std::max(largest, static_cast<int>(f.size()));
     for (double u : prepared_.back().u) {
       u_min = std::min(u_min, u);
@@ -50,7 +49,7 @@ double MapMatcher::PreparedBytesPerNode() const {
   if (nodes_.empty()) return 0.0;
   double total = 0.0;
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    total += static_cast<double>(PreparedBytes(prepared_[i]) + profiles_[i].bytes() +
+    total += static_cast<double>(PreparedBytes(prepared_[i]) + profiles_.bytes(i) +
                                  sizeof(window_rows_[i]) +
                                  window_rows_[i].capacity() * sizeof(std::uint16_t));
   }
@@ -113,9 +112,12 @@ TopKResult MapMatcher::TopK(const Fingerprint& query, std::size_t k) const {
     // so the k-th best falls fast, and a node whose bound exceeds the k-th best cost so far
     // cannot enter the top-k (its cost >= its bound > the k-th cost; ties need equality).
     const BoundProfile qp = MakeBoundProfile(query, options_.with_uncertainty);
-    std::vector<std::pair<double, std::uint32_t>> order(nodes_.size());
+    // Per-thread buffers: a fresh 100k-entry vector per query costs page faults.
+    static thread_local std::vector<std::pair<double, std::uint32_t>> order, rest;
+    order.resize(nodes_.size());
+    rest.clear();
     for (std::size_t i = 0; i < nodes_.size(); ++i) {
-      order[i] = {bounds_.Bound(profiles_[i], qp), static_cast<std::uint32_t>(i)};
+      order[i] = {bounds_.Bound(profiles_, i, qp), static_cast<std::uint32_t>(i)};
     }
     // Seed with the nodes of lowest bound, then keep only the nodes whose bound is <= the
     // k-th cost reached; sorting just those is cheaper than sorting the map.
@@ -126,15 +128,21 @@ TopKResult MapMatcher::TopK(const Fingerprint& query, std::size_t k) const {
     for (std::size_t t = 0; t < seed && order[t].first <= limit(); ++t, ++evaluated) {
       offer(order[t].second);
     }
-    std::vector<std::pair<double, std::uint32_t>> rest;
     const double after_seed = limit();
     for (std::size_t t = seed; t < order.size(); ++t) {
       if (order[t].first <= after_seed) rest.push_back(order[t]);
     }
     std::sort(rest.begin(), rest.end());
-    for (const auto& [bound, i] : rest) {
-      if (bound > limit()) break;
-      offer(i);
+    for (std::size_t t = 0; t < rest.size(); ++t) {
+      if (rest[t].first > limit()) break;
+      if (t + 4 < rest.size()) {
+        // Nodes come in bound order, i.e. scattered in memory: fetch a few ahead.
+        const std::uint32_t ahead = rest[t + 4].second;
+        __builtin_prefetch(&prepared_[ahead]);
+        __builtin_prefetch(window_rows_[ahead].data());
+        __builtin_prefetch(&window_rows_[ahead]);
+      }
+      offer(rest[t].second);
       ++evaluated;
     }
     st.pruned_by_bounds = nodes_.size() - evaluated;

@@ -76,6 +76,9 @@ TEST(AlignmentBounds, NeverAboveTheExactCost) {
         ASSERT_LE(lb.Length(pr, pq), exact * (1 + 1e-12)) << r.symbols() << " " << q.symbols();
         ASSERT_LE(lb.Histogram(pr, pq), exact * (1 + 1e-12)) << r.symbols() << " " << q.symbols();
         ASSERT_LE(lb.Bound(pr, pq), exact);
+        PackedBoundProfiles packed;
+        packed.Add(pr);
+        ASSERT_LE(lb.Bound(packed, 0, pq), lb.Bound(pr, pq));
       }
     }
   }

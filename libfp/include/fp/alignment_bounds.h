@@ -52,6 +52,30 @@ struct BoundProfile {
 /// The profile of a fingerprint; u counts as 1 when `with_uncertainty` is false.
 BoundProfile MakeBoundProfile(const Fingerprint& f, bool with_uncertainty);
 
+/// Many references' profiles packed for streaming (one fixed record per reference and one
+/// contiguous array of prefix sums, stored as floats rounded down so that the bounds computed
+/// from them stay lower bounds).
+class PackedBoundProfiles {
+ public:
+  /// Appends one reference's profile; its index is size() before the call.
+  void Add(const BoundProfile& profile);
+  std::size_t size() const { return records_.size(); }
+  /// Bytes held for reference i (its record and its prefix sums).
+  std::size_t bytes(std::size_t i) const;
+
+ private:
+  friend class AlignmentLowerBound;
+  struct Record {
+    std::uint32_t offset = 0;  // u prefix (size + 1 floats), then the symbol blocks
+    std::uint32_t symbols = 0;
+    std::uint16_t size = 0;
+    std::array<std::uint16_t, kSymbolCount> count{};
+    std::array<std::uint16_t, kSymbolCount> start{};  // relative to the symbol blocks
+  };
+  std::vector<Record> records_;
+  std::vector<float> values_;
+};
+
 /// The two bounds for one cost table. Immutable; cheap to copy.
 class AlignmentLowerBound {
  public:
@@ -63,6 +87,9 @@ class AlignmentLowerBound {
   double Histogram(const BoundProfile& reference, const BoundProfile& query) const;
   /// max(Length, Histogram) lowered by the safety margin: <= the exact all-rotation cost.
   double Bound(const BoundProfile& reference, const BoundProfile& query) const;
+  /// Bound for packed reference i; never above Bound(reference i, query).
+  double Bound(const PackedBoundProfiles& references, std::size_t i,
+               const BoundProfile& query) const;
 
  private:
   // δ(σ) for the symbols present in the other fingerprint (mask), see the file comment.

@@ -97,7 +97,7 @@ class MapMatcher {
   AlignmentLowerBound bounds_;
   GlobalAlignment reference_;
   std::vector<PreparedReference> prepared_;
-  std::vector<BoundProfile> profiles_;
+  PackedBoundProfiles profiles_;
   std::vector<std::vector<std::uint16_t>> window_rows_;
   std::unique_ptr<WindowedRotationBound> window_;
 };
