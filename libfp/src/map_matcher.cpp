@@ -108,42 +108,39 @@ TopKResult MapMatcher::TopK(const Fingerprint& query, std::size_t k) const {
   if (!options_.prune) {
     for (std::size_t i = 0; i < nodes_.size(); ++i) offer(i);
   } else {
-    // Bounds of every node (O(alphabet) each); nodes are then evaluated by increasing bound,
-    // so the k-th best falls fast, and a node whose bound exceeds the k-th best cost so far
-    // cannot enter the top-k (its cost >= its bound > the k-th cost; ties need equality).
+    // Bounds of every node (O(alphabet) each). A node whose bound exceeds the k-th best cost
+    // so far cannot enter the top-k (its cost >= its bound > the k-th cost; a node whose cost
+    // equals the k-th may still win on its lower index, so equality is evaluated).
     const BoundProfile qp = MakeBoundProfile(query, options_.with_uncertainty);
     // Per-thread buffers: a fresh 100k-entry vector per query costs page faults.
-    static thread_local std::vector<std::pair<double, std::uint32_t>> order, rest;
+    static thread_local std::vector<double> bound;
+    static thread_local std::vector<std::pair<double, std::uint32_t>> order;
+    bound.resize(nodes_.size());
     order.resize(nodes_.size());
-    rest.clear();
     for (std::size_t i = 0; i < nodes_.size(); ++i) {
-      order[i] = {bounds_.Bound(profiles_, i, qp), static_cast<std::uint32_t>(i)};
+      bound[i] = bounds_.Bound(profiles_, i, qp);
+      order[i] = {bound[i], static_cast<std::uint32_t>(i)};
     }
-    // Seed with the nodes of lowest bound, then keep only the nodes whose bound is <= the
-    // k-th cost reached; sorting just those is cheaper than sorting the map.
+    // Seed with the nodes of lowest bound (the k-th cost falls fast), then sweep the rest in
+    // node order, which streams memory, skipping every node whose bound exceeds the k-th cost
+    // reached so far.
     const std::size_t seed = std::min(order.size(), std::max<std::size_t>(4 * k, 64));
     std::nth_element(order.begin(), order.begin() + (seed - 1), order.end());
     std::sort(order.begin(), order.begin() + seed);
     std::size_t evaluated = 0;
-    for (std::size_t t = 0; t < seed && order[t].first <= limit(); ++t, ++evaluated) {
-      offer(order[t].second);
-    }
-    const double after_seed = limit();
-    for (std::size_t t = seed; t < order.size(); ++t) {
-      if (order[t].first <= after_seed) rest.push_back(order[t]);
-    }
-    std::sort(rest.begin(), rest.end());
-    for (std::size_t t = 0; t < rest.size(); ++t) {
-      if (rest[t].first > limit()) break;
-      if (t + 4 < rest.size()) {
-        // Nodes come in bound order, i.e. scattered in memory: fetch a few ahead.
-        const std::uint32_t ahead = rest[t + 4].second;
-        __builtin_prefetch(&prepared_[ahead]);
-        __builtin_prefetch(window_rows_[ahead].data());
-        __builtin_prefetch(&window_rows_[ahead]);
+    for (std::size_t t = 0; t < seed; ++t) {
+      const std::uint32_t i = order[t].second;
+      if (bound[i] <= limit()) {
+        offer(i);
+        ++evaluated;
       }
-      offer(rest[t].second);
-      ++evaluated;
+      bound[i] = kInfinity;  // done (real bounds are finite)
+    }
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+      if (bound[i] < kInfinity && bound[i] <= limit()) {
+        offer(i);
+        ++evaluated;
+      }
     }
     st.pruned_by_bounds = nodes_.size() - evaluated;
   }

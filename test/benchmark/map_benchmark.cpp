@@ -1,8 +1,9 @@
 // One query against a whole map (MapMatcher::TopK, exact top-10), for maps of 1k, 10k and 100k
-// nodes: map/<nodes> with counters ms_per_query, share_pruned (nodes never evaluated to their
-// exact cost: skipped by the length/histogram bounds or screened/abandoned above the 10th
-// best), share_pruned_by_bounds, bytes_per_node (the matcher's prepared data and bounds) and
-// fingerprint_bytes_per_node (the stored Fingerprint objects).
+// nodes: map/<nodes> with counters ms_per_query (thread CPU time), share_pruned (nodes never
+// evaluated to their exact cost: skipped by the length/histogram bounds, rejected by the
+// windowed rotation bound, or screened/abandoned above the 10th best), share_pruned_by_bounds,
+// share_pruned_by_window, exact_per_query, bytes_per_node (the matcher's prepared data and
+// bounds) and fingerprint_bytes_per_node (the stored Fingerprint objects).
 //
 // Fingerprints are drawn like extracted ones (DESIGN.md §3). The repository holds no extracted
 // dataset yet; the distribution follows snapshots of the extraction work on this machine
