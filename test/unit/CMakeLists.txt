@@ -16,6 +16,7 @@ gtest_discover_tests(fp_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 add_executable(fp_fast_tests
   all_rotation_alignment_test.cpp
   map_matcher_test.cpp
+  windowed_rotation_bound_test.cpp
 )
 target_link_libraries(fp_fast_tests PRIVATE fp GTest::gtest GTest::gtest_main)
 gtest_discover_tests(fp_fast_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

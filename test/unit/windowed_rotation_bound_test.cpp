@@ -1,0 +1,72 @@
+// The windowed rotation bound only rejects what is provably above the limit: whenever the
+// reference's exact cost is <= limit, Above(limit) must be false, on both kernels.
+#include "fp/windowed_rotation_bound.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "fp/global_alignment.h"
+
+namespace fp {
+namespace {
+
+Fingerprint Random(std::mt19937& rng, int max_len, const std::string& pool) {
+  std::uniform_int_distribution<int> len(0, max_len);
+  std::uniform_int_distribution<std::size_t> pick(0, pool.size() - 1);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Fingerprint f;
+  const int n = len(rng);
+  for (int i = 0; i < n; ++i) {
+    const double p = unit(rng);
+    const double u = p < 0.3 ? 0.99 : (p < 0.4 ? 0.6 : unit(rng));
+    f.features.push_back({pool[pick(rng)], 2 * M_PI * i / std::max(n, 1), u, 0});
+  }
+  return f;
+}
+
+TEST(WindowedRotationBound, NeverRejectsACostWithinTheLimit) {
+  std::mt19937 rng(41);
+  std::string all;
+  for (int i = 0; i < kSymbolCount; ++i) all.push_back(SymbolAt(i));
+  const std::string realistic = "nnnnnnnnnvvvveeccfbBBCK";
+  CostOptions big;
+  big.cross_modality_cost = 3.0;  // T/2 > occlusion: the other end of each u band
+  int rejected = 0;
+  for (const CostModel& costs : {CostModel(), CostModel(big)}) {
+    for (bool u : {true, false}) {
+      for (ScreenKernel kernel : {ScreenKernel::kAuto, ScreenKernel::kPortable}) {
+        const AllRotationAlignment engine(costs, {u, kernel});
+        const GlobalAlignment reference(costs, u);
+        const WindowedRotationBound bound(costs, u, engine.uses_avx2(), 80, 0.0, 1.0);
+        for (int t = 0; t < 150; ++t) {
+          const std::string& pool = t % 2 ? realistic : all;
+          const Fingerprint r = Random(rng, 80, pool);
+          Fingerprint q = Random(rng, 80, pool);
+          if (t % 3 == 0 && !r.empty()) {  // a rotated copy: a low cost to keep
+            q = r;
+            std::rotate(q.features.begin(), q.features.begin() + rng() % r.size(),
+                        q.features.end());
+          }
+          const PreparedReference pr = engine.PrepareReference(r);
+          const WindowedQuery wq = bound.Prepare(engine.PrepareQuery(q));
+          const double exact = reference.Cost(r, q);
+          for (double limit : {exact, exact * 1.05, exact * 0.8, exact * 0.5}) {
+            const bool above = bound.Above(pr, bound.RowIndex(pr), wq, limit);
+            if (exact <= limit) {
+              ASSERT_FALSE(above) << r.symbols() << " / " << q.symbols() << " " << limit;
+            }
+            rejected += above;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(rejected, 0);  // and it does reject something
+}
+
+}  // namespace
+}  // namespace fp
