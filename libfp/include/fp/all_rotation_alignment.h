@@ -3,15 +3,17 @@
 // or without uncertainty), bit for bit, including the rotation chosen on ties (lowest k).
 //
 // Two stages. (1) Screening: the pair's costs are quantised to integer steps and the DP of all
-// rotations runs at once, 16 rotations per int16 SIMD vector (AVX2 when the CPU has it,
-// otherwise a portable kernel computing the same integers). The rounding error of one
-// rotation's DP value is at most h = (m + n)/2 + 1/2 steps (each of the <= m + n edges of a
-// path is off by <= 1/2 step; the extra 1/2 step covers the double arithmetic), so
-// [I_k − h, I_k + h]·step encloses the reference's double result D_k. (2) Exact re-scoring:
-// only the rotations whose interval reaches below the best interval's top are run again in
-// double with the reference's operations in the reference's order, so their D_k are the
-// reference's bits; the others are provably worse. Pairs whose bound cannot be certified
-// (saturation, huge lengths) fall back to the exact DP on every rotation.
+// rotations runs at once, 16 rotations per uint16 SIMD vector (AVX2 when the CPU has it,
+// otherwise a portable kernel computing the same integers), in the gap-shifted form where
+// skips are free and only diagonal moves carry a cost (rotation_screen_kernel.h). A path has at
+// most min(m, n) diagonal moves, each rounded by <= 1/2 step, so the rotation's integer value
+// is within h = min(m, n)/2 + 1/2 steps of the reference's double result D_k (the extra 1/2
+// step covers the double arithmetic). (2) Exact re-scoring: only the rotations whose interval
+// reaches below the best interval's top are run again in double with the reference's
+// operations (four consecutive rotations per AVX2 pass, or one at a time portably), so their
+// D_k are the reference's bits; the others are provably worse. Pairs whose bound cannot be
+// certified (huge lengths, one rotation) take the exact DP on every rotation. With a limit
+// (BestWithin), the screening also stops once every rotation is provably above it.
 //
 // Trade-off against GlobalAlignment: 10–30× faster on 20–80 features and identical costs and
 // rotations, but no alignment path (use GlobalAlignment::MatchAtRotation for that) and a
