@@ -187,8 +187,10 @@ void AllRotationAlignment::PrepareReferenceInto(const Fingerprint& reference,
   r.u.clear();
   r.gap.clear();
   r.gap_sum = 0.0;
+  r.screenable = true;
   for (const Feature& f : reference.features) {
     const double u = options_.with_uncertainty ? f.u : 1.0;
+    r.screenable = r.screenable && std::isfinite(u) && u >= 0.0;
     r.symbol.push_back(static_cast<std::uint8_t>(SymbolIndex(f.symbol)));
     r.u.push_back(u);
     // occlusion·u is the reference's OcclusionWithUncertainty; occlusion·1 is exactly occlusion.
@@ -207,6 +209,7 @@ void AllRotationAlignment::PrepareQueryInto(const Fingerprint& query, PreparedQu
   q.n = static_cast<int>(query.size());
   q.symbol.clear();
   q.gap_sum = 0.0;
+  q.screenable = true;
   // Lane l of group g reads column 16g + l + j - 1 <= 16·groups + n - 2, and the exact DP of
   // rotation k reads k + j - 1 <= 2n - 2: width covers both.
   const int groups = (q.n + kScreenLanes - 1) / kScreenLanes;
@@ -219,6 +222,7 @@ void AllRotationAlignment::PrepareQueryInto(const Fingerprint& query, PreparedQu
   }
   for (int t = 0; t < q.n; ++t) {
     q.u[t] = options_.with_uncertainty ? query.features[t].u : 1.0;
+    q.screenable = q.screenable && std::isfinite(q.u[t]) && q.u[t] >= 0.0;
     q.gap[t] = costs_.Occlusion() * q.u[t];
     q.gap_sum += q.gap[t];
     for (int s = 0; s < kSymbolCount; ++s) {
@@ -267,8 +271,9 @@ std::optional<RotationMatch> AllRotationAlignment::BestWithin(const PreparedRefe
     return best;
   };
   const int path_length = m + n;
-  if (n <= 1 || path_length > kMaxScreenedPathLength) {
-    // One rotation (or none): nothing to screen. Huge pairs: no certified int16 bound.
+  if (n <= 1 || path_length > kMaxScreenedPathLength || !r.screenable || !q.screenable) {
+    // One rotation (or none): nothing to screen. Huge pairs or negative/NaN u: no certified
+    // bound.
     ks.clear();
     for (int k = 0; k < std::max(n, 1); ++k) ks.push_back(k);
     BuildExactTable(r, q, s.exact_sub);

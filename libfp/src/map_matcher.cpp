@@ -34,6 +34,7 @@ MapMatcher::MapMatcher(std::vector<Fingerprint> nodes, const CostModel& costs,
     prepared_.push_back(engine_.PrepareReference(f));
     profiles_.Add(MakeBoundProfile(f, options_.with_uncertainty));
     largest = std::max(largest, static_cast<int>(f.size()));
+    screenable_ = screenable_ && prepared_.back().screenable;
     for (double u : prepared_.back().u) {
       u_min = std::min(u_min, u);
       u_max = std::max(u_max, u);
@@ -79,9 +80,10 @@ TopKResult MapMatcher::TopK(const Fingerprint& query, std::size_t k) const {
   // Max-heap of the best k so far: front() is the worst kept match.
   std::vector<MapMatch>& heap = out.matches;
   const auto limit = [&] { return heap.size() < k ? kInfinity : heap.front().cost; };
+  // The bounds assume costs >= 0; with a negative or NaN u anywhere, evaluate everything.
+  const bool prune = options_.prune && screenable_ && q.screenable;
   const auto offer = [&](std::size_t i) {
-    if (options_.prune && heap.size() == k &&
-        window_->Above(prepared_[i], window_rows_[i], wq, limit())) {
+    if (prune && heap.size() == k && window_->Above(prepared_[i], window_rows_[i], wq, limit())) {
       ++st.pruned_by_window;
       return;
     }
@@ -105,7 +107,7 @@ TopKResult MapMatcher::TopK(const Fingerprint& query, std::size_t k) const {
     }
   };
 
-  if (!options_.prune) {
+  if (!prune) {
     for (std::size_t i = 0; i < nodes_.size(); ++i) offer(i);
   } else {
     // Bounds of every node (O(alphabet) each). A node whose bound exceeds the k-th best cost

@@ -125,6 +125,10 @@ TEST(AllRotationAlignment, EdgeCases) {
                FingerprintFromSymbols("vcvcvcvcvcvcvcvcvcvcvcvc"));
     // Zero uncertainty: every cost is 0.
     ExpectSame(e, FingerprintFromSymbols("cvnAb", 0.0), FingerprintFromSymbols("bbbb", 0.0));
+    // u outside [0, 1] (not produced by the uncertainty model): u > 1 is screened, a negative
+    // u takes the exact path; both equal the reference.
+    ExpectSame(e, FingerprintFromSymbols("cvnAbnn", 1.7), FingerprintFromSymbols("nnbvc", 1.2));
+    ExpectSame(e, FingerprintFromSymbols("cvnAbnn", -0.3), FingerprintFromSymbols("nnbvc", 0.5));
     // Long pairs beyond the benchmark's lengths.
     std::mt19937 rng(3);
     ExpectSame(e, Random(rng, 300, AllSymbols(), false), Random(rng, 300, AllSymbols(), false));

@@ -50,6 +50,9 @@ struct PreparedReference {
   std::vector<double> u;             ///< uncertainty, or 1 when uncertainty is off
   std::vector<double> gap;           ///< skip cost per feature, as the reference computes it
   double gap_sum = 0.0;              ///< sum of gap (double)
+  /// All u finite and >= 0, so every cost is >= 0, which the screening's bounds assume;
+  /// otherwise the engine runs the exact DP on every rotation.
+  bool screenable = true;
 };
 
 /// A query fingerprint (the DP's columns, rotated) in the engine's layout: per-column data
@@ -63,6 +66,7 @@ struct PreparedQuery {
   std::vector<double> gap;           ///< width entries
   std::vector<double> half;          ///< kSymbolCount·n entries
   double gap_sum = 0.0;              ///< sum of the n gaps (double)
+  bool screenable = true;            ///< as PreparedReference::screenable
 };
 
 /// The result of an all-rotation alignment.

@@ -100,6 +100,7 @@ class MapMatcher {
   PackedBoundProfiles profiles_;
   std::vector<std::vector<std::uint16_t>> window_rows_;
   std::unique_ptr<WindowedRotationBound> window_;
+  bool screenable_ = true;  // every node's u finite and >= 0 (the bounds assume costs >= 0)
 };
 
 }  // namespace fp
