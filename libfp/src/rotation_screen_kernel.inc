@@ -93,6 +93,10 @@ inline bool ScreenImpl(const fp::detail::ScreenInput& in, std::uint16_t* H, int*
   bool any_kept = false;
   std::uint16_t lanes[L];
   int rows_ready = in.quantise != nullptr ? 0 : m;
+  if (!may_abandon && rows_ready < m) {  // nothing to save by waiting: one pass over the rows
+    QuantiseRows(*in.quantise, in.cost, 0, m);
+    rows_ready = m;
+  }
   for (int grp = 0; grp < groups; ++grp) {
     const int k0 = grp * L;
     for (int j = 0; j <= n; ++j) {
