@@ -20,8 +20,9 @@
 // The map is built like a robot's: places of 10 consecutive nodes, each node an observation
 // of the previous one (10 % of features dropped, 5 % misread, 5 % inserted, u jittered), so
 // neighbouring nodes look alike as they do along a corridor. A query is a fresh observation
-// of a random node, cyclically rotated (unknown heading). map_random/<nodes> uses independent
-// random nodes instead (no near-duplicates: the hardest case for pruning).
+// of a random node, cyclically rotated (unknown heading); 16 queries, all run per iteration.
+// map_random/<nodes> uses independent random nodes instead (no near-duplicates: the hardest case
+// for pruning).
 #include <benchmark/benchmark.h>
 
 #include <time.h>
@@ -133,27 +134,29 @@ const MapSet& Map(int nodes, bool places) {
   return cache.emplace(std::make_pair(nodes, places), std::move(s)).first->second;
 }
 
+// One benchmark iteration runs all 16 queries, so every repetition averages the same queries
+// (their costs differ: a query's 10th-best cost decides how much is pruned).
 void RunMap(benchmark::State& state, bool places) {
   const int nodes = static_cast<int>(state.range(0));
   const MapSet& s = Map(nodes, places);
-  std::size_t i = 0;
   double pruned = 0.0, by_bounds = 0.0, by_window = 0.0, exact = 0.0, cpu_ms = 0.0;
   for (auto _ : state) {
-    const double start = ThreadCpuMs();
-    const fp::TopKResult r = s.matcher->TopK(s.queries[i], 10);
-    cpu_ms += ThreadCpuMs() - start;
-    benchmark::DoNotOptimize(r.matches.data());
-    pruned += static_cast<double>(r.stats.pruned_by_bounds + r.stats.pruned_by_window +
-                                  r.stats.pruned_by_screening);
-    by_window += static_cast<double>(r.stats.pruned_by_window);
-    by_bounds += static_cast<double>(r.stats.pruned_by_bounds);
-    exact += static_cast<double>(r.stats.exact);
-    i = (i + 1) % s.queries.size();
+    for (const fp::Fingerprint& query : s.queries) {
+      const double start = ThreadCpuMs();
+      const fp::TopKResult r = s.matcher->TopK(query, 10);
+      cpu_ms += ThreadCpuMs() - start;
+      benchmark::DoNotOptimize(r.matches.data());
+      pruned += static_cast<double>(r.stats.pruned_by_bounds + r.stats.pruned_by_window +
+                                    r.stats.pruned_by_screening);
+      by_window += static_cast<double>(r.stats.pruned_by_window);
+      by_bounds += static_cast<double>(r.stats.pruned_by_bounds);
+      exact += static_cast<double>(r.stats.exact);
+    }
   }
-  const double queries = static_cast<double>(state.iterations());
+  const double queries = static_cast<double>(state.iterations() * s.queries.size());
   const double evaluated = queries * nodes;
   // This thread's CPU time (one core), not wall time: the machine is shared.
-  state.counters["ms_per_query"] = benchmark::Counter(cpu_ms, benchmark::Counter::kAvgIterations);
+  state.counters["ms_per_query"] = cpu_ms / queries;
   state.counters["share_pruned"] = pruned / evaluated;
   state.counters["share_pruned_by_bounds"] = by_bounds / evaluated;
   state.counters["share_pruned_by_window"] = by_window / evaluated;
