@@ -34,7 +34,8 @@ MapMatcher::MapMatcher(std::vector<Fingerprint> nodes, const CostModel& costs,
     prepared_.push_back(engine_.PrepareReference(f));
     profiles_.Add(MakeBoundProfile(f, options_.with_uncertainty));
     largest = std::max(largest, static_cast<int>(f.size()));
-    screenable_ = screenable_ && prepared_.back().screenable;
+    // The packed bound profiles count features in 16 bits.
+    screenable_ = screenable_ && prepared_.back().screenable && f.size() < 60000;
     for (double u : prepared_.back().u) {
       u_min = std::min(u_min, u);
       u_max = std::max(u_max, u);
@@ -81,7 +82,7 @@ TopKResult MapMatcher::TopK(const Fingerprint& query, std::size_t k) const {
   std::vector<MapMatch>& heap = out.matches;
   const auto limit = [&] { return heap.size() < k ? kInfinity : heap.front().cost; };
   // The bounds assume costs >= 0; with a negative or NaN u anywhere, evaluate everything.
-  const bool prune = options_.prune && screenable_ && q.screenable;
+  const bool prune = options_.prune && screenable_ && q.screenable && query.size() < 60000;
   const auto offer = [&](std::size_t i) {
     if (prune && heap.size() == k && window_->Above(prepared_[i], window_rows_[i], wq, limit())) {
       ++st.pruned_by_window;

@@ -100,7 +100,9 @@ class MapMatcher {
   PackedBoundProfiles profiles_;
   std::vector<std::vector<std::uint16_t>> window_rows_;
   std::unique_ptr<WindowedRotationBound> window_;
-  bool screenable_ = true;  // every node's u finite and >= 0 (the bounds assume costs >= 0)
+  // Every node's u finite and >= 0 (the bounds assume costs >= 0) and < 60000 features;
+  // otherwise TopK evaluates every node exactly.
+  bool screenable_ = true;
 };
 
 }  // namespace fp
