@@ -205,7 +205,8 @@ PreparedQuery AllRotationAlignment::PrepareQuery(const Fingerprint& query) const
   return q;
 }
 
-void AllRotationAlignment::PrepareQueryInto(const Fingerprint& query, PreparedQuery& q) const {
+void AllRotationAlignment::PrepareQueryInto(const Fingerprint& query, PreparedQuery& q,
+                                            std::uint32_t symbols) const {
   q.n = static_cast<int>(query.size());
   q.symbol.clear();
   q.gap_sum = 0.0;
@@ -226,6 +227,7 @@ void AllRotationAlignment::PrepareQueryInto(const Fingerprint& query, PreparedQu
     q.gap[t] = costs_.Occlusion() * q.u[t];
     q.gap_sum += q.gap[t];
     for (int s = 0; s < kSymbolCount; ++s) {
+      if (!(symbols & (1u << s))) continue;
       // (cost·0.5)·(u_a + u_b) is the reference's SubstitutionWithUncertainty; with u = 1 it is
       // (cost·0.5)·2, exactly cost.
       q.half[static_cast<std::size_t>(s) * q.n + t] =
@@ -251,7 +253,10 @@ RotationMatch AllRotationAlignment::Best(const Fingerprint& reference,
   static thread_local PreparedReference r;
   static thread_local PreparedQuery q;
   PrepareReferenceInto(reference, r);
-  PrepareQueryInto(query, q);
+  // Only the reference's symbols' rows of the half-cost table are read for this pair.
+  std::uint32_t used = 0;
+  for (std::uint8_t sym : r.symbol) used |= 1u << sym;
+  PrepareQueryInto(query, q, used);
   return *BestWithin(r, q, std::numeric_limits<double>::infinity());
 }
 

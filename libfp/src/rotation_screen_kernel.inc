@@ -5,34 +5,46 @@
 // Ops provides: V, Load(const uint16_t*), Store(uint16_t*, V), Set1(int), SubSat(V, V),
 // AddSat(V, V), Min(V, V) (all unsigned 16-bit).
 
+// One row: the integer costs, and with kStore the double costs for the exact re-scoring too.
+// Written branch-free so that it vectorises: s' >= 0 gives x <= 1/2, which floors to 0.
+template <bool kStore>
+inline void QuantiseRow(const double* __restrict hq, const double* __restrict uq,
+                        const double* __restrict gq, double ua, double gr, double inv, int n,
+                        std::uint16_t* __restrict out, double* __restrict sub) {
+  for (int t = 0; t < n; ++t) {
+    const double exact = hq[t] * (ua + uq[t]);  // the reference's substitution cost
+    if (kStore) sub[t] = exact;
+    const double shifted = exact - gr - gq[t];
+    double x = 0.5 - shifted * inv;
+    x = x > 0.0 ? x : 0.0;
+    x = x < 65535.0 ? x : 65535.0;
+    out[t] = static_cast<std::uint16_t>(static_cast<int>(x));
+  }
+}
+
+// Copies the first n entries cyclically up to `width` (any width >= n).
+template <class T>
+inline void Cycle(T* row, int n, int width) {
+  const int first = width < 2 * n ? width - n : n;
+  for (int t = 0; t < first; ++t) row[n + t] = row[t];
+  for (int t = 2 * n; t < width; ++t) row[t] = row[t - 2 * n];
+}
+
 inline void QuantiseRows(const fp::detail::QuantiseInput& in, std::uint16_t* cost, int begin,
                          int end) {
   const int n = in.n;
   const int w = in.width;
   for (int i = begin; i < end; ++i) {
-    const double ua = in.u_r[i];
-    const double gr = in.gap_r[i];
-    // Distinct arrays (restrict) so that the compiler vectorises without alias checks.
-    const double* __restrict hq = in.half + static_cast<long>(in.symbol[i]) * n;
-    const double* __restrict uq = in.u_q;
-    const double* __restrict gq = in.gap_q;
-    std::uint16_t* __restrict out = cost + static_cast<long>(i) * w;
-    const double inv = in.inv;
-    // Written branch-free so that it vectorises: s' >= 0 gives x <= 1/2, which floors to 0.
-    for (int t = 0; t < n; ++t) {
-      const double exact = hq[t] * (ua + uq[t]);  // the reference's substitution cost
-      const double shifted = exact - gr - gq[t];
-      double x = 0.5 - shifted * inv;
-      x = x > 0.0 ? x : 0.0;
-      x = x < 65535.0 ? x : 65535.0;
-      out[t] = static_cast<std::uint16_t>(static_cast<int>(x));
-    }
-    for (int t = n; t < w; ++t) out[t] = out[t - n];  // cyclic columns
+    const double* hq = in.half + static_cast<long>(in.symbol[i]) * n;
+    std::uint16_t* out = cost + static_cast<long>(i) * w;
     if (in.sub != nullptr) {
-      double* __restrict sub = in.sub + static_cast<long>(i) * 2 * n;
-      for (int t = 0; t < n; ++t) sub[t] = hq[t] * (ua + uq[t]);
-      for (int t = n; t < 2 * n; ++t) sub[t] = sub[t - n];
+      double* sub = in.sub + static_cast<long>(i) * 2 * n;
+      QuantiseRow<true>(hq, in.u_q, in.gap_q, in.u_r[i], in.gap_r[i], in.inv, n, out, sub);
+      Cycle(sub, n, 2 * n);
+    } else {
+      QuantiseRow<false>(hq, in.u_q, in.gap_q, in.u_r[i], in.gap_r[i], in.inv, n, out, nullptr);
     }
+    Cycle(out, n, w);  // cyclic columns
   }
 }
 

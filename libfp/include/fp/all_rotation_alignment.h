@@ -110,7 +110,10 @@ class AllRotationAlignment {
 
  private:
   void PrepareReferenceInto(const Fingerprint& reference, PreparedReference& out) const;
-  void PrepareQueryInto(const Fingerprint& query, PreparedQuery& out) const;
+  // Fills `out`; rows of the half-cost table for symbols outside `symbols` (a bit mask) are
+  // left as they were, for a caller that pairs the query with references using only those.
+  void PrepareQueryInto(const Fingerprint& query, PreparedQuery& out,
+                        std::uint32_t symbols = ~0u) const;
 
   CostModel costs_;
   AllRotationOptions options_;
