@@ -1,14 +1,51 @@
 // The portable instantiation of the screening kernel (rotation_screen_kernel.inc): 16 uint16
-// lanes as a plain array, which compilers turn into baseline SIMD (SSE2 on x86-64) or scalar
-// code. It computes exactly the integers of the AVX2 instantiation; it is the fallback on CPUs
-// without AVX2 and the path tests force to check that.
+// lanes as two SSE2 registers on x86-64 (SSE2 is part of the x86-64 baseline; SSE2 has no
+// unsigned 16-bit min, so min(a, b) = a − sat(a − b)), or a plain array elsewhere. It computes
+// exactly the integers of the AVX2 instantiation; it is the fallback on CPUs without AVX2 and
+// the path tests force to check that.
 #include <cstdint>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "rotation_screen_kernel.h"
 
 namespace fp {
 namespace detail {
 namespace {
+
+#if defined(__SSE2__)
+
+struct Ops {
+  struct V {
+    __m128i lo, hi;
+  };
+  static V Load(const std::uint16_t* p) {
+    return {_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)),
+            _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 8))};
+  }
+  static void Store(std::uint16_t* p, const V& v) {
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p), v.lo);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p + 8), v.hi);
+  }
+  static V Set1(int a) {
+    const __m128i x = _mm_set1_epi16(static_cast<short>(a));
+    return {x, x};
+  }
+  static V SubSat(const V& a, const V& b) {
+    return {_mm_subs_epu16(a.lo, b.lo), _mm_subs_epu16(a.hi, b.hi)};
+  }
+  static V AddSat(const V& a, const V& b) {
+    return {_mm_adds_epu16(a.lo, b.lo), _mm_adds_epu16(a.hi, b.hi)};
+  }
+  static V Min(const V& a, const V& b) {
+    return {_mm_sub_epi16(a.lo, _mm_subs_epu16(a.lo, b.lo)),
+            _mm_sub_epi16(a.hi, _mm_subs_epu16(a.hi, b.hi))};
+  }
+};
+
+#else
 
 struct Ops {
   struct V {
@@ -48,6 +85,8 @@ struct Ops {
     return v;
   }
 };
+
+#endif
 
 #include "rotation_screen_kernel.inc"
 
