@@ -41,3 +41,12 @@ target_link_libraries(fp_simulate_dataset_tests PRIVATE fp ZLIB::ZLIB GTest::gte
 target_compile_definitions(fp_simulate_dataset_tests PRIVATE
   FP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 gtest_discover_tests(fp_simulate_dataset_tests PROPERTIES LABELS dataset DISCOVERY_TIMEOUT 60)
+
+# Fast exact matching (issue 8): engine and map matcher against the reference implementation.
+add_executable(fp_fast_tests
+  all_rotation_alignment_test.cpp
+  map_matcher_test.cpp
+  windowed_rotation_bound_test.cpp
+)
+target_link_libraries(fp_fast_tests PRIVATE fp GTest::gtest GTest::gtest_main)
+gtest_discover_tests(fp_fast_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

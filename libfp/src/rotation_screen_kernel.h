@@ -1,0 +1,108 @@
+// Private to libfp: the uint16 screening kernel of the all-rotation alignment
+// (all_rotation_alignment.h), written once over a 16-lane vector type `Ops`
+// (rotation_screen_kernel.inc) and instantiated twice: with AVX2 intrinsics
+// (rotation_screen_avx2.cpp, a TU compiled with -mavx2 that holds nothing else) and with plain
+// arrays (rotation_screen_portable.cpp, any CPU). Both compute the same integers, so the
+// dispatch cannot change a result.
+//
+// The DP is Needleman–Wunsch at minimum cost in the gap-shifted form
+//   V'(i,j) = V(i,j) − GR(i) − GQ(j),  GR, GQ the prefix sums of the skip costs,
+//   V'(i,j) = min(V'(i−1,j−1) + s'(i,j), V'(i−1,j), V'(i,j−1)),  s' = sub − gap_r − gap_q,
+// whose borders are all 0 and whose skip moves are free: 3 operations per cell instead of 5.
+// s' may be clamped to <= 0 without changing V (if sub > gap_r + gap_q the diagonal move is
+// dominated by skipping both), so the kernel stores S = 65535 + V'·inv as uint16 and the cost
+// as c = −s'·inv >= 0: S(i,j) = min(S(i−1,j−1) ⊖ c(i,j), S(i−1,j), S(i,j−1)) with a
+// saturating subtract ⊖. V' >= −(GR + GQ) and the caller picks inv so that S never reaches 0.
+//
+// Lane l of vector group g is rotation k = 16·g + l of the query (lanes past the last rotation
+// repeat rotations k − n: the columns are cyclic, so they are valid, merely redundant). Rows
+// are processed in strips of four: four independent dependency chains per column, and the
+// row buffer is read and written once per strip.
+#pragma once
+
+#include <cstdint>
+
+namespace fp {
+namespace detail {
+
+/// Border value of the shifted DP (V' = 0).
+inline constexpr int kScreenTop = 65535;
+/// Lanes (rotations) per vector group.
+inline constexpr int kScreenLanes = 16;
+/// Marks a rotation whose DP was abandoned (its cost is provably above the limit).
+inline constexpr int kScreenAbandoned = 1 << 30;
+
+/// Inputs of the quantisation of one pair's costs (see all_rotation_alignment.cpp).
+struct QuantiseInput {
+  int m = 0, n = 0, width = 0;
+  const std::uint8_t* symbol = nullptr;  ///< reference symbols, m
+  const double* u_r = nullptr;           ///< reference u, m
+  const double* gap_r = nullptr;         ///< reference skips, m
+  const double* half = nullptr;          ///< query half-costs, kSymbolCount·n
+  const double* u_q = nullptr;           ///< query u, width
+  const double* gap_q = nullptr;         ///< query skips, width
+  double inv = 1.0;                      ///< steps per cost unit
+  /// Output for the exact re-scoring, or nullptr: sub[i·2n + t] = half·(u_r + u_q), t < 2n.
+  double* sub = nullptr;
+};
+
+/// Inputs of one (reference, query) screening, quantised to integer steps by the caller.
+struct ScreenInput {
+  int m = 0;      ///< reference features (DP rows)
+  int n = 0;      ///< query features (DP columns), >= 1
+  int width = 0;  ///< columns per row of `cost`, >= n + 16·groups
+  /// cost[i·width + t] = c(R_i, Q_{t mod n}) >= 0: floor(clamp(−s'·inv + 1/2, 0, 65535)),
+  /// s' = (half·(u_r + u_q)) − gap_r − gap_q in double (no FMA). The kernel fills the rows
+  /// from `quantise` as the DP reaches them (an abandoned DP never quantises the rest), the
+  /// same integers in both instantiations.
+  std::uint16_t* cost = nullptr;
+  const QuantiseInput* quantise = nullptr;
+  /// Early abandon (optional, nullptr: never). gap_prefix[t] (t <= width) is a lower bound of
+  /// the quantised sum of the query skips of columns [0, t), cyclic; after row i (1-based) of
+  /// a strip's end, lane k is provably above the limit if
+  ///   min_j (S(i,j) + gap_prefix[k + j] − gap_prefix[k]) > abandon_above[i].
+  const std::int32_t* gap_prefix = nullptr;
+  const std::int32_t* abandon_above = nullptr;
+};
+
+/// Inputs of the exact double DP of four consecutive rotations (AVX2 only).
+struct ExactInput {
+  int m = 0, n = 0;               ///< n >= 4
+  const double* sub = nullptr;    ///< sub[i·2n + t], t in [0, 2n), the reference's costs
+  const double* gap_r = nullptr;  ///< m
+  const double* gap_q = nullptr;  ///< >= 2n, cyclic
+};
+
+/// out[l] = the reference's double cost of rotation k + l, l in [0, 4), for 0 <= k <= n − 4:
+/// the reference's operations per lane (add, then min; IEEE, no FMA), so each lane holds the
+/// bits of GlobalAlignment's RotationCost. `row` holds (n + 1)·4 doubles.
+void ExactRotations4Avx2(const ExactInput& in, int k, double* row, double* out);
+
+/// Writes out[k] for k in [0, n): S_k(m, n) − 65535 (<= 0), or kScreenAbandoned for rotations
+/// abandoned early. Returns false when every rotation was abandoned. `scratch` holds
+/// (n + 1)·16·2 uint16.
+using ScreenFunction = bool (*)(const ScreenInput& in, std::uint16_t* scratch, int* out);
+
+bool ScreenRotationsPortable(const ScreenInput& in, std::uint16_t* scratch, int* out);
+bool ScreenRotationsAvx2(const ScreenInput& in, std::uint16_t* scratch, int* out);
+
+/// Inputs of the windowed screening (windowed_rotation_bound.h): lane l covers the rotations
+/// [W·l, W·l + W) in one DP over n + W − 1 columns, with per-query cost rows shared by all
+/// nodes; cell (i, j) reads rows[row_index[i]·row_stride + offset[j]].
+struct WindowInput {
+  int m = 0;
+  int columns = 0;  ///< n + W − 1
+  const std::uint16_t* rows = nullptr;
+  int row_stride = 0;
+  const std::uint16_t* row_index = nullptr;  ///< m entries
+  const int* offset = nullptr;               ///< columns + 1 entries, offset[0] unused
+};
+
+/// The smallest lane value S(m, columns) − 65535 (<= 0) of the windowed DP. `scratch` holds
+/// (columns + 1)·16 uint16.
+using WindowFunction = int (*)(const WindowInput& in, std::uint16_t* scratch);
+int WindowScreenPortable(const WindowInput& in, std::uint16_t* scratch);
+int WindowScreenAvx2(const WindowInput& in, std::uint16_t* scratch);
+
+}  // namespace detail
+}  // namespace fp

@@ -1,0 +1,228 @@
+// Private to libfp: the body of the screening kernel (see rotation_screen_kernel.h), included
+// inside an anonymous namespace by each instantiating TU after it defines `Ops`, so every
+// instantiation has internal linkage (no ODR clash between the AVX2 and portable code).
+//
+// Ops provides: V, Load(const uint16_t*), Store(uint16_t*, V), Set1(int), SubSat(V, V),
+// AddSat(V, V), Min(V, V) (all unsigned 16-bit).
+
+// One row: the integer costs, and with kStore the double costs for the exact re-scoring too.
+// Written branch-free so that it vectorises: s' >= 0 gives x <= 1/2, which floors to 0.
+template <bool kStore>
+inline void QuantiseRow(const double* __restrict hq, const double* __restrict uq,
+                        const double* __restrict gq, double ua, double gr, double inv, int n,
+                        std::uint16_t* __restrict out, double* __restrict sub) {
+  for (int t = 0; t < n; ++t) {
+    const double exact = hq[t] * (ua + uq[t]);  // the reference's substitution cost
+    if (kStore) sub[t] = exact;
+    const double shifted = exact - gr - gq[t];
+    double x = 0.5 - shifted * inv;
+    x = x > 0.0 ? x : 0.0;
+    x = x < 65535.0 ? x : 65535.0;
+    out[t] = static_cast<std::uint16_t>(static_cast<int>(x));
+  }
+}
+
+// Copies the first n entries cyclically up to `width` (any width >= n).
+template <class T>
+inline void Cycle(T* row, int n, int width) {
+  const int first = width < 2 * n ? width - n : n;
+  for (int t = 0; t < first; ++t) row[n + t] = row[t];
+  for (int t = 2 * n; t < width; ++t) row[t] = row[t - 2 * n];
+}
+
+inline void QuantiseRows(const fp::detail::QuantiseInput& in, std::uint16_t* cost, int begin,
+                         int end) {
+  const int n = in.n;
+  const int w = in.width;
+  for (int i = begin; i < end; ++i) {
+    const double* hq = in.half + static_cast<long>(in.symbol[i]) * n;
+    std::uint16_t* out = cost + static_cast<long>(i) * w;
+    if (in.sub != nullptr) {
+      double* sub = in.sub + static_cast<long>(i) * 2 * n;
+      QuantiseRow<true>(hq, in.u_q, in.gap_q, in.u_r[i], in.gap_r[i], in.inv, n, out, sub);
+      Cycle(sub, n, 2 * n);
+    } else {
+      QuantiseRow<false>(hq, in.u_q, in.gap_q, in.u_r[i], in.gap_r[i], in.inv, n, out, nullptr);
+    }
+    Cycle(out, n, w);  // cyclic columns
+  }
+}
+
+// Rows i .. i+R-1 (0-based) of one vector group whose first rotation is k0. H holds the DP row
+// above the strip on entry and the strip's last row on exit.
+template <int R>
+inline void Strip(const fp::detail::ScreenInput& in, int i, int k0, std::uint16_t* H) {
+  using V = typename Ops::V;
+  constexpr int L = fp::detail::kScreenLanes;
+  const int n = in.n;
+  const std::uint16_t* c[R];
+  V l[R];
+  const V top = Ops::Set1(fp::detail::kScreenTop);
+  for (int r = 0; r < R; ++r) {
+    c[r] = in.cost + static_cast<long>(i + r) * in.width + k0;
+    l[r] = top;  // column 0 of the shifted DP
+  }
+  V d0 = top;
+  for (int j = 1; j <= n; ++j) {
+    const V up = Ops::Load(H + j * L);
+    V cur = Ops::Min(Ops::Min(Ops::SubSat(d0, Ops::Load(c[0] + j - 1)), up), l[0]);
+    V diag = l[0];
+    l[0] = cur;
+    for (int r = 1; r < R; ++r) {
+      const V v = Ops::Min(Ops::Min(Ops::SubSat(diag, Ops::Load(c[r] + j - 1)), cur), l[r]);
+      diag = l[r];
+      l[r] = v;
+      cur = v;
+    }
+    d0 = up;
+    Ops::Store(H + j * L, cur);
+  }
+}
+
+// After row `row` (1-based): true when every lane is provably above the limit.
+inline bool AllAbove(const fp::detail::ScreenInput& in, int row, const std::uint16_t* H,
+                     const std::uint16_t* prefix, std::uint16_t* lanes) {
+  using V = typename Ops::V;
+  constexpr int L = fp::detail::kScreenLanes;
+  V low = Ops::Load(H);  // column 0: S = 65535, the prefix is 0
+  for (int j = 1; j <= in.n; ++j) {
+    low = Ops::Min(low, Ops::AddSat(Ops::Load(H + j * L), Ops::Load(prefix + j * L)));
+  }
+  Ops::Store(lanes, low);
+  for (int t = 0; t < L; ++t) {
+    if (lanes[t] <= in.abandon_above[row]) return false;
+  }
+  return true;
+}
+
+inline bool ScreenImpl(const fp::detail::ScreenInput& in, std::uint16_t* H, int* out) {
+  constexpr int L = fp::detail::kScreenLanes;
+  const int m = in.m;
+  const int n = in.n;
+  const int groups = (n + L - 1) / L;
+  const bool may_abandon = in.abandon_above != nullptr;
+  std::uint16_t* prefix = H + (n + 1) * L;  // per lane: gap_prefix[k + j] − gap_prefix[k]
+  bool any_kept = false;
+  std::uint16_t lanes[L];
+  int rows_ready = in.quantise != nullptr ? 0 : m;
+  if (!may_abandon && rows_ready < m) {  // nothing to save by waiting: one pass over the rows
+    QuantiseRows(*in.quantise, in.cost, 0, m);
+    rows_ready = m;
+  }
+  for (int grp = 0; grp < groups; ++grp) {
+    const int k0 = grp * L;
+    for (int j = 0; j <= n; ++j) {
+      for (int t = 0; t < L; ++t) H[j * L + t] = fp::detail::kScreenTop;
+    }
+    if (may_abandon) {
+      // Saturating at 65535 only lowers the bound: still a lower bound.
+      for (int j = 0; j <= n; ++j) {
+        for (int t = 0; t < L; ++t) {
+          const std::int32_t d = in.gap_prefix[k0 + t + j] - in.gap_prefix[k0 + t];
+          prefix[j * L + t] = static_cast<std::uint16_t>(d < 65535 ? d : 65535);
+        }
+      }
+    }
+    bool abandoned = false;
+    for (int i = 0; i < m;) {
+      const int strip_end = i + (m - i < 4 ? m - i : 4);
+      if (strip_end > rows_ready) {
+        QuantiseRows(*in.quantise, in.cost, rows_ready, strip_end);
+        rows_ready = strip_end;
+      }
+      switch (m - i) {
+        case 1:
+          Strip<1>(in, i, k0, H);
+          i += 1;
+          break;
+        case 2:
+          Strip<2>(in, i, k0, H);
+          i += 2;
+          break;
+        case 3:
+          Strip<3>(in, i, k0, H);
+          i += 3;
+          break;
+        default:
+          Strip<4>(in, i, k0, H);
+          i += 4;
+          break;
+      }
+      // Every path to (m, n) crosses row i and costs are >= 0, so min_j V(i, j) bounds the
+      // rotation's final cost from below.
+      if (may_abandon && i < m && AllAbove(in, i, H, prefix, lanes)) {
+        abandoned = true;
+        break;
+      }
+    }
+    Ops::Store(lanes, Ops::Load(H + n * L));
+    for (int t = 0; t < L && k0 + t < n; ++t) {
+      out[k0 + t] = abandoned ? fp::detail::kScreenAbandoned : lanes[t] - fp::detail::kScreenTop;
+    }
+    any_kept |= !abandoned;
+  }
+  return any_kept;
+}
+
+// The windowed DP: as Strip, but lane l reads column offset[j] of its row table (the phase
+// layout of windowed_rotation_bound.cpp makes the 16 lanes contiguous).
+template <int R>
+inline void WindowStrip(const fp::detail::WindowInput& in, int i, std::uint16_t* H) {
+  using V = typename Ops::V;
+  constexpr int L = fp::detail::kScreenLanes;
+  const std::uint16_t* c[R];
+  V l[R];
+  const V top = Ops::Set1(fp::detail::kScreenTop);
+  for (int r = 0; r < R; ++r) {
+    c[r] = in.rows + static_cast<long>(in.row_index[i + r]) * in.row_stride;
+    l[r] = top;
+  }
+  V d0 = top;
+  for (int j = 1; j <= in.columns; ++j) {
+    const int o = in.offset[j];
+    const V up = Ops::Load(H + j * L);
+    V cur = Ops::Min(Ops::Min(Ops::SubSat(d0, Ops::Load(c[0] + o)), up), l[0]);
+    V diag = l[0];
+    l[0] = cur;
+    for (int r = 1; r < R; ++r) {
+      const V v = Ops::Min(Ops::Min(Ops::SubSat(diag, Ops::Load(c[r] + o)), cur), l[r]);
+      diag = l[r];
+      l[r] = v;
+      cur = v;
+    }
+    d0 = up;
+    Ops::Store(H + j * L, cur);
+  }
+}
+
+inline int WindowImpl(const fp::detail::WindowInput& in, std::uint16_t* H) {
+  constexpr int L = fp::detail::kScreenLanes;
+  for (int j = 0; j <= in.columns; ++j) {
+    for (int t = 0; t < L; ++t) H[j * L + t] = fp::detail::kScreenTop;
+  }
+  for (int i = 0; i < in.m;) {
+    switch (in.m - i) {
+      case 1:
+        WindowStrip<1>(in, i, H);
+        i += 1;
+        break;
+      case 2:
+        WindowStrip<2>(in, i, H);
+        i += 2;
+        break;
+      case 3:
+        WindowStrip<3>(in, i, H);
+        i += 3;
+        break;
+      default:
+        WindowStrip<4>(in, i, H);
+        i += 4;
+        break;
+    }
+  }
+  std::uint16_t lanes[L];
+  Ops::Store(lanes, Ops::Load(H + in.columns * L));
+  int lowest = fp::detail::kScreenTop;
+  for (int t = 0; t < L; ++t) lowest = lanes[t] < lowest ? lanes[t] : lowest;
+  return lowest - fp::detail::kScreenTop;
+}
