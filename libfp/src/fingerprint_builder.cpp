@@ -55,6 +55,41 @@ FingerprintBuilder::FingerprintBuilder(FingerprintBuilderOptions options, Uncert
 }
 
 Fingerprint FingerprintBuilder::Build(const std::vector<Feature>& input) const {
+  return Build(input, {Arc{0.0, 2.0 * M_PI}});
+}
+
+namespace {
+
+// The observed sub-intervals of the gap [from, from + length) (absolute bearings, unwrapped),
+// from a union of arcs; merged and sorted.
+std::vector<std::pair<double, double>> ObservedParts(
+    double from, double length, const std::vector<FingerprintBuilder::Arc>& arcs) {
+  std::vector<std::pair<double, double>> parts;
+  for (const auto& arc : arcs) {
+    if (arc.width >= 2.0 * M_PI) return {{from, from + length}};
+    // The arc's start, shifted to the first copy at or before `from`, then its copies.
+    double start = from - WrapBearing(from - arc.from);
+    for (; start < from + length; start += 2.0 * M_PI) {
+      const double a = std::max(start, from), b = std::min(start + arc.width, from + length);
+      if (b > a) parts.emplace_back(a, b);
+    }
+  }
+  std::sort(parts.begin(), parts.end());
+  std::vector<std::pair<double, double>> merged;
+  for (const auto& p : parts) {
+    if (!merged.empty() && p.first <= merged.back().second) {
+      merged.back().second = std::max(merged.back().second, p.second);
+    } else {
+      merged.push_back(p);
+    }
+  }
+  return merged;
+}
+
+}  // namespace
+
+Fingerprint FingerprintBuilder::Build(const std::vector<Feature>& input,
+                                      const std::vector<Arc>& observed) const {
   std::vector<Feature> fs;
   fs.reserve(input.size());
   for (Feature f : input) {
@@ -117,11 +152,23 @@ Fingerprint FingerprintBuilder::Build(const std::vector<Feature>& input) const {
     const double to =
         (i + 1 < merged.size()) ? merged[i + 1].bearing : merged[0].bearing + 2 * M_PI;
     const double gap = to - from;
+    const auto parts = ObservedParts(from, gap, observed);
+    double seen = 0.0;
+    for (const auto& p : parts) seen += p.second - p.first;
     // The epsilon keeps a gap of exactly k steps (up to rounding) from losing its k-th 'n'.
-    const int count = static_cast<int>(std::floor(gap / step + 1e-9));
-    const double u = model_.Empty(gap);
+    const int count = static_cast<int>(std::floor(seen / step + 1e-9));
+    const double u = model_.Empty(seen);
+    // Spread evenly over the observed length of the gap.
     for (int k = 1; k <= count; ++k) {
-      all.push_back(Feature{'n', WrapBearing(from + gap * k / (count + 1)), u, gap});
+      double at = seen * k / (count + 1);
+      for (const auto& p : parts) {
+        const double len = p.second - p.first;
+        if (at <= len) {
+          all.push_back(Feature{'n', WrapBearing(p.first + at), u, seen});
+          break;
+        }
+        at -= len;
+      }
     }
   }
   SortByBearing(all);

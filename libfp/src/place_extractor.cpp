@@ -1,5 +1,7 @@
 #include "fp/place_extractor.h"
 
+#include <mrpt/obs/CObservation2DRangeScan.h>
+
 #include <mrpt/config/CConfigFileBase.h>
 #include <mrpt/obs/CObservationImage.h>
 
@@ -26,6 +28,21 @@ std::vector<Feature> PlaceExtractor::CameraFeatures(const Panorama& panorama) co
   return vision_.Extract(panorama);
 }
 
+std::vector<FingerprintBuilder::Arc> PlaceExtractor::ObservedArcs(const SensorFrame& frame) const {
+  // A panorama sees all around; a laser sees its aperture around its heading (the offset of
+  // its origin from the robot's is neglected: a few degrees at the ends of the field of view).
+  if (config_.extract.use_camera && !frame.images.empty()) return {{0.0, 2.0 * M_PI}};
+  std::vector<FingerprintBuilder::Arc> arcs;
+  if (!config_.extract.use_laser) return arcs;
+  for (const auto& scan : frame.scans) {
+    const double aperture = config_.laser.aperture_override_deg > 0.0
+                                ? config_.laser.aperture_override_deg * M_PI / 180.0
+                                : static_cast<double>(scan->aperture);
+    arcs.push_back({WrapBearing(scan->sensorPose.yaw() - 0.5 * aperture), aperture});
+  }
+  return arcs;
+}
+
 Fingerprint PlaceExtractor::FromFrame(const SensorFrame& frame, const std::string& source) const {
   std::vector<Feature> features;
   if (config_.extract.use_laser) features = LaserFeatures(frame);
@@ -38,7 +55,7 @@ Fingerprint PlaceExtractor::FromFrame(const SensorFrame& frame, const std::strin
       features.insert(features.end(), camera.begin(), camera.end());
     }
   }
-  Fingerprint fp = builder_.Build(features);
+  Fingerprint fp = builder_.Build(features, ObservedArcs(frame));
   fp.id = std::to_string(frame.index);
   return fp;
 }

@@ -105,3 +105,33 @@ TEST(FingerprintBuilder, RejectsBadInput) {
 
 }  // namespace
 }  // namespace fp
+
+namespace fp {
+namespace {
+
+TEST(FingerprintBuilder, EmptySpaceOnlyWhereTheSensorsLooked) {
+  const FingerprintBuilder builder{FingerprintBuilderOptions(), UncertaintyModel()};
+  const double kDeg = M_PI / 180.0;
+  const std::vector<Feature> fs = {{'c', 10 * kDeg, 1, 0}, {'c', 350 * kDeg, 1, 0}};
+  const auto count_n = [](const Fingerprint& f) {
+    const std::string s = f.symbols();
+    return std::count(s.begin(), s.end(), 'n');
+  };
+  // All around: the 340° gap behind holds 17 'n', the 20° gap across 0° one.
+  EXPECT_EQ(count_n(builder.Build(fs)), 18);
+  // A front laser of 180° saw 80° of the big gap on each side: 160° → 8 'n', plus the one
+  // across 0°, all in front.
+  const Fingerprint front = builder.Build(fs, {{270 * kDeg, 180 * kDeg}});
+  int n = 0;
+  for (const Feature& f : front.features) {
+    if (f.symbol != 'n') continue;
+    ++n;
+    EXPECT_TRUE(f.bearing <= 90 * kDeg + 1e-9 || f.bearing >= 270 * kDeg - 1e-9) << f.bearing;
+  }
+  EXPECT_EQ(n, 9);
+  // Nothing observed: no empty space at all.
+  EXPECT_EQ(builder.Build(fs, {}).symbols(), "cc");
+}
+
+}  // namespace
+}  // namespace fp

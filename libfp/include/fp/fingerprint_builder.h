@@ -6,10 +6,14 @@
 //  2. between two consecutive features (circularly, across 0°) with an angular gap g, the
 //     builder inserts floor(g / empty_space_step_deg) empty-space features 'n', spread evenly
 //     inside the gap; each gets u = UncertaintyModel::Empty(g) and value g (radians).
+//     Only the part of a gap that the sensors looked at counts: 'n' says "nothing there", and
+//     behind a single front laser nothing was seen, not seen empty. By default (no field of
+//     view given) the whole circle was observed.
 #pragma once
 
 #include <mrpt/config/CLoadableOptions.h>
 
+#include <cmath>
 #include <vector>
 
 #include "fp/fingerprint.h"
@@ -42,6 +46,15 @@ class FingerprintBuilder {
   /// features are rejected (fp::Error): the builder makes those. No features → an empty
   /// fingerprint (nothing to anchor empty space to).
   Fingerprint Build(const std::vector<Feature>& features) const;
+
+  /// An angular interval [from, from + width) of bearings (radians) that a sensor observed.
+  struct Arc {
+    double from = 0.0;
+    double width = 2.0 * M_PI;
+  };
+  /// The same with the observed field of view: empty space is only inserted inside `observed`
+  /// (a union of arcs; empty = nothing observed besides the features themselves).
+  Fingerprint Build(const std::vector<Feature>& features, const std::vector<Arc>& observed) const;
 
   const FingerprintBuilderOptions& options() const { return options_; }
   const UncertaintyModel& model() const { return model_; }

@@ -28,6 +28,9 @@ class PlaceExtractor {
   Fingerprint FromFrame(const SensorFrame& frame, const std::string& source) const;
   /// A vision-only fingerprint of a panorama.
   Fingerprint FromPanorama(const Panorama& panorama) const;
+  /// What the frame's sensors looked at: all around with a camera image, else the lasers'
+  /// apertures around their headings (empty space 'n' is only inserted there).
+  std::vector<FingerprintBuilder::Arc> ObservedArcs(const SensorFrame& frame) const;
   /// Laser features only / camera features only (for tests and benchmarks).
   std::vector<Feature> LaserFeatures(const SensorFrame& frame) const;
   std::vector<Feature> CameraFeatures(const Panorama& panorama) const;
