@@ -26,18 +26,18 @@ PLANS = ["office_a", "office_b", "office_c", "lab_intel", "lab_a_scan", "Freibur
 # Measured (success rate %, mean rank) per plan and matcher: scripts/table1 --seed 1
 # --sensors both, fixed heading, empty world.
 MEASURED = {
-    "office_a": {"min_energy": (55.71, 2.24), "global_alignment": (57.14, 2.17),
-                 "global_alignment_uncertainty": (54.29, 2.11)},
-    "office_b": {"min_energy": (54.29, 2.20), "global_alignment": (65.71, 1.73),
-                 "global_alignment_uncertainty": (71.43, 1.56)},
-    "office_c": {"min_energy": (44.29, 2.23), "global_alignment": (51.43, 2.09),
-                 "global_alignment_uncertainty": (60.00, 1.97)},
-    "lab_intel": {"min_energy": (48.57, 2.37), "global_alignment": (48.57, 2.41),
-                  "global_alignment_uncertainty": (45.71, 2.50)},
-    "lab_a_scan": {"min_energy": (51.43, 2.44), "global_alignment": (51.43, 2.01),
-                   "global_alignment_uncertainty": (60.00, 1.90)},
-    "Freiburg52_scan": {"min_energy": (48.57, 2.46), "global_alignment": (57.14, 1.90),
-                        "global_alignment_uncertainty": (60.00, 1.83)},
+    "office_a": {"min_energy": (50.00, 2.51), "global_alignment": (50.00, 2.54),
+                 "global_alignment_uncertainty": (60.00, 2.33)},
+    "office_b": {"min_energy": (61.43, 2.00), "global_alignment": (67.14, 1.91),
+                 "global_alignment_uncertainty": (70.00, 1.81)},
+    "office_c": {"min_energy": (50.00, 2.27), "global_alignment": (48.57, 2.31),
+                 "global_alignment_uncertainty": (50.00, 2.21)},
+    "lab_intel": {"min_energy": (51.43, 2.09), "global_alignment": (52.86, 2.09),
+                  "global_alignment_uncertainty": (55.71, 2.10)},
+    "lab_a_scan": {"min_energy": (40.00, 2.79), "global_alignment": (42.86, 2.69),
+                   "global_alignment_uncertainty": (47.14, 2.56)},
+    "Freiburg52_scan": {"min_energy": (54.29, 2.37), "global_alignment": (48.57, 2.30),
+                        "global_alignment_uncertainty": (52.86, 2.23)},
 }
 SUCCESS_MARGIN = 5.0
 RANK_MARGIN = 0.25
