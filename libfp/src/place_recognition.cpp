@@ -57,12 +57,15 @@ std::optional<double> FitTemperature(const std::vector<std::vector<double>>& cos
 
 Ranker MatcherRanker(const Matcher& matcher, const std::vector<Fingerprint>& references,
                      const std::vector<Fingerprint>& queries) {
+  // RankReferences gives each reference's MatchResult, through the fast exact engine for global
+  // alignment; the protocol wants them in reference order.
   return [&matcher, &references, &queries](std::size_t q) {
     QueryScores s;
-    for (const Fingerprint& r : references) {
-      const MatchResult m = matcher.Match(r, queries[q]);
-      s.costs.push_back(m.cost);
-      s.headings.push_back(m.heading);
+    s.costs.resize(references.size());
+    s.headings.resize(references.size());
+    for (const RankedReference& r : RankReferences(matcher, references, queries[q], 1.0)) {
+      s.costs[r.index] = r.match.cost;
+      s.headings[r.index] = r.match.heading;
     }
     return s;
   };

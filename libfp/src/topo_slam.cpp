@@ -18,6 +18,7 @@ Pose2D RelativePose(const Pose2D& a, const Pose2D& b) {
 TopoSlam::TopoSlam(TopoSlamOptions options, TopoMap initial)
     : options_(std::move(options)),
       matcher_(CostModel(options_.matching), /*with_uncertainty=*/true),
+      engine_(CostModel(options_.matching), AllRotationOptions{/*with_uncertainty=*/true}),
       map_(std::move(initial)),
       belief_(UniformBelief(map_.size())),
       first_session_node_(static_cast<int>(map_.size())) {
@@ -79,9 +80,13 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
   const std::size_t n = map_.size();
   std::vector<double> costs(n);
   std::vector<double> log_likelihood(n + 1);
+  const PreparedQuery query = engine_.PrepareQuery(e.fingerprint);
   for (std::size_t s = 0; s < n; ++s) {
     const MapNode& node = map_.nodes()[s];
-    costs[s] = matcher_.Cost(node.fingerprint, e.fingerprint);
+    costs[s] = engine_
+                   .BestWithin(engine_.PrepareReference(node.fingerprint), query,
+                               std::numeric_limits<double>::infinity())
+                   ->cost;
     log_likelihood[s] = -costs[s] / tau + PlaceTypeLogLikelihood(e.place.type, node.place.type, lo);
   }
   log_likelihood[n] =

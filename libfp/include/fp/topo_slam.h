@@ -19,6 +19,7 @@
 #include <optional>
 #include <vector>
 
+#include "fp/all_rotation_alignment.h"
 #include "fp/cost_model.h"
 #include "fp/fingerprint_update.h"
 #include "fp/global_alignment.h"
@@ -80,7 +81,8 @@ class TopoSlam {
   int CreateNode(const PlaceEvent& event);
 
   TopoSlamOptions options_;
-  GlobalAlignment matcher_;
+  GlobalAlignment matcher_;      ///< paths for the map update
+  AllRotationAlignment engine_;  ///< the same costs, fast, for matching against every node
   TopoMap map_;
   std::vector<double> belief_;
   int events_ = 0;
