@@ -39,7 +39,7 @@ TEST(TopoSlamRegression, MapsTheSmallOfficeThenLocalizesAKidnappedRobotInIt) {
   in.rawlog = tour + ".rawlog";
   in.truth = tour + ".truth";
   const TopoSlamRunResult mapped = RunTopoSlam(cfg, in);
-  // Measured: 50 events, 33 nodes, 35 edges, 3 loop closures, accuracy 100 % (revisits 17/17),
+  // Measured: 50 events, 32 nodes, 34 edges, 3 loop closures, accuracy 100 % (revisits 18/18),
   // purity 100 %.
   const SlamEvaluation& m = *mapped.summary.evaluation;
   EXPECT_GE(mapped.summary.events, 40);
