@@ -36,7 +36,6 @@ struct Scratch {
   std::vector<int> screened;    // screened value per rotation
   std::vector<int> candidates;  // rotations to re-score exactly
   std::vector<double> exact_row;
-  std::vector<double> exact_sub;  // the pair's double substitution costs, m × 2n
 };
 
 Scratch& ThreadScratch() {
@@ -46,79 +45,95 @@ Scratch& ThreadScratch() {
 
 // One strip of R reference rows (i .. i+R-1) of the exact double DP of rotation k. The
 // operations per cell are the reference's (global_alignment.cpp RotationCost): the sums
-// diag + sub, up + gap_r, left + gap_q and their minimum, with sub = (cost·0.5)·(u_a + u_b) and
-// gaps occlusion·u, so every cell holds the reference's bits whatever the traversal order
-// (a cell's value depends only on its three neighbours). Processing R rows per column sweep
-// gives R independent dependency chains instead of one.
+// diag + sub, up + gap_r, left + gap_q and their minimum, with sub = (cost·0.5)·(u_a + u_b)
+// formed in place and gaps occlusion·u, so every cell holds the reference's bits whatever the
+// traversal order (a cell's value depends only on its three neighbours). Processing R rows per
+// column sweep gives R independent dependency chains instead of one.
+// One column j of an exact strip: prev holds the strip's values at column j − 1, next gets
+// those at column j; diag is the row above the strip at column j − 1 on entry, at j on exit.
 template <int R>
-void ExactStrip(const PreparedReference& r, const PreparedQuery& q, const double* sub, int stride,
-                int k, int i, double* row, double* left_edge) {
-  const int n = q.n;
-  const double* sr[R];
-  double gr[R], l[R];
+inline void ExactColumn(const double* sub, int n, const double (&gr)[R], double g, int j,
+                        double* row, const double (&prev)[R], double (&next)[R], double& diag) {
+  const double up = row[j];
+  double cur = std::min(std::min(diag + sub[j - 1], up + gr[0]), prev[0] + g);
+  next[0] = cur;
+  for (int s = 1; s < R; ++s) {
+    cur =
+        std::min(std::min(prev[s - 1] + sub[static_cast<std::size_t>(s) * n + j - 1], cur + gr[s]),
+                 prev[s] + g);
+    next[s] = cur;
+  }
+  row[j] = cur;
+  diag = up;
+}
+
+template <int R>
+void ExactStrip(const detail::ExactInput& in, int k, int i, double* row, double* left_edge,
+                double* sub) {
+  const int n = in.n;
+  const double* uq = in.u_q + k;
+  double gr[R], a[R], b[R];
   double edge = *left_edge;
   for (int s = 0; s < R; ++s) {
-    sr[s] = sub + static_cast<std::size_t>(i + s) * stride + k;
-    gr[s] = r.gap[i + s];
+    // The strip's substitution costs first, in a loop that vectorises (the DP below is bound
+    // by its additions, so it should not also form the products).
+    const double* hr = in.half + static_cast<std::size_t>(in.symbol[i + s]) * 2 * n + k;
+    const double ur = in.u_r[i + s];
+    double* out = sub + static_cast<std::size_t>(s) * n;
+    for (int j = 0; j < n; ++j) out[j] = hr[j] * (ur + uq[j]);
+    gr[s] = in.gap_r[i + s];
     edge += gr[s];  // the reference's left_edge += gr, row after row
-    l[s] = edge;
+    b[s] = edge;
   }
-  const double* gq = q.gap.data() + k;
-  double d0 = row[0];
-  for (int j = 1; j <= n; ++j) {
-    const double g = gq[j - 1];
-    const double up = row[j];
-    double cur = std::min(std::min(d0 + sr[0][j - 1], up + gr[0]), l[0] + g);
-    double diag = l[0];
-    l[0] = cur;
-    for (int s = 1; s < R; ++s) {
-      const double v = std::min(std::min(diag + sr[s][j - 1], cur + gr[s]), l[s] + g);
-      diag = l[s];
-      l[s] = v;
-      cur = v;
-    }
-    d0 = up;
-    row[j] = cur;
+  const double* gq = in.gap_q + k;
+  double diag = row[0];
+  // Two columns per iteration with the roles of a and b swapped: no copies between columns.
+  int j = 1;
+  for (; j < n; j += 2) {
+    ExactColumn<R>(sub, n, gr, gq[j - 1], j, row, b, a, diag);
+    ExactColumn<R>(sub, n, gr, gq[j], j + 1, row, a, b, diag);
   }
+  if (j == n) ExactColumn<R>(sub, n, gr, gq[j - 1], j, row, b, a, diag);
   row[0] = edge;
   *left_edge = edge;
 }
 
-// The pair's substitution costs as the reference computes them, (cost·0.5)·(u_a + u_b), for
-// columns [0, 2n) (cyclic), row stride 2n. The quantisation kernels write the same table.
-void BuildExactTable(const PreparedReference& r, const PreparedQuery& q, std::vector<double>& t) {
-  const int stride = 2 * q.n;
-  t.resize(static_cast<std::size_t>(r.m) * stride);
-  for (int i = 0; i < r.m; ++i) {
-    const double* hq = q.half.data() + static_cast<std::size_t>(r.symbol[i]) * q.n;
-    double* out = t.data() + static_cast<std::size_t>(i) * stride;
-    for (int c = 0; c < stride; ++c) out[c] = hq[c % q.n] * (r.u[i] + q.u[c]);
-  }
+detail::ExactInput MakeExactInput(const PreparedReference& r, const PreparedQuery& q) {
+  detail::ExactInput in;
+  in.m = r.m;
+  in.n = q.n;
+  in.symbol = r.symbol.data();
+  in.u_r = r.u.data();
+  in.gap_r = r.gap.data();
+  in.half = q.half.data();
+  in.u_q = q.u.data();
+  in.gap_q = q.gap.data();
+  return in;
 }
 
-double ExactCost(const PreparedReference& r, const PreparedQuery& q, const double* sub, int k,
-                 std::vector<double>& row) {
-  const int n = q.n;
-  const int stride = 2 * n;
-  row.assign(static_cast<std::size_t>(n) + 1, 0.0);
-  for (int j = 1; j <= n; ++j) row[j] = row[j - 1] + q.gap[k + j - 1];
+double ExactCost(const detail::ExactInput& in, int k, std::vector<double>& buffer) {
+  const int n = in.n;
+  buffer.assign(static_cast<std::size_t>(n) + 1 + 4 * static_cast<std::size_t>(n), 0.0);
+  double* row = buffer.data();
+  double* sub = row + n + 1;
+  for (int j = 1; j <= n; ++j) row[j] = row[j - 1] + in.gap_q[k + j - 1];
   double edge = 0.0;
-  for (int i = 0; i < r.m;) {
-    switch (r.m - i) {
+  for (int i = 0; i < in.m;) {
+    switch (in.m - i) {
       case 1:
-        ExactStrip<1>(r, q, sub, stride, k, i, row.data(), &edge);
+        ExactStrip<1>(in, k, i, row, &edge, sub);
         i += 1;
         break;
       case 2:
-        ExactStrip<2>(r, q, sub, stride, k, i, row.data(), &edge);
+        ExactStrip<2>(in, k, i, row, &edge, sub);
         i += 2;
         break;
       case 3:
-        ExactStrip<3>(r, q, sub, stride, k, i, row.data(), &edge);
+        ExactStrip<3>(in, k, i, row, &edge, sub);
         i += 3;
         break;
       default:
-        ExactStrip<4>(r, q, sub, stride, k, i, row.data(), &edge);
+        ExactStrip<4>(in, k, i, row, &edge, sub);
         i += 4;
         break;
     }
@@ -129,8 +144,8 @@ double ExactCost(const PreparedReference& r, const PreparedQuery& q, const doubl
 // Exact minimum over the rotations in `ks` (ascending), strict < so the lowest k wins ties
 // as in the reference's BestRotation. With AVX2, four consecutive rotations run per pass (the
 // window starting at the first candidate not yet computed); `rescored` counts passes.
-RotationMatch ExactBest(const PreparedReference& r, const PreparedQuery& q, const double* sub,
-                        const std::vector<int>& ks, bool avx2, std::vector<double>& row) {
+RotationMatch ExactBest(const detail::ExactInput& in, const std::vector<int>& ks, bool avx2,
+                        std::vector<double>& row) {
   RotationMatch best;
   best.cost = std::numeric_limits<double>::infinity();
   const auto take = [&](int k, double c) {
@@ -139,25 +154,19 @@ RotationMatch ExactBest(const PreparedReference& r, const PreparedQuery& q, cons
       best.rotation = k;
     }
   };
-  if (!avx2 || q.n < 4 || ks.size() < 2) {
+  if (!avx2 || in.n < 4 || ks.size() < 2) {
     for (int k : ks) {
-      take(k, ExactCost(r, q, sub, k, row));
+      take(k, ExactCost(in, k, row));
       ++best.rescored;
     }
     return best;
   }
-  detail::ExactInput in;
-  in.m = r.m;
-  in.n = q.n;
-  in.sub = sub;
-  in.gap_r = r.gap.data();
-  in.gap_q = q.gap.data();
-  row.resize(static_cast<std::size_t>(q.n + 1) * 4);
+  row.resize(static_cast<std::size_t>(in.n + 1) * 4);
   double lanes[4] = {0, 0, 0, 0};
   int window = -1;  // first rotation of the last computed window
   for (int k : ks) {
     if (window < 0 || k > window + 3) {
-      window = std::min(k, q.n - 4);
+      window = std::min(k, in.n - 4);
       detail::ExactRotations4Avx2(in, window, row.data(), lanes);
       ++best.rescored;
     }
@@ -172,6 +181,16 @@ AllRotationAlignment::AllRotationAlignment(const CostModel& costs,
                                            const AllRotationOptions& options)
     : costs_(costs), options_(options) {
   avx2_ = options_.kernel == ScreenKernel::kAuto && CpuHasAvx2() && !ForcedPortableByEnvironment();
+  half_table_.resize(static_cast<std::size_t>(kSymbolCount) * kSymbolCount);
+  for (int a = 0; a < kSymbolCount; ++a) {
+    for (int b = 0; b < kSymbolCount; ++b) {
+      // (cost·0.5)·(u_a + u_b) is the reference's SubstitutionWithUncertainty; with u = 1 it
+      // is (cost·0.5)·2, exactly cost.
+      const double half = costs_.SubstitutionByIndex(a, b) * 0.5;
+      half_table_[static_cast<std::size_t>(a) * kSymbolCount + b] = half;
+      max_half_ = std::max(max_half_, std::abs(half));
+    }
+  }
 }
 
 PreparedReference AllRotationAlignment::PrepareReference(const Fingerprint& reference) const {
@@ -183,19 +202,22 @@ PreparedReference AllRotationAlignment::PrepareReference(const Fingerprint& refe
 void AllRotationAlignment::PrepareReferenceInto(const Fingerprint& reference,
                                                 PreparedReference& r) const {
   r.m = static_cast<int>(reference.size());
-  r.symbol.clear();
-  r.u.clear();
-  r.gap.clear();
+  r.symbol.resize(r.m);
+  r.u.resize(r.m);
+  r.gap.resize(r.m);
   r.gap_sum = 0.0;
+  r.max_u = 0.0;
   r.screenable = true;
-  for (const Feature& f : reference.features) {
+  for (int i = 0; i < r.m; ++i) {
+    const Feature& f = reference.features[i];
     const double u = options_.with_uncertainty ? f.u : 1.0;
     r.screenable = r.screenable && std::isfinite(u) && u >= 0.0;
-    r.symbol.push_back(static_cast<std::uint8_t>(SymbolIndex(f.symbol)));
-    r.u.push_back(u);
+    r.symbol[i] = static_cast<std::uint8_t>(SymbolIndex(f.symbol));
+    r.u[i] = u;
+    r.max_u = std::max(r.max_u, u);
     // occlusion·u is the reference's OcclusionWithUncertainty; occlusion·1 is exactly occlusion.
-    r.gap.push_back(costs_.Occlusion() * u);
-    r.gap_sum += r.gap.back();
+    r.gap[i] = costs_.Occlusion() * u;
+    r.gap_sum += r.gap[i];
   }
 }
 
@@ -207,44 +229,52 @@ PreparedQuery AllRotationAlignment::PrepareQuery(const Fingerprint& query) const
 
 void AllRotationAlignment::PrepareQueryInto(const Fingerprint& query, PreparedQuery& q,
                                             std::uint32_t symbols) const {
-  q.n = static_cast<int>(query.size());
-  q.symbol.clear();
+  const int n = static_cast<int>(query.size());
+  q.n = n;
   q.gap_sum = 0.0;
+  q.max_u = 0.0;
   q.screenable = true;
   // Lane l of group g reads column 16g + l + j - 1 <= 16·groups + n - 2, and the exact DP of
   // rotation k reads k + j - 1 <= 2n - 2: width covers both.
-  const int groups = (q.n + kScreenLanes - 1) / kScreenLanes;
-  q.width = std::max(q.n + kScreenLanes * groups, 2 * q.n);
+  const int groups = (n + kScreenLanes - 1) / kScreenLanes;
+  q.width = std::max(n + kScreenLanes * groups, 2 * n);
+  q.symbol.resize(n);
   q.u.resize(q.width);
   q.gap.resize(q.width);
-  q.half.resize(static_cast<std::size_t>(kSymbolCount) * q.n);
-  for (const Feature& f : query.features) {
-    q.symbol.push_back(static_cast<std::uint8_t>(SymbolIndex(f.symbol)));
-  }
-  for (int t = 0; t < q.n; ++t) {
-    q.u[t] = options_.with_uncertainty ? query.features[t].u : 1.0;
+  q.half.resize(static_cast<std::size_t>(kSymbolCount) * 2 * n);
+  q.query_term.resize(static_cast<std::size_t>(kSymbolCount) * n);
+  for (int t = 0; t < n; ++t) {
+    const Feature& f = query.features[t];
+    q.symbol[t] = static_cast<std::uint8_t>(SymbolIndex(f.symbol));
+    q.u[t] = options_.with_uncertainty ? f.u : 1.0;
     q.screenable = q.screenable && std::isfinite(q.u[t]) && q.u[t] >= 0.0;
+    q.max_u = std::max(q.max_u, q.u[t]);
     q.gap[t] = costs_.Occlusion() * q.u[t];
     q.gap_sum += q.gap[t];
-    for (int s = 0; s < kSymbolCount; ++s) {
-      if (!(symbols & (1u << s))) continue;
-      // (cost·0.5)·(u_a + u_b) is the reference's SubstitutionWithUncertainty; with u = 1 it is
-      // (cost·0.5)·2, exactly cost.
-      q.half[static_cast<std::size_t>(s) * q.n + t] =
-          costs_.SubstitutionByIndex(s, q.symbol[t]) * 0.5;
-    }
   }
-  for (int t = q.n; t < q.width; ++t) {  // cyclic columns
-    q.u[t] = q.u[t - q.n];
-    q.gap[t] = q.gap[t - q.n];
+  for (int t = n; t < q.width; ++t) {  // cyclic columns
+    q.u[t] = q.u[t - n];
+    q.gap[t] = q.gap[t - n];
+  }
+  // One row per requested symbol: a gather from the cost table, then two loops the compiler
+  // vectorises (the cyclic copy and the query term).
+  for (std::uint32_t left = symbols & ((1u << kSymbolCount) - 1); left != 0; left &= left - 1) {
+    const int s = __builtin_ctz(left);
+    const double* costs = half_table_.data() + static_cast<std::size_t>(s) * kSymbolCount;
+    double* __restrict half = q.half.data() + static_cast<std::size_t>(s) * 2 * n;
+    double* __restrict term = q.query_term.data() + static_cast<std::size_t>(s) * n;
+    const double* __restrict u = q.u.data();
+    const double* __restrict gap = q.gap.data();
+    for (int t = 0; t < n; ++t) half[t] = costs[q.symbol[t]];
+    std::copy(half, half + n, half + n);
+    for (int t = 0; t < n; ++t) term[t] = gap[t] - half[t] * u[t];
   }
 }
 
 double AllRotationAlignment::ExactRotationCost(const PreparedReference& reference,
                                                const PreparedQuery& query, int rotation) const {
-  std::vector<double> row, table;
-  BuildExactTable(reference, query, table);
-  return ExactCost(reference, query, table.data(), query.n == 0 ? 0 : rotation, row);
+  std::vector<double> row;
+  return ExactCost(MakeExactInput(reference, query), query.n == 0 ? 0 : rotation, row);
 }
 
 RotationMatch AllRotationAlignment::Best(const Fingerprint& reference,
@@ -281,21 +311,33 @@ std::optional<RotationMatch> AllRotationAlignment::BestWithin(const PreparedRefe
     // bound.
     ks.clear();
     for (int k = 0; k < std::max(n, 1); ++k) ks.push_back(k);
-    BuildExactTable(r, q, s.exact_sub);
-    return finish(ExactBest(r, q, s.exact_sub.data(), ks, avx2_, s.exact_row));
+    return finish(ExactBest(MakeExactInput(r, q), ks, avx2_, s.exact_row));
   }
 
   // Quantisation (see rotation_screen_kernel.h for the shifted DP). G bounds GR + GQ, hence
   // −V' <= G on every cell, and inv maps G onto the uint16 range with room for the rounding.
-  // Per diagonal edge the integer cost c is within 1/2 + 1e-10 steps of −s'·inv; a path has at
-  // most min(m, n) diagonal edges, so the integer DP of rotation k, I_k = S_k(m,n) − 65535,
-  // satisfies |I_k + C − D_k·inv| <= h with C = (ΣGR + ΣGQ)·inv. The extra 1/2 step of h covers
-  // the double arithmetic: the reference's D_k is within ((1 + 2^-53)^(m+n+1) − 1)·D_k of the
-  // real optimum (< 1e-7 steps for m + n <= 8000), and C is as close.
+  // Per diagonal edge the integer cost c is within 1/2 + δ steps of −s'·inv, δ the double
+  // rounding of the quantisation (QuantiseInput: about eight roundings, each within 2^-53 of
+  // a magnitude <= M = (2·max skip + max half·(u_max,r + u_max,q))·inv + 1 steps, the
+  // reference's own rounding of sub included); a path has at most min(m, n) diagonal edges,
+  // so the integer DP of rotation k, I_k = S_k(m,n) − 65535, satisfies |I_k + C − D_k·inv| <= h
+  // with C = (ΣGR + ΣGQ)·inv. The extra 1/2 step of h covers the double arithmetic of the DP:
+  // the reference's D_k is within ((1 + 2^-53)^(m+n+1) − 1)·D_k of the real optimum (< 1e-7
+  // steps for m + n <= 8000), and C is as close.
   const double gap_total = r.gap_sum + q.gap_sum;
   const double g = gap_total * (1.0 + 1e-9);
-  const double h = 0.5 * std::min(m, n) + 0.5;
+  const double inv_max = g > 0.0 ? std::min(detail::kScreenTop / g, 1e200) : 1.0;
+  const double max_skip = std::abs(costs_.Occlusion()) * std::max(r.max_u, q.max_u);
+  const double magnitude = (2.0 * max_skip + max_half_ * (r.max_u + q.max_u)) * inv_max + 1.0;
+  const double delta = 2e-15 * magnitude;
+  const double h = (0.5 + delta) * std::min(m, n) + 0.5;
   const double inv = g > 0.0 ? std::min((detail::kScreenTop - h - 4.0) / g, 1e200) : 1.0;
+  if (!(h < 0.25 * detail::kScreenTop) || !(inv > 0.0)) {
+    // Costs so large against the skips that the rounding bound is useless: exact everywhere.
+    ks.clear();
+    for (int k = 0; k < n; ++k) ks.push_back(k);
+    return finish(ExactBest(MakeExactInput(r, q), ks, avx2_, s.exact_row));
+  }
   const double offset = gap_total * inv;  // C
   const int w = q.width;
   s.cost.resize(static_cast<std::size_t>(m) * w);
@@ -307,16 +349,8 @@ std::optional<RotationMatch> AllRotationAlignment::BestWithin(const PreparedRefe
   qi.u_r = r.u.data();
   qi.gap_r = r.gap.data();
   qi.half = q.half.data();
-  qi.u_q = q.u.data();
-  qi.gap_q = q.gap.data();
+  qi.query_term = q.query_term.data();
   qi.inv = inv;
-  // Without a limit the exact re-scoring always runs: fill its double table in the same pass.
-  // With one, most pairs end in the screening, so the table is built only when needed.
-  const bool exact_table_now = !(limit < std::numeric_limits<double>::infinity());
-  if (exact_table_now) {
-    s.exact_sub.resize(static_cast<std::size_t>(m) * 2 * n);
-    qi.sub = s.exact_sub.data();
-  }
 
   detail::ScreenInput in;
   in.m = m;
@@ -364,8 +398,7 @@ std::optional<RotationMatch> AllRotationAlignment::BestWithin(const PreparedRefe
   for (int k = 0; k < n; ++k) {
     if (screened[k] != detail::kScreenAbandoned && screened[k] - h <= cut) ks.push_back(k);
   }
-  if (!exact_table_now) BuildExactTable(r, q, s.exact_sub);
-  return finish(ExactBest(r, q, s.exact_sub.data(), ks, avx2_, s.exact_row));
+  return finish(ExactBest(MakeExactInput(r, q), ks, avx2_, s.exact_row));
 }
 
 }  // namespace fp

@@ -32,18 +32,19 @@ inline constexpr int kScreenLanes = 16;
 /// Marks a rotation whose DP was abandoned (its cost is provably above the limit).
 inline constexpr int kScreenAbandoned = 1 << 30;
 
-/// Inputs of the quantisation of one pair's costs (see all_rotation_alignment.cpp).
+/// Inputs of the quantisation of one pair's costs (see all_rotation_alignment.cpp):
+///   cost[i·width + t] = floor(clamp((gap_r[i] + term_σ[t] − half_σ[t]·u_r[i])·inv + 1/2,
+///                                   0, 65535)),   σ = symbol[i],
+/// in double without FMA (the same integers in both instantiations), where term_σ and half_σ
+/// are PreparedQuery::QueryTermRow(σ) and HalfRow(σ): −s'(i, t)·inv rounded to nearest.
 struct QuantiseInput {
   int m = 0, n = 0, width = 0;
   const std::uint8_t* symbol = nullptr;  ///< reference symbols, m
   const double* u_r = nullptr;           ///< reference u, m
   const double* gap_r = nullptr;         ///< reference skips, m
-  const double* half = nullptr;          ///< query half-costs, kSymbolCount·n
-  const double* u_q = nullptr;           ///< query u, width
-  const double* gap_q = nullptr;         ///< query skips, width
+  const double* half = nullptr;          ///< query half-costs, kSymbolCount rows of 2n
+  const double* query_term = nullptr;    ///< kSymbolCount rows of n
   double inv = 1.0;                      ///< steps per cost unit
-  /// Output for the exact re-scoring, or nullptr: sub[i·2n + t] = half·(u_r + u_q), t < 2n.
-  double* sub = nullptr;
 };
 
 /// Inputs of one (reference, query) screening, quantised to integer steps by the caller.
@@ -51,10 +52,8 @@ struct ScreenInput {
   int m = 0;      ///< reference features (DP rows)
   int n = 0;      ///< query features (DP columns), >= 1
   int width = 0;  ///< columns per row of `cost`, >= n + 16·groups
-  /// cost[i·width + t] = c(R_i, Q_{t mod n}) >= 0: floor(clamp(−s'·inv + 1/2, 0, 65535)),
-  /// s' = (half·(u_r + u_q)) − gap_r − gap_q in double (no FMA). The kernel fills the rows
-  /// from `quantise` as the DP reaches them (an abandoned DP never quantises the rest), the
-  /// same integers in both instantiations.
+  /// cost[i·width + t] = c(R_i, Q_{t mod n}) >= 0 as QuantiseInput says. The kernel fills the
+  /// rows from `quantise` as the DP reaches them (an abandoned DP never quantises the rest).
   std::uint16_t* cost = nullptr;
   const QuantiseInput* quantise = nullptr;
   /// Early abandon (optional, nullptr: never). gap_prefix[t] (t <= width) is a lower bound of
@@ -65,12 +64,17 @@ struct ScreenInput {
   const std::int32_t* abandon_above = nullptr;
 };
 
-/// Inputs of the exact double DP of four consecutive rotations (AVX2 only).
+/// Inputs of the exact double DP of rotations (the reference's arithmetic): the substitution
+/// cost of cell (i, t) is computed where it is used, half_σ[t]·(u_r[i] + u_q[t]) with
+/// σ = symbol[i], as the reference's (cost·0.5)·(u_a + u_b).
 struct ExactInput {
-  int m = 0, n = 0;               ///< n >= 4
-  const double* sub = nullptr;    ///< sub[i·2n + t], t in [0, 2n), the reference's costs
-  const double* gap_r = nullptr;  ///< m
-  const double* gap_q = nullptr;  ///< >= 2n, cyclic
+  int m = 0, n = 0;
+  const std::uint8_t* symbol = nullptr;  ///< reference symbols, m
+  const double* u_r = nullptr;           ///< m
+  const double* gap_r = nullptr;         ///< m
+  const double* half = nullptr;          ///< kSymbolCount rows of 2n (cyclic)
+  const double* u_q = nullptr;           ///< >= 2n, cyclic
+  const double* gap_q = nullptr;         ///< >= 2n, cyclic
 };
 
 /// out[l] = the reference's double cost of rotation k + l, l in [0, 4), for 0 <= k <= n − 4:

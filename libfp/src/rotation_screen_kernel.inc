@@ -3,19 +3,16 @@
 // instantiation has internal linkage (no ODR clash between the AVX2 and portable code).
 //
 // Ops provides: V, Load(const uint16_t*), Store(uint16_t*, V), Set1(int), SubSat(V, V),
-// AddSat(V, V), Min(V, V) (all unsigned 16-bit).
+// AddSat(V, V), Min(V, V) (all unsigned 16-bit), and QuantiseHead (see QuantiseRow).
 
-// One row: the integer costs, and with kStore the double costs for the exact re-scoring too.
-// Written branch-free so that it vectorises: s' >= 0 gives x <= 1/2, which floors to 0.
-template <bool kStore>
-inline void QuantiseRow(const double* __restrict hq, const double* __restrict uq,
-                        const double* __restrict gq, double ua, double gr, double inv, int n,
-                        std::uint16_t* __restrict out, double* __restrict sub) {
-  for (int t = 0; t < n; ++t) {
-    const double exact = hq[t] * (ua + uq[t]);  // the reference's substitution cost
-    if (kStore) sub[t] = exact;
-    const double shifted = exact - gr - gq[t];
-    double x = 0.5 - shifted * inv;
+// One row of the integer costs (QuantiseInput): Ops::QuantiseHead does the first entries
+// with explicit vector code (it returns how many), this loop the rest, with the same
+// operations in the same order so that both give the same integers. s' >= 0 gives x <= 1/2,
+// which floors to 0.
+inline void QuantiseRow(const double* __restrict half, const double* __restrict term, double ua,
+                        double gr, double inv, int n, std::uint16_t* __restrict out) {
+  for (int t = Ops::QuantiseHead(half, term, ua, gr, inv, n, out); t < n; ++t) {
+    double x = (gr + term[t] - half[t] * ua) * inv + 0.5;
     x = x > 0.0 ? x : 0.0;
     x = x < 65535.0 ? x : 65535.0;
     out[t] = static_cast<std::uint16_t>(static_cast<int>(x));
@@ -23,11 +20,10 @@ inline void QuantiseRow(const double* __restrict hq, const double* __restrict uq
 }
 
 // Copies the first n entries cyclically up to `width` (any width >= n).
-template <class T>
-inline void Cycle(T* row, int n, int width) {
-  const int first = width < 2 * n ? width - n : n;
-  for (int t = 0; t < first; ++t) row[n + t] = row[t];
-  for (int t = 2 * n; t < width; ++t) row[t] = row[t - 2 * n];
+inline void Cycle(std::uint16_t* row, int n, int width) {
+  for (int at = n; at < width; at += n) {
+    std::memcpy(row + at, row, sizeof(std::uint16_t) * (width - at < n ? width - at : n));
+  }
 }
 
 inline void QuantiseRows(const fp::detail::QuantiseInput& in, std::uint16_t* cost, int begin,
@@ -35,48 +31,55 @@ inline void QuantiseRows(const fp::detail::QuantiseInput& in, std::uint16_t* cos
   const int n = in.n;
   const int w = in.width;
   for (int i = begin; i < end; ++i) {
-    const double* hq = in.half + static_cast<long>(in.symbol[i]) * n;
+    const double* half = in.half + static_cast<long>(in.symbol[i]) * 2 * n;
+    const double* term = in.query_term + static_cast<long>(in.symbol[i]) * n;
     std::uint16_t* out = cost + static_cast<long>(i) * w;
-    if (in.sub != nullptr) {
-      double* sub = in.sub + static_cast<long>(i) * 2 * n;
-      QuantiseRow<true>(hq, in.u_q, in.gap_q, in.u_r[i], in.gap_r[i], in.inv, n, out, sub);
-      Cycle(sub, n, 2 * n);
-    } else {
-      QuantiseRow<false>(hq, in.u_q, in.gap_q, in.u_r[i], in.gap_r[i], in.inv, n, out, nullptr);
-    }
+    QuantiseRow(half, term, in.u_r[i], in.gap_r[i], in.inv, n, out);
     Cycle(out, n, w);  // cyclic columns
   }
 }
 
+// One column j of a strip of R rows: prev holds the strip's values at column j − 1, next
+// receives those at column j, diag the row above the strip at column j − 1 on entry and at
+// column j on exit (it is the diagonal neighbour of the next column's first row).
+template <int R>
+inline void StripColumn(const std::uint16_t* const (&c)[R], int j, std::uint16_t* H,
+                        const typename Ops::V (&prev)[R], typename Ops::V (&next)[R],
+                        typename Ops::V& diag) {
+  constexpr int L = fp::detail::kScreenLanes;
+  const typename Ops::V up = Ops::Load(H + j * L);
+  typename Ops::V cur = Ops::Min(Ops::Min(Ops::SubSat(diag, Ops::Load(c[0] + j - 1)), up), prev[0]);
+  next[0] = cur;
+  for (int r = 1; r < R; ++r) {
+    cur = Ops::Min(Ops::Min(Ops::SubSat(prev[r - 1], Ops::Load(c[r] + j - 1)), cur), prev[r]);
+    next[r] = cur;
+  }
+  Ops::Store(H + j * L, cur);
+  diag = up;
+}
+
 // Rows i .. i+R-1 (0-based) of one vector group whose first rotation is k0. H holds the DP row
-// above the strip on entry and the strip's last row on exit.
+// above the strip on entry and the strip's last row on exit. Two columns per iteration, the
+// roles of the two value arrays swapped between them, so that no register is copied to carry
+// a column's values into the next (register copies were a third of the loop's instructions).
 template <int R>
 inline void Strip(const fp::detail::ScreenInput& in, int i, int k0, std::uint16_t* H) {
   using V = typename Ops::V;
-  constexpr int L = fp::detail::kScreenLanes;
   const int n = in.n;
   const std::uint16_t* c[R];
-  V l[R];
+  V a[R], b[R];
   const V top = Ops::Set1(fp::detail::kScreenTop);
   for (int r = 0; r < R; ++r) {
     c[r] = in.cost + static_cast<long>(i + r) * in.width + k0;
-    l[r] = top;  // column 0 of the shifted DP
+    b[r] = top;  // column 0 of the shifted DP
   }
-  V d0 = top;
-  for (int j = 1; j <= n; ++j) {
-    const V up = Ops::Load(H + j * L);
-    V cur = Ops::Min(Ops::Min(Ops::SubSat(d0, Ops::Load(c[0] + j - 1)), up), l[0]);
-    V diag = l[0];
-    l[0] = cur;
-    for (int r = 1; r < R; ++r) {
-      const V v = Ops::Min(Ops::Min(Ops::SubSat(diag, Ops::Load(c[r] + j - 1)), cur), l[r]);
-      diag = l[r];
-      l[r] = v;
-      cur = v;
-    }
-    d0 = up;
-    Ops::Store(H + j * L, cur);
+  V diag = top;
+  int j = 1;
+  for (; j < n; j += 2) {
+    StripColumn<R>(c, j, H, b, a, diag);
+    StripColumn<R>(c, j + 1, H, a, b, diag);
   }
+  if (j == n) StripColumn<R>(c, j, H, b, a, diag);
 }
 
 // After row `row` (1-based): true when every lane is provably above the limit.

@@ -4,6 +4,7 @@
 // exactly the integers of the AVX2 instantiation; it is the fallback on CPUs without AVX2 and
 // the path tests force to check that.
 #include <cstdint>
+#include <cstring>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -42,6 +43,11 @@ struct Ops {
   static V Min(const V& a, const V& b) {
     return {_mm_sub_epi16(a.lo, _mm_subs_epu16(a.lo, b.lo)),
             _mm_sub_epi16(a.hi, _mm_subs_epu16(a.hi, b.hi))};
+  }
+  // QuantiseRow's plain loop does every entry (the compiler vectorises it as it can).
+  static int QuantiseHead(const double*, const double*, double, double, double, int,
+                          std::uint16_t*) {
+    return 0;
   }
 };
 
@@ -83,6 +89,11 @@ struct Ops {
     V v;
     for (int t = 0; t < kScreenLanes; ++t) v.x[t] = a.x[t] < b.x[t] ? a.x[t] : b.x[t];
     return v;
+  }
+  // QuantiseRow's plain loop does every entry (the compiler vectorises it as it can).
+  static int QuantiseHead(const double*, const double*, double, double, double, int,
+                          std::uint16_t*) {
+    return 0;
   }
 };
 

@@ -61,7 +61,7 @@ WindowedQuery WindowedRotationBound::Prepare(const PreparedQuery& q) const {
   for (int s = 0; s < kSymbolCount; ++s) {
     for (int b = 0; b < kBands; ++b) {
       for (int t = 0; t < n; ++t) {
-        const double half = q.half[static_cast<std::size_t>(s) * n + t];
+        const double half = q.HalfRow(s)[t];
         const double slope = half - occ;  // d s' / d u_a
         const double ua = with_uncertainty_ ? (slope <= 0.0 ? band_high_[b] : band_low_[b]) : 1.0;
         const double shifted = ua * slope + q.u[t] * half - q.gap[t];

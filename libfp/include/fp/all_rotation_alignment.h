@@ -50,23 +50,37 @@ struct PreparedReference {
   std::vector<double> u;             ///< uncertainty, or 1 when uncertainty is off
   std::vector<double> gap;           ///< skip cost per feature, as the reference computes it
   double gap_sum = 0.0;              ///< sum of gap (double)
+  double max_u = 0.0;                ///< largest u (0 for an empty reference)
   /// All u finite and >= 0, so every cost is >= 0, which the screening's bounds assume;
   /// otherwise the engine runs the exact DP on every rotation.
   bool screenable = true;
 };
 
 /// A query fingerprint (the DP's columns, rotated) in the engine's layout: per-column data
-/// repeated cyclically over `width` >= 2n columns so every rotation reads contiguous memory,
-/// and half[σ·n + t] = cost(σ, Q_t)·0.5 for each of the 22 symbols σ.
+/// repeated cyclically over `width` >= 2n columns so every rotation reads contiguous memory.
+/// For each of the kSymbolCount reference symbols σ (only those a caller asked for are
+/// filled): HalfRow(σ)[t] = cost(σ, Q_t)·0.5 for t < 2n (cyclic), the factor of the reference's
+/// substitution cost (cost·0.5)·(u_a + u_b), and QueryTermRow(σ)[t] = skip(Q_t) −
+/// HalfRow(σ)[t]·u(Q_t) for t < n, the part of −s' (rotation_screen_kernel.h) that depends on
+/// the query alone, so that the screening quantises −s' = skip(R_i) + QueryTermRow − half·u(R_i).
 struct PreparedQuery {
   int n = 0;
   int width = 0;
   std::vector<std::uint8_t> symbol;  ///< n entries
   std::vector<double> u;             ///< width entries
   std::vector<double> gap;           ///< width entries
-  std::vector<double> half;          ///< kSymbolCount·n entries
+  std::vector<double> half;          ///< kSymbolCount rows of 2n entries
+  std::vector<double> query_term;    ///< kSymbolCount rows of n entries
   double gap_sum = 0.0;              ///< sum of the n gaps (double)
+  double max_u = 0.0;                ///< largest u (0 for an empty query)
   bool screenable = true;            ///< as PreparedReference::screenable
+
+  const double* HalfRow(int symbol_index) const {
+    return half.data() + static_cast<std::size_t>(symbol_index) * 2 * n;
+  }
+  const double* QueryTermRow(int symbol_index) const {
+    return query_term.data() + static_cast<std::size_t>(symbol_index) * n;
+  }
 };
 
 /// The result of an all-rotation alignment.
@@ -117,6 +131,9 @@ class AllRotationAlignment {
 
   CostModel costs_;
   AllRotationOptions options_;
+  // cost(a, b)·0.5 for symbol indices a, b (a of the reference), and its largest value.
+  std::vector<double> half_table_;
+  double max_half_ = 0.0;
   bool avx2_ = false;
 };
 
