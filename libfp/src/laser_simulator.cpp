@@ -24,7 +24,7 @@ void SimulatedLaserOptions::Validate() const {
 }
 
 void SimulatedLaserOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
-                                      const std::string& s) {
+                                               const std::string& s) {
   rays = c.read_int(s, "rays", rays);
   max_range = c.read_double(s, "max_range", max_range);
   range_noise = c.read_double(s, "range_noise", range_noise);
@@ -37,7 +37,8 @@ void SimulatedLaserOptions::loadFromConfigFile(const mrpt::config::CConfigFileBa
   Validate();
 }
 
-void SimulatedLaserOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const {
+void SimulatedLaserOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c,
+                                             const std::string& s) const {
   c.write(s, "rays", rays);
   c.write(s, "max_range", max_range);
   c.write(s, "range_noise", range_noise);

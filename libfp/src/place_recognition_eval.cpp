@@ -42,8 +42,9 @@ RecognitionScore ScoreRecognition(const std::vector<std::vector<double>>& d,
       throw Error("ScoreRecognition: no reference has label " + query_labels[q]);
     }
   }
-  const RecognitionResult r = EvaluateRecognition(
-      "matrix", refs, queries, [&d](std::size_t q) { return QueryScores{d[q], {}}; });
+  const RecognitionResult r = EvaluateRecognition("matrix", refs, queries, [&d](std::size_t q) {
+    return QueryScores{d[q], {}};
+  });
   score.success_rate = r.success_rate;
   score.mean_rank = r.mean_rank;
   return score;

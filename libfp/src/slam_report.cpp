@@ -78,7 +78,8 @@ std::string FormatSlamReportText(const TopoMap& map, const SlamRunSummary& s) {
                   "  localization accuracy %.1f %% (%d of %d events within %.1f m)\n",
                   100.0 * e.accuracy, e.correct_events, e.evaluated_events, s.accuracy_radius);
     out += line;
-    std::snprintf(line, sizeof(line), "  on revisits (events that made no node) %.1f %% (%d of %d)\n",
+    std::snprintf(line, sizeof(line),
+                  "  on revisits (events that made no node) %.1f %% (%d of %d)\n",
                   100.0 * e.revisit_accuracy, e.correct_revisits, e.revisit_events);
     out += line;
     if (e.events_to_converge) {
