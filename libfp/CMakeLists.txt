@@ -74,15 +74,18 @@ target_sources(fp PRIVATE
 target_include_directories(fp PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(fp PUBLIC mrpt::obs ${OpenCV_LIBS} PRIVATE ZLIB::ZLIB)
 # Fast exact matching (issue 8): the all-rotation engine, its bounds and the whole-map matcher.
-# Only rotation_screen_avx2.cpp is compiled with -mavx2 (selected at run time with
-# __builtin_cpu_supports), so the library still runs on CPUs without AVX2. The exact re-scoring
+# Only rotation_screen_avx2.cpp is compiled with -mavx2 and rotation_screen_avx512.cpp with
+# -mavx512f -mavx512bw (each selected at run time with __builtin_cpu_supports), so the library
+# still runs on CPUs without them. The exact re-scoring
 # must reproduce the reference's double arithmetic bit for bit: no FMA contraction there.
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-mavx2 FP_COMPILER_HAS_MAVX2)
+check_cxx_compiler_flag("-mavx512f -mavx512bw" FP_COMPILER_HAS_MAVX512BW)
 target_sources(fp PRIVATE
   src/all_rotation_alignment.cpp
   src/rotation_screen_portable.cpp
   src/rotation_screen_avx2.cpp
+  src/rotation_screen_avx512.cpp
   src/alignment_bounds.cpp
   src/map_matcher.cpp
   src/windowed_rotation_bound.cpp
@@ -93,4 +96,8 @@ set_source_files_properties(src/all_rotation_alignment.cpp src/rotation_screen_p
 if(FP_COMPILER_HAS_MAVX2)
   set_source_files_properties(src/rotation_screen_avx2.cpp PROPERTIES COMPILE_OPTIONS
                               "-mavx2;-ffp-contract=off")
+endif()
+if(FP_COMPILER_HAS_MAVX512BW)
+  set_source_files_properties(src/rotation_screen_avx512.cpp PROPERTIES COMPILE_OPTIONS
+                              "-mavx512f;-mavx512bw;-ffp-contract=off")
 endif()

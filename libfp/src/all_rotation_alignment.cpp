@@ -4,29 +4,42 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <string>
 
 #include "rotation_screen_kernel.h"
 
 namespace fp {
 namespace {
 
-using detail::kScreenLanes;
-
 // Above this many path edges the uint16 resolution gets too coarse to be useful (and h must
 // stay far below 65535): such pairs take the exact path on every rotation.
 constexpr int kMaxScreenedPathLength = 8000;
 
-bool CpuHasAvx2() {
+// The kernels per level (AllRotationAlignment::level_).
+const detail::KernelSet kKernelSets[] = {
+    {"portable", 16, detail::ScreenRotationsPortable, 1, nullptr},
+    {"avx2", 16, detail::ScreenRotationsAvx2, 4, detail::ExactRotations4Avx2},
+    {"avx512bw", 32, detail::ScreenRotationsAvx512, 8, detail::ExactRotations8Avx512},
+};
+
+// The widest level the CPU runs (its OS included: __builtin_cpu_supports checks that the
+// registers are enabled).
+int CpuLevel() {
 #if defined(__x86_64__) || defined(__i386__)
-  return __builtin_cpu_supports("avx2");
-#else
-  return false;
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw")) return 2;
+  if (__builtin_cpu_supports("avx2")) return 1;
 #endif
+  return 0;
 }
 
-bool ForcedPortableByEnvironment() {
-  const char* v = std::getenv("FP_PORTABLE_KERNEL");
-  return v != nullptr && v[0] != '\0' && v[0] != '0';
+// FP_KERNEL=portable|avx2 caps the level (anything else, or unset: no cap).
+int EnvironmentCap() {
+  const char* v = std::getenv("FP_KERNEL");
+  if (v == nullptr) return 2;
+  const std::string name(v);
+  if (name == "portable") return 0;
+  if (name == "avx2") return 1;
+  return 2;
 }
 
 // Per-thread scratch of the screening (sizes grow to the largest pair seen).
@@ -142,9 +155,11 @@ double ExactCost(const detail::ExactInput& in, int k, std::vector<double>& buffe
 }
 
 // Exact minimum over the rotations in `ks` (ascending), strict < so the lowest k wins ties
-// as in the reference's BestRotation. With AVX2, four consecutive rotations run per pass (the
-// window starting at the first candidate not yet computed); `rescored` counts passes.
-RotationMatch ExactBest(const detail::ExactInput& in, const std::vector<int>& ks, bool avx2,
+// as in the reference's BestRotation. A vector pass computes `lanes` consecutive rotations for
+// the price of one (the window starting at the first candidate not yet computed), so it runs
+// when two or more candidates remain; the widest pass of `level` or below that fits n is used.
+// `rescored` counts passes.
+RotationMatch ExactBest(const detail::ExactInput& in, const std::vector<int>& ks, int level,
                         std::vector<double>& row) {
   RotationMatch best;
   best.cost = std::numeric_limits<double>::infinity();
@@ -154,23 +169,26 @@ RotationMatch ExactBest(const detail::ExactInput& in, const std::vector<int>& ks
       best.rotation = k;
     }
   };
-  if (!avx2 || in.n < 4 || ks.size() < 2) {
+  while (level > 0 && in.n < kKernelSets[level].exact_lanes) --level;
+  if (level == 0 || ks.size() < 2) {
     for (int k : ks) {
       take(k, ExactCost(in, k, row));
       ++best.rescored;
     }
     return best;
   }
-  row.resize(static_cast<std::size_t>(in.n + 1) * 4);
-  double lanes[4] = {0, 0, 0, 0};
+  const int lanes = kKernelSets[level].exact_lanes;
+  const detail::ExactFunction pass = kKernelSets[level].exact;
+  row.resize(static_cast<std::size_t>(in.n + 1) * lanes);
+  double values[8] = {0, 0, 0, 0, 0, 0, 0, 0};
   int window = -1;  // first rotation of the last computed window
   for (int k : ks) {
-    if (window < 0 || k > window + 3) {
-      window = std::min(k, in.n - 4);
-      detail::ExactRotations4Avx2(in, window, row.data(), lanes);
+    if (window < 0 || k > window + lanes - 1) {
+      window = std::min(k, in.n - lanes);
+      pass(in, window, row.data(), values);
       ++best.rescored;
     }
-    take(k, lanes[k - window]);
+    take(k, values[k - window]);
   }
   return best;
 }
@@ -180,7 +198,10 @@ RotationMatch ExactBest(const detail::ExactInput& in, const std::vector<int>& ks
 AllRotationAlignment::AllRotationAlignment(const CostModel& costs,
                                            const AllRotationOptions& options)
     : costs_(costs), options_(options) {
-  avx2_ = options_.kernel == ScreenKernel::kAuto && CpuHasAvx2() && !ForcedPortableByEnvironment();
+  const int cap = options_.kernel == ScreenKernel::kPortable ? 0
+                  : options_.kernel == ScreenKernel::kAvx2   ? 1
+                                                             : EnvironmentCap();
+  level_ = std::min(CpuLevel(), cap);
   half_table_.resize(static_cast<std::size_t>(kSymbolCount) * kSymbolCount);
   for (int a = 0; a < kSymbolCount; ++a) {
     for (int b = 0; b < kSymbolCount; ++b) {
@@ -234,10 +255,11 @@ void AllRotationAlignment::PrepareQueryInto(const Fingerprint& query, PreparedQu
   q.gap_sum = 0.0;
   q.max_u = 0.0;
   q.screenable = true;
-  // Lane l of group g reads column 16g + l + j - 1 <= 16·groups + n - 2, and the exact DP of
+  // Lane l of group g reads column L·g + l + j - 1 <= L·groups + n - 2, and the exact DP of
   // rotation k reads k + j - 1 <= 2n - 2: width covers both.
-  const int groups = (n + kScreenLanes - 1) / kScreenLanes;
-  q.width = std::max(n + kScreenLanes * groups, 2 * n);
+  const int lanes = kKernelSets[level_].screen_lanes;
+  const int groups = (n + lanes - 1) / lanes;
+  q.width = std::max(n + lanes * groups, 2 * n);
   q.symbol.resize(n);
   q.u.resize(q.width);
   q.gap.resize(q.width);
@@ -269,6 +291,10 @@ void AllRotationAlignment::PrepareQueryInto(const Fingerprint& query, PreparedQu
     std::copy(half, half + n, half + n);
     for (int t = 0; t < n; ++t) term[t] = gap[t] - half[t] * u[t];
   }
+}
+
+const char* AllRotationAlignment::kernel_name() const {
+  return kKernelSets[level_].name;
 }
 
 double AllRotationAlignment::ExactRotationCost(const PreparedReference& reference,
@@ -311,7 +337,7 @@ std::optional<RotationMatch> AllRotationAlignment::BestWithin(const PreparedRefe
     // bound.
     ks.clear();
     for (int k = 0; k < std::max(n, 1); ++k) ks.push_back(k);
-    return finish(ExactBest(MakeExactInput(r, q), ks, avx2_, s.exact_row));
+    return finish(ExactBest(MakeExactInput(r, q), ks, level_, s.exact_row));
   }
 
   // Quantisation (see rotation_screen_kernel.h for the shifted DP). G bounds GR + GQ, hence
@@ -336,7 +362,7 @@ std::optional<RotationMatch> AllRotationAlignment::BestWithin(const PreparedRefe
     // Costs so large against the skips that the rounding bound is useless: exact everywhere.
     ks.clear();
     for (int k = 0; k < n; ++k) ks.push_back(k);
-    return finish(ExactBest(MakeExactInput(r, q), ks, avx2_, s.exact_row));
+    return finish(ExactBest(MakeExactInput(r, q), ks, level_, s.exact_row));
   }
   const double offset = gap_total * inv;  // C
   const int w = q.width;
@@ -381,12 +407,11 @@ std::optional<RotationMatch> AllRotationAlignment::BestWithin(const PreparedRefe
     in.gap_prefix = s.prefix.data();
     in.abandon_above = s.abandon.data();
   }
-  s.row.resize(static_cast<std::size_t>(n + 1) * kScreenLanes * 2);
+  const detail::KernelSet& kernels = kKernelSets[level_];
+  s.row.resize(static_cast<std::size_t>(n + 1) * kernels.screen_lanes * 2);
   std::vector<int>& screened = s.screened;
   screened.resize(n);
-  const detail::ScreenFunction screen =
-      avx2_ ? detail::ScreenRotationsAvx2 : detail::ScreenRotationsPortable;
-  if (!screen(in, s.row.data(), screened.data())) return std::nullopt;
+  if (!kernels.screen(in, s.row.data(), screened.data())) return std::nullopt;
 
   int lowest = detail::kScreenAbandoned;
   for (int k = 0; k < n; ++k) lowest = std::min(lowest, screened[k]);
@@ -398,7 +423,7 @@ std::optional<RotationMatch> AllRotationAlignment::BestWithin(const PreparedRefe
   for (int k = 0; k < n; ++k) {
     if (screened[k] != detail::kScreenAbandoned && screened[k] - h <= cut) ks.push_back(k);
   }
-  return finish(ExactBest(MakeExactInput(r, q), ks, avx2_, s.exact_row));
+  return finish(ExactBest(MakeExactInput(r, q), ks, level_, s.exact_row));
 }
 
 }  // namespace fp

@@ -16,6 +16,7 @@ namespace detail {
 namespace {
 
 struct Ops {
+  static constexpr int kLanes = 16;
   using V = __m256i;
   static V Load(const std::uint16_t* p) {
     return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
@@ -55,6 +56,7 @@ struct Ops {
 };
 
 #include "rotation_screen_kernel.inc"
+#include "window_screen_kernel.inc"
 
 }  // namespace
 

@@ -1,8 +1,11 @@
 // Private to libfp: the uint16 screening kernel of the all-rotation alignment
-// (all_rotation_alignment.h), written once over a 16-lane vector type `Ops`
-// (rotation_screen_kernel.inc) and instantiated twice: with AVX2 intrinsics
-// (rotation_screen_avx2.cpp, a TU compiled with -mavx2 that holds nothing else) and with plain
-// arrays (rotation_screen_portable.cpp, any CPU). Both compute the same integers, so the
+// (all_rotation_alignment.h), written once over a vector type `Ops` of L uint16 lanes
+// (rotation_screen_kernel.inc) and instantiated three times: with AVX-512BW intrinsics, L = 32
+// (rotation_screen_avx512.cpp, compiled with -mavx512f -mavx512bw), with AVX2 intrinsics,
+// L = 16 (rotation_screen_avx2.cpp, compiled with -mavx2), and with SSE2 or plain arrays,
+// L = 16 (rotation_screen_portable.cpp, any CPU). Each of the first two TUs holds nothing
+// else, so no wide instruction can leak into code that runs on CPUs without it. All compute
+// the same integer per rotation (a lane's DP does not depend on its neighbours), so the
 // dispatch cannot change a result.
 //
 // The DP is Needleman–Wunsch at minimum cost in the gap-shifted form
@@ -14,7 +17,7 @@
 // as c = −s'·inv >= 0: S(i,j) = min(S(i−1,j−1) ⊖ c(i,j), S(i−1,j), S(i,j−1)) with a
 // saturating subtract ⊖. V' >= −(GR + GQ) and the caller picks inv so that S never reaches 0.
 //
-// Lane l of vector group g is rotation k = 16·g + l of the query (lanes past the last rotation
+// Lane l of vector group g is rotation k = L·g + l of the query (lanes past the last rotation
 // repeat rotations k − n: the columns are cyclic, so they are valid, merely redundant). Rows
 // are processed in strips of four: four independent dependency chains per column, and the
 // row buffer is read and written once per strip.
@@ -27,8 +30,10 @@ namespace detail {
 
 /// Border value of the shifted DP (V' = 0).
 inline constexpr int kScreenTop = 65535;
-/// Lanes (rotations) per vector group.
-inline constexpr int kScreenLanes = 16;
+/// Lanes of the windowed kernel (rotation windows per pass, windowed_rotation_bound.h).
+inline constexpr int kWindowLanes = 16;
+/// The most lanes (rotations per group) of any screening kernel.
+inline constexpr int kMaxScreenLanes = 32;
 /// Marks a rotation whose DP was abandoned (its cost is provably above the limit).
 inline constexpr int kScreenAbandoned = 1 << 30;
 
@@ -51,7 +56,7 @@ struct QuantiseInput {
 struct ScreenInput {
   int m = 0;      ///< reference features (DP rows)
   int n = 0;      ///< query features (DP columns), >= 1
-  int width = 0;  ///< columns per row of `cost`, >= n + 16·groups
+  int width = 0;  ///< columns per row of `cost`, >= n + L·groups
   /// cost[i·width + t] = c(R_i, Q_{t mod n}) >= 0 as QuantiseInput says. The kernel fills the
   /// rows from `quantise` as the DP reaches them (an abandoned DP never quantises the rest).
   std::uint16_t* cost = nullptr;
@@ -77,18 +82,31 @@ struct ExactInput {
   const double* gap_q = nullptr;         ///< >= 2n, cyclic
 };
 
-/// out[l] = the reference's double cost of rotation k + l, l in [0, 4), for 0 <= k <= n − 4:
-/// the reference's operations per lane (add, then min; IEEE, no FMA), so each lane holds the
-/// bits of GlobalAlignment's RotationCost. `row` holds (n + 1)·4 doubles.
+/// out[l] = the reference's double cost of rotation k + l, l in [0, 4) (AVX2) or [0, 8)
+/// (AVX-512), for 0 <= k <= n − lanes: the reference's operations per lane (add, then min;
+/// IEEE, no FMA), so each lane holds the bits of GlobalAlignment's RotationCost. `row` holds
+/// (n + 1)·lanes doubles.
+using ExactFunction = void (*)(const ExactInput& in, int k, double* row, double* out);
 void ExactRotations4Avx2(const ExactInput& in, int k, double* row, double* out);
+void ExactRotations8Avx512(const ExactInput& in, int k, double* row, double* out);
 
 /// Writes out[k] for k in [0, n): S_k(m, n) − 65535 (<= 0), or kScreenAbandoned for rotations
 /// abandoned early. Returns false when every rotation was abandoned. `scratch` holds
-/// (n + 1)·16·2 uint16.
+/// (n + 1)·lanes·2 uint16.
 using ScreenFunction = bool (*)(const ScreenInput& in, std::uint16_t* scratch, int* out);
 
 bool ScreenRotationsPortable(const ScreenInput& in, std::uint16_t* scratch, int* out);
 bool ScreenRotationsAvx2(const ScreenInput& in, std::uint16_t* scratch, int* out);
+bool ScreenRotationsAvx512(const ScreenInput& in, std::uint16_t* scratch, int* out);
+
+/// One instruction set's kernels, as the engine dispatches them.
+struct KernelSet {
+  const char* name;  ///< "avx512bw", "avx2" or "portable"
+  int screen_lanes;  ///< rotations per screening group
+  ScreenFunction screen;
+  int exact_lanes;  ///< rotations per exact pass; 1: the scalar DP (exact == nullptr)
+  ExactFunction exact;
+};
 
 /// Inputs of the windowed screening (windowed_rotation_bound.h): lane l covers the rotations
 /// [W·l, W·l + W) in one DP over n + W − 1 columns, with per-query cost rows shared by all
@@ -103,7 +121,7 @@ struct WindowInput {
 };
 
 /// The smallest lane value S(m, columns) − 65535 (<= 0) of the windowed DP. `scratch` holds
-/// (columns + 1)·16 uint16.
+/// (columns + 1)·kWindowLanes uint16.
 using WindowFunction = int (*)(const WindowInput& in, std::uint16_t* scratch);
 int WindowScreenPortable(const WindowInput& in, std::uint16_t* scratch);
 int WindowScreenAvx2(const WindowInput& in, std::uint16_t* scratch);

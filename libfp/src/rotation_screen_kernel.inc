@@ -1,9 +1,11 @@
 // Private to libfp: the body of the screening kernel (see rotation_screen_kernel.h), included
 // inside an anonymous namespace by each instantiating TU after it defines `Ops`, so every
-// instantiation has internal linkage (no ODR clash between the AVX2 and portable code).
+// instantiation has internal linkage (no ODR clash between the AVX-512, AVX2 and portable
+// code).
 //
-// Ops provides: V, Load(const uint16_t*), Store(uint16_t*, V), Set1(int), SubSat(V, V),
-// AddSat(V, V), Min(V, V) (all unsigned 16-bit), and QuantiseHead (see QuantiseRow).
+// Ops provides: kLanes (uint16 lanes per vector, the rotations of one group), V,
+// Load(const uint16_t*), Store(uint16_t*, V), Set1(int), SubSat(V, V), AddSat(V, V), Min(V, V)
+// (all unsigned 16-bit), and QuantiseHead (see QuantiseRow).
 
 // One row of the integer costs (QuantiseInput): Ops::QuantiseHead does the first entries
 // with explicit vector code (it returns how many), this loop the rest, with the same
@@ -46,7 +48,7 @@ template <int R>
 inline void StripColumn(const std::uint16_t* const (&c)[R], int j, std::uint16_t* H,
                         const typename Ops::V (&prev)[R], typename Ops::V (&next)[R],
                         typename Ops::V& diag) {
-  constexpr int L = fp::detail::kScreenLanes;
+  constexpr int L = Ops::kLanes;
   const typename Ops::V up = Ops::Load(H + j * L);
   typename Ops::V cur = Ops::Min(Ops::Min(Ops::SubSat(diag, Ops::Load(c[0] + j - 1)), up), prev[0]);
   next[0] = cur;
@@ -86,7 +88,7 @@ inline void Strip(const fp::detail::ScreenInput& in, int i, int k0, std::uint16_
 inline bool AllAbove(const fp::detail::ScreenInput& in, int row, const std::uint16_t* H,
                      const std::uint16_t* prefix, std::uint16_t* lanes) {
   using V = typename Ops::V;
-  constexpr int L = fp::detail::kScreenLanes;
+  constexpr int L = Ops::kLanes;
   V low = Ops::Load(H);  // column 0: S = 65535, the prefix is 0
   for (int j = 1; j <= in.n; ++j) {
     low = Ops::Min(low, Ops::AddSat(Ops::Load(H + j * L), Ops::Load(prefix + j * L)));
@@ -99,7 +101,7 @@ inline bool AllAbove(const fp::detail::ScreenInput& in, int row, const std::uint
 }
 
 inline bool ScreenImpl(const fp::detail::ScreenInput& in, std::uint16_t* H, int* out) {
-  constexpr int L = fp::detail::kScreenLanes;
+  constexpr int L = Ops::kLanes;
   const int m = in.m;
   const int n = in.n;
   const int groups = (n + L - 1) / L;
@@ -165,67 +167,4 @@ inline bool ScreenImpl(const fp::detail::ScreenInput& in, std::uint16_t* H, int*
     any_kept |= !abandoned;
   }
   return any_kept;
-}
-
-// The windowed DP: as Strip, but lane l reads column offset[j] of its row table (the phase
-// layout of windowed_rotation_bound.cpp makes the 16 lanes contiguous).
-template <int R>
-inline void WindowStrip(const fp::detail::WindowInput& in, int i, std::uint16_t* H) {
-  using V = typename Ops::V;
-  constexpr int L = fp::detail::kScreenLanes;
-  const std::uint16_t* c[R];
-  V l[R];
-  const V top = Ops::Set1(fp::detail::kScreenTop);
-  for (int r = 0; r < R; ++r) {
-    c[r] = in.rows + static_cast<long>(in.row_index[i + r]) * in.row_stride;
-    l[r] = top;
-  }
-  V d0 = top;
-  for (int j = 1; j <= in.columns; ++j) {
-    const int o = in.offset[j];
-    const V up = Ops::Load(H + j * L);
-    V cur = Ops::Min(Ops::Min(Ops::SubSat(d0, Ops::Load(c[0] + o)), up), l[0]);
-    V diag = l[0];
-    l[0] = cur;
-    for (int r = 1; r < R; ++r) {
-      const V v = Ops::Min(Ops::Min(Ops::SubSat(diag, Ops::Load(c[r] + o)), cur), l[r]);
-      diag = l[r];
-      l[r] = v;
-      cur = v;
-    }
-    d0 = up;
-    Ops::Store(H + j * L, cur);
-  }
-}
-
-inline int WindowImpl(const fp::detail::WindowInput& in, std::uint16_t* H) {
-  constexpr int L = fp::detail::kScreenLanes;
-  for (int j = 0; j <= in.columns; ++j) {
-    for (int t = 0; t < L; ++t) H[j * L + t] = fp::detail::kScreenTop;
-  }
-  for (int i = 0; i < in.m;) {
-    switch (in.m - i) {
-      case 1:
-        WindowStrip<1>(in, i, H);
-        i += 1;
-        break;
-      case 2:
-        WindowStrip<2>(in, i, H);
-        i += 2;
-        break;
-      case 3:
-        WindowStrip<3>(in, i, H);
-        i += 3;
-        break;
-      default:
-        WindowStrip<4>(in, i, H);
-        i += 4;
-        break;
-    }
-  }
-  std::uint16_t lanes[L];
-  Ops::Store(lanes, Ops::Load(H + in.columns * L));
-  int lowest = fp::detail::kScreenTop;
-  for (int t = 0; t < L; ++t) lowest = lanes[t] < lowest ? lanes[t] : lowest;
-  return lowest - fp::detail::kScreenTop;
 }

@@ -19,6 +19,7 @@ namespace {
 #if defined(__SSE2__)
 
 struct Ops {
+  static constexpr int kLanes = 16;
   struct V {
     __m128i lo, hi;
   };
@@ -54,32 +55,33 @@ struct Ops {
 #else
 
 struct Ops {
+  static constexpr int kLanes = 16;
   struct V {
-    std::uint16_t x[kScreenLanes];
+    std::uint16_t x[kLanes];
   };
   static V Load(const std::uint16_t* p) {
     V v;
-    for (int t = 0; t < kScreenLanes; ++t) v.x[t] = p[t];
+    for (int t = 0; t < kLanes; ++t) v.x[t] = p[t];
     return v;
   }
   static void Store(std::uint16_t* p, const V& v) {
-    for (int t = 0; t < kScreenLanes; ++t) p[t] = v.x[t];
+    for (int t = 0; t < kLanes; ++t) p[t] = v.x[t];
   }
   static V Set1(int a) {
     V v;
-    for (int t = 0; t < kScreenLanes; ++t) v.x[t] = static_cast<std::uint16_t>(a);
+    for (int t = 0; t < kLanes; ++t) v.x[t] = static_cast<std::uint16_t>(a);
     return v;
   }
   static V SubSat(const V& a, const V& b) {
     V v;
-    for (int t = 0; t < kScreenLanes; ++t) {
+    for (int t = 0; t < kLanes; ++t) {
       v.x[t] = static_cast<std::uint16_t>(a.x[t] > b.x[t] ? a.x[t] - b.x[t] : 0);
     }
     return v;
   }
   static V AddSat(const V& a, const V& b) {
     V v;
-    for (int t = 0; t < kScreenLanes; ++t) {
+    for (int t = 0; t < kLanes; ++t) {
       const int s = a.x[t] + b.x[t];
       v.x[t] = static_cast<std::uint16_t>(s < 65535 ? s : 65535);
     }
@@ -87,7 +89,7 @@ struct Ops {
   }
   static V Min(const V& a, const V& b) {
     V v;
-    for (int t = 0; t < kScreenLanes; ++t) v.x[t] = a.x[t] < b.x[t] ? a.x[t] : b.x[t];
+    for (int t = 0; t < kLanes; ++t) v.x[t] = a.x[t] < b.x[t] ? a.x[t] : b.x[t];
     return v;
   }
   // QuantiseRow's plain loop does every entry (the compiler vectorises it as it can).
@@ -100,6 +102,7 @@ struct Ops {
 #endif
 
 #include "rotation_screen_kernel.inc"
+#include "window_screen_kernel.inc"
 
 }  // namespace
 

@@ -34,7 +34,7 @@ WindowedQuery WindowedRotationBound::Prepare(const PreparedQuery& q) const {
   w.n = q.n;
   if (q.n <= 1) return w;
   const int n = q.n;
-  w.window = (n + detail::kScreenLanes - 1) / detail::kScreenLanes;
+  w.window = (n + detail::kWindowLanes - 1) / detail::kWindowLanes;
   w.columns = n + w.window - 1;
   w.gap_sum = q.gap_sum;
   const double occ = costs_.Occlusion();
@@ -50,7 +50,7 @@ WindowedQuery WindowedRotationBound::Prepare(const PreparedQuery& q) const {
   w.inv = range > 0.0 ? std::min((detail::kScreenTop - h - 4.0) / range, 1e200) : 1.0;
   // Phase layout: P_φ[t] = row[(φ + W·t) mod n]; DP column j reads P_φ[⌊(j−1)/W⌋ + lane] with
   // φ = (j − 1) mod W, so the 16 lanes (rotation windows W·lane) load contiguous memory.
-  const int phase_length = (w.columns + w.window - 1) / w.window + detail::kScreenLanes + 1;
+  const int phase_length = (w.columns + w.window - 1) / w.window + detail::kWindowLanes + 1;
   w.row_stride = w.window * phase_length;
   w.offset.assign(w.columns + 1, 0);
   for (int j = 1; j <= w.columns; ++j) {
@@ -84,7 +84,7 @@ bool WindowedRotationBound::Above(const PreparedReference& r,
                                   const WindowedQuery& q, double limit) const {
   if (q.n <= 1 || r.m == 0 || r.m > max_reference_size_) return false;
   static thread_local std::vector<std::uint16_t> scratch;
-  scratch.resize(static_cast<std::size_t>(q.columns + 1) * detail::kScreenLanes);
+  scratch.resize(static_cast<std::size_t>(q.columns + 1) * detail::kWindowLanes);
   detail::WindowInput in;
   in.m = r.m;
   in.columns = q.columns;

@@ -6,7 +6,8 @@
 // scan and diagonal variants pass, and diagonal is the faster of the two here.
 //
 // Benchmarks are named pairs/<impl>/<length>: impl `fp` is our fast exact engine
-// (AllRotationAlignment) with uncertainty on, `fp_plain` the same without uncertainty,
+// (AllRotationAlignment) with uncertainty on and the widest kernel the CPU has, `fp_avx2` the
+// same capped at AVX2 (the figure for CPUs without AVX-512), `fp_plain` without uncertainty,
 // `fp_reference` the reference GlobalAlignment with uncertainty on (the ground truth the engine
 // equals bit for bit), `min_energy` the baseline, `parasail` the peer. Counters:
 // pairs_per_second and cell_updates_per_second (m·n cells per rotation, n rotations, the
@@ -84,11 +85,11 @@ void RunMatcher(benchmark::State& state, const fp::Matcher& matcher) {
   SetCounters(state, length);
 }
 
-void RunEngine(benchmark::State& state, bool with_uncertainty) {
+void RunEngine(benchmark::State& state, bool with_uncertainty,
+               fp::ScreenKernel kernel = fp::ScreenKernel::kAuto) {
   const int length = static_cast<int>(state.range(0));
   const PairSet& p = Pairs(length);
-  const fp::AllRotationAlignment engine(fp::CostModel(),
-                                        {with_uncertainty, fp::ScreenKernel::kAuto});
+  const fp::AllRotationAlignment engine(fp::CostModel(), {with_uncertainty, kernel});
   std::size_t i = 0;
   double rescored = 0;
   for (auto _ : state) {
@@ -100,10 +101,14 @@ void RunEngine(benchmark::State& state, bool with_uncertainty) {
   SetCounters(state, length);
   state.counters["rescored_per_pair"] = rescored / std::max<double>(1, state.iterations());
   state.counters["avx2"] = engine.uses_avx2();
+  state.counters["avx512"] = std::string(engine.kernel_name()) == "avx512bw";
 }
 
 void BM_Fp(benchmark::State& state) {
   RunEngine(state, true);
+}
+void BM_FpAvx2(benchmark::State& state) {
+  RunEngine(state, true, fp::ScreenKernel::kAvx2);
 }
 void BM_FpPlain(benchmark::State& state) {
   RunEngine(state, false);
@@ -116,6 +121,7 @@ void BM_MinEnergy(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Fp)->Name("pairs/fp")->Arg(20)->Arg(50)->Arg(80);
+BENCHMARK(BM_FpAvx2)->Name("pairs/fp_avx2")->Arg(20)->Arg(50)->Arg(80);
 BENCHMARK(BM_FpPlain)->Name("pairs/fp_plain")->Arg(20)->Arg(50)->Arg(80);
 BENCHMARK(BM_FpReference)->Name("pairs/fp_reference")->Arg(20)->Arg(50)->Arg(80);
 BENCHMARK(BM_MinEnergy)->Name("pairs/min_energy")->Arg(20)->Arg(50)->Arg(80);
@@ -211,9 +217,11 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("cpu_model", cpu);
 #if defined(__x86_64__) || defined(__i386__)
   benchmark::AddCustomContext("cpu_has_avx2", __builtin_cpu_supports("avx2") ? "yes" : "no");
-#endif
   benchmark::AddCustomContext(
-      "fp_kernel", fp::AllRotationAlignment(fp::CostModel()).uses_avx2() ? "avx2" : "portable");
+      "cpu_has_avx512bw",
+      __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") ? "yes" : "no");
+#endif
+  benchmark::AddCustomContext("fp_kernel", fp::AllRotationAlignment(fp::CostModel()).kernel_name());
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -1,10 +1,12 @@
 // The all-rotation engine must equal the reference GlobalAlignment bit for bit (cost and
-// rotation), with and without uncertainty, on both kernels (AVX2 when present, and portable).
+// rotation), with and without uncertainty, on every kernel the CPU has (AVX-512BW, AVX2,
+// portable).
 #include "fp/all_rotation_alignment.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <random>
 #include <string>
@@ -40,27 +42,37 @@ struct Engines {
   explicit Engines(bool u, const CostModel& c = CostModel())
       : reference(c, u),
         automatic(c, {u, ScreenKernel::kAuto}),
+        avx2(c, {u, ScreenKernel::kAvx2}),
         portable(c, {u, ScreenKernel::kPortable}) {}
   GlobalAlignment reference;
-  AllRotationAlignment automatic;
+  AllRotationAlignment automatic;  // AVX-512BW on CPUs that have it
+  AllRotationAlignment avx2;
   AllRotationAlignment portable;
 };
 
 void ExpectSame(const Engines& e, const Fingerprint& r, const Fingerprint& q) {
   const MatchResult ref = e.reference.Match(r, q);
-  for (const AllRotationAlignment* engine : {&e.automatic, &e.portable}) {
+  for (const AllRotationAlignment* engine : {&e.automatic, &e.avx2, &e.portable}) {
     const RotationMatch got = engine->Best(r, q);
     // Bit-identical, not merely close.
     ASSERT_EQ(got.cost, ref.cost) << r.symbols() << " / " << q.symbols()
-                                  << " avx2=" << engine->uses_avx2();
+                                  << " kernel=" << engine->kernel_name();
     ASSERT_EQ(got.rotation, ref.rotation) << r.symbols() << " / " << q.symbols();
   }
 }
 
-TEST(AllRotationAlignment, PortableEngineDoesNotUseAvx2) {
-  EXPECT_FALSE(AllRotationAlignment(CostModel(), {true, ScreenKernel::kPortable}).uses_avx2());
-  if (__builtin_cpu_supports("avx2") && std::getenv("FP_PORTABLE_KERNEL") == nullptr) {
-    EXPECT_TRUE(AllRotationAlignment(CostModel()).uses_avx2());
+TEST(AllRotationAlignment, KernelChoiceFollowsOptionsAndCpu) {
+  const AllRotationAlignment portable(CostModel(), {true, ScreenKernel::kPortable});
+  EXPECT_FALSE(portable.uses_avx2());
+  EXPECT_STREQ(portable.kernel_name(), "portable");
+  const AllRotationAlignment avx2(CostModel(), {true, ScreenKernel::kAvx2});
+  EXPECT_STREQ(avx2.kernel_name(), __builtin_cpu_supports("avx2") ? "avx2" : "portable");
+  if (std::getenv("FP_KERNEL") == nullptr) {  // FP_KERNEL caps kAuto
+    const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw");
+    EXPECT_STREQ(AllRotationAlignment(CostModel()).kernel_name(), avx512 ? "avx512bw"
+                                                                  : __builtin_cpu_supports("avx2")
+                                                                      ? "avx2"
+                                                                      : "portable");
   }
 }
 

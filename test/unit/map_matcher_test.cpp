@@ -88,7 +88,8 @@ TEST(MapMatcher, PrunedTopKEqualsUnprunedAndReference) {
   std::mt19937 rng(17);
   int queries = 0;
   for (bool u : {true, false}) {
-    for (ScreenKernel kernel : {ScreenKernel::kAuto, ScreenKernel::kPortable}) {
+    for (ScreenKernel kernel :
+         {ScreenKernel::kAuto, ScreenKernel::kAvx2, ScreenKernel::kPortable}) {
       for (int map_i = 0; map_i < 6; ++map_i) {
         const bool coarse = map_i % 2;
         std::vector<Fingerprint> map;

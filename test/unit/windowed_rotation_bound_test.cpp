@@ -38,7 +38,8 @@ TEST(WindowedRotationBound, NeverRejectsACostWithinTheLimit) {
   int rejected = 0;
   for (const CostModel& costs : {CostModel(), CostModel(big)}) {
     for (bool u : {true, false}) {
-      for (ScreenKernel kernel : {ScreenKernel::kAuto, ScreenKernel::kPortable}) {
+      for (ScreenKernel kernel :
+           {ScreenKernel::kAuto, ScreenKernel::kAvx2, ScreenKernel::kPortable}) {
         const AllRotationAlignment engine(costs, {u, kernel});
         const GlobalAlignment reference(costs, u);
         const WindowedRotationBound bound(costs, u, engine.uses_avx2(), 80, 0.0, 1.0);

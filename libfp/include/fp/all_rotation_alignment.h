@@ -3,17 +3,18 @@
 // or without uncertainty), bit for bit, including the rotation chosen on ties (lowest k).
 //
 // Two stages. (1) Screening: the pair's costs are quantised to integer steps and the DP of all
-// rotations runs at once, 16 rotations per uint16 SIMD vector (AVX2 when the CPU has it,
-// otherwise a portable kernel computing the same integers), in the gap-shifted form where
-// skips are free and only diagonal moves carry a cost (rotation_screen_kernel.h). A path has at
-// most min(m, n) diagonal moves, each rounded by <= 1/2 step, so the rotation's integer value
-// is within h = min(m, n)/2 + 1/2 steps of the reference's double result D_k (the extra 1/2
-// step covers the double arithmetic). (2) Exact re-scoring: only the rotations whose interval
+// rotations runs at once, one rotation per uint16 SIMD lane (32 per vector with AVX-512BW,
+// 16 with AVX2 or the portable kernel, chosen at run time; all compute the same integers), in
+// the gap-shifted form where skips are free and only diagonal moves carry a cost
+// (rotation_screen_kernel.h). A path has at most min(m, n) diagonal moves, each rounded by
+// <= 1/2 step (plus the quantisation's own double rounding), so the rotation's integer value is
+// within h ≈ min(m, n)/2 + 1/2 steps of the reference's double result D_k (the extra 1/2 step
+// covers the double arithmetic). (2) Exact re-scoring: only the rotations whose interval
 // reaches below the best interval's top are run again in double with the reference's
-// operations (four consecutive rotations per AVX2 pass, or one at a time portably), so their
-// D_k are the reference's bits; the others are provably worse. Pairs whose bound cannot be
-// certified (huge lengths, one rotation) take the exact DP on every rotation. With a limit
-// (BestWithin), the screening also stops once every rotation is provably above it.
+// operations (eight consecutive rotations per AVX-512 pass, four per AVX2 pass, or one at a
+// time), so their D_k are the reference's bits; the others are provably worse. Pairs whose
+// bound cannot be certified (huge lengths, one rotation) take the exact DP on every rotation.
+// With a limit (BestWithin), the screening also stops once every rotation is provably above it.
 //
 // Trade-off against GlobalAlignment: 10–30× faster on 20–80 features and identical costs and
 // rotations, but no alignment path (use GlobalAlignment::MatchAtRotation for that) and a
@@ -29,9 +30,13 @@
 
 namespace fp {
 
-/// Which screening kernel runs.
+/// Which instruction set the screening and exact kernels use. Every choice gives the same
+/// results (tested); they differ only in speed.
 enum class ScreenKernel {
-  kAuto,      ///< AVX2 when the CPU supports it, unless FP_PORTABLE_KERNEL=1 in the environment
+  /// The widest the CPU supports: AVX-512BW, else AVX2, else portable; FP_KERNEL=avx2 or
+  /// FP_KERNEL=portable in the environment caps it (to compare kernels on one machine).
+  kAuto,
+  kAvx2,      ///< AVX2 when the CPU supports it, else portable (never AVX-512)
   kPortable,  ///< the portable kernel, always (tests use it to check the fallback path)
 };
 
@@ -117,8 +122,10 @@ class AllRotationAlignment {
   double ExactRotationCost(const PreparedReference& reference, const PreparedQuery& query,
                            int rotation) const;
 
-  /// True when the AVX2 kernel runs (CPU support and not forced portable).
-  bool uses_avx2() const { return avx2_; }
+  /// True when the CPU's AVX2 may be used (the AVX2 or AVX-512 kernels run).
+  bool uses_avx2() const { return level_ >= 1; }
+  /// The kernels that run: "avx512bw", "avx2" or "portable".
+  const char* kernel_name() const;
   bool with_uncertainty() const { return options_.with_uncertainty; }
   const CostModel& costs() const { return costs_; }
 
@@ -131,10 +138,10 @@ class AllRotationAlignment {
 
   CostModel costs_;
   AllRotationOptions options_;
+  int level_ = 0;  // 0 portable, 1 AVX2, 2 AVX-512BW (rotation_screen_kernel.h KernelSet)
   // cost(a, b)·0.5 for symbol indices a, b (a of the reference), and its largest value.
   std::vector<double> half_table_;
   double max_half_ = 0.0;
-  bool avx2_ = false;
 };
 
 }  // namespace fp

@@ -1,0 +1,156 @@
+// The AVX-512BW instantiation of the screening kernel (rotation_screen_kernel.inc): 32 uint16
+// lanes in one 512-bit register, and the exact re-scoring of eight rotations per pass in
+// 512-bit doubles. On CPUs whose vector units are 512 bits wide this halves the screening's
+// instruction count against AVX2 at the same throughput per instruction. This TU alone is
+// compiled with -mavx512f -mavx512bw and holds no code that other TUs could share (everything
+// is in an anonymous namespace but the entry points), so no AVX-512 instruction can leak into
+// the paths that run on CPUs without it; all_rotation_alignment.cpp calls it only when
+// __builtin_cpu_supports("avx512bw").
+#include <cstdint>
+#include <cstring>
+
+#include "rotation_screen_kernel.h"
+
+#if defined(__AVX512F__) && defined(__AVX512BW__)
+// GCC 12's AVX-512 intrinsics pass a deliberately uninitialised "merge source" to the builtins,
+// which -Wmaybe-uninitialized reports once inlined (GCC bug 105593); nothing here reads it.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <immintrin.h>
+
+namespace fp {
+namespace detail {
+namespace {
+
+struct Ops {
+  static constexpr int kLanes = 32;
+  using V = __m512i;
+  static V Load(const std::uint16_t* p) { return _mm512_loadu_si512(p); }
+  static void Store(std::uint16_t* p, V v) { _mm512_storeu_si512(p, v); }
+  static V Set1(int a) { return _mm512_set1_epi16(static_cast<short>(a)); }
+  static V SubSat(V a, V b) { return _mm512_subs_epu16(a, b); }
+  static V AddSat(V a, V b) { return _mm512_adds_epu16(a, b); }
+  static V Min(V a, V b) { return _mm512_min_epu16(a, b); }
+  // 16 entries per step: QuantiseRow's operations on eight doubles at a time, truncated to
+  // int32 and narrowed to uint16 (exact: the values are already clamped to [0, 65535]).
+  static int QuantiseHead(const double* half, const double* term, double ua, double gr, double inv,
+                          int n, std::uint16_t* out) {
+    const __m512d vua = _mm512_set1_pd(ua), vgr = _mm512_set1_pd(gr), vinv = _mm512_set1_pd(inv);
+    const __m512d half_step = _mm512_set1_pd(0.5), zero = _mm512_setzero_pd();
+    const __m512d top = _mm512_set1_pd(65535.0);
+    const auto eight = [&](int t) {
+      __m512d x = _mm512_sub_pd(_mm512_add_pd(vgr, _mm512_loadu_pd(term + t)),
+                                _mm512_mul_pd(_mm512_loadu_pd(half + t), vua));
+      x = _mm512_add_pd(_mm512_mul_pd(x, vinv), half_step);
+      x = _mm512_min_pd(_mm512_max_pd(x, zero), top);
+      return _mm512_cvttpd_epi32(x);
+    };
+    int t = 0;
+    for (; t + 16 <= n; t += 16) {
+      const __m512i both = _mm512_inserti64x4(_mm512_castsi256_si512(eight(t)), eight(t + 8), 1);
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + t), _mm512_cvtepi32_epi16(both));
+    }
+    return t;
+  }
+};
+
+#include "rotation_screen_kernel.inc"
+
+// Rows i .. i+R-1 of the exact DP, eight rotations in the lanes; as ExactStrip4 in
+// rotation_screen_avx2.cpp, with the same operations in each lane.
+template <int R>
+inline void ExactStrip8(const ExactInput& in, int k, int i, double* row, double* left_edge) {
+  const int n = in.n;
+  const double* hr[R];
+  __m512d gr[R], ur[R], l[R];
+  double edge = *left_edge;
+  for (int s = 0; s < R; ++s) {
+    hr[s] = in.half + static_cast<long>(in.symbol[i + s]) * 2 * n + k;
+    gr[s] = _mm512_set1_pd(in.gap_r[i + s]);
+    ur[s] = _mm512_set1_pd(in.u_r[i + s]);
+    edge += in.gap_r[i + s];
+    l[s] = _mm512_set1_pd(edge);
+  }
+  const double* gq = in.gap_q + k;
+  const double* uq = in.u_q + k;
+  __m512d d0 = _mm512_loadu_pd(row);
+  for (int j = 1; j <= n; ++j) {
+    const __m512d g = _mm512_loadu_pd(gq + j - 1);
+    const __m512d u = _mm512_loadu_pd(uq + j - 1);
+    const __m512d up = _mm512_loadu_pd(row + 8 * j);
+    const __m512d sub0 = _mm512_mul_pd(_mm512_loadu_pd(hr[0] + j - 1), _mm512_add_pd(ur[0], u));
+    __m512d cur = _mm512_min_pd(_mm512_min_pd(_mm512_add_pd(d0, sub0), _mm512_add_pd(up, gr[0])),
+                                _mm512_add_pd(l[0], g));
+    __m512d diag = l[0];
+    l[0] = cur;
+    for (int s = 1; s < R; ++s) {
+      const __m512d sub = _mm512_mul_pd(_mm512_loadu_pd(hr[s] + j - 1), _mm512_add_pd(ur[s], u));
+      const __m512d v =
+          _mm512_min_pd(_mm512_min_pd(_mm512_add_pd(diag, sub), _mm512_add_pd(cur, gr[s])),
+                        _mm512_add_pd(l[s], g));
+      diag = l[s];
+      l[s] = v;
+      cur = v;
+    }
+    d0 = up;
+    _mm512_storeu_pd(row + 8 * j, cur);
+  }
+  _mm512_storeu_pd(row, _mm512_set1_pd(edge));
+  *left_edge = edge;
+}
+
+}  // namespace
+
+bool ScreenRotationsAvx512(const ScreenInput& in, std::uint16_t* scratch, int* out) {
+  return ScreenImpl(in, scratch, out);
+}
+
+void ExactRotations8Avx512(const ExactInput& in, int k, double* row, double* out) {
+  const int n = in.n;
+  __m512d acc = _mm512_setzero_pd();
+  _mm512_storeu_pd(row, acc);
+  for (int j = 1; j <= n; ++j) {
+    acc = _mm512_add_pd(acc, _mm512_loadu_pd(in.gap_q + k + j - 1));
+    _mm512_storeu_pd(row + 8 * j, acc);
+  }
+  double edge = 0.0;
+  for (int i = 0; i < in.m;) {
+    switch (in.m - i) {
+      case 1:
+        ExactStrip8<1>(in, k, i, row, &edge);
+        i += 1;
+        break;
+      case 2:
+        ExactStrip8<2>(in, k, i, row, &edge);
+        i += 2;
+        break;
+      case 3:
+        ExactStrip8<3>(in, k, i, row, &edge);
+        i += 3;
+        break;
+      default:
+        ExactStrip8<4>(in, k, i, row, &edge);
+        i += 4;
+        break;
+    }
+  }
+  _mm512_storeu_pd(out, _mm512_loadu_pd(row + 8 * n));
+}
+
+}  // namespace detail
+}  // namespace fp
+
+#else  // a compiler or target without AVX-512BW: the dispatcher never selects this path
+
+namespace fp {
+namespace detail {
+
+bool ScreenRotationsAvx512(const ScreenInput& in, std::uint16_t* scratch, int* out) {
+  return ScreenRotationsPortable(in, scratch, out);
+}
+
+void ExactRotations8Avx512(const ExactInput&, int, double*, double*) {}  // never selected
+
+}  // namespace detail
+}  // namespace fp
+
+#endif
