@@ -22,9 +22,9 @@ int main(int argc, char** argv) {
         "its place events, [extract]) or a time-ordered fingerprint file (.fp), in which places "
         "are passed more than once.",
         ' ', "0.1");
-    TCLAP::ValueArg<std::string> input(
-        "i", "input", "Experience: a rawlog, or time-ordered fingerprints (.fp)", true, "",
-        "EXPERIENCE.rawlog", cmd);
+    TCLAP::ValueArg<std::string> input("i", "input",
+                                       "Experience: a rawlog, or time-ordered fingerprints (.fp)",
+                                       true, "", "EXPERIENCE.rawlog", cmd);
     TCLAP::ValueArg<std::string> truth(
         "t", "truth", "Rawlog input: its ground truth (passes associated by true pose)", false, "",
         "T.truth", cmd);
@@ -53,8 +53,8 @@ int main(int argc, char** argv) {
     if (is_fp && truth.isSet()) throw fp::Error("--truth: only with a rawlog input");
     const fp::Config cfg = fp::LoadConfig(config.getValue());
     fp::ExperienceOptions eo;
-    const std::string how = associate.getValue().empty() ? (is_fp ? "label" : "pose")
-                                                         : associate.getValue();
+    const std::string how =
+        associate.getValue().empty() ? (is_fp ? "label" : "pose") : associate.getValue();
     if (how == "pose") {
       eo.association = fp::ExperienceOptions::Association::kByPose;
     } else if (how != "label") {

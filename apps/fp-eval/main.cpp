@@ -15,7 +15,6 @@
 #include "fp/place_descriptor.h"
 #include "fp/place_recognition.h"
 
-
 int main(int argc, char** argv) {
   try {
     TCLAP::CmdLine cmd(
@@ -98,7 +97,8 @@ int main(int argc, char** argv) {
         std::vector<std::vector<float>> out;
         for (const auto& f : fps) {
           const auto it = by_id.find(f.id);
-          if (it == by_id.end()) throw fp::Error(file + ": no descriptor for fingerprint id '" + f.id + "'");
+          if (it == by_id.end())
+            throw fp::Error(file + ": no descriptor for fingerprint id '" + f.id + "'");
           out.push_back(colour ? it->second->colour : it->second->range);
         }
         return out;
@@ -110,9 +110,9 @@ int main(int argc, char** argv) {
         const auto q = pick(query_desc, query_list, qfile, colour);
         const bool any = std::any_of(r.begin(), r.end(), [](const auto& v) { return !v.empty(); });
         if (!any) continue;  // that sensor was not used
-        baselines.push_back(fp::EvaluateRecognition(
-            colour ? "colour_histogram" : "range_histogram", references, query_list,
-            fp::DescriptorRanker(r, q)));
+        baselines.push_back(fp::EvaluateRecognition(colour ? "colour_histogram" : "range_histogram",
+                                                    references, query_list,
+                                                    fp::DescriptorRanker(r, q)));
       }
     }
     std::vector<fp::RecognitionResult> rows = results;

@@ -11,7 +11,6 @@
 #include "fp/fingerprint_io.h"
 #include "fp/match_report.h"
 
-
 int main(int argc, char** argv) {
   try {
     TCLAP::CmdLine cmd(

@@ -1,7 +1,8 @@
 // The simulated robot's sensor rig and the tool's whole configuration: the two 180° lasers
 // (front facing forward, rear facing backward) and the panoramic camera of the paper's robot
 // (Tapus et al. 2004, §2), and how one sensory frame is made from a pose. The INI file has one
-// section per part: [world] [simulated_laser] [simulated_camera] [omni] [places] [path] [odometry] [carmen].
+// section per part: [world] [simulated_laser] [simulated_camera] [omni] [places] [path] [odometry]
+// [carmen].
 #pragma once
 
 #include <memory>
