@@ -13,6 +13,7 @@ add_library(fp
   src/min_energy.cpp
   src/json_writer.cpp
   src/config.cpp
+  src/ini_schema.cpp
   src/match_report.cpp
   src/truth_io.cpp
   src/panorama_geometry.cpp

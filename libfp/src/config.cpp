@@ -4,37 +4,10 @@
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/system/filesystem.h>
 
-#include <algorithm>
-
 #include "fp/error.h"
+#include "fp/ini_schema.h"
 
 namespace fp {
-
-namespace {
-
-// Every section and key a config may hold: those the defaults save.
-void CheckKnownKeys(const mrpt::config::CConfigFileBase& ini, const std::string& path) {
-  mrpt::config::CConfigFileMemory known;
-  known.setContent(FormatConfig(Config()));
-  std::vector<std::string> sections;
-  ini.getAllSections(sections);
-  for (const std::string& section : sections) {
-    if (section.empty()) continue;
-    if (!known.sectionExists(section)) {
-      throw Error(path + ": unknown section [" + section + "]");
-    }
-    std::vector<std::string> keys, known_keys;
-    ini.getAllKeys(section, keys);
-    known.getAllKeys(section, known_keys);
-    for (const std::string& key : keys) {
-      if (std::find(known_keys.begin(), known_keys.end(), key) == known_keys.end()) {
-        throw Error(path + ": [" + section + "] has no key '" + key + "' (a typo?)");
-      }
-    }
-  }
-}
-
-}  // namespace
 
 Config LoadConfig(const std::string& path) {
   Config c;
@@ -42,7 +15,7 @@ Config LoadConfig(const std::string& path) {
   if (!mrpt::system::fileExists(path)) throw Error(path + ": config file not found");
   try {
     mrpt::config::CConfigFile ini(path);
-    CheckKnownKeys(ini, path);
+    CheckKnownKeys(ini, FormatConfig(Config()), path);
     c.uncertainty.loadFromConfigFile(ini, UncertaintyModel::kSection);
     c.fingerprint.loadFromConfigFile(ini, FingerprintBuilderOptions::kSection);
     c.matching.loadFromConfigFile(ini, CostOptions::kSection);

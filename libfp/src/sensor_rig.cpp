@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "fp/error.h"
+#include "fp/ini_schema.h"
 
 namespace fp {
 
@@ -37,6 +38,7 @@ SimulatorConfig LoadSimulatorConfig(const std::string& path) {
   if (!mrpt::system::fileExists(path)) throw Error(path + ": config file not found");
   try {
     mrpt::config::CConfigFile ini(path);
+    CheckKnownKeys(ini, FormatSimulatorConfig(SimulatorConfig()), path);
     c.world.loadFromConfigFile(ini, WorldOptions::kSection);
     c.laser.loadFromConfigFile(ini, SimulatedLaserOptions::kSection);
     c.camera.loadFromConfigFile(ini, CameraOptions::kSection);
@@ -46,7 +48,9 @@ SimulatorConfig LoadSimulatorConfig(const std::string& path) {
     c.odometry.loadFromConfigFile(ini, OdometryNoiseOptions::kSection);
     c.carmen.loadFromConfigFile(ini, CarmenOptions::kSection);
   } catch (const Error& e) {
-    throw Error(path + ": " + e.what());
+    const std::string what = e.what();
+    if (what.rfind(path + ": ", 0) == 0) throw;  // already names the file
+    throw Error(path + ": " + what);
   } catch (const std::exception& e) {
     throw Error(path + ": cannot read config: " + e.what());
   }

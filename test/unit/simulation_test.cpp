@@ -339,6 +339,25 @@ TEST(SimulatorConfig, InvalidValueNamesFileAndKey) {
   }
 }
 
+TEST(SimulatorConfig, UnknownSectionOrKeyNamesFileAndIt) {
+  // A typo must not leave a setting silently at its default.
+  const std::string path = TempPath("typo.ini");
+  WriteFileAtomically(path, "[simulated_camera]\nwidht = 512\n");
+  try {
+    LoadSimulatorConfig(path);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": [simulated_camera] has no key 'widht' (a typo?)");
+  }
+  WriteFileAtomically(path, "[camera]\nwidth = 512\n");  // fp-extract's section, not ours
+  try {
+    LoadSimulatorConfig(path);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": unknown section [camera]");
+  }
+}
+
 TEST(CarmenLog, ParsesFlaserAndNamesTheBadLine) {
   const std::string log =
       "# comment\n"

@@ -1,0 +1,34 @@
+#include "fp/ini_schema.h"
+
+#include <mrpt/config/CConfigFileMemory.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "fp/error.h"
+
+namespace fp {
+
+void CheckKnownKeys(const mrpt::config::CConfigFileBase& ini, const std::string& defaults,
+                    const std::string& path) {
+  mrpt::config::CConfigFileMemory known;
+  known.setContent(defaults);
+  std::vector<std::string> sections;
+  ini.getAllSections(sections);
+  for (const std::string& section : sections) {
+    if (section.empty()) continue;
+    if (!known.sectionExists(section)) {
+      throw Error(path + ": unknown section [" + section + "]");
+    }
+    std::vector<std::string> keys, known_keys;
+    ini.getAllKeys(section, keys);
+    known.getAllKeys(section, known_keys);
+    for (const std::string& key : keys) {
+      if (std::find(known_keys.begin(), known_keys.end(), key) == known_keys.end()) {
+        throw Error(path + ": [" + section + "] has no key '" + key + "' (a typo?)");
+      }
+    }
+  }
+}
+
+}  // namespace fp
