@@ -32,6 +32,7 @@ add_library(fp
   src/experience.cpp
   src/calibration_report.cpp
   src/place_events.cpp
+  src/place_event_source.cpp
   src/topo_slam_run.cpp
   src/place_descriptor.cpp
 )

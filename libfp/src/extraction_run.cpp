@@ -4,6 +4,7 @@
 
 #include "fp/error.h"
 #include "fp/image_list.h"
+#include "fp/place_event_source.h"
 #include "fp/place_extractor.h"
 #include "fp/rawlog_io.h"
 #include "fp/truth_io.h"
@@ -28,18 +29,17 @@ std::vector<Fingerprint> ExtractFromRawlog(const std::string& path, const std::s
                                            std::vector<PlaceDescriptor>* descriptors) {
   std::vector<TruthRecord> truth;
   if (!truth_path.empty()) truth = ReadTruthFile(truth_path);
-  const PlaceExtractor extractor(cfg);
-  PlaceEventDetector places(cfg.extract);
+  PlaceEventSource places(cfg);
   RawlogReader reader(path, cfg.rawlog);
   std::vector<Fingerprint> out;
   SensorFrame frame;
+  Fingerprint f;
   while (reader.Next(frame)) {
     ++stats.inputs;
     if (frame.scans.empty() && frame.images.empty()) continue;
-    if (!places.IsPlace(frame.odometry)) continue;
-    const auto t0 = Clock::now();
-    Fingerprint f = extractor.FromFrame(frame, path);
-    stats.extract_seconds += Seconds(Clock::now() - t0);
+    const bool is_place = places.Consider(frame, path, f);
+    stats.extract_seconds = places.extract_seconds() + places.topology_seconds();
+    if (!is_place) continue;
     if (!truth_path.empty()) {
       if (frame.index >= truth.size()) {
         throw Error(truth_path + ": has " + std::to_string(truth.size()) +

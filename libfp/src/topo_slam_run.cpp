@@ -3,10 +3,7 @@
 #include <chrono>
 
 #include "fp/error.h"
-#include "fp/laser_features.h"
-#include "fp/place_events.h"
-#include "fp/place_extractor.h"
-#include "fp/place_topology.h"
+#include "fp/place_event_source.h"
 #include "fp/rawlog_io.h"
 #include "fp/truth_io.h"
 
@@ -32,7 +29,7 @@ class StageTimer {
 
 TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
                               const std::function<void(double, int)>& progress) {
-  double t_read = 0, t_topology = 0, t_extract = 0, t_slam = 0;
+  double t_read = 0, t_slam = 0;
   const auto start = Clock::now();
   std::vector<TruthRecord> truth;
   if (!in.truth.empty()) truth = ReadTruthFile(in.truth);
@@ -43,13 +40,14 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
   so.map_update = cfg.mapping;
   so.matching = cfg.matching;
   TopoSlam slam(so, in.initial);
-  const PlaceExtractor extractor(cfg);
-  PlaceEventTrigger trigger(cfg.events, cfg.matching);
+  PlaceEventSource places(cfg, PlaceMode::kEvents);
   RawlogReader reader(in.rawlog, cfg.rawlog);
 
   TopoSlamRunResult result;
   SensorFrame frame;
   Pose2D integrated;  // frames without odometry stay at the origin
+  Fingerprint fingerprint;
+  PlaceDescription place;
   while (true) {
     bool more;
     {
@@ -59,27 +57,7 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
     if (!more) break;
     if (frame.scans.empty() && frame.images.empty()) continue;
     if (frame.odometry) integrated = *frame.odometry;
-
-    PlaceDescription place;
-    {
-      StageTimer t(t_topology);
-      std::vector<ScanPoint> points;
-      if (cfg.extract.use_laser) {
-        for (const LaserPoint& p : MergeScans(frame.scans, cfg.laser)) points.push_back({p.x, p.y});
-      }
-      place = DescribePlace(points, cfg.topology);
-    }
-    bool needs_fingerprint = false;
-    bool event = trigger.Decide(frame.odometry, place.type, &needs_fingerprint);
-    if (!event && !needs_fingerprint) continue;
-
-    Fingerprint fingerprint;
-    {
-      StageTimer t(t_extract);
-      fingerprint = extractor.FromFrame(frame, in.rawlog);
-    }
-    if (!event && !trigger.IsDissimilar(fingerprint)) continue;
-    trigger.Accept(frame.odometry, place.type, fingerprint);
+    if (!places.Consider(frame, in.rawlog, fingerprint, &place)) continue;
 
     PlaceEvent e;
     e.timestamp = frame.timestamp;
@@ -110,8 +88,8 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
   s.evaluation = EvaluateSlam(result.map, result.trace, in.accuracy_radius,
                               cfg.localization.entropy_threshold);
   s.timings = {{"read", t_read},
-               {"topology", t_topology},
-               {"extraction", t_extract},
+               {"topology", places.topology_seconds()},
+               {"extraction", places.extract_seconds()},
                {"localization", t_slam},
                {"total", std::chrono::duration<double>(Clock::now() - start).count()}};
   return result;

@@ -1,5 +1,5 @@
 // Tests of a whole extraction run (what fp-extract does): a rawlog written in code with a truth
-// file, every frame vs place events, labels and poses.
+// file, every frame vs place events (by distance, and topo-slam's), labels and poses.
 #include "fp/extraction_run.h"
 
 #include <gtest/gtest.h>
@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "fp/error.h"
+#include "fp/topo_slam_run.h"
 #include "fp/truth_io.h"
 
 namespace fp {
@@ -95,6 +96,27 @@ TEST(ExtractionRun, RawlogWithTruthGivesLabelsPosesAndPlaceEvents) {
   }
   mrpt::system::deleteFile(log);
   mrpt::system::deleteFile(truth);
+}
+
+TEST(ExtractionRun, EventsModeTakesTheFramesTopoSlamTakes) {
+  // One rule for every tool: fp-extract's "events" places are topo-slam's place events.
+  const std::string log = WriteLog();
+  Config cfg;
+  cfg.extract.place_mode = PlaceMode::kEvents;
+  cfg.events.travel_distance = 1.0;  // frames 0.4 m apart
+  ExtractionStats stats;
+  const auto places = ExtractFromRawlog(log, "", cfg, stats);
+  TopoSlamInputs in;
+  in.rawlog = log;
+  const TopoSlamRunResult slam = RunTopoSlam(cfg, in);
+  ASSERT_EQ(places.size(), slam.trace.size());
+  EXPECT_GE(places.size(), 3u);  // the first frame, then every >= 1 m (or a type change)
+  EXPECT_LT(places.size(), 10u);
+  for (std::size_t i = 0; i < places.size(); ++i) {
+    ASSERT_TRUE(places[i].pose);
+    EXPECT_DOUBLE_EQ(places[i].pose->x, slam.trace[i].odometry.x) << i;
+  }
+  mrpt::system::deleteFile(log);
 }
 
 }  // namespace

@@ -8,14 +8,19 @@
 
 namespace fp {
 
-enum class PlaceMode { kEveryFrame, kDistance };
+/// Which frames of a rawlog become places (place_event_source.h).
+enum class PlaceMode { kEveryFrame, kDistance, kEvents };
+
+/// "frame", "distance" or "events", as the INI writes it.
+const char* PlaceModeName(PlaceMode mode);
 
 /// INI section [extract].
 struct ExtractOptions : public mrpt::config::CLoadableOptions {
   static constexpr const char* kSection = "extract";
   /// "frame": one fingerprint per sensory frame; "distance": one per place event, the first
   /// frame and then each frame whose odometry moved place_distance_m from the last event
-  /// (frames without odometry are then all places).
+  /// (frames without odometry are then all places); "events": topo-slam's place events
+  /// ([events], place_events.h).
   PlaceMode place_mode = PlaceMode::kEveryFrame;
   double place_distance_m = 1.0;
   bool use_laser = true;

@@ -1,0 +1,69 @@
+#include "fp/place_event_source.h"
+
+#include <chrono>
+#include <vector>
+
+#include "fp/laser_features.h"
+#include "fp/place_topology.h"
+
+namespace fp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+ExtractOptions WithMode(ExtractOptions options, std::optional<PlaceMode> mode) {
+  if (mode) options.place_mode = *mode;
+  return options;
+}
+
+}  // namespace
+
+PlaceEventSource::PlaceEventSource(const Config& cfg, std::optional<PlaceMode> mode)
+    : cfg_(cfg),
+      mode_(mode.value_or(cfg.extract.place_mode)),
+      extractor_(cfg),
+      detector_(WithMode(cfg.extract, mode)),
+      trigger_(cfg.events, cfg.matching) {}
+
+PlaceDescription PlaceEventSource::Describe(const SensorFrame& frame) {
+  const auto start = Clock::now();
+  std::vector<ScanPoint> points;
+  if (cfg_.extract.use_laser) {
+    for (const LaserPoint& p : MergeScans(frame.scans, cfg_.laser)) points.push_back({p.x, p.y});
+  }
+  PlaceDescription place = DescribePlace(points, cfg_.topology);
+  topology_seconds_ += SecondsSince(start);
+  return place;
+}
+
+Fingerprint PlaceEventSource::Extract(const SensorFrame& frame, const std::string& source) {
+  const auto start = Clock::now();
+  Fingerprint f = extractor_.FromFrame(frame, source);
+  extract_seconds_ += SecondsSince(start);
+  return f;
+}
+
+bool PlaceEventSource::Consider(const SensorFrame& frame, const std::string& source,
+                                Fingerprint& fingerprint, PlaceDescription* place) {
+  if (mode_ != PlaceMode::kEvents) {
+    if (!detector_.IsPlace(frame.odometry)) return false;
+    if (place) *place = Describe(frame);
+    fingerprint = Extract(frame, source);
+    return true;
+  }
+  const PlaceDescription described = Describe(frame);
+  bool needs_fingerprint = false;
+  const bool event = trigger_.Decide(frame.odometry, described.type, &needs_fingerprint);
+  if (!event && !needs_fingerprint) return false;
+  fingerprint = Extract(frame, source);
+  if (!event && !trigger_.IsDissimilar(fingerprint)) return false;
+  trigger_.Accept(frame.odometry, described.type, fingerprint);
+  if (place) *place = described;
+  return true;
+}
+
+}  // namespace fp
