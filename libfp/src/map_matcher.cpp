@@ -1,6 +1,7 @@
 #include "fp/map_matcher.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <limits>
 
@@ -41,8 +42,9 @@ MapMatcher::MapMatcher(std::vector<Fingerprint> nodes, const CostModel& costs,
       u_max = std::max(u_max, u);
     }
   }
-  window_ = std::make_unique<WindowedRotationBound>(costs, options_.with_uncertainty,
-                                                    engine_.uses_avx2(), largest, u_min, u_max);
+  window_ =
+      std::make_unique<WindowedRotationBound>(costs, options_.with_uncertainty, engine_.uses_avx2(),
+                                              largest, u_min, u_max, engine_.uses_avx512());
   window_rows_.reserve(nodes_.size());
   for (const PreparedReference& p : prepared_) window_rows_.push_back(window_->RowIndex(p));
 }
@@ -83,13 +85,9 @@ TopKResult MapMatcher::TopK(const Fingerprint& query, std::size_t k) const {
   const auto limit = [&] { return heap.size() < k ? kInfinity : heap.front().cost; };
   // The bounds assume costs >= 0; with a negative or NaN u anywhere, evaluate everything.
   const bool prune = options_.prune && screenable_ && q.screenable && query.size() < 60000;
-  const auto offer = [&](std::size_t i) {
-    if (prune && heap.size() == k && window_->Above(prepared_[i], window_rows_[i], wq, limit())) {
-      ++st.pruned_by_window;
-      return;
-    }
-    // BestWithin returns the exact result when cost <= limit (a node tying the k-th cost may
-    // still win on its lower index), nothing when the cost is provably above it.
+  // BestWithin returns the exact result when cost <= limit (a node tying the k-th cost may
+  // still win on its lower index), nothing when the cost is provably above it.
+  const auto evaluate = [&](std::size_t i) {
     const std::optional<RotationMatch> r = engine_.BestWithin(prepared_[i], q, limit());
     if (!r) {
       ++st.pruned_by_screening;
@@ -105,6 +103,42 @@ TopKResult MapMatcher::TopK(const Fingerprint& query, std::size_t k) const {
       std::pop_heap(heap.begin(), heap.end(), Better);
       heap.back() = m;
       std::push_heap(heap.begin(), heap.end(), Better);
+    }
+  };
+  const bool windowed = prune;
+  const auto offer = [&](std::size_t i) {
+    if (windowed && heap.size() == k &&
+        window_->Above(prepared_[i], window_rows_[i], wq, limit())) {
+      ++st.pruned_by_window;
+      return;
+    }
+    evaluate(i);
+  };
+  // The sweep's nodes go through the windowed bound two at a time (one SIMD pass for both
+  // with AVX-512; the limit used is the one when the second arrives, as low or lower than at
+  // the first, so still one that no member of the top-k exceeds).
+  constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+  std::size_t pending = kNone;  // a node waiting for a partner
+  const auto offer_paired = [&](std::size_t i) {
+    if (!(windowed && heap.size() == k)) {
+      offer(i);
+      return;
+    }
+    if (pending == kNone) {
+      pending = i;
+      return;
+    }
+    const std::size_t first = pending;
+    pending = kNone;
+    const std::array<bool, 2> above = window_->AbovePair(
+        prepared_[first], window_rows_[first], prepared_[i], window_rows_[i], wq, limit());
+    for (int t = 0; t < 2; ++t) {
+      const std::size_t node = t == 0 ? first : i;
+      if (above[t]) {
+        ++st.pruned_by_window;
+      } else {
+        evaluate(node);
+      }
     }
   };
 
@@ -141,10 +175,11 @@ TopKResult MapMatcher::TopK(const Fingerprint& query, std::size_t k) const {
     }
     for (std::size_t i = 0; i < nodes_.size(); ++i) {
       if (bound[i] < kInfinity && bound[i] <= limit()) {
-        offer(i);
+        offer_paired(i);
         ++evaluated;
       }
     }
+    if (pending != kNone) offer(pending);
     st.pruned_by_bounds = nodes_.size() - evaluated;
   }
   std::sort(heap.begin(), heap.end(), Better);

@@ -98,7 +98,92 @@ inline void ExactStrip8(const ExactInput& in, int k, int i, double* row, double*
   *left_edge = edge;
 }
 
+// One column of the paired windowed DP (as StripColumn in rotation_screen_kernel.inc, the two
+// references' row tables side by side in one vector).
+template <int R>
+inline void WindowPairColumn(const std::uint16_t* const (&a)[R], const std::uint16_t* const (&b)[R],
+                             int o, std::uint16_t* h, const Ops::V (&prev)[R], Ops::V (&next)[R],
+                             Ops::V& diag) {
+  const auto costs = [o](const std::uint16_t* pa, const std::uint16_t* pb) {
+    return _mm512_inserti64x4(
+        _mm512_castsi256_si512(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(pa + o))),
+        _mm256_loadu_si256(reinterpret_cast<const __m256i*>(pb + o)), 1);
+  };
+  const Ops::V up = Ops::Load(h);
+  Ops::V cur = Ops::Min(Ops::Min(Ops::SubSat(diag, costs(a[0], b[0])), up), prev[0]);
+  next[0] = cur;
+  for (int r = 1; r < R; ++r) {
+    cur = Ops::Min(Ops::Min(Ops::SubSat(prev[r - 1], costs(a[r], b[r])), cur), prev[r]);
+    next[r] = cur;
+  }
+  Ops::Store(h, cur);
+  diag = up;
+}
+
+// Rows i .. i+R-1 of the paired windowed DP, two columns per iteration (no register copies).
+template <int R>
+inline void WindowPairStrip(const WindowPairInput& in, int i, std::uint16_t* H) {
+  constexpr int L = Ops::kLanes;
+  const std::uint16_t* a[R];
+  const std::uint16_t* b[R];
+  Ops::V x[R], y[R];
+  const Ops::V top = Ops::Set1(kScreenTop);
+  for (int r = 0; r < R; ++r) {
+    const int ra = i + r < in.m_a ? in.row_index_a[i + r] : in.zero_row;
+    const int rb = i + r < in.m_b ? in.row_index_b[i + r] : in.zero_row;
+    a[r] = in.rows + static_cast<long>(ra) * in.row_stride;
+    b[r] = in.rows + static_cast<long>(rb) * in.row_stride;
+    y[r] = top;
+  }
+  Ops::V diag = top;
+  int j = 1;
+  for (; j < in.columns; j += 2) {
+    WindowPairColumn<R>(a, b, in.offset[j], H + j * L, y, x, diag);
+    WindowPairColumn<R>(a, b, in.offset[j + 1], H + (j + 1) * L, x, y, diag);
+  }
+  if (j == in.columns) WindowPairColumn<R>(a, b, in.offset[j], H + j * L, y, x, diag);
+}
+
 }  // namespace
+
+void WindowScreenPairAvx512(const WindowPairInput& in, std::uint16_t* H, int* lowest_a,
+                            int* lowest_b) {
+  constexpr int L = Ops::kLanes;
+  const Ops::V top = Ops::Set1(kScreenTop);
+  for (int j = 0; j <= in.columns; ++j) Ops::Store(H + j * L, top);
+  const int m = in.m_a > in.m_b ? in.m_a : in.m_b;
+  for (int i = 0; i < m;) {
+    switch (m - i) {
+      case 1:
+        WindowPairStrip<1>(in, i, H);
+        i += 1;
+        break;
+      case 2:
+        WindowPairStrip<2>(in, i, H);
+        i += 2;
+        break;
+      case 3:
+        WindowPairStrip<3>(in, i, H);
+        i += 3;
+        break;
+      default:
+        WindowPairStrip<4>(in, i, H);
+        i += 4;
+        break;
+    }
+  }
+  const __m512i last = Ops::Load(H + in.columns * L);
+  // The smallest of each half: unsigned 16-bit minima over lanes 0–15 and 16–31.
+  alignas(64) std::uint16_t lanes[L];
+  Ops::Store(lanes, last);
+  int low_a = kScreenTop, low_b = kScreenTop;
+  for (int t = 0; t < L / 2; ++t) {
+    low_a = lanes[t] < low_a ? lanes[t] : low_a;
+    low_b = lanes[L / 2 + t] < low_b ? lanes[L / 2 + t] : low_b;
+  }
+  *lowest_a = low_a - kScreenTop;
+  *lowest_b = low_b - kScreenTop;
+}
 
 bool ScreenRotationsAvx512(const ScreenInput& in, std::uint16_t* scratch, int* out) {
   return ScreenImpl(in, scratch, out);
@@ -149,6 +234,8 @@ bool ScreenRotationsAvx512(const ScreenInput& in, std::uint16_t* scratch, int* o
 }
 
 void ExactRotations8Avx512(const ExactInput&, int, double*, double*) {}  // never selected
+
+void WindowScreenPairAvx512(const WindowPairInput&, std::uint16_t*, int*, int*) {}  // never
 
 }  // namespace detail
 }  // namespace fp

@@ -120,11 +120,29 @@ struct WindowInput {
   const int* offset = nullptr;               ///< columns + 1 entries, offset[0] unused
 };
 
+/// Two references' windowed DPs against one query at once, A in lanes 0–15 and B in lanes
+/// 16–31 of a 512-bit vector: each row reads A's and B's row tables (`zero_row`, a row of
+/// zeros, past the shorter one's last row: a zero cost leaves its final value unchanged, as
+/// S is non-increasing along rows and columns).
+struct WindowPairInput {
+  int m_a = 0, m_b = 0;
+  int columns = 0;
+  const std::uint16_t* rows = nullptr;
+  int row_stride = 0;
+  const std::uint16_t* row_index_a = nullptr;  ///< m_a entries
+  const std::uint16_t* row_index_b = nullptr;  ///< m_b entries
+  int zero_row = 0;
+  const int* offset = nullptr;
+};
+
 /// The smallest lane value S(m, columns) − 65535 (<= 0) of the windowed DP. `scratch` holds
 /// (columns + 1)·kWindowLanes uint16.
 using WindowFunction = int (*)(const WindowInput& in, std::uint16_t* scratch);
 int WindowScreenPortable(const WindowInput& in, std::uint16_t* scratch);
 int WindowScreenAvx2(const WindowInput& in, std::uint16_t* scratch);
+/// WindowScreen of A and of B (AVX-512BW only); `scratch` holds (columns + 1)·32 uint16.
+void WindowScreenPairAvx512(const WindowPairInput& in, std::uint16_t* scratch, int* lowest_a,
+                            int* lowest_b);
 
 }  // namespace detail
 }  // namespace fp

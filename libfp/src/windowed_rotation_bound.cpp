@@ -9,10 +9,11 @@ namespace fp {
 
 WindowedRotationBound::WindowedRotationBound(const CostModel& costs, bool with_uncertainty,
                                              bool avx2, int max_reference_size, double u_min,
-                                             double u_max)
+                                             double u_max, bool avx512)
     : costs_(costs),
       with_uncertainty_(with_uncertainty),
       avx2_(avx2),
+      avx512_(avx512),
       max_reference_size_(max_reference_size) {
   // Bands (low, high]; the outer ends cover every u of the map, even outside [0, 1].
   band_high_ = {0.6, 0.7, 0.8, 0.9, 0.99, std::max(1.0, u_max)};
@@ -56,7 +57,7 @@ WindowedQuery WindowedRotationBound::Prepare(const PreparedQuery& q) const {
   for (int j = 1; j <= w.columns; ++j) {
     w.offset[j] = ((j - 1) % w.window) * phase_length + (j - 1) / w.window;
   }
-  w.rows.assign(static_cast<std::size_t>(kSymbolCount) * kBands * w.row_stride, 0);
+  w.rows.assign(static_cast<std::size_t>(kSymbolCount * kBands + 1) * w.row_stride, 0);
   std::vector<std::uint16_t> column(n);
   for (int s = 0; s < kSymbolCount; ++s) {
     for (int b = 0; b < kBands; ++b) {
@@ -94,9 +95,42 @@ bool WindowedRotationBound::Above(const PreparedReference& r,
   in.offset = q.offset.data();
   const int lowest =
       (avx2_ ? detail::WindowScreenAvx2 : detail::WindowScreenPortable)(in, scratch.data());
+  return Rejects(r, q, lowest, limit);
+}
+
+bool WindowedRotationBound::Rejects(const PreparedReference& r, const WindowedQuery& q, int lowest,
+                                    double limit) {
   // cost·inv >= (GR + GQ)·inv + I − h, and the last 1/2 step covers the double arithmetic.
   const double h = 0.5 * std::min(r.m, q.columns) + 0.5;
   return (r.gap_sum + q.gap_sum) * q.inv + lowest - h - 0.5 > limit * q.inv;
+}
+
+std::array<bool, 2> WindowedRotationBound::AbovePair(const PreparedReference& a,
+                                                     const std::vector<std::uint16_t>& rows_a,
+                                                     const PreparedReference& b,
+                                                     const std::vector<std::uint16_t>& rows_b,
+                                                     const WindowedQuery& q, double limit) const {
+  const auto screenable = [&](const PreparedReference& r) {
+    return r.m > 0 && r.m <= max_reference_size_;
+  };
+  if (!avx512_ || q.n <= 1 || !screenable(a) || !screenable(b)) {
+    return {Above(a, rows_a, q, limit), Above(b, rows_b, q, limit)};
+  }
+  static thread_local std::vector<std::uint16_t> scratch;
+  scratch.resize(static_cast<std::size_t>(q.columns + 1) * 2 * detail::kWindowLanes);
+  detail::WindowPairInput in;
+  in.m_a = a.m;
+  in.m_b = b.m;
+  in.columns = q.columns;
+  in.rows = q.rows.data();
+  in.row_stride = q.row_stride;
+  in.row_index_a = rows_a.data();
+  in.row_index_b = rows_b.data();
+  in.zero_row = kSymbolCount * kBands;
+  in.offset = q.offset.data();
+  int lowest_a = 0, lowest_b = 0;
+  detail::WindowScreenPairAvx512(in, scratch.data(), &lowest_a, &lowest_b);
+  return {Rejects(a, q, lowest_a, limit), Rejects(b, q, lowest_b, limit)};
 }
 
 }  // namespace fp

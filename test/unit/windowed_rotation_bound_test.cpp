@@ -69,5 +69,40 @@ TEST(WindowedRotationBound, NeverRejectsACostWithinTheLimit) {
   EXPECT_GT(rejected, 0);  // and it does reject something
 }
 
+TEST(WindowedRotationBound, PairedPassGivesEachReferencesOwnVerdict) {
+  // AbovePair (two references per SIMD pass with AVX-512, lengths differing) must say what
+  // Above says for each, whatever the kernel.
+  std::mt19937 rng(43);
+  const std::string realistic = "nnnnnnnnnvvvveeccfbBBCK";
+  int compared = 0, rejected = 0;
+  for (bool u : {true, false}) {
+    for (ScreenKernel kernel : {ScreenKernel::kAuto, ScreenKernel::kPortable}) {
+      const CostModel costs;
+      const AllRotationAlignment engine(costs, {u, kernel});
+      const WindowedRotationBound bound(costs, u, engine.uses_avx2(), 80, 0.0, 1.0,
+                                        engine.uses_avx512());
+      for (int t = 0; t < 300; ++t) {
+        const Fingerprint a = Random(rng, 80, realistic);
+        const Fingerprint b = Random(rng, 80, realistic);
+        const Fingerprint q = Random(rng, 80, realistic);
+        const PreparedReference pa = engine.PrepareReference(a);
+        const PreparedReference pb = engine.PrepareReference(b);
+        const WindowedQuery wq = bound.Prepare(engine.PrepareQuery(q));
+        const auto ra = bound.RowIndex(pa);
+        const auto rb = bound.RowIndex(pb);
+        const double exact_a = GlobalAlignment(costs, u).Cost(a, q);
+        for (double limit : {exact_a, exact_a * 0.7, exact_a * 0.4}) {
+          const std::array<bool, 2> both = bound.AbovePair(pa, ra, pb, rb, wq, limit);
+          ASSERT_EQ(both[0], bound.Above(pa, ra, wq, limit)) << a.symbols() << " / " << q.symbols();
+          ASSERT_EQ(both[1], bound.Above(pb, rb, wq, limit)) << b.symbols() << " / " << q.symbols();
+          ++compared;
+          rejected += both[0] + both[1];
+        }
+      }
+    }
+  }
+  EXPECT_GT(rejected, compared / 10);  // verdicts of both kinds were compared
+}
+
 }  // namespace
 }  // namespace fp

@@ -124,6 +124,8 @@ class AllRotationAlignment {
 
   /// True when the CPU's AVX2 may be used (the AVX2 or AVX-512 kernels run).
   bool uses_avx2() const { return level_ >= 1; }
+  /// True when the AVX-512BW kernels run.
+  bool uses_avx512() const { return level_ >= 2; }
   /// The kernels that run: "avx512bw", "avx2" or "portable".
   const char* kernel_name() const;
   bool with_uncertainty() const { return options_.with_uncertainty; }

@@ -37,7 +37,7 @@ struct WindowedQuery {
   int row_stride = 0;
   double inv = 1.0;  ///< steps per cost unit
   double gap_sum = 0.0;
-  std::vector<std::uint16_t> rows;
+  std::vector<std::uint16_t> rows;  ///< kSymbolCount·kBands rows, then one row of zeros
   std::vector<int> offset;
 };
 
@@ -46,9 +46,9 @@ class WindowedRotationBound {
   static constexpr int kBands = 6;
 
   /// For references of at most `max_reference_size` features whose u lie in [u_min, u_max]
-  /// (u counts as 1 without uncertainty).
+  /// (u counts as 1 without uncertainty). `avx512`: AbovePair runs two references per pass.
   WindowedRotationBound(const CostModel& costs, bool with_uncertainty, bool avx2,
-                        int max_reference_size, double u_min, double u_max);
+                        int max_reference_size, double u_min, double u_max, bool avx512 = false);
 
   /// Per reference feature: its (symbol, u band) row.
   std::vector<std::uint16_t> RowIndex(const PreparedReference& reference) const;
@@ -58,11 +58,22 @@ class WindowedRotationBound {
   /// False for empty or one-feature queries and empty references (no screening).
   bool Above(const PreparedReference& reference, const std::vector<std::uint16_t>& row_index,
              const WindowedQuery& query, double limit) const;
+  /// Above for two references: {Above(a), Above(b)}, in one SIMD pass with AVX-512 (the two
+  /// DPs side by side; on Zen 5 class CPUs a 512-bit operation costs what a 256-bit one does).
+  std::array<bool, 2> AbovePair(const PreparedReference& a,
+                                const std::vector<std::uint16_t>& rows_a,
+                                const PreparedReference& b,
+                                const std::vector<std::uint16_t>& rows_b,
+                                const WindowedQuery& query, double limit) const;
 
  private:
+  // The verdict from the DP's smallest lane value.
+  static bool Rejects(const PreparedReference& r, const WindowedQuery& q, int lowest, double limit);
+
   CostModel costs_;
   bool with_uncertainty_;
   bool avx2_;
+  bool avx512_;
   int max_reference_size_;
   std::array<double, kBands> band_low_{};
   std::array<double, kBands> band_high_{};
