@@ -70,82 +70,24 @@ int WindowScreenAvx2(const WindowInput& in, std::uint16_t* scratch) {
 
 namespace {
 
-// Rows i .. i+R-1 of the exact DP, four rotations in the lanes; as ExactStrip in
-// all_rotation_alignment.cpp, with the same operations in each lane (the substitution cost
-// half·(u_a + u_b) formed in place, as the reference forms it).
-template <int R>
-inline void ExactStrip4(const ExactInput& in, int k, int i, double* row, double* left_edge) {
-  const int n = in.n;
-  const double* hr[R];
-  __m256d gr[R], ur[R], l[R];
-  double edge = *left_edge;
-  for (int s = 0; s < R; ++s) {
-    hr[s] = in.half + static_cast<long>(in.symbol[i + s]) * 2 * n + k;
-    gr[s] = _mm256_set1_pd(in.gap_r[i + s]);
-    ur[s] = _mm256_set1_pd(in.u_r[i + s]);
-    edge += in.gap_r[i + s];
-    l[s] = _mm256_set1_pd(edge);
-  }
-  const double* gq = in.gap_q + k;
-  const double* uq = in.u_q + k;
-  __m256d d0 = _mm256_loadu_pd(row);
-  for (int j = 1; j <= n; ++j) {
-    const __m256d g = _mm256_loadu_pd(gq + j - 1);
-    const __m256d u = _mm256_loadu_pd(uq + j - 1);
-    const __m256d up = _mm256_loadu_pd(row + 4 * j);
-    const __m256d sub0 = _mm256_mul_pd(_mm256_loadu_pd(hr[0] + j - 1), _mm256_add_pd(ur[0], u));
-    __m256d cur = _mm256_min_pd(_mm256_min_pd(_mm256_add_pd(d0, sub0), _mm256_add_pd(up, gr[0])),
-                                _mm256_add_pd(l[0], g));
-    __m256d diag = l[0];
-    l[0] = cur;
-    for (int s = 1; s < R; ++s) {
-      const __m256d sub = _mm256_mul_pd(_mm256_loadu_pd(hr[s] + j - 1), _mm256_add_pd(ur[s], u));
-      const __m256d v =
-          _mm256_min_pd(_mm256_min_pd(_mm256_add_pd(diag, sub), _mm256_add_pd(cur, gr[s])),
-                        _mm256_add_pd(l[s], g));
-      diag = l[s];
-      l[s] = v;
-      cur = v;
-    }
-    d0 = up;
-    _mm256_storeu_pd(row + 4 * j, cur);
-  }
-  _mm256_storeu_pd(row, _mm256_set1_pd(edge));
-  *left_edge = edge;
-}
+// Four doubles per vector for the exact passes (exact_pass_kernel.inc).
+struct DOps {
+  static constexpr int kLanes = 4;
+  using V = __m256d;
+  static V Load(const double* p) { return _mm256_loadu_pd(p); }
+  static void Store(double* p, V v) { _mm256_storeu_pd(p, v); }
+  static V Set1(double a) { return _mm256_set1_pd(a); }
+  static V Add(V a, V b) { return _mm256_add_pd(a, b); }
+  static V Mul(V a, V b) { return _mm256_mul_pd(a, b); }
+  static V Min(V a, V b) { return _mm256_min_pd(b, a); }  // std::min(a, b)
+};
+
+#include "exact_pass_kernel.inc"
 
 }  // namespace
 
 void ExactRotations4Avx2(const ExactInput& in, int k, double* row, double* out) {
-  const int n = in.n;
-  __m256d acc = _mm256_setzero_pd();
-  _mm256_storeu_pd(row, acc);
-  for (int j = 1; j <= n; ++j) {
-    acc = _mm256_add_pd(acc, _mm256_loadu_pd(in.gap_q + k + j - 1));
-    _mm256_storeu_pd(row + 4 * j, acc);
-  }
-  double edge = 0.0;
-  for (int i = 0; i < in.m;) {
-    switch (in.m - i) {
-      case 1:
-        ExactStrip4<1>(in, k, i, row, &edge);
-        i += 1;
-        break;
-      case 2:
-        ExactStrip4<2>(in, k, i, row, &edge);
-        i += 2;
-        break;
-      case 3:
-        ExactStrip4<3>(in, k, i, row, &edge);
-        i += 3;
-        break;
-      default:
-        ExactStrip4<4>(in, k, i, row, &edge);
-        i += 4;
-        break;
-    }
-  }
-  _mm256_storeu_pd(out, _mm256_loadu_pd(row + 4 * n));
+  ExactVectorPass(in, k, row, out);
 }
 
 }  // namespace detail

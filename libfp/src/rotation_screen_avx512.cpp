@@ -55,48 +55,19 @@ struct Ops {
 
 #include "rotation_screen_kernel.inc"
 
-// Rows i .. i+R-1 of the exact DP, eight rotations in the lanes; as ExactStrip4 in
-// rotation_screen_avx2.cpp, with the same operations in each lane.
-template <int R>
-inline void ExactStrip8(const ExactInput& in, int k, int i, double* row, double* left_edge) {
-  const int n = in.n;
-  const double* hr[R];
-  __m512d gr[R], ur[R], l[R];
-  double edge = *left_edge;
-  for (int s = 0; s < R; ++s) {
-    hr[s] = in.half + static_cast<long>(in.symbol[i + s]) * 2 * n + k;
-    gr[s] = _mm512_set1_pd(in.gap_r[i + s]);
-    ur[s] = _mm512_set1_pd(in.u_r[i + s]);
-    edge += in.gap_r[i + s];
-    l[s] = _mm512_set1_pd(edge);
-  }
-  const double* gq = in.gap_q + k;
-  const double* uq = in.u_q + k;
-  __m512d d0 = _mm512_loadu_pd(row);
-  for (int j = 1; j <= n; ++j) {
-    const __m512d g = _mm512_loadu_pd(gq + j - 1);
-    const __m512d u = _mm512_loadu_pd(uq + j - 1);
-    const __m512d up = _mm512_loadu_pd(row + 8 * j);
-    const __m512d sub0 = _mm512_mul_pd(_mm512_loadu_pd(hr[0] + j - 1), _mm512_add_pd(ur[0], u));
-    __m512d cur = _mm512_min_pd(_mm512_min_pd(_mm512_add_pd(d0, sub0), _mm512_add_pd(up, gr[0])),
-                                _mm512_add_pd(l[0], g));
-    __m512d diag = l[0];
-    l[0] = cur;
-    for (int s = 1; s < R; ++s) {
-      const __m512d sub = _mm512_mul_pd(_mm512_loadu_pd(hr[s] + j - 1), _mm512_add_pd(ur[s], u));
-      const __m512d v =
-          _mm512_min_pd(_mm512_min_pd(_mm512_add_pd(diag, sub), _mm512_add_pd(cur, gr[s])),
-                        _mm512_add_pd(l[s], g));
-      diag = l[s];
-      l[s] = v;
-      cur = v;
-    }
-    d0 = up;
-    _mm512_storeu_pd(row + 8 * j, cur);
-  }
-  _mm512_storeu_pd(row, _mm512_set1_pd(edge));
-  *left_edge = edge;
-}
+// Eight doubles per vector for the exact passes (exact_pass_kernel.inc).
+struct DOps {
+  static constexpr int kLanes = 8;
+  using V = __m512d;
+  static V Load(const double* p) { return _mm512_loadu_pd(p); }
+  static void Store(double* p, V v) { _mm512_storeu_pd(p, v); }
+  static V Set1(double a) { return _mm512_set1_pd(a); }
+  static V Add(V a, V b) { return _mm512_add_pd(a, b); }
+  static V Mul(V a, V b) { return _mm512_mul_pd(a, b); }
+  static V Min(V a, V b) { return _mm512_min_pd(b, a); }  // std::min(a, b)
+};
+
+#include "exact_pass_kernel.inc"
 
 // One column of the paired windowed DP (as StripColumn in rotation_screen_kernel.inc, the two
 // references' row tables side by side in one vector).
@@ -190,35 +161,7 @@ bool ScreenRotationsAvx512(const ScreenInput& in, std::uint16_t* scratch, int* o
 }
 
 void ExactRotations8Avx512(const ExactInput& in, int k, double* row, double* out) {
-  const int n = in.n;
-  __m512d acc = _mm512_setzero_pd();
-  _mm512_storeu_pd(row, acc);
-  for (int j = 1; j <= n; ++j) {
-    acc = _mm512_add_pd(acc, _mm512_loadu_pd(in.gap_q + k + j - 1));
-    _mm512_storeu_pd(row + 8 * j, acc);
-  }
-  double edge = 0.0;
-  for (int i = 0; i < in.m;) {
-    switch (in.m - i) {
-      case 1:
-        ExactStrip8<1>(in, k, i, row, &edge);
-        i += 1;
-        break;
-      case 2:
-        ExactStrip8<2>(in, k, i, row, &edge);
-        i += 2;
-        break;
-      case 3:
-        ExactStrip8<3>(in, k, i, row, &edge);
-        i += 3;
-        break;
-      default:
-        ExactStrip8<4>(in, k, i, row, &edge);
-        i += 4;
-        break;
-    }
-  }
-  _mm512_storeu_pd(out, _mm512_loadu_pd(row + 8 * n));
+  ExactVectorPass(in, k, row, out);
 }
 
 }  // namespace detail

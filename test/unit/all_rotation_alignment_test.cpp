@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <string>
@@ -50,13 +52,20 @@ struct Engines {
   AllRotationAlignment portable;
 };
 
+std::uint64_t Bits(double x) {
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
+
 void ExpectSame(const Engines& e, const Fingerprint& r, const Fingerprint& q) {
   const MatchResult ref = e.reference.Match(r, q);
   for (const AllRotationAlignment* engine : {&e.automatic, &e.avx2, &e.portable}) {
     const RotationMatch got = engine->Best(r, q);
     // Bit-identical, not merely close.
-    ASSERT_EQ(got.cost, ref.cost) << r.symbols() << " / " << q.symbols()
-                                  << " kernel=" << engine->kernel_name();
+    ASSERT_EQ(Bits(got.cost), Bits(ref.cost))
+        << got.cost << " vs " << ref.cost << ": " << r.symbols() << " / " << q.symbols()
+        << " kernel=" << engine->kernel_name();
     ASSERT_EQ(got.rotation, ref.rotation) << r.symbols() << " / " << q.symbols();
   }
 }
