@@ -31,18 +31,22 @@ PlaceEventSource::PlaceEventSource(const Config& cfg, std::optional<PlaceMode> m
 
 PlaceDescription PlaceEventSource::Describe(const SensorFrame& frame) {
   const auto start = Clock::now();
+  merged_.clear();
   std::vector<ScanPoint> points;
   if (cfg_.extract.use_laser) {
-    for (const LaserPoint& p : MergeScans(frame.scans, cfg_.laser)) points.push_back({p.x, p.y});
+    merged_ = MergeScans(frame.scans, cfg_.laser);
+    for (const LaserPoint& p : merged_) points.push_back({p.x, p.y});
   }
   PlaceDescription place = DescribePlace(points, cfg_.topology);
   topology_seconds_ += SecondsSince(start);
   return place;
 }
 
-Fingerprint PlaceEventSource::Extract(const SensorFrame& frame, const std::string& source) {
+Fingerprint PlaceEventSource::Extract(const SensorFrame& frame, const std::string& source,
+                                      bool merged) {
   const auto start = Clock::now();
-  Fingerprint f = extractor_.FromFrame(frame, source);
+  Fingerprint f =
+      merged ? extractor_.FromFrame(frame, source, merged_) : extractor_.FromFrame(frame, source);
   extract_seconds_ += SecondsSince(start);
   return f;
 }
@@ -52,14 +56,14 @@ bool PlaceEventSource::Consider(const SensorFrame& frame, const std::string& sou
   if (mode_ != PlaceMode::kEvents) {
     if (!detector_.IsPlace(frame.odometry)) return false;
     if (place) *place = Describe(frame);
-    fingerprint = Extract(frame, source);
+    fingerprint = Extract(frame, source, place != nullptr);
     return true;
   }
   const PlaceDescription described = Describe(frame);
   bool needs_fingerprint = false;
   const bool event = trigger_.Decide(frame.odometry, described.type, &needs_fingerprint);
   if (!event && !needs_fingerprint) return false;
-  fingerprint = Extract(frame, source);
+  fingerprint = Extract(frame, source, true);
   if (!event && !trigger_.IsDissimilar(fingerprint)) return false;
   trigger_.Accept(frame.odometry, described.type, fingerprint);
   if (place) *place = described;

@@ -44,8 +44,19 @@ std::vector<FingerprintBuilder::Arc> PlaceExtractor::ObservedArcs(const SensorFr
 }
 
 Fingerprint PlaceExtractor::FromFrame(const SensorFrame& frame, const std::string& source) const {
-  std::vector<Feature> features;
-  if (config_.extract.use_laser) features = LaserFeatures(frame);
+  return Build(frame, source,
+               config_.extract.use_laser ? LaserFeatures(frame) : std::vector<Feature>());
+}
+
+Fingerprint PlaceExtractor::FromFrame(const SensorFrame& frame, const std::string& source,
+                                      const std::vector<LaserPoint>& merged_scans) const {
+  return Build(
+      frame, source,
+      config_.extract.use_laser ? laser_.ExtractFromPoints(merged_scans) : std::vector<Feature>());
+}
+
+Fingerprint PlaceExtractor::Build(const SensorFrame& frame, const std::string& source,
+                                  std::vector<Feature> features) const {
   if (config_.extract.use_camera) {
     for (std::size_t k = 0; k < frame.images.size(); ++k) {
       const std::string where =

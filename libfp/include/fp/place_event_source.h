@@ -13,9 +13,11 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "fp/config.h"
 #include "fp/fingerprint.h"
+#include "fp/laser_features.h"
 #include "fp/place.h"
 #include "fp/place_events.h"
 #include "fp/place_extractor.h"
@@ -39,14 +41,16 @@ class PlaceEventSource {
   double extract_seconds() const { return extract_seconds_; }
 
  private:
+  // The place type from the merged scans (kept in merged_ for Extract: one merge per frame).
   PlaceDescription Describe(const SensorFrame& frame);
-  Fingerprint Extract(const SensorFrame& frame, const std::string& source);
+  Fingerprint Extract(const SensorFrame& frame, const std::string& source, bool merged);
 
   Config cfg_;
   PlaceMode mode_;
   PlaceExtractor extractor_;
   PlaceEventDetector detector_;  // frame and distance modes
   PlaceEventTrigger trigger_;    // events mode
+  std::vector<LaserPoint> merged_;
   double topology_seconds_ = 0.0;
   double extract_seconds_ = 0.0;
 };

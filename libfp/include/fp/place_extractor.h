@@ -1,7 +1,7 @@
 // From a sensory frame to a fingerprint (paper §2.2): the laser's and the camera's features of
 // one place, fused by fp::FingerprintBuilder ('f' where a corner and an edge coincide, 'n' in
-// the gaps). Also decides which frames are places: every frame, or one place event every
-// `place_distance_m` of odometry (paper §5: fingerprints are taken at places along the path).
+// the gaps). Also the distance rule for which frames are places (PlaceEventDetector; every
+// place rule of the tools is in place_event_source.h).
 #pragma once
 
 #include <optional>
@@ -26,6 +26,10 @@ class PlaceExtractor {
   /// The fingerprint of one frame (laser + camera), id = the frame index, no label/pose.
   /// `source` names the rawlog in errors (e.g. a camera image that cannot be loaded).
   Fingerprint FromFrame(const SensorFrame& frame, const std::string& source) const;
+  /// The same, with the frame's scans already merged (MergeScans with config().laser), for a
+  /// caller that merged them for something else (the place type).
+  Fingerprint FromFrame(const SensorFrame& frame, const std::string& source,
+                        const std::vector<LaserPoint>& merged_scans) const;
   /// A vision-only fingerprint of a panorama.
   Fingerprint FromPanorama(const Panorama& panorama) const;
   /// What the frame's sensors looked at: all around with a camera image, else the lasers'
@@ -38,6 +42,10 @@ class PlaceExtractor {
   const Config& config() const { return config_; }
 
  private:
+  // The fingerprint from the laser features and the frame's camera images.
+  Fingerprint Build(const SensorFrame& frame, const std::string& source,
+                    std::vector<Feature> laser_features) const;
+
   Config config_;
   LaserFeatureExtractor laser_;
   VisionFeatureExtractor vision_;
