@@ -16,7 +16,7 @@
 // bound cannot be certified (huge lengths, one rotation) take the exact DP on every rotation.
 // With a limit (BestWithin), the screening also stops once every rotation is provably above it.
 //
-// Trade-off against GlobalAlignment: 10–30× faster on 20–80 features and identical costs and
+// Trade-off against GlobalAlignment: 10–50× faster on 20–80 features and identical costs and
 // rotations, but no alignment path (use GlobalAlignment::MatchAtRotation for that) and a
 // per-query preparation that pays off only when one query meets many references (MapMatcher).
 #pragma once
