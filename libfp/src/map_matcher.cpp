@@ -105,10 +105,8 @@ TopKResult MapMatcher::TopK(const Fingerprint& query, std::size_t k) const {
       std::push_heap(heap.begin(), heap.end(), Better);
     }
   };
-  const bool windowed = prune;
   const auto offer = [&](std::size_t i) {
-    if (windowed && heap.size() == k &&
-        window_->Above(prepared_[i], window_rows_[i], wq, limit())) {
+    if (prune && heap.size() == k && window_->Above(prepared_[i], window_rows_[i], wq, limit())) {
       ++st.pruned_by_window;
       return;
     }
@@ -120,7 +118,7 @@ TopKResult MapMatcher::TopK(const Fingerprint& query, std::size_t k) const {
   constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
   std::size_t pending = kNone;  // a node waiting for a partner
   const auto offer_paired = [&](std::size_t i) {
-    if (!(windowed && heap.size() == k)) {
+    if (!(prune && heap.size() == k)) {
       offer(i);
       return;
     }
