@@ -1,8 +1,6 @@
 #include "fp/config.h"
 
-#include <mrpt/config/CConfigFile.h>
 #include <mrpt/config/CConfigFileMemory.h>
-#include <mrpt/system/filesystem.h>
 
 #include "fp/error.h"
 #include "fp/ini_schema.h"
@@ -12,10 +10,7 @@ namespace fp {
 Config LoadConfig(const std::string& path) {
   Config c;
   if (path.empty()) return c;
-  if (!mrpt::system::fileExists(path)) throw Error(path + ": config file not found");
-  try {
-    mrpt::config::CConfigFile ini(path);
-    CheckKnownKeys(ini, FormatConfig(Config()), path);
+  ReadConfigFile(path, FormatConfig(Config()), [&c](const mrpt::config::CConfigFileBase& ini) {
     c.uncertainty.loadFromConfigFile(ini, UncertaintyModel::kSection);
     c.fingerprint.loadFromConfigFile(ini, FingerprintBuilderOptions::kSection);
     c.matching.loadFromConfigFile(ini, CostOptions::kSection);
@@ -28,13 +23,7 @@ Config LoadConfig(const std::string& path) {
     c.events.loadFromConfigFile(ini, PlaceEventOptions::kSection);
     c.localization.loadFromConfigFile(ini, LocalizationOptions::kSection);
     c.mapping.loadFromConfigFile(ini, MapUpdateOptions::kSection);
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    if (what.rfind(path + ": ", 0) == 0) throw;
-    throw Error(path + ": " + what);
-  } catch (const std::exception& e) {
-    throw Error(path + ": cannot read config: " + e.what());
-  }
+  });
   return c;
 }
 

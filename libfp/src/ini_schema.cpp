@@ -1,6 +1,8 @@
 #include "fp/ini_schema.h"
 
+#include <mrpt/config/CConfigFile.h>
 #include <mrpt/config/CConfigFileMemory.h>
+#include <mrpt/system/filesystem.h>
 
 #include <algorithm>
 #include <vector>
@@ -28,6 +30,22 @@ void CheckKnownKeys(const mrpt::config::CConfigFileBase& ini, const std::string&
         throw Error(path + ": [" + section + "] has no key '" + key + "' (a typo?)");
       }
     }
+  }
+}
+
+void ReadConfigFile(const std::string& path, const std::string& defaults,
+                    const std::function<void(const mrpt::config::CConfigFileBase&)>& load) {
+  if (!mrpt::system::fileExists(path)) throw Error(path + ": config file not found");
+  try {
+    mrpt::config::CConfigFile ini(path);
+    CheckKnownKeys(ini, defaults, path);
+    load(ini);
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    if (what.rfind(path + ": ", 0) == 0) throw;  // already names the file
+    throw Error(path + ": " + what);
+  } catch (const std::exception& e) {
+    throw Error(path + ": cannot read config: " + e.what());
   }
 }
 

@@ -1,13 +1,11 @@
 // The sensor rig and the simulator's configuration (see the header).
 #include "fp/sensor_rig.h"
 
-#include <mrpt/config/CConfigFile.h>
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/core/Clock.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/obs/CObservationImage.h>
 #include <mrpt/obs/CSensoryFrame.h>
-#include <mrpt/system/filesystem.h>
 
 #include <cmath>
 
@@ -35,25 +33,17 @@ void CarmenOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std
 SimulatorConfig LoadSimulatorConfig(const std::string& path) {
   SimulatorConfig c;
   if (path.empty()) return c;
-  if (!mrpt::system::fileExists(path)) throw Error(path + ": config file not found");
-  try {
-    mrpt::config::CConfigFile ini(path);
-    CheckKnownKeys(ini, FormatSimulatorConfig(SimulatorConfig()), path);
-    c.world.loadFromConfigFile(ini, WorldOptions::kSection);
-    c.laser.loadFromConfigFile(ini, SimulatedLaserOptions::kSection);
-    c.camera.loadFromConfigFile(ini, CameraOptions::kSection);
-    c.omni.loadFromConfigFile(ini, OmniOptions::kSection);
-    c.places.loadFromConfigFile(ini, PlaceOptions::kSection);
-    c.path.loadFromConfigFile(ini, TourOptions::kSection);
-    c.odometry.loadFromConfigFile(ini, OdometryNoiseOptions::kSection);
-    c.carmen.loadFromConfigFile(ini, CarmenOptions::kSection);
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    if (what.rfind(path + ": ", 0) == 0) throw;  // already names the file
-    throw Error(path + ": " + what);
-  } catch (const std::exception& e) {
-    throw Error(path + ": cannot read config: " + e.what());
-  }
+  ReadConfigFile(path, FormatSimulatorConfig(SimulatorConfig()),
+                 [&c](const mrpt::config::CConfigFileBase& ini) {
+                   c.world.loadFromConfigFile(ini, WorldOptions::kSection);
+                   c.laser.loadFromConfigFile(ini, SimulatedLaserOptions::kSection);
+                   c.camera.loadFromConfigFile(ini, CameraOptions::kSection);
+                   c.omni.loadFromConfigFile(ini, OmniOptions::kSection);
+                   c.places.loadFromConfigFile(ini, PlaceOptions::kSection);
+                   c.path.loadFromConfigFile(ini, TourOptions::kSection);
+                   c.odometry.loadFromConfigFile(ini, OdometryNoiseOptions::kSection);
+                   c.carmen.loadFromConfigFile(ini, CarmenOptions::kSection);
+                 });
   return c;
 }
 
