@@ -6,3 +6,11 @@ add_subdirectory(regression)
 # Every C++ source formatted with the repository's .clang-format.
 add_test(NAME clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format)
 set_tests_properties(clang_format PROPERTIES LABELS lint)
+
+# No libfp layer includes a header of a layer above it (scripts/check-layers), and the check
+# itself catches an upward include.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layering COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layers)
+add_test(NAME layering_self_test
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layers --self-test)
+set_tests_properties(layering layering_self_test PROPERTIES LABELS lint)

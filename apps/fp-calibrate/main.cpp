@@ -6,13 +6,13 @@
 
 #include <iostream>
 
-#include "fp/atomic_file.h"
-#include "fp/calibration_report.h"
-#include "fp/config.h"
-#include "fp/error.h"
-#include "fp/experience.h"
-#include "fp/extraction_run.h"
-#include "fp/fingerprint_io.h"
+#include "fp/calibration/calibration_report.h"
+#include "fp/calibration/experience.h"
+#include "fp/common/atomic_file.h"
+#include "fp/common/error.h"
+#include "fp/model/fingerprint_io.h"
+#include "fp/pipeline/config.h"
+#include "fp/pipeline/extraction_run.h"
 
 int main(int argc, char** argv) {
   try {

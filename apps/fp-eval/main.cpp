@@ -8,12 +8,12 @@
 #include <map>
 #include <sstream>
 
-#include "fp/atomic_file.h"
-#include "fp/config.h"
-#include "fp/error.h"
-#include "fp/fingerprint_io.h"
-#include "fp/place_descriptor.h"
-#include "fp/place_recognition.h"
+#include "fp/common/atomic_file.h"
+#include "fp/common/error.h"
+#include "fp/evaluation/place_descriptor.h"
+#include "fp/evaluation/place_recognition.h"
+#include "fp/model/fingerprint_io.h"
+#include "fp/pipeline/config.h"
 
 int main(int argc, char** argv) {
   try {

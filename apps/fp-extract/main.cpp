@@ -9,11 +9,11 @@
 #include <iomanip>
 #include <iostream>
 
-#include "fp/atomic_file.h"
-#include "fp/config.h"
-#include "fp/error.h"
-#include "fp/extraction_run.h"
-#include "fp/fingerprint_io.h"
+#include "fp/common/atomic_file.h"
+#include "fp/common/error.h"
+#include "fp/model/fingerprint_io.h"
+#include "fp/pipeline/config.h"
+#include "fp/pipeline/extraction_run.h"
 
 namespace {
 

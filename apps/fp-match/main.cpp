@@ -5,11 +5,11 @@
 #include <iostream>
 #include <sstream>
 
-#include "fp/atomic_file.h"
-#include "fp/config.h"
-#include "fp/error.h"
-#include "fp/fingerprint_io.h"
-#include "fp/match_report.h"
+#include "fp/common/atomic_file.h"
+#include "fp/common/error.h"
+#include "fp/matching/match_report.h"
+#include "fp/model/fingerprint_io.h"
+#include "fp/pipeline/config.h"
 
 int main(int argc, char** argv) {
   try {

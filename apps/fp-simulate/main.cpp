@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <iostream>
 
-#include "fp/error.h"
-#include "fp/simulation.h"
+#include "fp/common/error.h"
+#include "fp/simulation/simulation.h"
 
 namespace {
 

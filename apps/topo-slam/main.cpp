@@ -8,12 +8,12 @@
 #include <iomanip>
 #include <iostream>
 
-#include "fp/atomic_file.h"
-#include "fp/config.h"
-#include "fp/error.h"
-#include "fp/map_io.h"
-#include "fp/slam_report.h"
-#include "fp/topo_slam_run.h"
+#include "fp/common/atomic_file.h"
+#include "fp/common/error.h"
+#include "fp/pipeline/config.h"
+#include "fp/pipeline/topo_slam_run.h"
+#include "fp/slam/map_io.h"
+#include "fp/slam/slam_report.h"
 
 int main(int argc, char** argv) {
   try {

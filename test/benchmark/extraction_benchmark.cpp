@@ -9,9 +9,9 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-#include "fp/config.h"
-#include "fp/fingerprint_builder.h"
-#include "fp/place_extractor.h"
+#include "fp/model/fingerprint_builder.h"
+#include "fp/pipeline/config.h"
+#include "fp/sensors/place_extractor.h"
 
 namespace {
 
@@ -55,7 +55,7 @@ cv::Mat Panorama1024() {
 
 void BM_ExtractSensoryFrame(benchmark::State& state) {
   const fp::Config cfg;
-  const fp::PlaceExtractor extractor(cfg);
+  const fp::PlaceExtractor extractor(cfg.Extraction());
   const fp::FingerprintBuilder builder(cfg.fingerprint, cfg.uncertainty);
   fp::SensorFrame frame;
   frame.scans = {RoomScan(0.3, 0.0), RoomScan(-0.3, M_PI)};
@@ -71,7 +71,7 @@ BENCHMARK(BM_ExtractSensoryFrame)->Unit(benchmark::kMillisecond);
 
 void BM_LaserTwoScans(benchmark::State& state) {
   const fp::Config cfg;
-  const fp::PlaceExtractor extractor(cfg);
+  const fp::PlaceExtractor extractor(cfg.Extraction());
   fp::SensorFrame frame;
   frame.scans = {RoomScan(0.3, 0.0), RoomScan(-0.3, M_PI)};
   for (auto _ : state) benchmark::DoNotOptimize(extractor.LaserFeatures(frame));
@@ -80,7 +80,7 @@ BENCHMARK(BM_LaserTwoScans)->Unit(benchmark::kMicrosecond);
 
 void BM_CameraPanorama1024(benchmark::State& state) {
   const fp::Config cfg;
-  const fp::PlaceExtractor extractor(cfg);
+  const fp::PlaceExtractor extractor(cfg.Extraction());
   const cv::Mat image = Panorama1024();
   for (auto _ : state) {
     benchmark::DoNotOptimize(

@@ -35,7 +35,7 @@
 #include <string>
 #include <vector>
 
-#include "fp/map_matcher.h"
+#include "fp/matching/map_matcher.h"
 
 namespace {
 

@@ -23,9 +23,9 @@
 #include <string>
 #include <vector>
 
-#include "fp/all_rotation_alignment.h"
-#include "fp/global_alignment.h"
-#include "fp/min_energy.h"
+#include "fp/matching/all_rotation_alignment.h"
+#include "fp/matching/global_alignment.h"
+#include "fp/matching/min_energy.h"
 
 #ifdef FP_HAVE_PARASAIL
 #include <parasail.h>

@@ -7,11 +7,11 @@
 
 #include <cstdio>
 
-#include "fp/config.h"
-#include "fp/place_extractor.h"
-#include "fp/rawlog_io.h"
-#include "fp/simulation.h"
-#include "fp/truth_io.h"
+#include "fp/common/truth_io.h"
+#include "fp/pipeline/config.h"
+#include "fp/sensors/place_extractor.h"
+#include "fp/sensors/rawlog_io.h"
+#include "fp/simulation/simulation.h"
 #include "refound.h"
 
 namespace fp {
@@ -30,7 +30,7 @@ Figures Replay(const std::string& name) {
   const auto frames = ReadRawlog(rawlog);
   const auto records = ReadTruthFile(truth);
   const Config cfg;
-  const PlaceExtractor extractor(cfg);
+  const PlaceExtractor extractor(cfg.Extraction());
   Figures f;
   std::vector<std::vector<Feature>> laser;
   std::vector<std::optional<Pose2D>> poses;

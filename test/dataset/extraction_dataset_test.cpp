@@ -11,15 +11,15 @@
 #include <cstdio>
 #include <fstream>
 
-#include "fp/appearance_histogram.h"
-#include "fp/config.h"
-#include "fp/error.h"
-#include "fp/extraction_run.h"
-#include "fp/image_list.h"
-#include "fp/matcher.h"
-#include "fp/place_extractor.h"
-#include "fp/place_recognition_eval.h"
-#include "fp/rawlog_io.h"
+#include "fp/common/error.h"
+#include "fp/evaluation/appearance_histogram.h"
+#include "fp/evaluation/place_recognition.h"
+#include "fp/matching/matcher.h"
+#include "fp/pipeline/config.h"
+#include "fp/pipeline/extraction_run.h"
+#include "fp/sensors/image_list.h"
+#include "fp/sensors/place_extractor.h"
+#include "fp/sensors/rawlog_io.h"
 #include "refound.h"
 
 namespace fp {
@@ -35,7 +35,7 @@ TEST(SenaRawlog, FingerprintsNonEmptyAndCornersReFoundBetweenConsecutiveFrames) 
   const auto frames = ReadRawlog(kSena);
   ASSERT_GT(frames.size(), 100u);
   const Config cfg;
-  const PlaceExtractor extractor(cfg);
+  const PlaceExtractor extractor(cfg.Extraction());
   std::size_t non_empty = 0, with_corners = 0;
   std::vector<std::vector<Feature>> laser;
   for (const auto& f : frames) {
@@ -90,8 +90,17 @@ TEST(SenaRawlog, TruncatedCopyIsReportedAsTruncated) {
 }
 
 struct Table {
-  RecognitionScore naive[3], robust[3], intersection, chi2;
+  RecognitionResult naive[3], robust[3], intersection, chi2;
 };
+
+// The paper's protocol (place_recognition.h) on a dissimilarity matrix d[query][reference].
+RecognitionResult ScoreMatrix(const std::vector<std::vector<double>>& d,
+                              const std::vector<Fingerprint>& references,
+                              const std::vector<Fingerprint>& queries) {
+  return EvaluateRecognition("matrix", references, queries, [&d](std::size_t q) {
+    return QueryScores{d[q], {}};
+  });
+}
 
 Table EvaluatePanoramas() {
   const auto entries = ReadImageList(kPanoramas);
@@ -101,29 +110,36 @@ Table EvaluatePanoramas() {
     labels.push_back(e.label);
     images.push_back(LoadImageFile(e.path));
   }
-  const PlaceSplit split = SplitFirstPerLabel(labels);
-  std::vector<std::string> ref_labels, query_labels;
-  for (auto i : split.references) ref_labels.push_back(labels[i]);
-  for (auto i : split.queries) query_labels.push_back(labels[i]);
+  // The first photo of each room is its reference, the others are queries.
+  std::vector<std::size_t> reference_index, query_index;
+  std::vector<Fingerprint> ref_labels, query_labels;  // labels only, for the protocol
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const bool first = std::find(labels.begin(), labels.begin() + i, labels[i]) ==
+                       labels.begin() + static_cast<std::ptrdiff_t>(i);
+    (first ? reference_index : query_index).push_back(i);
+    Fingerprint l;
+    l.label = labels[i];
+    (first ? ref_labels : query_labels).push_back(l);
+  }
 
   Table t;
-  const auto run = [&](const Config& cfg, RecognitionScore* out) {
-    const PlaceExtractor ex(cfg);
+  const auto run = [&](const Config& cfg, RecognitionResult* out) {
+    const PlaceExtractor ex(cfg.Extraction());
     std::vector<Fingerprint> fps;
     for (const auto& im : images)
       fps.push_back(ex.FromPanorama(MakePanorama(im, cfg.panorama, "")));
     std::vector<Fingerprint> refs;
-    for (auto i : split.references) refs.push_back(fps[i]);
+    for (auto i : reference_index) refs.push_back(fps[i]);
     int k = 0;
     for (const auto kind : AllMatcherKinds()) {
       const auto m = MakeMatcher(kind, cfg.matching);
       std::vector<std::vector<double>> d;
-      for (auto q : split.queries) {
+      for (auto q : query_index) {
         std::vector<double> row;
         for (const auto& r : refs) row.push_back(m->Cost(r, fps[q]));
         d.push_back(row);
       }
-      out[k++] = ScoreRecognition(d, ref_labels, query_labels);
+      out[k++] = ScoreMatrix(d, ref_labels, query_labels);
     }
   };
   Config robust;
@@ -135,16 +151,16 @@ Table EvaluatePanoramas() {
   for (const auto& im : images) hist.push_back(AppearanceHistogram(im));
   for (const auto dist : {HistogramDistance::kIntersection, HistogramDistance::kChiSquare}) {
     std::vector<std::vector<double>> d;
-    for (auto q : split.queries) {
+    for (auto q : query_index) {
       std::vector<double> row;
-      for (auto r : split.references) row.push_back(HistogramDissimilarity(hist[r], hist[q], dist));
+      for (auto r : reference_index) row.push_back(HistogramDissimilarity(hist[r], hist[q], dist));
       d.push_back(row);
     }
     (dist == HistogramDistance::kIntersection ? t.intersection : t.chi2) =
-        ScoreRecognition(d, ref_labels, query_labels);
+        ScoreMatrix(d, ref_labels, query_labels);
   }
-  std::printf("Panoramas: %zu references, %zu queries\n", split.references.size(),
-              split.queries.size());
+  std::printf("Panoramas: %zu references, %zu queries\n", reference_index.size(),
+              query_index.size());
   const auto kinds = AllMatcherKinds();
   for (int k = 0; k < 3; ++k) {
     const std::string name(MatcherName(kinds[k]));
@@ -166,7 +182,7 @@ Table EvaluatePanoramas() {
 TEST(Panoramas, RobustExtractionBeatsNaiveAndTheHistogram) {
   if (!mrpt::system::fileExists(kPanoramas)) GTEST_SKIP() << kPanoramas << " not available";
   const Table t = EvaluatePanoramas();
-  ASSERT_EQ(t.robust[0].queries, 19u);
+  ASSERT_EQ(t.robust[0].queries, 19);
   // Measured at the defaults (README): success 0.316 / 0.316 / 0.421 and mean rank
   // 5.95 / 5.63 / 5.37 (min_energy / global_alignment / with uncertainty); naive 0.053–0.105,
   // 10.8–13.3; histogram 0.263 (intersection) and 0.316 (χ²), 12.74.
@@ -187,7 +203,7 @@ TEST(Panoramas, TurningTheCameraRotatesTheFingerprint) {
   if (!mrpt::system::fileExists(kPanoramas)) GTEST_SKIP() << kPanoramas << " not available";
   const auto entries = ReadImageList(kPanoramas);
   const Config cfg;
-  const PlaceExtractor ex(cfg);
+  const PlaceExtractor ex(cfg.Extraction());
   std::vector<Fingerprint> fps;
   for (const auto& e : entries) {
     fps.push_back(ex.FromPanorama(MakePanorama(LoadImageFile(e.path), cfg.panorama, e.path)));

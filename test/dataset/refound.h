@@ -11,8 +11,8 @@
 #include <optional>
 #include <vector>
 
-#include "fp/feature.h"
-#include "fp/fingerprint.h"
+#include "fp/model/feature.h"
+#include "fp/model/fingerprint.h"
 
 namespace fp {
 

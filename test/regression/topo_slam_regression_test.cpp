@@ -8,10 +8,10 @@
 #include <cstdio>
 #include <string>
 
-#include "fp/config.h"
-#include "fp/map_io.h"
-#include "fp/simulation.h"
-#include "fp/topo_slam_run.h"
+#include "fp/pipeline/config.h"
+#include "fp/pipeline/topo_slam_run.h"
+#include "fp/simulation/simulation.h"
+#include "fp/slam/map_io.h"
 
 namespace fp {
 namespace {

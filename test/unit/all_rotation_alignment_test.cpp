@@ -1,7 +1,7 @@
 // The all-rotation engine must equal the reference GlobalAlignment bit for bit (cost and
 // rotation), with and without uncertainty, on every kernel the CPU has (AVX-512BW, AVX2,
 // portable).
-#include "fp/all_rotation_alignment.h"
+#include "fp/matching/all_rotation_alignment.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 #include <random>
 #include <string>
 
-#include "fp/global_alignment.h"
+#include "fp/matching/global_alignment.h"
 
 namespace fp {
 namespace {

@@ -1,4 +1,4 @@
-#include "fp/calibration.h"
+#include "fp/calibration/calibration.h"
 
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFileMemory.h>
@@ -95,7 +95,7 @@ TEST(Calibration, CalibratedModelRoundTripsThroughItsIniSection) {
 }  // namespace
 }  // namespace fp
 
-#include "fp/experience.h"
+#include "fp/calibration/experience.h"
 
 namespace fp {
 namespace {

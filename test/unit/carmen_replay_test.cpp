@@ -6,10 +6,10 @@
 
 #include <sstream>
 
-#include "fp/atomic_file.h"
-#include "fp/carmen_log.h"
-#include "fp/simulation.h"
-#include "fp/truth_io.h"
+#include "fp/common/atomic_file.h"
+#include "fp/common/truth_io.h"
+#include "fp/simulation/carmen_log.h"
+#include "fp/simulation/simulation.h"
 #include "simulate_test_util.h"
 
 namespace fp {

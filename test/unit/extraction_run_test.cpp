@@ -1,6 +1,6 @@
 // Tests of a whole extraction run (what fp-extract does): a rawlog written in code with a truth
 // file, every frame vs place events (by distance, and topo-slam's), labels and poses.
-#include "fp/extraction_run.h"
+#include "fp/pipeline/extraction_run.h"
 
 #include <gtest/gtest.h>
 #include <mrpt/io/CFileGZOutputStream.h>
@@ -11,9 +11,9 @@
 
 #include <cmath>
 
-#include "fp/error.h"
-#include "fp/topo_slam_run.h"
-#include "fp/truth_io.h"
+#include "fp/common/error.h"
+#include "fp/common/truth_io.h"
+#include "fp/pipeline/topo_slam_run.h"
 
 namespace fp {
 namespace {

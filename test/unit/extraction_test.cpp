@@ -11,15 +11,14 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
-#include "fp/appearance_histogram.h"
-#include "fp/config.h"
-#include "fp/error.h"
-#include "fp/fingerprint_builder.h"
-#include "fp/image_list.h"
-#include "fp/laser_features.h"
-#include "fp/panorama.h"
-#include "fp/place_recognition_eval.h"
-#include "fp/vision_features.h"
+#include "fp/common/error.h"
+#include "fp/evaluation/appearance_histogram.h"
+#include "fp/model/fingerprint_builder.h"
+#include "fp/pipeline/config.h"
+#include "fp/sensors/image_list.h"
+#include "fp/sensors/laser_features.h"
+#include "fp/sensors/panorama.h"
+#include "fp/sensors/vision_features.h"
 
 namespace fp {
 namespace {
@@ -344,17 +343,6 @@ TEST(ImageList, ParsesAndReportsBadLinesWithTheirNumber) {
   }
   EXPECT_THROW(ReadImageList(dir + "/missing.csv"), Error);
   mrpt::system::deleteFilesInDirectory(dir, true);
-}
-
-TEST(Evaluation, ScoresSuccessAndMeanRank) {
-  const std::vector<std::string> labels{"a", "b", "a", "c", "b"};
-  const PlaceSplit split = SplitFirstPerLabel(labels);
-  EXPECT_EQ(split.references, (std::vector<std::size_t>{0, 1, 3}));
-  EXPECT_EQ(split.queries, (std::vector<std::size_t>{2, 4}));
-  // Query "a" ranks a first; query "b" ranks c, then b.
-  const auto s = ScoreRecognition({{0.1, 0.5, 0.9}, {0.7, 0.4, 0.2}}, {"a", "b", "c"}, {"a", "b"});
-  EXPECT_DOUBLE_EQ(s.success_rate, 0.5);
-  EXPECT_DOUBLE_EQ(s.mean_rank, 1.5);
 }
 
 TEST(AppearanceHistogram, IdenticalImagesAreClosestAndRotationInvariant) {

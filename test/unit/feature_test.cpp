@@ -1,4 +1,4 @@
-#include "fp/feature.h"
+#include "fp/model/feature.h"
 
 #include <gtest/gtest.h>
 
@@ -49,7 +49,7 @@ TEST(Feature, BearingsWrap) {
 }  // namespace
 }  // namespace fp
 
-#include "fp/panorama_geometry.h"
+#include "fp/sensors/panorama_geometry.h"
 
 namespace fp {
 namespace {

@@ -1,4 +1,4 @@
-#include "fp/fingerprint_builder.h"
+#include "fp/model/fingerprint_builder.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "fp/error.h"
+#include "fp/common/error.h"
 
 namespace fp {
 namespace {

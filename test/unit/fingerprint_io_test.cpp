@@ -1,4 +1,4 @@
-#include "fp/fingerprint_io.h"
+#include "fp/model/fingerprint_io.h"
 
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 #include <random>
 #include <sstream>
 
-#include "fp/atomic_file.h"
-#include "fp/error.h"
+#include "fp/common/atomic_file.h"
+#include "fp/common/error.h"
 
 namespace fp {
 namespace {

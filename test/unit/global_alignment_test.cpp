@@ -1,4 +1,4 @@
-#include "fp/global_alignment.h"
+#include "fp/matching/global_alignment.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <limits>
 #include <random>
 
-#include "fp/fingerprint_builder.h"
+#include "fp/model/fingerprint_builder.h"
 
 namespace fp {
 namespace {

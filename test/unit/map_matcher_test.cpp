@@ -1,6 +1,6 @@
 // MapMatcher and its bounds: pruned top-k == unpruned top-k == the reference ranking, on both
 // kernels; the bounds never exceed the exact cost; RankReferences unchanged by the engine.
-#include "fp/map_matcher.h"
+#include "fp/matching/map_matcher.h"
 
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 #include <random>
 #include <string>
 
-#include "fp/alignment_bounds.h"
-#include "fp/global_alignment.h"
+#include "fp/matching/fast/alignment_bounds.h"
+#include "fp/matching/global_alignment.h"
 
 namespace fp {
 namespace {

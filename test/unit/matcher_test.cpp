@@ -1,4 +1,4 @@
-#include "fp/matcher.h"
+#include "fp/matching/matcher.h"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
-#include "fp/min_energy.h"
+#include "fp/matching/min_energy.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "fp/fingerprint_builder.h"
+#include "fp/model/fingerprint_builder.h"
 
 namespace fp {
 namespace {

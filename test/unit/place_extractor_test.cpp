@@ -1,7 +1,7 @@
 // End-to-end test of one sensory frame (issue 4): a synthetic room seen by a 360° laser and by a
 // panoramic camera whose image has vertical edges at the room's corners; the fingerprint must
 // fuse each corner with its edge into a virtual feature 'f' (paper §2.2).
-#include "fp/place_extractor.h"
+#include "fp/sensors/place_extractor.h"
 
 #include <gtest/gtest.h>
 #include <mrpt/img/CImage.h>
@@ -59,7 +59,7 @@ TEST(PlaceExtractor, CornersAndEdgesAtTheSameBearingBecomeVirtualFeatures) {
   frame.index = 7;
   frame.scans.push_back(scan);
   frame.images.push_back(image);
-  const PlaceExtractor extractor{Config()};
+  const PlaceExtractor extractor{PlaceExtractorOptions()};
   const Fingerprint fp = extractor.FromFrame(frame, "synthetic");
   EXPECT_EQ(fp.id, "7");
   int virtual_features = 0;

@@ -1,10 +1,10 @@
-#include "fp/place_recognition.h"
+#include "fp/evaluation/place_recognition.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "fp/global_alignment.h"
+#include "fp/matching/global_alignment.h"
 
 namespace fp {
 namespace {

@@ -1,4 +1,4 @@
-#include "fp/place_topology.h"
+#include "fp/sensors/place_topology.h"
 
 #include <gtest/gtest.h>
 

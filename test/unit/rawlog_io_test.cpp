@@ -1,6 +1,6 @@
 // Tests of the rawlog reader (issue 4): both MRPT formats written in code, frame grouping,
 // odometry, and clear errors on missing or corrupt files.
-#include "fp/rawlog_io.h"
+#include "fp/sensors/rawlog_io.h"
 
 #include <gtest/gtest.h>
 #include <mrpt/io/CFileGZOutputStream.h>
@@ -16,7 +16,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "fp/error.h"
+#include "fp/common/error.h"
 
 namespace fp {
 namespace {

@@ -6,11 +6,11 @@
 #include <cmath>
 #include <random>
 
-#include "fp/colour.h"
-#include "fp/laser_simulator.h"
-#include "fp/omni_camera.h"
-#include "fp/panorama_geometry.h"
-#include "fp/panorama_renderer.h"
+#include "fp/sensors/panorama_geometry.h"
+#include "fp/simulation/colour.h"
+#include "fp/simulation/laser_simulator.h"
+#include "fp/simulation/omni_camera.h"
+#include "fp/simulation/panorama_renderer.h"
 #include "simulate_test_util.h"
 
 namespace fp {

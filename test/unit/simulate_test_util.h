@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "fp/floorplan_world.h"
+#include "fp/simulation/floorplan_world.h"
 
 namespace fp::testing {
 

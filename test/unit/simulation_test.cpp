@@ -1,5 +1,5 @@
 // fp-simulate end to end: rawlogs read back, truth, determinism, bad input, CARMEN (issue 3).
-#include "fp/simulation.h"
+#include "fp/simulation/simulation.h"
 
 #include <gtest/gtest.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
@@ -15,13 +15,13 @@
 #include <set>
 #include <sstream>
 
-#include "fp/atomic_file.h"
-#include "fp/carmen_log.h"
-#include "fp/colour.h"
-#include "fp/error.h"
-#include "fp/panorama_geometry.h"
-#include "fp/panorama_renderer.h"
-#include "fp/truth_io.h"
+#include "fp/common/atomic_file.h"
+#include "fp/common/error.h"
+#include "fp/common/truth_io.h"
+#include "fp/sensors/panorama_geometry.h"
+#include "fp/simulation/carmen_log.h"
+#include "fp/simulation/colour.h"
+#include "fp/simulation/panorama_renderer.h"
 #include "simulate_test_util.h"
 
 namespace fp {

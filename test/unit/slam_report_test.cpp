@@ -1,4 +1,4 @@
-#include "fp/slam_report.h"
+#include "fp/slam/slam_report.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "fp/topo_slam.h"
+#include "fp/slam/topo_slam.h"
 
 #include <gtest/gtest.h>
 
@@ -7,11 +7,11 @@
 #include <fstream>
 #include <random>
 
-#include "fp/atomic_file.h"
-#include "fp/error.h"
-#include "fp/fingerprint_builder.h"
-#include "fp/map_io.h"
-#include "fp/slam_evaluation.h"
+#include "fp/common/atomic_file.h"
+#include "fp/common/error.h"
+#include "fp/model/fingerprint_builder.h"
+#include "fp/slam/map_io.h"
+#include "fp/slam/slam_evaluation.h"
 
 namespace fp {
 namespace {

@@ -1,4 +1,4 @@
-#include "fp/uncertainty.h"
+#include "fp/model/uncertainty.h"
 
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFile.h>
@@ -7,7 +7,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "fp/error.h"
+#include "fp/common/error.h"
 
 namespace fp {
 namespace {
@@ -72,7 +72,7 @@ TEST(Uncertainty, SampleIniLoads) {
 
 #include <mrpt/config/CConfigFileMemory.h>
 
-#include "fp/config.h"
+#include "fp/pipeline/config.h"
 
 namespace fp {
 namespace {

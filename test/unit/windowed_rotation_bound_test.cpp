@@ -1,6 +1,6 @@
 // The windowed rotation bound only rejects what is provably above the limit: whenever the
 // reference's exact cost is <= limit, Above(limit) must be false, on both kernels.
-#include "fp/windowed_rotation_bound.h"
+#include "fp/matching/fast/windowed_rotation_bound.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <random>
 #include <string>
 
-#include "fp/global_alignment.h"
+#include "fp/matching/global_alignment.h"
 
 namespace fp {
 namespace {

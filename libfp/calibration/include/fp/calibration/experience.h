@@ -1,0 +1,33 @@
+// Experience for calibration.h: which features were there again when the robot passed the
+// same place again. The passes of one place are in time order; each feature of a pass is
+// aligned (global alignment with uncertainty, best rotation) with the next pass of the same
+// place: it was re-observed when the alignment pairs it with a feature of the same symbol.
+// Features without fitted bounds ('b', 'f', 'n') are not recorded.
+//
+// Passes are grouped into places either by label (a room or place id from a truth file) or by
+// position: two fingerprints with poses closer than `same_place_radius` are the same place,
+// provided at least `min_frames_apart` other fingerprints lie between them in the sequence
+// (so that a pass is not "re-observed" by the very next frame of the same drive-by).
+#pragma once
+
+#include <vector>
+
+#include "fp/calibration/calibration.h"
+#include "fp/matching/cost_model.h"
+#include "fp/model/fingerprint.h"
+
+namespace fp {
+
+struct ExperienceOptions {
+  enum class Association { kByLabel, kByPose };
+  Association association = Association::kByLabel;
+  double same_place_radius = 0.5;
+  int min_frames_apart = 10;
+};
+
+/// Re-observation samples from a time-ordered sequence of fingerprints.
+std::vector<ReobservationSample> CollectExperience(const std::vector<Fingerprint>& sequence,
+                                                   const ExperienceOptions& options,
+                                                   const CostOptions& costs);
+
+}  // namespace fp

@@ -1,0 +1,247 @@
+#include "fp/calibration/calibration.h"
+
+#include <ceres/autodiff_first_order_function.h>
+#include <ceres/gradient_problem.h>
+#include <ceres/gradient_problem_solver.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fp {
+namespace {
+
+constexpr double kClampP = 1e-9;
+
+template <typename T>
+T Softplus(const T& x) {
+  using std::exp;
+  using std::log;
+  // log(1 + e^x), without overflow for large x.
+  return x > T(0) ? x + log(T(1) + exp(-x)) : log(T(1) + exp(x));
+}
+
+template <typename T>
+T SmoothClamp01(const T& t, double k) {
+  return (Softplus(T(k) * t) - Softplus(T(k) * (t - T(1)))) / T(k);
+}
+
+template <typename T>
+T Sigmoid(const T& x) {
+  using std::exp;
+  return T(1) / (T(1) + exp(-x));
+}
+
+// Negative log-likelihood of standardised samples; parameters: low, w (high = low + e^w) and,
+// when kParams == 4, a and b (max = σ(b), min = max · σ(a)).
+template <int kParams>
+struct NegativeLogLikelihood {
+  const std::vector<double>* z;
+  const std::vector<bool>* y;
+  double fixed_min, fixed_max, k;
+
+  template <typename T>
+  bool operator()(const T* p, T* cost) const {
+    using std::exp;
+    using std::log;
+    const T low = p[0];
+    const T width = exp(p[1]);
+    T max_u = T(fixed_max), min_u = T(fixed_min);
+    if constexpr (kParams == 4) {
+      max_u = Sigmoid(p[3]);
+      min_u = max_u * Sigmoid(p[2]);
+    }
+    T sum = T(0);
+    for (std::size_t i = 0; i < z->size(); ++i) {
+      const T t = (T((*z)[i]) - low) / width;
+      T u = min_u + (max_u - min_u) * SmoothClamp01(t, k);
+      if (u < T(kClampP)) u = T(kClampP);
+      if (u > T(1.0 - kClampP)) u = T(1.0 - kClampP);
+      sum -= (*y)[i] ? log(u) : log(T(1) - u);
+    }
+    *cost = sum / T(static_cast<double>(z->size()));
+    return true;
+  }
+};
+
+double Logit(double p) {
+  p = std::clamp(p, 1e-6, 1.0 - 1e-6);
+  return std::log(p / (1.0 - p));
+}
+
+}  // namespace
+
+double LogLikelihood(const std::vector<ReobservationSample>& samples, const UncertaintyBounds& b) {
+  double ll = 0.0;
+  for (const auto& s : samples) {
+    const double u = std::clamp(b.Evaluate(s.value), kClampP, 1.0 - kClampP);
+    ll += s.reobserved ? std::log(u) : std::log(1.0 - u);
+  }
+  return ll;
+}
+
+std::vector<ReliabilityBin> Reliability(const std::vector<ReobservationSample>& samples,
+                                        const UncertaintyBounds& b, int bins) {
+  const int n = b.max_u > b.min_u ? std::max(bins, 1) : 1;
+  std::vector<ReliabilityBin> out(static_cast<std::size_t>(n));
+  const double width = (b.max_u - b.min_u) / n;
+  for (int i = 0; i < n; ++i) {
+    out[i].u_low = b.min_u + i * width;
+    out[i].u_high = i + 1 == n ? b.max_u : b.min_u + (i + 1) * width;
+  }
+  std::vector<int> hits(static_cast<std::size_t>(n), 0);
+  std::vector<double> predicted(static_cast<std::size_t>(n), 0.0);
+  for (const auto& s : samples) {
+    const double u = b.Evaluate(s.value);
+    int i = width > 0 ? static_cast<int>((u - b.min_u) / width) : 0;
+    i = std::clamp(i, 0, n - 1);
+    ++out[i].samples;
+    hits[i] += s.reobserved ? 1 : 0;
+    predicted[i] += u;
+  }
+  for (int i = 0; i < n; ++i) {
+    if (out[i].samples > 0) {
+      out[i].observed_rate = static_cast<double>(hits[i]) / out[i].samples;
+      out[i].mean_predicted = predicted[i] / out[i].samples;
+    }
+  }
+  return out;
+}
+
+TypeCalibration CalibrateType(FeatureType type, const std::vector<ReobservationSample>& samples,
+                              const UncertaintyBounds& base, const CalibrationOptions& options) {
+  TypeCalibration c;
+  c.type = type;
+  c.samples = static_cast<int>(samples.size());
+  for (const auto& s : samples) c.reobserved += s.reobserved ? 1 : 0;
+  c.before = c.after = base;
+  c.log_likelihood_before = c.log_likelihood_after = LogLikelihood(samples, base);
+  c.reliability_before = c.reliability_after = Reliability(samples, base, options.reliability_bins);
+  const std::string name(TypeName(type));
+  if (c.samples < options.min_samples) {
+    c.message = name + ": " + std::to_string(c.samples) + " samples (need " +
+                std::to_string(options.min_samples) + "): defaults kept";
+    return c;
+  }
+  if (c.reobserved == 0 || c.reobserved == c.samples) {
+    c.message = name + ": " + (c.reobserved == 0 ? "no sample was" : "every sample was") +
+                " re-observed, the likelihood has no maximum: defaults kept";
+    return c;
+  }
+  double mean = 0.0;
+  for (const auto& s : samples) mean += s.value;
+  mean /= c.samples;
+  double var = 0.0;
+  for (const auto& s : samples) var += (s.value - mean) * (s.value - mean);
+  const double sd = std::sqrt(var / c.samples);
+  if (!(sd > 0.0)) {
+    c.message = name + ": every sample has the same value: defaults kept";
+    return c;
+  }
+  std::vector<double> z;
+  std::vector<bool> y;
+  for (const auto& s : samples) {
+    z.push_back((s.value - mean) / sd);
+    y.push_back(s.reobserved);
+  }
+  // The likelihood has local optima (a ramp can also run out of the data's range), so the
+  // solve starts from the base bounds and from three pairs of quantiles, and keeps the best
+  // exact (hinged) likelihood.
+  std::vector<double> sorted = z;
+  std::sort(sorted.begin(), sorted.end());
+  const auto q = [&](double f) {
+    return sorted[static_cast<std::size_t>(f * (sorted.size() - 1))];
+  };
+  std::vector<std::pair<double, double>> starts = {
+      {(base.low_bound - mean) / sd, (base.high_bound - mean) / sd},
+      {q(0.1), q(0.5)},
+      {q(0.25), q(0.75)},
+      {q(0.5), q(0.9)}};
+  double rate_low = 0.0, rate_high = 0.0;
+  {
+    std::vector<std::pair<double, bool>> by_value;
+    for (std::size_t i = 0; i < z.size(); ++i) by_value.emplace_back(z[i], y[i]);
+    std::sort(by_value.begin(), by_value.end());
+    const std::size_t fifth = std::max<std::size_t>(1, by_value.size() / 5);
+    for (std::size_t i = 0; i < fifth; ++i) {
+      rate_low += by_value[i].second;
+      rate_high += by_value[by_value.size() - 1 - i].second;
+    }
+    rate_low /= fifth;
+    rate_high /= fifth;
+  }
+  ceres::GradientProblemSolver::Options so;
+  so.max_num_iterations = 200;
+  so.logging_type = ceres::SILENT;
+  ceres::GradientProblemSolver::Summary summary;
+  std::optional<UncertaintyBounds> best;
+  double best_ll = -std::numeric_limits<double>::infinity();
+  std::string best_report;
+  for (auto [low, high] : starts) {
+    if (!(high - low > 1e-3) || !std::isfinite(low) || !std::isfinite(high)) continue;
+    std::vector<double> p = {low, std::log(high - low), 0.0, 0.0};
+    if (options.fit_min_max) {
+      // min and max start at the re-observation rates of the lowest and highest fifth.
+      p[3] = Logit(std::max(rate_high, rate_low));
+      p[2] = Logit(std::min(rate_low, rate_high) / std::max({rate_high, rate_low, 1e-6}));
+    }
+    for (double k : {4.0, 16.0, 64.0}) {
+      if (options.fit_min_max) {
+        ceres::GradientProblem problem(
+            new ceres::AutoDiffFirstOrderFunction<NegativeLogLikelihood<4>, 4>(
+                new NegativeLogLikelihood<4>{&z, &y, base.min_u, base.max_u, k}));
+        ceres::Solve(so, problem, p.data(), &summary);
+      } else {
+        ceres::GradientProblem problem(
+            new ceres::AutoDiffFirstOrderFunction<NegativeLogLikelihood<2>, 2>(
+                new NegativeLogLikelihood<2>{&z, &y, base.min_u, base.max_u, k}));
+        ceres::Solve(so, problem, p.data(), &summary);
+      }
+    }
+    UncertaintyBounds candidate = base;
+    candidate.low_bound = mean + sd * p[0];
+    candidate.high_bound = candidate.low_bound + sd * std::exp(p[1]);
+    if (options.fit_min_max) {
+      candidate.max_u = 1.0 / (1.0 + std::exp(-p[3]));
+      candidate.min_u = candidate.max_u / (1.0 + std::exp(-p[2]));
+    }
+    if (!candidate.IsValid()) continue;
+    const double ll = LogLikelihood(samples, candidate);
+    if (ll > best_ll) {
+      best_ll = ll;
+      best = candidate;
+      best_report = summary.BriefReport();
+    }
+  }
+  if (!best) {
+    c.message = name + ": the fit left the valid range: defaults kept";
+    return c;
+  }
+  const UncertaintyBounds fit = *best;
+  c.after = fit;
+  c.fitted = true;
+  c.log_likelihood_after = LogLikelihood(samples, fit);
+  c.reliability_after = Reliability(samples, fit, options.reliability_bins);
+  c.message = name + ": fitted; " + best_report;
+  return c;
+}
+
+UncertaintyModel Calibrate(const std::vector<ReobservationSample>& samples,
+                           const UncertaintyModel& base, const CalibrationOptions& options,
+                           std::vector<TypeCalibration>* per_type) {
+  UncertaintyModel out = base;
+  const FeatureType types[] = {FeatureType::kVerticalEdge, FeatureType::kHue, FeatureType::kCorner};
+  for (FeatureType t : types) {
+    std::vector<ReobservationSample> mine;
+    for (const auto& s : samples) {
+      const FeatureType st = s.type == FeatureType::kSegmentEnd ? FeatureType::kCorner : s.type;
+      if (st == t) mine.push_back(s);
+    }
+    TypeCalibration c = CalibrateType(t, mine, *base.BoundsFor(t), options);
+    *out.BoundsFor(t) = c.after;
+    if (per_type) per_type->push_back(std::move(c));
+  }
+  return out;
+}
+
+}  // namespace fp

@@ -1,0 +1,57 @@
+#include "fp/common/truth_io.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "fp/common/atomic_file.h"
+#include "fp/common/error.h"
+
+namespace fp {
+
+std::vector<TruthRecord> ReadTruthFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot open truth file");
+  std::vector<TruthRecord> out;
+  std::string line;
+  std::size_t number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    std::istringstream ss(line);
+    TruthRecord r;
+    std::string extra;
+    if (!(ss >> r.timestamp >> r.x >> r.y >> r.phi >> r.room >> r.place)) {
+      throw ParseError(path, number, "expected 'timestamp x y phi room place'");
+    }
+    if (ss >> extra) throw ParseError(path, number, "unexpected field '" + extra + "'");
+    if (!std::isfinite(r.timestamp) || !std::isfinite(r.x) || !std::isfinite(r.y) ||
+        !std::isfinite(r.phi)) {
+      throw ParseError(path, number, "non-finite number");
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+std::string FormatTruth(const std::vector<TruthRecord>& records,
+                        const std::vector<std::string>& comment) {
+  std::string out = "# ground truth v1: timestamp x y phi room place\n";
+  for (const auto& c : comment) out += "# " + c + "\n";
+  char buf[160];
+  for (const auto& r : records) {
+    std::snprintf(buf, sizeof(buf), "%.6f %.4f %.4f %.5f %d %d\n", r.timestamp, r.x, r.y, r.phi,
+                  r.room, r.place);
+    out += buf;
+  }
+  return out;
+}
+
+void WriteTruthFile(const std::string& path, const std::vector<TruthRecord>& records,
+                    const std::vector<std::string>& comment) {
+  WriteFileAtomically(path, FormatTruth(records, comment));
+}
+
+}  // namespace fp

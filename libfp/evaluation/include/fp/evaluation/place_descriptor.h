@@ -1,0 +1,49 @@
+// What the peer baselines know of a place, so that fp-eval can score them in the same harness
+// as the fingerprint matchers (and never mixed with them):
+//  - colour: the rotation-invariant hue–saturation histogram of the panorama (Ulrich &
+//    Nourbakhsh, ICRA 2000; appearance_histogram.h), the camera baseline;
+//  - range: the rotation-invariant histogram of the lasers' ranges around the robot
+//    (`range_bins` bins over [0, range_max] m, normalised), the laser baseline — what a
+//    user would try before fingerprints: the room's size and shape without any order.
+// Descriptor files (.desc): one line per place, `id=… label=… colour=v,v,… range=v,v,…`
+// (either list may be empty), ids as in the fingerprint file they go with.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "fp/sensors/place_extractor.h"
+#include "fp/sensors/rawlog_io.h"
+
+namespace fp {
+
+struct Panorama;
+
+struct PlaceDescriptor {
+  std::string id;
+  std::string label;
+  std::vector<float> colour;  ///< H×S histogram, sum 1; empty without camera
+  std::vector<float> range;   ///< range histogram, sum 1; empty without laser returns
+};
+
+inline constexpr int kRangeBins = 32;
+inline constexpr double kRangeMax = 8.0;
+
+/// The descriptors of one frame: colour from its first camera image (when the options use the
+/// camera), range from all its scans (when it uses the laser). `source` names the rawlog in
+/// errors.
+PlaceDescriptor DescribeFrame(const SensorFrame& frame, const PlaceExtractorOptions& options,
+                              const std::string& source);
+
+/// The colour descriptor of a panorama (photos).
+std::vector<float> ColourDescriptor(const Panorama& panorama);
+
+/// χ² distance (symmetric, cv::HISTCMP_CHISQR_ALT) between two histograms of equal size;
+/// +inf when either is empty (no information: ranked last).
+double DescriptorDistance(const std::vector<float>& a, const std::vector<float>& b);
+
+std::string FormatDescriptorFile(const std::vector<PlaceDescriptor>& descriptors);
+/// Reads a .desc file; throws fp::Error "file:line: reason" for a malformed line.
+std::vector<PlaceDescriptor> ReadDescriptorFile(const std::string& path);
+
+}  // namespace fp

@@ -1,0 +1,80 @@
+// The place-recognition protocol of paper §6 (Table 1): labelled reference fingerprints (one
+// per room in the paper) and labelled queries; each query is ranked against the references.
+//  - The labels are ranked by their best reference's cost (lower first; ties: first seen).
+//  - A query is right when the top label is its own; its rank is the position of its own
+//    label (1 = right). A query whose label has no reference is counted with rank R + 1.
+//  - success rate = right / queries; mean rank; recall@k = share of queries with rank <= k;
+//    confusion[true label][predicted label] counts.
+//  - heading error: for right queries whose fingerprint and best reference both carry a pose,
+//    the angle between the matcher's heading and the true one (query phi − reference phi).
+//  - fitted τ: the temperature of exp(−cost/τ) that maximises the mean log-probability of the
+//    right reference normalised over all references (golden-section search on log τ), i.e.
+//    the calibration of the cost → probability mapping on these data.
+// Any ranker plugs in: the three matchers, or a baseline that scores references (histograms).
+#pragma once
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fp/matching/matcher.h"
+#include "fp/model/fingerprint.h"
+
+namespace fp {
+
+/// Costs of one query against every reference (lower = more alike) and, optionally, the
+/// heading estimate per reference (radians).
+struct QueryScores {
+  std::vector<double> costs;
+  std::vector<double> headings;  // empty when the ranker has no heading
+};
+
+/// Scores query `q` (index into the query list) against all references.
+using Ranker = std::function<QueryScores(std::size_t q)>;
+
+struct RecognitionResult {
+  std::string name;
+  int queries = 0;
+  int references = 0;
+  int right = 0;
+  double success_rate = 0.0;
+  double mean_rank = 0.0;
+  std::vector<double> recall_at;  ///< recall_at[k-1] = recall@k, k = 1..labels
+  std::vector<std::string> labels;
+  std::vector<std::vector<int>> confusion;  ///< [true][predicted], indices into labels
+  int heading_samples = 0;
+  double heading_error_mean_deg = 0.0;
+  double heading_error_median_deg = 0.0;
+  std::optional<double> fitted_temperature;
+  std::vector<int> ranks;  ///< per query
+};
+
+/// Runs the protocol for one ranker.
+RecognitionResult EvaluateRecognition(const std::string& name,
+                                      const std::vector<Fingerprint>& references,
+                                      const std::vector<Fingerprint>& queries,
+                                      const Ranker& ranker);
+
+/// The ranker of a matcher (all rotations; heading from the match).
+Ranker MatcherRanker(const Matcher& matcher, const std::vector<Fingerprint>& references,
+                     const std::vector<Fingerprint>& queries);
+
+/// The ranker of a peer baseline: the χ² distance between descriptors (place_descriptor.h),
+/// no heading. `references[r]` and `queries[q]` are the descriptors of the r-th reference and
+/// the q-th query.
+Ranker DescriptorRanker(const std::vector<std::vector<float>>& references,
+                        const std::vector<std::vector<float>>& queries);
+
+/// Splits labelled fingerprints: the first of each label becomes its reference, the rest
+/// queries (file order). Unlabelled fingerprints are skipped.
+void SplitFirstPerLabel(const std::vector<Fingerprint>& all, std::vector<Fingerprint>* references,
+                        std::vector<Fingerprint>* queries);
+
+/// The paper-like text table (one row per result) and the JSON report (schema in README).
+std::string FormatRecognitionTable(const std::vector<RecognitionResult>& results);
+std::string FormatRecognitionJson(const std::vector<RecognitionResult>& matchers,
+                                  const std::vector<RecognitionResult>& baselines);
+
+}  // namespace fp

@@ -1,0 +1,254 @@
+#include "fp/evaluation/place_recognition.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "fp/common/error.h"
+#include "fp/common/json_writer.h"
+#include "fp/evaluation/place_descriptor.h"
+
+namespace fp {
+namespace {
+
+// Mean log-probability of the right reference under softmax(−cost/τ) over the references.
+double MeanLogProbability(const std::vector<std::vector<double>>& costs,
+                          const std::vector<int>& right, double tau) {
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t q = 0; q < costs.size(); ++q) {
+    if (right[q] < 0) continue;
+    const auto& c = costs[q];
+    const double min_c = *std::min_element(c.begin(), c.end());
+    double z = 0.0;
+    for (double x : c) z += std::exp(-(x - min_c) / tau);
+    sum += -(c[static_cast<std::size_t>(right[q])] - min_c) / tau - std::log(z);
+    ++n;
+  }
+  return n ? sum / n : 0.0;
+}
+
+std::optional<double> FitTemperature(const std::vector<std::vector<double>>& costs,
+                                     const std::vector<int>& right) {
+  if (std::none_of(right.begin(), right.end(), [](int r) { return r >= 0; })) return std::nullopt;
+  // Golden-section search for the maximum over log τ in [log 0.01, log 100]; the objective is
+  // smooth and, on real data, unimodal in log τ.
+  double a = std::log(0.01), b = std::log(100.0);
+  const double g = (std::sqrt(5.0) - 1.0) / 2.0;
+  double c = b - g * (b - a), d = a + g * (b - a);
+  double fc = MeanLogProbability(costs, right, std::exp(c));
+  double fd = MeanLogProbability(costs, right, std::exp(d));
+  for (int it = 0; it < 60; ++it) {
+    if (fc > fd) {
+      b = d, d = c, fd = fc;
+      c = b - g * (b - a);
+      fc = MeanLogProbability(costs, right, std::exp(c));
+    } else {
+      a = c, c = d, fc = fd;
+      d = a + g * (b - a);
+      fd = MeanLogProbability(costs, right, std::exp(d));
+    }
+  }
+  return std::exp(0.5 * (a + b));
+}
+
+}  // namespace
+
+Ranker MatcherRanker(const Matcher& matcher, const std::vector<Fingerprint>& references,
+                     const std::vector<Fingerprint>& queries) {
+  // RankReferences gives each reference's MatchResult, through the fast exact engine for global
+  // alignment; the protocol wants them in reference order.
+  return [&matcher, &references, &queries](std::size_t q) {
+    QueryScores s;
+    s.costs.resize(references.size());
+    s.headings.resize(references.size());
+    for (const RankedReference& r : RankReferences(matcher, references, queries[q], 1.0)) {
+      s.costs[r.index] = r.match.cost;
+      s.headings[r.index] = r.match.heading;
+    }
+    return s;
+  };
+}
+
+Ranker DescriptorRanker(const std::vector<std::vector<float>>& references,
+                        const std::vector<std::vector<float>>& queries) {
+  return [&references, &queries](std::size_t q) {
+    QueryScores s;
+    for (const auto& r : references) s.costs.push_back(DescriptorDistance(r, queries[q]));
+    return s;
+  };
+}
+
+RecognitionResult EvaluateRecognition(const std::string& name,
+                                      const std::vector<Fingerprint>& references,
+                                      const std::vector<Fingerprint>& queries,
+                                      const Ranker& ranker) {
+  RecognitionResult res;
+  res.name = name;
+  res.queries = static_cast<int>(queries.size());
+  res.references = static_cast<int>(references.size());
+  if (references.empty()) throw Error("place recognition: no references");
+  std::map<std::string, int> label_index;
+  const auto index_of = [&](const std::string& label) {
+    auto it = label_index.find(label);
+    if (it == label_index.end()) {
+      it = label_index.emplace(label, static_cast<int>(res.labels.size())).first;
+      res.labels.push_back(label);
+    }
+    return it->second;
+  };
+  for (const Fingerprint& r : references) index_of(r.label);
+  for (const Fingerprint& q : queries) index_of(q.label);
+  const std::size_t nl = res.labels.size();
+  res.confusion.assign(nl, std::vector<int>(nl, 0));
+  std::vector<int> rank_counts(nl + 2, 0);
+  std::vector<std::vector<double>> all_costs;
+  std::vector<int> right_ref;
+  std::vector<double> heading_errors;
+  double rank_sum = 0.0;
+
+  for (std::size_t q = 0; q < queries.size(); ++q) {
+    const QueryScores s = ranker(q);
+    if (s.costs.size() != references.size()) throw Error("place recognition: ranker size mismatch");
+    // Best cost per label, and the reference achieving it.
+    std::vector<double> best(nl, std::numeric_limits<double>::infinity());
+    std::vector<int> best_ref(nl, -1);
+    for (std::size_t r = 0; r < references.size(); ++r) {
+      const int l = index_of(references[r].label);
+      if (s.costs[r] < best[static_cast<std::size_t>(l)]) {
+        best[static_cast<std::size_t>(l)] = s.costs[r];
+        best_ref[static_cast<std::size_t>(l)] = static_cast<int>(r);
+      }
+    }
+    std::vector<int> order;
+    for (std::size_t l = 0; l < nl; ++l) {
+      if (best_ref[l] >= 0) order.push_back(static_cast<int>(l));
+    }
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return best[static_cast<std::size_t>(a)] < best[static_cast<std::size_t>(b)];
+    });
+    const int truth = index_of(queries[q].label);
+    const auto pos = std::find(order.begin(), order.end(), truth);
+    const int rank = pos == order.end() ? static_cast<int>(order.size()) + 1
+                                        : static_cast<int>(pos - order.begin()) + 1;
+    res.ranks.push_back(rank);
+    rank_sum += rank;
+    ++rank_counts[static_cast<std::size_t>(std::min<int>(rank, static_cast<int>(nl) + 1))];
+    ++res.confusion[static_cast<std::size_t>(truth)][static_cast<std::size_t>(order.front())];
+    all_costs.push_back(s.costs);
+    right_ref.push_back(best_ref[static_cast<std::size_t>(truth)]);
+    if (rank == 1) {
+      ++res.right;
+      const Fingerprint& ref =
+          references[static_cast<std::size_t>(best_ref[static_cast<std::size_t>(truth)])];
+      if (!s.headings.empty() && ref.pose && queries[q].pose) {
+        const double truth_heading = queries[q].pose->phi - ref.pose->phi;
+        const double h =
+            s.headings[static_cast<std::size_t>(best_ref[static_cast<std::size_t>(truth)])];
+        heading_errors.push_back(AngularDistance(h, truth_heading) * 180.0 / M_PI);
+      }
+    }
+  }
+  if (res.queries > 0) {
+    res.success_rate = static_cast<double>(res.right) / res.queries;
+    res.mean_rank = rank_sum / res.queries;
+    int cumulative = 0;
+    for (std::size_t k = 1; k <= nl; ++k) {
+      cumulative += rank_counts[k];
+      res.recall_at.push_back(static_cast<double>(cumulative) / res.queries);
+    }
+  }
+  res.heading_samples = static_cast<int>(heading_errors.size());
+  if (!heading_errors.empty()) {
+    double sum = 0.0;
+    for (double e : heading_errors) sum += e;
+    res.heading_error_mean_deg = sum / heading_errors.size();
+    std::sort(heading_errors.begin(), heading_errors.end());
+    res.heading_error_median_deg = heading_errors[heading_errors.size() / 2];
+  }
+  res.fitted_temperature = FitTemperature(all_costs, right_ref);
+  return res;
+}
+
+void SplitFirstPerLabel(const std::vector<Fingerprint>& all, std::vector<Fingerprint>* refs,
+                        std::vector<Fingerprint>* queries) {
+  std::map<std::string, bool> seen;
+  for (const Fingerprint& f : all) {
+    if (f.label.empty()) continue;
+    if (!seen[f.label]) {
+      seen[f.label] = true;
+      refs->push_back(f);
+    } else {
+      queries->push_back(f);
+    }
+  }
+}
+
+std::string FormatRecognitionTable(const std::vector<RecognitionResult>& results) {
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof(line), "%-30s %8s %10s %9s %9s %12s\n", "", "queries", "right %",
+                "mean rank", "recall@3", "heading err");
+  out += line;
+  for (const RecognitionResult& r : results) {
+    const double r3 =
+        r.recall_at.empty() ? 0.0 : r.recall_at[std::min<std::size_t>(2, r.recall_at.size() - 1)];
+    char heading[32] = "-";
+    if (r.heading_samples > 0)
+      std::snprintf(heading, sizeof(heading), "%.1f deg", r.heading_error_median_deg);
+    std::snprintf(line, sizeof(line), "%-30s %8d %9.2f%% %9.2f %8.1f%% %12s\n", r.name.c_str(),
+                  r.queries, 100.0 * r.success_rate, r.mean_rank, 100.0 * r3, heading);
+    out += line;
+  }
+  return out;
+}
+
+namespace {
+void WriteResult(JsonWriter& w, const RecognitionResult& r) {
+  w.Key(r.name).BeginObject();
+  w.Key("success_rate").Number(r.success_rate);
+  w.Key("mean_rank").Number(r.mean_rank);
+  w.Key("right").Integer(r.right);
+  w.Key("recall_at").BeginArray();
+  for (double x : r.recall_at) w.Number(x);
+  w.EndArray();
+  w.Key("labels").BeginArray();
+  for (const auto& l : r.labels) w.String(l);
+  w.EndArray();
+  w.Key("confusion").BeginArray();
+  for (const auto& row : r.confusion) {
+    w.BeginArray();
+    for (int c : row) w.Integer(c);
+    w.EndArray();
+  }
+  w.EndArray();
+  w.Key("heading_samples").Integer(r.heading_samples);
+  if (r.heading_samples > 0) {
+    w.Key("heading_error_mean_deg").Number(r.heading_error_mean_deg);
+    w.Key("heading_error_median_deg").Number(r.heading_error_median_deg);
+  }
+  if (r.fitted_temperature) w.Key("fitted_temperature").Number(*r.fitted_temperature);
+  w.EndObject();
+}
+}  // namespace
+
+std::string FormatRecognitionJson(const std::vector<RecognitionResult>& matchers,
+                                  const std::vector<RecognitionResult>& baselines) {
+  JsonWriter w;
+  w.BeginObject();
+  const RecognitionResult* any =
+      !matchers.empty() ? &matchers[0] : (!baselines.empty() ? &baselines[0] : nullptr);
+  w.Key("queries").Integer(any ? any->queries : 0);
+  w.Key("references").Integer(any ? any->references : 0);
+  w.Key("matchers").BeginObject();
+  for (const auto& r : matchers) WriteResult(w, r);
+  w.EndObject();
+  w.Key("baselines").BeginObject();
+  for (const auto& r : baselines) WriteResult(w, r);
+  w.EndObject();
+  w.EndObject();
+  return w.str();
+}
+
+}  // namespace fp

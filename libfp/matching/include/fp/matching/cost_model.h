@@ -1,0 +1,81 @@
+// The costs of fingerprint matching (paper §4): what it costs to align two features and to
+// skip one (an occlusion). The paper fixes these "experimentally in function of the
+// similarity between characters"; our defaults follow DESIGN.md §5:
+//   same symbol                               0
+//   two hues, circular bin distance d (0..8)  min(d * hue_step_cost, hue_max_cost)
+//   'f' and 'c', or 'f' and 'v'               virtual_partial_cost  ('f' is partly both)
+//   'c' and 'e' (both segment extremities)    segment_end_cost
+//   other pairs of one modality (v–hue, c–b)  same_modality_cost
+//   across modalities, and 'n' vs a feature   cross_modality_cost
+//   skipping a feature (occlusion)            occlusion_cost
+// With uncertainty (§4.1) every cost involving a feature is weighted by how sure we are of it:
+//   align(a, b) = cost(a, b) * (u_a + u_b) / 2,   skip(a) = occlusion_cost * u_a,
+// so an uncertain map feature that is not seen costs little.
+#pragma once
+
+#include <mrpt/config/CLoadableOptions.h>
+
+#include <array>
+
+#include "fp/model/feature.h"
+
+namespace fp {
+
+/// INI section [matching] (shared by the three matchers and the cost → probability mapping).
+struct CostOptions : public mrpt::config::CLoadableOptions {
+  static constexpr const char* kSection = "matching";
+  double occlusion_cost = 0.6;
+  double hue_step_cost = 0.1;
+  double hue_max_cost = 0.8;
+  double virtual_partial_cost = 0.3;
+  double segment_end_cost = 0.3;
+  double same_modality_cost = 0.8;
+  double cross_modality_cost = 1.0;
+  /// τ of the likelihood exp(-cost / τ) (see MatchLikelihood in matcher.h). 1 rather than 2:
+  /// with τ = 2 the POMDP did not recognise a revisit (cost ≈ 1) over the motion model's
+  /// choice of a neighbour (cost ≈ 6) in the synthetic loop of topo_slam_test. To be fitted
+  /// from labelled data.
+  double probability_temperature = 1.0;
+  /// Minimum energy baseline: energy of an occluded feature, of a symbol mismatch, and the
+  /// weight of the angular displacement term (energy per π radians of displacement).
+  double min_energy_occlusion = 0.6;
+  double min_energy_mismatch = 1.0;
+  double min_energy_displacement_weight = 1.0;
+
+  /// Throws fp::Error naming the key of the first invalid (negative or non-finite) value.
+  void Validate() const;
+  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
+                          const std::string& section) override;
+  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
+                        const std::string& section) const override;
+};
+
+/// The symbol-pair cost table built from CostOptions; immutable, cheap to copy (4 KiB).
+class CostModel {
+ public:
+  explicit CostModel(const CostOptions& options = CostOptions());
+
+  /// The paper's Figure 2 cost function: 0 for equal symbols, `mismatch` otherwise, and
+  /// `occlusion` to skip a symbol.
+  static CostModel Uniform(double mismatch, double occlusion);
+
+  /// Cost of aligning symbol a with symbol b (symmetric). Preconditions: valid symbols.
+  double Substitution(char a, char b) const { return table_[SymbolIndex(a)][SymbolIndex(b)]; }
+  double SubstitutionByIndex(int a, int b) const { return table_[a][b]; }
+  /// Cost of skipping one feature.
+  double Occlusion() const { return occlusion_; }
+
+  /// With uncertainty (§4.1): cost(a, b) * (u_a + u_b) / 2.
+  double SubstitutionWithUncertainty(const Feature& a, const Feature& b) const {
+    return Substitution(a.symbol, b.symbol) * 0.5 * (a.u + b.u);
+  }
+  /// With uncertainty (§4.1): occlusion * u.
+  double OcclusionWithUncertainty(const Feature& a) const { return occlusion_ * a.u; }
+
+ private:
+  CostModel(double mismatch, double occlusion);
+  std::array<std::array<double, kSymbolCount>, kSymbolCount> table_{};
+  double occlusion_ = 0.6;
+};
+
+}  // namespace fp

@@ -1,0 +1,108 @@
+// One query against a whole map (all its nodes' fingerprints) with the global-alignment
+// matcher of paper §4.1: the exact top-k, or every node's cost, equal to running the reference
+// GlobalAlignment on each node (costs bit for bit; ties by lower node index, rotations lowest
+// k first), but fast: the nodes are prepared once, each query once, and a node is skipped as
+// soon as a lower bound proves it cannot enter the top-k (alignment_bounds.h: length and
+// symbol-histogram bounds in O(alphabet); then the windowed rotation bound, one SIMD DP pass
+// over all rotations with per-query rows (windowed_rotation_bound.h); then the uint16
+// screening of all rotations, which stops once every rotation is above the current k-th best;
+// see all_rotation_alignment.h).
+//
+// Trade-off against calling a Matcher per node (RankReferences): much faster for one query
+// against many nodes and the same results, but an immutable node set built up front (about
+// 50 bytes per feature) and global alignment only; paths and headings are computed with the
+// reference implementation for the returned matches only (MatchTopK).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "fp/matching/all_rotation_alignment.h"
+#include "fp/matching/fast/alignment_bounds.h"
+#include "fp/matching/fast/windowed_rotation_bound.h"
+#include "fp/matching/global_alignment.h"
+#include "fp/model/fingerprint.h"
+
+namespace fp {
+
+/// Options of a MapMatcher, fixed at construction.
+struct MapMatcherOptions {
+  /// Uncertainty-weighted costs (paper §4.1), as GlobalAlignment(costs, true).
+  bool with_uncertainty = true;
+  ScreenKernel kernel = ScreenKernel::kAuto;
+  /// Skip nodes by lower bounds and early abandon; false evaluates every node exactly (same
+  /// results, used by tests as the unpruned reference).
+  bool prune = true;
+};
+
+/// One node's result.
+struct MapMatch {
+  std::size_t index = 0;  ///< node index in the map
+  double cost = 0.0;      ///< == GlobalAlignment::Cost(node, query)
+  int rotation = 0;       ///< == GlobalAlignment::Match(node, query).rotation
+  friend bool operator==(const MapMatch& a, const MapMatch& b) {
+    return a.index == b.index && a.cost == b.cost && a.rotation == b.rotation;
+  }
+};
+
+/// What a TopK query did (diagnostics for benchmarks and tuning).
+struct MapQueryStats {
+  std::size_t nodes = 0;
+  std::size_t pruned_by_bounds = 0;     ///< skipped by the length / histogram bound
+  std::size_t pruned_by_window = 0;     ///< rejected by the windowed rotation bound
+  std::size_t pruned_by_screening = 0;  ///< screened (or abandoned) above the k-th best
+  std::size_t exact = 0;                ///< evaluated to their exact cost
+  std::size_t rotations_rescored = 0;   ///< rotations re-run in double
+};
+
+struct TopKResult {
+  /// At most k matches, by increasing cost, ties by lower index.
+  std::vector<MapMatch> matches;
+  MapQueryStats stats;
+};
+
+class MapMatcher {
+ public:
+  /// Prepares every node (O(total features)). Nodes may be empty.
+  MapMatcher(std::vector<Fingerprint> nodes, const CostModel& costs,
+             const MapMatcherOptions& options = MapMatcherOptions());
+  MapMatcher(const MapMatcher&) = delete;
+  MapMatcher& operator=(const MapMatcher&) = delete;
+
+  std::size_t size() const { return nodes_.size(); }
+  const Fingerprint& node(std::size_t i) const { return nodes_[i]; }
+
+  /// The k nodes of lowest cost (all nodes if k >= size()), exactly as ranking every node by
+  /// the reference GlobalAlignment and sorting by (cost, index). k = 0: empty.
+  TopKResult TopK(const Fingerprint& query, std::size_t k) const;
+
+  /// Every node's exact cost and rotation, in node order (no pruning possible).
+  std::vector<MapMatch> AllCosts(const Fingerprint& query) const;
+
+  /// TopK with each match's full reference result (path, heading) from
+  /// GlobalAlignment::MatchAtRotation; MatchResult equals GlobalAlignment::Match.
+  std::vector<std::pair<std::size_t, MatchResult>> MatchTopK(const Fingerprint& query,
+                                                             std::size_t k) const;
+
+  /// Bytes held per node on average (fingerprints excluded; the prepared data and bounds).
+  double PreparedBytesPerNode() const;
+  bool uses_avx2() const { return engine_.uses_avx2(); }
+
+ private:
+  std::vector<Fingerprint> nodes_;
+  MapMatcherOptions options_;
+  AllRotationAlignment engine_;
+  AlignmentLowerBound bounds_;
+  GlobalAlignment reference_;
+  std::vector<PreparedReference> prepared_;
+  PackedBoundProfiles profiles_;
+  std::vector<std::vector<std::uint16_t>> window_rows_;
+  std::unique_ptr<WindowedRotationBound> window_;
+  // Every node's u finite and >= 0 (the bounds assume costs >= 0) and < 60000 features;
+  // otherwise TopK evaluates every node exactly.
+  bool screenable_ = true;
+};
+
+}  // namespace fp

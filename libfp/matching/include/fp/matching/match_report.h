@@ -1,0 +1,34 @@
+// Matching every query of a file against every reference of another with one or more matchers,
+// and the report of it as text (for people) and JSON (for scripts). Used by fp-match.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "fp/matching/matcher.h"
+
+namespace fp {
+
+struct QueryRanking {
+  std::size_t query = 0;  ///< index into the query list
+  MatcherKind matcher = MatcherKind::kGlobalAlignmentWithUncertainty;
+  std::vector<RankedReference> ranked;  ///< best first
+};
+
+/// For each query and each matcher kind, the ranked references.
+std::vector<QueryRanking> MatchAll(const std::vector<Fingerprint>& references,
+                                   const std::vector<Fingerprint>& queries,
+                                   const std::vector<MatcherKind>& kinds,
+                                   const CostOptions& options);
+
+/// Text report; at most `top` references per ranking (0 = all).
+std::string FormatMatchText(const std::vector<Fingerprint>& references,
+                            const std::vector<Fingerprint>& queries,
+                            const std::vector<QueryRanking>& rankings, std::size_t top);
+
+/// JSON report (schema in the README, "fp-match"); at most `top` references per ranking.
+std::string FormatMatchJson(const std::vector<Fingerprint>& references,
+                            const std::vector<Fingerprint>& queries,
+                            const std::vector<QueryRanking>& rankings, std::size_t top);
+
+}  // namespace fp

@@ -1,0 +1,141 @@
+#include "fp/matching/fast/alignment_bounds.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace fp {
+namespace {
+
+// Relative safety margin (see alignment_bounds.h).
+constexpr double kMargin = 1.0 - 1e-9;
+
+// The largest float <= x (x >= 0): rounding a prefix sum down keeps the bound a bound.
+float RoundDown(double x) {
+  float f = static_cast<float>(x);
+  if (static_cast<double>(f) > x) f = std::nextafter(f, 0.0f);
+  return f;
+}
+
+}  // namespace
+
+void PackedBoundProfiles::Add(const BoundProfile& p) {
+  Record r;
+  r.offset = static_cast<std::uint32_t>(values_.size());
+  r.symbols = p.symbols;
+  r.size = static_cast<std::uint16_t>(p.size);
+  r.count = p.count;
+  r.start = p.start;
+  for (double v : p.u_prefix) values_.push_back(RoundDown(v));
+  for (double v : p.symbol_prefix) values_.push_back(RoundDown(v));
+  records_.push_back(r);
+}
+
+std::size_t PackedBoundProfiles::bytes(std::size_t i) const {
+  const std::size_t end = i + 1 < records_.size() ? records_[i + 1].offset : values_.size();
+  return sizeof(Record) + sizeof(float) * (end - records_[i].offset);
+}
+
+std::size_t BoundProfile::bytes() const {
+  return sizeof(*this) + sizeof(double) * (symbol_prefix.capacity() + u_prefix.capacity());
+}
+
+BoundProfile MakeBoundProfile(const Fingerprint& f, bool with_uncertainty) {
+  BoundProfile p;
+  p.size = static_cast<int>(f.size());
+  std::array<std::vector<double>, kSymbolCount> by_symbol;
+  std::vector<double> all;
+  for (const Feature& x : f.features) {
+    const double u = with_uncertainty ? x.u : 1.0;
+    by_symbol[SymbolIndex(x.symbol)].push_back(u);
+    all.push_back(u);
+  }
+  std::sort(all.begin(), all.end());
+  p.u_prefix.assign(all.size() + 1, 0.0);
+  for (std::size_t i = 0; i < all.size(); ++i) p.u_prefix[i + 1] = p.u_prefix[i] + all[i];
+  for (int s = 0; s < kSymbolCount; ++s) {
+    std::vector<double>& us = by_symbol[s];
+    std::sort(us.begin(), us.end());
+    p.count[s] = static_cast<std::uint16_t>(us.size());
+    p.start[s] = static_cast<std::uint16_t>(p.symbol_prefix.size());
+    if (!us.empty()) p.symbols |= 1u << s;
+    double sum = 0.0;
+    p.symbol_prefix.push_back(0.0);
+    for (double u : us) p.symbol_prefix.push_back(sum += u);
+  }
+  p.symbol_prefix.shrink_to_fit();
+  return p;
+}
+
+AlignmentLowerBound::AlignmentLowerBound(const CostModel& costs) : occlusion_(costs.Occlusion()) {
+  for (int a = 0; a < kSymbolCount; ++a) {
+    for (int b = 0; b < kSymbolCount; ++b) half_[a][b] = costs.SubstitutionByIndex(a, b) * 0.5;
+    std::array<int, kSymbolCount> all;
+    std::iota(all.begin(), all.end(), 0);
+    std::stable_sort(all.begin(), all.end(),
+                     [&](int x, int y) { return half_[a][x] < half_[a][y]; });
+    int t = 0;
+    for (int s : all) {
+      if (s != a) order_[a][t++] = static_cast<std::uint8_t>(s);
+    }
+  }
+}
+
+double AlignmentLowerBound::Delta(int symbol, std::uint32_t other_symbols) const {
+  for (std::uint8_t s : order_[symbol]) {
+    if (other_symbols & (1u << s)) return std::min(occlusion_, half_[symbol][s]);
+  }
+  return occlusion_;  // nothing else to align with: the excess features are skipped
+}
+
+double AlignmentLowerBound::Length(const BoundProfile& r, const BoundProfile& q) const {
+  if (r.size > q.size) return occlusion_ * r.u_prefix[r.size - q.size];
+  if (q.size > r.size) return occlusion_ * q.u_prefix[q.size - r.size];
+  return 0.0;
+}
+
+double AlignmentLowerBound::Histogram(const BoundProfile& r, const BoundProfile& q) const {
+  double sum = 0.0;
+  for (int s = 0; s < kSymbolCount; ++s) {
+    const int excess = static_cast<int>(r.count[s]) - static_cast<int>(q.count[s]);
+    if (excess > 0) {
+      sum += r.symbol_prefix[r.start[s] + excess] * Delta(s, q.symbols);
+    } else if (excess < 0) {
+      sum += q.symbol_prefix[q.start[s] - excess] * Delta(s, r.symbols);
+    }
+  }
+  return sum;
+}
+
+double AlignmentLowerBound::Bound(const BoundProfile& r, const BoundProfile& q) const {
+  return std::max(Length(r, q), Histogram(r, q)) * kMargin;
+}
+
+}  // namespace fp
+
+namespace fp {
+
+double AlignmentLowerBound::Bound(const PackedBoundProfiles& refs, std::size_t i,
+                                  const BoundProfile& q) const {
+  const PackedBoundProfiles::Record& r = refs.records_[i];
+  const float* u_prefix = refs.values_.data() + r.offset;
+  const float* symbol_prefix = u_prefix + r.size + 1;
+  double length = 0.0;
+  if (r.size > q.size) {
+    length = occlusion_ * u_prefix[r.size - q.size];
+  } else if (q.size > r.size) {
+    length = occlusion_ * q.u_prefix[q.size - r.size];
+  }
+  double sum = 0.0;
+  for (int s = 0; s < kSymbolCount; ++s) {
+    const int excess = static_cast<int>(r.count[s]) - static_cast<int>(q.count[s]);
+    if (excess > 0) {
+      sum += symbol_prefix[r.start[s] + excess] * Delta(s, q.symbols);
+    } else if (excess < 0) {
+      sum += q.symbol_prefix[q.start[s] - excess] * Delta(s, r.symbols);
+    }
+  }
+  return std::max(length, sum) * kMargin;
+}
+
+}  // namespace fp

@@ -1,0 +1,179 @@
+#include "fp/model/fingerprint_builder.h"
+
+#include <mrpt/config/CConfigFileBase.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "fp/common/error.h"
+#include "fp/common/ini_value.h"
+
+namespace fp {
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+double CircularMean(double a, double b) {
+  return WrapBearing(std::atan2(std::sin(a) + std::sin(b), std::cos(a) + std::cos(b)));
+}
+
+void SortByBearing(std::vector<Feature>& fs) {
+  std::stable_sort(fs.begin(), fs.end(),
+                   [](const Feature& a, const Feature& b) { return a.bearing < b.bearing; });
+}
+
+}  // namespace
+
+void FingerprintBuilderOptions::Validate() const {
+  if (!(fusion_tolerance_deg >= 0.0 && fusion_tolerance_deg < 180.0)) {
+    throw Error("[fingerprint] fusion_tolerance_deg=" + std::to_string(fusion_tolerance_deg) +
+                ": must be in [0, 180)");
+  }
+  if (!(empty_space_step_deg > 0.0 && empty_space_step_deg <= 360.0)) {
+    throw Error("[fingerprint] empty_space_step_deg=" + std::to_string(empty_space_step_deg) +
+                ": must be in (0, 360]");
+  }
+}
+
+void FingerprintBuilderOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
+                                                   const std::string& s) {
+  fusion_tolerance_deg = c.read_double(s, "fusion_tolerance_deg", fusion_tolerance_deg);
+  empty_space_step_deg = c.read_double(s, "empty_space_step_deg", empty_space_step_deg);
+  Validate();
+}
+
+void FingerprintBuilderOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c,
+                                                 const std::string& s) const {
+  WriteExactDouble(c, s, "fusion_tolerance_deg", fusion_tolerance_deg);
+  WriteExactDouble(c, s, "empty_space_step_deg", empty_space_step_deg);
+}
+
+FingerprintBuilder::FingerprintBuilder(FingerprintBuilderOptions options, UncertaintyModel model)
+    : options_(std::move(options)), model_(std::move(model)) {
+  options_.Validate();
+  model_.Validate();
+}
+
+Fingerprint FingerprintBuilder::Build(const std::vector<Feature>& input) const {
+  return Build(input, {Arc{0.0, 2.0 * M_PI}});
+}
+
+namespace {
+
+// The observed sub-intervals of the gap [from, from + length) (absolute bearings, unwrapped),
+// from a union of arcs; merged and sorted.
+std::vector<std::pair<double, double>> ObservedParts(
+    double from, double length, const std::vector<FingerprintBuilder::Arc>& arcs) {
+  std::vector<std::pair<double, double>> parts;
+  for (const auto& arc : arcs) {
+    if (arc.width >= 2.0 * M_PI) return {{from, from + length}};
+    // The arc's start, shifted to the first copy at or before `from`, then its copies.
+    double start = from - WrapBearing(from - arc.from);
+    for (; start < from + length; start += 2.0 * M_PI) {
+      const double a = std::max(start, from), b = std::min(start + arc.width, from + length);
+      if (b > a) parts.emplace_back(a, b);
+    }
+  }
+  std::sort(parts.begin(), parts.end());
+  std::vector<std::pair<double, double>> merged;
+  for (const auto& p : parts) {
+    if (!merged.empty() && p.first <= merged.back().second) {
+      merged.back().second = std::max(merged.back().second, p.second);
+    } else {
+      merged.push_back(p);
+    }
+  }
+  return merged;
+}
+
+}  // namespace
+
+Fingerprint FingerprintBuilder::Build(const std::vector<Feature>& input,
+                                      const std::vector<Arc>& observed) const {
+  std::vector<Feature> fs;
+  fs.reserve(input.size());
+  for (Feature f : input) {
+    if (!IsValidSymbol(f.symbol)) {
+      throw Error(std::string("fingerprint builder: symbol '") + f.symbol + "' not in alphabet");
+    }
+    if (f.symbol == 'f' || f.symbol == 'n') {
+      throw Error("fingerprint builder: input features may not be 'f' or 'n' (it makes those)");
+    }
+    if (!std::isfinite(f.bearing) || !(f.u >= 0.0 && f.u <= 1.0)) {
+      throw Error(std::string("fingerprint builder: feature '") + f.symbol +
+                  "' has a non-finite bearing or u outside [0, 1]");
+    }
+    f.bearing = WrapBearing(f.bearing);
+    fs.push_back(f);
+  }
+  SortByBearing(fs);
+
+  // 1. Corner + edge → 'f', closest pairs first so that the fusion does not depend on order.
+  const double tol = options_.fusion_tolerance_deg * kDegToRad;
+  struct Pair {
+    double distance;
+    std::size_t corner, edge;
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t i = 0; i < fs.size(); ++i) {
+    if (fs[i].symbol != 'c') continue;
+    for (std::size_t j = 0; j < fs.size(); ++j) {
+      if (fs[j].symbol != 'v') continue;
+      const double d = AngularDistance(fs[i].bearing, fs[j].bearing);
+      if (d <= tol) pairs.push_back({d, i, j});
+    }
+  }
+  std::stable_sort(pairs.begin(), pairs.end(),
+                   [](const Pair& a, const Pair& b) { return a.distance < b.distance; });
+  std::vector<bool> used(fs.size(), false);
+  std::vector<Feature> merged;
+  for (const Pair& p : pairs) {
+    if (used[p.corner] || used[p.edge]) continue;
+    used[p.corner] = used[p.edge] = true;
+    const Feature& c = fs[p.corner];
+    const Feature& v = fs[p.edge];
+    merged.push_back(Feature{'f', CircularMean(c.bearing, v.bearing),
+                             UncertaintyModel::Virtual(c.u, v.u), c.value});
+  }
+  for (std::size_t i = 0; i < fs.size(); ++i) {
+    if (!used[i]) merged.push_back(fs[i]);
+  }
+  SortByBearing(merged);
+
+  // 2. Empty space: one 'n' per step of angular gap, including the gap across 0°.
+  Fingerprint out;
+  if (merged.empty()) return out;
+  const double step = options_.empty_space_step_deg * kDegToRad;
+  std::vector<Feature> all;
+  all.reserve(merged.size() * 2);
+  for (std::size_t i = 0; i < merged.size(); ++i) {
+    all.push_back(merged[i]);
+    const double from = merged[i].bearing;
+    const double to =
+        (i + 1 < merged.size()) ? merged[i + 1].bearing : merged[0].bearing + 2 * M_PI;
+    const double gap = to - from;
+    const auto parts = ObservedParts(from, gap, observed);
+    double seen = 0.0;
+    for (const auto& p : parts) seen += p.second - p.first;
+    // The epsilon keeps a gap of exactly k steps (up to rounding) from losing its k-th 'n'.
+    const int count = static_cast<int>(std::floor(seen / step + 1e-9));
+    const double u = model_.Empty(seen);
+    // Spread evenly over the observed length of the gap.
+    for (int k = 1; k <= count; ++k) {
+      double at = seen * k / (count + 1);
+      for (const auto& p : parts) {
+        const double len = p.second - p.first;
+        if (at <= len) {
+          all.push_back(Feature{'n', WrapBearing(p.first + at), u, seen});
+          break;
+        }
+        at -= len;
+      }
+    }
+  }
+  SortByBearing(all);
+  out.features = std::move(all);
+  return out;
+}
+
+}  // namespace fp

@@ -1,0 +1,105 @@
+#include "fp/pipeline/extraction_run.h"
+
+#include <chrono>
+
+#include "fp/common/error.h"
+#include "fp/common/truth_io.h"
+#include "fp/events/place_event_source.h"
+#include "fp/sensors/image_list.h"
+#include "fp/sensors/place_extractor.h"
+#include "fp/sensors/rawlog_io.h"
+
+namespace fp {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::duration d) {
+  return std::chrono::duration<double>(d).count();
+}
+
+void Count(const Fingerprint& f, ExtractionStats& stats) {
+  stats.features += f.size();
+  stats.empty += f.empty() ? 1 : 0;
+}
+}  // namespace
+
+std::vector<Fingerprint> ExtractFromRawlog(const std::string& path, const std::string& truth_path,
+                                           const Config& cfg, ExtractionStats& stats,
+                                           const ProgressCallback& progress,
+                                           std::vector<PlaceDescriptor>* descriptors) {
+  std::vector<TruthRecord> truth;
+  if (!truth_path.empty()) truth = ReadTruthFile(truth_path);
+  PlaceEventSource places(cfg.PlaceEvents());
+  const PlaceExtractorOptions extraction = cfg.Extraction();
+  RawlogReader reader(path, cfg.rawlog);
+  std::vector<Fingerprint> out;
+  SensorFrame frame;
+  Fingerprint f;
+  while (reader.Next(frame)) {
+    ++stats.inputs;
+    if (frame.scans.empty() && frame.images.empty()) continue;
+    const bool is_place = places.Consider(frame, path, f);
+    stats.extract_seconds = places.extract_seconds() + places.topology_seconds();
+    if (!is_place) continue;
+    if (!truth_path.empty()) {
+      if (frame.index >= truth.size()) {
+        throw Error(truth_path + ": has " + std::to_string(truth.size()) +
+                    " records but the rawlog has more frames (frame " +
+                    std::to_string(frame.index) + ")");
+      }
+      const TruthRecord& t = truth[frame.index];
+      f.label = t.room >= 0 ? "room_" + std::to_string(t.room) : "";
+      f.pose = Pose2D{t.x, t.y, t.phi};
+    } else if (frame.odometry) {
+      f.pose = frame.odometry;
+    }
+    if (cfg.extract.skip_empty && f.empty()) continue;
+    if (descriptors) {
+      PlaceDescriptor d = DescribeFrame(frame, extraction, path);
+      d.id = f.id;
+      d.label = f.label;
+      descriptors->push_back(std::move(d));
+    }
+    Count(f, stats);
+    out.push_back(std::move(f));
+    if (progress) progress(reader.Progress(), out.size());
+  }
+  stats.format = reader.format() == RawlogFormat::kObservationsOnly ? "observations-only"
+                                                                    : "actions/sensory-frames";
+  return out;
+}
+
+std::vector<Fingerprint> ExtractFromImageList(const std::string& csv, const Config& cfg,
+                                              ExtractionStats& stats,
+                                              const ProgressCallback& progress,
+                                              std::vector<PlaceDescriptor>* descriptors) {
+  const auto entries = ReadImageList(csv);
+  const PlaceExtractor extractor(cfg.Extraction());
+  std::vector<Fingerprint> out;
+  stats.format = "images";
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const auto& e = entries[i];
+    const std::string where = csv + ":" + std::to_string(e.line);
+    cv::Mat image;
+    try {
+      image = LoadImageFile(e.path);
+    } catch (const Error& err) {
+      throw Error(where + ": " + err.what());
+    }
+    ++stats.inputs;
+    const auto t0 = Clock::now();
+    const Panorama panorama = MakePanorama(image, cfg.panorama, where + ": " + e.path);
+    Fingerprint f = extractor.FromPanorama(panorama);
+    stats.extract_seconds += Seconds(Clock::now() - t0);
+    f.id = std::to_string(i);
+    f.label = e.label;
+    f.pose = e.pose;
+    if (descriptors) descriptors->push_back({f.id, f.label, ColourDescriptor(panorama), {}});
+    Count(f, stats);
+    out.push_back(std::move(f));
+    if (progress) progress(static_cast<double>(i + 1) / entries.size(), out.size());
+  }
+  return out;
+}
+
+}  // namespace fp

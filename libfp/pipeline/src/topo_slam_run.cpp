@@ -1,0 +1,98 @@
+#include "fp/pipeline/topo_slam_run.h"
+
+#include <chrono>
+
+#include "fp/common/error.h"
+#include "fp/common/truth_io.h"
+#include "fp/events/place_event_source.h"
+#include "fp/sensors/rawlog_io.h"
+
+namespace fp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Accumulates the time of one stage.
+class StageTimer {
+ public:
+  explicit StageTimer(double& total) : total_(total), start_(Clock::now()) {}
+  ~StageTimer() { total_ += std::chrono::duration<double>(Clock::now() - start_).count(); }
+  StageTimer(const StageTimer&) = delete;
+  StageTimer& operator=(const StageTimer&) = delete;
+
+ private:
+  double& total_;
+  Clock::time_point start_;
+};
+
+}  // namespace
+
+TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
+                              const std::function<void(double, int)>& progress) {
+  double t_read = 0, t_slam = 0;
+  const auto start = Clock::now();
+  std::vector<TruthRecord> truth;
+  if (!in.truth.empty()) truth = ReadTruthFile(in.truth);
+
+  TopoSlamOptions so;
+  so.mapping = in.mapping;
+  so.localization = cfg.localization;
+  so.map_update = cfg.mapping;
+  so.matching = cfg.matching;
+  TopoSlam slam(so, in.initial);
+  PlaceEventSource places(cfg.PlaceEvents(), PlaceMode::kEvents);
+  RawlogReader reader(in.rawlog, cfg.rawlog);
+
+  TopoSlamRunResult result;
+  SensorFrame frame;
+  Pose2D integrated;  // frames without odometry stay at the origin
+  Fingerprint fingerprint;
+  PlaceDescription place;
+  while (true) {
+    bool more;
+    {
+      StageTimer t(t_read);
+      more = reader.Next(frame);
+    }
+    if (!more) break;
+    if (frame.scans.empty() && frame.images.empty()) continue;
+    if (frame.odometry) integrated = *frame.odometry;
+    if (!places.Consider(frame, in.rawlog, fingerprint, &place)) continue;
+
+    PlaceEvent e;
+    e.timestamp = frame.timestamp;
+    e.odometry = integrated;
+    e.fingerprint = std::move(fingerprint);
+    e.place = place;
+    if (!truth.empty()) {
+      if (frame.index >= truth.size()) {
+        throw Error(in.truth + ": " + std::to_string(truth.size()) + " lines, but " + in.rawlog +
+                    " has a frame " + std::to_string(frame.index + 1));
+      }
+      e.truth = truth[frame.index];
+    }
+    {
+      StageTimer t(t_slam);
+      result.trace.push_back(slam.Process(e));
+    }
+    if (progress) progress(reader.Progress(), static_cast<int>(result.trace.size()));
+  }
+
+  result.map = slam.map();
+  SlamRunSummary& s = result.summary;
+  s.input = in.rawlog;
+  s.events = static_cast<int>(result.trace.size());
+  s.loop_closures = slam.loop_closures();
+  for (const auto& o : result.trace) s.map_writes += o.map_written ? 1 : 0;
+  s.accuracy_radius = in.accuracy_radius;
+  s.evaluation = EvaluateSlam(result.map, result.trace, in.accuracy_radius,
+                              cfg.localization.entropy_threshold);
+  s.timings = {{"read", t_read},
+               {"topology", places.topology_seconds()},
+               {"extraction", places.extract_seconds()},
+               {"localization", t_slam},
+               {"total", std::chrono::duration<double>(Clock::now() - start).count()}};
+  return result;
+}
+
+}  // namespace fp

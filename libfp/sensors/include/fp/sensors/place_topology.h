@@ -1,0 +1,69 @@
+// Place type and doors from the lasers' 360° view (paper §5; Tapus, Ramel, Dobler & Siegwart,
+// IROS 2004 learn these with Bayesian programming — we use fixed geometric rules on the range
+// profile, documented here, so that the result is explainable and needs no training data).
+//
+// The merged scan points (robot frame) become a polar range profile of `sectors` bins (the
+// nearest return per bin; a bin with no return counts as max range). Then:
+//  - passages: circular runs of bins whose range is at least `passage_range`. If the long bins
+//    cover more than `room_open_fraction` of the circle, or one run is wider than
+//    `max_passage_deg`, the place is a room (open space all around). Otherwise the bins outside
+//    the passages tell whether walls are near: if their median range is above
+//    `junction_max_wall_range`, a room; else by the number of passages: 2 nearly opposite
+//    (within `corridor_straightness_deg` of 180°) a corridor, 2 otherwise an L intersection,
+//    3 a T, 4 or more a +; 0 or 1 passages a room (an enclosed place or a dead end).
+//  - doors: runs of bins that jump farther than their neighbours by `door_jump` (an opening in
+//    a wall); the opening's chord, at the nearer jamb's range, of width in
+//    [door_min_width, door_max_width] is an open door, in [partly_open_min_width,
+//    door_min_width) a partly open door whose leaf is on the side of the nearer jamb (left =
+//    counter-clockwise side seen from the robot). Direction: the opening's centre bearing,
+//    front within ±45°, then left, behind, right. A closed door looks like wall to a laser and
+//    is not reported.
+#pragma once
+
+#include <mrpt/config/CLoadableOptions.h>
+
+#include <vector>
+
+#include "fp/model/place.h"
+
+namespace fp {
+
+/// One laser return in the robot frame (metres).
+struct ScanPoint {
+  double x = 0.0;
+  double y = 0.0;
+};
+
+/// INI section [topology].
+struct PlaceTopologyOptions : public mrpt::config::CLoadableOptions {
+  static constexpr const char* kSection = "topology";
+  int sectors = 180;
+  double max_range = 8.0;
+  double passage_range = 3.5;
+  double room_open_fraction = 0.5;
+  double max_passage_deg = 120.0;
+  double junction_max_wall_range = 2.0;
+  double corridor_straightness_deg = 30.0;
+  double door_jump = 1.0;
+  double door_min_width = 0.6;
+  double door_max_width = 1.3;
+  double partly_open_min_width = 0.25;
+
+  void Validate() const;
+  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
+                          const std::string& section) override;
+  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
+                        const std::string& section) const override;
+};
+
+/// The polar range profile: `sectors` bins from bearing 0, each the nearest return's range,
+/// capped at max_range (max_range where there is no return).
+std::vector<double> RangeProfile(const std::vector<ScanPoint>& points,
+                                 const PlaceTopologyOptions& options);
+
+/// Place type and doors from the robot-frame points of a 360° view (see the file comment).
+/// Fewer than 8 points → an unknown type and no doors.
+PlaceDescription DescribePlace(const std::vector<ScanPoint>& points,
+                               const PlaceTopologyOptions& options);
+
+}  // namespace fp

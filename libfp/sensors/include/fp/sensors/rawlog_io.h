@@ -1,0 +1,104 @@
+// Reading MRPT rawlogs as a sequence of sensory frames, one per place the robot perceived
+// (paper §2: a fingerprint is built from everything the robot's sensors see at one place).
+// Both rawlog formats are read as a stream, so long logs need no memory for the whole file:
+//  - actions/sensory-frames: each CSensoryFrame is one frame; the CActionCollection before it
+//    carries the odometry increment, accumulated into the frame's odometry pose;
+//  - observations-only: consecutive observations whose timestamps lie within
+//    `frame_window_s` of the frame's first observation form one frame (a second scan from the
+//    same sensor label starts a new frame); CObservationOdometry sets the odometry pose.
+// Externally stored images are looked up in "<folder>/<rawlog name>_Images" (DESIGN.md §10:
+// CRawlog::detectImagesDirectory() gets that path wrong).
+#pragma once
+
+#include <mrpt/config/CLoadableOptions.h>
+#include <mrpt/obs/obs_frwds.h>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fp/model/fingerprint.h"
+
+namespace mrpt::io {
+class CFileGZInputStream;
+}
+namespace mrpt::serialization {
+class CSerializable;
+}
+
+namespace fp {
+
+/// INI section [rawlog].
+struct RawlogOptions : public mrpt::config::CLoadableOptions {
+  static constexpr const char* kSection = "rawlog";
+  /// Observations-only logs: observations within this many seconds of a frame's first
+  /// observation belong to that frame (key frame_window_s).
+  double frame_window_s = 0.1;
+
+  /// Throws fp::Error naming the key of an invalid value.
+  void Validate() const;
+  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
+                          const std::string& section) override;
+  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
+                        const std::string& section) const override;
+};
+
+/// What the sensors saw at one place: the laser scans and camera images of one frame.
+struct SensorFrame {
+  /// 0-based index of the frame in the rawlog.
+  std::size_t index = 0;
+  /// Timestamp of the frame's first observation (seconds, mrpt::Clock::toDouble); 0 if none.
+  double timestamp = 0.0;
+  std::vector<std::shared_ptr<const mrpt::obs::CObservation2DRangeScan>> scans;
+  std::vector<std::shared_ptr<const mrpt::obs::CObservationImage>> images;
+  /// Odometry pose at the frame (accumulated increments, or the last CObservationOdometry),
+  /// when the log has odometry.
+  std::optional<Pose2D> odometry;
+};
+
+enum class RawlogFormat { kUnknown, kActionsSensoryFrames, kObservationsOnly };
+
+/// Streams the frames of a rawlog (plain or gzip-compressed).
+class RawlogReader {
+ public:
+  /// Opens `path`; throws fp::Error naming it when it is missing or cannot be opened.
+  RawlogReader(const std::string& path, RawlogOptions options = RawlogOptions());
+  ~RawlogReader();
+  RawlogReader(const RawlogReader&) = delete;
+  RawlogReader& operator=(const RawlogReader&) = delete;
+
+  /// The next frame into `frame`; false at the end of the log. Throws fp::Error
+  /// "PATH: rawlog entry N: reason" on a truncated or corrupt file or an object that is not
+  /// rawlog content. Frames without any scan or image are still returned (callers skip them).
+  bool Next(SensorFrame& frame);
+
+  /// The format, known after the first Next() (kUnknown before, and for an empty log).
+  RawlogFormat format() const { return format_; }
+  /// Fraction of the file consumed so far, in [0, 1] (for progress reports).
+  double Progress() const;
+  const std::string& path() const { return path_; }
+
+ private:
+  /// Reads one object; nullptr at a clean end of file.
+  std::shared_ptr<mrpt::serialization::CSerializable> ReadObject();
+  void AddObservation(SensorFrame& frame, const std::shared_ptr<mrpt::obs::CObservation>& obs);
+
+  std::string path_;
+  RawlogOptions options_;
+  std::unique_ptr<mrpt::io::CFileGZInputStream> stream_;
+  std::uint64_t file_size_ = 0;
+  std::size_t entry_ = 0;
+  std::size_t next_index_ = 0;
+  RawlogFormat format_ = RawlogFormat::kUnknown;
+  std::optional<Pose2D> odometry_;
+  /// Observations-only logs: the observation read ahead that starts the next frame.
+  std::shared_ptr<mrpt::obs::CObservation> pending_;
+};
+
+/// Reads every frame of a rawlog (convenience for tests and small logs).
+std::vector<SensorFrame> ReadRawlog(const std::string& path,
+                                    const RawlogOptions& options = RawlogOptions());
+
+}  // namespace fp

@@ -1,0 +1,60 @@
+// Camera features of one place (paper §2.1, DESIGN.md §3): vertical edges 'v' and hue patches
+// 'A'..'P' from an unwrapped 360° panorama.
+//
+// Real photographs (exposure changes, lamps, bright floors, textured ceilings, equipment) flood
+// a naive extractor with spurious features, so the rules below are robust by construction:
+//  - Wall band: only rows between band_low_deg and band_high_deg of elevation are used; the
+//    floor and ceiling are where most texture and lamps are, while the walls' vertical
+//    structure and colours are what persists (the paper's camera looks at the horizon band).
+//  - Vertical edges: the horizontal Sobel gradient of the LOG intensity (a ratio edge:
+//    invariant to a global exposure change; multiplied by 64 to keep grey-level-like units),
+//    summed with its SIGN along each column of the band ("integrated along columns", §2.1):
+//    a real vertical edge has one sign over its height, texture cancels out. The threshold
+//    adapts to the image: median + edge_mad_factor · MAD of the column profile (never below
+//    edge_min_threshold); local maxima wider than edge_nms_deg survive; at most edge_max
+//    strongest are kept. u: low bound = the threshold, high bound = threshold + mean
+//    gradient (paper §3), value = the column gradient.
+//  - Hue patches: grey-world white balance of the band (removes the light's colour cast),
+//    HSV; a pixel votes for one of 16 hue bins ('A' centred on red) when its saturation is at
+//    least hue_min_saturation and its value is in [hue_min_value, hue_max_value] (dark and
+//    blown-out pixels have no reliable hue). A column takes its dominant bin when that bin
+//    holds at least hue_column_fraction of the band's pixels; runs of columns with one bin,
+//    bridged over gaps up to hue_merge_gap_deg, at least hue_min_width_deg wide, are patches.
+//    At most hue_max patches (largest first). value = the patch's mean saturation (u per
+//    uncertainty.h's hue bounds). A wide patch is reported once, at its centre.
+// NaiveVisionOptions() switches all of this off (whole image, fixed threshold, no gating) for
+// comparison.
+#pragma once
+
+#include <vector>
+
+#include "fp/model/feature.h"
+#include "fp/model/uncertainty.h"
+#include "fp/sensors/camera_options.h"
+#include "fp/sensors/panorama.h"
+
+namespace fp {
+
+class VisionFeatureExtractor {
+ public:
+  /// Throws fp::Error (from Validate) on invalid options.
+  VisionFeatureExtractor(VisionOptions options, UncertaintyModel model);
+
+  /// Edges and hue patches of a panorama, bearings per its geometry, sorted by bearing.
+  std::vector<Feature> Extract(const Panorama& panorama) const;
+  /// Only the vertical edges.
+  std::vector<Feature> ExtractEdges(const Panorama& panorama) const;
+  /// Only the hue patches.
+  std::vector<Feature> ExtractHues(const Panorama& panorama) const;
+
+  const VisionOptions& options() const { return options_; }
+
+ private:
+  /// The band of the panorama at the working width (8-bit BGR).
+  cv::Mat Band(const Panorama& panorama) const;
+
+  VisionOptions options_;
+  UncertaintyModel model_;
+};
+
+}  // namespace fp

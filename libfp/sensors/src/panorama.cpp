@@ -1,0 +1,201 @@
+#include "fp/sensors/panorama.h"
+
+#include <mrpt/config/CConfigFileBase.h>
+#include <mrpt/img/CImage.h>
+#include <mrpt/obs/CObservationImage.h>
+#include <mrpt/system/filesystem.h>
+
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "fp/common/error.h"
+
+namespace fp {
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+
+const char* ProjectionName(PanoramaProjection p) {
+  switch (p) {
+    case PanoramaProjection::kCylindrical:
+      return "cylindrical";
+    case PanoramaProjection::kOmni:
+      return "omni";
+    default:
+      return "equirectangular";
+  }
+}
+}  // namespace
+
+void PanoramaOptions::Validate() const {
+  const auto bad = [](const std::string& key, double v, const char* why) {
+    return Error("[panorama] " + key + "=" + std::to_string(v) + ": " + why);
+  };
+  if (!std::isfinite(azimuth_offset_deg))
+    throw bad("azimuth_offset_deg", azimuth_offset_deg, "must be finite");
+  if (direction != 1 && direction != -1) throw bad("direction", direction, "must be +1 or -1");
+  if (!(aspect_tolerance >= 0.0 && aspect_tolerance < 1.0)) {
+    throw bad("aspect_tolerance", aspect_tolerance, "must be in [0, 1)");
+  }
+  if (!(horizon_fraction >= 0.0 && horizon_fraction <= 1.0)) {
+    throw bad("horizon_fraction", horizon_fraction, "must be in [0, 1]");
+  }
+  if (!(omni_inner_radius >= 0.0))
+    throw bad("omni_inner_radius", omni_inner_radius, "must be >= 0");
+  if (!(omni_outer_radius > omni_inner_radius)) {
+    throw bad("omni_outer_radius", omni_outer_radius, "must be > omni_inner_radius");
+  }
+  if (!(std::abs(omni_outer_elevation_deg - omni_inner_elevation_deg) > 1.0) ||
+      std::abs(omni_outer_elevation_deg) >= 90.0 || std::abs(omni_inner_elevation_deg) >= 90.0) {
+    throw bad("omni_outer_elevation_deg", omni_outer_elevation_deg,
+              "must differ from omni_inner_elevation_deg by > 1 and both be in (-90, 90)");
+  }
+  if (omni_width < 16) throw bad("omni_width", omni_width, "must be >= 16");
+}
+
+void PanoramaOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
+                                         const std::string& s) {
+  const std::string p = c.read_string(s, "projection", ProjectionName(projection));
+  if (p == "equirectangular") {
+    projection = PanoramaProjection::kEquirectangular;
+  } else if (p == "cylindrical") {
+    projection = PanoramaProjection::kCylindrical;
+  } else if (p == "omni") {
+    projection = PanoramaProjection::kOmni;
+  } else {
+    throw Error("[panorama] projection=" + p + ": use equirectangular, cylindrical or omni");
+  }
+  azimuth_offset_deg = c.read_double(s, "azimuth_offset_deg", azimuth_offset_deg);
+  direction = c.read_int(s, "direction", direction);
+  aspect_tolerance = c.read_double(s, "aspect_tolerance", aspect_tolerance);
+  horizon_fraction = c.read_double(s, "horizon_fraction", horizon_fraction);
+  omni_center_x = c.read_double(s, "omni_center_x", omni_center_x);
+  omni_center_y = c.read_double(s, "omni_center_y", omni_center_y);
+  omni_inner_radius = c.read_double(s, "omni_inner_radius", omni_inner_radius);
+  omni_outer_radius = c.read_double(s, "omni_outer_radius", omni_outer_radius);
+  omni_inner_elevation_deg = c.read_double(s, "omni_inner_elevation_deg", omni_inner_elevation_deg);
+  omni_outer_elevation_deg = c.read_double(s, "omni_outer_elevation_deg", omni_outer_elevation_deg);
+  omni_width = c.read_int(s, "omni_width", omni_width);
+  Validate();
+}
+
+void PanoramaOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c,
+                                       const std::string& s) const {
+  c.write(s, "projection", std::string(ProjectionName(projection)));
+  c.write(s, "azimuth_offset_deg", azimuth_offset_deg);
+  c.write(s, "direction", direction);
+  c.write(s, "aspect_tolerance", aspect_tolerance);
+  c.write(s, "horizon_fraction", horizon_fraction);
+  c.write(s, "omni_center_x", omni_center_x);
+  c.write(s, "omni_center_y", omni_center_y);
+  c.write(s, "omni_inner_radius", omni_inner_radius);
+  c.write(s, "omni_outer_radius", omni_outer_radius);
+  c.write(s, "omni_inner_elevation_deg", omni_inner_elevation_deg);
+  c.write(s, "omni_outer_elevation_deg", omni_outer_elevation_deg);
+  c.write(s, "omni_width", omni_width);
+}
+
+double Panorama::ElevationToRow(double elevation) const {
+  return tangent_rows ? horizon_row - rows_per_radian * std::tan(elevation)
+                      : horizon_row - rows_per_radian * elevation;
+}
+
+Panorama MakePanorama(const cv::Mat& input, const PanoramaOptions& options,
+                      const std::string& source) {
+  if (input.empty()) throw Error(source + ": empty image");
+  if (input.depth() != CV_8U || (input.channels() != 1 && input.channels() != 3)) {
+    throw Error(source + ": expected an 8-bit grey or colour image");
+  }
+  cv::Mat bgr;
+  if (input.channels() == 1) {
+    cv::cvtColor(input, bgr, cv::COLOR_GRAY2BGR);
+  } else {
+    bgr = input;
+  }
+  Panorama pano;
+  pano.geometry.azimuth_offset = options.azimuth_offset_deg * kDeg;
+  pano.geometry.direction = options.direction;
+  const double w = bgr.cols, h = bgr.rows;
+  switch (options.projection) {
+    case PanoramaProjection::kEquirectangular: {
+      const double aspect = w / h;
+      if (std::abs(aspect - 2.0) > 2.0 * options.aspect_tolerance) {
+        throw Error(source + ": image is " + std::to_string(bgr.cols) + "x" +
+                    std::to_string(bgr.rows) +
+                    ", not 2:1 as an equirectangular 360° panorama must be (set "
+                    "[panorama] projection for other images)");
+      }
+      pano.image = bgr;
+      pano.horizon_row = 0.5 * h;
+      pano.rows_per_radian = h / M_PI;
+      pano.tangent_rows = false;
+      break;
+    }
+    case PanoramaProjection::kCylindrical:
+      pano.image = bgr;
+      pano.horizon_row = options.horizon_fraction * h;
+      pano.rows_per_radian = w / (2.0 * M_PI);
+      pano.tangent_rows = true;
+      break;
+    case PanoramaProjection::kOmni: {
+      const double cx = options.omni_center_x < 0 ? 0.5 * w : options.omni_center_x;
+      const double cy = options.omni_center_y < 0 ? 0.5 * h : options.omni_center_y;
+      if (cx - options.omni_outer_radius < -1.0 || cy - options.omni_outer_radius < -1.0 ||
+          cx + options.omni_outer_radius > w + 1.0 || cy + options.omni_outer_radius > h + 1.0) {
+        throw Error(source + ": omni image " + std::to_string(bgr.cols) + "x" +
+                    std::to_string(bgr.rows) +
+                    " does not contain the mirror circle (omni_center_x/y, omni_outer_radius)");
+      }
+      const int out_w = options.omni_width;
+      const double rows_per_radian = out_w / (2.0 * M_PI);
+      const double el_in = options.omni_inner_elevation_deg * kDeg;
+      const double el_out = options.omni_outer_elevation_deg * kDeg;
+      const double el_top = std::max(el_in, el_out), el_bottom = std::min(el_in, el_out);
+      const int out_h =
+          std::max(2, static_cast<int>(std::lround((el_top - el_bottom) * rows_per_radian)));
+      cv::Mat map_x(out_h, out_w, CV_32F), map_y(out_h, out_w, CV_32F);
+      for (int r = 0; r < out_h; ++r) {
+        const double el = el_top - (r + 0.5) / rows_per_radian;
+        // Equiangular mirror: radius linear in elevation.
+        const double radius =
+            options.omni_inner_radius + (el - el_in) / (el_out - el_in) *
+                                            (options.omni_outer_radius - options.omni_inner_radius);
+        for (int c = 0; c < out_w; ++c) {
+          // Bearing 0 = image up, counter-clockwise in the image (then offset/direction).
+          const double b = pano.geometry.ColumnToBearing(c, out_w);
+          map_x.at<float>(r, c) = static_cast<float>(cx - radius * std::sin(b));
+          map_y.at<float>(r, c) = static_cast<float>(cy - radius * std::cos(b));
+        }
+      }
+      cv::remap(bgr, pano.image, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+      pano.horizon_row = el_top * rows_per_radian;
+      pano.rows_per_radian = rows_per_radian;
+      pano.tangent_rows = false;
+      break;
+    }
+  }
+  return pano;
+}
+
+cv::Mat LoadImageFile(const std::string& path) {
+  if (!mrpt::system::fileExists(path)) throw Error(path + ": image file not found");
+  cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
+  if (img.empty()) throw Error(path + ": not a readable image (JPEG, PNG, ...)");
+  return img;
+}
+
+Panorama PanoramaFromObservation(const mrpt::obs::CObservationImage& observation,
+                                 const PanoramaOptions& options, const std::string& source) {
+  cv::Mat m;
+  try {
+    const mrpt::img::CImage& img = observation.image;
+    img.asCvMat(m, mrpt::img::SHALLOW_COPY);
+  } catch (const std::exception& e) {
+    throw Error(source + ": cannot load the camera image: " + e.what());
+  }
+  if (m.empty()) throw Error(source + ": the camera image is empty (external file missing?)");
+  return MakePanorama(m, options, source);
+}
+
+}  // namespace fp

@@ -1,0 +1,189 @@
+#include "fp/sensors/place_topology.h"
+
+#include <mrpt/config/CConfigFileBase.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "fp/common/error.h"
+#include "fp/common/ini_value.h"
+#include "fp/model/feature.h"
+
+namespace fp {
+namespace {
+
+struct Run {
+  int start;   // first bin
+  int length;  // bins
+};
+
+// Maximal circular runs of bins where `inside(i)` holds.
+template <typename Pred>
+std::vector<Run> CircularRuns(int n, Pred inside) {
+  std::vector<Run> runs;
+  int first_out = -1;
+  for (int i = 0; i < n; ++i) {
+    if (!inside(i)) {
+      first_out = i;
+      break;
+    }
+  }
+  if (first_out < 0) return {{0, n}};
+  int i = first_out;
+  for (int step = 0; step < n; ++step, i = (i + 1) % n) {
+    if (inside(i) && !inside((i + n - 1) % n)) {
+      int len = 0;
+      while (len < n && inside((i + len) % n)) ++len;
+      runs.push_back({i, len});
+    }
+  }
+  return runs;
+}
+
+Direction DirectionOf(double bearing) {
+  const double deg = WrapBearing(bearing) * 180.0 / M_PI;
+  if (deg < 45.0 || deg >= 315.0) return Direction::kFront;
+  if (deg < 135.0) return Direction::kLeft;
+  if (deg < 225.0) return Direction::kBehind;
+  return Direction::kRight;
+}
+
+}  // namespace
+
+void PlaceTopologyOptions::Validate() const {
+  if (sectors < 8) throw Error("[topology] sectors=" + std::to_string(sectors) + ": must be >= 8");
+  const std::pair<const char*, double> positive[] = {
+      {"max_range", max_range},
+      {"passage_range", passage_range},
+      {"max_passage_deg", max_passage_deg},
+      {"junction_max_wall_range", junction_max_wall_range},
+      {"door_jump", door_jump},
+      {"door_min_width", door_min_width},
+      {"door_max_width", door_max_width},
+      {"partly_open_min_width", partly_open_min_width}};
+  for (const auto& [key, v] : positive) {
+    if (!(v > 0.0)) throw Error(std::string("[topology] ") + key + ": must be > 0");
+  }
+  if (!(room_open_fraction > 0.0 && room_open_fraction <= 1.0)) {
+    throw Error("[topology] room_open_fraction: must be in (0, 1]");
+  }
+  if (!(partly_open_min_width < door_min_width && door_min_width < door_max_width)) {
+    throw Error("[topology] need partly_open_min_width < door_min_width < door_max_width");
+  }
+}
+
+void PlaceTopologyOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
+                                              const std::string& s) {
+  sectors = c.read_int(s, "sectors", sectors);
+  max_range = c.read_double(s, "max_range", max_range);
+  passage_range = c.read_double(s, "passage_range", passage_range);
+  room_open_fraction = c.read_double(s, "room_open_fraction", room_open_fraction);
+  max_passage_deg = c.read_double(s, "max_passage_deg", max_passage_deg);
+  junction_max_wall_range = c.read_double(s, "junction_max_wall_range", junction_max_wall_range);
+  corridor_straightness_deg =
+      c.read_double(s, "corridor_straightness_deg", corridor_straightness_deg);
+  door_jump = c.read_double(s, "door_jump", door_jump);
+  door_min_width = c.read_double(s, "door_min_width", door_min_width);
+  door_max_width = c.read_double(s, "door_max_width", door_max_width);
+  partly_open_min_width = c.read_double(s, "partly_open_min_width", partly_open_min_width);
+  Validate();
+}
+
+void PlaceTopologyOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c,
+                                            const std::string& s) const {
+  WriteExactDouble(c, s, "sectors", sectors);
+  WriteExactDouble(c, s, "max_range", max_range);
+  WriteExactDouble(c, s, "passage_range", passage_range);
+  WriteExactDouble(c, s, "room_open_fraction", room_open_fraction);
+  WriteExactDouble(c, s, "max_passage_deg", max_passage_deg);
+  WriteExactDouble(c, s, "junction_max_wall_range", junction_max_wall_range);
+  WriteExactDouble(c, s, "corridor_straightness_deg", corridor_straightness_deg);
+  WriteExactDouble(c, s, "door_jump", door_jump);
+  WriteExactDouble(c, s, "door_min_width", door_min_width);
+  WriteExactDouble(c, s, "door_max_width", door_max_width);
+  WriteExactDouble(c, s, "partly_open_min_width", partly_open_min_width);
+}
+
+std::vector<double> RangeProfile(const std::vector<ScanPoint>& points,
+                                 const PlaceTopologyOptions& o) {
+  std::vector<double> profile(static_cast<std::size_t>(o.sectors), o.max_range);
+  for (const ScanPoint& p : points) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+    const double r = std::hypot(p.x, p.y);
+    const double b = WrapBearing(std::atan2(p.y, p.x));
+    auto bin = static_cast<int>(b / (2.0 * M_PI) * o.sectors);
+    bin = std::clamp(bin, 0, o.sectors - 1);
+    profile[static_cast<std::size_t>(bin)] = std::min(profile[static_cast<std::size_t>(bin)], r);
+  }
+  return profile;
+}
+
+PlaceDescription DescribePlace(const std::vector<ScanPoint>& points,
+                               const PlaceTopologyOptions& o) {
+  PlaceDescription d;
+  if (points.size() < 8) return d;
+  const std::vector<double> r = RangeProfile(points, o);
+  const int n = o.sectors;
+  const double bin_rad = 2.0 * M_PI / n;
+  const auto at = [&](int i) { return r[static_cast<std::size_t>(((i % n) + n) % n)]; };
+
+  // Place type from the passages (long free views).
+  const auto long_bin = [&](int i) { return at(i) >= o.passage_range; };
+  const std::vector<Run> passages = CircularRuns(n, long_bin);
+  int long_bins = 0;
+  int widest = 0;
+  for (const Run& p : passages) long_bins += p.length, widest = std::max(widest, p.length);
+  std::vector<double> walls;
+  for (int i = 0; i < n; ++i) {
+    if (!long_bin(i)) walls.push_back(at(i));
+  }
+  double wall_median = o.max_range;
+  if (!walls.empty()) {
+    std::nth_element(walls.begin(), walls.begin() + walls.size() / 2, walls.end());
+    wall_median = walls[walls.size() / 2];
+  }
+  if (long_bins > o.room_open_fraction * n || widest * bin_rad * 180.0 / M_PI > o.max_passage_deg ||
+      wall_median > o.junction_max_wall_range || passages.size() <= 1) {
+    d.type = PlaceType::kRoom;
+  } else if (passages.size() == 2) {
+    const auto centre = [&](const Run& p) { return (p.start + 0.5 * p.length) * bin_rad; };
+    const double between = AngularDistance(centre(passages[0]), centre(passages[1]));
+    d.type = std::abs(between - M_PI) <= o.corridor_straightness_deg * M_PI / 180.0
+                 ? PlaceType::kCorridor
+                 : PlaceType::kLIntersection;
+  } else if (passages.size() == 3) {
+    d.type = PlaceType::kTIntersection;
+  } else {
+    d.type = PlaceType::kCrossIntersection;
+  }
+
+  // Doors: openings in a wall, bins that are farther than both jambs by door_jump. Each
+  // opening is found once, from its clockwise-side jamb (bin i-1).
+  for (int i = 0; i < n; ++i) {
+    const double right_jamb = at(i - 1);
+    if (at(i) - right_jamb < o.door_jump) continue;
+    int len = 0;
+    while (len < n / 4 && at(i + len) >= right_jamb + 0.5 * o.door_jump) ++len;
+    if (len == 0 || len >= n / 4) continue;
+    const double left_jamb = at(i + len);
+    if (at(i + len - 1) - left_jamb < o.door_jump) continue;  // no jamb on the other side
+    const double jamb = std::min(left_jamb, right_jamb);
+    const double width = 2.0 * jamb * std::sin(0.5 * len * bin_rad);
+    Door door;
+    door.direction = DirectionOf((i + 0.5 * len) * bin_rad);
+    if (width >= o.door_min_width && width <= o.door_max_width) {
+      door.state = DoorState::kOpen;
+    } else if (width >= o.partly_open_min_width && width < o.door_min_width) {
+      // The leaf stands out from its hinge towards the robot: the nearer jamb is the leaf's.
+      door.state =
+          left_jamb < right_jamb ? DoorState::kPartlyOpenLeft : DoorState::kPartlyOpenRight;
+    } else {
+      continue;
+    }
+    d.doors.push_back(door);
+    i += len - 1;
+  }
+  return d;
+}
+
+}  // namespace fp

@@ -1,0 +1,202 @@
+#include "fp/sensors/rawlog_io.h"
+
+#include <mrpt/config/CConfigFileBase.h>
+#include <mrpt/img/CImage.h>
+#include <mrpt/io/CFileGZInputStream.h>
+#include <mrpt/obs/CActionCollection.h>
+#include <mrpt/obs/CActionRobotMovement2D.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/obs/CObservationImage.h>
+#include <mrpt/obs/CObservationOdometry.h>
+#include <mrpt/obs/CSensoryFrame.h>
+#include <mrpt/poses/CPose2D.h>
+#include <mrpt/serialization/CArchive.h>
+#include <mrpt/system/filesystem.h>
+
+#include <cmath>
+
+#include "fp/common/error.h"
+
+namespace fp {
+
+void RawlogOptions::Validate() const {
+  if (!(frame_window_s >= 0.0) || !std::isfinite(frame_window_s)) {
+    throw Error("[rawlog] frame_window_s=" + std::to_string(frame_window_s) + ": must be >= 0");
+  }
+}
+
+void RawlogOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
+                                       const std::string& s) {
+  frame_window_s = c.read_double(s, "frame_window_s", frame_window_s);
+  Validate();
+}
+
+void RawlogOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const {
+  c.write(s, "frame_window_s", frame_window_s);
+}
+
+namespace {
+
+// Counts the uncompressed bytes an archive consumes, so that an end of file inside an object
+// (a truncated log) can be told from the clean end between two objects. CFileGZInputStream's
+// own position is in compressed bytes and buffered, which cannot tell them apart.
+class CountingStream : public mrpt::io::CStream {
+ public:
+  explicit CountingStream(mrpt::io::CFileGZInputStream& in) : in_(in) {}
+  size_t Read(void* buffer, size_t count) override {
+    const size_t n = in_.Read(buffer, count);
+    bytes_ += n;
+    return n;
+  }
+  size_t Write(const void*, size_t) override { return 0; }
+  uint64_t Seek(int64_t, TSeekOrigin) override { return bytes_; }
+  uint64_t getTotalBytesCount() const override { return in_.getTotalBytesCount(); }
+  uint64_t getPosition() const override { return bytes_; }
+  uint64_t bytes() const { return bytes_; }
+
+ private:
+  mrpt::io::CFileGZInputStream& in_;
+  uint64_t bytes_ = 0;
+};
+
+Pose2D ToPose(const mrpt::poses::CPose2D& p) {
+  return Pose2D{p.x(), p.y(), p.phi()};
+}
+
+}  // namespace
+
+RawlogReader::RawlogReader(const std::string& path, RawlogOptions options)
+    : path_(path), options_(options) {
+  options_.Validate();
+  if (!mrpt::system::fileExists(path)) throw Error(path + ": rawlog file not found");
+  stream_ = std::make_unique<mrpt::io::CFileGZInputStream>();
+  if (!stream_->open(path)) throw Error(path + ": cannot open rawlog file");
+  file_size_ = stream_->getTotalBytesCount();
+  if (file_size_ == 0) throw Error(path + ": rawlog file is empty");
+  // External images live in "<folder>/<name>_Images" (DESIGN.md §10).
+  const std::string folder = mrpt::system::extractFileDirectory(path);
+  const std::string images = (folder.empty() ? std::string(".") : folder) + "/" +
+                             mrpt::system::extractFileName(path) + "_Images";
+  mrpt::img::CImage::setImagesPathBase(images);
+}
+
+RawlogReader::~RawlogReader() = default;
+
+double RawlogReader::Progress() const {
+  if (!stream_ || file_size_ == 0) return 1.0;
+  return std::min(1.0, static_cast<double>(stream_->getPosition()) / file_size_);
+}
+
+std::shared_ptr<mrpt::serialization::CSerializable> RawlogReader::ReadObject() {
+  CountingStream counting(*stream_);
+  auto archive = mrpt::serialization::archiveFrom(counting);
+  const std::string where = path_ + ": rawlog entry " + std::to_string(entry_) + ": ";
+  try {
+    auto obj = archive.ReadObject();
+    ++entry_;
+    if (!obj) throw Error(where + "null object in the rawlog");
+    return obj;
+  } catch (const Error&) {
+    throw;
+  } catch (const mrpt::serialization::CExceptionEOF&) {
+    if (counting.bytes() == 0) return nullptr;
+    throw Error(where + "file is truncated (end of file inside an object)");
+  } catch (const std::exception& e) {
+    if (counting.bytes() == 0 || stream_->checkEOF()) {
+      if (counting.bytes() == 0) return nullptr;
+      throw Error(where + "file is truncated (end of file inside an object)");
+    }
+    std::string msg = e.what();
+    if (msg.size() > 300) msg = msg.substr(0, 300) + "...";
+    throw Error(where + "corrupt data (not an MRPT rawlog?): " + msg);
+  }
+}
+
+void RawlogReader::AddObservation(SensorFrame& frame,
+                                  const std::shared_ptr<mrpt::obs::CObservation>& obs) {
+  if (frame.scans.empty() && frame.images.empty() && frame.timestamp == 0.0) {
+    frame.timestamp = mrpt::Clock::toDouble(obs->timestamp);
+  }
+  if (auto scan = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(obs)) {
+    frame.scans.push_back(scan);
+  } else if (auto image = std::dynamic_pointer_cast<mrpt::obs::CObservationImage>(obs)) {
+    frame.images.push_back(image);
+  } else if (auto odo = std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(obs)) {
+    odometry_ = ToPose(odo->odometry);
+    frame.odometry = odometry_;
+  }
+}
+
+bool RawlogReader::Next(SensorFrame& frame) {
+  frame = SensorFrame();
+  frame.index = next_index_;
+  bool have_observation = false;
+  const auto close_frame = [&]() {
+    ++next_index_;
+    if (!frame.odometry) frame.odometry = odometry_;
+    return true;
+  };
+
+  // An observations-only log: the observation read ahead starts this frame.
+  if (pending_) {
+    AddObservation(frame, pending_);
+    pending_.reset();
+    have_observation = true;
+  }
+  while (true) {
+    auto obj = ReadObject();
+    if (!obj) return have_observation ? close_frame() : false;
+
+    if (auto actions = std::dynamic_pointer_cast<mrpt::obs::CActionCollection>(obj)) {
+      format_ = RawlogFormat::kActionsSensoryFrames;
+      if (auto move = actions->getBestMovementEstimation()) {
+        const mrpt::poses::CPose2D delta = move->poseChange->getMeanVal();
+        const mrpt::poses::CPose2D before =
+            odometry_ ? mrpt::poses::CPose2D(odometry_->x, odometry_->y, odometry_->phi)
+                      : mrpt::poses::CPose2D();
+        odometry_ = ToPose(before + delta);
+      }
+      continue;
+    }
+    if (auto sf = std::dynamic_pointer_cast<mrpt::obs::CSensoryFrame>(obj)) {
+      format_ = RawlogFormat::kActionsSensoryFrames;
+      for (const auto& obs : *sf) {
+        if (obs) AddObservation(frame, obs);
+      }
+      return close_frame();
+    }
+    if (auto obs = std::dynamic_pointer_cast<mrpt::obs::CObservation>(obj)) {
+      format_ = RawlogFormat::kObservationsOnly;
+      if (!have_observation) {
+        AddObservation(frame, obs);
+        have_observation = true;
+        continue;
+      }
+      const double t = mrpt::Clock::toDouble(obs->timestamp);
+      bool same_sensor_again = false;
+      if (auto scan = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(obs)) {
+        for (const auto& s : frame.scans) {
+          if (s->sensorLabel == scan->sensorLabel) same_sensor_again = true;
+        }
+      }
+      if (std::abs(t - frame.timestamp) > options_.frame_window_s || same_sensor_again) {
+        pending_ = obs;
+        return close_frame();
+      }
+      AddObservation(frame, obs);
+      continue;
+    }
+    throw Error(path_ + ": rawlog entry " + std::to_string(entry_ - 1) + ": unexpected object " +
+                obj->GetRuntimeClass()->className + " (not rawlog content)");
+  }
+}
+
+std::vector<SensorFrame> ReadRawlog(const std::string& path, const RawlogOptions& options) {
+  RawlogReader reader(path, options);
+  std::vector<SensorFrame> frames;
+  SensorFrame frame;
+  while (reader.Next(frame)) frames.push_back(frame);
+  return frames;
+}
+
+}  // namespace fp

@@ -1,0 +1,404 @@
+#include "fp/sensors/vision_features.h"
+
+#include <mrpt/config/CConfigFileBase.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "fp/common/error.h"
+
+namespace fp {
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+int Wrap(int i, int n) {
+  return ((i % n) + n) % n;
+}
+}  // namespace
+
+void VisionOptions::Validate() const {
+  const auto bad = [](const std::string& key, double v, const char* why) {
+    return Error("[camera] " + key + "=" + std::to_string(v) + ": " + why);
+  };
+  if (!(band_low_deg > -90.0 && band_low_deg < band_high_deg && band_high_deg < 90.0)) {
+    throw bad("band_low_deg", band_low_deg,
+              "need -90 < band_low_deg < band_high_deg < 90 (band_high_deg)");
+  }
+  if (work_width != 0 && work_width < 64) throw bad("work_width", work_width, "must be 0 or >= 64");
+  if (!(edge_mad_factor >= 0.0)) throw bad("edge_mad_factor", edge_mad_factor, "must be >= 0");
+  if (!(edge_min_threshold > 0.0)) {
+    throw bad("edge_min_threshold", edge_min_threshold, "must be > 0");
+  }
+  if (!(edge_nms_deg >= 0.0 && edge_nms_deg < 90.0)) {
+    throw bad("edge_nms_deg", edge_nms_deg, "must be in [0, 90)");
+  }
+  if (edge_max < 0) throw bad("edge_max", edge_max, "must be >= 0 (0 = no limit)");
+  if (!(hue_min_saturation >= 0.0 && hue_min_saturation <= 1.0)) {
+    throw bad("hue_min_saturation", hue_min_saturation, "must be in [0, 1]");
+  }
+  if (!(hue_saturation_cap >= 0.0 && hue_saturation_cap <= 1.0)) {
+    throw bad("hue_saturation_cap", hue_saturation_cap, "must be in [0, 1]");
+  }
+  if (!(hue_relative_saturation >= 0.0)) {
+    throw bad("hue_relative_saturation", hue_relative_saturation, "must be >= 0");
+  }
+  if (!(hue_min_value >= 0.0 && hue_min_value < hue_max_value && hue_max_value <= 1.0)) {
+    throw bad("hue_min_value", hue_min_value, "need 0 <= hue_min_value < hue_max_value <= 1");
+  }
+  if (!(hue_column_fraction > 0.0 && hue_column_fraction <= 1.0)) {
+    throw bad("hue_column_fraction", hue_column_fraction, "must be in (0, 1]");
+  }
+  if (!(hue_merge_gap_deg >= 0.0))
+    throw bad("hue_merge_gap_deg", hue_merge_gap_deg, "must be >= 0");
+  if (!(hue_min_width_deg >= 0.0))
+    throw bad("hue_min_width_deg", hue_min_width_deg, "must be >= 0");
+  if (hue_max < 0) throw bad("hue_max", hue_max, "must be >= 0 (0 = no limit)");
+}
+
+void VisionOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
+                                       const std::string& s) {
+  band_low_deg = c.read_double(s, "band_low_deg", band_low_deg);
+  band_high_deg = c.read_double(s, "band_high_deg", band_high_deg);
+  work_width = c.read_int(s, "work_width", work_width);
+  vertical_edges = c.read_bool(s, "vertical_edges", vertical_edges);
+  hue_patches = c.read_bool(s, "hue_patches", hue_patches);
+  log_intensity = c.read_bool(s, "log_intensity", log_intensity);
+  signed_column_sum = c.read_bool(s, "signed_column_sum", signed_column_sum);
+  adaptive_threshold = c.read_bool(s, "adaptive_threshold", adaptive_threshold);
+  edge_mad_factor = c.read_double(s, "edge_mad_factor", edge_mad_factor);
+  edge_min_threshold = c.read_double(s, "edge_min_threshold", edge_min_threshold);
+  edge_nms_deg = c.read_double(s, "edge_nms_deg", edge_nms_deg);
+  edge_max = c.read_int(s, "edge_max", edge_max);
+  white_balance = c.read_bool(s, "white_balance", white_balance);
+  hue_min_saturation = c.read_double(s, "hue_min_saturation", hue_min_saturation);
+  hue_relative_saturation = c.read_double(s, "hue_relative_saturation", hue_relative_saturation);
+  hue_saturation_cap = c.read_double(s, "hue_saturation_cap", hue_saturation_cap);
+  hue_min_value = c.read_double(s, "hue_min_value", hue_min_value);
+  hue_max_value = c.read_double(s, "hue_max_value", hue_max_value);
+  hue_column_fraction = c.read_double(s, "hue_column_fraction", hue_column_fraction);
+  hue_merge_gap_deg = c.read_double(s, "hue_merge_gap_deg", hue_merge_gap_deg);
+  hue_min_width_deg = c.read_double(s, "hue_min_width_deg", hue_min_width_deg);
+  hue_max = c.read_int(s, "hue_max", hue_max);
+  Validate();
+}
+
+void VisionOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const {
+  c.write(s, "band_low_deg", band_low_deg);
+  c.write(s, "band_high_deg", band_high_deg);
+  c.write(s, "work_width", work_width);
+  c.write(s, "vertical_edges", vertical_edges);
+  c.write(s, "hue_patches", hue_patches);
+  c.write(s, "log_intensity", log_intensity);
+  c.write(s, "signed_column_sum", signed_column_sum);
+  c.write(s, "adaptive_threshold", adaptive_threshold);
+  c.write(s, "edge_mad_factor", edge_mad_factor);
+  c.write(s, "edge_min_threshold", edge_min_threshold);
+  c.write(s, "edge_nms_deg", edge_nms_deg);
+  c.write(s, "edge_max", edge_max);
+  c.write(s, "white_balance", white_balance);
+  c.write(s, "hue_min_saturation", hue_min_saturation);
+  c.write(s, "hue_relative_saturation", hue_relative_saturation);
+  c.write(s, "hue_saturation_cap", hue_saturation_cap);
+  c.write(s, "hue_min_value", hue_min_value);
+  c.write(s, "hue_max_value", hue_max_value);
+  c.write(s, "hue_column_fraction", hue_column_fraction);
+  c.write(s, "hue_merge_gap_deg", hue_merge_gap_deg);
+  c.write(s, "hue_min_width_deg", hue_min_width_deg);
+  c.write(s, "hue_max", hue_max);
+}
+
+VisionOptions NaiveVisionOptions() {
+  VisionOptions o;
+  o.band_low_deg = -89.0;
+  o.band_high_deg = 89.0;
+  o.log_intensity = false;
+  o.signed_column_sum = false;
+  o.adaptive_threshold = false;
+  o.edge_min_threshold = 20.0;  // the UncertaintyModel's default edge low bound
+  o.edge_nms_deg = 0.0;
+  o.edge_max = 0;
+  o.white_balance = false;
+  o.hue_min_saturation = 0.1;
+  o.hue_relative_saturation = 0.0;
+  o.hue_min_value = 0.0;
+  o.hue_max_value = 1.0;
+  o.hue_column_fraction = 0.3;
+  o.hue_merge_gap_deg = 0.0;
+  o.hue_min_width_deg = 0.0;
+  o.hue_max = 0;
+  return o;
+}
+
+VisionFeatureExtractor::VisionFeatureExtractor(VisionOptions options, UncertaintyModel model)
+    : options_(options), model_(model) {
+  options_.Validate();
+  model_.Validate();
+}
+
+cv::Mat VisionFeatureExtractor::Band(const Panorama& pano) const {
+  const int h = pano.image.rows;
+  int top = static_cast<int>(std::floor(pano.ElevationToRow(options_.band_high_deg * kDeg)));
+  int bottom = static_cast<int>(std::ceil(pano.ElevationToRow(options_.band_low_deg * kDeg)));
+  top = std::clamp(top, 0, h - 1);
+  bottom = std::clamp(bottom, top + 1, h);
+  cv::Mat band = pano.image.rowRange(top, bottom);
+  if (options_.work_width > 0 && options_.work_width < pano.image.cols) {
+    const double scale = static_cast<double>(options_.work_width) / pano.image.cols;
+    const int rows = std::max(1, static_cast<int>(std::lround(band.rows * scale)));
+    cv::Mat small;
+    cv::resize(band, small, cv::Size(options_.work_width, rows), 0, 0, cv::INTER_AREA);
+    return small;
+  }
+  return band.clone();
+}
+
+std::vector<Feature> VisionFeatureExtractor::Extract(const Panorama& panorama) const {
+  std::vector<Feature> all;
+  if (options_.vertical_edges) all = ExtractEdges(panorama);
+  if (options_.hue_patches) {
+    auto hues = ExtractHues(panorama);
+    all.insert(all.end(), hues.begin(), hues.end());
+  }
+  std::stable_sort(all.begin(), all.end(),
+                   [](const Feature& a, const Feature& b) { return a.bearing < b.bearing; });
+  return all;
+}
+
+std::vector<Feature> VisionFeatureExtractor::ExtractEdges(const Panorama& pano) const {
+  std::vector<Feature> out;
+  if (pano.image.empty()) return out;
+  const cv::Mat band = Band(pano);
+  const int w = band.cols;
+  cv::Mat grey, f;
+  cv::cvtColor(band, grey, cv::COLOR_BGR2GRAY);
+  grey.convertTo(f, CV_32F);
+  if (options_.log_intensity) {
+    f += 1.0f;
+    cv::log(f, f);
+    f *= 64.0f;
+  }
+  cv::Mat dx;
+  // BORDER_WRAP is not supported by Sobel; pad the seam by hand so the 0°/360° column is fine.
+  cv::Mat padded;
+  cv::copyMakeBorder(f, padded, 1, 1, 1, 1, cv::BORDER_REFLECT);
+  padded.col(1).copyTo(padded.col(padded.cols - 1));
+  padded.col(padded.cols - 2).copyTo(padded.col(0));
+  cv::Sobel(padded, dx, CV_32F, 1, 0, 3, 0.25);  // 0.25: a step of D gives ~D per column
+  dx = dx(cv::Rect(1, 1, w, band.rows));
+  if (!options_.signed_column_sum) dx = cv::abs(dx);
+  cv::Mat profile_m;
+  cv::reduce(dx, profile_m, 0, cv::REDUCE_AVG, CV_64F);
+  std::vector<double> profile(w);
+  for (int c = 0; c < w; ++c) profile[c] = std::abs(profile_m.at<double>(0, c));
+
+  double threshold = options_.edge_min_threshold;
+  if (options_.adaptive_threshold) {
+    const double med = Median(profile);
+    std::vector<double> dev(w);
+    for (int c = 0; c < w; ++c) dev[c] = std::abs(profile[c] - med);
+    const double mad = 1.4826 * Median(dev);
+    threshold = std::max(threshold, med + options_.edge_mad_factor * mad);
+  }
+  double mean = 0.0;
+  for (double p : profile) mean += p;
+  mean /= w;
+  const UncertaintyBounds bounds{threshold, threshold + std::max(mean, 1e-6), model_.edge.min_u,
+                                 model_.edge.max_u};
+
+  const int half = static_cast<int>(std::lround(options_.edge_nms_deg * kDeg / (2 * M_PI) * w));
+  struct Peak {
+    double column;
+    double value;
+  };
+  std::vector<Peak> peaks;
+  for (int c = 0; c < w; ++c) {
+    const double v = profile[c];
+    if (v <= threshold) continue;
+    bool is_max = v > profile[Wrap(c - 1, w)] && v >= profile[Wrap(c + 1, w)];
+    for (int d = 2; d <= half && is_max; ++d) {
+      is_max = v > profile[Wrap(c - d, w)] && v >= profile[Wrap(c + d, w)];
+    }
+    if (!is_max) continue;
+    // Sub-column position from a parabola through the peak and its neighbours.
+    const double l = profile[Wrap(c - 1, w)], r = profile[Wrap(c + 1, w)];
+    const double denom = l - 2 * v + r;
+    const double shift = std::abs(denom) > 1e-12 ? std::clamp(0.5 * (l - r) / denom, -0.5, 0.5) : 0;
+    peaks.push_back({c + shift, v});
+  }
+  std::stable_sort(peaks.begin(), peaks.end(),
+                   [](const Peak& a, const Peak& b) { return a.value > b.value; });
+  if (options_.edge_max > 0 && static_cast<int>(peaks.size()) > options_.edge_max) {
+    peaks.resize(options_.edge_max);
+  }
+  for (const Peak& p : peaks) {
+    Feature fe;
+    fe.symbol = 'v';
+    fe.bearing = pano.geometry.ColumnToBearing(p.column, w);
+    fe.value = p.value;
+    fe.u = bounds.Evaluate(p.value);
+    out.push_back(fe);
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Feature& a, const Feature& b) { return a.bearing < b.bearing; });
+  return out;
+}
+
+std::vector<Feature> VisionFeatureExtractor::ExtractHues(const Panorama& pano) const {
+  std::vector<Feature> out;
+  if (pano.image.empty()) return out;
+  const cv::Mat band = Band(pano);
+  const int w = band.cols, h = band.rows;
+  cv::Mat f;
+  band.convertTo(f, CV_32F, 1.0 / 255.0);
+  if (options_.white_balance) {
+    // Grey world over the usable pixels (not black, not blown out): each channel's gain makes
+    // its mean the grey mean; gains are bounded so a truly coloured room keeps some colour.
+    cv::Mat maxc;
+    {
+      std::vector<cv::Mat> ch;
+      cv::split(f, ch);
+      maxc = cv::max(cv::max(ch[0], ch[1]), ch[2]);
+    }
+    const cv::Mat usable = (maxc > options_.hue_min_value) & (maxc < options_.hue_max_value);
+    if (cv::countNonZero(usable) > 0) {
+      const cv::Scalar m = cv::mean(f, usable);
+      const double grey = (m[0] + m[1] + m[2]) / 3.0;
+      cv::Scalar gain;
+      for (int k = 0; k < 3; ++k) gain[k] = m[k] > 1e-6 ? std::clamp(grey / m[k], 0.5, 2.0) : 1.0;
+      cv::multiply(f, gain, f);
+      cv::min(f, 1.0, f);
+    }
+  }
+  cv::Mat hsv;
+  cv::cvtColor(f, hsv, cv::COLOR_BGR2HSV);  // float: H in [0, 360), S and V in [0, 1]
+
+  double min_saturation = options_.hue_min_saturation;
+  if (options_.hue_relative_saturation > 0.0) {
+    std::vector<double> sats;
+    sats.reserve(static_cast<std::size_t>(w) * h);
+    for (int r = 0; r < h; ++r) {
+      const cv::Vec3f* row = hsv.ptr<cv::Vec3f>(r);
+      for (int c = 0; c < w; ++c) {
+        if (row[c][2] >= options_.hue_min_value && row[c][2] <= options_.hue_max_value) {
+          sats.push_back(row[c][1]);
+        }
+      }
+    }
+    min_saturation = std::max(
+        min_saturation,
+        std::min(options_.hue_relative_saturation * Median(sats), options_.hue_saturation_cap));
+  }
+  std::vector<std::array<int, kHueBins>> counts(w);
+  std::vector<std::array<double, kHueBins>> sat(w);
+  for (auto& c : counts) c.fill(0);
+  for (auto& s : sat) s.fill(0.0);
+  for (int r = 0; r < h; ++r) {
+    const cv::Vec3f* row = hsv.ptr<cv::Vec3f>(r);
+    for (int c = 0; c < w; ++c) {
+      const float hue = row[c][0], s = row[c][1], v = row[c][2];
+      if (s < min_saturation || v < options_.hue_min_value || v > options_.hue_max_value) {
+        continue;
+      }
+      const int bin = static_cast<int>(std::floor((hue + 11.25) / 22.5)) % kHueBins;
+      ++counts[c][bin];
+      sat[c][bin] += s;
+    }
+  }
+  // Each column's dominant bin, or -1.
+  std::vector<int> col_bin(w, -1);
+  const int need = std::max(1, static_cast<int>(std::ceil(options_.hue_column_fraction * h)));
+  for (int c = 0; c < w; ++c) {
+    const auto it = std::max_element(counts[c].begin(), counts[c].end());
+    if (*it >= need) col_bin[c] = static_cast<int>(it - counts[c].begin());
+  }
+  // Bridge short gaps between columns of the same bin.
+  const int gap = static_cast<int>(std::lround(options_.hue_merge_gap_deg * kDeg / (2 * M_PI) * w));
+  if (gap > 0) {
+    std::vector<int> bridged = col_bin;
+    for (int c = 0; c < w; ++c) {
+      if (col_bin[c] < 0) continue;
+      for (int d = 2; d <= gap + 1; ++d) {
+        if (col_bin[Wrap(c + d, w)] == col_bin[c]) {
+          bool empty_between = true;
+          for (int k = 1; k < d; ++k) empty_between &= col_bin[Wrap(c + k, w)] < 0;
+          if (empty_between) {
+            for (int k = 1; k < d; ++k) bridged[Wrap(c + k, w)] = col_bin[c];
+          }
+          break;
+        }
+      }
+    }
+    col_bin = bridged;
+  }
+  // Runs of one bin, circularly: start after a change of bin.
+  int start = -1;
+  for (int c = 0; c < w; ++c) {
+    if (col_bin[c] != col_bin[Wrap(c - 1, w)]) {
+      start = c;
+      break;
+    }
+  }
+  struct Patch {
+    int bin;
+    double first;
+    int width;
+    double saturation;
+  };
+  std::vector<Patch> patches;
+  if (start < 0) {  // the whole circle is one bin (or none)
+    if (col_bin[0] >= 0) patches.push_back({col_bin[0], 0.0, w, 0.0});
+  } else {
+    int c = start;
+    for (int done = 0; done < w;) {
+      const int bin = col_bin[c];
+      int len = 0;
+      while (len < w - done && col_bin[Wrap(c + len, w)] == bin) ++len;
+      if (bin >= 0) patches.push_back({bin, static_cast<double>(c), len, 0.0});
+      done += len;
+      c = Wrap(c + len, w);
+    }
+  }
+  const int min_width = std::max(
+      1, static_cast<int>(std::lround(options_.hue_min_width_deg * kDeg / (2 * M_PI) * w)));
+  std::vector<Patch> kept;
+  for (Patch p : patches) {
+    if (p.width < min_width) continue;
+    double s = 0.0;
+    int n = 0;
+    for (int k = 0; k < p.width; ++k) {
+      const int c = Wrap(static_cast<int>(p.first) + k, w);
+      s += sat[c][p.bin];
+      n += counts[c][p.bin];
+    }
+    p.saturation = n > 0 ? s / n : 0.0;
+    kept.push_back(p);
+  }
+  std::stable_sort(kept.begin(), kept.end(),
+                   [](const Patch& a, const Patch& b) { return a.width > b.width; });
+  if (options_.hue_max > 0 && static_cast<int>(kept.size()) > options_.hue_max) {
+    kept.resize(options_.hue_max);
+  }
+  for (const Patch& p : kept) {
+    Feature fe;
+    fe.symbol = HueSymbol(p.bin);
+    fe.bearing = pano.geometry.ColumnToBearing(p.first + 0.5 * (p.width - 1), w);
+    fe.value = p.saturation;
+    fe.u = model_.ForFeature(fe.symbol, fe.value);
+    out.push_back(fe);
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Feature& a, const Feature& b) { return a.bearing < b.bearing; });
+  return out;
+}
+
+}  // namespace fp

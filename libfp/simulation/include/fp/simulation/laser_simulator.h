@@ -1,0 +1,52 @@
+// The two 180° laser range finders of the paper's robot (Tapus et al. 2004, §2: front and back,
+// together 360°), simulated against a FloorplanWorld. Each scan is an MRPT
+// CObservation2DRangeScan (aperture π, rightToLeft, ray i at −π/2 + i·π/(rays−1) in the sensor
+// frame) whose intensity channel is high on the world's reflectors, so that the beacon extractor
+// (DESIGN.md §3) has something to find. Ranges: exact grid ray casting plus Gaussian noise;
+// dropouts and rays beyond max_range are invalid.
+#pragma once
+
+#include <mrpt/config/CLoadableOptions.h>
+
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "fp/simulation/floorplan_world.h"
+
+namespace mrpt::obs {
+class CObservation2DRangeScan;
+}
+
+namespace fp {
+
+/// Laser parameters; INI section [simulated_laser] (fp-extract's [laser] is another thing).
+struct SimulatedLaserOptions : public mrpt::config::CLoadableOptions {
+  static constexpr const char* kSection = "simulated_laser";
+  int rays = 361;                    ///< rays: rays per 180° scan (>= 2)
+  double max_range = 30.0;           ///< max_range: m; farther rays are invalid
+  double range_noise = 0.01;         ///< range_noise: std. dev. of the range (m)
+  double dropout_probability = 0.0;  ///< dropout_probability: chance a ray returns nothing
+  int intensity_wall = 40;           ///< intensity_wall: intensity of an ordinary surface
+  int intensity_reflector = 250;     ///< intensity_reflector: intensity on a reflector
+  double intensity_noise = 5.0;      ///< intensity_noise: std. dev. of the intensity
+  double front_x = 0.0;              ///< front_x: front laser's x on the robot (m), facing front
+  double rear_x = 0.0;               ///< rear_x: rear laser's x on the robot (m), facing back
+
+  /// Throws fp::Error naming the first invalid key.
+  void Validate() const;
+  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
+                          const std::string& section) override;
+  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
+                        const std::string& section) const override;
+};
+
+/// A scan of the laser mounted at `sensor` (robot frame) on a robot at `robot` (map frame),
+/// labelled `label`, with noise drawn from `rng`; people occlude. The scan's sensorPose is
+/// `sensor`; its timestamp is left for the caller.
+std::shared_ptr<mrpt::obs::CObservation2DRangeScan> SimulateScan(
+    const FloorplanWorld& world, const Pose2& robot, const Pose2& sensor, const std::string& label,
+    const SimulatedLaserOptions& options, const std::vector<Person>& people, std::mt19937& rng);
+
+}  // namespace fp

@@ -1,0 +1,53 @@
+// Odometry for simulated and replayed runs: pose increments between consecutive true poses,
+// corrupted with a seeded Gaussian noise model whose standard deviations grow with the distance
+// and the turn (the linear Gaussian model of MRPT's CActionRobotMovement2D, so the stored
+// covariance matches the noise actually added). The POMDP's actions (DESIGN.md §6) come from
+// these increments.
+#pragma once
+
+#include <mrpt/config/CLoadableOptions.h>
+
+#include <memory>
+#include <random>
+#include <string>
+
+#include "fp/simulation/floorplan_world.h"
+
+namespace mrpt::obs {
+class CActionCollection;
+}
+
+namespace fp {
+
+/// Odometry noise: sd_xy = a1·d + a2·|dphi| + min_std_xy, sd_phi = a3·d + a4·|dphi| + min_std_phi
+/// (d in m, angles in rad); INI section [odometry].
+struct OdometryNoiseOptions : public mrpt::config::CLoadableOptions {
+  static constexpr const char* kSection = "odometry";
+  double a1 = 0.05;            ///< a1: m of xy noise per m travelled
+  double a2 = 0.01;            ///< a2: m of xy noise per rad turned
+  double a3 = 0.02;            ///< a3: rad of heading noise per m travelled
+  double a4 = 0.05;            ///< a4: rad of heading noise per rad turned
+  double min_std_xy = 0.005;   ///< min_std_xy: m
+  double min_std_phi = 0.003;  ///< min_std_phi: rad
+
+  /// Throws fp::Error naming the first invalid key.
+  void Validate() const;
+  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
+                          const std::string& section) override;
+  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
+                        const std::string& section) const override;
+};
+
+/// The increment `to` ⊖ `from`, expressed in the frame of `from` (phi wrapped to (−π, π]).
+Pose2 PoseIncrement(const Pose2& from, const Pose2& to);
+
+/// `increment` plus noise drawn from `rng` with the model's standard deviations.
+Pose2 NoisyIncrement(const Pose2& increment, const OdometryNoiseOptions& options,
+                     std::mt19937& rng);
+
+/// An action collection holding one CActionRobotMovement2D for the odometry reading
+/// `increment` (its covariance from the model), stamped `timestamp` (s, UNIX epoch).
+std::shared_ptr<mrpt::obs::CActionCollection> MakeOdometryAction(
+    const Pose2& increment, const OdometryNoiseOptions& options, double timestamp);
+
+}  // namespace fp

@@ -1,0 +1,53 @@
+// The paper's evaluation protocol (Tapus et al. 2004, §6, Table 1): a number of rooms, and in
+// each room a number of places where the robot takes a fingerprint. Places are seeded random
+// cells of the room that keep a minimum distance to every wall (collision-free for a robot of
+// that radius); the heading is fixed or uniformly random.
+#pragma once
+
+#include <mrpt/config/CLoadableOptions.h>
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "fp/simulation/floorplan_world.h"
+
+namespace fp {
+
+/// Place sampling parameters; INI section [places].
+struct PlaceOptions : public mrpt::config::CLoadableOptions {
+  static constexpr const char* kSection = "places";
+  double min_wall_distance = 0.4;  ///< min_wall_distance: clearance of every place (m)
+  double heading_deg = 0.0;        ///< heading_deg: fixed heading in the map frame (degrees)
+  bool random_heading = false;     ///< random_heading: uniform heading instead of heading_deg
+
+  /// Throws fp::Error naming the first invalid key.
+  void Validate() const;
+  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
+                          const std::string& section) override;
+  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
+                        const std::string& section) const override;
+};
+
+/// One place of the protocol.
+struct Place {
+  int room = -1;  ///< room id
+  int index = 0;  ///< place index within its room (0-based)
+  Pose2 pose;     ///< map frame
+};
+
+/// The ids of the `count` largest rooms (ids 0..count−1). Throws fp::Error if count <= 0 or the
+/// world has fewer rooms (the message says how many it has).
+std::vector<int> LargestRooms(const FloorplanWorld& world, int count);
+
+/// Parses a comma-separated id list ("3,5,8") and checks every id exists; throws fp::Error
+/// naming `what` (e.g. "--room-ids") and the bad entry.
+std::vector<int> ParseRoomIds(const FloorplanWorld& world, const std::string& list,
+                              const std::string& what);
+
+/// `per_room` places in each room of `rooms` (room-major order), drawn from `rng`. Distinct
+/// cells while the room has enough. Throws fp::Error if a room has no cell with the clearance.
+std::vector<Place> SamplePlaces(const FloorplanWorld& world, const std::vector<int>& rooms,
+                                int per_room, const PlaceOptions& options, std::mt19937& rng);
+
+}  // namespace fp

@@ -1,0 +1,72 @@
+// The simulated robot's sensor rig and the tool's whole configuration: the two 180° lasers
+// (front facing forward, rear facing backward) and the panoramic camera of the paper's robot
+// (Tapus et al. 2004, §2), and how one sensory frame is made from a pose. The INI file has one
+// section per part: [world] [simulated_laser] [simulated_camera] [omni] [places] [path] [odometry]
+// [carmen].
+#pragma once
+
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "fp/simulation/floorplan_world.h"
+#include "fp/simulation/laser_simulator.h"
+#include "fp/simulation/odometry_model.h"
+#include "fp/simulation/omni_camera.h"
+#include "fp/simulation/panorama_renderer.h"
+#include "fp/simulation/place_sampler.h"
+#include "fp/simulation/tour_planner.h"
+
+namespace mrpt::obs {
+class CSensoryFrame;
+}
+
+namespace fp {
+
+/// CARMEN replay parameters; INI section [carmen].
+struct CarmenOptions : public mrpt::config::CLoadableOptions {
+  static constexpr const char* kSection = "carmen";
+  double max_range = 40.0;  ///< max_range: readings >= this (or <= 0) are invalid (m)
+
+  /// Throws fp::Error naming the first invalid key.
+  void Validate() const;
+  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
+                          const std::string& section) override;
+  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
+                        const std::string& section) const override;
+};
+
+/// Every section of the fp-simulate INI file.
+struct SimulatorConfig {
+  WorldOptions world;
+  SimulatedLaserOptions laser;
+  CameraOptions camera;
+  OmniOptions omni;
+  PlaceOptions places;
+  TourOptions path;
+  OdometryNoiseOptions odometry;
+  CarmenOptions carmen;
+};
+
+/// Defaults overridden by the INI at `path` (empty: defaults). Throws fp::Error "PATH: reason"
+/// naming the key of an invalid value, or for a missing file.
+SimulatorConfig LoadSimulatorConfig(const std::string& path);
+/// The configuration as INI text (every key).
+std::string FormatSimulatorConfig(const SimulatorConfig& config);
+
+/// Sensor labels, as the rest of the project expects them.
+inline constexpr const char* kLaserFrontLabel = "LASER_FRONT";
+inline constexpr const char* kLaserRearLabel = "LASER_REAR";
+inline constexpr const char* kCameraPanoLabel = "CAMERA_PANO";
+inline constexpr const char* kCameraOmniLabel = "CAMERA_OMNI";
+
+/// One sensory frame at `robot`: LASER_FRONT, LASER_REAR, CAMERA_PANO (and CAMERA_OMNI if
+/// [omni] enabled, made from the same panorama), all stamped
+/// `timestamp` (s, UNIX epoch), noise from `rng`, `people` occluding.
+std::shared_ptr<mrpt::obs::CSensoryFrame> SenseAt(const FloorplanWorld& world, const Pose2& robot,
+                                                  const SimulatorConfig& config,
+                                                  const std::vector<Person>& people,
+                                                  double timestamp, std::mt19937& rng);
+
+}  // namespace fp

@@ -1,0 +1,49 @@
+// A tour through a building for the SLAM runs (paper §5: the robot maps while it drives, and
+// closes loops when it recognises a place). The tour visits the rooms in a greedy
+// nearest-next order — each room's goal is its cell farthest from the walls — and then visits
+// the first `revisits` rooms again, so the trajectory contains loops. Legs are planned with A*
+// on the 8-connected free cells that keep `clearance` from walls, with a cost that prefers the
+// middle of corridors and doorways; the path is smoothed and sampled every `step` metres.
+#pragma once
+
+#include <mrpt/config/CLoadableOptions.h>
+
+#include <string>
+#include <vector>
+
+#include "fp/simulation/floorplan_world.h"
+
+namespace fp {
+
+/// Tour parameters; INI section [path].
+struct TourOptions : public mrpt::config::CLoadableOptions {
+  static constexpr const char* kSection = "path";
+  double step = 1.0;       ///< step: metres travelled between two observations (> 0)
+  double clearance = 0.3;  ///< clearance: minimum distance of the path to walls (m)
+  double comfort = 1.0;    ///< comfort: closer than this to a wall costs extra (m)
+  double wall_cost = 3.0;  ///< wall_cost: extra cost factor next to a wall
+  double smoothing = 0.5;  ///< smoothing: moving-average half window along the path (m)
+  int revisits = 2;        ///< revisits: rooms visited again at the end (loops; >= 1)
+  int max_rooms = 0;       ///< max_rooms: rooms in the tour, 0 = every reachable room
+
+  /// Throws fp::Error naming the first invalid key.
+  void Validate() const;
+  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
+                          const std::string& section) override;
+  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
+                        const std::string& section) const override;
+};
+
+/// A planned tour: poses every `step` metres, and the rooms in visiting order.
+struct Tour {
+  std::vector<Pose2> poses;
+  std::vector<int> room_order;  ///< includes the revisited rooms at the end
+  double length = 0.0;          ///< metres
+};
+
+/// Plans a tour through `rooms` (empty: every room whose goal is reachable from room 0, capped
+/// by max_rooms). Throws fp::Error if fewer than two rooms are reachable with the clearance.
+Tour PlanTour(const FloorplanWorld& world, const std::vector<int>& rooms,
+              const TourOptions& options);
+
+}  // namespace fp

@@ -1,0 +1,91 @@
+// Odometry increments and their noise (see the header).
+#include "fp/simulation/odometry_model.h"
+
+#include <mrpt/config/CConfigFileBase.h>
+#include <mrpt/core/Clock.h>
+#include <mrpt/obs/CActionCollection.h>
+#include <mrpt/obs/CActionRobotMovement2D.h>
+#include <mrpt/poses/CPose2D.h>
+
+#include <cmath>
+
+#include "fp/common/error.h"
+
+namespace fp {
+
+void OdometryNoiseOptions::Validate() const {
+  const std::pair<const char*, double> keys[] = {{"a1", a1},
+                                                 {"a2", a2},
+                                                 {"a3", a3},
+                                                 {"a4", a4},
+                                                 {"min_std_xy", min_std_xy},
+                                                 {"min_std_phi", min_std_phi}};
+  for (const auto& [key, v] : keys) {
+    if (!(v >= 0.0) || !std::isfinite(v)) {
+      throw Error(std::string("[odometry] ") + key + "=" + std::to_string(v) + ": must be >= 0");
+    }
+  }
+}
+
+void OdometryNoiseOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
+                                              const std::string& s) {
+  a1 = c.read_double(s, "a1", a1);
+  a2 = c.read_double(s, "a2", a2);
+  a3 = c.read_double(s, "a3", a3);
+  a4 = c.read_double(s, "a4", a4);
+  min_std_xy = c.read_double(s, "min_std_xy", min_std_xy);
+  min_std_phi = c.read_double(s, "min_std_phi", min_std_phi);
+  Validate();
+}
+
+void OdometryNoiseOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c,
+                                            const std::string& s) const {
+  c.write(s, "a1", a1);
+  c.write(s, "a2", a2);
+  c.write(s, "a3", a3);
+  c.write(s, "a4", a4);
+  c.write(s, "min_std_xy", min_std_xy);
+  c.write(s, "min_std_phi", min_std_phi);
+}
+
+namespace {
+double WrapPi(double a) {
+  return std::atan2(std::sin(a), std::cos(a));
+}
+}  // namespace
+
+Pose2 PoseIncrement(const Pose2& from, const Pose2& to) {
+  const double dx = to.x - from.x, dy = to.y - from.y;
+  const double c = std::cos(from.phi), s = std::sin(from.phi);
+  return {c * dx + s * dy, -s * dx + c * dy, WrapPi(to.phi - from.phi)};
+}
+
+Pose2 NoisyIncrement(const Pose2& inc, const OdometryNoiseOptions& o, std::mt19937& rng) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const double d = std::hypot(inc.x, inc.y), turn = std::fabs(inc.phi);
+  const double sd_xy = o.a1 * d + o.a2 * turn + o.min_std_xy;
+  const double sd_phi = o.a3 * d + o.a4 * turn + o.min_std_phi;
+  const double nx = normal(rng), ny = normal(rng), np = normal(rng);
+  return {inc.x + sd_xy * nx, inc.y + sd_xy * ny, WrapPi(inc.phi + sd_phi * np)};
+}
+
+std::shared_ptr<mrpt::obs::CActionCollection> MakeOdometryAction(const Pose2& inc,
+                                                                 const OdometryNoiseOptions& o,
+                                                                 double timestamp) {
+  mrpt::obs::CActionRobotMovement2D move;
+  mrpt::obs::CActionRobotMovement2D::TMotionModelOptions model;
+  model.modelSelection = mrpt::obs::CActionRobotMovement2D::mmGaussian;
+  model.gaussianModel.a1 = o.a1;
+  model.gaussianModel.a2 = o.a2;
+  model.gaussianModel.a3 = o.a3;
+  model.gaussianModel.a4 = o.a4;
+  model.gaussianModel.minStdXY = o.min_std_xy;
+  model.gaussianModel.minStdPHI = o.min_std_phi;
+  move.computeFromOdometry(mrpt::poses::CPose2D(inc.x, inc.y, inc.phi), model);
+  move.timestamp = mrpt::Clock::fromDouble(timestamp);
+  auto actions = std::make_shared<mrpt::obs::CActionCollection>();
+  actions->insert(move);
+  return actions;
+}
+
+}  // namespace fp

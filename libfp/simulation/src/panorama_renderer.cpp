@@ -1,0 +1,190 @@
+// Column-by-column panorama rendering on a floor plan (see the header).
+#include "fp/simulation/panorama_renderer.h"
+
+#include <mrpt/config/CConfigFileBase.h>
+#include <mrpt/img/CImage.h>
+#include <mrpt/obs/CObservationImage.h>
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/core.hpp>
+
+#include "fp/common/error.h"
+#include "fp/sensors/panorama_geometry.h"
+#include "fp/simulation/colour.h"
+
+namespace fp {
+
+void CameraOptions::Validate() const {
+  const auto fail = [](const std::string& key, double v, const char* need) {
+    throw Error("[simulated_camera] " + key + "=" + std::to_string(v) + ": " + need);
+  };
+  if (width < 8 || width > 8192) fail("width", width, "must be in [8, 8192]");
+  if (height < 4 || height > 8192) fail("height", height, "must be in [4, 8192]");
+  if (!(wall_height > 0.0)) fail("wall_height", wall_height, "must be > 0");
+  if (!(camera_height > 0.0 && camera_height < wall_height))
+    fail("camera_height", camera_height, "must be in (0, wall_height)");
+  if (!(person_height > 0.0)) fail("person_height", person_height, "must be > 0");
+  if (!(max_range > 0.0)) fail("max_range", max_range, "must be > 0");
+  if (!(shading_distance > 0.0)) fail("shading_distance", shading_distance, "must be > 0");
+  if (!(gain > 0.0)) fail("gain", gain, "must be > 0");
+  if (!(exposure_noise >= 0.0)) fail("exposure_noise", exposure_noise, "must be >= 0");
+  if (!(hue_noise_deg >= 0.0)) fail("hue_noise_deg", hue_noise_deg, "must be >= 0");
+  if (!(pixel_noise >= 0.0)) fail("pixel_noise", pixel_noise, "must be >= 0");
+}
+
+void CameraOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
+                                       const std::string& s) {
+  width = c.read_int(s, "width", width);
+  height = c.read_int(s, "height", height);
+  camera_height = c.read_double(s, "camera_height", camera_height);
+  wall_height = c.read_double(s, "wall_height", wall_height);
+  person_height = c.read_double(s, "person_height", person_height);
+  max_range = c.read_double(s, "max_range", max_range);
+  shading_distance = c.read_double(s, "shading_distance", shading_distance);
+  gain = c.read_double(s, "gain", gain);
+  hue_shift_deg = c.read_double(s, "hue_shift_deg", hue_shift_deg);
+  exposure_noise = c.read_double(s, "exposure_noise", exposure_noise);
+  hue_noise_deg = c.read_double(s, "hue_noise_deg", hue_noise_deg);
+  pixel_noise = c.read_double(s, "pixel_noise", pixel_noise);
+  Validate();
+}
+
+void CameraOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const {
+  c.write(s, "width", width);
+  c.write(s, "height", height);
+  c.write(s, "camera_height", camera_height);
+  c.write(s, "wall_height", wall_height);
+  c.write(s, "person_height", person_height);
+  c.write(s, "max_range", max_range);
+  c.write(s, "shading_distance", shading_distance);
+  c.write(s, "gain", gain);
+  c.write(s, "hue_shift_deg", hue_shift_deg);
+  c.write(s, "exposure_noise", exposure_noise);
+  c.write(s, "hue_noise_deg", hue_noise_deg);
+  c.write(s, "pixel_noise", pixel_noise);
+}
+
+namespace {
+
+using Rgb = std::array<std::uint8_t, 3>;
+
+// A vertical span [bottom, top] (heights above the floor, m) at distance d with a colour.
+struct Span {
+  double d = 0.0;
+  double bottom = 0.0;
+  double top = 0.0;
+  Rgb rgb{};
+};
+
+Rgb Shade(const Rgb& rgb, double factor) {
+  Rgb out;
+  for (int k = 0; k < 3; ++k) {
+    out[k] = static_cast<std::uint8_t>(std::clamp(std::lround(rgb[k] * factor), 0L, 255L));
+  }
+  return out;
+}
+
+}  // namespace
+
+RgbImage RenderPanorama(const FloorplanWorld& world, const Pose2& robot, const CameraOptions& o,
+                        const std::vector<Person>& people, std::mt19937& rng) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const double gain = o.gain * std::exp(o.exposure_noise * normal(rng));
+  const double hue_shift = o.hue_shift_deg + o.hue_noise_deg * normal(rng);
+  const auto tint = [&](const Rgb& rgb, double d) {
+    auto hsv = RgbToHsv(rgb);
+    const double shade = gain / (1.0 + d / o.shading_distance);
+    return HsvToRgb(hsv[0] + hue_shift, hsv[1], std::min(1.0, hsv[2] * shade));
+  };
+  const Rgb ceiling = Shade({225, 225, 220}, std::min(1.0, gain));
+  const Rgb floor = Shade({95, 85, 75}, std::min(1.0, gain));
+  const Rgb background{10, 10, 10};
+
+  RgbImage img;
+  img.width = o.width;
+  img.height = o.height;
+  img.rgb.assign(static_cast<std::size_t>(3) * o.width * o.height, 0);
+  const PanoramaGeometry geometry;
+  const double hc = o.camera_height;
+  std::vector<Span> spans;
+  for (int col = 0; col < o.width; ++col) {
+    const double angle = robot.phi + geometry.ColumnToBearing(col, o.width);
+    spans.clear();
+    // Front to back: people, furniture, then the wall behind them.
+    const RayHit first = world.CastRay(robot.x, robot.y, angle, o.max_range, people, true);
+    if (first.person >= 0) {
+      spans.push_back({first.range, 0.0, o.person_height, people[first.person].rgb});
+    }
+    const RayHit solid =
+        first.person >= 0 ? world.CastRay(robot.x, robot.y, angle, o.max_range, {}, true) : first;
+    if (solid.hit && world.IsFurniture(solid.cell)) {
+      spans.push_back(
+          {solid.range, 0.0, world.options().furniture_height, world.CellColour(solid.cell)});
+    }
+    const RayHit wall = (solid.hit && world.IsFurniture(solid.cell))
+                            ? world.CastRay(robot.x, robot.y, angle, o.max_range, {}, false)
+                            : solid;
+    const bool has_wall = wall.hit;
+    if (has_wall) spans.push_back({wall.range, 0.0, o.wall_height, world.CellColour(wall.cell)});
+    for (int row = 0; row < o.height; ++row) {
+      const double elev = (0.5 - (row + 0.5) / o.height) * M_PI;
+      const double tan_e = std::tan(elev);
+      Rgb px = background;
+      bool done = false;
+      for (const Span& s : spans) {
+        const double h = hc + s.d * tan_e;  // height at which this row meets the span's plane
+        if (h >= s.bottom && h <= s.top) {
+          px = tint(s.rgb, s.d);
+          done = true;
+          break;
+        }
+      }
+      if (!done) {
+        if (elev > 0) {
+          // Above the horizon: the ceiling if it is reached before max_range (or the wall).
+          const double d_ceiling = (o.wall_height - hc) / tan_e;
+          px = (has_wall || d_ceiling < o.max_range) ? ceiling : background;
+        } else if (elev < 0) {
+          const double d_floor = -hc / tan_e;
+          px = (has_wall || d_floor < o.max_range) ? floor : background;
+        }
+      }
+      std::uint8_t* out = &img.rgb[3 * (static_cast<std::size_t>(row) * o.width + col)];
+      for (int k = 0; k < 3; ++k) {
+        const double v = px[k] + o.pixel_noise * normal(rng);
+        out[k] = static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+      }
+    }
+  }
+  return img;
+}
+
+std::shared_ptr<mrpt::obs::CObservationImage> MakeImageObservation(const RgbImage& image,
+                                                                   const std::string& label,
+                                                                   double camera_height) {
+  cv::Mat bgr(image.height, image.width, CV_8UC3);
+  for (int r = 0; r < image.height; ++r) {
+    for (int c = 0; c < image.width; ++c) {
+      const std::uint8_t* p = image.at(c, r);
+      auto& q = bgr.at<cv::Vec3b>(r, c);
+      q[0] = p[2];
+      q[1] = p[1];
+      q[2] = p[0];
+    }
+  }
+  auto obs = std::make_shared<mrpt::obs::CObservationImage>();
+  obs->sensorLabel = label;
+  obs->cameraPose = mrpt::poses::CPose3D(0.0, 0.0, camera_height, 0.0, 0.0, 0.0);
+  obs->image = mrpt::img::CImage(bgr, mrpt::img::DEEP_COPY);
+  // Not a pinhole camera: the size is the image's, the "focal length" is pixels per radian
+  // along the image's width and the principal point its centre (no distortion).
+  obs->cameraParams.ncols = static_cast<std::uint32_t>(image.width);
+  obs->cameraParams.nrows = static_cast<std::uint32_t>(image.height);
+  const double f = image.width / (2.0 * M_PI);
+  obs->cameraParams.setIntrinsicParamsFromValues(f, f, 0.5 * image.width, 0.5 * image.height);
+  obs->cameraParams.dist.fill(0.0);
+  return obs;
+}
+
+}  // namespace fp

@@ -1,0 +1,92 @@
+// The sensor rig and the simulator's configuration (see the header).
+#include "fp/simulation/sensor_rig.h"
+
+#include <mrpt/config/CConfigFileMemory.h>
+#include <mrpt/core/Clock.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/obs/CObservationImage.h>
+#include <mrpt/obs/CSensoryFrame.h>
+
+#include <cmath>
+
+#include "fp/common/error.h"
+#include "fp/common/ini_schema.h"
+
+namespace fp {
+
+void CarmenOptions::Validate() const {
+  if (!(max_range > 0.0)) {
+    throw Error("[carmen] max_range=" + std::to_string(max_range) + ": must be > 0");
+  }
+}
+
+void CarmenOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
+                                       const std::string& s) {
+  max_range = c.read_double(s, "max_range", max_range);
+  Validate();
+}
+
+void CarmenOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const {
+  c.write(s, "max_range", max_range);
+}
+
+SimulatorConfig LoadSimulatorConfig(const std::string& path) {
+  SimulatorConfig c;
+  if (path.empty()) return c;
+  ReadConfigFile(path, FormatSimulatorConfig(SimulatorConfig()),
+                 [&c](const mrpt::config::CConfigFileBase& ini) {
+                   c.world.loadFromConfigFile(ini, WorldOptions::kSection);
+                   c.laser.loadFromConfigFile(ini, SimulatedLaserOptions::kSection);
+                   c.camera.loadFromConfigFile(ini, CameraOptions::kSection);
+                   c.omni.loadFromConfigFile(ini, OmniOptions::kSection);
+                   c.places.loadFromConfigFile(ini, PlaceOptions::kSection);
+                   c.path.loadFromConfigFile(ini, TourOptions::kSection);
+                   c.odometry.loadFromConfigFile(ini, OdometryNoiseOptions::kSection);
+                   c.carmen.loadFromConfigFile(ini, CarmenOptions::kSection);
+                 });
+  return c;
+}
+
+std::string FormatSimulatorConfig(const SimulatorConfig& c) {
+  mrpt::config::CConfigFileMemory ini;
+  c.world.saveToConfigFile(ini, WorldOptions::kSection);
+  c.laser.saveToConfigFile(ini, SimulatedLaserOptions::kSection);
+  c.camera.saveToConfigFile(ini, CameraOptions::kSection);
+  c.omni.saveToConfigFile(ini, OmniOptions::kSection);
+  c.places.saveToConfigFile(ini, PlaceOptions::kSection);
+  c.path.saveToConfigFile(ini, TourOptions::kSection);
+  c.odometry.saveToConfigFile(ini, OdometryNoiseOptions::kSection);
+  c.carmen.saveToConfigFile(ini, CarmenOptions::kSection);
+  std::string out;
+  ini.getContent(out);
+  return out;
+}
+
+std::shared_ptr<mrpt::obs::CSensoryFrame> SenseAt(const FloorplanWorld& world, const Pose2& robot,
+                                                  const SimulatorConfig& config,
+                                                  const std::vector<Person>& people,
+                                                  double timestamp, std::mt19937& rng) {
+  const auto stamp = mrpt::Clock::fromDouble(timestamp);
+  auto front = SimulateScan(world, robot, Pose2{config.laser.front_x, 0.0, 0.0}, kLaserFrontLabel,
+                            config.laser, people, rng);
+  auto rear = SimulateScan(world, robot, Pose2{config.laser.rear_x, 0.0, M_PI}, kLaserRearLabel,
+                           config.laser, people, rng);
+  const RgbImage pano = RenderPanorama(world, robot, config.camera, people, rng);
+  auto camera = MakeImageObservation(pano, kCameraPanoLabel, config.camera.camera_height);
+  front->timestamp = stamp;
+  rear->timestamp = stamp;
+  camera->timestamp = stamp;
+  auto frame = std::make_shared<mrpt::obs::CSensoryFrame>();
+  frame->insert(front);
+  frame->insert(rear);
+  frame->insert(camera);
+  if (config.omni.enabled) {
+    auto omni = MakeImageObservation(PanoramaToOmni(pano, config.omni), kCameraOmniLabel,
+                                     config.camera.camera_height);
+    omni->timestamp = stamp;
+    frame->insert(omni);
+  }
+  return frame;
+}
+
+}  // namespace fp

@@ -1,0 +1,177 @@
+// The seeded appearance of a floor-plan world: wall stretches and their colours, reflectors and
+// furniture colours (see fp/floorplan_world.h). Walls are cut where the laser sees corners and
+// doors, so a colour change (vertical edge 'v') coincides with a corner 'c' as in the paper's
+// virtual features 'f' (Tapus et al. 2004, §2.1); reflectors make the beacons 'b'.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <random>
+
+#include "fp/simulation/colour.h"
+#include "fp/simulation/floorplan_world.h"
+
+namespace fp {
+
+void FloorplanWorld::BuildAppearance(std::uint32_t seed) {
+  const int w = width_, h = height_;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  // Facing of each boundary wall cell: the first free 4-neighbour (N, E, S, W); -1 otherwise.
+  std::vector<int> facing(n, -1);
+  const int dc[4] = {0, 1, 0, -1};
+  const int dr[4] = {-1, 0, 1, 0};
+  for (int r = 0; r < h; ++r) {
+    for (int c = 0; c < w; ++c) {
+      const int i = r * w + c;
+      if (!wall_[i]) continue;
+      for (int k = 0; k < 4; ++k) {
+        const int cc = c + dc[k], rr = r + dr[k];
+        if (cc >= 0 && rr >= 0 && cc < w && rr < h && !wall_[rr * w + cc]) {
+          facing[i] = k;
+          break;
+        }
+      }
+    }
+  }
+  // Stretches: 8-connected boundary cells of equal facing, cut every stretch_max_length along
+  // the wall.
+  stretch_of_cell_.assign(n, -1);
+  std::vector<std::vector<int>> stretch_cells;
+  const int cut =
+      std::max(1, static_cast<int>(std::lround(options_.stretch_max_length / options_.resolution)));
+  std::vector<int> component(n, -1);
+  std::vector<int> stack, members;
+  int components = 0;
+  for (std::size_t s = 0; s < n; ++s) {
+    if (facing[s] < 0 || component[s] >= 0) continue;
+    members.clear();
+    component[s] = components;
+    stack.push_back(static_cast<int>(s));
+    while (!stack.empty()) {
+      const int k = stack.back();
+      stack.pop_back();
+      members.push_back(k);
+      const int c = k % w, r = k / w;
+      for (int rr = r - 1; rr <= r + 1; ++rr) {
+        for (int cc = c - 1; cc <= c + 1; ++cc) {
+          if (cc < 0 || rr < 0 || cc >= w || rr >= h) continue;
+          const int j = rr * w + cc;
+          if (facing[j] == facing[s] && component[j] < 0) {
+            component[j] = components;
+            stack.push_back(j);
+          }
+        }
+      }
+    }
+    ++components;
+    std::sort(members.begin(), members.end());
+    // Along-wall coordinate: x (column) for walls facing N/S, y (row) for walls facing E/W.
+    const bool along_col = (facing[s] == 0 || facing[s] == 2);
+    int lo = std::numeric_limits<int>::max();
+    for (int k : members) lo = std::min(lo, along_col ? k % w : k / w);
+    std::map<int, int> piece_to_stretch;
+    for (int k : members) {
+      const int piece = ((along_col ? k % w : k / w) - lo) / cut;
+      auto it = piece_to_stretch.find(piece);
+      if (it == piece_to_stretch.end()) {
+        it = piece_to_stretch.emplace(piece, static_cast<int>(stretch_cells.size())).first;
+        stretch_cells.emplace_back();
+      }
+      stretch_of_cell_[k] = it->second;
+      stretch_cells[it->second].push_back(k);
+    }
+  }
+  // Jagged or staircase walls of scanned plans give many stretches of a few pixels: they take
+  // the stretch of the nearest long one (breadth-first over 8-connected wall boundary cells);
+  // groups of short ones that touch no long stretch become one stretch each.
+  const std::size_t min_cells = static_cast<std::size_t>(
+      std::max(1.0, std::round(options_.min_stretch_length / options_.resolution)));
+  {
+    std::vector<int> owner(n, -1);
+    std::vector<int> queue;
+    for (std::size_t i = 0; i < n; ++i) {
+      const int st = stretch_of_cell_[i];
+      if (st >= 0 && stretch_cells[st].size() >= min_cells) {
+        owner[i] = st;
+        queue.push_back(static_cast<int>(i));
+      }
+    }
+    const auto spread = [&](std::vector<int>& q) {
+      for (std::size_t head = 0; head < q.size(); ++head) {
+        const int k = q[head];
+        const int c = k % w, r = k / w;
+        for (int rr = r - 1; rr <= r + 1; ++rr) {
+          for (int cc = c - 1; cc <= c + 1; ++cc) {
+            if (cc < 0 || rr < 0 || cc >= w || rr >= h) continue;
+            const int j = rr * w + cc;
+            if (stretch_of_cell_[j] >= 0 && owner[j] < 0) {
+              owner[j] = owner[k];
+              q.push_back(j);
+            }
+          }
+        }
+      }
+    };
+    spread(queue);
+    // Short groups with no long neighbour: one new stretch per connected group.
+    int next = static_cast<int>(stretch_cells.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (stretch_of_cell_[i] >= 0 && owner[i] < 0) {
+        owner[i] = next++;
+        std::vector<int> q = {static_cast<int>(i)};
+        spread(q);
+      }
+    }
+    // Renumber the surviving stretches densely, in order of first cell.
+    std::map<int, int> dense;
+    std::vector<std::vector<int>> merged;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (owner[i] < 0) continue;
+      auto it = dense.find(owner[i]);
+      if (it == dense.end()) {
+        it = dense.emplace(owner[i], static_cast<int>(merged.size())).first;
+        merged.emplace_back();
+      }
+      stretch_of_cell_[i] = it->second;
+      merged[it->second].push_back(static_cast<int>(i));
+    }
+    stretch_cells.swap(merged);
+  }
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> hue(0.0, 360.0), sat(0.35, 0.9), val(0.45, 0.95),
+      unit(0.0, 1.0);
+  stretch_rgb_.clear();
+  for (std::size_t k = 0; k < stretch_cells.size(); ++k) {
+    const double hh = hue(rng), ss = sat(rng), vv = val(rng);
+    stretch_rgb_.push_back(HsvToRgb(hh, ss, vv));
+  }
+  // Reflectors: a short piece of one in `reflector_probability` stretches.
+  reflector_.assign(n, 0);
+  reflector_count_ = 0;
+  const double half = 0.5 * options_.reflector_width / options_.resolution;
+  for (const auto& cells : stretch_cells) {
+    const bool put = unit(rng) < options_.reflector_probability;
+    const std::size_t pick =
+        std::min(cells.size() - 1, static_cast<std::size_t>(unit(rng) * cells.size()));
+    if (!put || cells.size() < 3) continue;
+    const int pc = cells[pick] % w, pr = cells[pick] / w;
+    for (int k : cells) {
+      const double d = std::hypot(k % w - pc, k / w - pr);
+      if (d <= half + 0.5) reflector_[k] = 1;
+    }
+    ++reflector_count_;
+  }
+  // Furniture pieces: one seeded colour per connected piece.
+  int pieces = 0;
+  const std::vector<int> piece = LabelComponents(w, h, furniture_, pieces);
+  const int base = static_cast<int>(stretch_rgb_.size());
+  for (int p = 0; p < pieces; ++p) {
+    const double hh = hue(rng), ss = sat(rng), vv = val(rng);
+    stretch_rgb_.push_back(HsvToRgb(hh, ss, 0.6 * vv));
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (piece[i] >= 0) stretch_of_cell_[i] = base + piece[i];
+  }
+}
+
+}  // namespace fp

@@ -1,0 +1,85 @@
+// Topological localization as a POMDP ⟨S, A, T, O⟩ (paper §5, after Cassandra, Kaelbling &
+// Kurien 1996): the states are the map's nodes, an action is the odometry driven between two
+// place events, and the belief is updated by
+//   b'(s') ∝ O(o, s', a) · Σ_s T(s, a, s') · b(s).
+// T: from node s the robot either stayed, or drove along one of s's edges, or drove to a place
+// that is not in the map yet. A move along an edge is weighted by a Gaussian of how far the
+// drive is from the edge's: when both nodes were made in the odometry frame of the drive, of
+// the displacement vector (drive − (pose(s') − pose(s))), else of the driven distance (drive −
+// the edge's mean distance); staying is the same with an expected move of 0; σ =
+// odometry_sigma + odometry_sigma_relative · expected distance. A move the map does not model
+// (to any node, uniformly: what re-localizes a kidnapped robot and closes loops) weighs
+// `unmodelled_move_weight`, a move to a new place `new_place_weight`; the weights of s's
+// candidates are normalised. So a drive that an edge explains goes mostly along it, and one
+// that nothing explains is shared between a new place and a jump to any node.
+// O: the fingerprint likelihood exp(−cost/τ) (matcher.h) times P(place type), which is
+// `place_type_agreement` when the observed type equals the node's, else its complement spread
+// over the other types. Computed in log space, so large costs do not underflow.
+#pragma once
+
+#include <mrpt/config/CLoadableOptions.h>
+
+#include <vector>
+
+#include "fp/model/place.h"
+#include "fp/slam/topo_map.h"
+
+namespace fp {
+
+/// INI section [localization].
+struct LocalizationOptions : public mrpt::config::CLoadableOptions {
+  static constexpr const char* kSection = "localization";
+  double unmodelled_move_weight = 0.1;
+  double odometry_sigma = 0.5;           ///< metres
+  double odometry_sigma_relative = 0.2;  ///< per metre of the candidate move
+  double place_type_agreement = 0.8;
+  /// Weight of "drove to a place not in the map" among a node's moves (0: never).
+  double new_place_weight = 0.1;
+  /// Entropy threshold α (nats): the map is written only while H(b) < α.
+  double entropy_threshold = 0.5;
+
+  void Validate() const;
+  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
+                          const std::string& section) override;
+  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
+                        const std::string& section) const override;
+};
+
+/// H(p) = −Σ p log p (nats), with 0 log 0 = 0.
+double Entropy(const std::vector<double>& belief);
+
+/// The uniform belief over n nodes (global localization starts here).
+std::vector<double> UniformBelief(std::size_t n);
+
+/// The drive between two place events.
+struct Drive {
+  double distance = 0.0;  ///< metres
+  /// Displacement (dx, dy) in the odometry frame, when known.
+  bool has_displacement = false;
+  double dx = 0.0;
+  double dy = 0.0;
+};
+
+/// Σ_s T(s, a, s') b(s) for every node s' and for "a place not in the map".
+struct BeliefPrediction {
+  std::vector<double> nodes;
+  double new_place = 0.0;
+};
+
+/// The prediction step for `drive`. `belief` has one entry per map node; nodes with ids >=
+/// `first_same_frame_node` were made in the drive's odometry frame (their poses compare with
+/// its displacement).
+BeliefPrediction PredictBelief(const TopoMap& map, const std::vector<double>& belief,
+                               const Drive& drive, int first_same_frame_node,
+                               const LocalizationOptions& options);
+
+/// log P(observed type | node type) for one node.
+double PlaceTypeLogLikelihood(PlaceType observed, PlaceType node,
+                              const LocalizationOptions& options);
+
+/// b'(s') ∝ exp(log_likelihood[s']) · prior[s'], normalised. If every product is 0 (the
+/// prior excludes every node the observation allows), the normalised likelihood alone.
+std::vector<double> UpdateBelief(const std::vector<double>& prior,
+                                 const std::vector<double>& log_likelihood);
+
+}  // namespace fp

@@ -1,0 +1,46 @@
+// What topo-slam writes for people and scripts: the per-event trace (CSV), the report (JSON and
+// text) and the two pictures (map.png, entropy.png). Schemas in README "topo-slam".
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "fp/slam/slam_evaluation.h"
+#include "fp/slam/topo_map.h"
+#include "fp/slam/topo_slam.h"
+
+namespace fp {
+
+/// Seconds spent per stage, in the order the stages ran.
+using StageTimings = std::vector<std::pair<std::string, double>>;
+
+struct SlamRunSummary {
+  std::string input;
+  int events = 0;
+  int loop_closures = 0;
+  int map_writes = 0;
+  std::optional<SlamEvaluation> evaluation;
+  double accuracy_radius = 2.0;
+  StageTimings timings;
+};
+
+/// trace.csv: a header line, then one line per event (README "trace.csv").
+std::string FormatTraceCsv(const std::vector<EventOutcome>& trace);
+
+/// report.json.
+std::string FormatSlamReportJson(const TopoMap& map, const SlamRunSummary& summary);
+
+/// report.txt (the same for people).
+std::string FormatSlamReportText(const TopoMap& map, const SlamRunSummary& summary);
+
+/// map.png: left, the nodes at their odometry poses with the edges, coloured by place type;
+/// right (when the trace has truth), the true trajectory with each node at its mean true
+/// position. PNG bytes.
+std::string RenderMapPng(const TopoMap& map, const std::vector<EventOutcome>& trace);
+
+/// entropy.png: H(b) and the best node's belief over the events, with α. PNG bytes.
+std::string RenderEntropyPng(const std::vector<EventOutcome>& trace, double entropy_threshold);
+
+}  // namespace fp

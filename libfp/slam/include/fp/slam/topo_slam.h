@@ -1,0 +1,100 @@
+// The topological SLAM loop of paper §5 on place events: at each new place the robot has a
+// fingerprint, a place description and the odometry driven since the last place; one POMDP
+// step (pomdp.h) updates the belief over the map's nodes and over one more state, "a place
+// not in the map". That state's prior is the share of the drive that the map's edges do not
+// explain; its likelihood is that of a match of dissimilarity `new_node_dissimilarity`
+// (cost = new_node_dissimilarity · n for an observation of n features): a place is new when
+// no node matches well enough for the drive. Then:
+//   - "new place" is the most probable state: a new node (when mapping), joined by an edge to
+//     the previous node when the robot was sure of that one; the robot is now at it;
+//   - otherwise, H(b) < α (entropy over all states, nats): the believed node's fingerprint is
+//     updated (fingerprint_update.h) and the drive from the previous node is recorded; a new
+//     edge between two known nodes closes a loop;
+//   - otherwise no map write: the robot keeps localizing.
+// With an initial map and mapping off this is global localization from a uniform belief;
+// nodes of an initial map were made in another odometry frame, so their poses are not compared
+// with this session's drives (only the driven distance is).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "fp/common/truth_io.h"
+#include "fp/matching/all_rotation_alignment.h"
+#include "fp/matching/cost_model.h"
+#include "fp/matching/global_alignment.h"
+#include "fp/slam/fingerprint_update.h"
+#include "fp/slam/pomdp.h"
+#include "fp/slam/topo_map.h"
+
+namespace fp {
+
+/// What the robot has at one place.
+struct PlaceEvent {
+  double timestamp = 0.0;
+  /// Odometry-integrated pose at the event (odometry frame).
+  Pose2D odometry;
+  Fingerprint fingerprint;
+  PlaceDescription place;
+  /// Ground truth, for evaluation only (never used by the loop's decisions).
+  std::optional<TruthRecord> truth;
+};
+
+struct TopoSlamOptions {
+  bool mapping = true;  ///< false: localization only, the map is never written
+  LocalizationOptions localization;
+  MapUpdateOptions map_update;
+  CostOptions matching;
+};
+
+/// One line of the trace.
+struct EventOutcome {
+  int event = 0;
+  double timestamp = 0.0;
+  Pose2D odometry;
+  int best_node = -1;        ///< argmax of the belief after the event (-1: empty map)
+  double best_belief = 0.0;  ///< its probability
+  double entropy = 0.0;      ///< H(b) after the event, nats
+  double best_cost = 0.0;    ///< matching cost against the best node (0 for a new node)
+  bool map_written = false;
+  bool new_node = false;
+  bool loop_closure = false;
+  std::optional<TruthRecord> truth;
+};
+
+class TopoSlam {
+ public:
+  /// Starts from `initial` (may be empty); a non-empty initial map starts from a uniform belief.
+  explicit TopoSlam(TopoSlamOptions options, TopoMap initial = TopoMap());
+
+  TopoSlam(const TopoSlam&) = delete;
+  TopoSlam& operator=(const TopoSlam&) = delete;
+
+  /// One place event: a POMDP step, then the gated map write. Returns the trace line.
+  EventOutcome Process(const PlaceEvent& event);
+
+  const TopoMap& map() const { return map_; }
+  const std::vector<double>& belief() const { return belief_; }
+  int loop_closures() const { return loop_closures_; }
+
+ private:
+  int CreateNode(const PlaceEvent& event);
+
+  TopoSlamOptions options_;
+  GlobalAlignment matcher_;      ///< paths for the map update
+  AllRotationAlignment engine_;  ///< the same costs, fast, for matching against every node
+  TopoMap map_;
+  std::vector<double> belief_;
+  int events_ = 0;
+  int loop_closures_ = 0;
+  std::optional<Pose2D> last_odometry_;
+  int last_node_ = -1;          ///< node of the previous event when the robot was sure of it
+  int first_session_node_ = 0;  ///< nodes from here on were made in this odometry frame
+  int last_node_event_ = -1;    ///< the event at which the robot was last sure (of last_node_)
+  Pose2D last_node_odometry_;   ///< and its odometry then
+};
+
+/// The odometry increment from `a` to `b`, in the frame of `a`.
+Pose2D RelativePose(const Pose2D& a, const Pose2D& b);
+
+}  // namespace fp

@@ -1,0 +1,234 @@
+#include "fp/slam/map_io.h"
+
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "fp/common/atomic_file.h"
+#include "fp/common/error.h"
+#include "fp/model/fingerprint_io.h"
+
+namespace fp {
+namespace {
+
+std::string Num(double x) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), x);
+  return std::string(buf, r.ptr);
+}
+
+std::string PoseText(const Pose2D& p) {
+  return Num(p.x) + "," + Num(p.y) + "," + Num(p.phi);
+}
+
+// key=value fields of one line after its keyword.
+class Fields {
+ public:
+  Fields(const std::string& line, const std::string& file, std::size_t number)
+      : file_(file), number_(number) {
+    std::istringstream ss(line);
+    std::string token;
+    ss >> token;  // the keyword
+    while (ss >> token) {
+      const auto eq = token.find('=');
+      if (eq == std::string::npos || eq == 0) Fail("expected key=value, found '" + token + "'");
+      if (!values_.emplace(token.substr(0, eq), token.substr(eq + 1)).second) {
+        Fail("field '" + token.substr(0, eq) + "' repeated");
+      }
+    }
+  }
+  [[noreturn]] void Fail(const std::string& reason) const {
+    throw ParseError(file_, number_, reason);
+  }
+  bool Has(const std::string& key) const { return values_.count(key) > 0; }
+  const std::string& Get(const std::string& key) const {
+    const auto it = values_.find(key);
+    if (it == values_.end()) Fail("missing field '" + key + "'");
+    return it->second;
+  }
+  double Double(const std::string& key) const { return ParseDouble(key, Get(key)); }
+  long Integer(const std::string& key) const {
+    const std::string& s = Get(key);
+    long v = 0;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size()) {
+      Fail("'" + key + "': '" + s + "' is not an integer");
+    }
+    return v;
+  }
+  std::vector<double> Doubles(const std::string& key, const std::string& text, char sep) const {
+    std::vector<double> out;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+      const auto end = text.find(sep, start);
+      out.push_back(
+          ParseDouble(key, text.substr(start, end == std::string::npos ? end : end - start)));
+      if (end == std::string::npos) break;
+      start = end + 1;
+    }
+    return out;
+  }
+  Pose2D PoseValue(const std::string& key, const std::string& text) const {
+    const auto v = Doubles(key, text, ',');
+    if (v.size() != 3) Fail("'" + key + "' needs x,y,phi");
+    return {v[0], v[1], v[2]};
+  }
+
+ private:
+  double ParseDouble(const std::string& key, const std::string& s) const {
+    double v = 0;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v)) {
+      Fail("'" + key + "': '" + s + "' is not a finite number");
+    }
+    return v;
+  }
+  std::string file_;
+  std::size_t number_;
+  std::map<std::string, std::string> values_;
+};
+
+}  // namespace
+
+std::string FormatMap(const TopoMap& map) {
+  std::string out = "# fingerprint topological map; see README \"Map files\"\n";
+  out += "fp-topomap " + std::to_string(kMapFormatVersion) + "\n";
+  for (const MapNode& n : map.nodes()) {
+    out += "node id=" + std::to_string(n.id) + " type=" + std::string(PlaceTypeName(n.place.type)) +
+           " doors=" + FormatDoors(n.place.doors) + " visits=" + std::to_string(n.visits) +
+           " pose=" + PoseText(n.pose);
+    if (!n.truth_poses.empty()) {
+      out += " truth=";
+      for (std::size_t i = 0; i < n.truth_poses.size(); ++i) {
+        if (i) out.push_back(';');
+        out += PoseText(n.truth_poses[i]);
+      }
+      out += " rooms=";
+      for (std::size_t i = 0; i < n.truth_rooms.size(); ++i) {
+        if (i) out.push_back(',');
+        out += std::to_string(n.truth_rooms[i]);
+      }
+    }
+    out += "\nfingerprint " + FormatFingerprint(n.fingerprint) + "\n";
+  }
+  for (const MapEdge& e : map.edges()) {
+    out += "edge from=" + std::to_string(e.from) + " to=" + std::to_string(e.to) +
+           " odometry=" + PoseText(e.odometry) + " distance=" + Num(e.distance) +
+           " traversals=" + std::to_string(e.traversals) + "\n";
+  }
+  out += "end nodes=" + std::to_string(map.size()) +
+         " edges=" + std::to_string(map.edges().size()) + "\n";
+  return out;
+}
+
+TopoMap ParseMap(const std::string& content, const std::string& name) {
+  TopoMap map;
+  std::istringstream in(content);
+  std::string line;
+  std::size_t number = 0;
+  bool header = false;
+  bool ended = false;
+  bool expect_fingerprint = false;
+  while (std::getline(in, line)) {
+    ++number;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    std::istringstream ss(line);
+    std::string keyword;
+    ss >> keyword;
+    if (ended) throw ParseError(name, number, "content after the 'end' line");
+    if (!header) {
+      int version = 0;
+      if (keyword != "fp-topomap" || !(ss >> version)) {
+        throw ParseError(name, number, "not a topological map file (expected 'fp-topomap 1')");
+      }
+      if (version != kMapFormatVersion) {
+        throw ParseError(name, number,
+                         "map format version " + std::to_string(version) +
+                             " is not supported (this build reads version " +
+                             std::to_string(kMapFormatVersion) + ")");
+      }
+      header = true;
+      continue;
+    }
+    if (expect_fingerprint) {
+      if (keyword != "fingerprint")
+        throw ParseError(name, number, "expected the node's 'fingerprint' line");
+      map.node(static_cast<int>(map.size()) - 1).fingerprint = ParseFingerprint(
+          std::string_view(line).substr(line.find(keyword) + keyword.size()), name, number);
+      expect_fingerprint = false;
+      continue;
+    }
+    const Fields f(line, name, number);
+    if (keyword == "node") {
+      if (!map.edges().empty()) f.Fail("node after the edges");
+      if (f.Integer("id") != static_cast<long>(map.size())) {
+        f.Fail("node ids must be 0, 1, ... in order; expected " + std::to_string(map.size()));
+      }
+      MapNode n;
+      const auto type = ParsePlaceType(f.Get("type"));
+      if (!type) f.Fail("unknown place type '" + f.Get("type") + "'");
+      n.place.type = *type;
+      const auto doors = ParseDoors(f.Get("doors"));
+      if (!doors) f.Fail("malformed doors '" + f.Get("doors") + "'");
+      n.place.doors = *doors;
+      n.visits = static_cast<int>(f.Integer("visits"));
+      if (n.visits < 1) f.Fail("visits must be >= 1");
+      n.pose = f.PoseValue("pose", f.Get("pose"));
+      if (f.Has("truth")) {
+        std::size_t start = 0;
+        const std::string& t = f.Get("truth");
+        while (start <= t.size()) {
+          const auto end = t.find(';', start);
+          n.truth_poses.push_back(
+              f.PoseValue("truth", t.substr(start, end == std::string::npos ? end : end - start)));
+          if (end == std::string::npos) break;
+          start = end + 1;
+        }
+        for (double r : f.Doubles("rooms", f.Get("rooms"), ','))
+          n.truth_rooms.push_back(static_cast<int>(r));
+        if (n.truth_rooms.size() != n.truth_poses.size())
+          f.Fail("'rooms' and 'truth' differ in length");
+      }
+      map.AddNode(std::move(n));
+      expect_fingerprint = true;
+    } else if (keyword == "edge") {
+      MapEdge e;
+      e.from = static_cast<int>(f.Integer("from"));
+      e.to = static_cast<int>(f.Integer("to"));
+      e.odometry = f.PoseValue("odometry", f.Get("odometry"));
+      e.distance = f.Double("distance");
+      e.traversals = static_cast<int>(f.Integer("traversals"));
+      if (e.traversals < 1 || e.distance < 0) f.Fail("traversals must be >= 1 and distance >= 0");
+      try {
+        map.AddEdge(e);
+      } catch (const Error& err) {
+        f.Fail(err.what());
+      }
+    } else if (keyword == "end") {
+      if (f.Integer("nodes") != static_cast<long>(map.size()) ||
+          f.Integer("edges") != static_cast<long>(map.edges().size())) {
+        f.Fail("the 'end' line's counts do not match the nodes and edges read");
+      }
+      ended = true;
+    } else {
+      throw ParseError(name, number, "unknown line '" + keyword + "'");
+    }
+  }
+  if (!header) throw Error(name + ": empty file, not a topological map");
+  if (!ended)
+    throw Error(name + ": truncated map file (no 'end' line after line " + std::to_string(number) +
+                ")");
+  return map;
+}
+
+TopoMap ReadMapFile(const std::string& path) {
+  return ParseMap(ReadWholeFile(path), path);
+}
+
+void WriteMapFile(const std::string& path, const TopoMap& map) {
+  WriteFileAtomically(path, FormatMap(map));
+}
+
+}  // namespace fp

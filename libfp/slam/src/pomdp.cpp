@@ -1,0 +1,158 @@
+#include "fp/slam/pomdp.h"
+
+#include <mrpt/config/CConfigFileBase.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "fp/common/error.h"
+#include "fp/common/ini_value.h"
+
+namespace fp {
+
+void LocalizationOptions::Validate() const {
+  const auto prob = [](const char* key, double v) {
+    if (!(v >= 0.0 && v <= 1.0)) {
+      throw Error(std::string("[localization] ") + key + "=" + std::to_string(v) +
+                  ": must be in [0, 1]");
+    }
+  };
+  if (!(unmodelled_move_weight >= 0.0)) {
+    throw Error("[localization] unmodelled_move_weight: must be >= 0");
+  }
+  prob("place_type_agreement", place_type_agreement);
+  if (!(new_place_weight >= 0.0)) {
+    throw Error("[localization] new_place_weight: must be >= 0");
+  }
+  if (!(odometry_sigma > 0.0)) {
+    throw Error("[localization] odometry_sigma=" + std::to_string(odometry_sigma) +
+                ": must be > 0");
+  }
+  if (!(odometry_sigma_relative >= 0.0)) {
+    throw Error("[localization] odometry_sigma_relative must be >= 0");
+  }
+  if (!(entropy_threshold >= 0.0)) throw Error("[localization] entropy_threshold must be >= 0");
+}
+
+void LocalizationOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
+                                             const std::string& s) {
+  unmodelled_move_weight = c.read_double(s, "unmodelled_move_weight", unmodelled_move_weight);
+  odometry_sigma = c.read_double(s, "odometry_sigma", odometry_sigma);
+  odometry_sigma_relative = c.read_double(s, "odometry_sigma_relative", odometry_sigma_relative);
+  place_type_agreement = c.read_double(s, "place_type_agreement", place_type_agreement);
+  new_place_weight = c.read_double(s, "new_place_weight", new_place_weight);
+  entropy_threshold = c.read_double(s, "entropy_threshold", entropy_threshold);
+  Validate();
+}
+
+void LocalizationOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c,
+                                           const std::string& s) const {
+  WriteExactDouble(c, s, "unmodelled_move_weight", unmodelled_move_weight);
+  WriteExactDouble(c, s, "odometry_sigma", odometry_sigma);
+  WriteExactDouble(c, s, "odometry_sigma_relative", odometry_sigma_relative);
+  WriteExactDouble(c, s, "place_type_agreement", place_type_agreement);
+  WriteExactDouble(c, s, "new_place_weight", new_place_weight);
+  WriteExactDouble(c, s, "entropy_threshold", entropy_threshold);
+}
+
+double Entropy(const std::vector<double>& belief) {
+  double h = 0.0;
+  for (double p : belief) {
+    if (p > 0.0) h -= p * std::log(p);
+  }
+  return h;
+}
+
+std::vector<double> UniformBelief(std::size_t n) {
+  return std::vector<double>(n, n ? 1.0 / static_cast<double>(n) : 0.0);
+}
+
+BeliefPrediction PredictBelief(const TopoMap& map, const std::vector<double>& belief,
+                               const Drive& drive, int first_same_frame_node,
+                               const LocalizationOptions& o) {
+  const std::size_t n = map.size();
+  if (belief.size() != n) throw Error("PredictBelief: belief size differs from the map's");
+  BeliefPrediction out;
+  out.nodes.assign(n, 0.0);
+  if (n == 0) {
+    out.new_place = 1.0;
+    return out;
+  }
+  const auto gaussian = [&](double miss, double expected_distance) {
+    const double z = miss / (o.odometry_sigma + o.odometry_sigma_relative * expected_distance);
+    return std::exp(-0.5 * z * z);
+  };
+  // Weight of moving from `s` to `t` (t == s: staying).
+  const auto move_weight = [&](int s, int t, double edge_distance) {
+    const bool same_frame =
+        drive.has_displacement && s >= first_same_frame_node && t >= first_same_frame_node;
+    if (s == t) return gaussian(drive.distance, 0.0);
+    if (same_frame) {
+      const Pose2D& a = map.node(s).pose;
+      const Pose2D& b = map.node(t).pose;
+      const double ex = b.x - a.x, ey = b.y - a.y;
+      return gaussian(std::hypot(drive.dx - ex, drive.dy - ey), std::hypot(ex, ey));
+    }
+    return gaussian(drive.distance - edge_distance, edge_distance);
+  };
+  double uniform_mass = 0.0;
+  std::vector<std::pair<int, double>> candidates;
+  for (std::size_t s = 0; s < n; ++s) {
+    const double b = belief[s];
+    if (b <= 0.0) continue;
+    const int si = static_cast<int>(s);
+    candidates.clear();
+    candidates.emplace_back(si, move_weight(si, si, 0.0));
+    for (std::size_t e : map.EdgesOf(si)) {
+      const MapEdge& edge = map.edges()[e];
+      const int other = edge.from == si ? edge.to : edge.from;
+      candidates.emplace_back(other, move_weight(si, other, edge.distance));
+    }
+    double total = o.new_place_weight + o.unmodelled_move_weight;
+    for (const auto& c : candidates) total += c.second;
+    if (total < 1e-300) {  // all weights 0: nothing at all explains this drive from s
+      uniform_mass += b;
+      continue;
+    }
+    for (const auto& c : candidates) out.nodes[c.first] += b * c.second / total;
+    out.new_place += b * o.new_place_weight / total;
+    uniform_mass += b * o.unmodelled_move_weight / total;
+  }
+  for (double& p : out.nodes) p += uniform_mass / static_cast<double>(n);
+  return out;
+}
+
+double PlaceTypeLogLikelihood(PlaceType observed, PlaceType node, const LocalizationOptions& o) {
+  // "unknown" on either side tells nothing.
+  if (observed == PlaceType::kUnknown || node == PlaceType::kUnknown) return 0.0;
+  constexpr int kKnownTypes = 5;
+  const double p = observed == node ? o.place_type_agreement
+                                    : (1.0 - o.place_type_agreement) / (kKnownTypes - 1);
+  return std::log(std::max(p, 1e-12));
+}
+
+std::vector<double> UpdateBelief(const std::vector<double>& prior,
+                                 const std::vector<double>& log_likelihood) {
+  if (prior.size() != log_likelihood.size()) {
+    throw Error("UpdateBelief: prior and likelihood sizes differ");
+  }
+  const std::size_t n = prior.size();
+  std::vector<double> out(n, 0.0);
+  if (n == 0) return out;
+  const double max_ll = *std::max_element(log_likelihood.begin(), log_likelihood.end());
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i] = prior[i] * std::exp(log_likelihood[i] - max_ll);
+    total += out[i];
+  }
+  if (total <= 0.0) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = std::exp(log_likelihood[i] - max_ll);
+    total = 0.0;
+    for (double p : out) total += p;
+  }
+  for (double& p : out) p /= total;
+  return out;
+}
+
+}  // namespace fp
