@@ -1,4 +1,4 @@
-# One folder per command-line tool; each main() is thin: parse, load config, call libfp, report.
+# One folder per command-line tool; each main() is one line over its App (libfp/tools).
 add_subdirectory(fp-match)
 add_subdirectory(fp-eval)
 add_subdirectory(fp-calibrate)

@@ -1,4 +1,3 @@
 add_executable(fp-extract main.cpp)
-target_include_directories(fp-extract PRIVATE ${TCLAP_INCLUDE_DIR})
-target_link_libraries(fp-extract PRIVATE fp)
+target_link_libraries(fp-extract PRIVATE fp_tools)
 install(TARGETS fp-extract RUNTIME DESTINATION bin)

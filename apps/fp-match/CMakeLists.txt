@@ -1,4 +1,3 @@
 add_executable(fp-match main.cpp)
-target_include_directories(fp-match PRIVATE ${TCLAP_INCLUDE_DIR})
-target_link_libraries(fp-match PRIVATE fp)
+target_link_libraries(fp-match PRIVATE fp_tools)
 install(TARGETS fp-match RUNTIME DESTINATION bin)

@@ -1,4 +1,3 @@
 add_executable(fp-simulate main.cpp)
-target_include_directories(fp-simulate PRIVATE ${TCLAP_INCLUDE_DIR})
-target_link_libraries(fp-simulate PRIVATE fp)
+target_link_libraries(fp-simulate PRIVATE fp_tools)
 install(TARGETS fp-simulate RUNTIME DESTINATION bin)

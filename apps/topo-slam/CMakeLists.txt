@@ -1,4 +1,3 @@
 add_executable(topo-slam main.cpp)
-target_include_directories(topo-slam PRIVATE ${TCLAP_INCLUDE_DIR})
-target_link_libraries(topo-slam PRIVATE fp)
+target_link_libraries(topo-slam PRIVATE fp_tools)
 install(TARGETS topo-slam RUNTIME DESTINATION bin)

@@ -6,10 +6,12 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "fp/common/error.h"
+#include "fp/common/line_reader.h"
 #include "fp/evaluation/appearance_histogram.h"
 #include "fp/sensors/laser_features.h"
 #include "fp/sensors/panorama.h"
@@ -88,11 +90,9 @@ std::vector<PlaceDescriptor> ReadDescriptorFile(const std::string& path) {
   if (!in) throw Error(path + ": cannot open descriptor file");
   std::vector<PlaceDescriptor> out;
   std::string line;
-  std::size_t number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
+  ContentLineReader lines(in, path);
+  while (lines.Next(line)) {
+    const std::size_t number = lines.number();
     std::istringstream ss(line);
     std::string token;
     PlaceDescriptor d;
@@ -131,6 +131,20 @@ std::vector<PlaceDescriptor> ReadDescriptorFile(const std::string& path) {
     }
     if (d.id.empty()) throw ParseError(path, number, "missing field 'id'");
     out.push_back(std::move(d));
+  }
+  return out;
+}
+
+std::vector<std::vector<float>> DescriptorsOf(const std::vector<PlaceDescriptor>& all,
+                                              const std::vector<Fingerprint>& fingerprints,
+                                              const std::string& file, DescriptorKind kind) {
+  std::map<std::string, const PlaceDescriptor*> by_id;
+  for (const auto& d : all) by_id[d.id] = &d;
+  std::vector<std::vector<float>> out;
+  for (const auto& f : fingerprints) {
+    const auto it = by_id.find(f.id);
+    if (it == by_id.end()) throw Error(file + ": no descriptor for fingerprint id '" + f.id + "'");
+    out.push_back(kind == DescriptorKind::kColour ? it->second->colour : it->second->range);
   }
   return out;
 }

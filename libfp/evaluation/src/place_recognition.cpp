@@ -8,6 +8,7 @@
 #include "fp/common/error.h"
 #include "fp/common/json_writer.h"
 #include "fp/evaluation/place_descriptor.h"
+#include "fp/model/fingerprint_io.h"
 
 namespace fp {
 namespace {
@@ -249,6 +250,50 @@ std::string FormatRecognitionJson(const std::vector<RecognitionResult>& matchers
   w.EndObject();
   w.EndObject();
   return w.str();
+}
+
+RecognitionSets ReadRecognitionSets(const std::string& labelled, const std::string& references,
+                                    const std::string& queries) {
+  RecognitionSets sets;
+  if (references == "first-per-label") {
+    if (labelled.empty()) throw Error("--references first-per-label needs -i FILE");
+    SplitFirstPerLabel(ReadFingerprintFile(labelled), &sets.references, &sets.queries);
+    if (sets.references.empty()) throw Error(labelled + ": no labelled fingerprints");
+    if (!queries.empty()) {
+      // The same split of another file (e.g. the same places in a changed world): its
+      // non-first fingerprints are the queries.
+      std::vector<Fingerprint> unused;
+      sets.queries.clear();
+      SplitFirstPerLabel(ReadFingerprintFile(queries), &unused, &sets.queries);
+    }
+  } else {
+    if (!labelled.empty()) throw Error("-i is only used with --references first-per-label");
+    if (queries.empty()) throw Error("--queries is required with a reference file");
+    sets.references = ReadFingerprintFile(references);
+    sets.queries = ReadFingerprintFile(queries);
+    if (sets.references.empty()) throw Error(references + ": no fingerprints in the file");
+  }
+  if (sets.queries.empty()) throw Error("no queries to evaluate");
+  return sets;
+}
+
+std::vector<RecognitionResult> EvaluateBaselines(const RecognitionSets& sets,
+                                                 const std::string& reference_descriptors,
+                                                 const std::string& query_descriptors) {
+  const auto ref_desc = ReadDescriptorFile(reference_descriptors);
+  const auto query_desc =
+      query_descriptors == reference_descriptors ? ref_desc : ReadDescriptorFile(query_descriptors);
+  std::vector<RecognitionResult> rows;
+  for (const DescriptorKind kind : {DescriptorKind::kColour, DescriptorKind::kRange}) {
+    const auto r = DescriptorsOf(ref_desc, sets.references, reference_descriptors, kind);
+    const auto q = DescriptorsOf(query_desc, sets.queries, query_descriptors, kind);
+    const bool any = std::any_of(r.begin(), r.end(), [](const auto& v) { return !v.empty(); });
+    if (!any) continue;  // that sensor was not used
+    rows.push_back(EvaluateRecognition(
+        kind == DescriptorKind::kColour ? "colour_histogram" : "range_histogram", sets.references,
+        sets.queries, DescriptorRanker(r, q)));
+  }
+  return rows;
 }
 
 }  // namespace fp

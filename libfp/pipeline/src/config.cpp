@@ -2,6 +2,7 @@
 
 #include <mrpt/config/CConfigFileMemory.h>
 
+#include "fp/common/atomic_file.h"
 #include "fp/common/error.h"
 #include "fp/common/ini_schema.h"
 
@@ -52,6 +53,15 @@ PlaceExtractorOptions Config::Extraction() const {
 
 PlaceEventSourceOptions Config::PlaceEvents() const {
   return {Extraction(), topology, events, matching};
+}
+
+std::string WithUncertainty(const std::string& base_path, const UncertaintyModel& uncertainty) {
+  mrpt::config::CConfigFileMemory ini;
+  ini.setContent(base_path.empty() ? FormatConfig(Config()) : ReadWholeFile(base_path));
+  uncertainty.saveToConfigFile(ini, UncertaintyModel::kSection);
+  std::string content;
+  ini.getContent(content);
+  return content;
 }
 
 }  // namespace fp

@@ -7,6 +7,7 @@
 #include <mrpt/obs/CSensoryFrame.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "fp/common/error.h"
 #include "fp/common/truth_io.h"
@@ -179,6 +180,39 @@ SimulationSummary ReplayCarmen(const std::string& log, const std::string& output
   summary.frames = writer.frames();
   if (!truth_path.empty()) WriteTruthFile(truth_path, truth, Header("carmen " + log, seed));
   return summary;
+}
+
+void ParsePanoramaSize(const std::string& text, CameraOptions& camera) {
+  const auto x = text.find('x');
+  try {
+    if (x == std::string::npos) throw std::invalid_argument("no x");
+    std::size_t a = 0, b = 0;
+    const int w = std::stoi(text.substr(0, x), &a);
+    const int h = std::stoi(text.substr(x + 1), &b);
+    if (a != x || b != text.size() - x - 1) throw std::invalid_argument("trailing");
+    camera.width = w;
+    camera.height = h;
+  } catch (const std::exception&) {
+    throw Error("--panorama: '" + text + "' is not WIDTHxHEIGHT (e.g. 1024x512)");
+  }
+  camera.Validate();
+}
+
+void SetRooms(const std::string& text, bool room_ids_given, FloorplanRequest& request) {
+  if (text.find(',') != std::string::npos) {
+    if (room_ids_given) throw Error("--rooms LIST and --room-ids: give one of them");
+    request.room_ids = text;
+    return;
+  }
+  std::size_t used = 0;
+  try {
+    request.rooms = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size()) {
+    throw Error("--rooms '" + text + "': not a count N nor a comma list of room ids");
+  }
 }
 
 }  // namespace fp

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "fp/model/fingerprint.h"
 #include "fp/sensors/place_extractor.h"
 #include "fp/sensors/rawlog_io.h"
 
@@ -45,5 +46,13 @@ double DescriptorDistance(const std::vector<float>& a, const std::vector<float>&
 std::string FormatDescriptorFile(const std::vector<PlaceDescriptor>& descriptors);
 /// Reads a .desc file; throws fp::Error "file:line: reason" for a malformed line.
 std::vector<PlaceDescriptor> ReadDescriptorFile(const std::string& path);
+
+enum class DescriptorKind { kColour, kRange };
+/// The descriptor of each fingerprint (matched by id), of the given kind. Throws fp::Error
+/// "FILE: no descriptor for fingerprint id 'ID'" when one is missing from `all` (read from
+/// `file`).
+std::vector<std::vector<float>> DescriptorsOf(const std::vector<PlaceDescriptor>& all,
+                                              const std::vector<Fingerprint>& fingerprints,
+                                              const std::string& file, DescriptorKind kind);
 
 }  // namespace fp

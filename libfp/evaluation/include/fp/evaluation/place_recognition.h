@@ -77,4 +77,24 @@ std::string FormatRecognitionTable(const std::vector<RecognitionResult>& results
 std::string FormatRecognitionJson(const std::vector<RecognitionResult>& matchers,
                                   const std::vector<RecognitionResult>& baselines);
 
+/// The references and queries of one evaluation, as fp-eval is told them.
+struct RecognitionSets {
+  std::vector<Fingerprint> references;
+  std::vector<Fingerprint> queries;
+};
+/// Either `references` = "first-per-label" with `labelled` a labelled .fp file (its first
+/// fingerprint of each label is the reference, the rest queries; a `queries` file, when given,
+/// supplies the queries instead: its fingerprints that are not the first of their label), or
+/// `references` and `queries` two .fp files (`labelled` empty). Throws fp::Error naming the
+/// file or option on a wrong combination, an empty reference set or no queries.
+RecognitionSets ReadRecognitionSets(const std::string& labelled, const std::string& references,
+                                    const std::string& queries);
+
+/// The peer baselines' rows (colour and range histograms) for the sets, from the descriptor
+/// files of the references and of the queries (fp-extract --descriptors); a baseline whose
+/// sensor was not used (no reference has that descriptor) is left out.
+std::vector<RecognitionResult> EvaluateBaselines(const RecognitionSets& sets,
+                                                 const std::string& reference_descriptors,
+                                                 const std::string& query_descriptors);
+
 }  // namespace fp

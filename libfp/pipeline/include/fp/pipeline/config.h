@@ -50,4 +50,9 @@ Config LoadConfig(const std::string& path);
 /// The configuration as INI text (every key, as loaded), e.g. to record what a run used.
 std::string FormatConfig(const Config& config);
 
+/// The INI text of the base config file `base_path` (the default config when empty) with its
+/// [uncertainty] section replaced by `uncertainty`, so the other sections the user set are
+/// kept (fp-calibrate's output).
+std::string WithUncertainty(const std::string& base_path, const UncertaintyModel& uncertainty);
+
 }  // namespace fp

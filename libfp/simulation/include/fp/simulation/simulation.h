@@ -59,4 +59,12 @@ SimulationSummary ReplayCarmen(const std::string& log, const std::string& output
                                const std::string& truth, std::uint32_t seed,
                                const SimulatorConfig& config, const ProgressFn& progress = {});
 
+/// "WxH" (e.g. 1024x512) into camera.width and .height; throws fp::Error naming --panorama.
+void ParsePanoramaSize(const std::string& text, CameraOptions& camera);
+
+/// fp-simulate's --rooms: a count N (the N largest rooms) or a comma list of room ids, set in
+/// `request`; `room_ids_given` is whether --room-ids was given too (a conflict with a list).
+/// Throws fp::Error naming --rooms.
+void SetRooms(const std::string& text, bool room_ids_given, FloorplanRequest& request);
+
 }  // namespace fp

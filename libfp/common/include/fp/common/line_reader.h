@@ -1,0 +1,27 @@
+// The content lines of the project's text formats (.fp, .map, .desc, .truth, photo lists):
+// blank lines and lines whose first non-blank character is '#' are skipped, and the number of
+// the line returned is kept for "FILE:LINE: reason" errors.
+#pragma once
+#include <cstddef>
+#include <istream>
+#include <string>
+
+namespace fp {
+
+class ContentLineReader {
+ public:
+  /// `name` names the stream in errors (usually its file).
+  ContentLineReader(std::istream& in, std::string name) : in_(in), name_(std::move(name)) {}
+  /// The next content line into `line`; false at the end of the stream. Throws fp::Error
+  /// "NAME: read error after line N" when the stream fails other than by ending.
+  bool Next(std::string& line);
+  /// 1-based number of the line Next returned last (0 before the first).
+  std::size_t number() const { return number_; }
+
+ private:
+  std::istream& in_;
+  std::string name_;
+  std::size_t number_ = 0;
+};
+
+}  // namespace fp

@@ -1,0 +1,58 @@
+// The frame of every command-line tool, after MRPT's apps: a tool is an App whose constructor
+// declares its options, Initialize(argc, argv) parses them and Run() does the job. RunApp is
+// the one place that maps what happened to an exit status and one line on stderr, so every
+// tool behaves alike and tests reach the argument handling, the errors and the run.
+#pragma once
+#include <mrpt/3rdparty/tclap/CmdLine.h>
+
+#include <iosfwd>
+#include <memory>
+#include <string>
+
+#include "fp/common/error.h"
+
+namespace fp {
+
+/// A malformed command line (unknown option, missing or malformed value): exit status 2.
+class UsageError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// Exit statuses of the tools.
+inline constexpr int kExitOk = 0;       ///< done, or --help / --version shown
+inline constexpr int kExitFailure = 1;  ///< bad input or a failed run (fp::Error and others)
+inline constexpr int kExitUsage = 2;    ///< malformed command line (fp::UsageError)
+
+class App {
+ public:
+  /// `name` starts every message of the tool; `description` heads its --help.
+  App(std::string name, const std::string& description);
+  virtual ~App();
+  App(const App&) = delete;
+  App& operator=(const App&) = delete;
+
+  /// Parses the command line. False when there is nothing to run (--help or --version was
+  /// printed). Throws UsageError for a malformed command line, naming the option.
+  bool Initialize(int argc, const char* const* argv);
+  /// The job. Throws fp::Error for bad input; what it has written before stays intact.
+  virtual void Run() = 0;
+
+  const std::string& name() const { return name_; }
+
+ protected:
+  TCLAP::CmdLine& cmd() { return cmd_; }
+
+ private:
+  class Output;  // TCLAP's output, which records a parse failure instead of printing it
+  std::string name_;
+  std::unique_ptr<Output> output_;
+  TCLAP::CmdLine cmd_;
+};
+
+/// Initialize, then Run: kExitOk, kExitUsage for a UsageError, kExitFailure for any other
+/// exception, with one line "NAME: reason" on `err`.
+int RunApp(App& app, int argc, const char* const* argv, std::ostream& err);
+int RunApp(App& app, int argc, const char* const* argv);
+
+}  // namespace fp

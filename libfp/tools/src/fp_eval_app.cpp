@@ -1,0 +1,82 @@
+// fp-eval: the paper's Table 1 protocol (§6) on labelled fingerprints — right classifications
+// and mean rank per matcher, with recall@k, confusion matrices, heading errors and the fitted
+// cost → probability temperature, and the peer baselines in the same harness.
+#include <iostream>
+
+#include "fp/common/atomic_file.h"
+#include "fp/evaluation/place_recognition.h"
+#include "fp/pipeline/config.h"
+#include "fp/tools/apps.h"
+
+namespace fp {
+namespace {
+
+class FpEvalApp : public App {
+ public:
+  FpEvalApp()
+      : App("fp-eval",
+            "fp-eval: place recognition as in the paper's Table 1. Either --references REFS.fp "
+            "--queries QUERIES.fp, or -i LABELLED.fp --references first-per-label (the first "
+            "fingerprint of each label is its reference, the others are queries); adding "
+            "--queries OTHER.fp to the latter takes the queries from OTHER.fp instead (its "
+            "fingerprints that are not the first of their label), e.g. the same places in a "
+            "changed world."),
+        input_("i", "input", "Labelled fingerprints (.fp)", false, "", "LABELLED.fp", cmd()),
+        refs_("r", "references", "Reference fingerprints (.fp), or first-per-label", true, "",
+              "REFS.fp", cmd()),
+        queries_("q", "queries", "Query fingerprints (.fp)", false, "", "QUERIES.fp", cmd()),
+        matchers_("m", "matchers",
+                  "all, or a comma list of min_energy, global_alignment, "
+                  "global_alignment_uncertainty",
+                  false, "all", "LIST", cmd()),
+        config_("c", "config", "INI config ([matching] section)", false, "", "CONFIG.ini", cmd()),
+        json_("", "json", "Also write the report as JSON to FILE", false, "", "FILE", cmd()),
+        descriptors_("d", "descriptors",
+                     "Peer baselines: descriptors (.desc, fp-extract --descriptors) of -i's or "
+                     "--references' fingerprints",
+                     false, "", "FILE.desc", cmd()),
+        query_descriptors_("", "query-descriptors",
+                           "Descriptors of --queries' fingerprints (default: --descriptors)", false,
+                           "", "FILE.desc", cmd()) {}
+
+  void Run() override {
+    const Config cfg = LoadConfig(config_.getValue());
+    const auto kinds = ParseMatcherList(matchers_.getValue(), "--matchers");
+    const RecognitionSets sets =
+        ReadRecognitionSets(input_.getValue(), refs_.getValue(), queries_.getValue());
+    std::vector<RecognitionResult> results;
+    for (MatcherKind kind : kinds) {
+      const auto matcher = MakeMatcher(kind, cfg.matching);
+      results.push_back(
+          EvaluateRecognition(std::string(MatcherName(kind)), sets.references, sets.queries,
+                              MatcherRanker(*matcher, sets.references, sets.queries)));
+    }
+    // The peer baselines, in the same harness, reported apart from the matchers.
+    std::vector<RecognitionResult> baselines;
+    if (!descriptors_.getValue().empty()) {
+      const std::string& query_file = query_descriptors_.getValue().empty()
+                                          ? descriptors_.getValue()
+                                          : query_descriptors_.getValue();
+      baselines = EvaluateBaselines(sets, descriptors_.getValue(), query_file);
+    }
+    std::vector<RecognitionResult> rows = results;
+    rows.insert(rows.end(), baselines.begin(), baselines.end());
+    std::cout << sets.references.size() << " references, " << sets.queries.size() << " queries\n"
+              << FormatRecognitionTable(rows);
+    if (!json_.getValue().empty()) {
+      WriteFileAtomically(json_.getValue(), FormatRecognitionJson(results, baselines));
+    }
+  }
+
+ private:
+  TCLAP::ValueArg<std::string> input_, refs_, queries_, matchers_, config_, json_, descriptors_,
+      query_descriptors_;
+};
+
+}  // namespace
+
+std::unique_ptr<App> MakeFpEvalApp() {
+  return std::make_unique<FpEvalApp>();
+}
+
+}  // namespace fp

@@ -1,0 +1,108 @@
+// fp-extract: fingerprints from real sensor data (paper §2). Either a rawlog (both MRPT
+// formats; laser corners, segment ends and beacons, camera edges and hue patches, fused) with
+// one fingerprint per sensory frame or per place event, or a CSV list of 360° photos (one
+// vision-only fingerprint each; fp/pipeline/extraction_run.h).
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+
+#include "fp/common/atomic_file.h"
+#include "fp/model/fingerprint_io.h"
+#include "fp/pipeline/config.h"
+#include "fp/pipeline/extraction_run.h"
+#include "fp/tools/apps.h"
+
+namespace fp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Progress on stderr, at most twice a second.
+class Progress {
+ public:
+  void operator()(double fraction, std::size_t fingerprints) {
+    const auto now = Clock::now();
+    if (now - last_ < std::chrono::milliseconds(500)) return;
+    last_ = now;
+    std::cerr << "\rfp-extract: " << std::fixed << std::setprecision(0) << 100.0 * fraction << "% ("
+              << fingerprints << " fingerprints)" << std::flush;
+    shown_ = true;
+  }
+  ~Progress() {
+    if (shown_) std::cerr << "\n";
+  }
+
+ private:
+  Clock::time_point last_ = Clock::now();
+  bool shown_ = false;
+};
+
+class FpExtractApp : public App {
+ public:
+  FpExtractApp()
+      : App("fp-extract",
+            "fp-extract: fingerprints (paper §2) from a rawlog (laser + camera, one per sensory "
+            "frame or per place event) or from a CSV list of 360° photos (vision only)."),
+        input_("i", "input", "Input rawlog (either MRPT format)", false, "", "IN.rawlog"),
+        images_("", "images", "CSV of 360° equirectangular photos: path,label[,x,y,phi]", false, "",
+                "LIST.csv"),
+        truth_("", "truth",
+               "Ground truth (one record per sensory frame): label room_<id> and pose of each "
+               "fingerprint",
+               false, "", "IN.truth", cmd()),
+        config_("c", "config",
+                "INI config ([extract] [rawlog] [laser] [panorama] [camera] [fingerprint] "
+                "[uncertainty])",
+                false, "", "CONFIG.ini", cmd()),
+        output_("o", "output", "Output fingerprint file", true, "", "OUT.fp", cmd()),
+        descriptors_("", "descriptors",
+                     "Also write the peer baselines' descriptors (colour and range histograms) "
+                     "for fp-eval",
+                     false, "", "OUT.desc", cmd()) {
+    cmd().xorAdd(input_, images_);
+  }
+
+  void Run() override {
+    const auto t0 = Clock::now();
+    const Config cfg = LoadConfig(config_.getValue());
+    ExtractionStats stats;
+    std::vector<Fingerprint> fps;
+    std::vector<PlaceDescriptor> descs;
+    auto* want = descriptors_.getValue().empty() ? nullptr : &descs;
+    {
+      Progress progress;
+      const auto report = [&progress](double f, std::size_t n) { progress(f, n); };
+      if (input_.isSet()) {
+        fps = ExtractFromRawlog(input_.getValue(), truth_.getValue(), cfg, stats, report, want);
+      } else {
+        if (truth_.isSet()) throw Error("--truth: only with -i (a CSV carries its labels)");
+        fps = ExtractFromImageList(images_.getValue(), cfg, stats, report, want);
+      }
+    }
+    WriteFingerprintFile(output_.getValue(), fps);
+    if (want) WriteFileAtomically(descriptors_.getValue(), FormatDescriptorFile(descs));
+    Summarize(stats, fps.size(), std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+
+ private:
+  void Summarize(const ExtractionStats& stats, std::size_t fingerprints, double total) {
+    std::cerr << "fp-extract: " << (input_.isSet() ? input_.getValue() : images_.getValue()) << " ("
+              << stats.format << "): " << stats.inputs << (input_.isSet() ? " frames" : " images")
+              << " read, " << fingerprints << " fingerprints (" << stats.empty << " empty), "
+              << stats.features << " features -> " << output_.getValue() << "\n"
+              << std::fixed << std::setprecision(3) << "fp-extract: time " << total << " s total, "
+              << stats.extract_seconds << " s extraction ("
+              << (fingerprints == 0 ? 0.0 : 1000.0 * stats.extract_seconds / fingerprints)
+              << " ms per fingerprint)\n";
+  }
+
+  TCLAP::ValueArg<std::string> input_, images_, truth_, config_, output_, descriptors_;
+};
+
+}  // namespace
+
+std::unique_ptr<App> MakeFpExtractApp() {
+  return std::make_unique<FpExtractApp>();
+}
+
+}  // namespace fp

@@ -1,0 +1,135 @@
+// fp-simulate: floor-plan worlds and real CARMEN logs in, MRPT rawlogs with ground truth out
+// (apps/fp-simulate/README.md).
+#include <algorithm>
+#include <iostream>
+
+#include "fp/simulation/simulation.h"
+#include "fp/tools/apps.h"
+
+namespace fp {
+namespace {
+
+class FpSimulateApp : public App {
+ public:
+  FpSimulateApp()
+      : App("fp-simulate",
+            "fp-simulate: MRPT rawlogs with ground truth, from a floor plan (two 180-degree "
+            "lasers LASER_FRONT/LASER_REAR and a 360-degree panoramic camera CAMERA_PANO) or "
+            "replayed from a real CARMEN log."),
+        floorplan_("f", "floorplan", "Floor plan image (dark = occupied)", false, "", "PLAN.png",
+                   cmd()),
+        resolution_("", "resolution", "Metres per pixel of the plan", false, 0.05, "M", cmd()),
+        rooms_image_("", "rooms-image", "Ground-truth rooms: connected free regions of this image",
+                     false, "", "ROOMS.png", cmd()),
+        changed_("", "changed-floorplan",
+                 "Changed building (e.g. NAME_furnitures.png): its extra obstacles are sensed",
+                 false, "", "PLAN.png", cmd()),
+        wall_colours_("", "wall-colours",
+                      "Colour image of the plan's size: wall pixels coloured there (not grey) "
+                      "keep that colour",
+                      false, "", "COLOURS.png", cmd()),
+        mode_("m", "mode", "places or path", false, "places", "MODE", cmd()),
+        rooms_("", "rooms", "places mode: the N largest rooms, or a comma list of room ids (3,5,8)",
+               false, "7", "N|LIST", cmd()),
+        room_ids_("", "room-ids", "Comma list of room ids (instead of --rooms)", false, "", "LIST",
+                  cmd()),
+        places_("", "places", "places mode: places per room", false, 11, "M", cmd()),
+        random_heading_("", "random-heading", "places mode: uniform random heading", cmd()),
+        people_("", "people", "Moving occluders (people) around the robot", false, 0, "K", cmd()),
+        panorama_("", "panorama", "Panorama size WIDTHxHEIGHT", false, "", "WxH", cmd()),
+        omni_("", "omni", "Also a catadioptric omni image CAMERA_OMNI (equiangular mirror)", cmd()),
+        carmen_("", "carmen", "Replay this CARMEN log (plain or .gz)", false, "", "LOG", cmd()),
+        seed_("s", "seed", "Random seed (same seed = same bytes)", false, 0, "N", cmd()),
+        config_("c", "config", "INI config (see fp-simulate.ini)", false, "", "CONFIG.ini", cmd()),
+        output_("o", "output", "Output rawlog", true, "", "OUT.rawlog", cmd()),
+        truth_("t", "truth", "Output ground truth", false, "", "OUT.truth", cmd()) {}
+
+  void Run() override {
+    const SimulatorConfig cfg = Configure();
+    SimulationSummary summary;
+    if (!carmen_.getValue().empty()) {
+      if (!floorplan_.getValue().empty()) {
+        throw Error("--carmen and --floorplan: give one of them, not both");
+      }
+      summary = ReplayCarmen(carmen_.getValue(), output_.getValue(), truth_.getValue(),
+                             seed_.getValue(), cfg, Progress);
+      if (summary.timestamps_fixed > 0) {
+        std::cerr << "fp-simulate: " << carmen_.getValue() << ": " << summary.timestamps_fixed
+                  << " scans were not newer than the previous one; re-stamped 0.1 s after it\n";
+      }
+    } else {
+      summary = SimulateFloorplan(Request(), cfg, Progress);
+      std::cerr << "fp-simulate: world: " << summary.rooms_in_world << " rooms, "
+                << summary.wall_stretches << " wall stretches, " << summary.reflectors
+                << " reflectors\n";
+    }
+    std::cerr << "fp-simulate: wrote " << summary.frames << " sensory frames to "
+              << output_.getValue();
+    if (summary.path_length > 0) std::cerr << ", path " << summary.path_length << " m";
+    if (!summary.room_order.empty()) {
+      std::cerr << ", rooms";
+      for (int r : summary.room_order) std::cerr << " " << r;
+    }
+    std::cerr << "\n";
+  }
+
+ private:
+  static void Progress(std::size_t done, std::size_t total) {
+    const std::size_t every = std::max<std::size_t>(1, total / 10);
+    if (done == total || done % every == 0) {
+      std::cerr << "\rfp-simulate: frame " << done << "/" << total << (done == total ? "\n" : "")
+                << std::flush;
+    }
+  }
+
+  // The config file with the command line's overrides.
+  SimulatorConfig Configure() {
+    SimulatorConfig cfg = LoadSimulatorConfig(config_.getValue());
+    if (resolution_.isSet()) cfg.world.resolution = resolution_.getValue();
+    if (!(cfg.world.resolution > 0.0)) {
+      throw Error("--resolution " + std::to_string(cfg.world.resolution) + ": must be > 0");
+    }
+    if (random_heading_.getValue()) cfg.places.random_heading = true;
+    if (omni_.getValue()) cfg.omni.enabled = true;
+    if (!panorama_.getValue().empty()) ParsePanoramaSize(panorama_.getValue(), cfg.camera);
+    return cfg;
+  }
+
+  FloorplanRequest Request() {
+    if (floorplan_.getValue().empty()) throw Error("--floorplan or --carmen is required");
+    FloorplanRequest req;
+    req.floorplan = floorplan_.getValue();
+    req.rooms_image = rooms_image_.getValue();
+    req.changed_plan = changed_.getValue();
+    req.wall_colours = wall_colours_.getValue();
+    req.mode = mode_.getValue();
+    req.room_ids = room_ids_.getValue();
+    SetRooms(rooms_.getValue(), room_ids_.isSet(), req);
+    req.places = places_.getValue();
+    req.people = people_.getValue();
+    req.seed = seed_.getValue();
+    req.output = output_.getValue();
+    req.truth = truth_.getValue();
+    return req;
+  }
+
+  TCLAP::ValueArg<std::string> floorplan_;
+  TCLAP::ValueArg<double> resolution_;
+  TCLAP::ValueArg<std::string> rooms_image_, changed_, wall_colours_, mode_, rooms_, room_ids_;
+  TCLAP::ValueArg<int> places_;
+  TCLAP::SwitchArg random_heading_;
+  TCLAP::ValueArg<int> people_;
+  TCLAP::ValueArg<std::string> panorama_;
+  TCLAP::SwitchArg omni_;
+  TCLAP::ValueArg<std::string> carmen_;
+  TCLAP::ValueArg<unsigned> seed_;
+  TCLAP::ValueArg<std::string> config_, output_, truth_;
+};
+
+}  // namespace
+
+std::unique_ptr<App> MakeFpSimulateApp() {
+  return std::make_unique<FpSimulateApp>();
+}
+
+}  // namespace fp

@@ -1,0 +1,92 @@
+// topo-slam: the main job (paper §5). Rawlog in; topological map, localization trace and
+// report out. Builds a map from scratch (--map-out), localizes globally in a given map
+// (--map-in), or continues mapping a given map (both).
+#include <mrpt/system/filesystem.h>
+
+#include <chrono>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "fp/common/atomic_file.h"
+#include "fp/pipeline/config.h"
+#include "fp/pipeline/topo_slam_run.h"
+#include "fp/slam/map_io.h"
+#include "fp/slam/slam_report.h"
+#include "fp/tools/apps.h"
+
+namespace fp {
+namespace {
+
+class TopoSlamApp : public App {
+ public:
+  TopoSlamApp()
+      : App("topo-slam",
+            "topo-slam: topological localization and mapping with fingerprints and uncertainty "
+            "(Tapus, Tomatis & Siegwart 2004) on an MRPT rawlog. Writes trace.csv, report.json, "
+            "report.txt, map.png and entropy.png into --out-dir."),
+        input_("i", "input", "Rawlog (either MRPT format)", true, "", "IN.rawlog", cmd()),
+        truth_("t", "truth", "Ground truth (README, .truth)", false, "", "IN.truth", cmd()),
+        config_("c", "config", "INI config", false, "", "CONFIG.ini", cmd()),
+        map_in_("", "map-in", "Start from this map (global localization)", false, "", "MAP", cmd()),
+        map_out_("", "map-out", "Write the map here (mapping on; with --map-in: continue mapping)",
+                 false, "", "MAP", cmd()),
+        out_dir_("o", "out-dir", "Folder for the trace, report, pictures", true, "", "DIR", cmd()),
+        radius_("", "radius", "Accuracy radius (m): an event is right within it", false, 2.0, "M",
+                cmd()),
+        quiet_("q", "quiet", "No progress on stderr", cmd()) {}
+
+  void Run() override {
+    const Config cfg = LoadConfig(config_.getValue());
+    TopoSlamInputs in;
+    in.rawlog = input_.getValue();
+    in.truth = truth_.getValue();
+    in.accuracy_radius = radius_.getValue();
+    if (!map_in_.getValue().empty()) in.initial = ReadMapFile(map_in_.getValue());
+    in.mapping = map_in_.getValue().empty() || !map_out_.getValue().empty();
+    if (!(in.accuracy_radius > 0)) throw Error("--radius: must be > 0");
+    const std::string dir = out_dir_.getValue();
+    if (!mrpt::system::directoryExists(dir) && !mrpt::system::createDirectory(dir)) {
+      throw Error(dir + ": cannot create the output folder");
+    }
+    const TopoSlamRunResult r = RunTopoSlam(cfg, in, ProgressLine());
+    if (!quiet_.getValue()) std::cerr << "\n";
+    if (!map_out_.getValue().empty()) WriteMapFile(map_out_.getValue(), r.map);
+    WriteFileAtomically(dir + "/trace.csv", FormatTraceCsv(r.trace));
+    WriteFileAtomically(dir + "/report.json", FormatSlamReportJson(r.map, r.summary));
+    const std::string text = FormatSlamReportText(r.map, r.summary);
+    WriteFileAtomically(dir + "/report.txt", text);
+    WriteFileAtomically(dir + "/map.png", RenderMapPng(r.map, r.trace));
+    WriteFileAtomically(dir + "/entropy.png",
+                        RenderEntropyPng(r.trace, cfg.localization.entropy_threshold));
+    std::cout << text;
+  }
+
+ private:
+  // Progress on stderr, at most twice a second, unless --quiet.
+  std::function<void(double, int)> ProgressLine() {
+    const bool quiet = quiet_.getValue();
+    auto last =
+        std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
+    return [quiet, last](double fraction, int events) {
+      const auto now = std::chrono::steady_clock::now();
+      if (quiet || now - *last < std::chrono::milliseconds(500)) return;
+      *last = now;
+      std::cerr << "\rtopo-slam: " << std::fixed << std::setprecision(0) << 100.0 * fraction
+                << "% of the rawlog, " << events << " place events" << std::flush;
+    };
+  }
+
+  TCLAP::ValueArg<std::string> input_, truth_, config_, map_in_, map_out_, out_dir_;
+  TCLAP::ValueArg<double> radius_;
+  TCLAP::SwitchArg quiet_;
+};
+
+}  // namespace
+
+std::unique_ptr<App> MakeTopoSlamApp() {
+  return std::make_unique<TopoSlamApp>();
+}
+
+}  // namespace fp

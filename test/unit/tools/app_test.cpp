@@ -1,0 +1,138 @@
+// The tools' frame (fp/tools/app.h): what a command line makes a tool do, and the exit status
+// and message it ends with.
+#include "fp/tools/app.h"
+
+#include <gtest/gtest.h>
+#include <mrpt/system/filesystem.h>
+
+#include <algorithm>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fp/tools/apps.h"
+
+namespace fp {
+namespace {
+
+// A tool with one required option whose Run counts its calls, or fails when told to.
+class CountingApp : public App {
+ public:
+  CountingApp()
+      : App("counting", "counting: a test tool."),
+        input_("i", "input", "Input", true, "", "IN", cmd()),
+        count_("k", "count", "A count", false, 1, "K", cmd()) {}
+  void Run() override {
+    ++runs;
+    if (input_.getValue() == "bad") throw Error("bad: not a good input");
+  }
+  int runs = 0;
+
+ private:
+  TCLAP::ValueArg<std::string> input_;
+  TCLAP::ValueArg<unsigned> count_;
+};
+
+struct Outcome {
+  int status;
+  std::string err;
+};
+
+Outcome Launch(App& app, std::vector<std::string> args) {
+  args.insert(args.begin(), app.name());
+  std::vector<const char*> argv;
+  for (const auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream err;
+  const int status = RunApp(app, static_cast<int>(argv.size()), argv.data(), err);
+  return {status, err.str()};
+}
+
+TEST(App, RunsWhenTheCommandLineIsRight) {
+  CountingApp app;
+  const Outcome o = Launch(app, {"-i", "x", "-k", "3"});
+  EXPECT_EQ(o.status, kExitOk);
+  EXPECT_EQ(o.err, "");
+  EXPECT_EQ(app.runs, 1);
+}
+
+TEST(App, HelpPrintsAndRunsNothing) {
+  CountingApp app;
+  testing::internal::CaptureStdout();
+  const Outcome o = Launch(app, {"-i", "x", "--help"});
+  const std::string out = testing::internal::GetCapturedStdout();
+  EXPECT_EQ(o.status, kExitOk);
+  EXPECT_EQ(app.runs, 0);
+  EXPECT_NE(out.find("--input"), std::string::npos) << out;
+}
+
+TEST(App, AMalformedCommandLineRunsNothingAndNamesTheOption) {
+  for (const std::vector<std::string>& args :
+       std::vector<std::vector<std::string>>{{"-i", "x", "--map_out", "m"},  // a mistyped option
+                                             {"-k", "2"},  // the required option missing
+                                             {"-i", "x", "-k", "99999999999"},  // out of range
+                                             {"-i", "x", "-k", "two"}}) {
+    CountingApp app;
+    const Outcome o = Launch(app, args);
+    EXPECT_EQ(o.status, kExitUsage) << args[0] << " " << args[1];
+    EXPECT_EQ(app.runs, 0);
+    EXPECT_EQ(o.err.rfind("counting: ", 0), 0u) << o.err;
+    EXPECT_NE(o.err.find("--help"), std::string::npos) << o.err;
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+  }
+  CountingApp app;
+  EXPECT_NE(Launch(app, {"-i", "x", "--map_out", "m"}).err.find("--map_out"), std::string::npos);
+}
+
+TEST(App, ABadInputIsOneLineAndStatusOne) {
+  CountingApp app;
+  const Outcome o = Launch(app, {"-i", "bad"});
+  EXPECT_EQ(o.status, kExitFailure);
+  EXPECT_EQ(o.err, "counting: bad: not a good input\n");
+}
+
+TEST(Tools, TopoSlamHelpCreatesNothing) {
+  const std::string dir = mrpt::system::getTempFileName() + "_help_out";
+  testing::internal::CaptureStdout();
+  const Outcome o = Launch(*MakeTopoSlamApp(), {"-i", "missing.rawlog", "-o", dir, "--help"});
+  testing::internal::GetCapturedStdout();
+  EXPECT_EQ(o.status, kExitOk);
+  EXPECT_FALSE(mrpt::system::directoryExists(dir));
+}
+
+TEST(Tools, FpMatchRanksTheDemoFingerprints) {
+  const std::string json = mrpt::system::getTempFileName() + "_match.json";
+  const std::string demo = std::string(FP_SOURCE_DIR) + "/datasets/demo/";
+  testing::internal::CaptureStdout();
+  const Outcome o = Launch(*MakeFpMatchApp(), {"-r", demo + "references.fp", "-q",
+                                               demo + "queries.fp", "-k", "2", "--json", json});
+  const std::string out = testing::internal::GetCapturedStdout();
+  EXPECT_EQ(o.status, kExitOk) << o.err;
+  EXPECT_FALSE(out.empty());
+  EXPECT_TRUE(mrpt::system::fileExists(json));
+  mrpt::system::deleteFile(json);
+}
+
+TEST(Tools, ErrorsNameTheOptionOrTheFile) {
+  EXPECT_EQ(Launch(*MakeFpMatchApp(), {"-r", "a.fp", "-q", "b.fp", "-k", "99999999999"}).status,
+            kExitUsage);
+  const Outcome missing = Launch(*MakeFpMatchApp(), {"-r", "no_such.fp", "-q", "b.fp"});
+  EXPECT_EQ(missing.status, kExitFailure);
+  EXPECT_NE(missing.err.find("no_such.fp"), std::string::npos) << missing.err;
+  const Outcome eval = Launch(*MakeFpEvalApp(), {"-r", "first-per-label"});
+  EXPECT_EQ(eval.status, kExitFailure);
+  EXPECT_NE(eval.err.find("needs -i"), std::string::npos) << eval.err;
+  const Outcome rooms =
+      Launch(*MakeFpSimulateApp(), {"-f", "plan.png", "--rooms", "abc", "-o", "x"});
+  EXPECT_EQ(rooms.status, kExitFailure);
+  EXPECT_NE(rooms.err.find("--rooms 'abc'"), std::string::npos) << rooms.err;
+  const Outcome size =
+      Launch(*MakeFpSimulateApp(), {"-f", "p.png", "--panorama", "10y5", "-o", "x"});
+  EXPECT_EQ(size.status, kExitFailure);
+  EXPECT_NE(size.err.find("--panorama: '10y5'"), std::string::npos) << size.err;
+  const Outcome both =
+      Launch(*MakeFpExtractApp(), {"-i", "a.rawlog", "--images", "b.csv", "-o", "x"});
+  EXPECT_EQ(both.status, kExitUsage) << both.err;
+}
+
+}  // namespace
+}  // namespace fp
