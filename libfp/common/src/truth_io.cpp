@@ -7,6 +7,7 @@
 
 #include "fp/common/atomic_file.h"
 #include "fp/common/error.h"
+#include "fp/common/line_reader.h"
 
 namespace fp {
 
@@ -15,11 +16,9 @@ std::vector<TruthRecord> ReadTruthFile(const std::string& path) {
   if (!in) throw Error(path + ": cannot open truth file");
   std::vector<TruthRecord> out;
   std::string line;
-  std::size_t number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    const std::size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
+  ContentLineReader lines(in, path);
+  while (lines.Next(line)) {
+    const std::size_t number = lines.number();
     std::istringstream ss(line);
     TruthRecord r;
     std::string extra;

@@ -8,6 +8,7 @@
 
 #include "fp/common/atomic_file.h"
 #include "fp/common/error.h"
+#include "fp/common/line_reader.h"
 
 namespace fp {
 namespace {
@@ -195,14 +196,8 @@ Fingerprint ParseFingerprint(std::string_view line, const std::string& file,
 std::vector<Fingerprint> ReadFingerprints(std::istream& in, const std::string& name) {
   std::vector<Fingerprint> out;
   std::string line;
-  std::size_t number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    const std::size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    out.push_back(ParseFingerprint(line, name, number));
-  }
-  if (in.bad()) throw Error(name + ": read error after line " + std::to_string(number));
+  ContentLineReader lines(in, name);
+  while (lines.Next(line)) out.push_back(ParseFingerprint(line, name, lines.number()));
   return out;
 }
 

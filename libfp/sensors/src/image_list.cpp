@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "fp/common/error.h"
+#include "fp/common/line_reader.h"
 
 namespace fp {
 
@@ -41,11 +42,10 @@ std::vector<ImageListEntry> ReadImageList(const std::string& csv_path) {
   std::string folder = mrpt::system::extractFileDirectory(csv_path);
   std::vector<ImageListEntry> entries;
   std::string text;
-  std::size_t line = 0;
-  while (std::getline(in, text)) {
-    ++line;
+  ContentLineReader lines(in, csv_path);
+  while (lines.Next(text)) {
+    const std::size_t line = lines.number();
     const std::string t = Trim(text);
-    if (t.empty() || t[0] == '#') continue;
     std::vector<std::string> fields;
     std::stringstream ss(t);
     std::string field;

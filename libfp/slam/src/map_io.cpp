@@ -7,6 +7,7 @@
 
 #include "fp/common/atomic_file.h"
 #include "fp/common/error.h"
+#include "fp/common/line_reader.h"
 #include "fp/model/fingerprint_io.h"
 
 namespace fp {
@@ -126,14 +127,12 @@ TopoMap ParseMap(const std::string& content, const std::string& name) {
   TopoMap map;
   std::istringstream in(content);
   std::string line;
-  std::size_t number = 0;
+  ContentLineReader lines(in, name);
   bool header = false;
   bool ended = false;
   bool expect_fingerprint = false;
-  while (std::getline(in, line)) {
-    ++number;
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
+  while (lines.Next(line)) {
+    const std::size_t number = lines.number();
     std::istringstream ss(line);
     std::string keyword;
     ss >> keyword;
@@ -218,8 +217,8 @@ TopoMap ParseMap(const std::string& content, const std::string& name) {
   }
   if (!header) throw Error(name + ": empty file, not a topological map");
   if (!ended)
-    throw Error(name + ": truncated map file (no 'end' line after line " + std::to_string(number) +
-                ")");
+    throw Error(name + ": truncated map file (no 'end' line after line " +
+                std::to_string(lines.number()) + ")");
   return map;
 }
 
