@@ -78,6 +78,23 @@ class TopoSlam {
   int loop_closures() const { return loop_closures_; }
 
  private:
+  /// The POMDP step of one event: the posterior over the nodes and over "a place not in the
+  /// map", its entropy (over both), and each node's matching cost.
+  struct Localization {
+    std::vector<double> nodes;
+    double new_place = 0.0;
+    double entropy = 0.0;
+    std::vector<double> costs;
+  };
+  Localization Localize(const PlaceEvent& event, const std::optional<Pose2D>& last_odometry) const;
+  // The map's first node (an empty map, mapping on).
+  void StartMap(const PlaceEvent& event, EventOutcome& out);
+  // A new node for a place not in the map, joined to the last sure node.
+  void AddPlace(const PlaceEvent& event, bool was_sure, const Pose2D& from_last, EventOutcome& out);
+  // The sure node `best` updated with what is seen, and the edge from the last sure node.
+  void UpdateNode(int best, const PlaceEvent& event, bool was_sure, const Pose2D& from_last,
+                  EventOutcome& out);
+  void RememberSure(int node, int event, const Pose2D& odometry);
   int CreateNode(const PlaceEvent& event);
 
   TopoSlamOptions options_;
