@@ -13,6 +13,8 @@ namespace fp {
 
 namespace {
 constexpr double kDeg = M_PI / 180.0;
+// The median absolute deviation times this estimates the standard deviation of normal data.
+constexpr double kMadToSigma = 1.4826;
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -206,7 +208,7 @@ std::vector<Feature> VisionFeatureExtractor::ExtractEdges(const Panorama& pano) 
     const double med = Median(profile);
     std::vector<double> dev(w);
     for (int c = 0; c < w; ++c) dev[c] = std::abs(profile[c] - med);
-    const double mad = 1.4826 * Median(dev);
+    const double mad = kMadToSigma * Median(dev);
     threshold = std::max(threshold, med + options_.edge_mad_factor * mad);
   }
   double mean = 0.0;

@@ -126,9 +126,9 @@ BeliefPrediction PredictBelief(const TopoMap& map, const std::vector<double>& be
 double PlaceTypeLogLikelihood(PlaceType observed, PlaceType node, const LocalizationOptions& o) {
   // "unknown" on either side tells nothing.
   if (observed == PlaceType::kUnknown || node == PlaceType::kUnknown) return 0.0;
-  constexpr int kKnownTypes = 5;
+  // A disagreement spreads what agreement leaves over the other known types.
   const double p = observed == node ? o.place_type_agreement
-                                    : (1.0 - o.place_type_agreement) / (kKnownTypes - 1);
+                                    : (1.0 - o.place_type_agreement) / (kKnownPlaceTypes - 1);
   return std::log(std::max(p, 1e-12));
 }
 

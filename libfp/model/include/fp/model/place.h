@@ -19,6 +19,10 @@ enum class PlaceType {
   kLIntersection,
   kRoom
 };
+/// How many place types say something (all but kUnknown).
+inline constexpr int kKnownPlaceTypes = 5;
+static_assert(static_cast<int>(PlaceType::kRoom) == kKnownPlaceTypes,
+              "kKnownPlaceTypes counts the PlaceType values after kUnknown");
 
 enum class DoorState { kClosed, kOpen, kPartlyOpenLeft, kPartlyOpenRight };
 
