@@ -253,94 +253,118 @@ std::vector<Feature> VisionFeatureExtractor::ExtractEdges(const Panorama& pano) 
   return out;
 }
 
-std::vector<Feature> VisionFeatureExtractor::ExtractHues(const Panorama& pano) const {
-  std::vector<Feature> out;
-  if (pano.image.empty()) return out;
-  const cv::Mat band = Band(pano);
-  const int w = band.cols, h = band.rows;
-  cv::Mat f;
-  band.convertTo(f, CV_32F, 1.0 / 255.0);
-  if (options_.white_balance) {
-    // Grey world over the usable pixels (not black, not blown out): each channel's gain makes
-    // its mean the grey mean; gains are bounded so a truly coloured room keeps some colour.
-    cv::Mat maxc;
-    {
-      std::vector<cv::Mat> ch;
-      cv::split(f, ch);
-      maxc = cv::max(cv::max(ch[0], ch[1]), ch[2]);
-    }
-    const cv::Mat usable = (maxc > options_.hue_min_value) & (maxc < options_.hue_max_value);
-    if (cv::countNonZero(usable) > 0) {
-      const cv::Scalar m = cv::mean(f, usable);
-      const double grey = (m[0] + m[1] + m[2]) / 3.0;
-      cv::Scalar gain;
-      for (int k = 0; k < 3; ++k) gain[k] = m[k] > 1e-6 ? std::clamp(grey / m[k], 0.5, 2.0) : 1.0;
-      cv::multiply(f, gain, f);
-      cv::min(f, 1.0, f);
-    }
-  }
-  cv::Mat hsv;
-  cv::cvtColor(f, hsv, cv::COLOR_BGR2HSV);  // float: H in [0, 360), S and V in [0, 1]
+namespace {
 
-  double min_saturation = options_.hue_min_saturation;
-  if (options_.hue_relative_saturation > 0.0) {
+// Grey world over the usable pixels (not black, not blown out): each channel's gain makes its
+// mean the grey mean; gains are bounded so a truly coloured room keeps some colour.
+void GreyWorldBalance(const VisionOptions& o, cv::Mat& f) {
+  cv::Mat maxc;
+  {
+    std::vector<cv::Mat> ch;
+    cv::split(f, ch);
+    maxc = cv::max(cv::max(ch[0], ch[1]), ch[2]);
+  }
+  const cv::Mat usable = (maxc > o.hue_min_value) & (maxc < o.hue_max_value);
+  if (cv::countNonZero(usable) > 0) {
+    const cv::Scalar m = cv::mean(f, usable);
+    const double grey = (m[0] + m[1] + m[2]) / 3.0;
+    cv::Scalar gain;
+    for (int k = 0; k < 3; ++k) gain[k] = m[k] > 1e-6 ? std::clamp(grey / m[k], 0.5, 2.0) : 1.0;
+    cv::multiply(f, gain, f);
+    cv::min(f, 1.0, f);
+  }
+}
+
+// The saturation below which a pixel has no hue: the absolute floor, raised to a multiple of the
+// band's median saturation (capped) when hue_relative_saturation > 0.
+double MinSaturation(const VisionOptions& o, const cv::Mat& hsv) {
+  double min_saturation = o.hue_min_saturation;
+  if (o.hue_relative_saturation > 0.0) {
     std::vector<double> sats;
-    sats.reserve(static_cast<std::size_t>(w) * h);
-    for (int r = 0; r < h; ++r) {
+    sats.reserve(static_cast<std::size_t>(hsv.cols) * hsv.rows);
+    for (int r = 0; r < hsv.rows; ++r) {
       const cv::Vec3f* row = hsv.ptr<cv::Vec3f>(r);
-      for (int c = 0; c < w; ++c) {
-        if (row[c][2] >= options_.hue_min_value && row[c][2] <= options_.hue_max_value) {
+      for (int c = 0; c < hsv.cols; ++c) {
+        if (row[c][2] >= o.hue_min_value && row[c][2] <= o.hue_max_value) {
           sats.push_back(row[c][1]);
         }
       }
     }
     min_saturation = std::max(
-        min_saturation,
-        std::min(options_.hue_relative_saturation * Median(sats), options_.hue_saturation_cap));
+        min_saturation, std::min(o.hue_relative_saturation * Median(sats), o.hue_saturation_cap));
   }
-  std::vector<std::array<int, kHueBins>> counts(w);
-  std::vector<std::array<double, kHueBins>> sat(w);
-  for (auto& c : counts) c.fill(0);
-  for (auto& s : sat) s.fill(0.0);
+  return min_saturation;
+}
+
+// Per column and hue bin: the number of coloured pixels and the sum of their saturations.
+struct ColumnHues {
+  std::vector<std::array<int, kHueBins>> counts;
+  std::vector<std::array<double, kHueBins>> sat;
+};
+
+ColumnHues CountColumnHues(const VisionOptions& o, const cv::Mat& hsv, double min_saturation) {
+  const int w = hsv.cols, h = hsv.rows;
+  ColumnHues hues{std::vector<std::array<int, kHueBins>>(w),
+                  std::vector<std::array<double, kHueBins>>(w)};
+  for (auto& c : hues.counts) c.fill(0);
+  for (auto& s : hues.sat) s.fill(0.0);
   for (int r = 0; r < h; ++r) {
     const cv::Vec3f* row = hsv.ptr<cv::Vec3f>(r);
     for (int c = 0; c < w; ++c) {
       const float hue = row[c][0], s = row[c][1], v = row[c][2];
-      if (s < min_saturation || v < options_.hue_min_value || v > options_.hue_max_value) {
+      if (s < min_saturation || v < o.hue_min_value || v > o.hue_max_value) {
         continue;
       }
       const int bin = static_cast<int>(std::floor((hue + 11.25) / 22.5)) % kHueBins;
-      ++counts[c][bin];
-      sat[c][bin] += s;
+      ++hues.counts[c][bin];
+      hues.sat[c][bin] += s;
     }
   }
-  // Each column's dominant bin, or -1.
+  return hues;
+}
+
+// Each column's dominant bin if it has at least `need` pixels, or -1.
+std::vector<int> DominantBins(const ColumnHues& hues, int need) {
+  const int w = static_cast<int>(hues.counts.size());
   std::vector<int> col_bin(w, -1);
-  const int need = std::max(1, static_cast<int>(std::ceil(options_.hue_column_fraction * h)));
   for (int c = 0; c < w; ++c) {
-    const auto it = std::max_element(counts[c].begin(), counts[c].end());
-    if (*it >= need) col_bin[c] = static_cast<int>(it - counts[c].begin());
+    const auto it = std::max_element(hues.counts[c].begin(), hues.counts[c].end());
+    if (*it >= need) col_bin[c] = static_cast<int>(it - hues.counts[c].begin());
   }
-  // Bridge short gaps between columns of the same bin.
-  const int gap = static_cast<int>(std::lround(options_.hue_merge_gap_deg * kDeg / (2 * M_PI) * w));
-  if (gap > 0) {
-    std::vector<int> bridged = col_bin;
-    for (int c = 0; c < w; ++c) {
-      if (col_bin[c] < 0) continue;
-      for (int d = 2; d <= gap + 1; ++d) {
-        if (col_bin[Wrap(c + d, w)] == col_bin[c]) {
-          bool empty_between = true;
-          for (int k = 1; k < d; ++k) empty_between &= col_bin[Wrap(c + k, w)] < 0;
-          if (empty_between) {
-            for (int k = 1; k < d; ++k) bridged[Wrap(c + k, w)] = col_bin[c];
-          }
-          break;
+  return col_bin;
+}
+
+// Bridges gaps of at most `gap` columns without a bin between columns of the same bin.
+void BridgeGaps(int gap, std::vector<int>& col_bin) {
+  const int w = static_cast<int>(col_bin.size());
+  std::vector<int> bridged = col_bin;
+  for (int c = 0; c < w; ++c) {
+    if (col_bin[c] < 0) continue;
+    for (int d = 2; d <= gap + 1; ++d) {
+      if (col_bin[Wrap(c + d, w)] == col_bin[c]) {
+        bool empty_between = true;
+        for (int k = 1; k < d; ++k) empty_between &= col_bin[Wrap(c + k, w)] < 0;
+        if (empty_between) {
+          for (int k = 1; k < d; ++k) bridged[Wrap(c + k, w)] = col_bin[c];
         }
+        break;
       }
     }
-    col_bin = bridged;
   }
-  // Runs of one bin, circularly: start after a change of bin.
+  col_bin = bridged;
+}
+
+struct HuePatch {
+  int bin;
+  double first;
+  int width;
+  double saturation;
+};
+
+// Runs of one bin, circularly: they start after a change of bin, so that a run across the
+// 0/360 seam stays one patch.
+std::vector<HuePatch> HueRuns(const std::vector<int>& col_bin) {
+  const int w = static_cast<int>(col_bin.size());
   int start = -1;
   for (int c = 0; c < w; ++c) {
     if (col_bin[c] != col_bin[Wrap(c - 1, w)]) {
@@ -348,13 +372,7 @@ std::vector<Feature> VisionFeatureExtractor::ExtractHues(const Panorama& pano) c
       break;
     }
   }
-  struct Patch {
-    int bin;
-    double first;
-    int width;
-    double saturation;
-  };
-  std::vector<Patch> patches;
+  std::vector<HuePatch> patches;
   if (start < 0) {  // the whole circle is one bin (or none)
     if (col_bin[0] >= 0) patches.push_back({col_bin[0], 0.0, w, 0.0});
   } else {
@@ -368,27 +386,58 @@ std::vector<Feature> VisionFeatureExtractor::ExtractHues(const Panorama& pano) c
       c = Wrap(c + len, w);
     }
   }
-  const int min_width = std::max(
-      1, static_cast<int>(std::lround(options_.hue_min_width_deg * kDeg / (2 * M_PI) * w)));
-  std::vector<Patch> kept;
-  for (Patch p : patches) {
+  return patches;
+}
+
+// The patches at least `min_width` columns wide, each with the mean saturation of its pixels.
+std::vector<HuePatch> WidePatches(const std::vector<HuePatch>& patches, int min_width,
+                                  const ColumnHues& hues) {
+  const int w = static_cast<int>(hues.counts.size());
+  std::vector<HuePatch> kept;
+  for (HuePatch p : patches) {
     if (p.width < min_width) continue;
     double s = 0.0;
     int n = 0;
     for (int k = 0; k < p.width; ++k) {
       const int c = Wrap(static_cast<int>(p.first) + k, w);
-      s += sat[c][p.bin];
-      n += counts[c][p.bin];
+      s += hues.sat[c][p.bin];
+      n += hues.counts[c][p.bin];
     }
     p.saturation = n > 0 ? s / n : 0.0;
     kept.push_back(p);
   }
+  return kept;
+}
+
+}  // namespace
+
+std::vector<Feature> VisionFeatureExtractor::ExtractHues(const Panorama& pano) const {
+  std::vector<Feature> out;
+  if (pano.image.empty()) return out;
+  const cv::Mat band = Band(pano);
+  const int w = band.cols, h = band.rows;
+  cv::Mat f;
+  band.convertTo(f, CV_32F, 1.0 / 255.0);
+  if (options_.white_balance) GreyWorldBalance(options_, f);
+  cv::Mat hsv;
+  cv::cvtColor(f, hsv, cv::COLOR_BGR2HSV);  // float: H in [0, 360), S and V in [0, 1]
+
+  const double min_saturation = MinSaturation(options_, hsv);
+  const ColumnHues hues = CountColumnHues(options_, hsv, min_saturation);
+  const int need = std::max(1, static_cast<int>(std::ceil(options_.hue_column_fraction * h)));
+  std::vector<int> col_bin = DominantBins(hues, need);
+  const int gap = static_cast<int>(std::lround(options_.hue_merge_gap_deg * kDeg / (2 * M_PI) * w));
+  if (gap > 0) BridgeGaps(gap, col_bin);
+  const std::vector<HuePatch> patches = HueRuns(col_bin);
+  const int min_width = std::max(
+      1, static_cast<int>(std::lround(options_.hue_min_width_deg * kDeg / (2 * M_PI) * w)));
+  std::vector<HuePatch> kept = WidePatches(patches, min_width, hues);
   std::stable_sort(kept.begin(), kept.end(),
-                   [](const Patch& a, const Patch& b) { return a.width > b.width; });
+                   [](const HuePatch& a, const HuePatch& b) { return a.width > b.width; });
   if (options_.hue_max > 0 && static_cast<int>(kept.size()) > options_.hue_max) {
     kept.resize(options_.hue_max);
   }
-  for (const Patch& p : kept) {
+  for (const HuePatch& p : kept) {
     Feature fe;
     fe.symbol = HueSymbol(p.bin);
     fe.bearing = pano.geometry.ColumnToBearing(p.first + 0.5 * (p.width - 1), w);
