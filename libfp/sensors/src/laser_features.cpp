@@ -346,78 +346,60 @@ std::vector<Feature> LaserFeatureExtractor::Extract(
   return ExtractFromPoints(MergeScans(scans, options_));
 }
 
-std::vector<Feature> LaserFeatureExtractor::ExtractFromPoints(
-    const std::vector<LaserPoint>& points) const {
-  std::vector<Feature> features;
-  const auto add = [&](char symbol, double x, double y, double value) {
-    Feature f;
-    f.symbol = symbol;
-    f.bearing = WrapBearing(std::atan2(y, x));
-    f.value = value;
-    f.u = model_.ForFeature(symbol, value);
-    features.push_back(f);
-  };
+namespace {
+
+// Appends the feature `symbol` seen at (x, y) in the robot frame.
+void AddFeature(const UncertaintyModel& model, char symbol, double x, double y, double value,
+                std::vector<Feature>& features) {
+  Feature f;
+  f.symbol = symbol;
+  f.bearing = WrapBearing(std::atan2(y, x));
+  f.value = value;
+  f.u = model.ForFeature(symbol, value);
+  features.push_back(f);
+}
+
+// The neighbour `step` (+1 or -1) of point i within the same scan, wrapping around a 360° scan;
+// -1 if there is none.
+int ScanNeighbour(const std::vector<LaserPoint>& points, int i, int step) {
   const int np = static_cast<int>(points.size());
-  const auto runs = Runs(points);
-  for (int r = 0; r < static_cast<int>(runs.size()); ++r) {
-    const auto& run = runs[r];
-    const auto segments = SegmentRun(points, run, r);
-    const auto line_of = [&](const LaserSegment& s) {
-      return FitLine(points, run, s.first, s.last);
-    };
-    // Neighbours within the same scan (wrapping around a 360° scan).
-    const auto neighbour = [&](int i, int step) {
-      int j = i + step;
-      const bool full = points[i].full_circle;
-      if (j < 0 || j >= np || points[j].scan != points[i].scan) {
-        if (!full) return -1;
-        j = i;  // walk to the other end of this scan
-        while (j - step >= 0 && j - step < np && points[j - step].scan == points[i].scan) {
-          j -= step;
-        }
-      }
-      return j == i ? -1 : j;
-    };
-    // A run that closes on itself (a 360° scan without any jump) has no free end, and its last
-    // and first segments meet too.
-    const int across = neighbour(run.back(), +1);
-    const bool closed = across == run.front() && !IsGap(points[run.back()], points[across]) &&
-                        !IsJump(points[run.back()], points[across]);
-    const std::size_t pairs = segments.size() < 2 ? 0 : segments.size() - (closed ? 0 : 1);
-    for (std::size_t k = 0; k < pairs; ++k) {
-      const LaserSegment& s_a = segments[k];
-      const LaserSegment& s_b = segments[(k + 1) % segments.size()];
-      const Line a = line_of(s_a);
-      const Line b = line_of(s_b);
-      if (LineAngle(a, b) < options_.corner_min_angle_deg * kDeg) continue;
-      double x = 0, y = 0;
-      if (!Intersect(a, b, x, y)) continue;
-      const double da = std::hypot(x - s_a.x1, y - s_a.y1);
-      const double db = std::hypot(x - s_b.x0, y - s_b.y0);
-      if (da > options_.corner_max_distance_m || db > options_.corner_max_distance_m) continue;
-      add('c', x, y, std::hypot(x, y));
-    }
-    if (options_.segment_ends && !closed && !segments.empty() && np > 1) {
-      // The neighbour across the run's boundary must be close in bearing (not the edge of the
-      // field of view) and farther away (this run occludes it).
-      const auto occluding = [&](int own, int other) {
-        return !IsGap(points[own], points[other]) && points[other].range > points[own].range;
-      };
-      const auto& s0 = segments.front();
-      const int before = neighbour(run.front(), -1);
-      if (s0.first <= 1 && before >= 0 && occluding(run.front(), before)) {
-        add('e', s0.x0, s0.y0, std::hypot(s0.x0, s0.y0));
-      }
-      const auto& s1 = segments.back();
-      const int after = neighbour(run.back(), +1);
-      if (s1.last >= static_cast<int>(run.size()) - 2 && after >= 0 &&
-          occluding(run.back(), after)) {
-        add('e', s1.x1, s1.y1, std::hypot(s1.x1, s1.y1));
-      }
+  int j = i + step;
+  const bool full = points[i].full_circle;
+  if (j < 0 || j >= np || points[j].scan != points[i].scan) {
+    if (!full) return -1;
+    j = i;  // walk to the other end of this scan
+    while (j - step >= 0 && j - step < np && points[j - step].scan == points[i].scan) {
+      j -= step;
     }
   }
-  // Beacons: bearing-consecutive high-intensity returns close together form one reflector.
-  // The threshold of each scan: an absolute floor, or a multiple of its median intensity.
+  return j == i ? -1 : j;
+}
+
+// Corners 'c': where the lines of consecutive segments of a run meet at a sharp enough angle near
+// both segments' ends; a `closed` run's last and first segments meet too.
+void AddCorners(const std::vector<LaserPoint>& points, const std::vector<int>& run,
+                const std::vector<LaserSegment>& segments, bool closed, const LaserOptions& o,
+                const UncertaintyModel& model, std::vector<Feature>& features) {
+  const auto line_of = [&](const LaserSegment& s) { return FitLine(points, run, s.first, s.last); };
+  const std::size_t pairs = segments.size() < 2 ? 0 : segments.size() - (closed ? 0 : 1);
+  for (std::size_t k = 0; k < pairs; ++k) {
+    const LaserSegment& s_a = segments[k];
+    const LaserSegment& s_b = segments[(k + 1) % segments.size()];
+    const Line a = line_of(s_a);
+    const Line b = line_of(s_b);
+    if (LineAngle(a, b) < o.corner_min_angle_deg * kDeg) continue;
+    double x = 0, y = 0;
+    if (!Intersect(a, b, x, y)) continue;
+    const double da = std::hypot(x - s_a.x1, y - s_a.y1);
+    const double db = std::hypot(x - s_b.x0, y - s_b.y0);
+    if (da > o.corner_max_distance_m || db > o.corner_max_distance_m) continue;
+    AddFeature(model, 'c', x, y, std::hypot(x, y), features);
+  }
+}
+
+// The beacon threshold of each scan: an absolute floor, or a multiple of its median intensity.
+std::map<int, double> BeaconThresholds(const std::vector<LaserPoint>& points,
+                                       const LaserOptions& o) {
   std::map<int, std::vector<double>> intensities;
   for (const LaserPoint& p : points) {
     if (p.has_intensity) intensities[p.scan].push_back(p.intensity);
@@ -425,9 +407,17 @@ std::vector<Feature> LaserFeatureExtractor::ExtractFromPoints(
   std::map<int, double> threshold;
   for (auto& [scan, v] : intensities) {
     std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    threshold[scan] = std::max(options_.beacon_min_intensity,
-                               options_.beacon_relative_intensity * v[v.size() / 2]);
+    threshold[scan] =
+        std::max(o.beacon_min_intensity, o.beacon_relative_intensity * v[v.size() / 2]);
   }
+  return threshold;
+}
+
+// Beacons 'b': bearing-consecutive high-intensity returns close together form one reflector, at
+// their mean position with their mean intensity.
+void AddBeacons(const std::vector<LaserPoint>& points, const LaserOptions& o,
+                const UncertaintyModel& model, std::vector<Feature>& features) {
+  std::map<int, double> threshold = BeaconThresholds(points, o);
   std::vector<int> cluster;
   const auto flush = [&]() {
     if (cluster.empty()) return;
@@ -438,9 +428,10 @@ std::vector<Feature> LaserFeatureExtractor::ExtractFromPoints(
       si += points[i].intensity;
     }
     const double m = static_cast<double>(cluster.size());
-    add('b', sx / m, sy / m, si / m);
+    AddFeature(model, 'b', sx / m, sy / m, si / m, features);
     cluster.clear();
   };
+  const int np = static_cast<int>(points.size());
   for (int i = 0; i < np; ++i) {
     const LaserPoint& p = points[i];
     if (i > 0 && points[i - 1].scan != p.scan) flush();
@@ -450,12 +441,16 @@ std::vector<Feature> LaserFeatureExtractor::ExtractFromPoints(
     }
     if (!cluster.empty()) {
       const LaserPoint& q = points[cluster.back()];
-      if (std::hypot(p.x - q.x, p.y - q.y) > options_.beacon_cluster_distance_m) flush();
+      if (std::hypot(p.x - q.x, p.y - q.y) > o.beacon_cluster_distance_m) flush();
     }
     cluster.push_back(i);
   }
   flush();
+}
 
+// The features sorted by bearing, each dropped if one of its symbol already kept lies within
+// duplicate_bearing_deg.
+std::vector<Feature> SortedWithoutDuplicates(std::vector<Feature> features, const LaserOptions& o) {
   std::stable_sort(features.begin(), features.end(),
                    [](const Feature& a, const Feature& b) { return a.bearing < b.bearing; });
   std::vector<Feature> unique;
@@ -463,7 +458,7 @@ std::vector<Feature> LaserFeatureExtractor::ExtractFromPoints(
     bool duplicate = false;
     for (const Feature& g : unique) {
       if (g.symbol == f.symbol &&
-          AngularDistance(g.bearing, f.bearing) < options_.duplicate_bearing_deg * kDeg) {
+          AngularDistance(g.bearing, f.bearing) < o.duplicate_bearing_deg * kDeg) {
         duplicate = true;
         break;
       }
@@ -471,6 +466,49 @@ std::vector<Feature> LaserFeatureExtractor::ExtractFromPoints(
     if (!duplicate) unique.push_back(f);
   }
   return unique;
+}
+
+}  // namespace
+
+void LaserFeatureExtractor::AddRunFeatures(const std::vector<LaserPoint>& points,
+                                           const std::vector<int>& run, int run_index,
+                                           std::vector<Feature>& features) const {
+  const int np = static_cast<int>(points.size());
+  const auto segments = SegmentRun(points, run, run_index);
+  // A run that closes on itself (a 360° scan without any jump) has no free end, and its last
+  // and first segments meet too.
+  const int across = ScanNeighbour(points, run.back(), +1);
+  const bool closed = across == run.front() && !IsGap(points[run.back()], points[across]) &&
+                      !IsJump(points[run.back()], points[across]);
+  AddCorners(points, run, segments, closed, options_, model_, features);
+  if (options_.segment_ends && !closed && !segments.empty() && np > 1) {
+    // The neighbour across the run's boundary must be close in bearing (not the edge of the
+    // field of view) and farther away (this run occludes it).
+    const auto occluding = [&](int own, int other) {
+      return !IsGap(points[own], points[other]) && points[other].range > points[own].range;
+    };
+    const auto& s0 = segments.front();
+    const int before = ScanNeighbour(points, run.front(), -1);
+    if (s0.first <= 1 && before >= 0 && occluding(run.front(), before)) {
+      AddFeature(model_, 'e', s0.x0, s0.y0, std::hypot(s0.x0, s0.y0), features);
+    }
+    const auto& s1 = segments.back();
+    const int after = ScanNeighbour(points, run.back(), +1);
+    if (s1.last >= static_cast<int>(run.size()) - 2 && after >= 0 && occluding(run.back(), after)) {
+      AddFeature(model_, 'e', s1.x1, s1.y1, std::hypot(s1.x1, s1.y1), features);
+    }
+  }
+}
+
+std::vector<Feature> LaserFeatureExtractor::ExtractFromPoints(
+    const std::vector<LaserPoint>& points) const {
+  std::vector<Feature> features;
+  const auto runs = Runs(points);
+  for (int r = 0; r < static_cast<int>(runs.size()); ++r) {
+    AddRunFeatures(points, runs[r], r, features);
+  }
+  AddBeacons(points, options_, model_, features);
+  return SortedWithoutDuplicates(std::move(features), options_);
 }
 
 }  // namespace fp

@@ -135,6 +135,9 @@ class LaserFeatureExtractor {
   bool IsGap(const LaserPoint& a, const LaserPoint& b) const;
   std::vector<LaserSegment> SegmentRun(const std::vector<LaserPoint>& points,
                                        const std::vector<int>& run, int run_index) const;
+  /// Appends the corners 'c' and (options_.segment_ends) segment ends 'e' of one run.
+  void AddRunFeatures(const std::vector<LaserPoint>& points, const std::vector<int>& run,
+                      int run_index, std::vector<Feature>& features) const;
 
   LaserOptions options_;
   UncertaintyModel model_;
