@@ -135,43 +135,34 @@ std::vector<int> RoomGoals(const FloorplanWorld& world) {
   return goal;
 }
 
-}  // namespace
-
-Tour PlanTour(const FloorplanWorld& world, const std::vector<int>& rooms, const TourOptions& o) {
-  o.Validate();
-  const int w = world.width();
-  const std::vector<int> goals = RoomGoals(world);
+// The rooms to tour: `rooms`, or every room of the world if it is empty.
+std::vector<int> CandidateRooms(const FloorplanWorld& world, const std::vector<int>& rooms) {
   std::vector<int> candidates = rooms;
   if (candidates.empty()) {
     for (std::size_t r = 0; r < world.rooms().size(); ++r)
       candidates.push_back(static_cast<int>(r));
   }
-  GridPlanner planner(world, o);
-  // Keep rooms whose goal is traversable and reachable from the first candidate.
-  const auto goal_ok = [&](int r) { return goals[r] >= 0 && planner.Traversable(goals[r]); };
-  int start = -1;
-  for (int r : candidates) {
-    if (goal_ok(r)) {
-      start = r;
-      break;
-    }
-  }
-  if (start < 0) {
-    throw Error("path: no room has a cell at clearance=" + std::to_string(o.clearance) +
-                " m from the walls");
-  }
-  // Greedy nearest-next order (straight-line distance between goals); a room that A* cannot
-  // reach with the clearance is dropped.
-  std::vector<int> remaining;
-  for (int r : candidates) {
-    if (r != start && goal_ok(r)) remaining.push_back(r);
-  }
-  Tour tour;
-  tour.room_order.push_back(start);
-  std::vector<int> cells = {goals[start]};
-  int current = start;
+  return candidates;
+}
+
+// Appends the A* leg from the goal of the last room of `room_order` to that of room `next`;
+// false (nothing appended) if `next` is not reachable with the clearance.
+bool AppendLeg(GridPlanner& planner, const std::vector<int>& goals, int next,
+               std::vector<int>& room_order, std::vector<int>& cells) {
+  std::vector<int> leg = planner.Plan(goals[room_order.back()], goals[next]);
+  if (leg.empty()) return false;
+  cells.insert(cells.end(), leg.begin() + 1, leg.end());
+  room_order.push_back(next);
+  return true;
+}
+
+// Greedy nearest-next order (straight-line distance between goals) from the last room of
+// `room_order` through `remaining`; a room that A* cannot reach with the clearance is dropped.
+void VisitGreedily(int w, const std::vector<int>& goals, std::vector<int> remaining, int max_rooms,
+                   GridPlanner& planner, std::vector<int>& room_order, std::vector<int>& cells) {
   while (!remaining.empty()) {
-    if (o.max_rooms > 0 && static_cast<int>(tour.room_order.size()) >= o.max_rooms) break;
+    if (max_rooms > 0 && static_cast<int>(room_order.size()) >= max_rooms) break;
+    const int current = room_order.back();
     const int cc = goals[current] % w, cr = goals[current] / w;
     std::sort(remaining.begin(), remaining.end(), [&](int a, int b) {
       const double da = std::hypot(goals[a] % w - cc, goals[a] / w - cr);
@@ -182,38 +173,40 @@ Tour PlanTour(const FloorplanWorld& world, const std::vector<int>& rooms, const 
     while (!remaining.empty()) {
       const int next = remaining.front();
       remaining.erase(remaining.begin());
-      std::vector<int> leg = planner.Plan(goals[current], goals[next]);
-      if (leg.empty()) continue;  // not reachable with the clearance: skip the room
-      cells.insert(cells.end(), leg.begin() + 1, leg.end());
-      tour.room_order.push_back(next);
-      current = next;
-      moved = true;
-      break;
+      // Not reachable with the clearance: skip the room.
+      if (AppendLeg(planner, goals, next, room_order, cells)) {
+        moved = true;
+        break;
+      }
     }
     if (!moved) break;
   }
-  if (tour.room_order.size() < 2) {
-    throw Error("path: fewer than two rooms are reachable from each other at clearance=" +
-                std::to_string(o.clearance) + " m");
+}
+
+// Revisits: back to the first `revisits` rooms of the tour, closing loops.
+void Revisit(const std::vector<int>& goals, int revisits, GridPlanner& planner,
+             std::vector<int>& room_order, std::vector<int>& cells) {
+  const int n_visit = static_cast<int>(room_order.size());
+  for (int k = 0; k < std::min(revisits, n_visit); ++k) {
+    const int next = room_order[k];
+    if (next == room_order.back()) continue;
+    AppendLeg(planner, goals, next, room_order, cells);
   }
-  // Revisits: back to the first rooms, closing loops.
-  const int n_visit = static_cast<int>(tour.room_order.size());
-  for (int k = 0; k < std::min(o.revisits, n_visit); ++k) {
-    const int next = tour.room_order[k];
-    if (next == current) continue;
-    std::vector<int> leg = planner.Plan(goals[current], goals[next]);
-    if (leg.empty()) continue;
-    cells.insert(cells.end(), leg.begin() + 1, leg.end());
-    tour.room_order.push_back(next);
-    current = next;
-  }
-  // Metric polyline, smoothed by a moving average that keeps the clearance.
-  std::vector<std::pair<double, double>> pts(cells.size());
+}
+
+using Polyline = std::vector<std::pair<double, double>>;
+
+// The metric polyline through the cells' centres, smoothed by a moving average; a smoothed point
+// that would come closer than half the clearance to a wall keeps its cell centre.
+Polyline SmoothedPolyline(const FloorplanWorld& world, const std::vector<int>& cells,
+                          const TourOptions& o) {
+  const int w = world.width();
+  Polyline pts(cells.size());
   for (std::size_t i = 0; i < cells.size(); ++i) {
     world.CellCentre(cells[i] % w, cells[i] / w, pts[i].first, pts[i].second);
   }
   const int half = static_cast<int>(std::lround(o.smoothing / world.resolution()));
-  std::vector<std::pair<double, double>> smooth(pts.size());
+  Polyline smooth(pts.size());
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const int lo = std::max(0, static_cast<int>(i) - half);
     const int hi = std::min(static_cast<int>(pts.size()) - 1, static_cast<int>(i) + half);
@@ -229,16 +222,21 @@ Tour PlanTour(const FloorplanWorld& world, const std::vector<int>& rooms, const 
       smooth[i] = pts[i];
     }
   }
-  // Sample every `step` metres of arc length; heading along the path.
+  return smooth;
+}
+
+// Sample every `step` metres of arc length; heading towards the point a little ahead on the
+// path (the previous heading where that point coincides). Sets tour.length and tour.poses.
+void SampleAlongPath(const Polyline& smooth, double step, Tour& tour) {
   std::vector<double> arc(smooth.size(), 0.0);
   for (std::size_t i = 1; i < smooth.size(); ++i) {
     arc[i] = arc[i - 1] + std::hypot(smooth[i].first - smooth[i - 1].first,
                                      smooth[i].second - smooth[i - 1].second);
   }
   tour.length = arc.back();
-  const double look = std::max(0.3, 0.5 * o.step);
+  const double look = std::max(0.3, 0.5 * step);
   std::size_t j = 0, ahead = 0;
-  for (double s = 0.0; s <= tour.length + 1e-9; s += o.step) {
+  for (double s = 0.0; s <= tour.length + 1e-9; s += step) {
     while (j + 1 < smooth.size() && arc[j + 1] <= s) ++j;
     ahead = std::max(ahead, j);
     while (ahead + 1 < smooth.size() && arc[ahead] < s + look) ++ahead;
@@ -253,6 +251,43 @@ Tour PlanTour(const FloorplanWorld& world, const std::vector<int>& rooms, const 
     }
     tour.poses.push_back(p);
   }
+}
+
+}  // namespace
+
+Tour PlanTour(const FloorplanWorld& world, const std::vector<int>& rooms, const TourOptions& o) {
+  o.Validate();
+  const std::vector<int> goals = RoomGoals(world);
+  const std::vector<int> candidates = CandidateRooms(world, rooms);
+  GridPlanner planner(world, o);
+  // Keep rooms whose goal is traversable and reachable from the first candidate.
+  const auto goal_ok = [&](int r) { return goals[r] >= 0 && planner.Traversable(goals[r]); };
+  int start = -1;
+  for (int r : candidates) {
+    if (goal_ok(r)) {
+      start = r;
+      break;
+    }
+  }
+  if (start < 0) {
+    throw Error("path: no room has a cell at clearance=" + std::to_string(o.clearance) +
+                " m from the walls");
+  }
+  std::vector<int> remaining;
+  for (int r : candidates) {
+    if (r != start && goal_ok(r)) remaining.push_back(r);
+  }
+  Tour tour;
+  tour.room_order.push_back(start);
+  std::vector<int> cells = {goals[start]};
+  VisitGreedily(world.width(), goals, std::move(remaining), o.max_rooms, planner, tour.room_order,
+                cells);
+  if (tour.room_order.size() < 2) {
+    throw Error("path: fewer than two rooms are reachable from each other at clearance=" +
+                std::to_string(o.clearance) + " m");
+  }
+  Revisit(goals, o.revisits, planner, tour.room_order, cells);
+  SampleAlongPath(SmoothedPolyline(world, cells, o), o.step, tour);
   return tour;
 }
 
