@@ -108,6 +108,136 @@ std::vector<ReliabilityBin> Reliability(const std::vector<ReobservationSample>& 
   return out;
 }
 
+namespace {
+
+// The samples standardised by their mean and (population) standard deviation: z the values,
+// y whether each was re-observed. z and y are empty when sd is not > 0.
+struct Standardised {
+  double mean = 0.0;
+  double sd = 0.0;
+  std::vector<double> z;
+  std::vector<bool> y;
+};
+
+Standardised Standardise(const std::vector<ReobservationSample>& samples) {
+  const int n = static_cast<int>(samples.size());
+  Standardised d;
+  for (const auto& s : samples) d.mean += s.value;
+  d.mean /= n;
+  double var = 0.0;
+  for (const auto& s : samples) var += (s.value - d.mean) * (s.value - d.mean);
+  d.sd = std::sqrt(var / n);
+  if (!(d.sd > 0.0)) return d;
+  for (const auto& s : samples) {
+    d.z.push_back((s.value - d.mean) / d.sd);
+    d.y.push_back(s.reobserved);
+  }
+  return d;
+}
+
+// The likelihood has local optima (a ramp can also run out of the data's range), so the solve
+// starts from the base bounds and from three pairs of quantiles (standardised low, high).
+std::vector<std::pair<double, double>> StartingRamps(const Standardised& d,
+                                                     const UncertaintyBounds& base) {
+  std::vector<double> sorted = d.z;
+  std::sort(sorted.begin(), sorted.end());
+  const auto q = [&](double f) {
+    return sorted[static_cast<std::size_t>(f * (sorted.size() - 1))];
+  };
+  return {{(base.low_bound - d.mean) / d.sd, (base.high_bound - d.mean) / d.sd},
+          {q(0.1), q(0.5)},
+          {q(0.25), q(0.75)},
+          {q(0.5), q(0.9)}};
+}
+
+// The re-observation rates of the lowest and of the highest fifth of the samples by value.
+std::pair<double, double> FifthRates(const Standardised& d) {
+  double rate_low = 0.0, rate_high = 0.0;
+  std::vector<std::pair<double, bool>> by_value;
+  for (std::size_t i = 0; i < d.z.size(); ++i) by_value.emplace_back(d.z[i], d.y[i]);
+  std::sort(by_value.begin(), by_value.end());
+  const std::size_t fifth = std::max<std::size_t>(1, by_value.size() / 5);
+  for (std::size_t i = 0; i < fifth; ++i) {
+    rate_low += by_value[i].second;
+    rate_high += by_value[by_value.size() - 1 - i].second;
+  }
+  rate_low /= fifth;
+  rate_high /= fifth;
+  return {rate_low, rate_high};
+}
+
+// Minimises the negative log-likelihood from parameters `p` (low, log width, and with
+// fit_min_max logit(min / max), logit(max)) with the smooth clamp sharpened step by step.
+void SolveSharpening(const Standardised& d, const UncertaintyBounds& base, bool fit_min_max,
+                     const ceres::GradientProblemSolver::Options& so, std::vector<double>& p,
+                     ceres::GradientProblemSolver::Summary& summary) {
+  for (double k : {4.0, 16.0, 64.0}) {
+    if (fit_min_max) {
+      ceres::GradientProblem problem(
+          new ceres::AutoDiffFirstOrderFunction<NegativeLogLikelihood<4>, 4>(
+              new NegativeLogLikelihood<4>{&d.z, &d.y, base.min_u, base.max_u, k}));
+      ceres::Solve(so, problem, p.data(), &summary);
+    } else {
+      ceres::GradientProblem problem(
+          new ceres::AutoDiffFirstOrderFunction<NegativeLogLikelihood<2>, 2>(
+              new NegativeLogLikelihood<2>{&d.z, &d.y, base.min_u, base.max_u, k}));
+      ceres::Solve(so, problem, p.data(), &summary);
+    }
+  }
+}
+
+// The bounds of solved parameters `p`, back in the samples' units.
+UncertaintyBounds BoundsOf(const std::vector<double>& p, const Standardised& d,
+                           const UncertaintyBounds& base, bool fit_min_max) {
+  UncertaintyBounds candidate = base;
+  candidate.low_bound = d.mean + d.sd * p[0];
+  candidate.high_bound = candidate.low_bound + d.sd * std::exp(p[1]);
+  if (fit_min_max) {
+    candidate.max_u = 1.0 / (1.0 + std::exp(-p[3]));
+    candidate.min_u = candidate.max_u / (1.0 + std::exp(-p[2]));
+  }
+  return candidate;
+}
+
+struct BestFit {
+  std::optional<UncertaintyBounds> bounds;  // none if no start ended in the valid range
+  std::string report;  // the solver's brief report of the best start's last solve
+};
+
+// Solves from every starting ramp and keeps the best exact (hinged) likelihood.
+BestFit FitFromStarts(const std::vector<ReobservationSample>& samples, const Standardised& d,
+                      const UncertaintyBounds& base, const CalibrationOptions& options) {
+  const std::vector<std::pair<double, double>> starts = StartingRamps(d, base);
+  const auto [rate_low, rate_high] = FifthRates(d);
+  ceres::GradientProblemSolver::Options so;
+  so.max_num_iterations = 200;
+  so.logging_type = ceres::SILENT;
+  ceres::GradientProblemSolver::Summary summary;
+  BestFit best;
+  double best_ll = -std::numeric_limits<double>::infinity();
+  for (auto [low, high] : starts) {
+    if (!(high - low > 1e-3) || !std::isfinite(low) || !std::isfinite(high)) continue;
+    std::vector<double> p = {low, std::log(high - low), 0.0, 0.0};
+    if (options.fit_min_max) {
+      // min and max start at the re-observation rates of the lowest and highest fifth.
+      p[3] = Logit(std::max(rate_high, rate_low));
+      p[2] = Logit(std::min(rate_low, rate_high) / std::max({rate_high, rate_low, 1e-6}));
+    }
+    SolveSharpening(d, base, options.fit_min_max, so, p, summary);
+    const UncertaintyBounds candidate = BoundsOf(p, d, base, options.fit_min_max);
+    if (!candidate.IsValid()) continue;
+    const double ll = LogLikelihood(samples, candidate);
+    if (ll > best_ll) {
+      best_ll = ll;
+      best.bounds = candidate;
+      best.report = summary.BriefReport();
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
 TypeCalibration CalibrateType(FeatureType type, const std::vector<ReobservationSample>& samples,
                               const UncertaintyBounds& base, const CalibrationOptions& options) {
   TypeCalibration c;
@@ -128,101 +258,22 @@ TypeCalibration CalibrateType(FeatureType type, const std::vector<ReobservationS
                 " re-observed, the likelihood has no maximum: defaults kept";
     return c;
   }
-  double mean = 0.0;
-  for (const auto& s : samples) mean += s.value;
-  mean /= c.samples;
-  double var = 0.0;
-  for (const auto& s : samples) var += (s.value - mean) * (s.value - mean);
-  const double sd = std::sqrt(var / c.samples);
-  if (!(sd > 0.0)) {
+  const Standardised d = Standardise(samples);
+  if (!(d.sd > 0.0)) {
     c.message = name + ": every sample has the same value: defaults kept";
     return c;
   }
-  std::vector<double> z;
-  std::vector<bool> y;
-  for (const auto& s : samples) {
-    z.push_back((s.value - mean) / sd);
-    y.push_back(s.reobserved);
-  }
-  // The likelihood has local optima (a ramp can also run out of the data's range), so the
-  // solve starts from the base bounds and from three pairs of quantiles, and keeps the best
-  // exact (hinged) likelihood.
-  std::vector<double> sorted = z;
-  std::sort(sorted.begin(), sorted.end());
-  const auto q = [&](double f) {
-    return sorted[static_cast<std::size_t>(f * (sorted.size() - 1))];
-  };
-  std::vector<std::pair<double, double>> starts = {
-      {(base.low_bound - mean) / sd, (base.high_bound - mean) / sd},
-      {q(0.1), q(0.5)},
-      {q(0.25), q(0.75)},
-      {q(0.5), q(0.9)}};
-  double rate_low = 0.0, rate_high = 0.0;
-  {
-    std::vector<std::pair<double, bool>> by_value;
-    for (std::size_t i = 0; i < z.size(); ++i) by_value.emplace_back(z[i], y[i]);
-    std::sort(by_value.begin(), by_value.end());
-    const std::size_t fifth = std::max<std::size_t>(1, by_value.size() / 5);
-    for (std::size_t i = 0; i < fifth; ++i) {
-      rate_low += by_value[i].second;
-      rate_high += by_value[by_value.size() - 1 - i].second;
-    }
-    rate_low /= fifth;
-    rate_high /= fifth;
-  }
-  ceres::GradientProblemSolver::Options so;
-  so.max_num_iterations = 200;
-  so.logging_type = ceres::SILENT;
-  ceres::GradientProblemSolver::Summary summary;
-  std::optional<UncertaintyBounds> best;
-  double best_ll = -std::numeric_limits<double>::infinity();
-  std::string best_report;
-  for (auto [low, high] : starts) {
-    if (!(high - low > 1e-3) || !std::isfinite(low) || !std::isfinite(high)) continue;
-    std::vector<double> p = {low, std::log(high - low), 0.0, 0.0};
-    if (options.fit_min_max) {
-      // min and max start at the re-observation rates of the lowest and highest fifth.
-      p[3] = Logit(std::max(rate_high, rate_low));
-      p[2] = Logit(std::min(rate_low, rate_high) / std::max({rate_high, rate_low, 1e-6}));
-    }
-    for (double k : {4.0, 16.0, 64.0}) {
-      if (options.fit_min_max) {
-        ceres::GradientProblem problem(
-            new ceres::AutoDiffFirstOrderFunction<NegativeLogLikelihood<4>, 4>(
-                new NegativeLogLikelihood<4>{&z, &y, base.min_u, base.max_u, k}));
-        ceres::Solve(so, problem, p.data(), &summary);
-      } else {
-        ceres::GradientProblem problem(
-            new ceres::AutoDiffFirstOrderFunction<NegativeLogLikelihood<2>, 2>(
-                new NegativeLogLikelihood<2>{&z, &y, base.min_u, base.max_u, k}));
-        ceres::Solve(so, problem, p.data(), &summary);
-      }
-    }
-    UncertaintyBounds candidate = base;
-    candidate.low_bound = mean + sd * p[0];
-    candidate.high_bound = candidate.low_bound + sd * std::exp(p[1]);
-    if (options.fit_min_max) {
-      candidate.max_u = 1.0 / (1.0 + std::exp(-p[3]));
-      candidate.min_u = candidate.max_u / (1.0 + std::exp(-p[2]));
-    }
-    if (!candidate.IsValid()) continue;
-    const double ll = LogLikelihood(samples, candidate);
-    if (ll > best_ll) {
-      best_ll = ll;
-      best = candidate;
-      best_report = summary.BriefReport();
-    }
-  }
-  if (!best) {
+  const BestFit best = FitFromStarts(samples, d, base, options);
+  if (!best.bounds) {
     c.message = name + ": the fit left the valid range: defaults kept";
     return c;
   }
-  const UncertaintyBounds fit = *best;
+  const UncertaintyBounds fit = *best.bounds;
   c.after = fit;
   c.fitted = true;
   c.log_likelihood_after = LogLikelihood(samples, fit);
   c.reliability_after = Reliability(samples, fit, options.reliability_bins);
-  c.message = name + ": fitted; " + best_report;
+  c.message = name + ": fitted; " + best.report;
   return c;
 }
 
