@@ -70,117 +70,152 @@ std::vector<MapMatch> MapMatcher::AllCosts(const Fingerprint& query) const {
   return all;
 }
 
-TopKResult MapMatcher::TopK(const Fingerprint& query, std::size_t k) const {
-  TopKResult out;
-  MapQueryStats& st = out.stats;
-  st.nodes = nodes_.size();
-  if (k == 0 || nodes_.empty()) {
-    st.pruned_by_bounds = nodes_.size();
-    return out;
+// One TopK query: the max-heap of the best k so far (front() is the worst kept match) and the
+// stats, with the steps that offer nodes to it.
+class MapMatcher::TopKSearch {
+ public:
+  TopKSearch(const MapMatcher& m, const Fingerprint& query, std::size_t k, TopKResult& out)
+      : m_(m),
+        q_(m.engine_.PrepareQuery(query)),
+        wq_(m.window_->Prepare(q_)),
+        k_(k),
+        heap_(out.matches),
+        st_(out.stats),
+        // The bounds assume costs >= 0; with a negative or NaN u anywhere, evaluate everything.
+        prune_(m.options_.prune && m.screenable_ && q_.screenable && query.size() < 60000) {}
+
+  // Offers every node, in node order, or (prune_) those the bounds cannot exclude.
+  void Run(const Fingerprint& query) {
+    if (!prune_) {
+      for (std::size_t i = 0; i < m_.nodes_.size(); ++i) Offer(i);
+    } else {
+      SweepByBounds(query);
+    }
   }
-  const PreparedQuery q = engine_.PrepareQuery(query);
-  const WindowedQuery wq = window_->Prepare(q);
-  // Max-heap of the best k so far: front() is the worst kept match.
-  std::vector<MapMatch>& heap = out.matches;
-  const auto limit = [&] { return heap.size() < k ? kInfinity : heap.front().cost; };
-  // The bounds assume costs >= 0; with a negative or NaN u anywhere, evaluate everything.
-  const bool prune = options_.prune && screenable_ && q.screenable && query.size() < 60000;
+
+ private:
+  static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+
+  double Limit() const { return heap_.size() < k_ ? kInfinity : heap_.front().cost; }
+  bool HeapFull() const { return heap_.size() == k_; }
+
   // BestWithin returns the exact result when cost <= limit (a node tying the k-th cost may
   // still win on its lower index), nothing when the cost is provably above it.
-  const auto evaluate = [&](std::size_t i) {
-    const std::optional<RotationMatch> r = engine_.BestWithin(prepared_[i], q, limit());
+  void Evaluate(std::size_t i) {
+    const std::optional<RotationMatch> r = m_.engine_.BestWithin(m_.prepared_[i], q_, Limit());
     if (!r) {
-      ++st.pruned_by_screening;
+      ++st_.pruned_by_screening;
       return;
     }
-    ++st.exact;
-    st.rotations_rescored += static_cast<std::size_t>(r->rescored);
-    const MapMatch m{i, r->cost, r->rotation};
-    if (heap.size() < k) {
-      heap.push_back(m);
-      std::push_heap(heap.begin(), heap.end(), Better);
-    } else if (Better(m, heap.front())) {
-      std::pop_heap(heap.begin(), heap.end(), Better);
-      heap.back() = m;
-      std::push_heap(heap.begin(), heap.end(), Better);
+    ++st_.exact;
+    st_.rotations_rescored += static_cast<std::size_t>(r->rescored);
+    const MapMatch match{i, r->cost, r->rotation};
+    if (heap_.size() < k_) {
+      heap_.push_back(match);
+      std::push_heap(heap_.begin(), heap_.end(), Better);
+    } else if (Better(match, heap_.front())) {
+      std::pop_heap(heap_.begin(), heap_.end(), Better);
+      heap_.back() = match;
+      std::push_heap(heap_.begin(), heap_.end(), Better);
     }
-  };
-  const auto offer = [&](std::size_t i) {
-    if (prune && heap.size() == k && window_->Above(prepared_[i], window_rows_[i], wq, limit())) {
-      ++st.pruned_by_window;
+  }
+
+  void Offer(std::size_t i) {
+    if (prune_ && HeapFull() &&
+        m_.window_->Above(m_.prepared_[i], m_.window_rows_[i], wq_, Limit())) {
+      ++st_.pruned_by_window;
       return;
     }
-    evaluate(i);
-  };
+    Evaluate(i);
+  }
+
   // The sweep's nodes go through the windowed bound two at a time (one SIMD pass for both
   // with AVX-512; the limit used is the one when the second arrives, as low or lower than at
   // the first, so still one that no member of the top-k exceeds).
-  constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
-  std::size_t pending = kNone;  // a node waiting for a partner
-  const auto offer_paired = [&](std::size_t i) {
-    if (!(prune && heap.size() == k)) {
-      offer(i);
+  void OfferPaired(std::size_t i) {
+    if (!(prune_ && HeapFull())) {
+      Offer(i);
       return;
     }
-    if (pending == kNone) {
-      pending = i;
+    if (pending_ == kNone) {
+      pending_ = i;
       return;
     }
-    const std::size_t first = pending;
-    pending = kNone;
-    const std::array<bool, 2> above = window_->AbovePair(
-        prepared_[first], window_rows_[first], prepared_[i], window_rows_[i], wq, limit());
+    const std::size_t first = pending_;
+    pending_ = kNone;
+    const std::array<bool, 2> above =
+        m_.window_->AbovePair(m_.prepared_[first], m_.window_rows_[first], m_.prepared_[i],
+                              m_.window_rows_[i], wq_, Limit());
     for (int t = 0; t < 2; ++t) {
       const std::size_t node = t == 0 ? first : i;
       if (above[t]) {
-        ++st.pruned_by_window;
+        ++st_.pruned_by_window;
       } else {
-        evaluate(node);
+        Evaluate(node);
       }
     }
-  };
+  }
 
-  if (!prune) {
-    for (std::size_t i = 0; i < nodes_.size(); ++i) offer(i);
-  } else {
-    // Bounds of every node (O(alphabet) each). A node whose bound exceeds the k-th best cost
-    // so far cannot enter the top-k (its cost >= its bound > the k-th cost; a node whose cost
-    // equals the k-th may still win on its lower index, so equality is evaluated).
-    const BoundProfile qp = MakeBoundProfile(query, options_.with_uncertainty);
+  // Bounds of every node (O(alphabet) each). A node whose bound exceeds the k-th best cost so
+  // far cannot enter the top-k (its cost >= its bound > the k-th cost; a node whose cost equals
+  // the k-th may still win on its lower index, so equality is evaluated).
+  void SweepByBounds(const Fingerprint& query) {
+    const std::size_t nodes = m_.nodes_.size();
+    const BoundProfile qp = MakeBoundProfile(query, m_.options_.with_uncertainty);
     // Per-thread buffers: a fresh 100k-entry vector per query costs page faults.
     static thread_local std::vector<double> bound;
     static thread_local std::vector<std::pair<double, std::uint32_t>> order;
-    bound.resize(nodes_.size());
-    order.resize(nodes_.size());
-    for (std::size_t i = 0; i < nodes_.size(); ++i) {
-      bound[i] = bounds_.Bound(profiles_, i, qp);
+    bound.resize(nodes);
+    order.resize(nodes);
+    for (std::size_t i = 0; i < nodes; ++i) {
+      bound[i] = m_.bounds_.Bound(m_.profiles_, i, qp);
       order[i] = {bound[i], static_cast<std::uint32_t>(i)};
     }
     // Seed with the nodes of lowest bound (the k-th cost falls fast), then sweep the rest in
     // node order, which streams memory, skipping every node whose bound exceeds the k-th cost
     // reached so far.
-    const std::size_t seed = std::min(order.size(), std::max<std::size_t>(4 * k, 64));
+    const std::size_t seed = std::min(order.size(), std::max<std::size_t>(4 * k_, 64));
     std::nth_element(order.begin(), order.begin() + (seed - 1), order.end());
     std::sort(order.begin(), order.begin() + seed);
     std::size_t evaluated = 0;
     for (std::size_t t = 0; t < seed; ++t) {
       const std::uint32_t i = order[t].second;
-      if (bound[i] <= limit()) {
-        offer(i);
+      if (bound[i] <= Limit()) {
+        Offer(i);
         ++evaluated;
       }
       bound[i] = kInfinity;  // done (real bounds are finite)
     }
-    for (std::size_t i = 0; i < nodes_.size(); ++i) {
-      if (bound[i] < kInfinity && bound[i] <= limit()) {
-        offer_paired(i);
+    for (std::size_t i = 0; i < nodes; ++i) {
+      if (bound[i] < kInfinity && bound[i] <= Limit()) {
+        OfferPaired(i);
         ++evaluated;
       }
     }
-    if (pending != kNone) offer(pending);
-    st.pruned_by_bounds = nodes_.size() - evaluated;
+    if (pending_ != kNone) Offer(pending_);
+    st_.pruned_by_bounds = nodes - evaluated;
   }
-  std::sort(heap.begin(), heap.end(), Better);
+
+  const MapMatcher& m_;
+  const PreparedQuery q_;
+  const WindowedQuery wq_;
+  const std::size_t k_;
+  std::vector<MapMatch>& heap_;
+  MapQueryStats& st_;
+  const bool prune_;
+  std::size_t pending_ = kNone;  // a node waiting for a partner
+};
+
+TopKResult MapMatcher::TopK(const Fingerprint& query, std::size_t k) const {
+  TopKResult out;
+  out.stats.nodes = nodes_.size();
+  if (k == 0 || nodes_.empty()) {
+    out.stats.pruned_by_bounds = nodes_.size();
+    return out;
+  }
+  TopKSearch search(*this, query, k, out);
+  search.Run(query);
+  std::sort(out.matches.begin(), out.matches.end(), Better);
   return out;
 }
 

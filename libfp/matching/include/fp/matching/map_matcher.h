@@ -91,6 +91,8 @@ class MapMatcher {
   bool uses_avx2() const { return engine_.uses_avx2(); }
 
  private:
+  class TopKSearch;  // the state and steps of one TopK query
+
   std::vector<Fingerprint> nodes_;
   MapMatcherOptions options_;
   AllRotationAlignment engine_;
