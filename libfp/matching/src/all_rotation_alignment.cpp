@@ -320,13 +320,136 @@ double AllRotationAlignment::Cost(const Fingerprint& reference, const Fingerprin
   return Best(reference, query).cost;
 }
 
+namespace {
+
+// Exact minimum over the rotations 0 .. count − 1, for pairs the screening cannot certify.
+RotationMatch ExactAllRotations(const PreparedReference& r, const PreparedQuery& q, int count,
+                                int level, Scratch& s) {
+  std::vector<int>& ks = s.candidates;
+  ks.clear();
+  for (int k = 0; k < count; ++k) ks.push_back(k);
+  return ExactBest(MakeExactInput(r, q), ks, level, s.exact_row);
+}
+
+// The quantisation of one pair's screening.
+struct ScreenScale {
+  double gap_total;  // ΣGR + ΣGQ
+  double h;          // bound of |I_k + C − D_k·inv|, in steps
+  double inv;        // steps per cost unit
+};
+
+// Quantisation (see rotation_screen_kernel.h for the shifted DP). G bounds GR + GQ, hence
+// −V' <= G on every cell, and inv maps G onto the uint16 range with room for the rounding.
+// Per diagonal edge the integer cost c is within 1/2 + δ steps of −s'·inv, δ the double
+// rounding of the quantisation (QuantiseInput: about eight roundings, each within 2^-53 of
+// a magnitude <= M = (2·max skip + max half·(u_max,r + u_max,q))·inv + 1 steps, the
+// reference's own rounding of sub included); a path has at most min(m, n) diagonal edges,
+// so the integer DP of rotation k, I_k = S_k(m,n) − 65535, satisfies |I_k + C − D_k·inv| <= h
+// with C = (ΣGR + ΣGQ)·inv. The extra 1/2 step of h covers the double arithmetic of the DP:
+// the reference's D_k is within ((1 + 2^-53)^(m+n+1) − 1)·D_k of the real optimum (< 1e-7
+// steps for m + n <= 8000), and C is as close.
+ScreenScale ScaleFor(const PreparedReference& r, const PreparedQuery& q, double occlusion,
+                     double max_half) {
+  const int m = r.m;
+  const int n = q.n;
+  ScreenScale sc;
+  sc.gap_total = r.gap_sum + q.gap_sum;
+  const double g = sc.gap_total * (1.0 + 1e-9);
+  const double inv_max = g > 0.0 ? std::min(detail::kScreenTop / g, 1e200) : 1.0;
+  const double max_skip = std::abs(occlusion) * std::max(r.max_u, q.max_u);
+  const double magnitude = (2.0 * max_skip + max_half * (r.max_u + q.max_u)) * inv_max + 1.0;
+  const double delta = 2e-15 * magnitude;
+  sc.h = (0.5 + delta) * std::min(m, n) + 0.5;
+  sc.inv = g > 0.0 ? std::min((detail::kScreenTop - sc.h - 4.0) / g, 1e200) : 1.0;
+  return sc;
+}
+
+detail::QuantiseInput QuantiseInputFor(const PreparedReference& r, const PreparedQuery& q,
+                                       double inv) {
+  detail::QuantiseInput qi;
+  qi.m = r.m;
+  qi.n = q.n;
+  qi.width = q.width;
+  qi.symbol = r.symbol.data();
+  qi.u_r = r.u.data();
+  qi.gap_r = r.gap.data();
+  qi.half = q.half.data();
+  qi.query_term = q.query_term.data();
+  qi.inv = inv;
+  return qi;
+}
+
+// The screening of `qi`'s pair, its cost rows in s.cost (filled by the kernel); no early abandon.
+detail::ScreenInput ScreenInputFor(const detail::QuantiseInput& qi, Scratch& s) {
+  s.cost.resize(static_cast<std::size_t>(qi.m) * qi.width);
+  detail::ScreenInput in;
+  in.m = qi.m;
+  in.n = qi.n;
+  in.width = qi.width;
+  in.cost = s.cost.data();
+  in.quantise = &qi;
+  return in;
+}
+
+// Early abandon (see ScreenInput): after row i, a lane whose
+//   min_j (S(i,j) + P_k(j)) − 65535 + FGR(i) − h − 1/2 > limit_steps + C
+// has D_k > limit, where P_k(j) <= GQ_k(j)·inv and FGR(i) <= GR(i)·inv are floors.
+void SetEarlyAbandon(const PreparedReference& r, const PreparedQuery& q, double limit,
+                     const ScreenScale& sc, Scratch& s, detail::ScreenInput& in) {
+  const int m = r.m;
+  const int w = q.width;
+  const double inv = sc.inv, h = sc.h;
+  s.prefix.resize(static_cast<std::size_t>(w) + 1);
+  s.abandon.resize(static_cast<std::size_t>(m) + 1);
+  const double down = inv * (1.0 - 1e-12);
+  s.prefix[0] = 0;
+  for (int t = 0; t < w; ++t) {
+    s.prefix[t + 1] = s.prefix[t] + static_cast<std::int32_t>(std::floor(q.gap[t] * down));
+  }
+  double gr_sum = 0.0;
+  s.abandon[0] = 0;
+  for (int i = 1; i <= m; ++i) {
+    gr_sum += r.gap[i - 1];
+    const double fgr = std::floor(gr_sum * down);
+    s.abandon[i] = static_cast<std::int32_t>(
+        std::floor(std::min(limit * inv + detail::kScreenTop - fgr + h + 0.5, 1e9)));
+  }
+  in.gap_prefix = s.prefix.data();
+  in.abandon_above = s.abandon.data();
+}
+
+// Screens every rotation of `in`; false when every one is provably above the limit, else true
+// with the rotations to re-score exactly in s.candidates (ascending).
+bool ScreenCandidates(const detail::ScreenInput& in, double h, double limit_steps,
+                      const detail::KernelSet& kernels, Scratch& s) {
+  const int n = in.n;
+  s.row.resize(static_cast<std::size_t>(n + 1) * kernels.screen_lanes * 2);
+  std::vector<int>& screened = s.screened;
+  screened.resize(n);
+  if (!kernels.screen(in, s.row.data(), screened.data())) return false;
+
+  int lowest = detail::kScreenAbandoned;
+  for (int k = 0; k < n; ++k) lowest = std::min(lowest, screened[k]);
+  if (lowest - h > limit_steps) return false;  // every D_k > limit
+  // Rotation k can be the best only if the bottom of its interval reaches the top of the best
+  // interval, and it matters only if that bottom is <= limit. Abandoned rotations never are.
+  const double cut = std::min(lowest + h, limit_steps);
+  std::vector<int>& ks = s.candidates;
+  ks.clear();
+  for (int k = 0; k < n; ++k) {
+    if (screened[k] != detail::kScreenAbandoned && screened[k] - h <= cut) ks.push_back(k);
+  }
+  return true;
+}
+
+}  // namespace
+
 std::optional<RotationMatch> AllRotationAlignment::BestWithin(const PreparedReference& r,
                                                               const PreparedQuery& q,
                                                               double limit) const {
   Scratch& s = ThreadScratch();
   const int m = r.m;
   const int n = q.n;
-  std::vector<int>& ks = s.candidates;
   const auto finish = [&](const RotationMatch& best) -> std::optional<RotationMatch> {
     if (best.cost > limit) return std::nullopt;
     return best;
@@ -335,95 +458,20 @@ std::optional<RotationMatch> AllRotationAlignment::BestWithin(const PreparedRefe
   if (n <= 1 || path_length > kMaxScreenedPathLength || !r.screenable || !q.screenable) {
     // One rotation (or none): nothing to screen. Huge pairs or negative/NaN u: no certified
     // bound.
-    ks.clear();
-    for (int k = 0; k < std::max(n, 1); ++k) ks.push_back(k);
-    return finish(ExactBest(MakeExactInput(r, q), ks, level_, s.exact_row));
+    return finish(ExactAllRotations(r, q, std::max(n, 1), level_, s));
   }
-
-  // Quantisation (see rotation_screen_kernel.h for the shifted DP). G bounds GR + GQ, hence
-  // −V' <= G on every cell, and inv maps G onto the uint16 range with room for the rounding.
-  // Per diagonal edge the integer cost c is within 1/2 + δ steps of −s'·inv, δ the double
-  // rounding of the quantisation (QuantiseInput: about eight roundings, each within 2^-53 of
-  // a magnitude <= M = (2·max skip + max half·(u_max,r + u_max,q))·inv + 1 steps, the
-  // reference's own rounding of sub included); a path has at most min(m, n) diagonal edges,
-  // so the integer DP of rotation k, I_k = S_k(m,n) − 65535, satisfies |I_k + C − D_k·inv| <= h
-  // with C = (ΣGR + ΣGQ)·inv. The extra 1/2 step of h covers the double arithmetic of the DP:
-  // the reference's D_k is within ((1 + 2^-53)^(m+n+1) − 1)·D_k of the real optimum (< 1e-7
-  // steps for m + n <= 8000), and C is as close.
-  const double gap_total = r.gap_sum + q.gap_sum;
-  const double g = gap_total * (1.0 + 1e-9);
-  const double inv_max = g > 0.0 ? std::min(detail::kScreenTop / g, 1e200) : 1.0;
-  const double max_skip = std::abs(costs_.Occlusion()) * std::max(r.max_u, q.max_u);
-  const double magnitude = (2.0 * max_skip + max_half_ * (r.max_u + q.max_u)) * inv_max + 1.0;
-  const double delta = 2e-15 * magnitude;
-  const double h = (0.5 + delta) * std::min(m, n) + 0.5;
-  const double inv = g > 0.0 ? std::min((detail::kScreenTop - h - 4.0) / g, 1e200) : 1.0;
-  if (!(h < 0.25 * detail::kScreenTop) || !(inv > 0.0)) {
+  const ScreenScale sc = ScaleFor(r, q, costs_.Occlusion(), max_half_);
+  if (!(sc.h < 0.25 * detail::kScreenTop) || !(sc.inv > 0.0)) {
     // Costs so large against the skips that the rounding bound is useless: exact everywhere.
-    ks.clear();
-    for (int k = 0; k < n; ++k) ks.push_back(k);
-    return finish(ExactBest(MakeExactInput(r, q), ks, level_, s.exact_row));
+    return finish(ExactAllRotations(r, q, n, level_, s));
   }
-  const double offset = gap_total * inv;  // C
-  const int w = q.width;
-  s.cost.resize(static_cast<std::size_t>(m) * w);
-  detail::QuantiseInput qi;
-  qi.m = m;
-  qi.n = n;
-  qi.width = w;
-  qi.symbol = r.symbol.data();
-  qi.u_r = r.u.data();
-  qi.gap_r = r.gap.data();
-  qi.half = q.half.data();
-  qi.query_term = q.query_term.data();
-  qi.inv = inv;
-
-  detail::ScreenInput in;
-  in.m = m;
-  in.n = n;
-  in.width = w;
-  in.cost = s.cost.data();
-  in.quantise = &qi;
-  const double limit_steps = limit * inv - offset;  // the limit in units of I_k; may be +inf
-  if (limit_steps < 1e9) {
-    // Early abandon (see ScreenInput): after row i, a lane whose
-    //   min_j (S(i,j) + P_k(j)) − 65535 + FGR(i) − h − 1/2 > limit_steps + C
-    // has D_k > limit, where P_k(j) <= GQ_k(j)·inv and FGR(i) <= GR(i)·inv are floors.
-    s.prefix.resize(static_cast<std::size_t>(w) + 1);
-    s.abandon.resize(static_cast<std::size_t>(m) + 1);
-    const double down = inv * (1.0 - 1e-12);
-    s.prefix[0] = 0;
-    for (int t = 0; t < w; ++t) {
-      s.prefix[t + 1] = s.prefix[t] + static_cast<std::int32_t>(std::floor(q.gap[t] * down));
-    }
-    double gr_sum = 0.0;
-    s.abandon[0] = 0;
-    for (int i = 1; i <= m; ++i) {
-      gr_sum += r.gap[i - 1];
-      const double fgr = std::floor(gr_sum * down);
-      s.abandon[i] = static_cast<std::int32_t>(
-          std::floor(std::min(limit * inv + detail::kScreenTop - fgr + h + 0.5, 1e9)));
-    }
-    in.gap_prefix = s.prefix.data();
-    in.abandon_above = s.abandon.data();
-  }
-  const detail::KernelSet& kernels = kKernelSets[level_];
-  s.row.resize(static_cast<std::size_t>(n + 1) * kernels.screen_lanes * 2);
-  std::vector<int>& screened = s.screened;
-  screened.resize(n);
-  if (!kernels.screen(in, s.row.data(), screened.data())) return std::nullopt;
-
-  int lowest = detail::kScreenAbandoned;
-  for (int k = 0; k < n; ++k) lowest = std::min(lowest, screened[k]);
-  if (lowest - h > limit_steps) return std::nullopt;  // every D_k > limit
-  // Rotation k can be the best only if the bottom of its interval reaches the top of the best
-  // interval, and it matters only if that bottom is <= limit. Abandoned rotations never are.
-  const double cut = std::min(lowest + h, limit_steps);
-  ks.clear();
-  for (int k = 0; k < n; ++k) {
-    if (screened[k] != detail::kScreenAbandoned && screened[k] - h <= cut) ks.push_back(k);
-  }
-  return finish(ExactBest(MakeExactInput(r, q), ks, level_, s.exact_row));
+  const double offset = sc.gap_total * sc.inv;  // C
+  const detail::QuantiseInput qi = QuantiseInputFor(r, q, sc.inv);
+  detail::ScreenInput in = ScreenInputFor(qi, s);
+  const double limit_steps = limit * sc.inv - offset;  // the limit in units of I_k; may be +inf
+  if (limit_steps < 1e9) SetEarlyAbandon(r, q, limit, sc, s, in);
+  if (!ScreenCandidates(in, sc.h, limit_steps, kKernelSets[level_], s)) return std::nullopt;
+  return finish(ExactBest(MakeExactInput(r, q), s.candidates, level_, s.exact_row));
 }
 
 }  // namespace fp
