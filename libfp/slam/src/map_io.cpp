@@ -123,6 +123,85 @@ std::string FormatMap(const TopoMap& map) {
   return out;
 }
 
+namespace {
+
+// The first line, after its keyword: 'fp-topomap <version>' of the version this build reads.
+void CheckHeader(const std::string& keyword, std::istream& rest, const std::string& name,
+                 std::size_t number) {
+  int version = 0;
+  if (keyword != "fp-topomap" || !(rest >> version)) {
+    throw ParseError(name, number, "not a topological map file (expected 'fp-topomap 1')");
+  }
+  if (version != kMapFormatVersion) {
+    throw ParseError(name, number,
+                     "map format version " + std::to_string(version) +
+                         " is not supported (this build reads version " +
+                         std::to_string(kMapFormatVersion) + ")");
+  }
+}
+
+// The ground truth of a node line: truth=x,y,phi;x,y,phi;... with one room per pose in rooms=.
+void ParseTruth(const Fields& f, MapNode& n) {
+  std::size_t start = 0;
+  const std::string& t = f.Get("truth");
+  while (start <= t.size()) {
+    const auto end = t.find(';', start);
+    n.truth_poses.push_back(
+        f.PoseValue("truth", t.substr(start, end == std::string::npos ? end : end - start)));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  for (double r : f.Doubles("rooms", f.Get("rooms"), ','))
+    n.truth_rooms.push_back(static_cast<int>(r));
+  if (n.truth_rooms.size() != n.truth_poses.size()) f.Fail("'rooms' and 'truth' differ in length");
+}
+
+// A node line (its fingerprint follows on the next line), the next node of `map`.
+MapNode ParseNode(const Fields& f, const TopoMap& map) {
+  if (!map.edges().empty()) f.Fail("node after the edges");
+  if (f.Integer("id") != static_cast<long>(map.size())) {
+    f.Fail("node ids must be 0, 1, ... in order; expected " + std::to_string(map.size()));
+  }
+  MapNode n;
+  const auto type = ParsePlaceType(f.Get("type"));
+  if (!type) f.Fail("unknown place type '" + f.Get("type") + "'");
+  n.place.type = *type;
+  const auto doors = ParseDoors(f.Get("doors"));
+  if (!doors) f.Fail("malformed doors '" + f.Get("doors") + "'");
+  n.place.doors = *doors;
+  n.visits = static_cast<int>(f.Integer("visits"));
+  if (n.visits < 1) f.Fail("visits must be >= 1");
+  n.pose = f.PoseValue("pose", f.Get("pose"));
+  if (f.Has("truth")) ParseTruth(f, n);
+  return n;
+}
+
+// An edge line, added to `map` (which rejects edges between unknown nodes).
+void AddEdgeLine(const Fields& f, TopoMap& map) {
+  MapEdge e;
+  e.from = static_cast<int>(f.Integer("from"));
+  e.to = static_cast<int>(f.Integer("to"));
+  e.odometry = f.PoseValue("odometry", f.Get("odometry"));
+  e.distance = f.Double("distance");
+  e.traversals = static_cast<int>(f.Integer("traversals"));
+  if (e.traversals < 1 || e.distance < 0) f.Fail("traversals must be >= 1 and distance >= 0");
+  try {
+    map.AddEdge(e);
+  } catch (const Error& err) {
+    f.Fail(err.what());
+  }
+}
+
+// The 'end' line: its counts must be those read.
+void CheckEnd(const Fields& f, const TopoMap& map) {
+  if (f.Integer("nodes") != static_cast<long>(map.size()) ||
+      f.Integer("edges") != static_cast<long>(map.edges().size())) {
+    f.Fail("the 'end' line's counts do not match the nodes and edges read");
+  }
+}
+
+}  // namespace
+
 TopoMap ParseMap(const std::string& content, const std::string& name) {
   TopoMap map;
   std::istringstream in(content);
@@ -138,16 +217,7 @@ TopoMap ParseMap(const std::string& content, const std::string& name) {
     ss >> keyword;
     if (ended) throw ParseError(name, number, "content after the 'end' line");
     if (!header) {
-      int version = 0;
-      if (keyword != "fp-topomap" || !(ss >> version)) {
-        throw ParseError(name, number, "not a topological map file (expected 'fp-topomap 1')");
-      }
-      if (version != kMapFormatVersion) {
-        throw ParseError(name, number,
-                         "map format version " + std::to_string(version) +
-                             " is not supported (this build reads version " +
-                             std::to_string(kMapFormatVersion) + ")");
-      }
+      CheckHeader(keyword, ss, name, number);
       header = true;
       continue;
     }
@@ -161,55 +231,12 @@ TopoMap ParseMap(const std::string& content, const std::string& name) {
     }
     const Fields f(line, name, number);
     if (keyword == "node") {
-      if (!map.edges().empty()) f.Fail("node after the edges");
-      if (f.Integer("id") != static_cast<long>(map.size())) {
-        f.Fail("node ids must be 0, 1, ... in order; expected " + std::to_string(map.size()));
-      }
-      MapNode n;
-      const auto type = ParsePlaceType(f.Get("type"));
-      if (!type) f.Fail("unknown place type '" + f.Get("type") + "'");
-      n.place.type = *type;
-      const auto doors = ParseDoors(f.Get("doors"));
-      if (!doors) f.Fail("malformed doors '" + f.Get("doors") + "'");
-      n.place.doors = *doors;
-      n.visits = static_cast<int>(f.Integer("visits"));
-      if (n.visits < 1) f.Fail("visits must be >= 1");
-      n.pose = f.PoseValue("pose", f.Get("pose"));
-      if (f.Has("truth")) {
-        std::size_t start = 0;
-        const std::string& t = f.Get("truth");
-        while (start <= t.size()) {
-          const auto end = t.find(';', start);
-          n.truth_poses.push_back(
-              f.PoseValue("truth", t.substr(start, end == std::string::npos ? end : end - start)));
-          if (end == std::string::npos) break;
-          start = end + 1;
-        }
-        for (double r : f.Doubles("rooms", f.Get("rooms"), ','))
-          n.truth_rooms.push_back(static_cast<int>(r));
-        if (n.truth_rooms.size() != n.truth_poses.size())
-          f.Fail("'rooms' and 'truth' differ in length");
-      }
-      map.AddNode(std::move(n));
+      map.AddNode(ParseNode(f, map));
       expect_fingerprint = true;
     } else if (keyword == "edge") {
-      MapEdge e;
-      e.from = static_cast<int>(f.Integer("from"));
-      e.to = static_cast<int>(f.Integer("to"));
-      e.odometry = f.PoseValue("odometry", f.Get("odometry"));
-      e.distance = f.Double("distance");
-      e.traversals = static_cast<int>(f.Integer("traversals"));
-      if (e.traversals < 1 || e.distance < 0) f.Fail("traversals must be >= 1 and distance >= 0");
-      try {
-        map.AddEdge(e);
-      } catch (const Error& err) {
-        f.Fail(err.what());
-      }
+      AddEdgeLine(f, map);
     } else if (keyword == "end") {
-      if (f.Integer("nodes") != static_cast<long>(map.size()) ||
-          f.Integer("edges") != static_cast<long>(map.edges().size())) {
-        f.Fail("the 'end' line's counts do not match the nodes and edges read");
-      }
+      CheckEnd(f, map);
       ended = true;
     } else {
       throw ParseError(name, number, "unknown line '" + keyword + "'");
