@@ -81,6 +81,121 @@ Ranker DescriptorRanker(const std::vector<std::vector<float>>& references,
   };
 }
 
+namespace {
+
+// What the queries add up to, for the summary figures.
+struct RecognitionTally {
+  std::vector<int> rank_counts;                // queries per rank (ranks above nl in nl + 1)
+  std::vector<std::vector<double>> all_costs;  // each query's cost per reference
+  std::vector<int> right_ref;          // each query's best reference of its own label, or -1
+  std::vector<double> heading_errors;  // degrees, queries ranked right with both poses known
+  double rank_sum = 0.0;
+};
+
+// Every label, references' first then queries', in order of first appearance, appended to
+// `labels`; returns the index of each label in `labels`.
+std::map<std::string, int> IndexLabels(const std::vector<Fingerprint>& references,
+                                       const std::vector<Fingerprint>& queries,
+                                       std::vector<std::string>& labels) {
+  std::map<std::string, int> label_index;
+  const auto index_of = [&](const std::string& label) {
+    auto it = label_index.find(label);
+    if (it == label_index.end()) {
+      it = label_index.emplace(label, static_cast<int>(labels.size())).first;
+      labels.push_back(label);
+    }
+  };
+  for (const Fingerprint& r : references) index_of(r.label);
+  for (const Fingerprint& q : queries) index_of(q.label);
+  return label_index;
+}
+
+// One query's labels: the best cost per label and the reference achieving it (-1: none), and
+// the labels that have one by increasing best cost (ties in label order).
+struct LabelRanking {
+  std::vector<double> best;
+  std::vector<int> best_ref;
+  std::vector<int> order;
+};
+
+LabelRanking RankLabels(const std::vector<double>& costs,
+                        const std::vector<Fingerprint>& references,
+                        const std::map<std::string, int>& label_index, std::size_t nl) {
+  LabelRanking lr{std::vector<double>(nl, std::numeric_limits<double>::infinity()),
+                  std::vector<int>(nl, -1),
+                  {}};
+  for (std::size_t r = 0; r < references.size(); ++r) {
+    const int l = label_index.at(references[r].label);
+    if (costs[r] < lr.best[static_cast<std::size_t>(l)]) {
+      lr.best[static_cast<std::size_t>(l)] = costs[r];
+      lr.best_ref[static_cast<std::size_t>(l)] = static_cast<int>(r);
+    }
+  }
+  for (std::size_t l = 0; l < nl; ++l) {
+    if (lr.best_ref[l] >= 0) lr.order.push_back(static_cast<int>(l));
+  }
+  std::stable_sort(lr.order.begin(), lr.order.end(), [&](int a, int b) {
+    return lr.best[static_cast<std::size_t>(a)] < lr.best[static_cast<std::size_t>(b)];
+  });
+  return lr;
+}
+
+// Ranks the true label of `query` by its scores `s`; records the rank and the confusion in
+// `res`, the rest in `t`.
+void TallyQuery(const Fingerprint& query, QueryScores s, const std::vector<Fingerprint>& references,
+                const std::map<std::string, int>& label_index, RecognitionResult& res,
+                RecognitionTally& t) {
+  const std::size_t nl = res.labels.size();
+  const LabelRanking lr = RankLabels(s.costs, references, label_index, nl);
+  const std::vector<int>& order = lr.order;
+  const int truth = label_index.at(query.label);
+  const auto pos = std::find(order.begin(), order.end(), truth);
+  const int rank = pos == order.end() ? static_cast<int>(order.size()) + 1
+                                      : static_cast<int>(pos - order.begin()) + 1;
+  res.ranks.push_back(rank);
+  t.rank_sum += rank;
+  ++t.rank_counts[static_cast<std::size_t>(std::min<int>(rank, static_cast<int>(nl) + 1))];
+  ++res.confusion[static_cast<std::size_t>(truth)][static_cast<std::size_t>(order.front())];
+  const int right = lr.best_ref[static_cast<std::size_t>(truth)];
+  t.all_costs.push_back(std::move(s.costs));
+  t.right_ref.push_back(right);
+  if (rank == 1) {
+    ++res.right;
+    const Fingerprint& ref = references[static_cast<std::size_t>(right)];
+    if (!s.headings.empty() && ref.pose && query.pose) {
+      const double truth_heading = query.pose->phi - ref.pose->phi;
+      const double h = s.headings[static_cast<std::size_t>(right)];
+      t.heading_errors.push_back(AngularDistance(h, truth_heading) * 180.0 / M_PI);
+    }
+  }
+}
+
+// The summary figures of `res` from the tally of every query.
+void Summarise(RecognitionTally& t, RecognitionResult& res) {
+  const std::size_t nl = res.labels.size();
+  if (res.queries > 0) {
+    res.success_rate = static_cast<double>(res.right) / res.queries;
+    res.mean_rank = t.rank_sum / res.queries;
+    int cumulative = 0;
+    for (std::size_t k = 1; k <= nl; ++k) {
+      cumulative += t.rank_counts[k];
+      res.recall_at.push_back(static_cast<double>(cumulative) / res.queries);
+    }
+  }
+  std::vector<double>& heading_errors = t.heading_errors;
+  res.heading_samples = static_cast<int>(heading_errors.size());
+  if (!heading_errors.empty()) {
+    double sum = 0.0;
+    for (double e : heading_errors) sum += e;
+    res.heading_error_mean_deg = sum / heading_errors.size();
+    std::sort(heading_errors.begin(), heading_errors.end());
+    res.heading_error_median_deg = heading_errors[heading_errors.size() / 2];
+  }
+  res.fitted_temperature = FitTemperature(t.all_costs, t.right_ref);
+}
+
+}  // namespace
+
 RecognitionResult EvaluateRecognition(const std::string& name,
                                       const std::vector<Fingerprint>& references,
                                       const std::vector<Fingerprint>& queries,
@@ -90,85 +205,17 @@ RecognitionResult EvaluateRecognition(const std::string& name,
   res.queries = static_cast<int>(queries.size());
   res.references = static_cast<int>(references.size());
   if (references.empty()) throw Error("place recognition: no references");
-  std::map<std::string, int> label_index;
-  const auto index_of = [&](const std::string& label) {
-    auto it = label_index.find(label);
-    if (it == label_index.end()) {
-      it = label_index.emplace(label, static_cast<int>(res.labels.size())).first;
-      res.labels.push_back(label);
-    }
-    return it->second;
-  };
-  for (const Fingerprint& r : references) index_of(r.label);
-  for (const Fingerprint& q : queries) index_of(q.label);
+  const std::map<std::string, int> label_index = IndexLabels(references, queries, res.labels);
   const std::size_t nl = res.labels.size();
   res.confusion.assign(nl, std::vector<int>(nl, 0));
-  std::vector<int> rank_counts(nl + 2, 0);
-  std::vector<std::vector<double>> all_costs;
-  std::vector<int> right_ref;
-  std::vector<double> heading_errors;
-  double rank_sum = 0.0;
-
+  RecognitionTally tally;
+  tally.rank_counts.assign(nl + 2, 0);
   for (std::size_t q = 0; q < queries.size(); ++q) {
-    const QueryScores s = ranker(q);
+    QueryScores s = ranker(q);
     if (s.costs.size() != references.size()) throw Error("place recognition: ranker size mismatch");
-    // Best cost per label, and the reference achieving it.
-    std::vector<double> best(nl, std::numeric_limits<double>::infinity());
-    std::vector<int> best_ref(nl, -1);
-    for (std::size_t r = 0; r < references.size(); ++r) {
-      const int l = index_of(references[r].label);
-      if (s.costs[r] < best[static_cast<std::size_t>(l)]) {
-        best[static_cast<std::size_t>(l)] = s.costs[r];
-        best_ref[static_cast<std::size_t>(l)] = static_cast<int>(r);
-      }
-    }
-    std::vector<int> order;
-    for (std::size_t l = 0; l < nl; ++l) {
-      if (best_ref[l] >= 0) order.push_back(static_cast<int>(l));
-    }
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-      return best[static_cast<std::size_t>(a)] < best[static_cast<std::size_t>(b)];
-    });
-    const int truth = index_of(queries[q].label);
-    const auto pos = std::find(order.begin(), order.end(), truth);
-    const int rank = pos == order.end() ? static_cast<int>(order.size()) + 1
-                                        : static_cast<int>(pos - order.begin()) + 1;
-    res.ranks.push_back(rank);
-    rank_sum += rank;
-    ++rank_counts[static_cast<std::size_t>(std::min<int>(rank, static_cast<int>(nl) + 1))];
-    ++res.confusion[static_cast<std::size_t>(truth)][static_cast<std::size_t>(order.front())];
-    all_costs.push_back(s.costs);
-    right_ref.push_back(best_ref[static_cast<std::size_t>(truth)]);
-    if (rank == 1) {
-      ++res.right;
-      const Fingerprint& ref =
-          references[static_cast<std::size_t>(best_ref[static_cast<std::size_t>(truth)])];
-      if (!s.headings.empty() && ref.pose && queries[q].pose) {
-        const double truth_heading = queries[q].pose->phi - ref.pose->phi;
-        const double h =
-            s.headings[static_cast<std::size_t>(best_ref[static_cast<std::size_t>(truth)])];
-        heading_errors.push_back(AngularDistance(h, truth_heading) * 180.0 / M_PI);
-      }
-    }
+    TallyQuery(queries[q], std::move(s), references, label_index, res, tally);
   }
-  if (res.queries > 0) {
-    res.success_rate = static_cast<double>(res.right) / res.queries;
-    res.mean_rank = rank_sum / res.queries;
-    int cumulative = 0;
-    for (std::size_t k = 1; k <= nl; ++k) {
-      cumulative += rank_counts[k];
-      res.recall_at.push_back(static_cast<double>(cumulative) / res.queries);
-    }
-  }
-  res.heading_samples = static_cast<int>(heading_errors.size());
-  if (!heading_errors.empty()) {
-    double sum = 0.0;
-    for (double e : heading_errors) sum += e;
-    res.heading_error_mean_deg = sum / heading_errors.size();
-    std::sort(heading_errors.begin(), heading_errors.end());
-    res.heading_error_median_deg = heading_errors[heading_errors.size() / 2];
-  }
-  res.fitted_temperature = FitTemperature(all_costs, right_ref);
+  Summarise(tally, res);
   return res;
 }
 
