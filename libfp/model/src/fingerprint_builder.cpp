@@ -86,10 +86,9 @@ std::vector<std::pair<double, double>> ObservedParts(
   return merged;
 }
 
-}  // namespace
-
-Fingerprint FingerprintBuilder::Build(const std::vector<Feature>& input,
-                                      const std::vector<Arc>& observed) const {
+// The input features, checked (alphabet, no 'f' or 'n', finite bearing, u in [0, 1]), their
+// bearings wrapped into [0, 2π), sorted by bearing.
+std::vector<Feature> CheckedAndSorted(const std::vector<Feature>& input) {
   std::vector<Feature> fs;
   fs.reserve(input.size());
   for (Feature f : input) {
@@ -107,9 +106,12 @@ Fingerprint FingerprintBuilder::Build(const std::vector<Feature>& input,
     fs.push_back(f);
   }
   SortByBearing(fs);
+  return fs;
+}
 
-  // 1. Corner + edge → 'f', closest pairs first so that the fusion does not depend on order.
-  const double tol = options_.fusion_tolerance_deg * kDegToRad;
+// Corner + edge within `tol` (radians) → 'f', closest pairs first so that the fusion does not
+// depend on order; the other features are kept. Sorted by bearing.
+std::vector<Feature> FuseCornersAndEdges(const std::vector<Feature>& fs, double tol) {
   struct Pair {
     double distance;
     std::size_t corner, edge;
@@ -139,6 +141,40 @@ Fingerprint FingerprintBuilder::Build(const std::vector<Feature>& input,
     if (!used[i]) merged.push_back(fs[i]);
   }
   SortByBearing(merged);
+  return merged;
+}
+
+// One 'n' per `step` (radians) of the observed length of the gap [from, from + gap), spread
+// evenly over that length, appended to `all`.
+void AppendEmptySpace(double from, double gap, const std::vector<FingerprintBuilder::Arc>& observed,
+                      double step, const UncertaintyModel& model, std::vector<Feature>& all) {
+  const auto parts = ObservedParts(from, gap, observed);
+  double seen = 0.0;
+  for (const auto& p : parts) seen += p.second - p.first;
+  // The epsilon keeps a gap of exactly k steps (up to rounding) from losing its k-th 'n'.
+  const int count = static_cast<int>(std::floor(seen / step + 1e-9));
+  const double u = model.Empty(seen);
+  for (int k = 1; k <= count; ++k) {
+    double at = seen * k / (count + 1);
+    for (const auto& p : parts) {
+      const double len = p.second - p.first;
+      if (at <= len) {
+        all.push_back(Feature{'n', WrapBearing(p.first + at), u, seen});
+        break;
+      }
+      at -= len;
+    }
+  }
+}
+
+}  // namespace
+
+Fingerprint FingerprintBuilder::Build(const std::vector<Feature>& input,
+                                      const std::vector<Arc>& observed) const {
+  const std::vector<Feature> fs = CheckedAndSorted(input);
+  // 1. Corner + edge → 'f'.
+  const std::vector<Feature> merged =
+      FuseCornersAndEdges(fs, options_.fusion_tolerance_deg * kDegToRad);
 
   // 2. Empty space: one 'n' per step of angular gap, including the gap across 0°.
   Fingerprint out;
@@ -151,25 +187,7 @@ Fingerprint FingerprintBuilder::Build(const std::vector<Feature>& input,
     const double from = merged[i].bearing;
     const double to =
         (i + 1 < merged.size()) ? merged[i + 1].bearing : merged[0].bearing + 2 * M_PI;
-    const double gap = to - from;
-    const auto parts = ObservedParts(from, gap, observed);
-    double seen = 0.0;
-    for (const auto& p : parts) seen += p.second - p.first;
-    // The epsilon keeps a gap of exactly k steps (up to rounding) from losing its k-th 'n'.
-    const int count = static_cast<int>(std::floor(seen / step + 1e-9));
-    const double u = model_.Empty(seen);
-    // Spread evenly over the observed length of the gap.
-    for (int k = 1; k <= count; ++k) {
-      double at = seen * k / (count + 1);
-      for (const auto& p : parts) {
-        const double len = p.second - p.first;
-        if (at <= len) {
-          all.push_back(Feature{'n', WrapBearing(p.first + at), u, seen});
-          break;
-        }
-        at -= len;
-      }
-    }
+    AppendEmptySpace(from, to - from, observed, step, model_, all);
   }
   SortByBearing(all);
   out.features = std::move(all);
