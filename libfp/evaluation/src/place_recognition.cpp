@@ -155,7 +155,11 @@ void TallyQuery(const Fingerprint& query, QueryScores s, const std::vector<Finge
   res.ranks.push_back(rank);
   t.rank_sum += rank;
   ++t.rank_counts[static_cast<std::size_t>(std::min<int>(rank, static_cast<int>(nl) + 1))];
-  ++res.confusion[static_cast<std::size_t>(truth)][static_cast<std::size_t>(order.front())];
+  // A query that no reference scores finitely (e.g. a baseline without that sensor) predicts
+  // no label: it is wrong, and no cell of the confusion matrix counts it.
+  if (!order.empty()) {
+    ++res.confusion[static_cast<std::size_t>(truth)][static_cast<std::size_t>(order.front())];
+  }
   const int right = lr.best_ref[static_cast<std::size_t>(truth)];
   t.all_costs.push_back(std::move(s.costs));
   t.right_ref.push_back(right);

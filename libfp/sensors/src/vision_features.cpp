@@ -317,7 +317,8 @@ ColumnHues CountColumnHues(const VisionOptions& o, const cv::Mat& hsv, double mi
       if (s < min_saturation || v < o.hue_min_value || v > o.hue_max_value) {
         continue;
       }
-      const int bin = static_cast<int>(std::floor((hue + 11.25) / 22.5)) % kHueBins;
+      const int bin =
+          static_cast<int>(std::floor((hue + 0.5 * kHueBinDeg) / kHueBinDeg)) % kHueBins;
       ++hues.counts[c][bin];
       hues.sat[c][bin] += s;
     }

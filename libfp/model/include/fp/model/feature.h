@@ -39,6 +39,8 @@ enum class FeatureType : std::uint8_t {
 inline constexpr int kSymbolCount = 22;
 /// Number of hue bins ('A'..'P').
 inline constexpr int kHueBins = 16;
+/// The width of one hue bin, degrees of hue (bin 0, 'A', is centred on red at 0°).
+inline constexpr double kHueBinDeg = 360.0 / kHueBins;
 
 /// True when `symbol` belongs to the alphabet above.
 bool IsValidSymbol(char symbol);
