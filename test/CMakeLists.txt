@@ -1,4 +1,5 @@
 include(GoogleTest)
+add_subdirectory(support)
 add_subdirectory(unit)
 add_subdirectory(dataset)
 add_subdirectory(regression)

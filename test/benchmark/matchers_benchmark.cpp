@@ -26,6 +26,7 @@
 #include "fp/matching/all_rotation_alignment.h"
 #include "fp/matching/global_alignment.h"
 #include "fp/matching/min_energy.h"
+#include "fp/test/random_fingerprints.h"
 
 #ifdef FP_HAVE_PARASAIL
 #include <parasail.h>
@@ -38,14 +39,11 @@ constexpr int kPairs = 64;
 // Symbols drawn with frequencies like those of extracted fingerprints (mostly empty space,
 // corners and edges, fewer hues, rare beacons), u uniform in [0.3, 1].
 fp::Fingerprint RandomFingerprint(std::mt19937& rng, int length) {
-  static const std::string kPool = "nnnnnnnnnnnnnnccccccccvvvvvvvfffeeeAABCDEGGHJKLMNPbb";
-  std::uniform_int_distribution<std::size_t> pick(0, kPool.size() - 1);
-  std::uniform_real_distribution<double> u(0.3, 1.0);
-  fp::Fingerprint f;
-  for (int i = 0; i < length; ++i) {
-    f.features.push_back({kPool[pick(rng)], 2 * M_PI * i / length, u(rng), 0.0});
-  }
-  return f;
+  fp::test::RandomFingerprintSpec spec;
+  spec.symbols = fp::test::kRealisticSymbols;
+  spec.u = fp::test::UniformU(0.3, 1.0);
+  spec.u_before_symbol = false;
+  return fp::test::RandomFingerprintOfLength(rng, length, spec);
 }
 
 struct PairSet {

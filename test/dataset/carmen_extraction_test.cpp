@@ -12,14 +12,14 @@
 #include "fp/sensors/place_extractor.h"
 #include "fp/sensors/rawlog_io.h"
 #include "fp/simulation/simulation.h"
-#include "refound.h"
+#include "fp/test/refound_rate.h"
 
 namespace fp {
 namespace {
 
 struct Figures {
   std::size_t frames = 0, non_empty = 0;
-  RefoundFigure corners, ends;
+  test::RefoundFigure corners, ends;
 };
 
 Figures Replay(const std::string& name) {
@@ -45,8 +45,8 @@ Figures Replay(const std::string& name) {
   }
   f.frames = frames.size();
   // These logs keep a scan every ~0.5–1 m or ~10–30°: "low speed" is < 1 m and < 20° here.
-  f.corners = RefoundRate(laser, poses, 'c', true, 1.0, 20.0);
-  f.ends = RefoundRate(laser, poses, 'e', true, 1.0, 20.0);
+  f.corners = test::RefoundRate(laser, poses, 'c', true, 1.0, 20.0);
+  f.ends = test::RefoundRate(laser, poses, 'e', true, 1.0, 20.0);
   std::printf(
       "%s: %zu frames, %zu non-empty; %zu low-speed pairs; %zu corners, %.1f%% re-found "
       "within 3°; %zu segment ends, %.1f%%\n",

@@ -20,7 +20,7 @@
 #include "fp/sensors/image_list.h"
 #include "fp/sensors/place_extractor.h"
 #include "fp/sensors/rawlog_io.h"
-#include "refound.h"
+#include "fp/test/refound_rate.h"
 
 namespace fp {
 namespace {
@@ -49,8 +49,8 @@ TEST(SenaRawlog, FingerprintsNonEmptyAndCornersReFoundBetweenConsecutiveFrames) 
   EXPECT_EQ(non_empty, frames.size());
   std::vector<std::optional<Pose2D>> poses;
   for (const auto& f : frames) poses.push_back(f.odometry);
-  const RefoundFigure c = RefoundRate(laser, poses, 'c', true);
-  const RefoundFigure e = RefoundRate(laser, poses, 'e', true);
+  const test::RefoundFigure c = test::RefoundRate(laser, poses, 'c', true);
+  const test::RefoundFigure e = test::RefoundRate(laser, poses, 'e', true);
   const std::size_t corners = c.features;
   const double corner_rate = c.rate, end_rate = e.rate;
   std::printf(

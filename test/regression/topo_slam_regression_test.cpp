@@ -12,22 +12,16 @@
 #include "fp/pipeline/topo_slam_run.h"
 #include "fp/simulation/simulation.h"
 #include "fp/slam/map_io.h"
+#include "fp/test/small_office.h"
 
 namespace fp {
 namespace {
 
-const std::string kWorld = std::string(FP_SOURCE_DIR) + "/datasets/small_office/";
-
 std::string Simulate(const std::string& name, const std::string& room_ids, int people) {
-  FloorplanRequest r;
-  r.floorplan = kWorld + "small_office.png";
-  r.rooms_image = kWorld + "small_office_gt_segmentation.png";
-  r.mode = "path";
+  FloorplanRequest r = test::SmallOfficeRequest("path", ::testing::TempDir() + name);
   r.room_ids = room_ids;
   r.people = people;
   r.seed = 1;
-  r.output = ::testing::TempDir() + name + ".rawlog";
-  r.truth = ::testing::TempDir() + name + ".truth";
   SimulateFloorplan(r, SimulatorConfig());
   return ::testing::TempDir() + name;
 }

@@ -13,14 +13,14 @@ add_executable(fp_unit_tests
   slam/slam_report_test.cpp
   calibration/calibration_test.cpp
 )
-target_link_libraries(fp_unit_tests PRIVATE fp GTest::gtest GTest::gtest_main)
+target_link_libraries(fp_unit_tests PRIVATE fp fp_test_support GTest::gtest GTest::gtest_main)
 target_compile_definitions(fp_unit_tests PRIVATE FP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(fp_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Feature extraction tests (issue 4): synthetic scans and panoramas, no datasets.
 add_executable(fp_extract_tests sensors/laser_features_test.cpp sensors/rawlog_io_test.cpp
   sensors/place_extractor_test.cpp pipeline/extraction_run_test.cpp)
-target_link_libraries(fp_extract_tests PRIVATE fp GTest::gtest GTest::gtest_main)
+target_link_libraries(fp_extract_tests PRIVATE fp fp_test_support GTest::gtest GTest::gtest_main)
 target_compile_definitions(fp_extract_tests PRIVATE FP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(fp_extract_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
@@ -31,13 +31,15 @@ add_executable(fp_simulate_tests
   simulation/laser_simulator_test.cpp
   simulation/simulation_test.cpp
 )
-target_include_directories(fp_simulate_tests PRIVATE ${OpenCV_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fp_simulate_tests PRIVATE fp ZLIB::ZLIB GTest::gtest GTest::gtest_main)
+target_include_directories(fp_simulate_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(fp_simulate_tests PRIVATE fp fp_test_support ZLIB::ZLIB GTest::gtest
+                      GTest::gtest_main)
 target_compile_definitions(fp_simulate_tests PRIVATE FP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(fp_simulate_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_executable(fp_simulate_dataset_tests carmen_replay_test.cpp)
-target_link_libraries(fp_simulate_dataset_tests PRIVATE fp ZLIB::ZLIB GTest::gtest GTest::gtest_main)
+target_link_libraries(fp_simulate_dataset_tests PRIVATE fp fp_test_support ZLIB::ZLIB GTest::gtest
+                      GTest::gtest_main)
 target_compile_definitions(fp_simulate_dataset_tests PRIVATE
   FP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 gtest_discover_tests(fp_simulate_dataset_tests PROPERTIES LABELS dataset DISCOVERY_TIMEOUT 60)
@@ -48,12 +50,12 @@ add_executable(fp_fast_tests
   matching/map_matcher_test.cpp
   matching/fast/windowed_rotation_bound_test.cpp
 )
-target_link_libraries(fp_fast_tests PRIVATE fp GTest::gtest GTest::gtest_main)
+target_link_libraries(fp_fast_tests PRIVATE fp fp_test_support GTest::gtest GTest::gtest_main)
 gtest_discover_tests(fp_fast_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # The tools' frame and command lines (libfp/tools), and the layers' tests in folders of their own
 # (test/unit/<layer>/).
 add_executable(fp_layer_tests tools/app_test.cpp common/line_reader_test.cpp)
-target_link_libraries(fp_layer_tests PRIVATE fp GTest::gtest GTest::gtest_main)
+target_link_libraries(fp_layer_tests PRIVATE fp fp_test_support GTest::gtest GTest::gtest_main)
 target_compile_definitions(fp_layer_tests PRIVATE FP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(fp_layer_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -10,7 +10,7 @@
 #include "fp/common/truth_io.h"
 #include "fp/simulation/carmen_log.h"
 #include "fp/simulation/simulation.h"
-#include "simulate_test_util.h"
+#include "fp/test/rawlog_content.h"
 
 namespace fp {
 namespace {
@@ -44,7 +44,7 @@ TEST(CarmenReplay, FirstLinesOfARealLog) {
   SimulatorConfig cfg;
   const auto s = ReplayCarmen(dir + "/head.log", dir + "/head.rawlog", dir + "/head.truth", 7, cfg);
   EXPECT_EQ(s.frames, flaser);
-  const auto content = testing::ReadRawlog(dir + "/head.rawlog");
+  const auto content = test::ReadRawlogContent(dir + "/head.rawlog");
   ASSERT_EQ(content.frames.size(), flaser);
   const auto truth = ReadTruthFile(dir + "/head.truth");
   ASSERT_EQ(truth.size(), flaser);

@@ -14,30 +14,19 @@
 #include <string>
 
 #include "fp/matching/global_alignment.h"
+#include "fp/test/noisy_copies.h"
+#include "fp/test/random_fingerprints.h"
 
 namespace fp {
 namespace {
 
-Fingerprint Random(std::mt19937& rng, int max_len, const std::string& pool, bool coarse_u) {
-  std::uniform_int_distribution<int> len(0, max_len);
-  std::uniform_int_distribution<std::size_t> pick(0, pool.size() - 1);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::uniform_int_distribution<int> level(0, 3);
-  Fingerprint f;
-  const int n = len(rng);
-  for (int i = 0; i < n; ++i) {
-    // Coarse u (a few levels, as the uncertainty model's clamps produce) makes exact ties
-    // between rotations common; fine u makes near-ties common.
-    const double u = coarse_u ? 0.6 + 0.13 * level(rng) : unit(rng);
-    f.features.push_back({pool[pick(rng)], 2 * M_PI * i / std::max(n, 1), u, 0});
-  }
-  return f;
-}
+using test::AllSymbols;
 
-std::string AllSymbols() {
-  std::string s;
-  for (int i = 0; i < kSymbolCount; ++i) s.push_back(SymbolAt(i));
-  return s;
+// Up to max_len features from `pool`. Coarse u (a few levels, as the uncertainty model's clamps
+// produce) makes exact ties between rotations common; fine u makes near-ties common.
+Fingerprint Random(std::mt19937& rng, int max_len, const std::string& pool, bool coarse_u) {
+  return test::RandomFingerprint(
+      rng, {0, max_len, pool, coarse_u ? test::FewLevelsU() : test::UniformU()});
 }
 
 struct Engines {
@@ -106,23 +95,12 @@ TEST(AllRotationAlignment, EqualsReferenceOnNoisyCopies) {
   // the cost is small relative to the quantisation step's range.
   std::mt19937 rng(31);
   const std::string pool = "nnnnnnnnccccvvvvfeeABGKb";
-  std::uniform_int_distribution<std::size_t> pick(0, pool.size() - 1);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (bool u : {true, false}) {
     const Engines e(u);
     for (int t = 0; t < 500; ++t) {
       const Fingerprint r = Random(rng, 60, pool, false);
-      Fingerprint q;
-      const int n = static_cast<int>(r.size());
-      const int shift = n ? static_cast<int>(rng() % n) : 0;
-      for (int j = 0; j < n; ++j) {
-        Feature f = r.features[(j + shift) % n];
-        const double p = unit(rng);
-        if (p < 0.1) continue;                    // occluded
-        if (p < 0.2) f.symbol = pool[pick(rng)];  // misread
-        f.u = std::min(1.0, std::max(0.0, f.u + 0.1 * (unit(rng) - 0.5)));
-        q.features.push_back(f);
-      }
+      // Occluded, misread from the pool, u jittered by ±0.05.
+      const Fingerprint q = test::NoisyCopy(rng, r, {pool, 0.1});
       ExpectSame(e, r, q);
     }
   }

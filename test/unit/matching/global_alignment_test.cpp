@@ -8,6 +8,7 @@
 #include <random>
 
 #include "fp/model/fingerprint_builder.h"
+#include "fp/test/random_fingerprints.h"
 
 namespace fp {
 namespace {
@@ -79,16 +80,12 @@ TEST(GlobalAlignment, RotatedFingerprintMatchesAtZeroCostWithItsHeading) {
   }
 }
 
+// Up to max_len features, any symbol, u uniform (drawn after the symbol).
 Fingerprint RandomFingerprint(std::mt19937& rng, int max_len) {
-  std::uniform_int_distribution<int> len(0, max_len);
-  std::uniform_int_distribution<int> sym(0, kSymbolCount - 1);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  Fingerprint f;
-  const int n = len(rng);
-  for (int i = 0; i < n; ++i) {
-    f.features.push_back({SymbolAt(sym(rng)), 2 * M_PI * i / std::max(n, 1), unit(rng), 0});
-  }
-  return f;
+  test::RandomFingerprintSpec spec;
+  spec.max_length = max_len;
+  spec.u_before_symbol = false;
+  return test::RandomFingerprint(rng, spec);
 }
 
 // Exhaustive search over every alignment of two tiny strings, written independently of the

@@ -10,40 +10,21 @@
 
 #include "fp/matching/fast/alignment_bounds.h"
 #include "fp/matching/global_alignment.h"
+#include "fp/test/noisy_copies.h"
+#include "fp/test/random_fingerprints.h"
 
 namespace fp {
 namespace {
 
-const std::string kPool = "nnnnnnnnnnnnnnccccccccvvvvvvvfffeeeAABCDEGGHJKLMNPbb";
-
+// Realistic symbols; coarse u is the model's floor or ceiling, fine u uniform.
 Fingerprint Random(std::mt19937& rng, int min_len, int max_len, bool coarse_u) {
-  std::uniform_int_distribution<int> len(min_len, max_len);
-  std::uniform_int_distribution<std::size_t> pick(0, kPool.size() - 1);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  Fingerprint f;
-  const int n = len(rng);
-  for (int i = 0; i < n; ++i) {
-    const double u = coarse_u ? (unit(rng) < 0.5 ? 0.6 : 0.99) : unit(rng);
-    f.features.push_back({kPool[pick(rng)], 2 * M_PI * i / std::max(n, 1), u, 0});
-  }
-  return f;
+  return test::RandomFingerprint(rng, {min_len, max_len, test::kRealisticSymbols,
+                                       coarse_u ? test::FloorOrCeilingU() : test::UniformU()});
 }
 
 // A perturbed, rotated copy (an observation of the place).
 Fingerprint Observe(std::mt19937& rng, const Fingerprint& f) {
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::uniform_int_distribution<std::size_t> pick(0, kPool.size() - 1);
-  Fingerprint q;
-  const int n = static_cast<int>(f.size());
-  const int shift = n ? static_cast<int>(rng() % n) : 0;
-  for (int j = 0; j < n; ++j) {
-    Feature x = f.features[(j + shift) % n];
-    const double p = unit(rng);
-    if (p < 0.1) continue;
-    if (p < 0.2) x.symbol = kPool[pick(rng)];
-    q.features.push_back(x);
-  }
-  return q;
+  return test::NoisyCopy(rng, f);
 }
 
 // The reference ranking: every node through GlobalAlignment, sorted by (cost, index).

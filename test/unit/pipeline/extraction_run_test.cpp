@@ -14,6 +14,7 @@
 #include "fp/common/error.h"
 #include "fp/common/truth_io.h"
 #include "fp/pipeline/topo_slam_run.h"
+#include "fp/test/synthetic_scans.h"
 
 namespace fp {
 namespace {
@@ -28,23 +29,8 @@ std::string WriteLog() {
     auto odo = mrpt::obs::CObservationOdometry::Create();
     odo->timestamp = mrpt::Clock::fromDouble(t);
     odo->odometry = mrpt::poses::CPose2D(rx, ry, 0);
-    auto scan = mrpt::obs::CObservation2DRangeScan::Create();
+    auto scan = test::FullTurnRoomScan(6.0, 4.0, rx, ry);
     scan->timestamp = mrpt::Clock::fromDouble(t + 0.01);
-    const std::size_t rays = 720;
-    const double step = 2 * M_PI / rays;
-    scan->aperture = static_cast<float>(2 * M_PI - step);
-    scan->resizeScan(rays);
-    for (std::size_t i = 0; i < rays; ++i) {
-      const double a = -0.5 * scan->aperture + step * static_cast<double>(i);
-      const double dx = std::cos(a), dy = std::sin(a);
-      double r = 1e9;
-      if (dx > 1e-12) r = std::min(r, (6.0 - rx) / dx);
-      if (dx < -1e-12) r = std::min(r, -rx / dx);
-      if (dy > 1e-12) r = std::min(r, (4.0 - ry) / dy);
-      if (dy < -1e-12) r = std::min(r, -ry / dy);
-      scan->setScanRange(i, static_cast<float>(r));
-      scan->setScanRangeValidity(i, true);
-    }
     arch << *odo << *scan;
   }
   return path;

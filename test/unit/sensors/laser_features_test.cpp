@@ -19,6 +19,8 @@
 #include "fp/sensors/laser_features.h"
 #include "fp/sensors/panorama.h"
 #include "fp/sensors/vision_features.h"
+#include "fp/test/synthetic_panoramas.h"
+#include "fp/test/synthetic_scans.h"
 
 namespace fp {
 namespace {
@@ -26,44 +28,7 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 using ScanPtr = std::shared_ptr<const mrpt::obs::CObservation2DRangeScan>;
 
-// An axis-aligned rectangular room [0, w] × [0, h]; the robot at (rx, ry) heading rphi.
-struct Room {
-  double w = 6.0, h = 4.0;
-  double rx = 2.0, ry = 1.5, rphi = 0.3;
-};
-
-// Distance from (x, y) (inside the room) along angle a to the first wall.
-double Cast(const Room& room, double x, double y, double a) {
-  const double dx = std::cos(a), dy = std::sin(a);
-  double t = std::numeric_limits<double>::infinity();
-  if (dx > 1e-12) t = std::min(t, (room.w - x) / dx);
-  if (dx < -1e-12) t = std::min(t, -x / dx);
-  if (dy > 1e-12) t = std::min(t, (room.h - y) / dy);
-  if (dy < -1e-12) t = std::min(t, -y / dy);
-  return t;
-}
-
-// A scan of the room from a sensor at (sx, sy, syaw) on the robot.
-ScanPtr MakeScan(const Room& room, double sx, double sy, double syaw, std::size_t rays,
-                 double aperture, bool right_to_left) {
-  auto scan = std::make_shared<mrpt::obs::CObservation2DRangeScan>();
-  scan->aperture = static_cast<float>(aperture);
-  scan->rightToLeft = right_to_left;
-  scan->maxRange = 30.0f;
-  scan->sensorPose = mrpt::poses::CPose3D(sx, sy, 0.2, syaw, 0, 0);
-  scan->resizeScan(rays);
-  const double gx = room.rx + sx * std::cos(room.rphi) - sy * std::sin(room.rphi);
-  const double gy = room.ry + sx * std::sin(room.rphi) + sy * std::cos(room.rphi);
-  const double step = aperture / static_cast<double>(rays - 1);
-  for (std::size_t i = 0; i < rays; ++i) {
-    double a = -0.5 * aperture + step * static_cast<double>(i);
-    if (!right_to_left) a = -a;
-    const double r = Cast(room, gx, gy, room.rphi + syaw + a);
-    scan->setScanRange(i, static_cast<float>(r));
-    scan->setScanRangeValidity(i, true);
-  }
-  return scan;
-}
+using test::Room;
 
 // Bearings (robot frame) and distances of the room's four corners.
 std::vector<std::pair<double, double>> RoomCorners(const Room& room) {
@@ -98,7 +63,7 @@ void ExpectCornersFound(const std::vector<Feature>& features, const Room& room) 
 TEST(LaserFeatures, CornersOfASyntheticRoomFrom360Scan) {
   const Room room;
   const double step = 2 * M_PI / 720;
-  const auto scan = MakeScan(room, 0.0, 0.0, 0.0, 720, 2 * M_PI - step, true);
+  const auto scan = test::RoomScan(room, 0.0, 0.0, 0.0, 720, 2 * M_PI - step, true);
   const LaserFeatureExtractor ex{LaserOptions(), UncertaintyModel()};
   const auto features = ex.Extract({scan});
   ExpectCornersFound(features, room);
@@ -109,8 +74,8 @@ TEST(LaserFeatures, CornersOfASyntheticRoomFrom360Scan) {
 TEST(LaserFeatures, CornersOfASyntheticRoomFromTwoOffsetScansEitherDirection) {
   const Room room;
   // A front laser scanning right-to-left and a rear one scanning left-to-right.
-  const auto front = MakeScan(room, 0.3, 0.0, 0.0, 361, M_PI, true);
-  const auto rear = MakeScan(room, -0.3, 0.05, M_PI, 181, M_PI, false);
+  const auto front = test::RoomScan(room, 0.3, 0.0, 0.0, 361, M_PI, true);
+  const auto rear = test::RoomScan(room, -0.3, 0.05, M_PI, 181, M_PI, false);
   const LaserFeatureExtractor ex{LaserOptions(), UncertaintyModel()};
   ExpectCornersFound(ex.Extract({front, rear}), room);
 }
@@ -119,9 +84,9 @@ TEST(LaserFeatures, ApertureOverrideFixesWrongScanMetadata) {
   // Two 180° scans whose metadata says 90° (as carmen2rawlog writes for CARMEN logs).
   const Room room;
   auto front = std::make_shared<mrpt::obs::CObservation2DRangeScan>(
-      *MakeScan(room, 0.3, 0.0, 0.0, 361, M_PI, true));
+      *test::RoomScan(room, 0.3, 0.0, 0.0, 361, M_PI, true));
   auto rear = std::make_shared<mrpt::obs::CObservation2DRangeScan>(
-      *MakeScan(room, -0.3, 0.05, M_PI, 181, M_PI, false));
+      *test::RoomScan(room, -0.3, 0.05, M_PI, 181, M_PI, false));
   front->aperture = rear->aperture = static_cast<float>(M_PI / 2);
   LaserOptions o;
   o.aperture_override_deg = 180.0;
@@ -136,7 +101,7 @@ TEST(LaserFeatures, OccludingBoxGivesSegmentEndsAtItsSides) {
   room.rphi = 0.0;
   const double step = 2 * M_PI / 720;
   auto scan = std::make_shared<mrpt::obs::CObservation2DRangeScan>(
-      *MakeScan(room, 0, 0, 0, 720, 2 * M_PI - step, true));
+      *test::RoomScan(room, 0, 0, 0, 720, 2 * M_PI - step, true));
   const double box_x = room.rx + 1.0;  // face at x = 3, spanning y in [1.0, 2.0]
   for (std::size_t i = 0; i < scan->getScanSize(); ++i) {
     const double ang = -0.5 * scan->aperture + step * static_cast<double>(i);
@@ -185,7 +150,7 @@ TEST(LaserFeatures, BeaconsFromIntensity) {
   Room room;
   const double step = 2 * M_PI / 720;
   auto scan = std::make_shared<mrpt::obs::CObservation2DRangeScan>(
-      *MakeScan(room, 0, 0, 0, 720, 2 * M_PI - step, true));
+      *test::RoomScan(room, 0, 0, 0, 720, 2 * M_PI - step, true));
   scan->setScanHasIntensity(true);
   for (std::size_t i = 0; i < scan->getScanSize(); ++i) scan->setScanIntensity(i, 0);
   for (std::size_t i = 100; i < 104; ++i) scan->setScanIntensity(i, 200);
@@ -214,18 +179,9 @@ TEST(LaserOptions, ValidateNamesTheKey) {
   }
 }
 
-// A grey 1024×512 panorama with a dark vertical band (two edges), a red and a blue patch.
-cv::Mat SyntheticPanorama() {
-  cv::Mat img(512, 1024, CV_8UC3, cv::Scalar(150, 150, 150));
-  img.colRange(300, 340).setTo(cv::Scalar(40, 40, 40));
-  img(cv::Rect(600, 180, 60, 150)).setTo(cv::Scalar(30, 30, 220));  // red (BGR)
-  img(cv::Rect(850, 180, 60, 150)).setTo(cv::Scalar(220, 60, 30));  // blue
-  cv::GaussianBlur(img, img, cv::Size(3, 3), 0);
-  return img;
-}
-
 TEST(VisionFeatures, EdgesAndHuesOfASyntheticPanoramaAtTheRightAzimuths) {
-  const Panorama pano = MakePanorama(SyntheticPanorama(), PanoramaOptions(), "synthetic");
+  const Panorama pano =
+      MakePanorama(test::BandAndPatchesPanorama(), PanoramaOptions(), "synthetic");
   const VisionFeatureExtractor ex{VisionOptions(), UncertaintyModel()};
   const auto features = ex.Extract(pano);
   const auto bearing = [&](double column) { return pano.geometry.ColumnToBearing(column, 1024); };
@@ -262,7 +218,7 @@ TEST(VisionFeatures, EdgesAndHuesOfASyntheticPanoramaAtTheRightAzimuths) {
 
 TEST(VisionFeatures, ExposureChangeKeepsTheEdges) {
   // Log-intensity gradients: halving the exposure leaves the edges where they are.
-  const cv::Mat bright = SyntheticPanorama();
+  const cv::Mat bright = test::BandAndPatchesPanorama();
   cv::Mat dark;
   bright.convertTo(dark, -1, 0.5);
   const VisionFeatureExtractor ex{VisionOptions(), UncertaintyModel()};
@@ -346,7 +302,7 @@ TEST(ImageList, ParsesAndReportsBadLinesWithTheirNumber) {
 }
 
 TEST(AppearanceHistogram, IdenticalImagesAreClosestAndRotationInvariant) {
-  const cv::Mat a = SyntheticPanorama();
+  const cv::Mat a = test::BandAndPatchesPanorama();
   cv::Mat rotated;
   cv::hconcat(a.colRange(400, 1024), a.colRange(0, 400), rotated);
   cv::Mat other(512, 1024, CV_8UC3, cv::Scalar(30, 200, 30));

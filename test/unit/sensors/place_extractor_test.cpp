@@ -10,7 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+
+#include "fp/test/synthetic_panoramas.h"
+#include "fp/test/synthetic_scans.h"
 
 namespace fp {
 namespace {
@@ -20,38 +22,14 @@ constexpr double kDeg = M_PI / 180.0;
 TEST(PlaceExtractor, CornersAndEdgesAtTheSameBearingBecomeVirtualFeatures) {
   // Room [0, 6] × [0, 4], robot at (2, 1.5) heading 0; a 360° laser at the robot's centre.
   const double rx = 2.0, ry = 1.5;
-  auto scan = std::make_shared<mrpt::obs::CObservation2DRangeScan>();
-  const std::size_t rays = 720;
-  const double step = 2 * M_PI / rays;
-  scan->aperture = static_cast<float>(2 * M_PI - step);
-  scan->resizeScan(rays);
-  for (std::size_t i = 0; i < rays; ++i) {
-    const double a = -0.5 * scan->aperture + step * static_cast<double>(i);
-    const double dx = std::cos(a), dy = std::sin(a);
-    double t = std::numeric_limits<double>::infinity();
-    if (dx > 1e-12) t = std::min(t, (6.0 - rx) / dx);
-    if (dx < -1e-12) t = std::min(t, -rx / dx);
-    if (dy > 1e-12) t = std::min(t, (4.0 - ry) / dy);
-    if (dy < -1e-12) t = std::min(t, -ry / dy);
-    scan->setScanRange(i, static_cast<float>(t));
-    scan->setScanRangeValidity(i, true);
-  }
+  const auto scan = test::FullTurnRoomScan(6.0, 4.0, rx, ry);
   // The panorama: each wall has its own grey level, so there is a vertical edge at each corner.
-  const PanoramaGeometry geometry;
   const std::vector<std::pair<double, double>> corners{{0, 0}, {6, 0}, {6, 4}, {0, 4}};
   std::vector<double> corner_bearings;
   for (const auto& [cx, cy] : corners) {
     corner_bearings.push_back(WrapBearing(std::atan2(cy - ry, cx - rx)));
   }
-  cv::Mat pano(512, 1024, CV_8UC3);
-  for (int c = 0; c < 1024; ++c) {
-    const double b = geometry.ColumnToBearing(c, 1024);
-    // Which wall: count the corner bearings below b (walls between consecutive corners).
-    int wall = 0;
-    for (double cb : corner_bearings) wall += b >= cb ? 1 : 0;
-    const int grey = 60 + 40 * (wall % 4);
-    pano.col(c).setTo(cv::Scalar(grey, grey, grey));
-  }
+  const cv::Mat pano = test::GreyWallsPanorama(corner_bearings);
   auto image = std::make_shared<mrpt::obs::CObservationImage>();
   image->image = mrpt::img::CImage(pano, mrpt::img::DEEP_COPY);
 

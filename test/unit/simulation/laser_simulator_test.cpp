@@ -11,12 +11,12 @@
 #include "fp/simulation/laser_simulator.h"
 #include "fp/simulation/omni_camera.h"
 #include "fp/simulation/panorama_renderer.h"
-#include "simulate_test_util.h"
+#include "fp/test/box_worlds.h"
 
 namespace fp {
 namespace {
 
-constexpr int kSide = 100;  // 5 m box at 0.05 m/px: inner faces at 0.05 m and 4.95 m
+constexpr int kSide = test::kBoxSide;  // 5 m: inner faces at 0.05 m and 4.95 m
 
 SimulatedLaserOptions NoiselessLaser(int rays) {
   SimulatedLaserOptions o;
@@ -27,7 +27,7 @@ SimulatedLaserOptions NoiselessLaser(int rays) {
 }
 
 TEST(LaserSimulator, BoxRangesFromKnownPose) {
-  const FloorplanWorld world = testing::BoxWorld(kSide, WorldOptions{});
+  const FloorplanWorld world = test::BoxWorld(kSide, WorldOptions{});
   std::mt19937 rng(3);
   const Pose2 robot{2.5, 2.0, 0.0};  // 2.45 m to east/west faces, 1.95 m south, 2.95 m north
   const auto front =
@@ -54,7 +54,7 @@ TEST(LaserSimulator, BoxRangesFromKnownPose) {
 }
 
 TEST(LaserSimulator, MaxRangeAndDropoutsAreInvalid) {
-  const FloorplanWorld world = testing::BoxWorld(kSide, WorldOptions{});
+  const FloorplanWorld world = test::BoxWorld(kSide, WorldOptions{});
   std::mt19937 rng(3);
   SimulatedLaserOptions o = NoiselessLaser(91);
   o.max_range = 2.0;  // only the south face (1.95 m) is within range straight to the right
@@ -71,7 +71,7 @@ TEST(LaserSimulator, IntensityHighExactlyOnReflectors) {
   WorldOptions wo;
   wo.reflector_probability = 1.0;  // one reflector on every wall stretch
   wo.stretch_max_length = 1.0;
-  const FloorplanWorld world = testing::BoxWorld(kSide, wo);
+  const FloorplanWorld world = test::BoxWorld(kSide, wo);
   ASSERT_GT(world.reflector_count(), 4u);
   std::mt19937 rng(5);
   SimulatedLaserOptions o = NoiselessLaser(721);
@@ -88,20 +88,8 @@ TEST(LaserSimulator, IntensityHighExactlyOnReflectors) {
   EXPECT_GT(high, 0);
 }
 
-// The hue of each wall of a box world seen from `centre`: east, north, west, south.
-std::array<double, 4> WallHues(const FloorplanWorld& world, const Pose2& centre) {
-  std::array<double, 4> hue{};
-  for (int k = 0; k < 4; ++k) {
-    const RayHit hit = world.CastRay(centre.x, centre.y, k * 0.5 * M_PI, 30.0);
-    hue[k] = hit.hit ? RgbToHsv(world.CellColour(hit.cell))[0] : -1000.0;
-  }
-  return hue;
-}
-
-double HueGap(double a, double b) {
-  const double d = std::fabs(a - b);
-  return std::min(d, 360.0 - d);
-}
+using test::HueGap;
+using test::WallHues;
 
 TEST(PanoramaRenderer, FourColouredWallsAtTheirColumns) {
   WorldOptions wo;
@@ -111,7 +99,7 @@ TEST(PanoramaRenderer, FourColouredWallsAtTheirColumns) {
   std::uint32_t seed = 1;
   std::array<double, 4> wall_hue{};
   for (; seed < 100; ++seed) {
-    wall_hue = WallHues(testing::BoxWorld(kSide, wo, seed), centre);
+    wall_hue = WallHues(test::BoxWorld(kSide, wo, seed), centre);
     bool distinct = true;
     for (int a = 0; a < 4; ++a) {
       for (int b = a + 1; b < 4; ++b) distinct = distinct && HueGap(wall_hue[a], wall_hue[b]) > 30;
@@ -119,7 +107,7 @@ TEST(PanoramaRenderer, FourColouredWallsAtTheirColumns) {
     if (distinct) break;
   }
   ASSERT_LT(seed, 100u);
-  const FloorplanWorld world = testing::BoxWorld(kSide, wo, seed);
+  const FloorplanWorld world = test::BoxWorld(kSide, wo, seed);
   CameraOptions co;
   co.exposure_noise = 0.0;
   co.hue_noise_deg = 0.0;
@@ -155,7 +143,7 @@ TEST(PanoramaRenderer, FourColouredWallsAtTheirColumns) {
 TEST(PanoramaRenderer, WallGetsDarkerWithDistance) {
   WorldOptions wo;
   wo.stretch_max_length = 100.0;
-  const FloorplanWorld world = testing::BoxWorld(kSide, wo, 11);
+  const FloorplanWorld world = test::BoxWorld(kSide, wo, 11);
   CameraOptions co;
   co.exposure_noise = 0.0;
   co.hue_noise_deg = 0.0;
@@ -202,7 +190,7 @@ TEST(OmniCamera, FourWallHuesAtTheirBearings) {
   std::uint32_t seed = 1;
   std::array<double, 4> wall_hue{};
   for (; seed < 100; ++seed) {
-    wall_hue = WallHues(testing::BoxWorld(kSide, wo, seed), robot);
+    wall_hue = WallHues(test::BoxWorld(kSide, wo, seed), robot);
     bool distinct = true;
     for (int a = 0; a < 4; ++a) {
       for (int b = a + 1; b < 4; ++b) distinct = distinct && HueGap(wall_hue[a], wall_hue[b]) > 30;
@@ -210,7 +198,7 @@ TEST(OmniCamera, FourWallHuesAtTheirBearings) {
     if (distinct) break;
   }
   ASSERT_LT(seed, 100u);
-  const FloorplanWorld world = testing::BoxWorld(kSide, wo, seed);
+  const FloorplanWorld world = test::BoxWorld(kSide, wo, seed);
   CameraOptions co;
   co.exposure_noise = 0.0;
   co.hue_noise_deg = 0.0;

@@ -22,29 +22,21 @@
 #include "fp/simulation/carmen_log.h"
 #include "fp/simulation/colour.h"
 #include "fp/simulation/panorama_renderer.h"
-#include "simulate_test_util.h"
+#include "fp/test/box_worlds.h"
+#include "fp/test/rawlog_content.h"
+#include "fp/test/small_office.h"
+#include "fp/test/temp_paths.h"
 
 namespace fp {
 namespace {
 
-const std::string kOffice = std::string(FP_SOURCE_DIR) + "/datasets/small_office/";
-
-std::string TempPath(const std::string& name) {
-  const std::string dir = mrpt::system::getTempFileName() + "_fpsim";
-  mrpt::system::createDirectory(dir);
-  return dir + "/" + name;
-}
+using test::TempPath;
 
 FloorplanRequest OfficeRequest(const std::string& mode, const std::string& out) {
-  FloorplanRequest r;
-  r.floorplan = kOffice + "small_office.png";
-  r.rooms_image = kOffice + "small_office_gt_segmentation.png";
-  r.mode = mode;
+  FloorplanRequest r = test::SmallOfficeRequest(mode, out);
   r.rooms = 3;
   r.places = 4;
   r.seed = 42;
-  r.output = out + ".rawlog";
-  r.truth = out + ".truth";
   return r;
 }
 
@@ -68,7 +60,7 @@ TEST(SimulateFloorplan, PlacesRawlogReadsBackWithCountsLabelsAndTruth) {
   const SimulationSummary s = SimulateFloorplan(req, SmallConfig());
   EXPECT_EQ(s.frames, 12u);
   EXPECT_EQ(s.rooms_in_world, 7u);  // 3 + 3 rooms and the corridor
-  const auto content = testing::ReadRawlog(req.output);
+  const auto content = test::ReadRawlogContent(req.output);
   ASSERT_EQ(content.frames.size(), 12u);
   ASSERT_EQ(content.actions.size(), 12u);
   EXPECT_EQ(content.other, 0u);
@@ -116,7 +108,7 @@ TEST(SimulateFloorplan, PathHasOdometryAndRevisitsRooms) {
   // Loops: some room is visited twice.
   const std::set<int> distinct(s.room_order.begin(), s.room_order.end());
   EXPECT_LT(distinct.size(), s.room_order.size());
-  const auto content = testing::ReadRawlog(req.output);
+  const auto content = test::ReadRawlogContent(req.output);
   ASSERT_EQ(content.frames.size(), s.frames);
   ASSERT_GT(s.frames, 20u);
   EXPECT_EQ(content.actions[0]->size(), 0u);
@@ -175,7 +167,7 @@ TEST(SimulateFloorplan, BadInputGivesOneClearError) {
     return "";
   };
   FloorplanRequest missing = OfficeRequest("places", base);
-  missing.floorplan = kOffice + "no_such_plan.png";
+  missing.floorplan = test::SmallOfficeDir() + "no_such_plan.png";
   EXPECT_NE(message(missing, cfg).find("no_such_plan.png: floor plan not found"),
             std::string::npos);
 
@@ -234,7 +226,7 @@ TEST(ReplayCarmen, KeepsTimeIncreasingAndPosesAsTruth) {
   EXPECT_DOUBLE_EQ(truth[2].x, 2.0);
   EXPECT_DOUBLE_EQ(truth[2].phi, 1.5);
   EXPECT_EQ(truth[2].room, -1);
-  const auto content = testing::ReadRawlog(dir + ".rawlog");
+  const auto content = test::ReadRawlogContent(dir + ".rawlog");
   ASSERT_EQ(content.actions.size(), 3u);
   EXPECT_EQ(content.actions[0]->size(), 0u);
   EXPECT_EQ(content.actions[2]->size(), 1u);
@@ -294,7 +286,7 @@ TEST(FloorplanWorld, ChangedPlanAddsObstaclesKeepsRoomsAndColours) {
 
 TEST(FloorplanWorld, PeopleAroundTheRobotOcclude) {
   WorldOptions wo;
-  const FloorplanWorld world = testing::BoxWorld(200, wo);  // 10 m box
+  const FloorplanWorld world = test::BoxWorld(200, wo);  // 10 m box
   const auto people = world.PeopleFor(3, 5, 0, 5.0, 5.0);
   ASSERT_EQ(people.size(), 3u);
   for (const Person& p : people) {

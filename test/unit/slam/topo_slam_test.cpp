@@ -12,21 +12,12 @@
 #include "fp/model/fingerprint_builder.h"
 #include "fp/slam/map_io.h"
 #include "fp/slam/slam_evaluation.h"
+#include "fp/test/hand_made_maps.h"
 
 namespace fp {
 namespace {
 
-TopoMap ThreeNodeLine() {
-  TopoMap map;
-  for (const char* s : {"cccvvA", "bbGGvc", "AAcbnn"}) {
-    MapNode n;
-    n.fingerprint = FingerprintFromSymbols(s);
-    map.AddNode(n);
-  }
-  map.AddTraversal(0, 1, {2.0, 0.0, 0.0});
-  map.AddTraversal(1, 2, {2.0, 0.0, 0.0});
-  return map;
-}
+using test::ThreeNodeLine;
 
 TEST(Pomdp, OneStepOnAHandMadeMapEqualsTheHandComputedBelief) {
   const TopoMap map = ThreeNodeLine();

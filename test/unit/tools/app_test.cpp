@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "fp/test/launch_app.h"
 #include "fp/tools/apps.h"
 
 namespace fp {
@@ -33,19 +34,8 @@ class CountingApp : public App {
   TCLAP::ValueArg<unsigned> count_;
 };
 
-struct Outcome {
-  int status;
-  std::string err;
-};
-
-Outcome Launch(App& app, std::vector<std::string> args) {
-  args.insert(args.begin(), app.name());
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  std::ostringstream err;
-  const int status = RunApp(app, static_cast<int>(argv.size()), argv.data(), err);
-  return {status, err.str()};
-}
+using Outcome = test::LaunchOutcome;
+using test::Launch;
 
 TEST(App, RunsWhenTheCommandLineIsRight) {
   CountingApp app;

@@ -10,22 +10,14 @@
 #include <string>
 
 #include "fp/matching/global_alignment.h"
+#include "fp/test/random_fingerprints.h"
 
 namespace fp {
 namespace {
 
+// Up to max_len features from `pool`, u mostly at the model's clamps (0.99, 0.6).
 Fingerprint Random(std::mt19937& rng, int max_len, const std::string& pool) {
-  std::uniform_int_distribution<int> len(0, max_len);
-  std::uniform_int_distribution<std::size_t> pick(0, pool.size() - 1);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  Fingerprint f;
-  const int n = len(rng);
-  for (int i = 0; i < n; ++i) {
-    const double p = unit(rng);
-    const double u = p < 0.3 ? 0.99 : (p < 0.4 ? 0.6 : unit(rng));
-    f.features.push_back({pool[pick(rng)], 2 * M_PI * i / std::max(n, 1), u, 0});
-  }
-  return f;
+  return test::RandomFingerprint(rng, {0, max_len, pool, test::MostlyClampedU()});
 }
 
 TEST(WindowedRotationBound, NeverRejectsACostWithinTheLimit) {

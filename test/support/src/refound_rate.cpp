@@ -1,31 +1,14 @@
-// How many laser features of a frame are found again in the next one: for consecutive frames
-// moving little (less than max_move m and max_turn_deg, 0.25 m and 5° by default), each feature of
-// frame k predicted into frame k+1 by the pose increment must have a feature of the same symbol in
-// frame k+1 within 3° of bearing. Features that the move puts behind a front-only 180° laser (x <
-// 0.2 m) are not counted.
-#pragma once
+#include "fp/test/refound_rate.h"
 
 #include <mrpt/poses/CPose2D.h>
 
 #include <cmath>
-#include <optional>
-#include <vector>
 
-#include "fp/model/feature.h"
-#include "fp/model/fingerprint.h"
+namespace fp::test {
 
-namespace fp {
-
-struct RefoundFigure {
-  std::size_t pairs = 0;     ///< low-speed consecutive pairs
-  std::size_t features = 0;  ///< features of the symbol tested
-  double rate = 0.0;         ///< share re-found
-};
-
-inline RefoundFigure RefoundRate(const std::vector<std::vector<Feature>>& laser,
-                                 const std::vector<std::optional<Pose2D>>& poses, char symbol,
-                                 bool front_only, double max_move = 0.25,
-                                 double max_turn_deg = 5.0) {
+RefoundFigure RefoundRate(const std::vector<std::vector<Feature>>& laser,
+                          const std::vector<std::optional<Pose2D>>& poses, char symbol,
+                          bool front_only, double max_move, double max_turn_deg) {
   constexpr double kDeg = M_PI / 180.0;
   RefoundFigure out;
   std::size_t refound = 0;
@@ -60,4 +43,4 @@ inline RefoundFigure RefoundRate(const std::vector<std::vector<Feature>>& laser,
   return out;
 }
 
-}  // namespace fp
+}  // namespace fp::test

@@ -1,0 +1,24 @@
+// Synthetic box worlds for the simulated sensors' tests: a square room of one-cell walls.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "fp/simulation/floorplan_world.h"
+
+namespace fp::test {
+
+/// The side of the sensor tests' 5 m box at 0.05 m per cell: inner faces at 0.05 m and 4.95 m.
+constexpr int kBoxSide = 100;
+
+/// A `side`×`side` cell box with one-cell walls all around; one room inside.
+FloorplanWorld BoxWorld(int side, const WorldOptions& options, std::uint32_t seed = 1);
+
+/// The hue (degrees) of each wall of a box world seen from `centre`: east, north, west, south;
+/// −1000 where no wall is hit.
+std::array<double, 4> WallHues(const FloorplanWorld& world, const Pose2& centre);
+
+/// The distance between two hues (degrees) around the circle.
+double HueGap(double a, double b);
+
+}  // namespace fp::test

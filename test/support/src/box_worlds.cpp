@@ -1,0 +1,39 @@
+#include "fp/test/box_worlds.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "fp/simulation/colour.h"
+
+namespace fp::test {
+
+FloorplanWorld BoxWorld(int side, const WorldOptions& options, std::uint32_t seed) {
+  std::vector<std::uint8_t> occ(static_cast<std::size_t>(side) * side, 0);
+  std::vector<int> rooms(occ.size(), 0);
+  for (int r = 0; r < side; ++r) {
+    for (int c = 0; c < side; ++c) {
+      if (r == 0 || c == 0 || r == side - 1 || c == side - 1) {
+        occ[r * side + c] = 1;
+        rooms[r * side + c] = -1;
+      }
+    }
+  }
+  return FloorplanWorld(side, side, occ, rooms, options, seed);
+}
+
+std::array<double, 4> WallHues(const FloorplanWorld& world, const Pose2& centre) {
+  std::array<double, 4> hue{};
+  for (int k = 0; k < 4; ++k) {
+    const RayHit hit = world.CastRay(centre.x, centre.y, k * 0.5 * M_PI, 30.0);
+    hue[k] = hit.hit ? RgbToHsv(world.CellColour(hit.cell))[0] : -1000.0;
+  }
+  return hue;
+}
+
+double HueGap(double a, double b) {
+  const double d = std::fabs(a - b);
+  return std::min(d, 360.0 - d);
+}
+
+}  // namespace fp::test
