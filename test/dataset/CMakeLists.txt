@@ -1,12 +1,13 @@
-# Tests on real data (label "dataset"): /usr/share/mrpt/datasets and ../shared/datasets.
-add_executable(fp_extract_dataset_tests extraction_dataset_test.cpp)
-target_link_libraries(fp_extract_dataset_tests PRIVATE fp fp_test_support GTest::gtest GTest::gtest_main)
-target_compile_definitions(fp_extract_dataset_tests PRIVATE
-  FP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
-gtest_discover_tests(fp_extract_dataset_tests PROPERTIES LABELS dataset DISCOVERY_TIMEOUT 60)
-
-add_executable(fp_carmen_extraction_tests carmen_extraction_test.cpp)
-target_link_libraries(fp_carmen_extraction_tests PRIVATE fp fp_test_support GTest::gtest GTest::gtest_main)
-target_compile_definitions(fp_carmen_extraction_tests PRIVATE
-  FP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
-gtest_discover_tests(fp_carmen_extraction_tests PROPERTIES LABELS dataset DISCOVERY_TIMEOUT 60)
+# Tests on real data (label "dataset"): /usr/share/mrpt/datasets and ../shared/datasets — the SENA
+# rawlog, the 360° photos, the CARMEN logs replayed (carmen_replay_test: the replay itself on the
+# first lines of a real log; carmen_extraction_test: extraction on the whole replays).
+find_package(ZLIB REQUIRED)
+add_executable(fp_dataset_tests
+  extraction_dataset_test.cpp
+  carmen_replay_test.cpp
+  carmen_extraction_test.cpp
+)
+target_link_libraries(fp_dataset_tests PRIVATE fp fp_test_support ZLIB::ZLIB GTest::gtest
+                      GTest::gtest_main)
+target_compile_definitions(fp_dataset_tests PRIVATE FP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+gtest_discover_tests(fp_dataset_tests PROPERTIES LABELS dataset DISCOVERY_TIMEOUT 60)

@@ -1,61 +1,64 @@
-# Unit tests of libfp (label "unit": fast, no datasets).
-add_executable(fp_unit_tests
-  model/feature_test.cpp
-  model/fingerprint_io_test.cpp
-  model/uncertainty_test.cpp
-  model/fingerprint_builder_test.cpp
-  matching/global_alignment_test.cpp
-  matching/min_energy_test.cpp
-  matching/matcher_test.cpp
-  slam/topo_slam_test.cpp
-  sensors/place_topology_test.cpp
-  evaluation/place_recognition_test.cpp
-  slam/slam_report_test.cpp
-  calibration/calibration_test.cpp
+# Unit tests of libfp (label "unit": fast, no datasets), in folders that mirror the library:
+# test/unit/<layer>/<name>_test.cpp tests fp/<layer>/<name>.h. One executable per layer,
+# fp_<layer>_tests, on the shared helpers of test/support (fp_test_support).
+
+# fp_unit_tests(LAYER SOURCES...): the executable fp_LAYER_tests from LAYER/SOURCES, every test
+# of it registered with ctest under the label "unit".
+function(fp_unit_tests layer)
+  list(TRANSFORM ARGN PREPEND ${layer}/)
+  add_executable(fp_${layer}_tests ${ARGN})
+  target_link_libraries(fp_${layer}_tests PRIVATE fp fp_test_support GTest::gtest GTest::gtest_main)
+  target_compile_definitions(fp_${layer}_tests PRIVATE FP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(fp_${layer}_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endfunction()
+
+fp_unit_tests(common line_reader_test.cpp)
+fp_unit_tests(model
+  feature_test.cpp
+  uncertainty_test.cpp
+  fingerprint_builder_test.cpp
+  fingerprint_io_test.cpp
 )
-target_link_libraries(fp_unit_tests PRIVATE fp fp_test_support GTest::gtest GTest::gtest_main)
-target_compile_definitions(fp_unit_tests PRIVATE FP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(fp_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
-
-# Feature extraction tests (issue 4): synthetic scans and panoramas, no datasets.
-add_executable(fp_extract_tests sensors/laser_features_test.cpp sensors/rawlog_io_test.cpp
-  sensors/place_extractor_test.cpp pipeline/extraction_run_test.cpp)
-target_link_libraries(fp_extract_tests PRIVATE fp fp_test_support GTest::gtest GTest::gtest_main)
-target_compile_definitions(fp_extract_tests PRIVATE FP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(fp_extract_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
-
-# fp-simulate tests (issue 3): synthetic box worlds and the small_office demo world ("unit"),
-# and the CARMEN replay on a real log from ../shared ("dataset").
+fp_unit_tests(sensors
+  rawlog_io_test.cpp
+  laser_features_test.cpp
+  panorama_geometry_test.cpp
+  panorama_test.cpp
+  vision_features_test.cpp
+  image_list_test.cpp
+  place_topology_test.cpp
+  place_extractor_test.cpp
+)
+# fast/: the matching layer's private bounds, tested against the reference alignment.
+fp_unit_tests(matching
+  matcher_test.cpp
+  global_alignment_test.cpp
+  min_energy_test.cpp
+  all_rotation_alignment_test.cpp
+  map_matcher_test.cpp
+  fast/alignment_bounds_test.cpp
+  fast/windowed_rotation_bound_test.cpp
+)
+fp_unit_tests(slam
+  map_io_test.cpp
+  pomdp_test.cpp
+  fingerprint_update_test.cpp
+  topo_slam_test.cpp
+  slam_report_test.cpp
+)
+fp_unit_tests(evaluation place_recognition_test.cpp appearance_histogram_test.cpp)
+fp_unit_tests(calibration experience_test.cpp calibration_test.cpp)
+# Synthetic box worlds and the small_office demo world (issue 3).
+fp_unit_tests(simulation
+  floorplan_world_test.cpp
+  laser_simulator_test.cpp
+  panorama_renderer_test.cpp
+  omni_camera_test.cpp
+  carmen_log_test.cpp
+  sensor_rig_test.cpp
+  simulation_test.cpp
+)
 find_package(ZLIB REQUIRED)
-add_executable(fp_simulate_tests
-  simulation/laser_simulator_test.cpp
-  simulation/simulation_test.cpp
-)
-target_include_directories(fp_simulate_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(fp_simulate_tests PRIVATE fp fp_test_support ZLIB::ZLIB GTest::gtest
-                      GTest::gtest_main)
-target_compile_definitions(fp_simulate_tests PRIVATE FP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(fp_simulate_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
-
-add_executable(fp_simulate_dataset_tests carmen_replay_test.cpp)
-target_link_libraries(fp_simulate_dataset_tests PRIVATE fp fp_test_support ZLIB::ZLIB GTest::gtest
-                      GTest::gtest_main)
-target_compile_definitions(fp_simulate_dataset_tests PRIVATE
-  FP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
-gtest_discover_tests(fp_simulate_dataset_tests PROPERTIES LABELS dataset DISCOVERY_TIMEOUT 60)
-
-# Fast exact matching (issue 8): engine and map matcher against the reference implementation.
-add_executable(fp_fast_tests
-  matching/all_rotation_alignment_test.cpp
-  matching/map_matcher_test.cpp
-  matching/fast/windowed_rotation_bound_test.cpp
-)
-target_link_libraries(fp_fast_tests PRIVATE fp fp_test_support GTest::gtest GTest::gtest_main)
-gtest_discover_tests(fp_fast_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
-
-# The tools' frame and command lines (libfp/tools), and the layers' tests in folders of their own
-# (test/unit/<layer>/).
-add_executable(fp_layer_tests tools/app_test.cpp common/line_reader_test.cpp)
-target_link_libraries(fp_layer_tests PRIVATE fp fp_test_support GTest::gtest GTest::gtest_main)
-target_compile_definitions(fp_layer_tests PRIVATE FP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(fp_layer_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+target_link_libraries(fp_simulation_tests PRIVATE ZLIB::ZLIB)  # carmen_log_test writes gzip
+fp_unit_tests(pipeline config_test.cpp extraction_run_test.cpp)
+fp_unit_tests(tools app_test.cpp apps_test.cpp)

@@ -61,4 +61,9 @@ Fingerprint RandomFingerprintOfLength(std::mt19937& rng, int length,
   return f;
 }
 
+Fingerprint RealisticFingerprint(std::mt19937& rng, int min_length, int max_length, bool coarse_u) {
+  return RandomFingerprint(
+      rng, {min_length, max_length, kRealisticSymbols, coarse_u ? FloorOrCeilingU() : UniformU()});
+}
+
 }  // namespace fp::test

@@ -3,6 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <vector>
+
+#include "fp/matching/global_alignment.h"
+#include "fp/test/noisy_copies.h"
+#include "fp/test/random_fingerprints.h"
 
 namespace fp {
 namespace {
@@ -49,6 +55,29 @@ TEST(Matcher, EmptyFingerprints) {
     EXPECT_DOUBLE_EQ(m->Cost(empty, empty), 0.0);
     EXPECT_NEAR(m->Cost(three, empty), 3 * 0.6, 1e-12) << MatcherName(k);
     EXPECT_NEAR(m->Match(empty, three).cost, 3 * 0.6, 1e-12) << MatcherName(k);
+  }
+}
+
+TEST(RankReferences, GlobalAlignmentUsesTheEngineWithIdenticalResults) {
+  std::mt19937 rng(23);
+  std::vector<Fingerprint> refs;
+  for (int i = 0; i < 30; ++i) refs.push_back(test::RealisticFingerprint(rng, 0, 40, i % 2));
+  for (bool u : {true, false}) {
+    const GlobalAlignment ga(CostModel(), u);
+    const Fingerprint q = test::NoisyCopy(rng, refs[7]);
+    const std::vector<RankedReference> ranked = RankReferences(ga, refs, q, 2.0);
+    ASSERT_EQ(ranked.size(), refs.size());
+    for (std::size_t t = 0; t < ranked.size(); ++t) {
+      const MatchResult r = ga.Match(refs[ranked[t].index], q);
+      EXPECT_EQ(ranked[t].match.cost, r.cost);
+      EXPECT_EQ(ranked[t].match.rotation, r.rotation);
+      EXPECT_EQ(ranked[t].match.path, r.path);
+      if (t) {
+        EXPECT_TRUE(ranked[t - 1].match.cost < ranked[t].match.cost ||
+                    (ranked[t - 1].match.cost == ranked[t].match.cost &&
+                     ranked[t - 1].index < ranked[t].index));
+      }
+    }
   }
 }
 

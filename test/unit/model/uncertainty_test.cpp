@@ -5,7 +5,6 @@
 #include <mrpt/config/CConfigFileMemory.h>
 
 #include <cmath>
-#include <fstream>
 
 #include "fp/common/error.h"
 
@@ -65,57 +64,6 @@ TEST(Uncertainty, SampleIniLoads) {
   UncertaintyModel m;
   m.loadFromConfigFile(ini, UncertaintyModel::kSection);
   EXPECT_EQ(m, UncertaintyModel());
-}
-
-}  // namespace
-}  // namespace fp
-
-#include <mrpt/config/CConfigFileMemory.h>
-
-#include "fp/pipeline/config.h"
-
-namespace fp {
-namespace {
-
-// The sample configs document every key with its default: each loads to the defaults, and
-// topo-slam's lists every key of every section.
-TEST(Config, SampleConfigsHoldTheDefaultsAndTopoSlamsListsEveryKey) {
-  const std::string defaults = FormatConfig(Config());
-  for (const char* sample : {"/apps/fp-match/fp-match.ini", "/apps/fp-extract/fp-extract.ini",
-                             "/apps/topo-slam/topo-slam.ini"}) {
-    const Config c = LoadConfig(std::string(FP_SOURCE_DIR) + sample);
-    EXPECT_EQ(FormatConfig(c), defaults) << sample;
-  }
-  mrpt::config::CConfigFile full(std::string(FP_SOURCE_DIR) + "/apps/topo-slam/topo-slam.ini");
-  mrpt::config::CConfigFileMemory known;
-  known.setContent(defaults);
-  std::vector<std::string> sections;
-  known.getAllSections(sections);
-  for (const std::string& section : sections) {
-    if (section.empty()) continue;
-    std::vector<std::string> keys;
-    known.getAllKeys(section, keys);
-    for (const std::string& key : keys) {
-      EXPECT_TRUE(full.keyExists(section, key)) << "[" << section << "] " << key;
-    }
-  }
-}
-
-TEST(Config, UnknownKeysAndSectionsAreErrorsNamingTheFile) {
-  const std::string path = ::testing::TempDir() + "typo.ini";
-  for (const char* content : {"[matching]\nocclusion_cots = 0.5\n", "[matchign]\nx = 1\n"}) {
-    {
-      std::ofstream out(path);
-      out << content;
-    }
-    try {
-      LoadConfig(path);
-      FAIL() << content;
-    } catch (const Error& e) {
-      EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
-    }
-  }
-  EXPECT_THROW(LoadConfig("/nonexistent/cfg.ini"), Error);
 }
 
 }  // namespace

@@ -48,4 +48,8 @@ Fingerprint RandomFingerprint(std::mt19937& rng, const RandomFingerprintSpec& sp
 Fingerprint RandomFingerprintOfLength(std::mt19937& rng, int length,
                                       const RandomFingerprintSpec& spec);
 
+/// Realistic symbols, u at the model's floor or ceiling when coarse (exact ties between
+/// fingerprints are common) or else uniform, u drawn first: the map matcher tests' fingerprints.
+Fingerprint RealisticFingerprint(std::mt19937& rng, int min_length, int max_length, bool coarse_u);
+
 }  // namespace fp::test

@@ -1,0 +1,88 @@
+// The tools' configuration (fp/pipeline/config.h): the sample .ini files hold the defaults and
+// list their keys; unknown keys and sections are errors naming the file.
+#include "fp/pipeline/config.h"
+
+#include <gtest/gtest.h>
+#include <mrpt/config/CConfigFile.h>
+#include <mrpt/config/CConfigFileMemory.h>
+
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fp/common/error.h"
+
+namespace fp {
+namespace {
+
+// The sample configs document every key with its default: each loads to the defaults, and
+// topo-slam's lists every key of every section.
+TEST(Config, SampleConfigsHoldTheDefaultsAndTopoSlamsListsEveryKey) {
+  const std::string defaults = FormatConfig(Config());
+  for (const char* sample : {"/apps/fp-match/fp-match.ini", "/apps/fp-extract/fp-extract.ini",
+                             "/apps/topo-slam/topo-slam.ini"}) {
+    const Config c = LoadConfig(std::string(FP_SOURCE_DIR) + sample);
+    EXPECT_EQ(FormatConfig(c), defaults) << sample;
+  }
+  mrpt::config::CConfigFile full(std::string(FP_SOURCE_DIR) + "/apps/topo-slam/topo-slam.ini");
+  mrpt::config::CConfigFileMemory known;
+  known.setContent(defaults);
+  std::vector<std::string> sections;
+  known.getAllSections(sections);
+  for (const std::string& section : sections) {
+    if (section.empty()) continue;
+    std::vector<std::string> keys;
+    known.getAllKeys(section, keys);
+    for (const std::string& key : keys) {
+      EXPECT_TRUE(full.keyExists(section, key)) << "[" << section << "] " << key;
+    }
+  }
+}
+
+TEST(Config, UnknownKeysAndSectionsAreErrorsNamingTheFile) {
+  const std::string path = ::testing::TempDir() + "typo.ini";
+  for (const char* content : {"[matching]\nocclusion_cots = 0.5\n", "[matchign]\nx = 1\n"}) {
+    {
+      std::ofstream out(path);
+      out << content;
+    }
+    try {
+      LoadConfig(path);
+      FAIL() << content;
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
+    }
+  }
+  EXPECT_THROW(LoadConfig("/nonexistent/cfg.ini"), Error);
+}
+
+TEST(ExtractConfig, SampleIniListsTheDefaults) {
+  const Config defaults;
+  const Config sample = LoadConfig(std::string(FP_SOURCE_DIR) + "/apps/fp-extract/fp-extract.ini");
+  EXPECT_EQ(FormatConfig(sample), FormatConfig(defaults));
+  // Every key of the sections fp-extract reads is written out in the sample.
+  std::ifstream in(std::string(FP_SOURCE_DIR) + "/apps/fp-extract/fp-extract.ini");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::stringstream formatted(FormatConfig(defaults));
+  std::string line, section;
+  int keys = 0;
+  while (std::getline(formatted, line)) {
+    if (!line.empty() && line[0] == '[') section = line;
+    const auto eq = line.find('=');
+    // Sections fp-extract does not read are documented in topo-slam.ini and fp-match.ini.
+    if (eq == std::string::npos || section == "[matching]" || section == "[topology]" ||
+        section == "[events]" || section == "[localization]" || section == "[mapping]") {
+      continue;
+    }
+    std::string key = line.substr(0, eq);
+    key.erase(key.find_last_not_of(" \t") + 1);
+    EXPECT_NE(text.find("\n" + key + " ="), std::string::npos) << key << " missing";
+    ++keys;
+  }
+  EXPECT_GT(keys, 50);
+}
+
+}  // namespace
+}  // namespace fp

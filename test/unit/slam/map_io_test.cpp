@@ -1,0 +1,83 @@
+#include "fp/slam/map_io.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "fp/common/atomic_file.h"
+#include "fp/common/error.h"
+#include "fp/test/hand_made_maps.h"
+
+namespace fp {
+namespace {
+
+// The three-node line with places, doors, truth, visits and an awkward pose on its nodes.
+TopoMap SampleMap() {
+  TopoMap map = test::ThreeNodeLine();
+  map.node(0).place = {PlaceType::kRoom, {{DoorState::kOpen, Direction::kFront}}};
+  map.node(1).place = {
+      PlaceType::kTIntersection,
+      {{DoorState::kClosed, Direction::kLeft}, {DoorState::kPartlyOpenRight, Direction::kBehind}}};
+  map.node(1).truth_poses = {{1.5, -2.25, 0.1}, {1.7, -2.0, 0.2}};
+  map.node(1).truth_rooms = {3, -1};
+  map.node(2).visits = 4;
+  map.node(2).pose = {1e-9, 12.5, -3.0};
+  return map;
+}
+
+void ExpectMapError(const std::string& content, const std::string& reason) {
+  try {
+    ParseMap(content, "bad.map");
+    FAIL() << "no error for: " << content;
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.map"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
+  }
+}
+
+TEST(MapIo, RoundTripsThroughItsFile) {
+  const TopoMap map = SampleMap();
+  const std::string path = ::testing::TempDir() + "topo_map_test.map";
+  WriteMapFile(path, map);
+  const TopoMap back = ReadMapFile(path);
+  EXPECT_EQ(FormatMap(back), FormatMap(map));
+  ASSERT_EQ(back.size(), 3u);
+  EXPECT_EQ(back.node(1).place, map.node(1).place);
+  EXPECT_EQ(back.node(1).fingerprint, map.node(1).fingerprint);
+  EXPECT_EQ(back.node(1).truth_rooms, map.node(1).truth_rooms);
+  ASSERT_EQ(back.edges().size(), 2u);
+  EXPECT_DOUBLE_EQ(back.edges()[1].distance, 2.0);
+  std::remove(path.c_str());
+}
+
+TEST(MapIo, CorruptOrTruncatedFilesFailClearlyAndLeaveTheFileIntact) {
+  const std::string good = FormatMap(SampleMap());
+  ExpectMapError(good.substr(0, good.size() / 2), "");
+  ExpectMapError(good.substr(0, good.rfind("end")), "truncated");
+  ExpectMapError("fp-topomap 2\nend nodes=0 edges=0\n", "version 2 is not supported");
+  ExpectMapError("hello\n", "not a topological map");
+  ExpectMapError("", "empty file");
+  ExpectMapError("fp-topomap 1\nnode id=1 type=room doors=none visits=1 pose=0,0,0\n",
+                 "node ids must be 0, 1");
+  ExpectMapError("fp-topomap 1\nnode id=0 type=kitchen doors=none visits=1 pose=0,0,0\n",
+                 "unknown place type");
+  ExpectMapError("fp-topomap 1\nend nodes=1 edges=0\n", "counts do not match");
+  ExpectMapError("fp-topomap 1\nedge from=0 to=1 odometry=0,0,0 distance=1 traversals=1\n",
+                 "does not join two distinct nodes");
+
+  // A failed read changes nothing on disk; a failed write leaves the old file as it was.
+  const std::string path = ::testing::TempDir() + "topo_map_intact.map";
+  WriteMapFile(path, SampleMap());
+  const std::string before = ReadWholeFile(path);
+  const std::string truncated = path + ".truncated";
+  WriteFileAtomically(truncated, good.substr(0, good.size() - 10));
+  EXPECT_THROW(ReadMapFile(truncated), Error);
+  EXPECT_THROW(WriteMapFile("/nonexistent-dir/x.map", SampleMap()), Error);
+  EXPECT_EQ(ReadWholeFile(path), before);
+  std::remove(path.c_str());
+  std::remove(truncated.c_str());
+}
+
+}  // namespace
+}  // namespace fp

@@ -1,0 +1,88 @@
+#include "fp/slam/pomdp.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "fp/test/hand_made_maps.h"
+
+namespace fp {
+namespace {
+
+using test::ThreeNodeLine;
+
+TEST(Pomdp, OneStepOnAHandMadeMapEqualsTheHandComputedBelief) {
+  const TopoMap map = ThreeNodeLine();
+  LocalizationOptions o;
+  o.unmodelled_move_weight = 0.1;
+  o.odometry_sigma = 0.5;
+  o.odometry_sigma_relative = 0.0;
+  o.new_place_weight = 0.2;
+  // The robot was surely at node 0 and drove 2 m (distance only: no displacement).
+  Drive drive;
+  drive.distance = 2.0;
+  const BeliefPrediction pred = PredictBelief(map, {1.0, 0.0, 0.0}, drive, 0, o);
+  const double stay = std::exp(-0.5 * 16.0);   // Gaussian weight of "stayed" (z = 2 / 0.5)
+  const double go = 1.0;                       // weight of the 2 m edge to node 1
+  const double total = stay + go + 0.1 + 0.2;  // + an unmodelled move + a new place
+  const double t00 = (stay + 0.1 / 3) / total;
+  const double t01 = (go + 0.1 / 3) / total;
+  const double t02 = (0.1 / 3) / total;
+  const double tnew = 0.2 / total;
+  EXPECT_NEAR(pred.nodes[0], t00, 1e-12);
+  EXPECT_NEAR(pred.nodes[1], t01, 1e-12);
+  EXPECT_NEAR(pred.nodes[2], t02, 1e-12);
+  EXPECT_NEAR(pred.new_place, tnew, 1e-12);
+  EXPECT_NEAR(t00 + t01 + t02 + tnew, 1.0, 1e-12);
+  // Observation: costs 1.0, 0.2, 0.2 with τ = 2 (and a new place at cost 3).
+  const std::vector<double> prior = {t00, t01, t02, tnew};
+  const std::vector<double> ll = {-0.5, -0.1, -0.1, -1.5};
+  const std::vector<double> post = UpdateBelief(prior, ll);
+  const double z =
+      t00 * std::exp(-0.5) + t01 * std::exp(-0.1) + t02 * std::exp(-0.1) + tnew * std::exp(-1.5);
+  EXPECT_NEAR(post[0], t00 * std::exp(-0.5) / z, 1e-12);
+  EXPECT_NEAR(post[1], t01 * std::exp(-0.1) / z, 1e-12);
+  EXPECT_NEAR(post[2], t02 * std::exp(-0.1) / z, 1e-12);
+  EXPECT_NEAR(post[3], tnew * std::exp(-1.5) / z, 1e-12);
+  EXPECT_NEAR(Entropy({0.5, 0.5}), std::log(2.0), 1e-12);
+  EXPECT_DOUBLE_EQ(Entropy({1.0, 0.0}), 0.0);
+}
+
+TEST(Pomdp, TheDrivesDirectionTellsTheEdgesApart) {
+  TopoMap map = ThreeNodeLine();  // nodes on a line, 2 m apart
+  for (int i = 0; i < 3; ++i) map.node(i).pose = {2.0 * i, 0.0, 0.0};
+  LocalizationOptions o;
+  o.odometry_sigma_relative = 0.0;
+  Drive ahead;
+  ahead.distance = 2.0;
+  ahead.has_displacement = true;
+  ahead.dx = 2.0;
+  // From node 1, 2 m in +x: to node 2, not back to node 0 (both edges are 2 m long).
+  const BeliefPrediction p = PredictBelief(map, {0.0, 1.0, 0.0}, ahead, 0, o);
+  EXPECT_GT(p.nodes[2], 0.8);
+  EXPECT_LT(p.nodes[0], 0.05);
+  // Nodes of another session (first_same_frame_node = 3): only the distance counts.
+  const BeliefPrediction q = PredictBelief(map, {0.0, 1.0, 0.0}, ahead, 3, o);
+  EXPECT_NEAR(q.nodes[0], q.nodes[2], 1e-12);
+}
+
+TEST(Pomdp, UnexplainedDriveGoesToANewPlaceOrSpreadsTheBelief) {
+  const TopoMap map = ThreeNodeLine();
+  LocalizationOptions o;
+  o.odometry_sigma_relative = 0.0;
+  o.odometry_sigma = 0.01;
+  Drive far;
+  far.distance = 50.0;
+  // Nothing explains a 50 m drive: a new place or a jump to any node, by their weights.
+  const BeliefPrediction to_new = PredictBelief(map, {1.0, 0.0, 0.0}, far, 0, o);
+  const double w = o.new_place_weight + o.unmodelled_move_weight;
+  EXPECT_NEAR(to_new.new_place, o.new_place_weight / w, 1e-9);
+  for (double p : to_new.nodes) EXPECT_NEAR(p, o.unmodelled_move_weight / w / 3, 1e-9);
+  o.new_place_weight = 0.0;
+  const BeliefPrediction spread = PredictBelief(map, {1.0, 0.0, 0.0}, far, 0, o);
+  for (double p : spread.nodes) EXPECT_NEAR(p, 1.0 / 3, 1e-12);
+}
+
+}  // namespace
+}  // namespace fp
