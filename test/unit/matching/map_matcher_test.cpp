@@ -1,0 +1,118 @@
+// MapMatcher: pruned top-k == unpruned top-k == the reference ranking, on both kernels; every
+// cost and path equals the reference's.
+#include "fp/matching/map_matcher.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <string>
+
+#include "fp/matching/global_alignment.h"
+#include "fp/test/noisy_copies.h"
+#include "fp/test/random_fingerprints.h"
+
+namespace fp {
+namespace {
+
+// The reference ranking: every node through GlobalAlignment, sorted by (cost, index).
+std::vector<MapMatch> ReferenceTopK(const GlobalAlignment& ga, const std::vector<Fingerprint>& map,
+                                    const Fingerprint& q, std::size_t k) {
+  std::vector<MapMatch> all;
+  for (std::size_t i = 0; i < map.size(); ++i) {
+    const MatchResult r = ga.Match(map[i], q);
+    all.push_back({i, r.cost, r.rotation});
+  }
+  std::sort(all.begin(), all.end(), [](const MapMatch& a, const MapMatch& b) {
+    return a.cost < b.cost || (a.cost == b.cost && a.index < b.index);
+  });
+  all.resize(std::min(k, all.size()));
+  return all;
+}
+
+TEST(MapMatcher, PrunedTopKEqualsUnprunedAndReference) {
+  std::mt19937 rng(17);
+  int queries = 0;
+  for (bool u : {true, false}) {
+    for (ScreenKernel kernel :
+         {ScreenKernel::kAuto, ScreenKernel::kAvx2, ScreenKernel::kPortable}) {
+      for (int map_i = 0; map_i < 6; ++map_i) {
+        const bool coarse = map_i % 2;
+        std::vector<Fingerprint> map;
+        const int nodes = 20 + 25 * map_i;
+        for (int i = 0; i < nodes; ++i)
+          map.push_back(test::RealisticFingerprint(rng, 0, 45, coarse));
+        // Duplicates make exact ties between nodes: the lower index must win.
+        map.push_back(map[3]);
+        map.insert(map.begin() + 1, map[5]);
+        const CostModel costs;
+        const MapMatcher pruned(map, costs, {u, kernel, true});
+        const MapMatcher unpruned(map, costs, {u, kernel, false});
+        const GlobalAlignment ga(costs, u);
+        for (int t = 0; t < 45; ++t, ++queries) {
+          const Fingerprint q = t % 2 ? test::NoisyCopy(rng, map[rng() % map.size()])
+                                      : test::RealisticFingerprint(rng, 0, 45, coarse);
+          const std::size_t k = std::vector<std::size_t>{1, 3, 10, 1000}[t % 4];
+          const TopKResult a = pruned.TopK(q, k);
+          const TopKResult b = unpruned.TopK(q, k);
+          ASSERT_EQ(a.matches, b.matches) << "query " << q.symbols();
+          if (t % 6 == 0) {
+            ASSERT_EQ(a.matches, ReferenceTopK(ga, map, q, k));
+          }
+          EXPECT_EQ(a.stats.pruned_by_bounds + a.stats.pruned_by_window +
+                        a.stats.pruned_by_screening + a.stats.exact,
+                    map.size());
+        }
+      }
+    }
+  }
+  EXPECT_GE(queries, 1000);
+}
+
+TEST(MapMatcher, AllCostsAndPathsEqualTheReference) {
+  std::mt19937 rng(5);
+  std::vector<Fingerprint> map;
+  for (int i = 0; i < 40; ++i) map.push_back(test::RealisticFingerprint(rng, 0, 50, i % 2));
+  for (bool u : {true, false}) {
+    const MapMatcher mm(map, CostModel(), {u});
+    const GlobalAlignment ga(CostModel(), u);
+    for (int t = 0; t < 10; ++t) {
+      const Fingerprint q = test::NoisyCopy(rng, map[t]);
+      const std::vector<MapMatch> all = mm.AllCosts(q);
+      ASSERT_EQ(all.size(), map.size());
+      for (std::size_t i = 0; i < map.size(); ++i) {
+        const MatchResult r = ga.Match(map[i], q);
+        EXPECT_EQ(all[i].index, i);
+        EXPECT_EQ(all[i].cost, r.cost);
+        EXPECT_EQ(all[i].rotation, r.rotation);
+      }
+      for (const auto& [index, match] : mm.MatchTopK(q, 5)) {
+        const MatchResult r = ga.Match(map[index], q);
+        EXPECT_EQ(match.cost, r.cost);
+        EXPECT_EQ(match.rotation, r.rotation);
+        EXPECT_EQ(match.path, r.path);
+        EXPECT_EQ(match.heading, r.heading);
+      }
+    }
+  }
+}
+
+TEST(MapMatcher, EdgeCases) {
+  const CostModel costs;
+  const MapMatcher empty_map({}, costs);
+  EXPECT_TRUE(empty_map.TopK(FingerprintFromSymbols("cv"), 10).matches.empty());
+  const std::vector<Fingerprint> map = {
+      Fingerprint(), FingerprintFromSymbols("c"), FingerprintFromSymbols("nnnn"),
+      FingerprintFromSymbols("nnnn"), FingerprintFromSymbols("cvcv")};
+  const GlobalAlignment ga(costs, true);
+  const MapMatcher mm(map, costs);
+  for (const Fingerprint& q : {Fingerprint(), FingerprintFromSymbols("n"),
+                               FingerprintFromSymbols("nnnn"), FingerprintFromSymbols("vcvc")}) {
+    for (std::size_t k : {0u, 1u, 2u, 5u, 9u}) {
+      EXPECT_EQ(mm.TopK(q, k).matches, ReferenceTopK(ga, map, q, k)) << q.symbols() << " " << k;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fp

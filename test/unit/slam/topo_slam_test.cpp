@@ -1,0 +1,114 @@
+#include "fp/slam/topo_slam.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "fp/model/fingerprint_builder.h"
+#include "fp/slam/slam_evaluation.h"
+
+namespace fp {
+namespace {
+
+TEST(TopoSlam, EntropyGatingBlocksMapWritesAboveAlpha) {
+  for (double alpha : {0.5, 1.0}) {
+    TopoMap map;
+    for (int i = 0; i < 2; ++i) {
+      MapNode n;
+      n.fingerprint = FingerprintFromSymbols("ccvvAAbn", 0.8);
+      map.AddNode(n);
+    }
+    TopoSlamOptions o;
+    o.localization.entropy_threshold = alpha;
+    o.localization.new_place_weight = 0.0;  // only the two known nodes compete
+    TopoSlam slam(o, map);
+    PlaceEvent e;
+    e.fingerprint = FingerprintFromSymbols("ccvvAAb", 0.8);  // both nodes match equally
+    const EventOutcome out = slam.Process(e);
+    EXPECT_NEAR(out.entropy, std::log(2.0), 1e-9);
+    EXPECT_FALSE(out.new_node);
+    const bool written = alpha > std::log(2.0);
+    EXPECT_EQ(out.map_written, written) << "alpha " << alpha;
+    const bool changed =
+        !(slam.map().node(out.best_node).fingerprint == map.node(out.best_node).fingerprint);
+    EXPECT_EQ(changed, written);
+  }
+}
+
+// A loop of places, each with its own random features; a revisit sees each place turned, with
+// features missed and bearings jittered.
+struct SyntheticWorld {
+  std::vector<std::vector<Feature>> places;
+  std::vector<Pose2D> poses;
+};
+
+SyntheticWorld MakeLoop(std::mt19937& rng, int n) {
+  SyntheticWorld w;
+  std::uniform_real_distribution<double> bearing(0, 2 * M_PI);
+  const char kPool[] = "cccvvvbAGK";
+  for (int i = 0; i < n; ++i) {
+    std::vector<Feature> fs;
+    for (int k = 0; k < 12; ++k) fs.push_back({kPool[rng() % 10], bearing(rng), 0.9, 1.0});
+    w.places.push_back(fs);
+    const double a = 2 * M_PI * i / n;
+    w.poses.push_back({10 * std::cos(a), 10 * std::sin(a), a + M_PI / 2});
+  }
+  return w;
+}
+
+PlaceEvent Visit(const SyntheticWorld& w, int i, std::mt19937& rng, double t) {
+  static const FingerprintBuilder builder{FingerprintBuilderOptions(), UncertaintyModel()};
+  std::normal_distribution<double> jitter(0.0, 0.01);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const double turn = unit(rng) * 2 * M_PI;
+  std::vector<Feature> seen;
+  for (Feature f : w.places[i]) {
+    if (unit(rng) < 0.1) continue;
+    f.bearing = WrapBearing(f.bearing - turn + jitter(rng));
+    seen.push_back(f);
+  }
+  PlaceEvent e;
+  e.timestamp = t;
+  e.odometry = w.poses[i];
+  e.fingerprint = builder.Build(seen);
+  e.truth = TruthRecord{t, w.poses[i].x, w.poses[i].y, w.poses[i].phi, -1, i};
+  return e;
+}
+
+TEST(TopoSlam, BuildsALoopThenLocalizesGloballyWithinAFewEvents) {
+  std::mt19937 rng(17);
+  const int n = 12;
+  const SyntheticWorld w = MakeLoop(rng, n);
+  TopoSlamOptions o;
+  TopoSlam mapper(o);
+  std::vector<EventOutcome> trace;
+  // Two laps: the first makes the nodes, the second is recognised and closes the loop.
+  for (int lap = 0; lap < 2; ++lap) {
+    for (int i = 0; i < n; ++i) trace.push_back(mapper.Process(Visit(w, i, rng, lap * n + i)));
+  }
+  EXPECT_EQ(mapper.map().size(), static_cast<std::size_t>(n));
+  EXPECT_GE(mapper.loop_closures(), 1);
+  const auto ev = EvaluateSlam(mapper.map(), trace, 2.0, o.localization.entropy_threshold);
+  ASSERT_TRUE(ev.has_value());
+  EXPECT_DOUBLE_EQ(ev->node_purity, 1.0);
+  EXPECT_GE(ev->accuracy, 0.95);
+
+  // Kidnapped: localization only, from a uniform belief, starting at place 5.
+  TopoSlamOptions lo = o;
+  lo.mapping = false;
+  TopoSlam localizer(lo, mapper.map());
+  std::vector<EventOutcome> run;
+  for (int k = 0; k < 8; ++k) run.push_back(localizer.Process(Visit(w, (5 + k) % n, rng, 100 + k)));
+  EXPECT_EQ(localizer.map().size(), mapper.map().size());
+  for (const auto& r : run) EXPECT_FALSE(r.map_written);
+  const auto lev = EvaluateSlam(localizer.map(), run, 2.0, o.localization.entropy_threshold);
+  ASSERT_TRUE(lev.has_value());
+  ASSERT_TRUE(lev->events_to_converge.has_value());
+  EXPECT_LE(*lev->events_to_converge, 3);
+  EXPECT_GE(lev->accuracy, 0.85);
+}
+
+}  // namespace
+}  // namespace fp
