@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <set>
 
 #include "fp/common/error.h"
 #include "fp/common/json_writer.h"
@@ -90,6 +91,7 @@ struct RecognitionTally {
   std::vector<int> right_ref;          // each query's best reference of its own label, or -1
   std::vector<double> heading_errors;  // degrees, queries ranked right with both poses known
   double rank_sum = 0.0;
+  int reference_labels = 0;  // labels that have a reference (the R of "rank R + 1")
 };
 
 // Every label, references' first then queries', in order of first appearance, appended to
@@ -150,8 +152,10 @@ void TallyQuery(const Fingerprint& query, QueryScores s, const std::vector<Finge
   const std::vector<int>& order = lr.order;
   const int truth = label_index.at(query.label);
   const auto pos = std::find(order.begin(), order.end(), truth);
-  const int rank = pos == order.end() ? static_cast<int>(order.size()) + 1
-                                      : static_cast<int>(pos - order.begin()) + 1;
+  // A label not ranked (no reference of it, or none that scored finitely) comes after all the
+  // reference labels.
+  const int rank =
+      pos == order.end() ? t.reference_labels + 1 : static_cast<int>(pos - order.begin()) + 1;
   res.ranks.push_back(rank);
   t.rank_sum += rank;
   ++t.rank_counts[static_cast<std::size_t>(std::min<int>(rank, static_cast<int>(nl) + 1))];
@@ -214,6 +218,9 @@ RecognitionResult EvaluateRecognition(const std::string& name,
   res.confusion.assign(nl, std::vector<int>(nl, 0));
   RecognitionTally tally;
   tally.rank_counts.assign(nl + 2, 0);
+  std::set<std::string> reference_labels;
+  for (const Fingerprint& r : references) reference_labels.insert(r.label);
+  tally.reference_labels = static_cast<int>(reference_labels.size());
   for (std::size_t q = 0; q < queries.size(); ++q) {
     QueryScores s = ranker(q);
     if (s.costs.size() != references.size()) throw Error("place recognition: ranker size mismatch");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "fp/matching/global_alignment.h"
 
@@ -43,6 +44,21 @@ TEST(PlaceRecognition, PerfectRankerScoresAsThePaperCounts) {
   EXPECT_LT(r.heading_error_median_deg, 1e-6);
   ASSERT_TRUE(r.fitted_temperature.has_value());
   EXPECT_GT(*r.fitted_temperature, 0.0);
+}
+
+TEST(PlaceRecognition, AQueryNothingScoresIsWrongAndPredictsNoLabel) {
+  // A baseline whose sensor the second query lacks: every reference is at +inf from it.
+  const std::vector<Fingerprint> refs = {Labelled("c", "a"), Labelled("v", "b")};
+  const std::vector<Fingerprint> queries = {Labelled("c", "a"), Labelled("v", "b")};
+  const double inf = std::numeric_limits<double>::infinity();
+  const RecognitionResult r = EvaluateRecognition("blind", refs, queries, [&](std::size_t q) {
+    return q == 0 ? QueryScores{{0.1, 0.9}, {}} : QueryScores{{inf, inf}, {}};
+  });
+  EXPECT_EQ(r.right, 1);
+  EXPECT_DOUBLE_EQ(r.success_rate, 0.5);
+  EXPECT_EQ(r.ranks, (std::vector<int>{1, 3}));  // not ranked: after both reference labels
+  EXPECT_EQ(r.confusion[0][0], 1);
+  EXPECT_EQ(r.confusion[1][0] + r.confusion[1][1], 0);
 }
 
 TEST(PlaceRecognition, RanksCountFromTheWrongSide) {

@@ -2,7 +2,9 @@
 // per room in the paper) and labelled queries; each query is ranked against the references.
 //  - The labels are ranked by their best reference's cost (lower first; ties: first seen).
 //  - A query is right when the top label is its own; its rank is the position of its own
-//    label (1 = right). A query whose label has no reference is counted with rank R + 1.
+//    label (1 = right). A query whose label is not ranked (no reference has it, or none of
+//    them scored finitely) is wrong, with rank R + 1 (R = labels of the references), and
+//    predicts no label.
 //  - success rate = right / queries; mean rank; recall@k = share of queries with rank <= k;
 //    confusion[true label][predicted label] counts.
 //  - heading error: for right queries whose fingerprint and best reference both carry a pose,
