@@ -9,12 +9,17 @@
 
 namespace fp {
 
+/// The shortest text that reads back to the same double.
+inline std::string ExactDoubleText(double value) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), value);
+  return std::string(buf, r.ptr);
+}
+
 /// Writes `value` in the shortest text that reads back to the same double.
 inline void WriteExactDouble(mrpt::config::CConfigFileBase& c, const std::string& section,
                              const std::string& key, double value) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof(buf), value);
-  c.write(section, key, std::string(buf, r.ptr));
+  c.write(section, key, ExactDoubleText(value));
 }
 
 }  // namespace fp
