@@ -53,7 +53,7 @@ gtest_discover_tests(fp_fast_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # The tools' frame and command lines (libfp/tools), and the layers' tests in folders of their own
 # (test/unit/<layer>/).
-add_executable(fp_layer_tests tools/app_test.cpp common/line_reader_test.cpp common/option_table_test.cpp)
+add_executable(fp_layer_tests tools/app_test.cpp common/line_reader_test.cpp common/option_table_test.cpp common/option_structs_test.cpp)
 target_link_libraries(fp_layer_tests PRIVATE fp GTest::gtest GTest::gtest_main)
 target_compile_definitions(fp_layer_tests PRIVATE FP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(fp_layer_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

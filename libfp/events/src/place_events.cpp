@@ -1,37 +1,25 @@
 #include "fp/events/place_events.h"
 
-#include <mrpt/config/CConfigFileBase.h>
-
 #include <cmath>
 
 #include "fp/common/error.h"
-#include "fp/common/ini_value.h"
 
 namespace fp {
 
+const OptionTable<PlaceEventOptions>& PlaceEventOptions::Table() {
+  using O = PlaceEventOptions;
+  static const OptionTable<O> table{{
+      RealKey("travel_distance", &O::travel_distance, Above(0)),
+      RealKey("min_travel", &O::min_travel, AtLeast(0)),
+      BoolKey("on_type_change", &O::on_type_change),
+      RealKey("dissimilarity", &O::dissimilarity, AtLeast(0)),
+  }};
+  return table;
+}
+
 void PlaceEventOptions::Validate() const {
-  if (!(travel_distance > 0.0)) throw Error("[events] travel_distance: must be > 0");
-  if (!(min_travel >= 0.0 && min_travel <= travel_distance)) {
-    throw Error("[events] min_travel: must be in [0, travel_distance]");
-  }
-  if (!(dissimilarity >= 0.0)) throw Error("[events] dissimilarity: must be >= 0");
-}
-
-void PlaceEventOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
-                                           const std::string& s) {
-  travel_distance = c.read_double(s, "travel_distance", travel_distance);
-  min_travel = c.read_double(s, "min_travel", min_travel);
-  on_type_change = c.read_bool(s, "on_type_change", on_type_change);
-  dissimilarity = c.read_double(s, "dissimilarity", dissimilarity);
-  Validate();
-}
-
-void PlaceEventOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c,
-                                         const std::string& s) const {
-  WriteExactDouble(c, s, "travel_distance", travel_distance);
-  WriteExactDouble(c, s, "min_travel", min_travel);
-  c.write(s, "on_type_change", on_type_change ? "true" : "false");
-  WriteExactDouble(c, s, "dissimilarity", dissimilarity);
+  Table().Validate(*this);
+  Table().RequireAtMost(*this, "min_travel", "travel_distance");
 }
 
 bool PlaceEventTrigger::Decide(const std::optional<Pose2D>& odometry, PlaceType type,

@@ -1,69 +1,33 @@
 #include "fp/matching/cost_model.h"
 
-#include <mrpt/config/CConfigFileBase.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
 #include "fp/common/error.h"
-#include "fp/common/ini_value.h"
 
 namespace fp {
 
+const OptionTable<CostOptions>& CostOptions::Table() {
+  using O = CostOptions;
+  static const OptionTable<O> table{{
+      RealKey("occlusion_cost", &O::occlusion_cost, AtLeast(0)),
+      RealKey("hue_step_cost", &O::hue_step_cost, AtLeast(0)),
+      RealKey("hue_max_cost", &O::hue_max_cost, AtLeast(0)),
+      RealKey("virtual_partial_cost", &O::virtual_partial_cost, AtLeast(0)),
+      RealKey("segment_end_cost", &O::segment_end_cost, AtLeast(0)),
+      RealKey("same_modality_cost", &O::same_modality_cost, AtLeast(0)),
+      RealKey("cross_modality_cost", &O::cross_modality_cost, AtLeast(0)),
+      RealKey("probability_temperature", &O::probability_temperature, Above(0)),
+      RealKey("min_energy_occlusion", &O::min_energy_occlusion, AtLeast(0)),
+      RealKey("min_energy_mismatch", &O::min_energy_mismatch, AtLeast(0)),
+      RealKey("min_energy_displacement_weight", &O::min_energy_displacement_weight, AtLeast(0)),
+  }};
+  return table;
+}
+
 void CostOptions::Validate() const {
-  const std::pair<const char*, double> values[] = {
-      {"occlusion_cost", occlusion_cost},
-      {"hue_step_cost", hue_step_cost},
-      {"hue_max_cost", hue_max_cost},
-      {"virtual_partial_cost", virtual_partial_cost},
-      {"segment_end_cost", segment_end_cost},
-      {"same_modality_cost", same_modality_cost},
-      {"cross_modality_cost", cross_modality_cost},
-      {"min_energy_occlusion", min_energy_occlusion},
-      {"min_energy_mismatch", min_energy_mismatch},
-      {"min_energy_displacement_weight", min_energy_displacement_weight},
-  };
-  for (const auto& [key, v] : values) {
-    if (!(std::isfinite(v) && v >= 0.0)) {
-      throw Error(std::string("[matching] ") + key + "=" + std::to_string(v) +
-                  ": must be finite and >= 0");
-    }
-  }
-  if (!(std::isfinite(probability_temperature) && probability_temperature > 0.0)) {
-    throw Error("[matching] probability_temperature=" + std::to_string(probability_temperature) +
-                ": must be > 0");
-  }
-}
-
-void CostOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) {
-  occlusion_cost = c.read_double(s, "occlusion_cost", occlusion_cost);
-  hue_step_cost = c.read_double(s, "hue_step_cost", hue_step_cost);
-  hue_max_cost = c.read_double(s, "hue_max_cost", hue_max_cost);
-  virtual_partial_cost = c.read_double(s, "virtual_partial_cost", virtual_partial_cost);
-  segment_end_cost = c.read_double(s, "segment_end_cost", segment_end_cost);
-  same_modality_cost = c.read_double(s, "same_modality_cost", same_modality_cost);
-  cross_modality_cost = c.read_double(s, "cross_modality_cost", cross_modality_cost);
-  probability_temperature = c.read_double(s, "probability_temperature", probability_temperature);
-  min_energy_occlusion = c.read_double(s, "min_energy_occlusion", min_energy_occlusion);
-  min_energy_mismatch = c.read_double(s, "min_energy_mismatch", min_energy_mismatch);
-  min_energy_displacement_weight =
-      c.read_double(s, "min_energy_displacement_weight", min_energy_displacement_weight);
-  Validate();
-}
-
-void CostOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const {
-  WriteExactDouble(c, s, "occlusion_cost", occlusion_cost);
-  WriteExactDouble(c, s, "hue_step_cost", hue_step_cost);
-  WriteExactDouble(c, s, "hue_max_cost", hue_max_cost);
-  WriteExactDouble(c, s, "virtual_partial_cost", virtual_partial_cost);
-  WriteExactDouble(c, s, "segment_end_cost", segment_end_cost);
-  WriteExactDouble(c, s, "same_modality_cost", same_modality_cost);
-  WriteExactDouble(c, s, "cross_modality_cost", cross_modality_cost);
-  WriteExactDouble(c, s, "probability_temperature", probability_temperature);
-  WriteExactDouble(c, s, "min_energy_occlusion", min_energy_occlusion);
-  WriteExactDouble(c, s, "min_energy_mismatch", min_energy_mismatch);
-  WriteExactDouble(c, s, "min_energy_displacement_weight", min_energy_displacement_weight);
+  Table().Validate(*this);
 }
 
 CostModel::CostModel(const CostOptions& o) : occlusion_(o.occlusion_cost) {

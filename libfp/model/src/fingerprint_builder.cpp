@@ -1,12 +1,9 @@
 #include "fp/model/fingerprint_builder.h"
 
-#include <mrpt/config/CConfigFileBase.h>
-
 #include <algorithm>
 #include <cmath>
 
 #include "fp/common/error.h"
-#include "fp/common/ini_value.h"
 
 namespace fp {
 namespace {
@@ -24,28 +21,17 @@ void SortByBearing(std::vector<Feature>& fs) {
 
 }  // namespace
 
+const OptionTable<FingerprintBuilderOptions>& FingerprintBuilderOptions::Table() {
+  using O = FingerprintBuilderOptions;
+  static const OptionTable<O> table{{
+      RealKey("fusion_tolerance_deg", &O::fusion_tolerance_deg, Interval('[', 0, 180, ')')),
+      RealKey("empty_space_step_deg", &O::empty_space_step_deg, Interval('(', 0, 360, ']')),
+  }};
+  return table;
+}
+
 void FingerprintBuilderOptions::Validate() const {
-  if (!(fusion_tolerance_deg >= 0.0 && fusion_tolerance_deg < 180.0)) {
-    throw Error("[fingerprint] fusion_tolerance_deg=" + std::to_string(fusion_tolerance_deg) +
-                ": must be in [0, 180)");
-  }
-  if (!(empty_space_step_deg > 0.0 && empty_space_step_deg <= 360.0)) {
-    throw Error("[fingerprint] empty_space_step_deg=" + std::to_string(empty_space_step_deg) +
-                ": must be in (0, 360]");
-  }
-}
-
-void FingerprintBuilderOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
-                                                   const std::string& s) {
-  fusion_tolerance_deg = c.read_double(s, "fusion_tolerance_deg", fusion_tolerance_deg);
-  empty_space_step_deg = c.read_double(s, "empty_space_step_deg", empty_space_step_deg);
-  Validate();
-}
-
-void FingerprintBuilderOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c,
-                                                 const std::string& s) const {
-  WriteExactDouble(c, s, "fusion_tolerance_deg", fusion_tolerance_deg);
-  WriteExactDouble(c, s, "empty_space_step_deg", empty_space_step_deg);
+  Table().Validate(*this);
 }
 
 FingerprintBuilder::FingerprintBuilder(FingerprintBuilderOptions options, UncertaintyModel model)

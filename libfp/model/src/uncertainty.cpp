@@ -1,13 +1,10 @@
 #include "fp/model/uncertainty.h"
 
-#include <mrpt/config/CConfigFileBase.h>
-
 #include <algorithm>
 #include <cmath>
 #include <utility>
 
 #include "fp/common/error.h"
-#include "fp/common/ini_value.h"
 
 namespace fp {
 
@@ -62,69 +59,38 @@ UncertaintyBounds* UncertaintyModel::BoundsFor(FeatureType type) {
   return const_cast<UncertaintyBounds*>(std::as_const(*this).BoundsFor(type));
 }
 
+const OptionTable<UncertaintyModel>& UncertaintyModel::Table() {
+  using M = UncertaintyModel;
+  using B = UncertaintyBounds;
+  const OptionRange u = Interval('[', 0, 1, ']');
+  static const OptionTable<M> table{{
+      RealKey("edge_low_bound", &M::edge, &B::low_bound),
+      RealKey("edge_high_bound", &M::edge, &B::high_bound),
+      RealKey("edge_min", &M::edge, &B::min_u, u),
+      RealKey("edge_max", &M::edge, &B::max_u, u),
+      RealKey("hue_low_bound", &M::hue, &B::low_bound),
+      RealKey("hue_high_bound", &M::hue, &B::high_bound),
+      RealKey("hue_min", &M::hue, &B::min_u, u),
+      RealKey("hue_max", &M::hue, &B::max_u, u),
+      RealKey("corner_low_bound", &M::corner, &B::low_bound),
+      RealKey("corner_high_bound", &M::corner, &B::high_bound),
+      RealKey("corner_min", &M::corner, &B::min_u, u),
+      RealKey("corner_max", &M::corner, &B::max_u, u),
+      RealKey("beacon_u", &M::beacon_u, u),
+      RealKey("empty_gap_for_max_deg", &M::empty_gap_for_max_deg, Above(0)),
+      RealKey("empty_max_u", &M::empty_max_u, u),
+  }};
+  return table;
+}
+
 void UncertaintyModel::Validate() const {
-  const auto check = [](const UncertaintyBounds& b, const char* prefix) {
-    if (!b.IsValid()) {
-      throw Error(std::string("[uncertainty] ") + prefix +
-                  "_low_bound=" + std::to_string(b.low_bound) + " " + prefix +
-                  "_high_bound=" + std::to_string(b.high_bound) + " " + prefix +
-                  "_min=" + std::to_string(b.min_u) + " " + prefix +
-                  "_max=" + std::to_string(b.max_u) + ": need low < high and 0 <= min <= max <= 1");
-    }
-  };
-  check(edge, "edge");
-  check(hue, "hue");
-  check(corner, "corner");
-  if (!(beacon_u >= 0.0 && beacon_u <= 1.0)) {
-    throw Error("[uncertainty] beacon_u=" + std::to_string(beacon_u) + ": must be in [0, 1]");
+  Table().Validate(*this);
+  // UncertaintyBounds::IsValid(): low < high and min <= max, besides the ranges.
+  for (const char* type : {"edge", "hue", "corner"}) {
+    const std::string t(type);
+    Table().RequireBelow(*this, t + "_low_bound", t + "_high_bound");
+    Table().RequireAtMost(*this, t + "_min", t + "_max");
   }
-  if (!(empty_gap_for_max_deg > 0.0)) {
-    throw Error("[uncertainty] empty_gap_for_max_deg=" + std::to_string(empty_gap_for_max_deg) +
-                ": must be > 0");
-  }
-  if (!(empty_max_u >= 0.0 && empty_max_u <= 1.0)) {
-    throw Error("[uncertainty] empty_max_u=" + std::to_string(empty_max_u) + ": must be in [0, 1]");
-  }
-}
-
-namespace {
-void LoadBounds(const mrpt::config::CConfigFileBase& c, const std::string& s, const char* prefix,
-                UncertaintyBounds& b) {
-  const std::string p(prefix);
-  b.low_bound = c.read_double(s, p + "_low_bound", b.low_bound);
-  b.high_bound = c.read_double(s, p + "_high_bound", b.high_bound);
-  b.min_u = c.read_double(s, p + "_min", b.min_u);
-  b.max_u = c.read_double(s, p + "_max", b.max_u);
-}
-void SaveBounds(mrpt::config::CConfigFileBase& c, const std::string& s, const char* prefix,
-                const UncertaintyBounds& b) {
-  const std::string p(prefix);
-  WriteExactDouble(c, s, p + "_low_bound", b.low_bound);
-  WriteExactDouble(c, s, p + "_high_bound", b.high_bound);
-  WriteExactDouble(c, s, p + "_min", b.min_u);
-  WriteExactDouble(c, s, p + "_max", b.max_u);
-}
-}  // namespace
-
-void UncertaintyModel::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
-                                          const std::string& s) {
-  LoadBounds(c, s, "edge", edge);
-  LoadBounds(c, s, "hue", hue);
-  LoadBounds(c, s, "corner", corner);
-  beacon_u = c.read_double(s, "beacon_u", beacon_u);
-  empty_gap_for_max_deg = c.read_double(s, "empty_gap_for_max_deg", empty_gap_for_max_deg);
-  empty_max_u = c.read_double(s, "empty_max_u", empty_max_u);
-  Validate();
-}
-
-void UncertaintyModel::saveToConfigFile(mrpt::config::CConfigFileBase& c,
-                                        const std::string& s) const {
-  SaveBounds(c, s, "edge", edge);
-  SaveBounds(c, s, "hue", hue);
-  SaveBounds(c, s, "corner", corner);
-  WriteExactDouble(c, s, "beacon_u", beacon_u);
-  WriteExactDouble(c, s, "empty_gap_for_max_deg", empty_gap_for_max_deg);
-  WriteExactDouble(c, s, "empty_max_u", empty_max_u);
 }
 
 }  // namespace fp

@@ -1,42 +1,24 @@
 #include "fp/slam/fingerprint_update.h"
 
-#include <mrpt/config/CConfigFileBase.h>
-
 #include <algorithm>
 #include <cmath>
 
 #include "fp/common/error.h"
-#include "fp/common/ini_value.h"
 
 namespace fp {
 
+const OptionTable<MapUpdateOptions>& MapUpdateOptions::Table() {
+  using O = MapUpdateOptions;
+  static const OptionTable<O> table{{
+      RealKey("unseen_u_decrease", &O::unseen_u_decrease, Interval('[', 0, 1, ']')),
+      RealKey("min_u", &O::min_u, Interval('[', 0, 1, ']')),
+      RealKey("new_node_dissimilarity", &O::new_node_dissimilarity, Above(0)),
+  }};
+  return table;
+}
+
 void MapUpdateOptions::Validate() const {
-  if (!(unseen_u_decrease >= 0.0 && unseen_u_decrease <= 1.0)) {
-    throw Error("[mapping] unseen_u_decrease=" + std::to_string(unseen_u_decrease) +
-                ": must be in [0, 1]");
-  }
-  if (!(min_u >= 0.0 && min_u <= 1.0)) {
-    throw Error("[mapping] min_u=" + std::to_string(min_u) + ": must be in [0, 1]");
-  }
-  if (!(new_node_dissimilarity > 0.0)) {
-    throw Error("[mapping] new_node_dissimilarity=" + std::to_string(new_node_dissimilarity) +
-                ": must be > 0");
-  }
-}
-
-void MapUpdateOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
-                                          const std::string& s) {
-  unseen_u_decrease = c.read_double(s, "unseen_u_decrease", unseen_u_decrease);
-  min_u = c.read_double(s, "min_u", min_u);
-  new_node_dissimilarity = c.read_double(s, "new_node_dissimilarity", new_node_dissimilarity);
-  Validate();
-}
-
-void MapUpdateOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c,
-                                        const std::string& s) const {
-  WriteExactDouble(c, s, "unseen_u_decrease", unseen_u_decrease);
-  WriteExactDouble(c, s, "min_u", min_u);
-  WriteExactDouble(c, s, "new_node_dissimilarity", new_node_dissimilarity);
+  Table().Validate(*this);
 }
 
 Fingerprint UpdateFingerprint(const Fingerprint& map_fp, const Fingerprint& observed,

@@ -1,59 +1,28 @@
 #include "fp/slam/pomdp.h"
 
-#include <mrpt/config/CConfigFileBase.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "fp/common/error.h"
-#include "fp/common/ini_value.h"
 
 namespace fp {
 
+const OptionTable<LocalizationOptions>& LocalizationOptions::Table() {
+  using O = LocalizationOptions;
+  static const OptionTable<O> table{{
+      RealKey("unmodelled_move_weight", &O::unmodelled_move_weight, AtLeast(0)),
+      RealKey("odometry_sigma", &O::odometry_sigma, Above(0)),
+      RealKey("odometry_sigma_relative", &O::odometry_sigma_relative, AtLeast(0)),
+      RealKey("place_type_agreement", &O::place_type_agreement, Interval('[', 0, 1, ']')),
+      RealKey("new_place_weight", &O::new_place_weight, AtLeast(0)),
+      RealKey("entropy_threshold", &O::entropy_threshold, AtLeast(0)),
+  }};
+  return table;
+}
+
 void LocalizationOptions::Validate() const {
-  const auto prob = [](const char* key, double v) {
-    if (!(v >= 0.0 && v <= 1.0)) {
-      throw Error(std::string("[localization] ") + key + "=" + std::to_string(v) +
-                  ": must be in [0, 1]");
-    }
-  };
-  if (!(unmodelled_move_weight >= 0.0)) {
-    throw Error("[localization] unmodelled_move_weight: must be >= 0");
-  }
-  prob("place_type_agreement", place_type_agreement);
-  if (!(new_place_weight >= 0.0)) {
-    throw Error("[localization] new_place_weight: must be >= 0");
-  }
-  if (!(odometry_sigma > 0.0)) {
-    throw Error("[localization] odometry_sigma=" + std::to_string(odometry_sigma) +
-                ": must be > 0");
-  }
-  if (!(odometry_sigma_relative >= 0.0)) {
-    throw Error("[localization] odometry_sigma_relative must be >= 0");
-  }
-  if (!(entropy_threshold >= 0.0)) throw Error("[localization] entropy_threshold must be >= 0");
-}
-
-void LocalizationOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
-                                             const std::string& s) {
-  unmodelled_move_weight = c.read_double(s, "unmodelled_move_weight", unmodelled_move_weight);
-  odometry_sigma = c.read_double(s, "odometry_sigma", odometry_sigma);
-  odometry_sigma_relative = c.read_double(s, "odometry_sigma_relative", odometry_sigma_relative);
-  place_type_agreement = c.read_double(s, "place_type_agreement", place_type_agreement);
-  new_place_weight = c.read_double(s, "new_place_weight", new_place_weight);
-  entropy_threshold = c.read_double(s, "entropy_threshold", entropy_threshold);
-  Validate();
-}
-
-void LocalizationOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c,
-                                           const std::string& s) const {
-  WriteExactDouble(c, s, "unmodelled_move_weight", unmodelled_move_weight);
-  WriteExactDouble(c, s, "odometry_sigma", odometry_sigma);
-  WriteExactDouble(c, s, "odometry_sigma_relative", odometry_sigma_relative);
-  WriteExactDouble(c, s, "place_type_agreement", place_type_agreement);
-  WriteExactDouble(c, s, "new_place_weight", new_place_weight);
-  WriteExactDouble(c, s, "entropy_threshold", entropy_threshold);
+  Table().Validate(*this);
 }
 
 double Entropy(const std::vector<double>& belief) {

@@ -127,6 +127,9 @@ class OptionTable {
     return keys;
   }
 
+  /// The key `name` (its kind, range, ...). Throws std::logic_error if the table has none.
+  const OptionKey& Key(const std::string& name) const { return Find(name).key; }
+
   /// The text Save writes for `key` (exact, so equal texts are equal values).
   std::string Text(const O& o, const std::string& key) const {
     const OptionField<O>& f = Find(key);

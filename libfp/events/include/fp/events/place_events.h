@@ -5,10 +5,9 @@
 // without odometry (e.g. a places-mode rawlog) are all place events.
 #pragma once
 
-#include <mrpt/config/CLoadableOptions.h>
-
 #include <optional>
 
+#include "fp/common/option_table.h"
 #include "fp/matching/cost_model.h"
 #include "fp/matching/global_alignment.h"
 #include "fp/model/fingerprint.h"
@@ -17,7 +16,7 @@
 namespace fp {
 
 /// INI section [events].
-struct PlaceEventOptions : public mrpt::config::CLoadableOptions {
+struct PlaceEventOptions : public TableOptions<PlaceEventOptions> {
   static constexpr const char* kSection = "events";
   double travel_distance = 1.5;  ///< metres
   double min_travel = 0.5;       ///< metres, before a type change or dissimilarity counts
@@ -26,10 +25,8 @@ struct PlaceEventOptions : public mrpt::config::CLoadableOptions {
   double dissimilarity = 0.0;
 
   void Validate() const;
-  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
-                          const std::string& section) override;
-  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
-                        const std::string& section) const override;
+  /// Its INI keys, which TableOptions loads strictly and saves exactly.
+  static const OptionTable<PlaceEventOptions>& Table();
 };
 
 class PlaceEventTrigger {

@@ -13,16 +13,15 @@
 // so an uncertain map feature that is not seen costs little.
 #pragma once
 
-#include <mrpt/config/CLoadableOptions.h>
-
 #include <array>
 
+#include "fp/common/option_table.h"
 #include "fp/model/feature.h"
 
 namespace fp {
 
 /// INI section [matching] (shared by the three matchers and the cost → probability mapping).
-struct CostOptions : public mrpt::config::CLoadableOptions {
+struct CostOptions : public TableOptions<CostOptions> {
   static constexpr const char* kSection = "matching";
   double occlusion_cost = 0.6;
   double hue_step_cost = 0.1;
@@ -44,10 +43,8 @@ struct CostOptions : public mrpt::config::CLoadableOptions {
 
   /// Throws fp::Error naming the key of the first invalid (negative or non-finite) value.
   void Validate() const;
-  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
-                          const std::string& section) override;
-  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
-                        const std::string& section) const override;
+  /// Its INI keys, which TableOptions loads strictly and saves exactly.
+  static const OptionTable<CostOptions>& Table();
 };
 
 /// The symbol-pair cost table built from CostOptions; immutable, cheap to copy (4 KiB).

@@ -11,18 +11,17 @@
 //     view given) the whole circle was observed.
 #pragma once
 
-#include <mrpt/config/CLoadableOptions.h>
-
 #include <cmath>
 #include <vector>
 
+#include "fp/common/option_table.h"
 #include "fp/model/fingerprint.h"
 #include "fp/model/uncertainty.h"
 
 namespace fp {
 
 /// INI section [fingerprint].
-struct FingerprintBuilderOptions : public mrpt::config::CLoadableOptions {
+struct FingerprintBuilderOptions : public TableOptions<FingerprintBuilderOptions> {
   static constexpr const char* kSection = "fingerprint";
   /// Largest bearing difference (degrees) at which a corner and an edge are one 'f'.
   double fusion_tolerance_deg = 2.0;
@@ -31,10 +30,8 @@ struct FingerprintBuilderOptions : public mrpt::config::CLoadableOptions {
 
   /// Throws fp::Error naming the key of an invalid value.
   void Validate() const;
-  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
-                          const std::string& section) override;
-  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
-                        const std::string& section) const override;
+  /// Its INI keys, which TableOptions loads strictly and saves exactly.
+  static const OptionTable<FingerprintBuilderOptions>& Table();
 };
 
 class FingerprintBuilder {

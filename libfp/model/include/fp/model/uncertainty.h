@@ -13,10 +13,9 @@
 // mean gradient) or fitted from experience by fp-calibrate.
 #pragma once
 
-#include <mrpt/config/CLoadableOptions.h>
-
 #include <string>
 
+#include "fp/common/option_table.h"
 #include "fp/model/feature.h"
 
 namespace fp {
@@ -42,8 +41,8 @@ struct UncertaintyBounds {
 
 /// All feature types' uncertainty parameters; loads from and saves to the INI section
 /// [uncertainty] (keys: edge_low_bound, edge_high_bound, edge_min, edge_max, the same with
-/// hue_ and corner_, beacon_u, empty_gap_for_max_deg). See apps/*/sample config files.
-class UncertaintyModel : public mrpt::config::CLoadableOptions {
+/// hue_ and corner_, beacon_u, empty_gap_for_max_deg, empty_max_u). See apps/*/sample config files.
+class UncertaintyModel : public TableOptions<UncertaintyModel> {
  public:
   static constexpr const char* kSection = "uncertainty";
 
@@ -79,11 +78,8 @@ class UncertaintyModel : public mrpt::config::CLoadableOptions {
   /// Throws fp::Error naming the INI key of the first invalid parameter.
   void Validate() const;
 
-  /// Reads the section; missing keys keep their current values; then Validate().
-  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
-                          const std::string& section) override;
-  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
-                        const std::string& section) const override;
+  /// Its INI keys, which TableOptions loads strictly and saves exactly.
+  static const OptionTable<UncertaintyModel>& Table();
 
   friend bool operator==(const UncertaintyModel& a, const UncertaintyModel& b) {
     return a.edge == b.edge && a.hue == b.hue && a.corner == b.corner && a.beacon_u == b.beacon_u &&

@@ -11,15 +11,14 @@
 // The result is re-sorted by bearing.
 #pragma once
 
-#include <mrpt/config/CLoadableOptions.h>
-
+#include "fp/common/option_table.h"
 #include "fp/matching/matcher.h"
 #include "fp/model/fingerprint.h"
 
 namespace fp {
 
 /// INI section [mapping].
-struct MapUpdateOptions : public mrpt::config::CLoadableOptions {
+struct MapUpdateOptions : public TableOptions<MapUpdateOptions> {
   static constexpr const char* kSection = "mapping";
   double unseen_u_decrease = 0.1;
   double min_u = 0.3;
@@ -29,10 +28,8 @@ struct MapUpdateOptions : public mrpt::config::CLoadableOptions {
   double new_node_dissimilarity = 0.2;
 
   void Validate() const;
-  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
-                          const std::string& section) override;
-  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
-                        const std::string& section) const override;
+  /// Its INI keys, which TableOptions loads strictly and saves exactly.
+  static const OptionTable<MapUpdateOptions>& Table();
 };
 
 /// What an update did, for reports and tests.

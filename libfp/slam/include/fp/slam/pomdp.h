@@ -17,17 +17,16 @@
 // over the other types. Computed in log space, so large costs do not underflow.
 #pragma once
 
-#include <mrpt/config/CLoadableOptions.h>
-
 #include <vector>
 
+#include "fp/common/option_table.h"
 #include "fp/model/place.h"
 #include "fp/slam/topo_map.h"
 
 namespace fp {
 
 /// INI section [localization].
-struct LocalizationOptions : public mrpt::config::CLoadableOptions {
+struct LocalizationOptions : public TableOptions<LocalizationOptions> {
   static constexpr const char* kSection = "localization";
   double unmodelled_move_weight = 0.1;
   double odometry_sigma = 0.5;           ///< metres
@@ -39,10 +38,8 @@ struct LocalizationOptions : public mrpt::config::CLoadableOptions {
   double entropy_threshold = 0.5;
 
   void Validate() const;
-  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
-                          const std::string& section) override;
-  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
-                        const std::string& section) const override;
+  /// Its INI keys, which TableOptions loads strictly and saves exactly.
+  static const OptionTable<LocalizationOptions>& Table();
 };
 
 /// H(p) = −Σ p log p (nats), with 0 log 0 = 0.

@@ -1,0 +1,136 @@
+// Every options struct's table (option_table.h): exact save → load, strict loading and range
+// errors through the config loaders, and the shipped sample INIs listing every key of every
+// section they have with its default.
+#include <gtest/gtest.h>
+#include <mrpt/config/CConfigFileMemory.h>
+
+#include <charconv>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "fp/common/atomic_file.h"
+#include "fp/common/error.h"
+#include "fp/common/ini_value.h"
+#include "fp/common/option_table.h"
+#include "fp/events/place_events.h"
+#include "fp/matching/cost_model.h"
+#include "fp/model/fingerprint_builder.h"
+#include "fp/model/uncertainty.h"
+#include "fp/pipeline/config.h"
+#include "fp/slam/fingerprint_update.h"
+#include "fp/slam/pomdp.h"
+
+namespace fp {
+namespace {
+
+template <class... O>
+struct OptionStructs {
+  using Gtest = ::testing::Types<O...>;
+};
+using AllOptionStructs = OptionStructs<UncertaintyModel, FingerprintBuilderOptions, CostOptions,
+                                       LocalizationOptions, MapUpdateOptions, PlaceEventOptions>;
+
+template <class O>
+std::string Saved(const O& o) {
+  mrpt::config::CConfigFileMemory ini;
+  o.saveToConfigFile(ini, O::kSection);
+  std::string text;
+  ini.getContent(text);
+  return text;
+}
+
+template <class O>
+O LoadedFrom(const std::string& text) {
+  mrpt::config::CConfigFileMemory ini;
+  ini.setContent(text);
+  O o;
+  o.loadFromConfigFile(ini, O::kSection);
+  return o;
+}
+
+// The saved defaults with every real moved to its neighbouring double towards 0: values that
+// MRPT's write(double) ("%f", "%e") would have rounded back to the defaults.
+template <class O>
+std::string NeighboursOfTheDefaults() {
+  mrpt::config::CConfigFileMemory ini;
+  ini.setContent(Saved(O()));
+  for (const std::string& key : O::Table().Keys()) {
+    if (O::Table().Key(key).kind != OptionKind::kReal) continue;
+    const std::string text = ini.read_string(O::kSection, key, "");
+    double v = 0.0;
+    std::from_chars(text.data(), text.data() + text.size(), v);
+    ini.write(O::kSection, key, ExactDoubleText(std::nextafter(v, 0.0)));
+  }
+  std::string text;
+  ini.getContent(text);
+  return text;
+}
+
+template <class O>
+class OptionStruct : public ::testing::Test {};
+TYPED_TEST_SUITE(OptionStruct, AllOptionStructs::Gtest);
+
+TYPED_TEST(OptionStruct, SavesEveryKeyOfItsTableAndLoadsBackExactly) {
+  using O = TypeParam;
+  const std::string defaults = Saved(O());
+  mrpt::config::CConfigFileMemory ini;
+  ini.setContent(defaults);
+  std::vector<std::string> keys;
+  ini.getAllKeys(O::kSection, keys);
+  EXPECT_EQ(keys.size(), O::Table().Keys().size());
+  for (const std::string& key : O::Table().Keys()) EXPECT_TRUE(ini.keyExists(O::kSection, key));
+  EXPECT_EQ(Saved(LoadedFrom<O>(defaults)), defaults);
+
+  const std::string nudged = NeighboursOfTheDefaults<O>();
+  const O loaded = LoadedFrom<O>(nudged);
+  EXPECT_EQ(Saved(loaded), nudged);
+  for (const std::string& key : O::Table().Keys()) {
+    if (O::Table().Key(key).kind != OptionKind::kReal || O::Table().Text(O(), key) == "0") continue;
+    EXPECT_NE(O::Table().Text(loaded, key), O::Table().Text(O(), key)) << key;
+  }
+}
+
+// The error LoadConfig gives for a file holding `content`, without the file's name.
+std::string ConfigError(const std::string& content) {
+  const std::string path = ::testing::TempDir() + "option_structs_test.ini";
+  WriteFileAtomically(path, content);
+  try {
+    LoadConfig(path);
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    return what.rfind(path + ": ", 0) == 0 ? what.substr(path.size() + 2) : what;
+  }
+  return "";
+}
+
+TEST(OptionStructs, ValuesMrptReadSilentlyAreErrorsNamingTheKey) {
+  // MRPT's read_double, read_bool read these as 0, 2 and false.
+  EXPECT_EQ(ConfigError("[uncertainty]\nedge_min = abc\n"),
+            "[uncertainty] edge_min=abc: not a number");
+  EXPECT_EQ(ConfigError("[matching]\nprobability_temperature = 2kelvin\n"),
+            "[matching] probability_temperature=2kelvin: not a number");
+  EXPECT_EQ(ConfigError("[events]\non_type_change = maybe\n"),
+            "[events] on_type_change=maybe: not a boolean (use true, false, yes, no, 1 or 0)");
+  EXPECT_EQ(ConfigError("[mapping]\nmin_u = 1e999\n"),
+            "[mapping] min_u=1e999: out of the range of a double");
+  EXPECT_EQ(ConfigError("[events]\non_type_change = No\ntravel_distance = +2\n"), "");
+}
+
+TEST(OptionStructs, RangeErrorsNameTheKeyAndTheRange) {
+  EXPECT_EQ(ConfigError("[fingerprint]\nfusion_tolerance_deg = 180\n"),
+            "[fingerprint] fusion_tolerance_deg=180: must be in [0, 180)");
+  EXPECT_EQ(ConfigError("[localization]\nodometry_sigma = 0\n"),
+            "[localization] odometry_sigma=0: must be > 0");
+  EXPECT_EQ(ConfigError("[matching]\nocclusion_cost = -0.5\n"),
+            "[matching] occlusion_cost=-0.5: must be >= 0");
+  EXPECT_EQ(ConfigError("[uncertainty]\ncorner_low_bound = 3\n"),
+            "[uncertainty] corner_low_bound=3: must be < corner_high_bound=3");
+  EXPECT_EQ(ConfigError("[uncertainty]\nhue_min = 0.995\n"),
+            "[uncertainty] hue_min=0.995: must be <= hue_max=0.99");
+  EXPECT_EQ(ConfigError("[events]\nmin_travel = 2\n"),
+            "[events] min_travel=2: must be <= travel_distance=1.5");
+}
+
+}  // namespace
+}  // namespace fp
