@@ -1,6 +1,5 @@
 #include "fp/sensors/laser_features.h"
 
-#include <mrpt/config/CConfigFileBase.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/poses/CPose3D.h>
 
@@ -63,92 +62,35 @@ bool Intersect(const Line& a, const Line& b, double& x, double& y) {
   y = a.cy + t * a.dy;
   return true;
 }
-
-void CheckPositive(double v, const char* key) {
-  if (!(v > 0.0) || !std::isfinite(v)) {
-    throw Error(std::string("[laser] ") + key + "=" + std::to_string(v) + ": must be > 0");
-  }
-}
-void CheckNonNegative(double v, const char* key) {
-  if (!(v >= 0.0) || !std::isfinite(v)) {
-    throw Error(std::string("[laser] ") + key + "=" + std::to_string(v) + ": must be >= 0");
-  }
-}
 }  // namespace
 
+const OptionTable<LaserOptions>& LaserOptions::Table() {
+  using O = LaserOptions;
+  static const OptionTable<O> table{{
+      RealKey("aperture_override_deg", &O::aperture_override_deg, Interval('[', 0, 360, ']'),
+              "0 = use each scan's aperture"),
+      RealKey("max_range_fraction", &O::max_range_fraction, Interval('(', 0, 1, ']')),
+      RealKey("jump_distance_m", &O::jump_distance_m, Above(0)),
+      RealKey("jump_relative", &O::jump_relative, AtLeast(0)),
+      RealKey("max_bearing_gap_deg", &O::max_bearing_gap_deg, Above(0)),
+      RealKey("split_distance_m", &O::split_distance_m, Above(0)),
+      RealKey("split_relative", &O::split_relative, AtLeast(0)),
+      RealKey("merge_angle_deg", &O::merge_angle_deg, AtLeast(0)),
+      IntegerKey("min_segment_points", &O::min_segment_points, AtLeast(2)),
+      RealKey("min_segment_length_m", &O::min_segment_length_m, AtLeast(0)),
+      RealKey("corner_min_angle_deg", &O::corner_min_angle_deg, Interval('(', 0, 90, ']')),
+      RealKey("corner_max_distance_m", &O::corner_max_distance_m, Above(0)),
+      BoolKey("segment_ends", &O::segment_ends),
+      RealKey("beacon_min_intensity", &O::beacon_min_intensity, AtLeast(0)),
+      RealKey("beacon_relative_intensity", &O::beacon_relative_intensity, AtLeast(0)),
+      RealKey("beacon_cluster_distance_m", &O::beacon_cluster_distance_m, Above(0)),
+      RealKey("duplicate_bearing_deg", &O::duplicate_bearing_deg, AtLeast(0)),
+  }};
+  return table;
+}
+
 void LaserOptions::Validate() const {
-  if (!(aperture_override_deg >= 0.0 && aperture_override_deg <= 360.0)) {
-    throw Error("[laser] aperture_override_deg=" + std::to_string(aperture_override_deg) +
-                ": must be in [0, 360] (0 = use each scan's aperture)");
-  }
-  if (!(max_range_fraction > 0.0 && max_range_fraction <= 1.0)) {
-    throw Error("[laser] max_range_fraction=" + std::to_string(max_range_fraction) +
-                ": must be in (0, 1]");
-  }
-  CheckPositive(jump_distance_m, "jump_distance_m");
-  CheckNonNegative(jump_relative, "jump_relative");
-  CheckPositive(max_bearing_gap_deg, "max_bearing_gap_deg");
-  CheckPositive(split_distance_m, "split_distance_m");
-  CheckNonNegative(split_relative, "split_relative");
-  CheckNonNegative(merge_angle_deg, "merge_angle_deg");
-  if (min_segment_points < 2) {
-    throw Error("[laser] min_segment_points=" + std::to_string(min_segment_points) +
-                ": must be >= 2");
-  }
-  CheckNonNegative(min_segment_length_m, "min_segment_length_m");
-  if (!(corner_min_angle_deg > 0.0 && corner_min_angle_deg <= 90.0)) {
-    throw Error("[laser] corner_min_angle_deg=" + std::to_string(corner_min_angle_deg) +
-                ": must be in (0, 90]");
-  }
-  CheckPositive(corner_max_distance_m, "corner_max_distance_m");
-  CheckNonNegative(beacon_min_intensity, "beacon_min_intensity");
-  CheckNonNegative(beacon_relative_intensity, "beacon_relative_intensity");
-  CheckPositive(beacon_cluster_distance_m, "beacon_cluster_distance_m");
-  CheckNonNegative(duplicate_bearing_deg, "duplicate_bearing_deg");
-}
-
-void LaserOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
-                                      const std::string& s) {
-  aperture_override_deg = c.read_double(s, "aperture_override_deg", aperture_override_deg);
-  max_range_fraction = c.read_double(s, "max_range_fraction", max_range_fraction);
-  jump_distance_m = c.read_double(s, "jump_distance_m", jump_distance_m);
-  jump_relative = c.read_double(s, "jump_relative", jump_relative);
-  max_bearing_gap_deg = c.read_double(s, "max_bearing_gap_deg", max_bearing_gap_deg);
-  split_distance_m = c.read_double(s, "split_distance_m", split_distance_m);
-  split_relative = c.read_double(s, "split_relative", split_relative);
-  merge_angle_deg = c.read_double(s, "merge_angle_deg", merge_angle_deg);
-  min_segment_points = c.read_int(s, "min_segment_points", min_segment_points);
-  min_segment_length_m = c.read_double(s, "min_segment_length_m", min_segment_length_m);
-  corner_min_angle_deg = c.read_double(s, "corner_min_angle_deg", corner_min_angle_deg);
-  corner_max_distance_m = c.read_double(s, "corner_max_distance_m", corner_max_distance_m);
-  segment_ends = c.read_bool(s, "segment_ends", segment_ends);
-  beacon_min_intensity = c.read_double(s, "beacon_min_intensity", beacon_min_intensity);
-  beacon_relative_intensity =
-      c.read_double(s, "beacon_relative_intensity", beacon_relative_intensity);
-  beacon_cluster_distance_m =
-      c.read_double(s, "beacon_cluster_distance_m", beacon_cluster_distance_m);
-  duplicate_bearing_deg = c.read_double(s, "duplicate_bearing_deg", duplicate_bearing_deg);
-  Validate();
-}
-
-void LaserOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const {
-  c.write(s, "aperture_override_deg", aperture_override_deg);
-  c.write(s, "max_range_fraction", max_range_fraction);
-  c.write(s, "jump_distance_m", jump_distance_m);
-  c.write(s, "jump_relative", jump_relative);
-  c.write(s, "max_bearing_gap_deg", max_bearing_gap_deg);
-  c.write(s, "split_distance_m", split_distance_m);
-  c.write(s, "split_relative", split_relative);
-  c.write(s, "merge_angle_deg", merge_angle_deg);
-  c.write(s, "min_segment_points", min_segment_points);
-  c.write(s, "min_segment_length_m", min_segment_length_m);
-  c.write(s, "corner_min_angle_deg", corner_min_angle_deg);
-  c.write(s, "corner_max_distance_m", corner_max_distance_m);
-  c.write(s, "segment_ends", segment_ends);
-  c.write(s, "beacon_min_intensity", beacon_min_intensity);
-  c.write(s, "beacon_relative_intensity", beacon_relative_intensity);
-  c.write(s, "beacon_cluster_distance_m", beacon_cluster_distance_m);
-  c.write(s, "duplicate_bearing_deg", duplicate_bearing_deg);
+  Table().Validate(*this);
 }
 
 std::vector<LaserPoint> MergeScans(

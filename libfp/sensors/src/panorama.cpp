@@ -1,6 +1,5 @@
 #include "fp/sensors/panorama.h"
 
-#include <mrpt/config/CConfigFileBase.h>
 #include <mrpt/img/CImage.h>
 #include <mrpt/obs/CObservationImage.h>
 #include <mrpt/system/filesystem.h>
@@ -15,85 +14,39 @@ namespace fp {
 
 namespace {
 constexpr double kDeg = M_PI / 180.0;
-
-const char* ProjectionName(PanoramaProjection p) {
-  switch (p) {
-    case PanoramaProjection::kCylindrical:
-      return "cylindrical";
-    case PanoramaProjection::kOmni:
-      return "omni";
-    default:
-      return "equirectangular";
-  }
-}
 }  // namespace
 
+const OptionTable<PanoramaOptions>& PanoramaOptions::Table() {
+  using O = PanoramaOptions;
+  const OptionRange elevation = Interval('(', -90, 90, ')');
+  static const OptionTable<O> table{{
+      EnumerationKey("projection", &O::projection,
+                     {{"equirectangular", PanoramaProjection::kEquirectangular},
+                      {"cylindrical", PanoramaProjection::kCylindrical},
+                      {"omni", PanoramaProjection::kOmni}}),
+      RealKey("azimuth_offset_deg", &O::azimuth_offset_deg),
+      IntegerKey("direction", &O::direction),
+      RealKey("aspect_tolerance", &O::aspect_tolerance, Interval('[', 0, 1, ')')),
+      RealKey("horizon_fraction", &O::horizon_fraction, Interval('[', 0, 1, ']')),
+      RealKey("omni_center_x", &O::omni_center_x),
+      RealKey("omni_center_y", &O::omni_center_y),
+      RealKey("omni_inner_radius", &O::omni_inner_radius, AtLeast(0)),
+      RealKey("omni_outer_radius", &O::omni_outer_radius),
+      RealKey("omni_inner_elevation_deg", &O::omni_inner_elevation_deg, elevation),
+      RealKey("omni_outer_elevation_deg", &O::omni_outer_elevation_deg, elevation),
+      IntegerKey("omni_width", &O::omni_width, AtLeast(16)),
+  }};
+  return table;
+}
+
 void PanoramaOptions::Validate() const {
-  const auto bad = [](const std::string& key, double v, const char* why) {
-    return Error("[panorama] " + key + "=" + std::to_string(v) + ": " + why);
-  };
-  if (!std::isfinite(azimuth_offset_deg))
-    throw bad("azimuth_offset_deg", azimuth_offset_deg, "must be finite");
-  if (direction != 1 && direction != -1) throw bad("direction", direction, "must be +1 or -1");
-  if (!(aspect_tolerance >= 0.0 && aspect_tolerance < 1.0)) {
-    throw bad("aspect_tolerance", aspect_tolerance, "must be in [0, 1)");
+  Table().Validate(*this);
+  if (direction != 1 && direction != -1) Table().Reject(*this, "direction", "must be +1 or -1");
+  Table().RequireBelow(*this, "omni_inner_radius", "omni_outer_radius");
+  if (!(std::abs(omni_outer_elevation_deg - omni_inner_elevation_deg) > 1.0)) {
+    Table().Reject(*this, "omni_outer_elevation_deg",
+                   "must differ from omni_inner_elevation_deg by more than 1");
   }
-  if (!(horizon_fraction >= 0.0 && horizon_fraction <= 1.0)) {
-    throw bad("horizon_fraction", horizon_fraction, "must be in [0, 1]");
-  }
-  if (!(omni_inner_radius >= 0.0))
-    throw bad("omni_inner_radius", omni_inner_radius, "must be >= 0");
-  if (!(omni_outer_radius > omni_inner_radius)) {
-    throw bad("omni_outer_radius", omni_outer_radius, "must be > omni_inner_radius");
-  }
-  if (!(std::abs(omni_outer_elevation_deg - omni_inner_elevation_deg) > 1.0) ||
-      std::abs(omni_outer_elevation_deg) >= 90.0 || std::abs(omni_inner_elevation_deg) >= 90.0) {
-    throw bad("omni_outer_elevation_deg", omni_outer_elevation_deg,
-              "must differ from omni_inner_elevation_deg by > 1 and both be in (-90, 90)");
-  }
-  if (omni_width < 16) throw bad("omni_width", omni_width, "must be >= 16");
-}
-
-void PanoramaOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
-                                         const std::string& s) {
-  const std::string p = c.read_string(s, "projection", ProjectionName(projection));
-  if (p == "equirectangular") {
-    projection = PanoramaProjection::kEquirectangular;
-  } else if (p == "cylindrical") {
-    projection = PanoramaProjection::kCylindrical;
-  } else if (p == "omni") {
-    projection = PanoramaProjection::kOmni;
-  } else {
-    throw Error("[panorama] projection=" + p + ": use equirectangular, cylindrical or omni");
-  }
-  azimuth_offset_deg = c.read_double(s, "azimuth_offset_deg", azimuth_offset_deg);
-  direction = c.read_int(s, "direction", direction);
-  aspect_tolerance = c.read_double(s, "aspect_tolerance", aspect_tolerance);
-  horizon_fraction = c.read_double(s, "horizon_fraction", horizon_fraction);
-  omni_center_x = c.read_double(s, "omni_center_x", omni_center_x);
-  omni_center_y = c.read_double(s, "omni_center_y", omni_center_y);
-  omni_inner_radius = c.read_double(s, "omni_inner_radius", omni_inner_radius);
-  omni_outer_radius = c.read_double(s, "omni_outer_radius", omni_outer_radius);
-  omni_inner_elevation_deg = c.read_double(s, "omni_inner_elevation_deg", omni_inner_elevation_deg);
-  omni_outer_elevation_deg = c.read_double(s, "omni_outer_elevation_deg", omni_outer_elevation_deg);
-  omni_width = c.read_int(s, "omni_width", omni_width);
-  Validate();
-}
-
-void PanoramaOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c,
-                                       const std::string& s) const {
-  c.write(s, "projection", std::string(ProjectionName(projection)));
-  c.write(s, "azimuth_offset_deg", azimuth_offset_deg);
-  c.write(s, "direction", direction);
-  c.write(s, "aspect_tolerance", aspect_tolerance);
-  c.write(s, "horizon_fraction", horizon_fraction);
-  c.write(s, "omni_center_x", omni_center_x);
-  c.write(s, "omni_center_y", omni_center_y);
-  c.write(s, "omni_inner_radius", omni_inner_radius);
-  c.write(s, "omni_outer_radius", omni_outer_radius);
-  c.write(s, "omni_inner_elevation_deg", omni_inner_elevation_deg);
-  c.write(s, "omni_outer_elevation_deg", omni_outer_elevation_deg);
-  c.write(s, "omni_width", omni_width);
 }
 
 double Panorama::ElevationToRow(double elevation) const {

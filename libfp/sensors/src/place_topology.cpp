@@ -1,12 +1,9 @@
 #include "fp/sensors/place_topology.h"
 
-#include <mrpt/config/CConfigFileBase.h>
-
 #include <algorithm>
 #include <cmath>
 
 #include "fp/common/error.h"
-#include "fp/common/ini_value.h"
 #include "fp/model/feature.h"
 
 namespace fp {
@@ -50,58 +47,28 @@ Direction DirectionOf(double bearing) {
 
 }  // namespace
 
+const OptionTable<PlaceTopologyOptions>& PlaceTopologyOptions::Table() {
+  using O = PlaceTopologyOptions;
+  static const OptionTable<O> table{{
+      IntegerKey("sectors", &O::sectors, AtLeast(8)),
+      RealKey("max_range", &O::max_range, Above(0)),
+      RealKey("passage_range", &O::passage_range, Above(0)),
+      RealKey("room_open_fraction", &O::room_open_fraction, Interval('(', 0, 1, ']')),
+      RealKey("max_passage_deg", &O::max_passage_deg, Above(0)),
+      RealKey("junction_max_wall_range", &O::junction_max_wall_range, Above(0)),
+      RealKey("corridor_straightness_deg", &O::corridor_straightness_deg),
+      RealKey("door_jump", &O::door_jump, Above(0)),
+      RealKey("door_min_width", &O::door_min_width, Above(0)),
+      RealKey("door_max_width", &O::door_max_width, Above(0)),
+      RealKey("partly_open_min_width", &O::partly_open_min_width, Above(0)),
+  }};
+  return table;
+}
+
 void PlaceTopologyOptions::Validate() const {
-  if (sectors < 8) throw Error("[topology] sectors=" + std::to_string(sectors) + ": must be >= 8");
-  const std::pair<const char*, double> positive[] = {
-      {"max_range", max_range},
-      {"passage_range", passage_range},
-      {"max_passage_deg", max_passage_deg},
-      {"junction_max_wall_range", junction_max_wall_range},
-      {"door_jump", door_jump},
-      {"door_min_width", door_min_width},
-      {"door_max_width", door_max_width},
-      {"partly_open_min_width", partly_open_min_width}};
-  for (const auto& [key, v] : positive) {
-    if (!(v > 0.0)) throw Error(std::string("[topology] ") + key + ": must be > 0");
-  }
-  if (!(room_open_fraction > 0.0 && room_open_fraction <= 1.0)) {
-    throw Error("[topology] room_open_fraction: must be in (0, 1]");
-  }
-  if (!(partly_open_min_width < door_min_width && door_min_width < door_max_width)) {
-    throw Error("[topology] need partly_open_min_width < door_min_width < door_max_width");
-  }
-}
-
-void PlaceTopologyOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
-                                              const std::string& s) {
-  sectors = c.read_int(s, "sectors", sectors);
-  max_range = c.read_double(s, "max_range", max_range);
-  passage_range = c.read_double(s, "passage_range", passage_range);
-  room_open_fraction = c.read_double(s, "room_open_fraction", room_open_fraction);
-  max_passage_deg = c.read_double(s, "max_passage_deg", max_passage_deg);
-  junction_max_wall_range = c.read_double(s, "junction_max_wall_range", junction_max_wall_range);
-  corridor_straightness_deg =
-      c.read_double(s, "corridor_straightness_deg", corridor_straightness_deg);
-  door_jump = c.read_double(s, "door_jump", door_jump);
-  door_min_width = c.read_double(s, "door_min_width", door_min_width);
-  door_max_width = c.read_double(s, "door_max_width", door_max_width);
-  partly_open_min_width = c.read_double(s, "partly_open_min_width", partly_open_min_width);
-  Validate();
-}
-
-void PlaceTopologyOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c,
-                                            const std::string& s) const {
-  WriteExactDouble(c, s, "sectors", sectors);
-  WriteExactDouble(c, s, "max_range", max_range);
-  WriteExactDouble(c, s, "passage_range", passage_range);
-  WriteExactDouble(c, s, "room_open_fraction", room_open_fraction);
-  WriteExactDouble(c, s, "max_passage_deg", max_passage_deg);
-  WriteExactDouble(c, s, "junction_max_wall_range", junction_max_wall_range);
-  WriteExactDouble(c, s, "corridor_straightness_deg", corridor_straightness_deg);
-  WriteExactDouble(c, s, "door_jump", door_jump);
-  WriteExactDouble(c, s, "door_min_width", door_min_width);
-  WriteExactDouble(c, s, "door_max_width", door_max_width);
-  WriteExactDouble(c, s, "partly_open_min_width", partly_open_min_width);
+  Table().Validate(*this);
+  Table().RequireBelow(*this, "partly_open_min_width", "door_min_width");
+  Table().RequireBelow(*this, "door_min_width", "door_max_width");
 }
 
 std::vector<double> RangeProfile(const std::vector<ScanPoint>& points,

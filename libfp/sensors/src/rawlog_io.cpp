@@ -1,6 +1,5 @@
 #include "fp/sensors/rawlog_io.h"
 
-#include <mrpt/config/CConfigFileBase.h>
 #include <mrpt/img/CImage.h>
 #include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/obs/CActionCollection.h>
@@ -19,20 +18,15 @@
 
 namespace fp {
 
+const OptionTable<RawlogOptions>& RawlogOptions::Table() {
+  static const OptionTable<RawlogOptions> table{{
+      RealKey("frame_window_s", &RawlogOptions::frame_window_s, AtLeast(0)),
+  }};
+  return table;
+}
+
 void RawlogOptions::Validate() const {
-  if (!(frame_window_s >= 0.0) || !std::isfinite(frame_window_s)) {
-    throw Error("[rawlog] frame_window_s=" + std::to_string(frame_window_s) + ": must be >= 0");
-  }
-}
-
-void RawlogOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
-                                       const std::string& s) {
-  frame_window_s = c.read_double(s, "frame_window_s", frame_window_s);
-  Validate();
-}
-
-void RawlogOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const {
-  c.write(s, "frame_window_s", frame_window_s);
+  Table().Validate(*this);
 }
 
 namespace {

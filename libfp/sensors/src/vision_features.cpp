@@ -1,7 +1,5 @@
 #include "fp/sensors/vision_features.h"
 
-#include <mrpt/config/CConfigFileBase.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -26,95 +24,42 @@ int Wrap(int i, int n) {
 }
 }  // namespace
 
+const OptionTable<VisionOptions>& VisionOptions::Table() {
+  using O = VisionOptions;
+  const OptionRange band = Interval('(', -90, 90, ')');
+  const OptionRange fraction = Interval('[', 0, 1, ']');
+  static const OptionTable<O> table{{
+      RealKey("band_low_deg", &O::band_low_deg, band),
+      RealKey("band_high_deg", &O::band_high_deg, band),
+      IntegerKey("work_width", &O::work_width),
+      BoolKey("vertical_edges", &O::vertical_edges),
+      BoolKey("hue_patches", &O::hue_patches),
+      BoolKey("log_intensity", &O::log_intensity),
+      BoolKey("signed_column_sum", &O::signed_column_sum),
+      BoolKey("adaptive_threshold", &O::adaptive_threshold),
+      RealKey("edge_mad_factor", &O::edge_mad_factor, AtLeast(0)),
+      RealKey("edge_min_threshold", &O::edge_min_threshold, Above(0)),
+      RealKey("edge_nms_deg", &O::edge_nms_deg, Interval('[', 0, 90, ')')),
+      IntegerKey("edge_max", &O::edge_max, AtLeast(0), "0 = no limit"),
+      BoolKey("white_balance", &O::white_balance),
+      RealKey("hue_min_saturation", &O::hue_min_saturation, fraction),
+      RealKey("hue_relative_saturation", &O::hue_relative_saturation, AtLeast(0)),
+      RealKey("hue_saturation_cap", &O::hue_saturation_cap, fraction),
+      RealKey("hue_min_value", &O::hue_min_value, fraction),
+      RealKey("hue_max_value", &O::hue_max_value, fraction),
+      RealKey("hue_column_fraction", &O::hue_column_fraction, Interval('(', 0, 1, ']')),
+      RealKey("hue_merge_gap_deg", &O::hue_merge_gap_deg, AtLeast(0)),
+      RealKey("hue_min_width_deg", &O::hue_min_width_deg, AtLeast(0)),
+      IntegerKey("hue_max", &O::hue_max, AtLeast(0), "0 = no limit"),
+  }};
+  return table;
+}
+
 void VisionOptions::Validate() const {
-  const auto bad = [](const std::string& key, double v, const char* why) {
-    return Error("[camera] " + key + "=" + std::to_string(v) + ": " + why);
-  };
-  if (!(band_low_deg > -90.0 && band_low_deg < band_high_deg && band_high_deg < 90.0)) {
-    throw bad("band_low_deg", band_low_deg,
-              "need -90 < band_low_deg < band_high_deg < 90 (band_high_deg)");
-  }
-  if (work_width != 0 && work_width < 64) throw bad("work_width", work_width, "must be 0 or >= 64");
-  if (!(edge_mad_factor >= 0.0)) throw bad("edge_mad_factor", edge_mad_factor, "must be >= 0");
-  if (!(edge_min_threshold > 0.0)) {
-    throw bad("edge_min_threshold", edge_min_threshold, "must be > 0");
-  }
-  if (!(edge_nms_deg >= 0.0 && edge_nms_deg < 90.0)) {
-    throw bad("edge_nms_deg", edge_nms_deg, "must be in [0, 90)");
-  }
-  if (edge_max < 0) throw bad("edge_max", edge_max, "must be >= 0 (0 = no limit)");
-  if (!(hue_min_saturation >= 0.0 && hue_min_saturation <= 1.0)) {
-    throw bad("hue_min_saturation", hue_min_saturation, "must be in [0, 1]");
-  }
-  if (!(hue_saturation_cap >= 0.0 && hue_saturation_cap <= 1.0)) {
-    throw bad("hue_saturation_cap", hue_saturation_cap, "must be in [0, 1]");
-  }
-  if (!(hue_relative_saturation >= 0.0)) {
-    throw bad("hue_relative_saturation", hue_relative_saturation, "must be >= 0");
-  }
-  if (!(hue_min_value >= 0.0 && hue_min_value < hue_max_value && hue_max_value <= 1.0)) {
-    throw bad("hue_min_value", hue_min_value, "need 0 <= hue_min_value < hue_max_value <= 1");
-  }
-  if (!(hue_column_fraction > 0.0 && hue_column_fraction <= 1.0)) {
-    throw bad("hue_column_fraction", hue_column_fraction, "must be in (0, 1]");
-  }
-  if (!(hue_merge_gap_deg >= 0.0))
-    throw bad("hue_merge_gap_deg", hue_merge_gap_deg, "must be >= 0");
-  if (!(hue_min_width_deg >= 0.0))
-    throw bad("hue_min_width_deg", hue_min_width_deg, "must be >= 0");
-  if (hue_max < 0) throw bad("hue_max", hue_max, "must be >= 0 (0 = no limit)");
-}
-
-void VisionOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
-                                       const std::string& s) {
-  band_low_deg = c.read_double(s, "band_low_deg", band_low_deg);
-  band_high_deg = c.read_double(s, "band_high_deg", band_high_deg);
-  work_width = c.read_int(s, "work_width", work_width);
-  vertical_edges = c.read_bool(s, "vertical_edges", vertical_edges);
-  hue_patches = c.read_bool(s, "hue_patches", hue_patches);
-  log_intensity = c.read_bool(s, "log_intensity", log_intensity);
-  signed_column_sum = c.read_bool(s, "signed_column_sum", signed_column_sum);
-  adaptive_threshold = c.read_bool(s, "adaptive_threshold", adaptive_threshold);
-  edge_mad_factor = c.read_double(s, "edge_mad_factor", edge_mad_factor);
-  edge_min_threshold = c.read_double(s, "edge_min_threshold", edge_min_threshold);
-  edge_nms_deg = c.read_double(s, "edge_nms_deg", edge_nms_deg);
-  edge_max = c.read_int(s, "edge_max", edge_max);
-  white_balance = c.read_bool(s, "white_balance", white_balance);
-  hue_min_saturation = c.read_double(s, "hue_min_saturation", hue_min_saturation);
-  hue_relative_saturation = c.read_double(s, "hue_relative_saturation", hue_relative_saturation);
-  hue_saturation_cap = c.read_double(s, "hue_saturation_cap", hue_saturation_cap);
-  hue_min_value = c.read_double(s, "hue_min_value", hue_min_value);
-  hue_max_value = c.read_double(s, "hue_max_value", hue_max_value);
-  hue_column_fraction = c.read_double(s, "hue_column_fraction", hue_column_fraction);
-  hue_merge_gap_deg = c.read_double(s, "hue_merge_gap_deg", hue_merge_gap_deg);
-  hue_min_width_deg = c.read_double(s, "hue_min_width_deg", hue_min_width_deg);
-  hue_max = c.read_int(s, "hue_max", hue_max);
-  Validate();
-}
-
-void VisionOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const {
-  c.write(s, "band_low_deg", band_low_deg);
-  c.write(s, "band_high_deg", band_high_deg);
-  c.write(s, "work_width", work_width);
-  c.write(s, "vertical_edges", vertical_edges);
-  c.write(s, "hue_patches", hue_patches);
-  c.write(s, "log_intensity", log_intensity);
-  c.write(s, "signed_column_sum", signed_column_sum);
-  c.write(s, "adaptive_threshold", adaptive_threshold);
-  c.write(s, "edge_mad_factor", edge_mad_factor);
-  c.write(s, "edge_min_threshold", edge_min_threshold);
-  c.write(s, "edge_nms_deg", edge_nms_deg);
-  c.write(s, "edge_max", edge_max);
-  c.write(s, "white_balance", white_balance);
-  c.write(s, "hue_min_saturation", hue_min_saturation);
-  c.write(s, "hue_relative_saturation", hue_relative_saturation);
-  c.write(s, "hue_saturation_cap", hue_saturation_cap);
-  c.write(s, "hue_min_value", hue_min_value);
-  c.write(s, "hue_max_value", hue_max_value);
-  c.write(s, "hue_column_fraction", hue_column_fraction);
-  c.write(s, "hue_merge_gap_deg", hue_merge_gap_deg);
-  c.write(s, "hue_min_width_deg", hue_min_width_deg);
-  c.write(s, "hue_max", hue_max);
+  Table().Validate(*this);
+  Table().RequireBelow(*this, "band_low_deg", "band_high_deg");
+  if (work_width != 0 && work_width < 64) Table().Reject(*this, "work_width", "must be 0 or >= 64");
+  Table().RequireBelow(*this, "hue_min_value", "hue_max_value");
 }
 
 VisionOptions NaiveVisionOptions() {

@@ -18,6 +18,11 @@
 #include "fp/model/fingerprint_builder.h"
 #include "fp/model/uncertainty.h"
 #include "fp/pipeline/config.h"
+#include "fp/sensors/camera_options.h"
+#include "fp/sensors/extract_options.h"
+#include "fp/sensors/laser_features.h"
+#include "fp/sensors/place_topology.h"
+#include "fp/sensors/rawlog_io.h"
 #include "fp/slam/fingerprint_update.h"
 #include "fp/slam/pomdp.h"
 
@@ -28,8 +33,10 @@ template <class... O>
 struct OptionStructs {
   using Gtest = ::testing::Types<O...>;
 };
-using AllOptionStructs = OptionStructs<UncertaintyModel, FingerprintBuilderOptions, CostOptions,
-                                       LocalizationOptions, MapUpdateOptions, PlaceEventOptions>;
+using AllOptionStructs =
+    OptionStructs<UncertaintyModel, FingerprintBuilderOptions, CostOptions, LocalizationOptions,
+                  MapUpdateOptions, PlaceEventOptions, RawlogOptions, LaserOptions, PanoramaOptions,
+                  VisionOptions, ExtractOptions, PlaceTopologyOptions>;
 
 template <class O>
 std::string Saved(const O& o) {
@@ -114,7 +121,13 @@ TEST(OptionStructs, ValuesMrptReadSilentlyAreErrorsNamingTheKey) {
             "[events] on_type_change=maybe: not a boolean (use true, false, yes, no, 1 or 0)");
   EXPECT_EQ(ConfigError("[mapping]\nmin_u = 1e999\n"),
             "[mapping] min_u=1e999: out of the range of a double");
-  EXPECT_EQ(ConfigError("[events]\non_type_change = No\ntravel_distance = +2\n"), "");
+  EXPECT_EQ(ConfigError("[extract]\nplace_mode = everyframe\n"),
+            "[extract] place_mode=everyframe: use frame, distance or events");
+  EXPECT_EQ(ConfigError("[laser]\nmin_segment_points = 6.5\n"),
+            "[laser] min_segment_points=6.5: not an integer");
+  EXPECT_EQ(ConfigError("[events]\non_type_change = No\ntravel_distance = +2\n"
+                        "[panorama]\ndirection = +1\nprojection = omni\n"),
+            "");
 }
 
 TEST(OptionStructs, RangeErrorsNameTheKeyAndTheRange) {
@@ -130,6 +143,13 @@ TEST(OptionStructs, RangeErrorsNameTheKeyAndTheRange) {
             "[uncertainty] hue_min=0.995: must be <= hue_max=0.99");
   EXPECT_EQ(ConfigError("[events]\nmin_travel = 2\n"),
             "[events] min_travel=2: must be <= travel_distance=1.5");
+  EXPECT_EQ(ConfigError("[camera]\nedge_max = -1\n"),
+            "[camera] edge_max=-1: must be >= 0 (0 = no limit)");
+  EXPECT_EQ(ConfigError("[camera]\nwork_width = 32\n"),
+            "[camera] work_width=32: must be 0 or >= 64");
+  EXPECT_EQ(ConfigError("[panorama]\ndirection = 2\n"), "[panorama] direction=2: must be +1 or -1");
+  EXPECT_EQ(ConfigError("[topology]\ndoor_max_width = 0.5\n"),
+            "[topology] door_min_width=0.6: must be < door_max_width=0.5");
 }
 
 }  // namespace

@@ -4,16 +4,16 @@
 // (fp/vision_features.h, whose file comment explains every rule).
 #pragma once
 
-#include <mrpt/config/CLoadableOptions.h>
-
 #include <string>
+
+#include "fp/common/option_table.h"
 
 namespace fp {
 
 enum class PanoramaProjection { kEquirectangular, kCylindrical, kOmni };
 
 /// INI section [panorama].
-struct PanoramaOptions : public mrpt::config::CLoadableOptions {
+struct PanoramaOptions : public TableOptions<PanoramaOptions> {
   static constexpr const char* kSection = "panorama";
   /// "equirectangular", "cylindrical" or "omni" (key projection).
   PanoramaProjection projection = PanoramaProjection::kEquirectangular;
@@ -38,14 +38,12 @@ struct PanoramaOptions : public mrpt::config::CLoadableOptions {
 
   /// Throws fp::Error naming the key of an invalid value.
   void Validate() const;
-  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
-                          const std::string& section) override;
-  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
-                        const std::string& section) const override;
+  /// Its INI keys, which TableOptions loads strictly and saves exactly.
+  static const OptionTable<PanoramaOptions>& Table();
 };
 
 /// INI section [camera].
-struct VisionOptions : public mrpt::config::CLoadableOptions {
+struct VisionOptions : public TableOptions<VisionOptions> {
   static constexpr const char* kSection = "camera";
   /// Elevation band (degrees, up > 0) the features are extracted from.
   double band_low_deg = -15.0;
@@ -85,10 +83,8 @@ struct VisionOptions : public mrpt::config::CLoadableOptions {
 
   /// Throws fp::Error naming the key of an invalid value.
   void Validate() const;
-  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
-                          const std::string& section) override;
-  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
-                        const std::string& section) const override;
+  /// Its INI keys, which TableOptions loads strictly and saves exactly.
+  static const OptionTable<VisionOptions>& Table();
 };
 
 /// The naive extractor, for comparison: whole image, grey levels, |gradient|, fixed threshold,

@@ -2,9 +2,9 @@
 // frames of a rawlog become places (paper §5: fingerprints are taken at places along the path).
 #pragma once
 
-#include <mrpt/config/CLoadableOptions.h>
-
 #include <string>
+
+#include "fp/common/option_table.h"
 
 namespace fp {
 
@@ -15,7 +15,7 @@ enum class PlaceMode { kEveryFrame, kDistance, kEvents };
 const char* PlaceModeName(PlaceMode mode);
 
 /// INI section [extract].
-struct ExtractOptions : public mrpt::config::CLoadableOptions {
+struct ExtractOptions : public TableOptions<ExtractOptions> {
   static constexpr const char* kSection = "extract";
   /// "frame": one fingerprint per sensory frame; "distance": one per place event, the first
   /// frame and then each frame whose odometry moved place_distance_m from the last event
@@ -30,10 +30,8 @@ struct ExtractOptions : public mrpt::config::CLoadableOptions {
 
   /// Throws fp::Error naming the key of an invalid value.
   void Validate() const;
-  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
-                          const std::string& section) override;
-  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
-                        const std::string& section) const override;
+  /// Its INI keys, which TableOptions loads strictly and saves exactly.
+  static const OptionTable<ExtractOptions>& Table();
 };
 
 }  // namespace fp

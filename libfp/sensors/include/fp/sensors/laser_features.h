@@ -25,19 +25,19 @@
 // 'b'; u from the UncertaintyModel.
 #pragma once
 
-#include <mrpt/config/CLoadableOptions.h>
 #include <mrpt/obs/obs_frwds.h>
 
 #include <memory>
 #include <vector>
 
+#include "fp/common/option_table.h"
 #include "fp/model/feature.h"
 #include "fp/model/uncertainty.h"
 
 namespace fp {
 
 /// INI section [laser].
-struct LaserOptions : public mrpt::config::CLoadableOptions {
+struct LaserOptions : public TableOptions<LaserOptions> {
   static constexpr const char* kSection = "laser";
   /// Field of view to use instead of each scan's `aperture` (degrees; 0 = trust the scan). For
   /// logs with wrong metadata, e.g. carmen2rawlog writes 90° for the 180° lasers of the CARMEN
@@ -77,10 +77,8 @@ struct LaserOptions : public mrpt::config::CLoadableOptions {
 
   /// Throws fp::Error naming the key of an invalid value.
   void Validate() const;
-  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
-                          const std::string& section) override;
-  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
-                        const std::string& section) const override;
+  /// Its INI keys, which TableOptions loads strictly and saves exactly.
+  static const OptionTable<LaserOptions>& Table();
 };
 
 /// One valid laser return in the robot frame.

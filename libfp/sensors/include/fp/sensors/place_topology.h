@@ -20,10 +20,9 @@
 //    is not reported.
 #pragma once
 
-#include <mrpt/config/CLoadableOptions.h>
-
 #include <vector>
 
+#include "fp/common/option_table.h"
 #include "fp/model/place.h"
 
 namespace fp {
@@ -35,7 +34,7 @@ struct ScanPoint {
 };
 
 /// INI section [topology].
-struct PlaceTopologyOptions : public mrpt::config::CLoadableOptions {
+struct PlaceTopologyOptions : public TableOptions<PlaceTopologyOptions> {
   static constexpr const char* kSection = "topology";
   int sectors = 180;
   double max_range = 8.0;
@@ -50,10 +49,8 @@ struct PlaceTopologyOptions : public mrpt::config::CLoadableOptions {
   double partly_open_min_width = 0.25;
 
   void Validate() const;
-  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
-                          const std::string& section) override;
-  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
-                        const std::string& section) const override;
+  /// Its INI keys, which TableOptions loads strictly and saves exactly.
+  static const OptionTable<PlaceTopologyOptions>& Table();
 };
 
 /// The polar range profile: `sectors` bins from bearing 0, each the nearest return's range,

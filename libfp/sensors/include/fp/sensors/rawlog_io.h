@@ -10,7 +10,6 @@
 // CRawlog::detectImagesDirectory() gets that path wrong).
 #pragma once
 
-#include <mrpt/config/CLoadableOptions.h>
 #include <mrpt/obs/obs_frwds.h>
 
 #include <cstdint>
@@ -19,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "fp/common/option_table.h"
 #include "fp/model/fingerprint.h"
 
 namespace mrpt::io {
@@ -31,7 +31,7 @@ class CSerializable;
 namespace fp {
 
 /// INI section [rawlog].
-struct RawlogOptions : public mrpt::config::CLoadableOptions {
+struct RawlogOptions : public TableOptions<RawlogOptions> {
   static constexpr const char* kSection = "rawlog";
   /// Observations-only logs: observations within this many seconds of a frame's first
   /// observation belong to that frame (key frame_window_s).
@@ -39,10 +39,8 @@ struct RawlogOptions : public mrpt::config::CLoadableOptions {
 
   /// Throws fp::Error naming the key of an invalid value.
   void Validate() const;
-  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
-                          const std::string& section) override;
-  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
-                        const std::string& section) const override;
+  /// Its INI keys, which TableOptions loads strictly and saves exactly.
+  static const OptionTable<RawlogOptions>& Table();
 };
 
 /// What the sensors saw at one place: the laser scans and camera images of one frame.
