@@ -1,7 +1,6 @@
 // Floor-plan worlds: loading, ground-truth rooms, appearance and ray casting (see the header).
 #include "fp/simulation/floorplan_world.h"
 
-#include <mrpt/config/CConfigFileBase.h>
 #include <mrpt/system/filesystem.h>
 
 #include <algorithm>
@@ -16,49 +15,25 @@
 
 namespace fp {
 
+const OptionTable<WorldOptions>& WorldOptions::Table() {
+  using O = WorldOptions;
+  static const OptionTable<O> table{{
+      RealKey("resolution", &O::resolution, Above(0)),
+      IntegerKey("free_threshold", &O::free_threshold, Interval('[', 1, 255, ']')),
+      RealKey("min_room_area", &O::min_room_area, AtLeast(0)),
+      RealKey("stretch_max_length", &O::stretch_max_length, Above(0)),
+      RealKey("min_stretch_length", &O::min_stretch_length, AtLeast(0)),
+      RealKey("reflector_probability", &O::reflector_probability, Interval('[', 0, 1, ']')),
+      RealKey("reflector_width", &O::reflector_width, Above(0)),
+      RealKey("furniture_height", &O::furniture_height, Above(0)),
+      RealKey("person_radius", &O::person_radius, Above(0)),
+  }};
+  return table;
+}
+
 void WorldOptions::Validate() const {
-  const auto fail = [](const std::string& key, double v, const char* need) {
-    throw Error("[world] " + key + "=" + std::to_string(v) + ": " + need);
-  };
-  if (!(resolution > 0.0) || !std::isfinite(resolution))
-    fail("resolution", resolution, "must be > 0");
-  if (free_threshold < 1 || free_threshold > 255)
-    fail("free_threshold", free_threshold, "must be in [1, 255]");
-  if (!(min_room_area >= 0.0)) fail("min_room_area", min_room_area, "must be >= 0");
-  if (!(stretch_max_length > 0.0)) fail("stretch_max_length", stretch_max_length, "must be > 0");
-  if (!(min_stretch_length >= 0.0 && min_stretch_length < stretch_max_length))
-    fail("min_stretch_length", min_stretch_length, "must be in [0, stretch_max_length)");
-  if (!(reflector_probability >= 0.0 && reflector_probability <= 1.0))
-    fail("reflector_probability", reflector_probability, "must be in [0, 1]");
-  if (!(reflector_width > 0.0)) fail("reflector_width", reflector_width, "must be > 0");
-  if (!(furniture_height > 0.0)) fail("furniture_height", furniture_height, "must be > 0");
-  if (!(person_radius > 0.0)) fail("person_radius", person_radius, "must be > 0");
-}
-
-void WorldOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
-                                      const std::string& s) {
-  resolution = c.read_double(s, "resolution", resolution);
-  free_threshold = c.read_int(s, "free_threshold", free_threshold);
-  min_room_area = c.read_double(s, "min_room_area", min_room_area);
-  stretch_max_length = c.read_double(s, "stretch_max_length", stretch_max_length);
-  min_stretch_length = c.read_double(s, "min_stretch_length", min_stretch_length);
-  reflector_probability = c.read_double(s, "reflector_probability", reflector_probability);
-  reflector_width = c.read_double(s, "reflector_width", reflector_width);
-  furniture_height = c.read_double(s, "furniture_height", furniture_height);
-  person_radius = c.read_double(s, "person_radius", person_radius);
-  Validate();
-}
-
-void WorldOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const {
-  c.write(s, "resolution", resolution);
-  c.write(s, "free_threshold", free_threshold);
-  c.write(s, "min_room_area", min_room_area);
-  c.write(s, "stretch_max_length", stretch_max_length);
-  c.write(s, "min_stretch_length", min_stretch_length);
-  c.write(s, "reflector_probability", reflector_probability);
-  c.write(s, "reflector_width", reflector_width);
-  c.write(s, "furniture_height", furniture_height);
-  c.write(s, "person_radius", person_radius);
+  Table().Validate(*this);
+  Table().RequireBelow(*this, "min_stretch_length", "stretch_max_length");
 }
 
 namespace {

@@ -1,7 +1,6 @@
 // Laser scans cast against a floor-plan world (see the header).
 #include "fp/simulation/laser_simulator.h"
 
-#include <mrpt/config/CConfigFileBase.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 
 #include <algorithm>
@@ -11,43 +10,24 @@
 
 namespace fp {
 
+const OptionTable<SimulatedLaserOptions>& SimulatedLaserOptions::Table() {
+  using O = SimulatedLaserOptions;
+  static const OptionTable<O> table{{
+      IntegerKey("rays", &O::rays, AtLeast(2)),
+      RealKey("max_range", &O::max_range, Above(0)),
+      RealKey("range_noise", &O::range_noise, AtLeast(0)),
+      RealKey("dropout_probability", &O::dropout_probability, Interval('[', 0, 1, ']')),
+      IntegerKey("intensity_wall", &O::intensity_wall),
+      IntegerKey("intensity_reflector", &O::intensity_reflector),
+      RealKey("intensity_noise", &O::intensity_noise, AtLeast(0)),
+      RealKey("front_x", &O::front_x),
+      RealKey("rear_x", &O::rear_x),
+  }};
+  return table;
+}
+
 void SimulatedLaserOptions::Validate() const {
-  const auto fail = [](const std::string& key, double v, const char* need) {
-    throw Error("[simulated_laser] " + key + "=" + std::to_string(v) + ": " + need);
-  };
-  if (rays < 2) fail("rays", rays, "must be >= 2");
-  if (!(max_range > 0.0)) fail("max_range", max_range, "must be > 0");
-  if (!(range_noise >= 0.0)) fail("range_noise", range_noise, "must be >= 0");
-  if (!(dropout_probability >= 0.0 && dropout_probability <= 1.0))
-    fail("dropout_probability", dropout_probability, "must be in [0, 1]");
-  if (!(intensity_noise >= 0.0)) fail("intensity_noise", intensity_noise, "must be >= 0");
-}
-
-void SimulatedLaserOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
-                                               const std::string& s) {
-  rays = c.read_int(s, "rays", rays);
-  max_range = c.read_double(s, "max_range", max_range);
-  range_noise = c.read_double(s, "range_noise", range_noise);
-  dropout_probability = c.read_double(s, "dropout_probability", dropout_probability);
-  intensity_wall = c.read_int(s, "intensity_wall", intensity_wall);
-  intensity_reflector = c.read_int(s, "intensity_reflector", intensity_reflector);
-  intensity_noise = c.read_double(s, "intensity_noise", intensity_noise);
-  front_x = c.read_double(s, "front_x", front_x);
-  rear_x = c.read_double(s, "rear_x", rear_x);
-  Validate();
-}
-
-void SimulatedLaserOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c,
-                                             const std::string& s) const {
-  c.write(s, "rays", rays);
-  c.write(s, "max_range", max_range);
-  c.write(s, "range_noise", range_noise);
-  c.write(s, "dropout_probability", dropout_probability);
-  c.write(s, "intensity_wall", intensity_wall);
-  c.write(s, "intensity_reflector", intensity_reflector);
-  c.write(s, "intensity_noise", intensity_noise);
-  c.write(s, "front_x", front_x);
-  c.write(s, "rear_x", rear_x);
+  Table().Validate(*this);
 }
 
 std::shared_ptr<mrpt::obs::CObservation2DRangeScan> SimulateScan(

@@ -1,7 +1,6 @@
 // Odometry increments and their noise (see the header).
 #include "fp/simulation/odometry_model.h"
 
-#include <mrpt/config/CConfigFileBase.h>
 #include <mrpt/core/Clock.h>
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
@@ -13,39 +12,21 @@
 
 namespace fp {
 
+const OptionTable<OdometryNoiseOptions>& OdometryNoiseOptions::Table() {
+  using O = OdometryNoiseOptions;
+  static const OptionTable<O> table{{
+      RealKey("a1", &O::a1, AtLeast(0)),
+      RealKey("a2", &O::a2, AtLeast(0)),
+      RealKey("a3", &O::a3, AtLeast(0)),
+      RealKey("a4", &O::a4, AtLeast(0)),
+      RealKey("min_std_xy", &O::min_std_xy, AtLeast(0)),
+      RealKey("min_std_phi", &O::min_std_phi, AtLeast(0)),
+  }};
+  return table;
+}
+
 void OdometryNoiseOptions::Validate() const {
-  const std::pair<const char*, double> keys[] = {{"a1", a1},
-                                                 {"a2", a2},
-                                                 {"a3", a3},
-                                                 {"a4", a4},
-                                                 {"min_std_xy", min_std_xy},
-                                                 {"min_std_phi", min_std_phi}};
-  for (const auto& [key, v] : keys) {
-    if (!(v >= 0.0) || !std::isfinite(v)) {
-      throw Error(std::string("[odometry] ") + key + "=" + std::to_string(v) + ": must be >= 0");
-    }
-  }
-}
-
-void OdometryNoiseOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
-                                              const std::string& s) {
-  a1 = c.read_double(s, "a1", a1);
-  a2 = c.read_double(s, "a2", a2);
-  a3 = c.read_double(s, "a3", a3);
-  a4 = c.read_double(s, "a4", a4);
-  min_std_xy = c.read_double(s, "min_std_xy", min_std_xy);
-  min_std_phi = c.read_double(s, "min_std_phi", min_std_phi);
-  Validate();
-}
-
-void OdometryNoiseOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c,
-                                            const std::string& s) const {
-  c.write(s, "a1", a1);
-  c.write(s, "a2", a2);
-  c.write(s, "a3", a3);
-  c.write(s, "a4", a4);
-  c.write(s, "min_std_xy", min_std_xy);
-  c.write(s, "min_std_phi", min_std_phi);
+  Table().Validate(*this);
 }
 
 namespace {

@@ -1,8 +1,6 @@
 // Equiangular catadioptric images from panoramas (see the header).
 #include "fp/simulation/omni_camera.h"
 
-#include <mrpt/config/CConfigFileBase.h>
-
 #include <algorithm>
 #include <cmath>
 
@@ -39,36 +37,23 @@ bool OmniOptions::Unproject(double u, double v, double& bearing, double& elevati
   return true;
 }
 
+const OptionTable<OmniOptions>& OmniOptions::Table() {
+  using O = OmniOptions;
+  static const OptionTable<O> table{{
+      BoolKey("enabled", &O::enabled),
+      IntegerKey("size", &O::size, Interval('[', 16, 8192, ']')),
+      RealKey("min_elevation_deg", &O::min_elevation_deg, Above(-90)),
+      RealKey("max_elevation_deg", &O::max_elevation_deg, Below(90)),
+      RealKey("inner_radius", &O::inner_radius, AtLeast(0)),
+      RealKey("outer_radius", &O::outer_radius, AtMost(1)),
+  }};
+  return table;
+}
+
 void OmniOptions::Validate() const {
-  const auto fail = [](const std::string& key, double v, const char* need) {
-    throw Error("[omni] " + key + "=" + std::to_string(v) + ": " + need);
-  };
-  if (size < 16 || size > 8192) fail("size", size, "must be in [16, 8192]");
-  if (!(min_elevation_deg > -90.0 && min_elevation_deg < max_elevation_deg))
-    fail("min_elevation_deg", min_elevation_deg, "must be in (-90, max_elevation_deg)");
-  if (!(max_elevation_deg < 90.0)) fail("max_elevation_deg", max_elevation_deg, "must be < 90");
-  if (!(inner_radius >= 0.0 && inner_radius < outer_radius))
-    fail("inner_radius", inner_radius, "must be in [0, outer_radius)");
-  if (!(outer_radius <= 1.0)) fail("outer_radius", outer_radius, "must be <= 1");
-}
-
-void OmniOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) {
-  enabled = c.read_bool(s, "enabled", enabled);
-  size = c.read_int(s, "size", size);
-  min_elevation_deg = c.read_double(s, "min_elevation_deg", min_elevation_deg);
-  max_elevation_deg = c.read_double(s, "max_elevation_deg", max_elevation_deg);
-  inner_radius = c.read_double(s, "inner_radius", inner_radius);
-  outer_radius = c.read_double(s, "outer_radius", outer_radius);
-  Validate();
-}
-
-void OmniOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const {
-  c.write(s, "enabled", enabled);
-  c.write(s, "size", size);
-  c.write(s, "min_elevation_deg", min_elevation_deg);
-  c.write(s, "max_elevation_deg", max_elevation_deg);
-  c.write(s, "inner_radius", inner_radius);
-  c.write(s, "outer_radius", outer_radius);
+  Table().Validate(*this);
+  Table().RequireBelow(*this, "min_elevation_deg", "max_elevation_deg");
+  Table().RequireBelow(*this, "inner_radius", "outer_radius");
 }
 
 RgbImage PanoramaToOmni(const RgbImage& pano, const OmniOptions& o) {

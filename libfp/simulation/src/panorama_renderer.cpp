@@ -1,7 +1,6 @@
 // Column-by-column panorama rendering on a floor plan (see the header).
 #include "fp/simulation/panorama_renderer.h"
 
-#include <mrpt/config/CConfigFileBase.h>
 #include <mrpt/img/CImage.h>
 #include <mrpt/obs/CObservationImage.h>
 
@@ -15,54 +14,28 @@
 
 namespace fp {
 
+const OptionTable<CameraOptions>& CameraOptions::Table() {
+  using O = CameraOptions;
+  static const OptionTable<O> table{{
+      IntegerKey("width", &O::width, Interval('[', 8, 8192, ']')),
+      IntegerKey("height", &O::height, Interval('[', 4, 8192, ']')),
+      RealKey("camera_height", &O::camera_height, Above(0)),
+      RealKey("wall_height", &O::wall_height, Above(0)),
+      RealKey("person_height", &O::person_height, Above(0)),
+      RealKey("max_range", &O::max_range, Above(0)),
+      RealKey("shading_distance", &O::shading_distance, Above(0)),
+      RealKey("gain", &O::gain, Above(0)),
+      RealKey("hue_shift_deg", &O::hue_shift_deg),
+      RealKey("exposure_noise", &O::exposure_noise, AtLeast(0)),
+      RealKey("hue_noise_deg", &O::hue_noise_deg, AtLeast(0)),
+      RealKey("pixel_noise", &O::pixel_noise, AtLeast(0)),
+  }};
+  return table;
+}
+
 void CameraOptions::Validate() const {
-  const auto fail = [](const std::string& key, double v, const char* need) {
-    throw Error("[simulated_camera] " + key + "=" + std::to_string(v) + ": " + need);
-  };
-  if (width < 8 || width > 8192) fail("width", width, "must be in [8, 8192]");
-  if (height < 4 || height > 8192) fail("height", height, "must be in [4, 8192]");
-  if (!(wall_height > 0.0)) fail("wall_height", wall_height, "must be > 0");
-  if (!(camera_height > 0.0 && camera_height < wall_height))
-    fail("camera_height", camera_height, "must be in (0, wall_height)");
-  if (!(person_height > 0.0)) fail("person_height", person_height, "must be > 0");
-  if (!(max_range > 0.0)) fail("max_range", max_range, "must be > 0");
-  if (!(shading_distance > 0.0)) fail("shading_distance", shading_distance, "must be > 0");
-  if (!(gain > 0.0)) fail("gain", gain, "must be > 0");
-  if (!(exposure_noise >= 0.0)) fail("exposure_noise", exposure_noise, "must be >= 0");
-  if (!(hue_noise_deg >= 0.0)) fail("hue_noise_deg", hue_noise_deg, "must be >= 0");
-  if (!(pixel_noise >= 0.0)) fail("pixel_noise", pixel_noise, "must be >= 0");
-}
-
-void CameraOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
-                                       const std::string& s) {
-  width = c.read_int(s, "width", width);
-  height = c.read_int(s, "height", height);
-  camera_height = c.read_double(s, "camera_height", camera_height);
-  wall_height = c.read_double(s, "wall_height", wall_height);
-  person_height = c.read_double(s, "person_height", person_height);
-  max_range = c.read_double(s, "max_range", max_range);
-  shading_distance = c.read_double(s, "shading_distance", shading_distance);
-  gain = c.read_double(s, "gain", gain);
-  hue_shift_deg = c.read_double(s, "hue_shift_deg", hue_shift_deg);
-  exposure_noise = c.read_double(s, "exposure_noise", exposure_noise);
-  hue_noise_deg = c.read_double(s, "hue_noise_deg", hue_noise_deg);
-  pixel_noise = c.read_double(s, "pixel_noise", pixel_noise);
-  Validate();
-}
-
-void CameraOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const {
-  c.write(s, "width", width);
-  c.write(s, "height", height);
-  c.write(s, "camera_height", camera_height);
-  c.write(s, "wall_height", wall_height);
-  c.write(s, "person_height", person_height);
-  c.write(s, "max_range", max_range);
-  c.write(s, "shading_distance", shading_distance);
-  c.write(s, "gain", gain);
-  c.write(s, "hue_shift_deg", hue_shift_deg);
-  c.write(s, "exposure_noise", exposure_noise);
-  c.write(s, "hue_noise_deg", hue_noise_deg);
-  c.write(s, "pixel_noise", pixel_noise);
+  Table().Validate(*this);
+  Table().RequireBelow(*this, "camera_height", "wall_height");
 }
 
 namespace {

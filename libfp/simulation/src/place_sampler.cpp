@@ -1,8 +1,6 @@
 // Protocol places in rooms (see the header).
 #include "fp/simulation/place_sampler.h"
 
-#include <mrpt/config/CConfigFileBase.h>
-
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -11,26 +9,18 @@
 
 namespace fp {
 
+const OptionTable<PlaceOptions>& PlaceOptions::Table() {
+  using O = PlaceOptions;
+  static const OptionTable<O> table{{
+      RealKey("min_wall_distance", &O::min_wall_distance, AtLeast(0)),
+      RealKey("heading_deg", &O::heading_deg),
+      BoolKey("random_heading", &O::random_heading),
+  }};
+  return table;
+}
+
 void PlaceOptions::Validate() const {
-  if (!(min_wall_distance >= 0.0) || !std::isfinite(min_wall_distance)) {
-    throw Error("[places] min_wall_distance=" + std::to_string(min_wall_distance) +
-                ": must be >= 0");
-  }
-  if (!std::isfinite(heading_deg)) throw Error("[places] heading_deg: must be finite");
-}
-
-void PlaceOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
-                                      const std::string& s) {
-  min_wall_distance = c.read_double(s, "min_wall_distance", min_wall_distance);
-  heading_deg = c.read_double(s, "heading_deg", heading_deg);
-  random_heading = c.read_bool(s, "random_heading", random_heading);
-  Validate();
-}
-
-void PlaceOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const {
-  c.write(s, "min_wall_distance", min_wall_distance);
-  c.write(s, "heading_deg", heading_deg);
-  c.write(s, "random_heading", random_heading);
+  Table().Validate(*this);
 }
 
 std::vector<int> LargestRooms(const FloorplanWorld& world, int count) {

@@ -14,20 +14,15 @@
 
 namespace fp {
 
+const OptionTable<CarmenOptions>& CarmenOptions::Table() {
+  static const OptionTable<CarmenOptions> table{{
+      RealKey("max_range", &CarmenOptions::max_range, Above(0)),
+  }};
+  return table;
+}
+
 void CarmenOptions::Validate() const {
-  if (!(max_range > 0.0)) {
-    throw Error("[carmen] max_range=" + std::to_string(max_range) + ": must be > 0");
-  }
-}
-
-void CarmenOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c,
-                                       const std::string& s) {
-  max_range = c.read_double(s, "max_range", max_range);
-  Validate();
-}
-
-void CarmenOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const {
-  c.write(s, "max_range", max_range);
+  Table().Validate(*this);
 }
 
 SimulatorConfig LoadSimulatorConfig(const std::string& path) {

@@ -1,8 +1,6 @@
 // Room tours planned with A* on the free cells (see the header).
 #include "fp/simulation/tour_planner.h"
 
-#include <mrpt/config/CConfigFileBase.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,38 +10,22 @@
 
 namespace fp {
 
+const OptionTable<TourOptions>& TourOptions::Table() {
+  using O = TourOptions;
+  static const OptionTable<O> table{{
+      RealKey("step", &O::step, Above(0)),
+      RealKey("clearance", &O::clearance, AtLeast(0)),
+      RealKey("comfort", &O::comfort, Above(0)),
+      RealKey("wall_cost", &O::wall_cost, AtLeast(0)),
+      RealKey("smoothing", &O::smoothing, AtLeast(0)),
+      IntegerKey("revisits", &O::revisits, AtLeast(1), "a tour without loops"),
+      IntegerKey("max_rooms", &O::max_rooms, AtLeast(0)),
+  }};
+  return table;
+}
+
 void TourOptions::Validate() const {
-  const auto fail = [](const std::string& key, double v, const char* need) {
-    throw Error("[path] " + key + "=" + std::to_string(v) + ": " + need);
-  };
-  if (!(step > 0.0)) fail("step", step, "must be > 0");
-  if (!(clearance >= 0.0)) fail("clearance", clearance, "must be >= 0");
-  if (!(comfort > 0.0)) fail("comfort", comfort, "must be > 0");
-  if (!(wall_cost >= 0.0)) fail("wall_cost", wall_cost, "must be >= 0");
-  if (!(smoothing >= 0.0)) fail("smoothing", smoothing, "must be >= 0");
-  if (revisits < 1) fail("revisits", revisits, "must be >= 1 (a tour without loops)");
-  if (max_rooms < 0) fail("max_rooms", max_rooms, "must be >= 0");
-}
-
-void TourOptions::loadFromConfigFile(const mrpt::config::CConfigFileBase& c, const std::string& s) {
-  step = c.read_double(s, "step", step);
-  clearance = c.read_double(s, "clearance", clearance);
-  comfort = c.read_double(s, "comfort", comfort);
-  wall_cost = c.read_double(s, "wall_cost", wall_cost);
-  smoothing = c.read_double(s, "smoothing", smoothing);
-  revisits = c.read_int(s, "revisits", revisits);
-  max_rooms = c.read_int(s, "max_rooms", max_rooms);
-  Validate();
-}
-
-void TourOptions::saveToConfigFile(mrpt::config::CConfigFileBase& c, const std::string& s) const {
-  c.write(s, "step", step);
-  c.write(s, "clearance", clearance);
-  c.write(s, "comfort", comfort);
-  c.write(s, "wall_cost", wall_cost);
-  c.write(s, "smoothing", smoothing);
-  c.write(s, "revisits", revisits);
-  c.write(s, "max_rooms", max_rooms);
+  Table().Validate(*this);
 }
 
 namespace {

@@ -23,6 +23,14 @@
 #include "fp/sensors/laser_features.h"
 #include "fp/sensors/place_topology.h"
 #include "fp/sensors/rawlog_io.h"
+#include "fp/simulation/floorplan_world.h"
+#include "fp/simulation/laser_simulator.h"
+#include "fp/simulation/odometry_model.h"
+#include "fp/simulation/omni_camera.h"
+#include "fp/simulation/panorama_renderer.h"
+#include "fp/simulation/place_sampler.h"
+#include "fp/simulation/sensor_rig.h"
+#include "fp/simulation/tour_planner.h"
 #include "fp/slam/fingerprint_update.h"
 #include "fp/slam/pomdp.h"
 
@@ -36,7 +44,9 @@ struct OptionStructs {
 using AllOptionStructs =
     OptionStructs<UncertaintyModel, FingerprintBuilderOptions, CostOptions, LocalizationOptions,
                   MapUpdateOptions, PlaceEventOptions, RawlogOptions, LaserOptions, PanoramaOptions,
-                  VisionOptions, ExtractOptions, PlaceTopologyOptions>;
+                  VisionOptions, ExtractOptions, PlaceTopologyOptions, WorldOptions,
+                  SimulatedLaserOptions, CameraOptions, OmniOptions, PlaceOptions, TourOptions,
+                  OdometryNoiseOptions, CarmenOptions>;
 
 template <class O>
 std::string Saved(const O& o) {
@@ -98,17 +108,27 @@ TYPED_TEST(OptionStruct, SavesEveryKeyOfItsTableAndLoadsBackExactly) {
   }
 }
 
-// The error LoadConfig gives for a file holding `content`, without the file's name.
-std::string ConfigError(const std::string& content) {
+// The error `load` (LoadConfig or LoadSimulatorConfig) gives for a file holding `content`,
+// without the file's name.
+template <class Load>
+std::string LoadError(Load load, const std::string& content) {
   const std::string path = ::testing::TempDir() + "option_structs_test.ini";
   WriteFileAtomically(path, content);
   try {
-    LoadConfig(path);
+    load(path);
   } catch (const Error& e) {
     const std::string what = e.what();
     return what.rfind(path + ": ", 0) == 0 ? what.substr(path.size() + 2) : what;
   }
   return "";
+}
+
+std::string ConfigError(const std::string& content) {
+  return LoadError(LoadConfig, content);
+}
+
+std::string SimulatorConfigError(const std::string& content) {
+  return LoadError(LoadSimulatorConfig, content);
 }
 
 TEST(OptionStructs, ValuesMrptReadSilentlyAreErrorsNamingTheKey) {
@@ -125,6 +145,10 @@ TEST(OptionStructs, ValuesMrptReadSilentlyAreErrorsNamingTheKey) {
             "[extract] place_mode=everyframe: use frame, distance or events");
   EXPECT_EQ(ConfigError("[laser]\nmin_segment_points = 6.5\n"),
             "[laser] min_segment_points=6.5: not an integer");
+  EXPECT_EQ(SimulatorConfigError("[simulated_laser]\nrays = 361.5\n"),
+            "[simulated_laser] rays=361.5: not an integer");
+  EXPECT_EQ(SimulatorConfigError("[omni]\nenabled = on\n"),
+            "[omni] enabled=on: not a boolean (use true, false, yes, no, 1 or 0)");
   EXPECT_EQ(ConfigError("[events]\non_type_change = No\ntravel_distance = +2\n"
                         "[panorama]\ndirection = +1\nprojection = omni\n"),
             "");
@@ -150,6 +174,12 @@ TEST(OptionStructs, RangeErrorsNameTheKeyAndTheRange) {
   EXPECT_EQ(ConfigError("[panorama]\ndirection = 2\n"), "[panorama] direction=2: must be +1 or -1");
   EXPECT_EQ(ConfigError("[topology]\ndoor_max_width = 0.5\n"),
             "[topology] door_min_width=0.6: must be < door_max_width=0.5");
+  EXPECT_EQ(SimulatorConfigError("[simulated_camera]\nwidth = 3\n"),
+            "[simulated_camera] width=3: must be in [8, 8192]");
+  EXPECT_EQ(SimulatorConfigError("[path]\nrevisits = 0\n"),
+            "[path] revisits=0: must be >= 1 (a tour without loops)");
+  EXPECT_EQ(SimulatorConfigError("[omni]\ninner_radius = 0.95\n"),
+            "[omni] inner_radius=0.95: must be < outer_radius=0.95");
 }
 
 }  // namespace

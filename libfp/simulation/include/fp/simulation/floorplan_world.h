@@ -16,12 +16,12 @@
 // [(H−1−row)·res, (H−row)·res).
 #pragma once
 
-#include <mrpt/config/CLoadableOptions.h>
-
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "fp/common/option_table.h"
 
 namespace fp {
 
@@ -33,7 +33,7 @@ struct Pose2 {
 };
 
 /// The world's parameters; INI section [world].
-struct WorldOptions : public mrpt::config::CLoadableOptions {
+struct WorldOptions : public TableOptions<WorldOptions> {
   static constexpr const char* kSection = "world";
   double resolution = 0.05;          ///< resolution: metres per pixel (> 0)
   int free_threshold = 250;          ///< free_threshold: grey >= this is free, darker is occupied
@@ -47,10 +47,8 @@ struct WorldOptions : public mrpt::config::CLoadableOptions {
 
   /// Throws fp::Error naming the first invalid key.
   void Validate() const;
-  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
-                          const std::string& section) override;
-  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
-                        const std::string& section) const override;
+  /// Its INI keys, which TableOptions loads strictly and saves exactly.
+  static const OptionTable<WorldOptions>& Table();
 };
 
 /// One ground-truth room: a connected free region of the rooms image.

@@ -6,13 +6,12 @@
 // dropouts and rays beyond max_range are invalid.
 #pragma once
 
-#include <mrpt/config/CLoadableOptions.h>
-
 #include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "fp/common/option_table.h"
 #include "fp/simulation/floorplan_world.h"
 
 namespace mrpt::obs {
@@ -22,7 +21,7 @@ class CObservation2DRangeScan;
 namespace fp {
 
 /// Laser parameters; INI section [simulated_laser] (fp-extract's [laser] is another thing).
-struct SimulatedLaserOptions : public mrpt::config::CLoadableOptions {
+struct SimulatedLaserOptions : public TableOptions<SimulatedLaserOptions> {
   static constexpr const char* kSection = "simulated_laser";
   int rays = 361;                    ///< rays: rays per 180° scan (>= 2)
   double max_range = 30.0;           ///< max_range: m; farther rays are invalid
@@ -36,10 +35,8 @@ struct SimulatedLaserOptions : public mrpt::config::CLoadableOptions {
 
   /// Throws fp::Error naming the first invalid key.
   void Validate() const;
-  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
-                          const std::string& section) override;
-  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
-                        const std::string& section) const override;
+  /// Its INI keys, which TableOptions loads strictly and saves exactly.
+  static const OptionTable<SimulatedLaserOptions>& Table();
 };
 
 /// A scan of the laser mounted at `sensor` (robot frame) on a robot at `robot` (map frame),

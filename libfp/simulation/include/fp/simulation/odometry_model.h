@@ -5,12 +5,11 @@
 // these increments.
 #pragma once
 
-#include <mrpt/config/CLoadableOptions.h>
-
 #include <memory>
 #include <random>
 #include <string>
 
+#include "fp/common/option_table.h"
 #include "fp/simulation/floorplan_world.h"
 
 namespace mrpt::obs {
@@ -21,7 +20,7 @@ namespace fp {
 
 /// Odometry noise: sd_xy = a1·d + a2·|dphi| + min_std_xy, sd_phi = a3·d + a4·|dphi| + min_std_phi
 /// (d in m, angles in rad); INI section [odometry].
-struct OdometryNoiseOptions : public mrpt::config::CLoadableOptions {
+struct OdometryNoiseOptions : public TableOptions<OdometryNoiseOptions> {
   static constexpr const char* kSection = "odometry";
   double a1 = 0.05;            ///< a1: m of xy noise per m travelled
   double a2 = 0.01;            ///< a2: m of xy noise per rad turned
@@ -32,10 +31,8 @@ struct OdometryNoiseOptions : public mrpt::config::CLoadableOptions {
 
   /// Throws fp::Error naming the first invalid key.
   void Validate() const;
-  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
-                          const std::string& section) override;
-  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
-                        const std::string& section) const override;
+  /// Its INI keys, which TableOptions loads strictly and saves exactly.
+  static const OptionTable<OdometryNoiseOptions>& Table();
 };
 
 /// The increment `to` ⊖ `from`, expressed in the frame of `from` (phi wrapped to (−π, π]).

@@ -11,16 +11,15 @@
 // (the camera's own reflection) and outside r_out are black.
 #pragma once
 
-#include <mrpt/config/CLoadableOptions.h>
-
 #include <string>
 
+#include "fp/common/option_table.h"
 #include "fp/simulation/panorama_renderer.h"
 
 namespace fp {
 
 /// The mirror model and whether to make the image; INI section [omni].
-struct OmniOptions : public mrpt::config::CLoadableOptions {
+struct OmniOptions : public TableOptions<OmniOptions> {
   static constexpr const char* kSection = "omni";
   bool enabled = false;              ///< enabled: add a CAMERA_OMNI image to every frame
   int size = 480;                    ///< size: the square image's side (pixels)
@@ -37,10 +36,8 @@ struct OmniOptions : public mrpt::config::CLoadableOptions {
 
   /// Throws fp::Error naming the first invalid key.
   void Validate() const;
-  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
-                          const std::string& section) override;
-  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
-                        const std::string& section) const override;
+  /// Its INI keys, which TableOptions loads strictly and saves exactly.
+  static const OptionTable<OmniOptions>& Table();
 };
 
 /// The omni image of an unwrapped 360° panorama (columns as fp::PanoramaGeometry defaults, row r

@@ -9,14 +9,13 @@
 // the camera features see the lighting changes of real panoramas (DESIGN.md §3, §8).
 #pragma once
 
-#include <mrpt/config/CLoadableOptions.h>
-
 #include <cstdint>
 #include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "fp/common/option_table.h"
 #include "fp/simulation/floorplan_world.h"
 
 namespace mrpt::obs {
@@ -26,7 +25,7 @@ class CObservationImage;
 namespace fp {
 
 /// Camera parameters; INI section [simulated_camera] (fp-extract's [camera] is another thing).
-struct CameraOptions : public mrpt::config::CLoadableOptions {
+struct CameraOptions : public TableOptions<CameraOptions> {
   static constexpr const char* kSection = "simulated_camera";
   int width = 512;                 ///< width: panorama columns (> 0)
   int height = 256;                ///< height: panorama rows (> 0)
@@ -43,10 +42,8 @@ struct CameraOptions : public mrpt::config::CLoadableOptions {
 
   /// Throws fp::Error naming the first invalid key.
   void Validate() const;
-  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
-                          const std::string& section) override;
-  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
-                        const std::string& section) const override;
+  /// Its INI keys, which TableOptions loads strictly and saves exactly.
+  static const OptionTable<CameraOptions>& Table();
 };
 
 /// An 8-bit RGB image, row-major, 3 bytes per pixel.

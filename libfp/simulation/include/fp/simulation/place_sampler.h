@@ -4,18 +4,17 @@
 // that radius); the heading is fixed or uniformly random.
 #pragma once
 
-#include <mrpt/config/CLoadableOptions.h>
-
 #include <random>
 #include <string>
 #include <vector>
 
+#include "fp/common/option_table.h"
 #include "fp/simulation/floorplan_world.h"
 
 namespace fp {
 
 /// Place sampling parameters; INI section [places].
-struct PlaceOptions : public mrpt::config::CLoadableOptions {
+struct PlaceOptions : public TableOptions<PlaceOptions> {
   static constexpr const char* kSection = "places";
   double min_wall_distance = 0.4;  ///< min_wall_distance: clearance of every place (m)
   double heading_deg = 0.0;        ///< heading_deg: fixed heading in the map frame (degrees)
@@ -23,10 +22,8 @@ struct PlaceOptions : public mrpt::config::CLoadableOptions {
 
   /// Throws fp::Error naming the first invalid key.
   void Validate() const;
-  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
-                          const std::string& section) override;
-  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
-                        const std::string& section) const override;
+  /// Its INI keys, which TableOptions loads strictly and saves exactly.
+  static const OptionTable<PlaceOptions>& Table();
 };
 
 /// One place of the protocol.

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "fp/common/option_table.h"
 #include "fp/simulation/floorplan_world.h"
 #include "fp/simulation/laser_simulator.h"
 #include "fp/simulation/odometry_model.h"
@@ -25,16 +26,14 @@ class CSensoryFrame;
 namespace fp {
 
 /// CARMEN replay parameters; INI section [carmen].
-struct CarmenOptions : public mrpt::config::CLoadableOptions {
+struct CarmenOptions : public TableOptions<CarmenOptions> {
   static constexpr const char* kSection = "carmen";
   double max_range = 40.0;  ///< max_range: readings >= this (or <= 0) are invalid (m)
 
   /// Throws fp::Error naming the first invalid key.
   void Validate() const;
-  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
-                          const std::string& section) override;
-  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
-                        const std::string& section) const override;
+  /// Its INI keys, which TableOptions loads strictly and saves exactly.
+  static const OptionTable<CarmenOptions>& Table();
 };
 
 /// Every section of the fp-simulate INI file.

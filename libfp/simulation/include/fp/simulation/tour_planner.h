@@ -6,17 +6,16 @@
 // middle of corridors and doorways; the path is smoothed and sampled every `step` metres.
 #pragma once
 
-#include <mrpt/config/CLoadableOptions.h>
-
 #include <string>
 #include <vector>
 
+#include "fp/common/option_table.h"
 #include "fp/simulation/floorplan_world.h"
 
 namespace fp {
 
 /// Tour parameters; INI section [path].
-struct TourOptions : public mrpt::config::CLoadableOptions {
+struct TourOptions : public TableOptions<TourOptions> {
   static constexpr const char* kSection = "path";
   double step = 1.0;       ///< step: metres travelled between two observations (> 0)
   double clearance = 0.3;  ///< clearance: minimum distance of the path to walls (m)
@@ -28,10 +27,8 @@ struct TourOptions : public mrpt::config::CLoadableOptions {
 
   /// Throws fp::Error naming the first invalid key.
   void Validate() const;
-  void loadFromConfigFile(const mrpt::config::CConfigFileBase& source,
-                          const std::string& section) override;
-  void saveToConfigFile(mrpt::config::CConfigFileBase& target,
-                        const std::string& section) const override;
+  /// Its INI keys, which TableOptions loads strictly and saves exactly.
+  static const OptionTable<TourOptions>& Table();
 };
 
 /// A planned tour: poses every `step` metres, and the rooms in visiting order.
