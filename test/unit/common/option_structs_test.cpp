@@ -2,10 +2,13 @@
 // errors through the config loaders, and the shipped sample INIs listing every key of every
 // section they have with its default.
 #include <gtest/gtest.h>
+#include <mrpt/config/CConfigFile.h>
 #include <mrpt/config/CConfigFileMemory.h>
 
 #include <charconv>
 #include <cmath>
+#include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -180,6 +183,46 @@ TEST(OptionStructs, RangeErrorsNameTheKeyAndTheRange) {
             "[path] revisits=0: must be >= 1 (a tour without loops)");
   EXPECT_EQ(SimulatorConfigError("[omni]\ninner_radius = 0.95\n"),
             "[omni] inner_radius=0.95: must be < outer_radius=0.95");
+}
+
+// Checks that the section O::kSection of `ini` lists every key of O's table with its default.
+template <class O>
+void ExpectEveryKeyWithItsDefault(const mrpt::config::CConfigFileBase& ini,
+                                  const std::string& sample) {
+  O loaded;
+  O::Table().Load(ini, O::kSection, loaded);
+  for (const std::string& key : O::Table().Keys()) {
+    EXPECT_TRUE(ini.keyExists(O::kSection, key)) << sample << ": [" << O::kSection << "] " << key;
+    EXPECT_EQ(O::Table().Text(loaded, key), O::Table().Text(O(), key))
+        << sample << ": [" << O::kSection << "] " << key;
+  }
+}
+
+using SectionCheck =
+    std::function<void(const mrpt::config::CConfigFileBase& ini, const std::string& sample)>;
+
+template <class... O>
+std::map<std::string, SectionCheck> SectionChecks(OptionStructs<O...>) {
+  return {{O::kSection, &ExpectEveryKeyWithItsDefault<O>}...};
+}
+
+TEST(OptionStructs, EachSampleIniListsEveryKeyOfItsSectionsWithTheDefault) {
+  const auto checks = SectionChecks(AllOptionStructs());
+  for (const char* sample : {"apps/fp-match/fp-match.ini", "apps/fp-extract/fp-extract.ini",
+                             "apps/topo-slam/topo-slam.ini", "apps/fp-simulate/fp-simulate.ini"}) {
+    mrpt::config::CConfigFile ini(std::string(FP_SOURCE_DIR) + "/" + sample);
+    std::vector<std::string> sections;
+    ini.getAllSections(sections);
+    EXPECT_FALSE(sections.empty()) << sample;
+    for (const std::string& section : sections) {
+      const auto check = checks.find(section);
+      if (check == checks.end()) {
+        ADD_FAILURE() << sample << ": [" << section << "] has no option table";
+        continue;
+      }
+      check->second(ini, sample);
+    }
+  }
 }
 
 }  // namespace
