@@ -17,6 +17,7 @@ const OptionTable<LocalizationOptions>& LocalizationOptions::Table() {
       RealKey("place_type_agreement", &O::place_type_agreement, Interval('[', 0, 1, ']')),
       RealKey("new_place_weight", &O::new_place_weight, AtLeast(0)),
       RealKey("entropy_threshold", &O::entropy_threshold, AtLeast(0)),
+      IntegerKey("max_unsure_events", &O::max_unsure_events, AtLeast(0)),
   }};
   return table;
 }

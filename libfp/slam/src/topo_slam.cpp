@@ -40,11 +40,6 @@ int TopoSlam::CreateNode(const PlaceEvent& e) {
   return map_.AddNode(std::move(node));
 }
 
-// The last node the robot was sure of, if that was at most kMaxUnsureEvents events ago: the
-// drive from there is recorded when the robot is sure again (so a loop closes even when the
-// first sight of the known place was not yet sure enough).
-constexpr int kMaxUnsureEvents = 3;
-
 EventOutcome TopoSlam::Process(const PlaceEvent& e) {
   EventOutcome out;
   out.event = events_++;
@@ -58,7 +53,8 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
     return out;
   }
   const Localization loc = Localize(e, last_world);
-  const bool was_sure = last_node_ >= 0 && out.event - last_node_event_ <= kMaxUnsureEvents;
+  const bool was_sure =
+      last_node_ >= 0 && out.event - last_node_event_ <= options_.localization.max_unsure_events;
   const Pose2D from_last = was_sure ? RelativePose(last_node_odometry_, e.odometry) : Pose2D{};
   if (options_.mapping && loc.new_place > *std::max_element(loc.nodes.begin(), loc.nodes.end())) {
     // No node matches well enough for this drive: a new place.

@@ -36,6 +36,7 @@
 #include "fp/simulation/tour_planner.h"
 #include "fp/slam/fingerprint_update.h"
 #include "fp/slam/pomdp.h"
+#include "fp/slam/topo_slam.h"
 
 namespace fp {
 namespace {
@@ -170,6 +171,8 @@ TEST(OptionStructs, RangeErrorsNameTheKeyAndTheRange) {
             "[uncertainty] hue_min=0.995: must be <= hue_max=0.99");
   EXPECT_EQ(ConfigError("[events]\nmin_travel = 2\n"),
             "[events] min_travel=2: must be <= travel_distance=1.5");
+  EXPECT_EQ(ConfigError("[localization]\nmax_unsure_events = -1\n"),
+            "[localization] max_unsure_events=-1: must be >= 0");
   EXPECT_EQ(ConfigError("[camera]\nedge_max = -1\n"),
             "[camera] edge_max=-1: must be >= 0 (0 = no limit)");
   EXPECT_EQ(ConfigError("[camera]\nwork_width = 32\n"),
@@ -223,6 +226,44 @@ TEST(OptionStructs, EachSampleIniListsEveryKeyOfItsSectionsWithTheDefault) {
       check->second(ini, sample);
     }
   }
+}
+
+// [localization] max_unsure_events: the robot is sure at node 0, unsure for `unsure` events, then
+// sure at node 1; the drive between them becomes an edge (a loop closure: both nodes are known)
+// only if node 0 was at most max_unsure_events events before.
+bool JoinsAfterUnsureEvents(int unsure, int max_unsure_events) {
+  TopoMap map;
+  for (const char* symbols : {"ccccvvvv", "AAAAbbbb"}) {
+    MapNode n;
+    n.fingerprint = FingerprintFromSymbols(symbols);
+    map.AddNode(n);
+  }
+  TopoSlamOptions o;
+  o.localization.new_place_weight = 0.0;
+  o.localization.unmodelled_move_weight = 10.0;  // a spread prior: an ambiguous sight is unsure
+  o.localization.max_unsure_events = max_unsure_events;
+  TopoSlam slam(o, map);
+  PlaceEvent e;
+  e.fingerprint = map.node(0).fingerprint;
+  EXPECT_LT(slam.Process(e).entropy, o.localization.entropy_threshold);
+  e.fingerprint = FingerprintFromSymbols("");  // as far from both nodes
+  for (int i = 0; i < unsure; ++i) {
+    EXPECT_GE(slam.Process(e).entropy, o.localization.entropy_threshold);
+  }
+  e.fingerprint = map.node(1).fingerprint;
+  const EventOutcome last = slam.Process(e);
+  EXPECT_EQ(last.best_node, 1);
+  EXPECT_LT(last.entropy, o.localization.entropy_threshold);
+  return last.loop_closure;
+}
+
+TEST(LocalizationOptions, MaxUnsureEventsBoundsHowLongAgoTheLastSureNodeMayBe) {
+  EXPECT_EQ(LocalizationOptions().max_unsure_events, 3);
+  EXPECT_TRUE(JoinsAfterUnsureEvents(2, 3));   // node 0 was 3 events before
+  EXPECT_FALSE(JoinsAfterUnsureEvents(3, 3));  // 4 events before
+  EXPECT_TRUE(JoinsAfterUnsureEvents(3, 4));
+  EXPECT_TRUE(JoinsAfterUnsureEvents(0, 1));
+  EXPECT_FALSE(JoinsAfterUnsureEvents(1, 0));
 }
 
 }  // namespace

@@ -36,6 +36,10 @@ struct LocalizationOptions : public TableOptions<LocalizationOptions> {
   double new_place_weight = 0.1;
   /// Entropy threshold α (nats): the map is written only while H(b) < α.
   double entropy_threshold = 0.5;
+  /// The drive from the last node the robot was sure of is recorded (an edge) when it is sure
+  /// again, if that was at most this many place events ago: so a loop closes even when the first
+  /// sight of the known place was not yet sure enough.
+  int max_unsure_events = 3;
 
   void Validate() const;
   /// Its INI keys, which TableOptions loads strictly and saves exactly.
