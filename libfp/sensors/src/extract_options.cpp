@@ -1,22 +1,6 @@
 #include "fp/sensors/extract_options.h"
 
-#include <cmath>
-
-#include "fp/common/error.h"
-
 namespace fp {
-
-const char* PlaceModeName(PlaceMode mode) {
-  switch (mode) {
-    case PlaceMode::kEveryFrame:
-      return "frame";
-    case PlaceMode::kDistance:
-      return "distance";
-    case PlaceMode::kEvents:
-      return "events";
-  }
-  return "frame";
-}
 
 const OptionTable<ExtractOptions>& ExtractOptions::Table() {
   using O = ExtractOptions;

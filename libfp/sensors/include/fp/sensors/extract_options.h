@@ -11,9 +11,6 @@ namespace fp {
 /// Which frames of a rawlog become places (place_event_source.h).
 enum class PlaceMode { kEveryFrame, kDistance, kEvents };
 
-/// "frame", "distance" or "events", as the INI writes it.
-const char* PlaceModeName(PlaceMode mode);
-
 /// INI section [extract].
 struct ExtractOptions : public TableOptions<ExtractOptions> {
   static constexpr const char* kSection = "extract";
