@@ -37,11 +37,8 @@ Figures Replay(const std::string& name) {
   for (const auto& frame : frames) {
     laser.push_back(extractor.LaserFeatures(frame));
     f.non_empty += extractor.FromFrame(frame, rawlog).empty() ? 0 : 1;
-    poses.push_back(
-        frame.index < records.size()
-            ? std::optional<Pose2D>(
-                  Pose2D{records[frame.index].x, records[frame.index].y, records[frame.index].phi})
-            : std::nullopt);
+    poses.push_back(frame.index < records.size() ? std::optional<Pose2D>(records[frame.index].pose)
+                                                 : std::nullopt);
   }
   f.frames = frames.size();
   // These logs keep a scan every ~0.5–1 m or ~10–30°: "low speed" is < 1 m and < 20° here.

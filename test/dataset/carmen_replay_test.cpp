@@ -62,7 +62,7 @@ TEST(CarmenReplay, FirstLinesOfARealLog) {
         EXPECT_FALSE(scan->getScanRangeValidity(k));
       }
     }
-    EXPECT_DOUBLE_EQ(truth[i].x, std::round(scans[i].pose.x * 1e4) / 1e4);
+    EXPECT_DOUBLE_EQ(truth[i].pose.x, std::round(scans[i].pose.x * 1e4) / 1e4);
     EXPECT_EQ(truth[i].room, -1);
     EXPECT_EQ(content.actions[i]->size(), i == 0 ? 0u : 1u);
   }

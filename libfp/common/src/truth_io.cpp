@@ -22,12 +22,12 @@ std::vector<TruthRecord> ReadTruthFile(const std::string& path) {
     std::istringstream ss(line);
     TruthRecord r;
     std::string extra;
-    if (!(ss >> r.timestamp >> r.x >> r.y >> r.phi >> r.room >> r.place)) {
+    if (!(ss >> r.timestamp >> r.pose.x >> r.pose.y >> r.pose.phi >> r.room >> r.place)) {
       throw ParseError(path, number, "expected 'timestamp x y phi room place'");
     }
     if (ss >> extra) throw ParseError(path, number, "unexpected field '" + extra + "'");
-    if (!std::isfinite(r.timestamp) || !std::isfinite(r.x) || !std::isfinite(r.y) ||
-        !std::isfinite(r.phi)) {
+    if (!std::isfinite(r.timestamp) || !std::isfinite(r.pose.x) || !std::isfinite(r.pose.y) ||
+        !std::isfinite(r.pose.phi)) {
       throw ParseError(path, number, "non-finite number");
     }
     out.push_back(r);
@@ -41,8 +41,8 @@ std::string FormatTruth(const std::vector<TruthRecord>& records,
   for (const auto& c : comment) out += "# " + c + "\n";
   char buf[160];
   for (const auto& r : records) {
-    std::snprintf(buf, sizeof(buf), "%.6f %.4f %.4f %.5f %d %d\n", r.timestamp, r.x, r.y, r.phi,
-                  r.room, r.place);
+    std::snprintf(buf, sizeof(buf), "%.6f %.4f %.4f %.5f %d %d\n", r.timestamp, r.pose.x, r.pose.y,
+                  r.pose.phi, r.room, r.place);
     out += buf;
   }
   return out;

@@ -49,7 +49,7 @@ std::vector<Fingerprint> ExtractFromRawlog(const std::string& path, const std::s
       }
       const TruthRecord& t = truth[frame.index];
       f.label = t.room >= 0 ? "room_" + std::to_string(t.room) : "";
-      f.pose = Pose2D{t.x, t.y, t.phi};
+      f.pose = t.pose;
     } else if (frame.odometry) {
       f.pose = frame.odometry;
     }

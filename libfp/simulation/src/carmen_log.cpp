@@ -115,8 +115,8 @@ std::vector<CarmenScan> ParseCarmenLog(const std::string& text, const std::strin
       std::size_t k = 9 + static_cast<std::size_t>(n);
       const int m = f.Count(k, "number of remissions");
       k += 1 + static_cast<std::size_t>(m);
-      const Pose2 laser_map{f.Number(k, "laser_x"), f.Number(k + 1, "laser_y"),
-                            f.Number(k + 2, "laser_theta")};
+      const Pose2D laser_map{f.Number(k, "laser_x"), f.Number(k + 1, "laser_y"),
+                             f.Number(k + 2, "laser_theta")};
       s.pose = {f.Number(k + 3, "x"), f.Number(k + 4, "y"), f.Number(k + 5, "theta")};
       s.timestamp = f.Number(k + 11, "timestamp");
       // The laser on the robot: its map pose relative to the robot's.

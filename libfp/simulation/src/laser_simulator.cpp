@@ -31,8 +31,9 @@ void SimulatedLaserOptions::Validate() const {
 }
 
 std::shared_ptr<mrpt::obs::CObservation2DRangeScan> SimulateScan(
-    const FloorplanWorld& world, const Pose2& robot, const Pose2& sensor, const std::string& label,
-    const SimulatedLaserOptions& o, const std::vector<Person>& people, std::mt19937& rng) {
+    const FloorplanWorld& world, const Pose2D& robot, const Pose2D& sensor,
+    const std::string& label, const SimulatedLaserOptions& o, const std::vector<Person>& people,
+    std::mt19937& rng) {
   auto scan = std::make_shared<mrpt::obs::CObservation2DRangeScan>();
   scan->sensorLabel = label;
   scan->aperture = static_cast<float>(M_PI);

@@ -35,13 +35,13 @@ double WrapPi(double a) {
 }
 }  // namespace
 
-Pose2 PoseIncrement(const Pose2& from, const Pose2& to) {
+Pose2D PoseIncrement(const Pose2D& from, const Pose2D& to) {
   const double dx = to.x - from.x, dy = to.y - from.y;
   const double c = std::cos(from.phi), s = std::sin(from.phi);
   return {c * dx + s * dy, -s * dx + c * dy, WrapPi(to.phi - from.phi)};
 }
 
-Pose2 NoisyIncrement(const Pose2& inc, const OdometryNoiseOptions& o, std::mt19937& rng) {
+Pose2D NoisyIncrement(const Pose2D& inc, const OdometryNoiseOptions& o, std::mt19937& rng) {
   std::normal_distribution<double> normal(0.0, 1.0);
   const double d = std::hypot(inc.x, inc.y), turn = std::fabs(inc.phi);
   const double sd_xy = o.a1 * d + o.a2 * turn + o.min_std_xy;
@@ -50,7 +50,7 @@ Pose2 NoisyIncrement(const Pose2& inc, const OdometryNoiseOptions& o, std::mt199
   return {inc.x + sd_xy * nx, inc.y + sd_xy * ny, WrapPi(inc.phi + sd_phi * np)};
 }
 
-std::shared_ptr<mrpt::obs::CActionCollection> MakeOdometryAction(const Pose2& inc,
+std::shared_ptr<mrpt::obs::CActionCollection> MakeOdometryAction(const Pose2D& inc,
                                                                  const OdometryNoiseOptions& o,
                                                                  double timestamp) {
   mrpt::obs::CActionRobotMovement2D move;

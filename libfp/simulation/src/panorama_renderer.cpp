@@ -60,7 +60,7 @@ Rgb Shade(const Rgb& rgb, double factor) {
 
 }  // namespace
 
-RgbImage RenderPanorama(const FloorplanWorld& world, const Pose2& robot, const CameraOptions& o,
+RgbImage RenderPanorama(const FloorplanWorld& world, const Pose2D& robot, const CameraOptions& o,
                         const std::vector<Person>& people, std::mt19937& rng) {
   std::normal_distribution<double> normal(0.0, 1.0);
   const double gain = o.gain * std::exp(o.exposure_noise * normal(rng));

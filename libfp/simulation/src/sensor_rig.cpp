@@ -57,14 +57,14 @@ std::string FormatSimulatorConfig(const SimulatorConfig& c) {
   return out;
 }
 
-std::shared_ptr<mrpt::obs::CSensoryFrame> SenseAt(const FloorplanWorld& world, const Pose2& robot,
+std::shared_ptr<mrpt::obs::CSensoryFrame> SenseAt(const FloorplanWorld& world, const Pose2D& robot,
                                                   const SimulatorConfig& config,
                                                   const std::vector<Person>& people,
                                                   double timestamp, std::mt19937& rng) {
   const auto stamp = mrpt::Clock::fromDouble(timestamp);
-  auto front = SimulateScan(world, robot, Pose2{config.laser.front_x, 0.0, 0.0}, kLaserFrontLabel,
+  auto front = SimulateScan(world, robot, Pose2D{config.laser.front_x, 0.0, 0.0}, kLaserFrontLabel,
                             config.laser, people, rng);
-  auto rear = SimulateScan(world, robot, Pose2{config.laser.rear_x, 0.0, M_PI}, kLaserRearLabel,
+  auto rear = SimulateScan(world, robot, Pose2D{config.laser.rear_x, 0.0, M_PI}, kLaserRearLabel,
                            config.laser, people, rng);
   const RgbImage pano = RenderPanorama(world, robot, config.camera, people, rng);
   auto camera = MakeImageObservation(pano, kCameraPanoLabel, config.camera.camera_height);

@@ -51,7 +51,7 @@ SimulationSummary SimulateFloorplan(const FloorplanRequest& req, const Simulator
   summary.rooms_in_world = world.rooms().size();
   summary.wall_stretches = world.stretch_count();
   summary.reflectors = world.reflector_count();
-  std::vector<Pose2> poses;
+  std::vector<Pose2D> poses;
   std::vector<int> place_index;
   std::vector<double> stamps;
   double dt = 1.0;
@@ -80,7 +80,7 @@ SimulationSummary SimulateFloorplan(const FloorplanRequest& req, const Simulator
   }
   RawlogWriter writer(req.output);
   std::vector<TruthRecord> truth;
-  Pose2 previous;
+  Pose2D previous;
   std::mt19937 odo_rng = Stream(req.seed, kOdometryStream, 0);
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const double t = kEpoch + dt * static_cast<double>(i);
@@ -89,7 +89,8 @@ SimulationSummary SimulateFloorplan(const FloorplanRequest& req, const Simulator
         world.PeopleFor(req.people, req.seed, static_cast<int>(i), poses[i].x, poses[i].y);
     const auto frame = SenseAt(world, poses[i], config, people, t, rng);
     if (odometry && i > 0) {
-      const Pose2 inc = NoisyIncrement(PoseIncrement(previous, poses[i]), config.odometry, odo_rng);
+      const Pose2D inc =
+          NoisyIncrement(PoseIncrement(previous, poses[i]), config.odometry, odo_rng);
       writer.Append(*MakeOdometryAction(inc, config.odometry, t), *frame);
     } else {
       writer.Append(mrpt::obs::CActionCollection(), *frame);
@@ -97,9 +98,7 @@ SimulationSummary SimulateFloorplan(const FloorplanRequest& req, const Simulator
     previous = poses[i];
     TruthRecord rec;
     rec.timestamp = mrpt::Clock::toDouble(mrpt::Clock::fromDouble(t));
-    rec.x = poses[i].x;
-    rec.y = poses[i].y;
-    rec.phi = poses[i].phi;
+    rec.pose = poses[i];
     rec.room = world.RoomAt(poses[i].x, poses[i].y);
     rec.place = place_index[i];
     truth.push_back(rec);
@@ -160,7 +159,7 @@ SimulationSummary ReplayCarmen(const std::string& log, const std::string& output
     mrpt::obs::CSensoryFrame frame;
     frame.insert(scan);
     if (i > 0) {
-      const Pose2 inc =
+      const Pose2D inc =
           NoisyIncrement(PoseIncrement(scans[i - 1].pose, s.pose), config.odometry, odo_rng);
       writer.Append(*MakeOdometryAction(inc, config.odometry, time), frame);
       summary.path_length +=
@@ -170,9 +169,7 @@ SimulationSummary ReplayCarmen(const std::string& log, const std::string& output
     }
     TruthRecord rec;
     rec.timestamp = mrpt::Clock::toDouble(stamp);
-    rec.x = s.pose.x;
-    rec.y = s.pose.y;
-    rec.phi = s.pose.phi;
+    rec.pose = s.pose;
     truth.push_back(rec);
     if (progress) progress(i + 1, scans.size());
   }

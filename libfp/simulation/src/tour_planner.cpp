@@ -222,7 +222,7 @@ void SampleAlongPath(const Polyline& smooth, double step, Tour& tour) {
     while (j + 1 < smooth.size() && arc[j + 1] <= s) ++j;
     ahead = std::max(ahead, j);
     while (ahead + 1 < smooth.size() && arc[ahead] < s + look) ++ahead;
-    Pose2 p;
+    Pose2D p;
     p.x = smooth[j].first;
     p.y = smooth[j].second;
     const double dx = smooth[ahead].first - p.x, dy = smooth[ahead].second - p.y;

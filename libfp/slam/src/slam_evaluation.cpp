@@ -29,7 +29,8 @@ std::optional<SlamEvaluation> EvaluateSlam(const TopoMap& map,
     const auto position = NodeTruthPosition(map.node(o.best_node));
     if (!position) continue;
     ++ev.evaluated_events;
-    const bool correct = std::hypot(position->x - o.truth->x, position->y - o.truth->y) <= radius;
+    const bool correct =
+        std::hypot(position->x - o.truth->pose.x, position->y - o.truth->pose.y) <= radius;
     if (!o.new_node) {
       ++ev.revisit_events;
       ev.correct_revisits += correct ? 1 : 0;

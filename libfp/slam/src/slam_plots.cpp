@@ -84,7 +84,7 @@ std::string RenderMapPng(const TopoMap& map, const std::vector<EventOutcome>& tr
   if (truth) {
     std::vector<cv::Point2d> tp;
     for (const auto& o : trace) {
-      if (o.truth) tp.emplace_back(o.truth->x, o.truth->y);
+      if (o.truth) tp.emplace_back(o.truth->pose.x, o.truth->pose.y);
     }
     const Frame g = FitFrame(tp, panel, panel);
     for (std::size_t i = 1; i < tp.size(); ++i) {

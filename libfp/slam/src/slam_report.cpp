@@ -18,8 +18,8 @@ std::string FormatTraceCsv(const std::vector<EventOutcome>& trace) {
                   o.loop_closure ? 1 : 0);
     out += line;
     if (o.truth) {
-      std::snprintf(line, sizeof(line), ",%.4f,%.4f,%.5f,%d\n", o.truth->x, o.truth->y,
-                    o.truth->phi, o.truth->room);
+      std::snprintf(line, sizeof(line), ",%.4f,%.4f,%.5f,%d\n", o.truth->pose.x, o.truth->pose.y,
+                    o.truth->pose.phi, o.truth->room);
     } else {
       std::snprintf(line, sizeof(line), ",,,,\n");
     }

@@ -6,15 +6,6 @@
 
 namespace fp {
 
-Pose2D RelativePose(const Pose2D& a, const Pose2D& b) {
-  const double dx = b.x - a.x;
-  const double dy = b.y - a.y;
-  const double c = std::cos(a.phi);
-  const double s = std::sin(a.phi);
-  double dphi = std::remainder(b.phi - a.phi, 2.0 * M_PI);
-  return {c * dx + s * dy, -s * dx + c * dy, dphi};
-}
-
 TopoSlam::TopoSlam(TopoSlamOptions options, TopoMap initial)
     : options_(std::move(options)),
       matcher_(CostModel(options_.matching), /*with_uncertainty=*/true),
@@ -34,7 +25,7 @@ int TopoSlam::CreateNode(const PlaceEvent& e) {
   node.place = e.place;
   node.pose = e.odometry;
   if (e.truth) {
-    node.truth_poses.push_back({e.truth->x, e.truth->y, e.truth->phi});
+    node.truth_poses.push_back(e.truth->pose);
     node.truth_rooms.push_back(e.truth->room);
   }
   return map_.AddNode(std::move(node));
@@ -148,7 +139,7 @@ void TopoSlam::UpdateNode(int best, const PlaceEvent& e, bool was_sure, const Po
   node.fingerprint = UpdateFingerprint(node.fingerprint, e.fingerprint, match, options_.map_update);
   ++node.visits;
   if (e.truth) {
-    node.truth_poses.push_back({e.truth->x, e.truth->y, e.truth->phi});
+    node.truth_poses.push_back(e.truth->pose);
     node.truth_rooms.push_back(e.truth->room);
   }
   if (was_sure && last_node_ != best) {

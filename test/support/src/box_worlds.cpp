@@ -22,7 +22,7 @@ FloorplanWorld BoxWorld(int side, const WorldOptions& options, std::uint32_t see
   return FloorplanWorld(side, side, occ, rooms, options, seed);
 }
 
-std::array<double, 4> WallHues(const FloorplanWorld& world, const Pose2& centre) {
+std::array<double, 4> WallHues(const FloorplanWorld& world, const Pose2D& centre) {
   std::array<double, 4> hue{};
   for (int k = 0; k < 4; ++k) {
     const RayHit hit = world.CastRay(centre.x, centre.y, k * 0.5 * M_PI, 30.0);

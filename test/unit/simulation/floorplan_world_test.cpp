@@ -40,7 +40,7 @@ TEST(FloorplanWorld, WallColoursFromAFile) {
   co.exposure_noise = 0.0;
   co.hue_noise_deg = 0.0;
   std::mt19937 rng(1);
-  const RgbImage pano = RenderPanorama(world, Pose2{2.5, 2.5, 0.0}, co, {}, rng);
+  const RgbImage pano = RenderPanorama(world, Pose2D{2.5, 2.5, 0.0}, co, {}, rng);
   const auto* p = pano.at(static_cast<int>(PanoramaGeometry{}.BearingToColumn(0.0, pano.width)),
                           pano.height / 2);
   const auto hsv = RgbToHsv({p[0], p[1], p[2]});

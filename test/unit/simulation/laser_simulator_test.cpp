@@ -25,11 +25,11 @@ SimulatedLaserOptions NoiselessLaser(int rays) {
 TEST(LaserSimulator, BoxRangesFromKnownPose) {
   const FloorplanWorld world = test::BoxWorld(kSide, WorldOptions{});
   std::mt19937 rng(3);
-  const Pose2 robot{2.5, 2.0, 0.0};  // 2.45 m to east/west faces, 1.95 m south, 2.95 m north
+  const Pose2D robot{2.5, 2.0, 0.0};  // 2.45 m to east/west faces, 1.95 m south, 2.95 m north
   const auto front =
-      SimulateScan(world, robot, Pose2{}, "LASER_FRONT", NoiselessLaser(181), {}, rng);
+      SimulateScan(world, robot, Pose2D{}, "LASER_FRONT", NoiselessLaser(181), {}, rng);
   const auto rear =
-      SimulateScan(world, robot, Pose2{0, 0, M_PI}, "LASER_REAR", NoiselessLaser(181), {}, rng);
+      SimulateScan(world, robot, Pose2D{0, 0, M_PI}, "LASER_REAR", NoiselessLaser(181), {}, rng);
   ASSERT_EQ(front->getScanSize(), 181u);
   EXPECT_EQ(front->sensorLabel, "LASER_FRONT");
   EXPECT_FLOAT_EQ(front->aperture, static_cast<float>(M_PI));
@@ -54,12 +54,12 @@ TEST(LaserSimulator, MaxRangeAndDropoutsAreInvalid) {
   std::mt19937 rng(3);
   SimulatedLaserOptions o = NoiselessLaser(91);
   o.max_range = 2.0;  // only the south face (1.95 m) is within range straight to the right
-  const auto scan = SimulateScan(world, Pose2{2.5, 2.0, 0.0}, Pose2{}, "L", o, {}, rng);
+  const auto scan = SimulateScan(world, Pose2D{2.5, 2.0, 0.0}, Pose2D{}, "L", o, {}, rng);
   EXPECT_TRUE(scan->getScanRangeValidity(0));
   EXPECT_FALSE(scan->getScanRangeValidity(45));
   o.max_range = 30.0;
   o.dropout_probability = 1.0;
-  const auto dropped = SimulateScan(world, Pose2{2.5, 2.0, 0.0}, Pose2{}, "L", o, {}, rng);
+  const auto dropped = SimulateScan(world, Pose2D{2.5, 2.0, 0.0}, Pose2D{}, "L", o, {}, rng);
   for (std::size_t i = 0; i < 91; ++i) EXPECT_FALSE(dropped->getScanRangeValidity(i));
 }
 
@@ -71,8 +71,8 @@ TEST(LaserSimulator, IntensityHighExactlyOnReflectors) {
   ASSERT_GT(world.reflector_count(), 4u);
   std::mt19937 rng(5);
   SimulatedLaserOptions o = NoiselessLaser(721);
-  const Pose2 robot{2.5, 2.5, 0.3};
-  const auto scan = SimulateScan(world, robot, Pose2{}, "L", o, {}, rng);
+  const Pose2D robot{2.5, 2.5, 0.3};
+  const auto scan = SimulateScan(world, robot, Pose2D{}, "L", o, {}, rng);
   int high = 0;
   for (int i = 0; i < o.rays; ++i) {
     const double a = robot.phi - 0.5 * M_PI + M_PI * i / (o.rays - 1);

@@ -46,7 +46,7 @@ TEST(OmniCamera, EquiangularProjectionRoundTrip) {
 TEST(OmniCamera, FourWallHuesAtTheirBearings) {
   WorldOptions wo;
   wo.stretch_max_length = 100.0;
-  const Pose2 robot{2.5, 2.5, 0.4};
+  const Pose2D robot{2.5, 2.5, 0.4};
   std::uint32_t seed = 1;
   std::array<double, 4> wall_hue{};
   for (; seed < 100; ++seed) {

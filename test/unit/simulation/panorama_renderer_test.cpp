@@ -23,7 +23,7 @@ using test::WallHues;
 TEST(PanoramaRenderer, FourColouredWallsAtTheirColumns) {
   WorldOptions wo;
   wo.stretch_max_length = 100.0;  // one stretch (one colour) per wall
-  const Pose2 centre{2.5, 2.5, 0.0};
+  const Pose2D centre{2.5, 2.5, 0.0};
   // The first appearance seed whose four walls have clearly different hues.
   std::uint32_t seed = 1;
   std::array<double, 4> wall_hue{};
@@ -45,7 +45,7 @@ TEST(PanoramaRenderer, FourColouredWallsAtTheirColumns) {
   const PanoramaGeometry geometry;
   for (const double heading : {0.0, 0.5 * M_PI, 2.0}) {
     std::mt19937 rng(1);
-    const Pose2 robot{centre.x, centre.y, heading};
+    const Pose2D robot{centre.x, centre.y, heading};
     const RgbImage img = RenderPanorama(world, robot, co, {}, rng);
     ASSERT_EQ(img.width, 512);
     ASSERT_EQ(img.height, 256);
@@ -79,8 +79,8 @@ TEST(PanoramaRenderer, WallGetsDarkerWithDistance) {
   std::mt19937 rng(1);
   const PanoramaGeometry geometry;
   // Facing east: near the east wall vs. far from it.
-  const RgbImage near = RenderPanorama(world, Pose2{4.0, 2.5, 0.0}, co, {}, rng);
-  const RgbImage far = RenderPanorama(world, Pose2{1.0, 2.5, 0.0}, co, {}, rng);
+  const RgbImage near = RenderPanorama(world, Pose2D{4.0, 2.5, 0.0}, co, {}, rng);
+  const RgbImage far = RenderPanorama(world, Pose2D{1.0, 2.5, 0.0}, co, {}, rng);
   const int col = static_cast<int>(geometry.BearingToColumn(0.0, near.width));
   const auto value = [&](const RgbImage& im) {
     const auto* p = im.at(col, im.height / 2);

@@ -79,16 +79,16 @@ TEST(SimulateFloorplan, PlacesRawlogReadsBackWithCountsLabelsAndTruth) {
   for (std::size_t i = 0; i < truth.size(); ++i) {
     EXPECT_EQ(truth[i].room, static_cast<int>(i / 4));  // the 3 largest rooms, room-major
     EXPECT_EQ(truth[i].place, static_cast<int>(i % 4));
-    EXPECT_DOUBLE_EQ(truth[i].phi, 0.0);
+    EXPECT_DOUBLE_EQ(truth[i].pose.phi, 0.0);
   }
   EXPECT_LT(truth[0].timestamp, truth[1].timestamp);
   // Every place keeps min_wall_distance from the walls.
   const FloorplanWorld world(req.floorplan, req.rooms_image, "", WorldOptions{}, req.seed);
   for (const auto& t : truth) {
     int c = 0, r = 0;
-    ASSERT_TRUE(world.CellOf(t.x, t.y, c, r));
+    ASSERT_TRUE(world.CellOf(t.pose.x, t.pose.y, c, r));
     EXPECT_GE(world.clearance()[r * world.width() + c], PlaceOptions{}.min_wall_distance);
-    EXPECT_EQ(world.RoomAt(t.x, t.y), t.room);
+    EXPECT_EQ(world.RoomAt(t.pose.x, t.pose.y), t.room);
   }
 }
 
@@ -113,7 +113,8 @@ TEST(SimulateFloorplan, PathHasOdometryAndRevisitsRooms) {
     const auto move = content.actions[i]->getBestMovementEstimation();
     ASSERT_TRUE(move);
     // The odometry increment is near the true one (noise, but not arbitrary).
-    const double true_step = std::hypot(truth[i].x - truth[i - 1].x, truth[i].y - truth[i - 1].y);
+    const double true_step =
+        std::hypot(truth[i].pose.x - truth[i - 1].pose.x, truth[i].pose.y - truth[i - 1].pose.y);
     const auto inc = move->poseChange->getMeanVal();
     EXPECT_NEAR(std::hypot(inc.x(), inc.y()), true_step, 0.3) << "frame " << i;
     EXPECT_LE(true_step, cfg.path.step + 0.05);
@@ -122,7 +123,7 @@ TEST(SimulateFloorplan, PathHasOdometryAndRevisitsRooms) {
   const FloorplanWorld world(req.floorplan, req.rooms_image, "", cfg.world, req.seed);
   for (const auto& t : truth) {
     int c = 0, r = 0;
-    ASSERT_TRUE(world.CellOf(t.x, t.y, c, r));
+    ASSERT_TRUE(world.CellOf(t.pose.x, t.pose.y, c, r));
     EXPECT_GE(world.clearance()[r * world.width() + c], 0.5 * cfg.path.clearance);
   }
 }
@@ -217,8 +218,8 @@ TEST(ReplayCarmen, KeepsTimeIncreasingAndPosesAsTruth) {
   EXPECT_NEAR(truth[0].timestamp, 5.0, 1e-6);
   EXPECT_NEAR(truth[1].timestamp, 5.1, 1e-6);
   EXPECT_NEAR(truth[2].timestamp, 5.2, 1e-6);
-  EXPECT_DOUBLE_EQ(truth[2].x, 2.0);
-  EXPECT_DOUBLE_EQ(truth[2].phi, 1.5);
+  EXPECT_DOUBLE_EQ(truth[2].pose.x, 2.0);
+  EXPECT_DOUBLE_EQ(truth[2].pose.phi, 1.5);
   EXPECT_EQ(truth[2].room, -1);
   const auto content = test::ReadRawlogContent(dir + ".rawlog");
   ASSERT_EQ(content.actions.size(), 3u);

@@ -25,7 +25,7 @@ TEST(SlamReport, TraceReportAndPictures) {
     trace[i].best_node = i;
     trace[i].best_belief = 0.9;
     trace[i].entropy = 0.2 * i;
-    trace[i].truth = TruthRecord{1.0 * i, 2.0 * i, 0, 0, i, i};
+    trace[i].truth = TruthRecord{1.0 * i, {2.0 * i, 0, 0}, i, i};
   }
   trace[2].truth.reset();
   const std::string csv = FormatTraceCsv(trace);

@@ -73,7 +73,7 @@ PlaceEvent Visit(const SyntheticWorld& w, int i, std::mt19937& rng, double t) {
   e.timestamp = t;
   e.odometry = w.poses[i];
   e.fingerprint = builder.Build(seen);
-  e.truth = TruthRecord{t, w.poses[i].x, w.poses[i].y, w.poses[i].phi, -1, i};
+  e.truth = TruthRecord{t, w.poses[i], -1, i};
   return e;
 }
 

@@ -13,13 +13,13 @@
 #include <string>
 #include <vector>
 
+#include "fp/common/pose.h"
+
 namespace fp {
 
 struct TruthRecord {
   double timestamp = 0.0;
-  double x = 0.0;
-  double y = 0.0;
-  double phi = 0.0;
+  Pose2D pose;
   int room = -1;
   int place = -1;
 };

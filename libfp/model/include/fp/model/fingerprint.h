@@ -7,20 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "fp/common/pose.h"
 #include "fp/model/feature.h"
 
 namespace fp {
-
-/// A planar pose (metres, radians) in the frame of the ground truth or of the odometry.
-struct Pose2D {
-  double x = 0.0;
-  double y = 0.0;
-  double phi = 0.0;
-
-  friend bool operator==(const Pose2D& a, const Pose2D& b) {
-    return a.x == b.x && a.y == b.y && a.phi == b.phi;
-  }
-};
 
 struct Fingerprint {
   /// Identifier of this fingerprint (unique within a file by convention, not enforced).

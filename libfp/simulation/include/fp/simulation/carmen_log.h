@@ -23,8 +23,8 @@ struct CarmenScan {
   double start_angle = -M_PI_2;  ///< bearing of the first ray in the laser frame (rad)
   double fov = M_PI;             ///< angle from the first to the last ray (rad)
   double max_range = 0.0;        ///< the message's max range; 0 if it has none (FLASER)
-  Pose2 pose;                    ///< the robot pose of the message (map frame)
-  Pose2 laser;                   ///< the laser's pose on the robot
+  Pose2D pose;                   ///< the robot pose of the message (map frame)
+  Pose2D laser;                  ///< the laser's pose on the robot
   double timestamp = 0.0;        ///< the message's timestamp (s)
   std::size_t line = 0;          ///< 1-based line number in the file
 };

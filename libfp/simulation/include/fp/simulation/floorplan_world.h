@@ -22,15 +22,9 @@
 #include <vector>
 
 #include "fp/common/option_table.h"
+#include "fp/common/pose.h"
 
 namespace fp {
-
-/// A robot pose in the map frame (m, m, rad).
-struct Pose2 {
-  double x = 0.0;
-  double y = 0.0;
-  double phi = 0.0;
-};
 
 /// The world's parameters; INI section [world].
 struct WorldOptions : public TableOptions<WorldOptions> {

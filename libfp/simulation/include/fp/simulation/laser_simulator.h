@@ -43,7 +43,8 @@ struct SimulatedLaserOptions : public TableOptions<SimulatedLaserOptions> {
 /// labelled `label`, with noise drawn from `rng`; people occlude. The scan's sensorPose is
 /// `sensor`; its timestamp is left for the caller.
 std::shared_ptr<mrpt::obs::CObservation2DRangeScan> SimulateScan(
-    const FloorplanWorld& world, const Pose2& robot, const Pose2& sensor, const std::string& label,
-    const SimulatedLaserOptions& options, const std::vector<Person>& people, std::mt19937& rng);
+    const FloorplanWorld& world, const Pose2D& robot, const Pose2D& sensor,
+    const std::string& label, const SimulatedLaserOptions& options,
+    const std::vector<Person>& people, std::mt19937& rng);
 
 }  // namespace fp

@@ -36,15 +36,15 @@ struct OdometryNoiseOptions : public TableOptions<OdometryNoiseOptions> {
 };
 
 /// The increment `to` ⊖ `from`, expressed in the frame of `from` (phi wrapped to (−π, π]).
-Pose2 PoseIncrement(const Pose2& from, const Pose2& to);
+Pose2D PoseIncrement(const Pose2D& from, const Pose2D& to);
 
 /// `increment` plus noise drawn from `rng` with the model's standard deviations.
-Pose2 NoisyIncrement(const Pose2& increment, const OdometryNoiseOptions& options,
-                     std::mt19937& rng);
+Pose2D NoisyIncrement(const Pose2D& increment, const OdometryNoiseOptions& options,
+                      std::mt19937& rng);
 
 /// An action collection holding one CActionRobotMovement2D for the odometry reading
 /// `increment` (its covariance from the model), stamped `timestamp` (s, UNIX epoch).
 std::shared_ptr<mrpt::obs::CActionCollection> MakeOdometryAction(
-    const Pose2& increment, const OdometryNoiseOptions& options, double timestamp);
+    const Pose2D& increment, const OdometryNoiseOptions& options, double timestamp);
 
 }  // namespace fp

@@ -57,7 +57,7 @@ struct RgbImage {
 
 /// The panorama seen by a camera at `robot` (map frame; the camera sits on the robot's origin),
 /// with noise drawn from `rng`.
-RgbImage RenderPanorama(const FloorplanWorld& world, const Pose2& robot,
+RgbImage RenderPanorama(const FloorplanWorld& world, const Pose2D& robot,
                         const CameraOptions& options, const std::vector<Person>& people,
                         std::mt19937& rng);
 

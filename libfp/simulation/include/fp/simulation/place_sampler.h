@@ -30,7 +30,7 @@ struct PlaceOptions : public TableOptions<PlaceOptions> {
 struct Place {
   int room = -1;  ///< room id
   int index = 0;  ///< place index within its room (0-based)
-  Pose2 pose;     ///< map frame
+  Pose2D pose;    ///< map frame
 };
 
 /// The ids of the `count` largest rooms (ids 0..count−1). Throws fp::Error if count <= 0 or the

@@ -63,7 +63,7 @@ inline constexpr const char* kCameraOmniLabel = "CAMERA_OMNI";
 /// One sensory frame at `robot`: LASER_FRONT, LASER_REAR, CAMERA_PANO (and CAMERA_OMNI if
 /// [omni] enabled, made from the same panorama), all stamped
 /// `timestamp` (s, UNIX epoch), noise from `rng`, `people` occluding.
-std::shared_ptr<mrpt::obs::CSensoryFrame> SenseAt(const FloorplanWorld& world, const Pose2& robot,
+std::shared_ptr<mrpt::obs::CSensoryFrame> SenseAt(const FloorplanWorld& world, const Pose2D& robot,
                                                   const SimulatorConfig& config,
                                                   const std::vector<Person>& people,
                                                   double timestamp, std::mt19937& rng);

@@ -33,7 +33,7 @@ struct TourOptions : public TableOptions<TourOptions> {
 
 /// A planned tour: poses every `step` metres, and the rooms in visiting order.
 struct Tour {
-  std::vector<Pose2> poses;
+  std::vector<Pose2D> poses;
   std::vector<int> room_order;  ///< includes the revisited rooms at the end
   double length = 0.0;          ///< metres
 };

@@ -111,7 +111,4 @@ class TopoSlam {
   Pose2D last_node_odometry_;   ///< and its odometry then
 };
 
-/// The odometry increment from `a` to `b`, in the frame of `a`.
-Pose2D RelativePose(const Pose2D& a, const Pose2D& b);
-
 }  // namespace fp

@@ -16,7 +16,7 @@ FloorplanWorld BoxWorld(int side, const WorldOptions& options, std::uint32_t see
 
 /// The hue (degrees) of each wall of a box world seen from `centre`: east, north, west, south;
 /// −1000 where no wall is hit.
-std::array<double, 4> WallHues(const FloorplanWorld& world, const Pose2& centre);
+std::array<double, 4> WallHues(const FloorplanWorld& world, const Pose2D& centre);
 
 /// The distance between two hues (degrees) around the circle.
 double HueGap(double a, double b);
