@@ -29,32 +29,12 @@ SimulatorConfig LoadSimulatorConfig(const std::string& path) {
   SimulatorConfig c;
   if (path.empty()) return c;
   ReadConfigFile(path, FormatSimulatorConfig(SimulatorConfig()),
-                 [&c](const mrpt::config::CConfigFileBase& ini) {
-                   c.world.loadFromConfigFile(ini, WorldOptions::kSection);
-                   c.laser.loadFromConfigFile(ini, SimulatedLaserOptions::kSection);
-                   c.camera.loadFromConfigFile(ini, CameraOptions::kSection);
-                   c.omni.loadFromConfigFile(ini, OmniOptions::kSection);
-                   c.places.loadFromConfigFile(ini, PlaceOptions::kSection);
-                   c.path.loadFromConfigFile(ini, TourOptions::kSection);
-                   c.odometry.loadFromConfigFile(ini, OdometryNoiseOptions::kSection);
-                   c.carmen.loadFromConfigFile(ini, CarmenOptions::kSection);
-                 });
+                 [&c](const mrpt::config::CConfigFileBase& ini) { LoadSections(ini, c); });
   return c;
 }
 
 std::string FormatSimulatorConfig(const SimulatorConfig& c) {
-  mrpt::config::CConfigFileMemory ini;
-  c.world.saveToConfigFile(ini, WorldOptions::kSection);
-  c.laser.saveToConfigFile(ini, SimulatedLaserOptions::kSection);
-  c.camera.saveToConfigFile(ini, CameraOptions::kSection);
-  c.omni.saveToConfigFile(ini, OmniOptions::kSection);
-  c.places.saveToConfigFile(ini, PlaceOptions::kSection);
-  c.path.saveToConfigFile(ini, TourOptions::kSection);
-  c.odometry.saveToConfigFile(ini, OdometryNoiseOptions::kSection);
-  c.carmen.saveToConfigFile(ini, CarmenOptions::kSection);
-  std::string out;
-  ini.getContent(out);
-  return out;
+  return FormatSections(c);
 }
 
 std::shared_ptr<mrpt::obs::CSensoryFrame> SenseAt(const FloorplanWorld& world, const Pose2D& robot,

@@ -5,9 +5,11 @@
 #pragma once
 
 #include <mrpt/config/CConfigFileBase.h>
+#include <mrpt/config/CConfigFileMemory.h>
 
 #include <functional>
 #include <string>
+#include <type_traits>
 
 namespace fp {
 
@@ -22,5 +24,25 @@ void CheckKnownKeys(const mrpt::config::CConfigFileBase& ini, const std::string&
 /// config: ...".
 void ReadConfigFile(const std::string& path, const std::string& defaults,
                     const std::function<void(const mrpt::config::CConfigFileBase&)>& load);
+
+/// A configuration made of options structs, one INI section each, lists its sections once:
+/// `Config::VisitSections(config, visit)` calls visit(options) for each of its structs, in file
+/// order, and each struct names its section (kSection). These two are load and save over it.
+template <class Config>
+void LoadSections(const mrpt::config::CConfigFileBase& ini, Config& config) {
+  Config::VisitSections(config, [&ini](auto& options) {
+    options.loadFromConfigFile(ini, std::decay_t<decltype(options)>::kSection);
+  });
+}
+template <class Config>
+std::string FormatSections(const Config& config) {
+  mrpt::config::CConfigFileMemory ini;
+  Config::VisitSections(config, [&ini](const auto& options) {
+    options.saveToConfigFile(ini, std::decay_t<decltype(options)>::kSection);
+  });
+  std::string out;
+  ini.getContent(out);
+  return out;
+}
 
 }  // namespace fp

@@ -40,6 +40,23 @@ struct Config {
   /// The parts that the components take (each takes only its own options).
   PlaceExtractorOptions Extraction() const;
   PlaceEventSourceOptions PlaceEvents() const;
+
+  /// visit(options) for each section's options struct, in file order (ini_schema.h).
+  template <class Self, class Visit>
+  static void VisitSections(Self& c, Visit&& visit) {
+    visit(c.uncertainty);
+    visit(c.fingerprint);
+    visit(c.matching);
+    visit(c.rawlog);
+    visit(c.laser);
+    visit(c.panorama);
+    visit(c.camera);
+    visit(c.extract);
+    visit(c.topology);
+    visit(c.events);
+    visit(c.localization);
+    visit(c.mapping);
+  }
 };
 
 /// Defaults overridden by the INI file at `path`; an empty path gives the defaults. Throws

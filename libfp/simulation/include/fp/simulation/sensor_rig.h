@@ -46,6 +46,19 @@ struct SimulatorConfig {
   TourOptions path;
   OdometryNoiseOptions odometry;
   CarmenOptions carmen;
+
+  /// visit(options) for each section's options struct, in file order (ini_schema.h).
+  template <class Self, class Visit>
+  static void VisitSections(Self& c, Visit&& visit) {
+    visit(c.world);
+    visit(c.laser);
+    visit(c.camera);
+    visit(c.omni);
+    visit(c.places);
+    visit(c.path);
+    visit(c.odometry);
+    visit(c.carmen);
+  }
 };
 
 /// Defaults overridden by the INI at `path` (empty: defaults). Throws fp::Error "PATH: reason"
