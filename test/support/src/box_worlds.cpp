@@ -36,4 +36,19 @@ double HueGap(double a, double b) {
   return std::min(d, 360.0 - d);
 }
 
+DistinctWalls FirstSeedWithDistinctWalls(int side, const WorldOptions& options,
+                                         const Pose2D& centre) {
+  DistinctWalls walls;
+  for (walls.seed = 1; walls.seed < 100; ++walls.seed) {
+    walls.hues = WallHues(BoxWorld(side, options, walls.seed), centre);
+    bool distinct = true;
+    for (int a = 0; a < 4; ++a) {
+      for (int b = a + 1; b < 4; ++b)
+        distinct = distinct && HueGap(walls.hues[a], walls.hues[b]) > 30;
+    }
+    if (distinct) break;
+  }
+  return walls;
+}
+
 }  // namespace fp::test

@@ -24,18 +24,10 @@ TEST(PanoramaRenderer, FourColouredWallsAtTheirColumns) {
   WorldOptions wo;
   wo.stretch_max_length = 100.0;  // one stretch (one colour) per wall
   const Pose2D centre{2.5, 2.5, 0.0};
-  // The first appearance seed whose four walls have clearly different hues.
-  std::uint32_t seed = 1;
-  std::array<double, 4> wall_hue{};
-  for (; seed < 100; ++seed) {
-    wall_hue = WallHues(test::BoxWorld(kSide, wo, seed), centre);
-    bool distinct = true;
-    for (int a = 0; a < 4; ++a) {
-      for (int b = a + 1; b < 4; ++b) distinct = distinct && HueGap(wall_hue[a], wall_hue[b]) > 30;
-    }
-    if (distinct) break;
-  }
-  ASSERT_LT(seed, 100u);
+  const test::DistinctWalls walls = test::FirstSeedWithDistinctWalls(kSide, wo, centre);
+  ASSERT_LT(walls.seed, 100u);
+  const std::uint32_t seed = walls.seed;
+  const std::array<double, 4>& wall_hue = walls.hues;
   const FloorplanWorld world = test::BoxWorld(kSide, wo, seed);
   CameraOptions co;
   co.exposure_noise = 0.0;

@@ -21,4 +21,13 @@ std::array<double, 4> WallHues(const FloorplanWorld& world, const Pose2D& centre
 /// The distance between two hues (degrees) around the circle.
 double HueGap(double a, double b);
 
+/// The first appearance seed in [1, 100) whose `side` box (BoxWorld) has four walls with hues
+/// more than 30° apart seen from `centre`, with those hues; seed 100 when no seed has.
+struct DistinctWalls {
+  std::uint32_t seed = 100;
+  std::array<double, 4> hues{};
+};
+DistinctWalls FirstSeedWithDistinctWalls(int side, const WorldOptions& options,
+                                         const Pose2D& centre);
+
 }  // namespace fp::test
