@@ -36,19 +36,19 @@ double HueGap(double a, double b) {
   return std::min(d, 360.0 - d);
 }
 
-DistinctWalls FirstSeedWithDistinctWalls(int side, const WorldOptions& options,
-                                         const Pose2D& centre) {
-  DistinctWalls walls;
-  for (walls.seed = 1; walls.seed < 100; ++walls.seed) {
-    walls.hues = WallHues(BoxWorld(side, options, walls.seed), centre);
+DistinctWalls BoxWithDistinctWalls(int side, const Pose2D& centre) {
+  WorldOptions options;
+  options.stretch_max_length = 100.0;  // one stretch (one colour) per wall
+  for (std::uint32_t seed = 1; seed < 100; ++seed) {
+    FloorplanWorld world = BoxWorld(side, options, seed);
+    const std::array<double, 4> hues = WallHues(world, centre);
     bool distinct = true;
     for (int a = 0; a < 4; ++a) {
-      for (int b = a + 1; b < 4; ++b)
-        distinct = distinct && HueGap(walls.hues[a], walls.hues[b]) > 30;
+      for (int b = a + 1; b < 4; ++b) distinct = distinct && HueGap(hues[a], hues[b]) > 30;
     }
-    if (distinct) break;
+    if (distinct) return {true, std::move(world), hues};
   }
-  return walls;
+  return {false, BoxWorld(side, options), {}};
 }
 
 }  // namespace fp::test

@@ -44,14 +44,11 @@ TEST(OmniCamera, EquiangularProjectionRoundTrip) {
 }
 
 TEST(OmniCamera, FourWallHuesAtTheirBearings) {
-  WorldOptions wo;
-  wo.stretch_max_length = 100.0;
   const Pose2D robot{2.5, 2.5, 0.4};
-  const test::DistinctWalls walls = test::FirstSeedWithDistinctWalls(kSide, wo, robot);
-  ASSERT_LT(walls.seed, 100u);
-  const std::uint32_t seed = walls.seed;
+  const test::DistinctWalls walls = test::BoxWithDistinctWalls(kSide, robot);
+  ASSERT_TRUE(walls.found);
   const std::array<double, 4>& wall_hue = walls.hues;
-  const FloorplanWorld world = test::BoxWorld(kSide, wo, seed);
+  const FloorplanWorld& world = walls.world;
   CameraOptions co;
   co.exposure_noise = 0.0;
   co.hue_noise_deg = 0.0;

@@ -21,14 +21,11 @@ using test::HueGap;
 using test::WallHues;
 
 TEST(PanoramaRenderer, FourColouredWallsAtTheirColumns) {
-  WorldOptions wo;
-  wo.stretch_max_length = 100.0;  // one stretch (one colour) per wall
   const Pose2D centre{2.5, 2.5, 0.0};
-  const test::DistinctWalls walls = test::FirstSeedWithDistinctWalls(kSide, wo, centre);
-  ASSERT_LT(walls.seed, 100u);
-  const std::uint32_t seed = walls.seed;
+  const test::DistinctWalls walls = test::BoxWithDistinctWalls(kSide, centre);
+  ASSERT_TRUE(walls.found);
   const std::array<double, 4>& wall_hue = walls.hues;
-  const FloorplanWorld world = test::BoxWorld(kSide, wo, seed);
+  const FloorplanWorld& world = walls.world;
   CameraOptions co;
   co.exposure_noise = 0.0;
   co.hue_noise_deg = 0.0;

@@ -21,13 +21,14 @@ std::array<double, 4> WallHues(const FloorplanWorld& world, const Pose2D& centre
 /// The distance between two hues (degrees) around the circle.
 double HueGap(double a, double b);
 
-/// The first appearance seed in [1, 100) whose `side` box (BoxWorld) has four walls with hues
-/// more than 30° apart seen from `centre`, with those hues; seed 100 when no seed has.
+/// A `side` box (BoxWorld) with one colour per wall (one stretch each), of the first
+/// appearance seed in [1, 100) whose four walls have hues more than 30° apart seen from
+/// `centre`, and those hues; `found` is false when no seed has.
 struct DistinctWalls {
-  std::uint32_t seed = 100;
-  std::array<double, 4> hues{};
+  bool found;
+  FloorplanWorld world;
+  std::array<double, 4> hues;
 };
-DistinctWalls FirstSeedWithDistinctWalls(int side, const WorldOptions& options,
-                                         const Pose2D& centre);
+DistinctWalls BoxWithDistinctWalls(int side, const Pose2D& centre);
 
 }  // namespace fp::test
