@@ -36,6 +36,13 @@ double HueGap(double a, double b) {
   return std::min(d, 360.0 - d);
 }
 
+CameraOptions CameraWithoutColourNoise() {
+  CameraOptions co;
+  co.exposure_noise = 0.0;
+  co.hue_noise_deg = 0.0;
+  return co;
+}
+
 DistinctWalls BoxWithDistinctWalls(int side, const Pose2D& centre) {
   WorldOptions options;
   options.stretch_max_length = 100.0;  // one stretch (one colour) per wall

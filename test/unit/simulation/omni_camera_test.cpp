@@ -47,18 +47,15 @@ TEST(OmniCamera, FourWallHuesAtTheirBearings) {
   const Pose2D robot{2.5, 2.5, 0.4};
   const test::DistinctWalls walls = test::BoxWithDistinctWalls(kSide, robot);
   ASSERT_TRUE(walls.found);
-  const std::array<double, 4>& wall_hue = walls.hues;
-  const FloorplanWorld& world = walls.world;
-  CameraOptions co;
-  co.exposure_noise = 0.0;
-  co.hue_noise_deg = 0.0;
+  const CameraOptions co = test::CameraWithoutColourNoise();
   std::mt19937 rng(1);
-  const RgbImage omni = PanoramaToOmni(RenderPanorama(world, robot, co, {}, rng), OmniOptions{});
+  const RgbImage omni =
+      PanoramaToOmni(RenderPanorama(walls.world, robot, co, {}, rng), OmniOptions{});
   for (int k = 0; k < 4; ++k) {
     double u = 0, v = 0;
     ASSERT_TRUE(OmniOptions{}.Project(k * 0.5 * M_PI - robot.phi, 0.0, u, v));
     const auto* p = omni.at(static_cast<int>(std::lround(u)), static_cast<int>(std::lround(v)));
-    EXPECT_LT(HueGap(RgbToHsv({p[0], p[1], p[2]})[0], wall_hue[k]), 3.0) << "wall " << k;
+    EXPECT_LT(HueGap(RgbToHsv({p[0], p[1], p[2]})[0], walls.hues[k]), 3.0) << "wall " << k;
   }
 }
 

@@ -24,18 +24,14 @@ TEST(PanoramaRenderer, FourColouredWallsAtTheirColumns) {
   const Pose2D centre{2.5, 2.5, 0.0};
   const test::DistinctWalls walls = test::BoxWithDistinctWalls(kSide, centre);
   ASSERT_TRUE(walls.found);
-  const std::array<double, 4>& wall_hue = walls.hues;
-  const FloorplanWorld& world = walls.world;
-  CameraOptions co;
-  co.exposure_noise = 0.0;
-  co.hue_noise_deg = 0.0;
+  CameraOptions co = test::CameraWithoutColourNoise();
   co.pixel_noise = 0.0;
   const auto hue_gap = HueGap;
   const PanoramaGeometry geometry;
   for (const double heading : {0.0, 0.5 * M_PI, 2.0}) {
     std::mt19937 rng(1);
     const Pose2D robot{centre.x, centre.y, heading};
-    const RgbImage img = RenderPanorama(world, robot, co, {}, rng);
+    const RgbImage img = RenderPanorama(walls.world, robot, co, {}, rng);
     ASSERT_EQ(img.width, 512);
     ASSERT_EQ(img.height, 256);
     for (int k = 0; k < 4; ++k) {
@@ -44,13 +40,13 @@ TEST(PanoramaRenderer, FourColouredWallsAtTheirColumns) {
       const int col = static_cast<int>(geometry.BearingToColumn(bearing, img.width));
       const auto* p = img.at(col, img.height / 2);
       const double hue = RgbToHsv({p[0], p[1], p[2]})[0];
-      EXPECT_LT(hue_gap(hue, wall_hue[k]), 3.0)
+      EXPECT_LT(hue_gap(hue, walls.hues[k]), 3.0)
           << "heading " << heading << " wall " << k << " column " << col;
     }
     // The centre column looks at the robot's front.
     const auto* front = img.at(img.width / 2, img.height / 2);
     const int front_wall = heading == 0.0 ? 0 : 1;  // 2 rad from the centre also meets north
-    EXPECT_LT(hue_gap(RgbToHsv({front[0], front[1], front[2]})[0], wall_hue[front_wall]), 3.0);
+    EXPECT_LT(hue_gap(RgbToHsv({front[0], front[1], front[2]})[0], walls.hues[front_wall]), 3.0);
     // Ceiling above, floor below: the top and bottom rows are not a wall colour.
     const auto* top = img.at(0, 0);
     const auto* bottom = img.at(0, img.height - 1);

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "fp/simulation/floorplan_world.h"
+#include "fp/simulation/panorama_renderer.h"
 
 namespace fp::test {
 
@@ -30,5 +31,8 @@ struct DistinctWalls {
   std::array<double, 4> hues;
 };
 DistinctWalls BoxWithDistinctWalls(int side, const Pose2D& centre);
+
+/// Camera options without exposure and hue noise (pixel noise as by default).
+CameraOptions CameraWithoutColourNoise();
 
 }  // namespace fp::test
