@@ -11,7 +11,8 @@ class App::Output : public TCLAP::StdOutput {
   // TCLAP calls this inside CmdLine::parse, which then returns false, as it does after --help:
   // the message is kept so that Initialize can tell the two apart.
   void failure(TCLAP::CmdLineInterface&, TCLAP::ArgException& e) override {
-    message = e.argId().empty() || e.argId() == " " ? e.error() : e.argId() + ": " + e.error();
+    // argId() is " " when the error names no argument, else "Argument: -k (--top)".
+    message = e.argId() == " " ? e.error() : e.argId() + ": " + e.error();
   }
   std::optional<std::string> message;
 };
@@ -26,6 +27,7 @@ App::App(std::string name, const std::string& description)
 App::~App() = default;
 
 bool App::Initialize(int argc, const char* const* argv) {
+  // TCLAP's parse takes a non-const array of pointers.
   std::vector<const char*> args(argv, argv + argc);
   const bool parsed = cmd_.parse(argc, args.data());
   if (output_->message) throw UsageError(*output_->message + " (see " + name_ + " --help)");

@@ -1,6 +1,8 @@
 // The content lines of the project's text formats (.fp, .map, .desc, .truth, photo lists):
 // blank lines and lines whose first non-blank character is '#' are skipped, and the number of
-// the line returned is kept for "FILE:LINE: reason" errors.
+// the line returned is kept for "FILE:LINE: reason" errors. Not mrpt::io::CTextFileLinesParser:
+// that one trims the lines it returns, also skips "%" and "//" lines, and ends silently when the
+// stream fails, where these formats want the line as written and a read error reported.
 #pragma once
 #include <cstddef>
 #include <istream>
