@@ -13,4 +13,11 @@ Pose2D RelativePose(const Pose2D& a, const Pose2D& b) {
   return {c * dx + s * dy, -s * dx + c * dy, dphi};
 }
 
+Pose2D ComposePose(const Pose2D& a, const Pose2D& step) {
+  const double c = std::cos(a.phi);
+  const double s = std::sin(a.phi);
+  return {a.x + c * step.x - s * step.y, a.y + s * step.x + c * step.y,
+          std::remainder(a.phi + step.phi, 2.0 * M_PI)};
+}
+
 }  // namespace fp

@@ -19,4 +19,8 @@ struct Pose2D {
 /// The odometry increment from `a` to `b`, in the frame of `a` (heading difference in [-π, π]).
 Pose2D RelativePose(const Pose2D& a, const Pose2D& b);
 
+/// `a` followed by the increment `step` given in the frame of `a` (heading wrapped into
+/// [-π, π]): RelativePose's inverse, ComposePose(a, RelativePose(a, b)) == b.
+Pose2D ComposePose(const Pose2D& a, const Pose2D& step);
+
 }  // namespace fp
