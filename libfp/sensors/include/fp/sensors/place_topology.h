@@ -24,14 +24,9 @@
 
 #include "fp/common/option_table.h"
 #include "fp/model/place.h"
+#include "fp/model/place_scan.h"
 
 namespace fp {
-
-/// One laser return in the robot frame (metres).
-struct ScanPoint {
-  double x = 0.0;
-  double y = 0.0;
-};
 
 /// INI section [topology].
 struct PlaceTopologyOptions : public TableOptions<PlaceTopologyOptions> {
