@@ -1,5 +1,7 @@
 # Rawlog reading and what the sensors give: laser features, panoramas and their vision
-# features, the place type from the lasers, photo lists, and a frame's fingerprint.
+# features, the place type from the lasers, photo lists, a frame's fingerprint, and odometry refined by
+# scan matching (MRPT's ICP).
 fp_layer(sensors
   SOURCES rawlog_io.cpp laser_features.cpp panorama.cpp panorama_geometry.cpp vision_features.cpp extract_options.cpp place_extractor.cpp place_topology.cpp image_list.cpp
-  DEPS fp_model mrpt::obs mrpt::maps fp_opencv)
+          scan_odometry.cpp
+  DEPS fp_model mrpt::obs mrpt::maps mrpt::slam fp_opencv)

@@ -1,0 +1,86 @@
+// Odometry refined by laser scan matching. Wheel odometry drifts with the distance driven
+// (a few metres after a few tens of metres on the replayed CARMEN logs), and a topological map
+// that compares where nodes were made needs a drive estimate that stays close over a loop. Each
+// frame's merged scan is aligned with the previous frame's by ICP (mrpt::slam::CICP), seeded
+// with the wheel odometry's increment; the aligned increment is accumulated instead of the
+// wheel's. A frame without a scan, or whose alignment matches too few points (goodness below
+// `min_goodness`: a sensor blinded, or a scene that changed), keeps the wheel increment, so the
+// estimate never stops. The scans of the last few metres, placed by these poses, are a
+// frame's surroundings (Surroundings()). A frame without wheel odometry has no known motion: the
+// pose stays and its scan is not aligned (such a log may be a set of unrelated places, a
+// places-mode rawlog), as the wheel odometry alone would leave it. The estimate starts at the first
+// wheel pose, in the wheel odometry's frame.
+#pragma once
+
+#include <deque>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "fp/common/option_table.h"
+#include "fp/common/pose.h"
+#include "fp/model/place_scan.h"
+#include "fp/sensors/laser_features.h"
+#include "fp/sensors/rawlog_io.h"
+
+namespace fp {
+
+/// INI section [scan_odometry].
+struct ScanOdometryOptions : public TableOptions<ScanOdometryOptions> {
+  static constexpr const char* kSection = "scan_odometry";
+  /// false: the wheel odometry as it is.
+  bool enabled = true;
+  /// ICP's initial correspondence distance (metres); it halves down to 0.1 m as ICP converges.
+  double max_correspondence_m = 0.5;
+  int max_iterations = 60;
+  /// Share of matched points below which an alignment is not trusted.
+  double min_goodness = 0.3;
+  /// The surroundings of a frame (Surroundings()) gather the scans of the frames over the last
+  /// `surroundings_m` metres driven, on a grid of `surroundings_cell_m` (one point per cell).
+  double surroundings_m = 8.0;
+  double surroundings_cell_m = 0.05;
+
+  void Validate() const;
+  /// Its INI keys, which TableOptions loads strictly and saves exactly.
+  static const OptionTable<ScanOdometryOptions>& Table();
+};
+
+class ScanOdometry {
+ public:
+  ScanOdometry(const ScanOdometryOptions& options, const LaserOptions& laser);
+  ~ScanOdometry();
+  ScanOdometry(const ScanOdometry&) = delete;
+  ScanOdometry& operator=(const ScanOdometry&) = delete;
+
+  /// The refined pose at `frame` (fed in rawlog order, every frame), in the wheel odometry's
+  /// frame (the origin before the first frame with odometry).
+  Pose2D Update(const SensorFrame& frame);
+  /// The merged scan of the last frame Update saw (robot frame).
+  const std::vector<LaserPoint>& last_scan() const { return scan_; }
+  /// The scans of the frames over the last surroundings_m metres driven, this one's included,
+  /// in the robot frame at the last frame: what a place looked like on the way to it, so that a
+  /// later visit in the opposite direction, whose 180° laser sees what was behind, still finds
+  /// the place's walls.
+  PlaceScan Surroundings() const;
+  /// Frames whose alignment was not trusted (the wheel increment was kept).
+  int untrusted_frames() const { return untrusted_; }
+
+ private:
+  struct Icp;  // MRPT's ICP and the previous scan's point map, out of this header
+  ScanOdometryOptions options_;
+  LaserOptions laser_;
+  std::unique_ptr<Icp> icp_;
+  std::vector<LaserPoint> scan_;
+  struct PastScan {
+    Pose2D pose;
+    double driven = 0.0;  ///< metres driven when it was taken
+    std::vector<LaserPoint> points;
+  };
+  std::deque<PastScan> past_;  ///< the scans of the last surroundings_m metres
+  double driven_ = 0.0;
+  std::optional<Pose2D> last_wheel_;
+  Pose2D pose_;
+  int untrusted_ = 0;
+};
+
+}  // namespace fp
