@@ -1,5 +1,6 @@
 # Matching fingerprints: the cost model, the matchers (global alignment with and without
-# uncertainty, minimum energy), the exact all-rotation engine and the whole-map matcher.
+# uncertainty, minimum energy), the exact all-rotation engine and the whole-map matcher; and
+# the alignment of two places' laser scans (MRPT's ICP) that checks a revisit.
 # src/fast/ (and include/fp/matching/fast/) is private to this layer: the SIMD screening
 # kernels and the bounds that prune safely.
 #
@@ -9,11 +10,11 @@
 # arithmetic bit for bit: no FMA contraction there.
 fp_layer(matching
   SOURCES cost_model.cpp matcher.cpp global_alignment.cpp min_energy.cpp match_report.cpp
-          all_rotation_alignment.cpp map_matcher.cpp
+          all_rotation_alignment.cpp map_matcher.cpp scan_alignment.cpp
           fast/rotation_screen_portable.cpp fast/rotation_screen_avx2.cpp
           fast/rotation_screen_avx512.cpp fast/alignment_bounds.cpp
           fast/windowed_rotation_bound.cpp
-  DEPS fp_model)
+  DEPS fp_model mrpt::maps mrpt::slam)
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-mavx2 FP_COMPILER_HAS_MAVX2)
 check_cxx_compiler_flag("-mavx512f -mavx512bw" FP_COMPILER_HAS_MAVX512BW)
