@@ -6,6 +6,7 @@
 #include "fp/common/truth_io.h"
 #include "fp/events/place_event_source.h"
 #include "fp/sensors/rawlog_io.h"
+#include "fp/sensors/scan_odometry.h"
 
 namespace fp {
 namespace {
@@ -42,10 +43,11 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
   TopoSlam slam(so, in.initial);
   PlaceEventSource places(cfg.PlaceEvents(), PlaceMode::kEvents);
   RawlogReader reader(in.rawlog, cfg.rawlog);
+  ScanOdometry odometry(cfg.scan_odometry, cfg.laser);
 
   TopoSlamRunResult result;
   SensorFrame frame;
-  Pose2D integrated;  // frames without odometry stay at the origin
+  Pose2D integrated;  // frames without odometry keep the last pose (scan_odometry.h)
   Fingerprint fingerprint;
   PlaceDescription place;
   while (true) {
@@ -56,7 +58,7 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
     }
     if (!more) break;
     if (frame.scans.empty() && frame.images.empty()) continue;
-    if (frame.odometry) integrated = *frame.odometry;
+    integrated = odometry.Update(frame);
     if (!places.Consider(frame, in.rawlog, fingerprint, &place)) continue;
 
     PlaceEvent e;
@@ -64,6 +66,8 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
     e.odometry = integrated;
     e.fingerprint = std::move(fingerprint);
     e.place = place;
+    for (const LaserPoint& p : odometry.last_scan()) e.scan.push_back({p.x, p.y});
+    e.surroundings = odometry.Surroundings();
     if (!truth.empty()) {
       if (frame.index >= truth.size()) {
         throw Error(in.truth + ": " + std::to_string(truth.size()) + " lines, but " + in.rawlog +

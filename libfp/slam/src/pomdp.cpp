@@ -16,6 +16,16 @@ const OptionTable<LocalizationOptions>& LocalizationOptions::Table() {
       RealKey("odometry_sigma_relative", &O::odometry_sigma_relative, AtLeast(0)),
       RealKey("place_type_agreement", &O::place_type_agreement, Interval('[', 0, 1, ']')),
       RealKey("new_place_weight", &O::new_place_weight, AtLeast(0)),
+      RealKey("near_move_weight", &O::near_move_weight, AtLeast(0)),
+      RealKey("drift_per_metre", &O::drift_per_metre, AtLeast(0)),
+      EnumerationKey("new_place_likelihood", &O::new_place_likelihood,
+                     {{"map_average", NewPlaceLikelihood::kMapAverage},
+                      {"fixed", NewPlaceLikelihood::kFixed}}),
+      RealKey("new_place_prior_count", &O::new_place_prior_count, AtLeast(0)),
+      IntegerKey("scan_candidates", &O::scan_candidates, AtLeast(0)),
+      RealKey("scan_weight", &O::scan_weight, AtLeast(0)),
+      RealKey("scan_overlap_neutral", &O::scan_overlap_neutral, Interval('[', 0, 1, ']')),
+      RealKey("scan_place_radius", &O::scan_place_radius, Above(0)),
       RealKey("entropy_threshold", &O::entropy_threshold, AtLeast(0)),
       IntegerKey("max_unsure_events", &O::max_unsure_events, AtLeast(0)),
   }};
@@ -66,19 +76,44 @@ BeliefPrediction PredictBelief(const TopoMap& map, const std::vector<double>& be
     }
     return gaussian(drive.distance - edge_distance, edge_distance);
   };
+  // A move from `s` to `t` that no edge records, where their poses put it; the drift between
+  // the poses grows with the distance driven between their making.
+  const auto near_move = [&](int s, int t) {
+    const MapNode& a = map.node(s);
+    const MapNode& c = map.node(t);
+    const double ex = c.pose.x - a.pose.x, ey = c.pose.y - a.pose.y;
+    const double sigma = o.odometry_sigma + o.odometry_sigma_relative * std::hypot(ex, ey) +
+                         o.drift_per_metre * std::abs(c.driven_m - a.driven_m);
+    const double z = std::hypot(drive.dx - ex, drive.dy - ey) / sigma;
+    if (z > 6.0) return 0.0;  // exp(−18): nothing next to the other moves
+    const double ratio = o.odometry_sigma / sigma;
+    return o.near_move_weight * std::exp(-0.5 * z * z) * ratio * ratio;
+  };
   double uniform_mass = 0.0;
   std::vector<std::pair<int, double>> candidates;
+  std::vector<char> joined(n, 0);  // by an edge to the node s at hand, or s itself
   for (std::size_t s = 0; s < n; ++s) {
     const double b = belief[s];
     if (b <= 0.0) continue;
     const int si = static_cast<int>(s);
     candidates.clear();
     candidates.emplace_back(si, move_weight(si, si, 0.0));
+    joined[s] = 1;
     for (std::size_t e : map.EdgesOf(si)) {
       const MapEdge& edge = map.edges()[e];
       const int other = edge.from == si ? edge.to : edge.from;
       candidates.emplace_back(other, move_weight(si, other, edge.distance));
+      joined[static_cast<std::size_t>(other)] = 1;
     }
+    if (drive.has_displacement && si >= first_same_frame_node && o.near_move_weight > 0.0 &&
+        b > 1e-9) {  // the near moves of a node the belief all but excludes change nothing
+      for (std::size_t t = static_cast<std::size_t>(first_same_frame_node); t < n; ++t) {
+        if (joined[t]) continue;
+        const double w = near_move(si, static_cast<int>(t));
+        if (w > 0.0) candidates.emplace_back(static_cast<int>(t), w);
+      }
+    }
+    for (const auto& c : candidates) joined[static_cast<std::size_t>(c.first)] = 0;
     double total = o.new_place_weight + o.unmodelled_move_weight;
     for (const auto& c : candidates) total += c.second;
     if (total < 1e-300) {  // all weights 0: nothing at all explains this drive from s

@@ -13,6 +13,9 @@ TopoSlam::TopoSlam(TopoSlamOptions options, TopoMap initial)
       map_(std::move(initial)),
       belief_(UniformBelief(map_.size())),
       first_session_node_(static_cast<int>(map_.size())) {
+  for (const MapNode& node : map_.nodes()) {
+    node_scans_.push_back(std::make_unique<PreparedScan>(node.scan));
+  }
   options_.localization.Validate();
   options_.map_update.Validate();
   options_.matching.Validate();
@@ -24,6 +27,9 @@ int TopoSlam::CreateNode(const PlaceEvent& e) {
   node.fingerprint.id = "node_" + std::to_string(map_.size());
   node.place = e.place;
   node.pose = e.odometry;
+  node.scan = e.surroundings.empty() ? e.scan : e.surroundings;
+  node.driven_m = driven_;
+  node_scans_.push_back(std::make_unique<PreparedScan>(node.scan));
   if (e.truth) {
     node.truth_poses.push_back(e.truth->pose);
     node.truth_rooms.push_back(e.truth->room);
@@ -39,6 +45,7 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
   out.truth = e.truth;
   const std::optional<Pose2D> last_world = last_odometry_;
   last_odometry_ = e.odometry;
+  if (last_world) driven_ += std::hypot(e.odometry.x - last_world->x, e.odometry.y - last_world->y);
   if (map_.empty()) {
     if (options_.mapping) StartMap(e, out);
     return out;
@@ -110,13 +117,77 @@ TopoSlam::Localization TopoSlam::Localize(const PlaceEvent& e,
     log_likelihood[s] =
         -loc.costs[s] / tau + PlaceTypeLogLikelihood(e.place.type, node.place.type, lo);
   }
-  log_likelihood[n] =
-      -options_.map_update.new_node_dissimilarity * static_cast<double>(e.fingerprint.size()) / tau;
+  log_likelihood[n] = NewPlaceLogLikelihood(e, log_likelihood);
+  VerifyByScans(e, prior, log_likelihood);
   loc.nodes = UpdateBelief(prior, log_likelihood);
   loc.entropy = Entropy(loc.nodes);
   loc.new_place = loc.nodes[n];
   loc.nodes.pop_back();
   return loc;
+}
+
+double TopoSlam::NewPlaceLogLikelihood(const PlaceEvent& e,
+                                       const std::vector<double>& log_likelihood) const {
+  const LocalizationOptions& lo = options_.localization;
+  const double fixed = -options_.map_update.new_node_dissimilarity *
+                       static_cast<double>(e.fingerprint.size()) /
+                       options_.matching.probability_temperature;
+  const std::size_t n = map_.size();
+  if (lo.new_place_likelihood == NewPlaceLikelihood::kFixed || n == 0) return fixed;
+  // log((m·exp(fixed) + Σ_s exp(ll_s)) / (m + n)), m = new_place_prior_count, shifted by the
+  // maximum so that it does not underflow.
+  const double top =
+      std::max(fixed, *std::max_element(log_likelihood.begin(), log_likelihood.begin() + n));
+  double sum = lo.new_place_prior_count * std::exp(fixed - top);
+  for (std::size_t s = 0; s < n; ++s) sum += std::exp(log_likelihood[s] - top);
+  return top + std::log(sum / (lo.new_place_prior_count + static_cast<double>(n)));
+}
+
+void TopoSlam::VerifyByScans(const PlaceEvent& e, const std::vector<double>& prior,
+                             std::vector<double>& log_likelihood) const {
+  const LocalizationOptions& lo = options_.localization;
+  const std::size_t n = map_.size();
+  if (e.scan.empty() || lo.scan_candidates == 0 || lo.scan_weight == 0.0) return;
+  // The candidates: the nodes most probable from the drive alone (where the odometry says the
+  // robot is), and those most probable from the drive and the fingerprint.
+  std::vector<std::pair<double, std::size_t>> by_drive, by_both;
+  for (std::size_t s = 0; s < n; ++s) {
+    if (prior[s] <= 0.0 || node_scans_[s]->empty()) continue;
+    by_drive.emplace_back(std::log(prior[s]), s);
+    by_both.emplace_back(std::log(prior[s]) + log_likelihood[s], s);
+  }
+  std::vector<std::size_t> candidates;
+  const auto take_best = [&](std::vector<std::pair<double, std::size_t>>& ranked, std::size_t k) {
+    k = std::min(k, ranked.size());
+    std::partial_sort(ranked.begin(), ranked.begin() + static_cast<std::ptrdiff_t>(k), ranked.end(),
+                      std::greater<>());
+    for (std::size_t i = 0; i < k; ++i) {
+      if (std::find(candidates.begin(), candidates.end(), ranked[i].second) == candidates.end()) {
+        candidates.push_back(ranked[i].second);
+      }
+    }
+  };
+  const auto k = static_cast<std::size_t>(lo.scan_candidates);
+  take_best(by_drive, (k + 1) / 2);
+  take_best(by_both, k - (k + 1) / 2);
+  std::vector<double> evidence(n, -lo.scan_overlap_neutral);  // not verified: no overlap
+  const PreparedScan query(e.scan);
+  for (const std::size_t s : candidates) {
+    const MapNode& node = map_.nodes()[s];
+    // ICP from where the odometry puts the robot in the node's frame (nodes of this session):
+    // it converges to the nearest fit, and in a corridor, where every spot along it fits, only
+    // the odometry tells them apart.
+    const bool same_frame = static_cast<int>(s) >= first_session_node_;
+    const Pose2D at_node = same_frame ? RelativePose(node.pose, e.odometry) : Pose2D{};
+    const ScanAlignment a = scans_.Align(*node_scans_[s], query, at_node);
+    // Scans that align say where the robot is; it is at the node's place only when that is
+    // near the node (two places an event apart align too).
+    const double z = std::hypot(a.pose.x, a.pose.y) / lo.scan_place_radius;
+    evidence[s] = a.overlap - lo.scan_overlap_neutral - 0.5 * z * z / lo.scan_weight;
+  }
+  for (std::size_t s = 0; s < n; ++s) {
+    log_likelihood[s] += lo.scan_weight * evidence[s];
+  }
 }
 
 void TopoSlam::AddPlace(const PlaceEvent& e, bool was_sure, const Pose2D& from_last,

@@ -90,6 +90,8 @@ TEST(ExtractionRun, EventsModeTakesTheFramesTopoSlamTakes) {
   Config cfg;
   cfg.extract.place_mode = PlaceMode::kEvents;
   cfg.events.travel_distance = 1.0;  // frames 0.4 m apart
+  // fp-extract records the wheel odometry; topo-slam, unless told not to, the scan-matched one.
+  cfg.scan_odometry.enabled = false;
   ExtractionStats stats;
   const auto places = ExtractFromRawlog(log, "", cfg, stats);
   TopoSlamInputs in;

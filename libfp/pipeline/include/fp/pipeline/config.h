@@ -12,6 +12,7 @@
 #include "fp/sensors/extract_options.h"
 #include "fp/sensors/laser_features.h"
 #include "fp/sensors/rawlog_io.h"
+#include "fp/sensors/scan_odometry.h"
 // Localization and mapping (topo-slam).
 #include "fp/events/place_event_source.h"
 #include "fp/events/place_events.h"
@@ -32,10 +33,11 @@ struct Config {
   VisionOptions camera;      ///< [camera]
   ExtractOptions extract;    ///< [extract]
   // Localization and mapping (topo-slam).
-  PlaceTopologyOptions topology;     ///< [topology]
-  PlaceEventOptions events;          ///< [events]
-  LocalizationOptions localization;  ///< [localization]
-  MapUpdateOptions mapping;          ///< [mapping]
+  PlaceTopologyOptions topology;      ///< [topology]
+  PlaceEventOptions events;           ///< [events]
+  ScanOdometryOptions scan_odometry;  ///< [scan_odometry]
+  LocalizationOptions localization;   ///< [localization]
+  MapUpdateOptions mapping;           ///< [mapping]
 
   /// The parts that the components take (each takes only its own options).
   PlaceExtractorOptions Extraction() const;
@@ -54,6 +56,7 @@ struct Config {
     visit(c.extract);
     visit(c.topology);
     visit(c.events);
+    visit(c.scan_odometry);
     visit(c.localization);
     visit(c.mapping);
   }

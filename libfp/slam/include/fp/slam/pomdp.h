@@ -7,8 +7,13 @@
 // drive is from the edge's: when both nodes were made in the odometry frame of the drive, of
 // the displacement vector (drive − (pose(s') − pose(s))), else of the driven distance (drive −
 // the edge's mean distance); staying is the same with an expected move of 0; σ =
-// odometry_sigma + odometry_sigma_relative · expected distance. A move the map does not model
-// (to any node, uniformly: what re-localizes a kidnapped robot and closes loops) weighs
+// odometry_sigma + odometry_sigma_relative · expected distance. Between two nodes made in the
+// drive's odometry frame that no edge joins, the robot may also have moved the way their poses
+// say — how a loop closes: the drift between the two poses grows with the distance driven
+// between their making, so σ gains drift_per_metre · |driven(s′) − driven(s)|, and the weight,
+// `near_move_weight` · exp(−z²/2) · (odometry_sigma/σ)², is a density: a node whose pose says
+// little (large σ) shares its weight with the many places that pose could be. A move the map does
+// not model (to any node, uniformly: what re-localizes a kidnapped robot and closes loops) weighs
 // `unmodelled_move_weight`, a move to a new place `new_place_weight`; the weights of s's
 // candidates are normalised. So a drive that an edge explains goes mostly along it, and one
 // that nothing explains is shared between a new place and a jump to any node.
@@ -25,6 +30,18 @@
 
 namespace fp {
 
+/// What the observation of a place not in the map is as likely as.
+enum class NewPlaceLikelihood {
+  /// The mean of the nodes' fingerprint likelihoods: the map's nodes are a sample of places, so
+  /// a place not in it looks like an average one. It follows the sensors' own spread of costs
+  /// (a camera's fingerprints cost several times what one laser's do, revisit or not). A small
+  /// map is a poor sample: the mean also counts `new_place_prior_count` places at the fixed
+  /// likelihood below.
+  kMapAverage,
+  /// A match of dissimilarity [mapping] new_node_dissimilarity (cost per feature).
+  kFixed,
+};
+
 /// INI section [localization].
 struct LocalizationOptions : public TableOptions<LocalizationOptions> {
   static constexpr const char* kSection = "localization";
@@ -34,6 +51,21 @@ struct LocalizationOptions : public TableOptions<LocalizationOptions> {
   double place_type_agreement = 0.8;
   /// Weight of "drove to a place not in the map" among a node's moves (0: never).
   double new_place_weight = 0.1;
+  /// Weight of a move to a node no edge joins, where the two nodes' poses put it (a revisit).
+  double near_move_weight = 0.5;
+  /// Odometry drift between two nodes per metre driven between their making (metres/metre).
+  double drift_per_metre = 0.015;
+  NewPlaceLikelihood new_place_likelihood = NewPlaceLikelihood::kMapAverage;
+  double new_place_prior_count = 5.0;
+  /// Scan verification (topo_slam.h): `scan_candidates` nodes (half the most probable from the
+  /// drive, half from the drive and the fingerprint) have their scan aligned with the event's;
+  /// log-likelihood += scan_weight · (overlap − scan_overlap_neutral) − d²/(2 r²), d the
+  /// aligned distance from the node, r = scan_place_radius; the other nodes count as overlap
+  /// 0. 0 candidates: off.
+  int scan_candidates = 8;
+  double scan_weight = 10.0;
+  double scan_overlap_neutral = 0.5;
+  double scan_place_radius = 1.0;  ///< metres
   /// Entropy threshold α (nats): the map is written only while H(b) < α.
   double entropy_threshold = 0.5;
   /// The drive from the last node the robot was sure of is recorded (an edge) when it is sure

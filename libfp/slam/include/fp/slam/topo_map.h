@@ -10,6 +10,7 @@
 
 #include "fp/model/fingerprint.h"
 #include "fp/model/place.h"
+#include "fp/model/place_scan.h"
 
 namespace fp {
 
@@ -23,6 +24,13 @@ struct MapNode {
   Pose2D pose;
   /// Place events merged into this node (its creation counts as one).
   int visits = 1;
+  /// The laser scan the node was made from (robot frame at `pose`), to verify a revisit by
+  /// aligning scans (scan_alignment.h); empty without lasers.
+  PlaceScan scan;
+  /// Distance driven in this session's odometry when the node was made (metres); it bounds the
+  /// odometry drift between two nodes made in one session (pomdp.h). Not in map files: nodes
+  /// read from a file were made in another odometry frame and their poses are not compared.
+  double driven_m = 0.0;
   /// Evaluation only: the true positions and rooms of the places merged into this node, when
   /// a ground truth was given (room -1 = unknown). Never used by localization.
   std::vector<Pose2D> truth_poses;

@@ -1,21 +1,27 @@
 // The topological SLAM loop of paper §5 on place events: at each new place the robot has a
-// fingerprint, a place description and the odometry driven since the last place; one POMDP
-// step (pomdp.h) updates the belief over the map's nodes and over one more state, "a place
-// not in the map". That state's prior is the share of the drive that the map's edges do not
-// explain; its likelihood is that of a match of dissimilarity `new_node_dissimilarity`
-// (cost = new_node_dissimilarity · n for an observation of n features): a place is new when
-// no node matches well enough for the drive. Then:
+// fingerprint, a place description, its laser scan and the odometry driven since the last
+// place; one POMDP step (pomdp.h) updates the belief over the map's nodes and over one more
+// state, "a place not in the map". That state's prior is the share of the drive that the
+// map's moves do not explain; its likelihood is the mean of the nodes' fingerprint likelihoods
+// (or a match of dissimilarity `new_node_dissimilarity`: pomdp.h, new_place_likelihood). The
+// fingerprint of one 180° laser tells few places apart, so the most probable nodes are also
+// checked by aligning the event's scan with the scans the node was made from (its surroundings,
+// scan_alignment.h): the ICP fit and how near the node it puts the robot weigh in the
+// likelihood. A place is new when no node matches well enough for the drive. Then:
 //   - "new place" is the most probable state: a new node (when mapping), joined by an edge to
-//     the previous node when the robot was sure of that one; the robot is now at it;
+//     the previous node when the robot was sure of that one (at most max_unsure_events
+//     events ago); the robot is now at it;
 //   - otherwise, H(b) < α (entropy over all states, nats): the believed node's fingerprint is
 //     updated (fingerprint_update.h) and the drive from the previous node is recorded; a new
 //     edge between two known nodes closes a loop;
 //   - otherwise no map write: the robot keeps localizing.
 // With an initial map and mapping off this is global localization from a uniform belief;
 // nodes of an initial map were made in another odometry frame, so their poses are not compared
-// with this session's drives (only the driven distance is).
+// with this session's drives (only the driven distance is), and their scans, when the map file
+// has them, are aligned from the node's own spot.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -23,6 +29,7 @@
 #include "fp/matching/all_rotation_alignment.h"
 #include "fp/matching/cost_model.h"
 #include "fp/matching/global_alignment.h"
+#include "fp/matching/scan_alignment.h"
 #include "fp/slam/fingerprint_update.h"
 #include "fp/slam/pomdp.h"
 #include "fp/slam/topo_map.h"
@@ -36,6 +43,11 @@ struct PlaceEvent {
   Pose2D odometry;
   Fingerprint fingerprint;
   PlaceDescription place;
+  /// The merged laser scan at the event (robot frame); empty without lasers.
+  PlaceScan scan;
+  /// The scans of the last few metres driven, in the same frame (scan_odometry.h): what a new
+  /// node keeps to verify later visits; empty: the scan.
+  PlaceScan surroundings;
   /// Ground truth, for evaluation only (never used by the loop's decisions).
   std::optional<TruthRecord> truth;
 };
@@ -96,10 +108,20 @@ class TopoSlam {
                   EventOutcome& out);
   void RememberSure(int node, int event, const Pose2D& odometry);
   int CreateNode(const PlaceEvent& event);
+  // log P(observation | a place not in the map), from the nodes' fingerprint likelihoods
+  // (pomdp.h, new_place_likelihood).
+  double NewPlaceLogLikelihood(const PlaceEvent& event,
+                               const std::vector<double>& log_likelihood) const;
+  // Adds to `log_likelihood` the scan verification of the most probable nodes (pomdp.h).
+  void VerifyByScans(const PlaceEvent& event, const std::vector<double>& prior,
+                     std::vector<double>& log_likelihood) const;
 
   TopoSlamOptions options_;
   GlobalAlignment matcher_;      ///< paths for the map update
   AllRotationAlignment engine_;  ///< the same costs, fast, for matching against every node
+  ScanAligner scans_;            ///< ICP of an event's scan against a node's
+  std::vector<std::unique_ptr<PreparedScan>> node_scans_;  ///< per node, ready to align
+  double driven_ = 0.0;  ///< metres driven between this session's events
   TopoMap map_;
   std::vector<double> belief_;
   int events_ = 0;
