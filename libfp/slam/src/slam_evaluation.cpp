@@ -1,9 +1,78 @@
 #include "fp/slam/slam_evaluation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
 namespace fp {
+namespace {
+
+// Whether the believed node of `o` lies within `radius` of the event's true position;
+// std::nullopt when that cannot be judged (no truth, no node, a node without a true position).
+std::optional<bool> CorrectlyLocalized(const TopoMap& map, const EventOutcome& o, double radius) {
+  if (!o.truth) return std::nullopt;
+  if (o.best_node < 0 || static_cast<std::size_t>(o.best_node) >= map.size()) return std::nullopt;
+  const auto position = NodeTruthPosition(map.node(o.best_node));
+  if (!position) return std::nullopt;
+  return std::hypot(position->x - o.truth->pose.x, position->y - o.truth->pose.y) <= radius;
+}
+
+double Share(int part, int whole) {
+  return whole ? static_cast<double>(part) / whole : 0.0;
+}
+
+void EvaluateLocalization(const TopoMap& map, const std::vector<EventOutcome>& trace, double radius,
+                          double entropy_threshold, SlamEvaluation& ev) {
+  for (const EventOutcome& o : trace) {
+    const std::optional<bool> correct = CorrectlyLocalized(map, o, radius);
+    if (!correct) continue;
+    ++ev.evaluated_events;
+    if (!o.new_node) {
+      ++ev.revisit_events;
+      ev.correct_revisits += *correct ? 1 : 0;
+    }
+    if (!*correct) continue;
+    ++ev.correct_events;
+    if (!ev.events_to_converge && o.entropy < entropy_threshold) {
+      ev.events_to_converge = o.event + 1;
+    }
+  }
+  ev.accuracy = Share(ev.correct_events, ev.evaluated_events);
+  ev.revisit_accuracy = Share(ev.correct_revisits, ev.revisit_events);
+}
+
+// The most common known room (>= 0) of a node's places; -1 when none is known.
+int MajorityRoom(const MapNode& node) {
+  std::map<int, int> rooms;
+  for (int r : node.truth_rooms) {
+    if (r >= 0) ++rooms[r];
+  }
+  int majority = -1;
+  int best = 0;
+  for (const auto& [room, count] : rooms) {
+    if (count > best) best = count, majority = room;
+  }
+  return majority;
+}
+
+void EvaluatePurity(const TopoMap& map, double radius, SlamEvaluation& ev) {
+  for (const MapNode& node : map.nodes()) {
+    const auto position = NodeTruthPosition(node);
+    if (!position) continue;
+    const int majority = MajorityRoom(node);
+    for (std::size_t i = 0; i < node.truth_poses.size(); ++i) {
+      ++ev.places;
+      const int room = i < node.truth_rooms.size() ? node.truth_rooms[i] : -1;
+      const bool pure = room >= 0 ? room == majority
+                                  : std::hypot(node.truth_poses[i].x - position->x,
+                                               node.truth_poses[i].y - position->y) <= radius;
+      if (pure) ++ev.pure_places;
+    }
+  }
+  ev.node_purity = Share(ev.pure_places, ev.places);
+}
+
+}  // namespace
 
 std::optional<Pose2D> NodeTruthPosition(const MapNode& node) {
   if (node.truth_poses.empty()) return std::nullopt;
@@ -20,56 +89,12 @@ std::optional<Pose2D> NodeTruthPosition(const MapNode& node) {
 std::optional<SlamEvaluation> EvaluateSlam(const TopoMap& map,
                                            const std::vector<EventOutcome>& trace, double radius,
                                            double entropy_threshold) {
-  SlamEvaluation ev;
-  bool any_truth = false;
-  for (const EventOutcome& o : trace) {
-    if (!o.truth) continue;
-    any_truth = true;
-    if (o.best_node < 0 || static_cast<std::size_t>(o.best_node) >= map.size()) continue;
-    const auto position = NodeTruthPosition(map.node(o.best_node));
-    if (!position) continue;
-    ++ev.evaluated_events;
-    const bool correct =
-        std::hypot(position->x - o.truth->pose.x, position->y - o.truth->pose.y) <= radius;
-    if (!o.new_node) {
-      ++ev.revisit_events;
-      ev.correct_revisits += correct ? 1 : 0;
-    }
-    if (correct) {
-      ++ev.correct_events;
-      if (!ev.events_to_converge && o.entropy < entropy_threshold) {
-        ev.events_to_converge = o.event + 1;
-      }
-    }
-  }
+  const bool any_truth = std::any_of(trace.begin(), trace.end(),
+                                     [](const EventOutcome& o) { return o.truth.has_value(); });
   if (!any_truth) return std::nullopt;
-  ev.accuracy =
-      ev.evaluated_events ? static_cast<double>(ev.correct_events) / ev.evaluated_events : 0.0;
-  ev.revisit_accuracy =
-      ev.revisit_events ? static_cast<double>(ev.correct_revisits) / ev.revisit_events : 0.0;
-
-  for (const MapNode& node : map.nodes()) {
-    const auto position = NodeTruthPosition(node);
-    if (!position) continue;
-    std::map<int, int> rooms;
-    for (int r : node.truth_rooms) {
-      if (r >= 0) ++rooms[r];
-    }
-    int majority = -1;
-    int best = 0;
-    for (const auto& [room, count] : rooms) {
-      if (count > best) best = count, majority = room;
-    }
-    for (std::size_t i = 0; i < node.truth_poses.size(); ++i) {
-      ++ev.places;
-      const int room = i < node.truth_rooms.size() ? node.truth_rooms[i] : -1;
-      const bool pure = room >= 0 ? room == majority
-                                  : std::hypot(node.truth_poses[i].x - position->x,
-                                               node.truth_poses[i].y - position->y) <= radius;
-      if (pure) ++ev.pure_places;
-    }
-  }
-  ev.node_purity = ev.places ? static_cast<double>(ev.pure_places) / ev.places : 0.0;
+  SlamEvaluation ev;
+  EvaluateLocalization(map, trace, radius, entropy_threshold, ev);
+  EvaluatePurity(map, radius, ev);
   return ev;
 }
 
