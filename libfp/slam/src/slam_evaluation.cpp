@@ -33,8 +33,10 @@ void EvaluateLocalization(const TopoMap& map, const std::vector<EventOutcome>& t
     }
     if (!*correct) continue;
     ++ev.correct_events;
-    if (!ev.events_to_converge && o.entropy < entropy_threshold) {
-      ev.events_to_converge = o.event + 1;
+    if (!(o.entropy < entropy_threshold)) continue;  // not sure
+    if (!ev.events_to_converge) ev.events_to_converge = o.event + 1;
+    if (!o.new_node && !ev.events_to_converge_on_known_node) {
+      ev.events_to_converge_on_known_node = o.event + 1;
     }
   }
   ev.accuracy = Share(ev.correct_events, ev.evaluated_events);

@@ -4,9 +4,12 @@
 //    `radius` (2 m by default) of the event's true position.
 //  - accuracy = correctly localized events / events with a truth and a believed node;
 //    revisit accuracy the same over the events that did not make a new node (a new node is
-//    trivially where the robot is).
+//    trivially where the robot is). That is the accuracy over known nodes (the report gives it
+//    under both names).
 //  - events_to_converge = the 1-based index of the first event that is correctly localized
-//    while the belief is sure (H < α); absent if none is.
+//    while the belief is sure (H < α); absent if none is. The first node makes it 1 in every
+//    mapping run, hence events_to_converge_on_known_node: the same counted only on events that
+//    made no new node.
 //  - node purity = the share of all merged places that belong to their node: in the node's
 //    most common room where rooms are known (room >= 0), else within `radius` of its position.
 #pragma once
@@ -27,6 +30,7 @@ struct SlamEvaluation {
   int correct_revisits = 0;
   double revisit_accuracy = 0.0;
   std::optional<int> events_to_converge;
+  std::optional<int> events_to_converge_on_known_node;
   int places = 0;  ///< merged places with a truth, over all nodes
   int pure_places = 0;
   double node_purity = 0.0;
