@@ -90,13 +90,15 @@ std::optional<Pose2D> NodeTruthPosition(const MapNode& node) {
 
 std::optional<SlamEvaluation> EvaluateSlam(const TopoMap& map,
                                            const std::vector<EventOutcome>& trace, double radius,
-                                           double entropy_threshold) {
+                                           double entropy_threshold,
+                                           const LoopClosureOptions& loop_closure) {
   const bool any_truth = std::any_of(trace.begin(), trace.end(),
                                      [](const EventOutcome& o) { return o.truth.has_value(); });
   if (!any_truth) return std::nullopt;
   SlamEvaluation ev;
   EvaluateLocalization(map, trace, radius, entropy_threshold, ev);
   EvaluatePurity(map, radius, ev);
+  ev.loop_closure = EvaluateLoopClosures(trace, loop_closure);
   return ev;
 }
 

@@ -1,6 +1,7 @@
 #include "fp/slam/slam_report.h"
 
 #include <cstdio>
+#include <type_traits>
 
 #include "fp/common/json_writer.h"
 
@@ -28,6 +29,55 @@ std::string FormatTraceCsv(const std::vector<EventOutcome>& trace) {
   return out;
 }
 
+namespace {
+
+template <typename T>
+void NumberOrNull(JsonWriter& w, const std::optional<T>& value) {
+  if (!value) {
+    w.Null();
+  } else if constexpr (std::is_integral_v<T>) {
+    w.Integer(*value);
+  } else {
+    w.Number(*value);
+  }
+}
+
+void WriteLocalization(JsonWriter& w, const SlamEvaluation& e, double radius) {
+  w.Key("localization").BeginObject();
+  w.Key("accuracy").Number(e.accuracy);
+  w.Key("evaluated_events").Integer(e.evaluated_events);
+  w.Key("correct_events").Integer(e.correct_events);
+  w.Key("revisit_accuracy").Number(e.revisit_accuracy);
+  w.Key("revisit_events").Integer(e.revisit_events);
+  w.Key("radius_m").Number(radius);
+  NumberOrNull(w.Key("events_to_converge"), e.events_to_converge);
+  // The same figure as revisit_accuracy (slam_evaluation.h), under the name that says what it
+  // is now that "revisit" also names the true revisits of "loop_closure".
+  w.Key("known_node_accuracy").Number(e.revisit_accuracy);
+  w.Key("known_node_events").Integer(e.revisit_events);
+  NumberOrNull(w.Key("events_to_converge_on_known_node"), e.events_to_converge_on_known_node);
+  w.EndObject();
+}
+
+void WriteLoopClosure(JsonWriter& w, const LoopClosureEvaluation& l) {
+  w.Key("loop_closure").BeginObject();
+  w.Key("true_revisits").Integer(l.true_revisits);
+  w.Key("recognised").Integer(l.recognised);
+  NumberOrNull(w.Key("recall"), l.recall);
+  w.Key("merges").Integer(l.merges);
+  w.Key("false_merges").Integer(l.false_merges);
+  NumberOrNull(w.Key("false_merge_rate"), l.false_merge_rate);
+  w.Key("new_nodes").Integer(l.new_nodes);
+  w.Key("distinct_places").Integer(l.distinct_places);
+  NumberOrNull(w.Key("nodes_per_place"), l.nodes_per_place);
+  w.Key("lag_events").Integer(l.options.lag_events);
+  w.Key("revisit_radius_m").Number(l.options.revisit_radius);
+  w.Key("node_radius_m").Number(l.options.node_radius);
+  w.EndObject();
+}
+
+}  // namespace
+
 std::string FormatSlamReportJson(const TopoMap& map, const SlamRunSummary& s) {
   JsonWriter w;
   w.BeginObject();
@@ -38,23 +88,10 @@ std::string FormatSlamReportJson(const TopoMap& map, const SlamRunSummary& s) {
   w.Key("loop_closures").Integer(s.loop_closures);
   w.Key("map_writes").Integer(s.map_writes);
   if (s.evaluation) {
-    const SlamEvaluation& e = *s.evaluation;
-    w.Key("localization").BeginObject();
-    w.Key("accuracy").Number(e.accuracy);
-    w.Key("evaluated_events").Integer(e.evaluated_events);
-    w.Key("correct_events").Integer(e.correct_events);
-    w.Key("revisit_accuracy").Number(e.revisit_accuracy);
-    w.Key("revisit_events").Integer(e.revisit_events);
-    w.Key("radius_m").Number(s.accuracy_radius);
-    w.Key("events_to_converge");
-    if (e.events_to_converge) {
-      w.Integer(*e.events_to_converge);
-    } else {
-      w.Null();
-    }
-    w.EndObject();
-    w.Key("node_purity").Number(e.node_purity);
-    w.Key("places").Integer(e.places);
+    WriteLocalization(w, *s.evaluation, s.accuracy_radius);
+    w.Key("node_purity").Number(s.evaluation->node_purity);
+    w.Key("places").Integer(s.evaluation->places);
+    WriteLoopClosure(w, s.evaluation->loop_closure);
   }
   w.Key("timing_s").BeginObject();
   for (const auto& [stage, seconds] : s.timings) w.Key(stage).Number(seconds);
@@ -62,6 +99,79 @@ std::string FormatSlamReportJson(const TopoMap& map, const SlamRunSummary& s) {
   w.EndObject();
   return w.str();
 }
+
+namespace {
+
+// "12.5 %", or "n/a" for a share of nothing.
+std::string Percent(const std::optional<double>& share) {
+  if (!share) return "n/a";
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.1f %%", 100.0 * *share);
+  return text;
+}
+
+// "2.40", or "n/a".
+std::string Ratio(const std::optional<double>& ratio) {
+  if (!ratio) return "n/a";
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.2f", *ratio);
+  return text;
+}
+
+std::string LocalizationText(const SlamEvaluation& e, double radius) {
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof(line),
+                "  localization accuracy %.1f %% (%d of %d events within %.1f m)\n",
+                100.0 * e.accuracy, e.correct_events, e.evaluated_events, radius);
+  out += line;
+  std::snprintf(line, sizeof(line),
+                "  on known nodes (events that made no node) %.1f %% (%d of %d)\n",
+                100.0 * e.revisit_accuracy, e.correct_revisits, e.revisit_events);
+  out += line;
+  if (e.events_to_converge) {
+    std::snprintf(line, sizeof(line), "  converged after %d events\n", *e.events_to_converge);
+  } else {
+    std::snprintf(line, sizeof(line), "  never converged (no sure and right event)\n");
+  }
+  out += line;
+  if (e.events_to_converge_on_known_node) {
+    std::snprintf(line, sizeof(line), "  converged on a known node after %d events\n",
+                  *e.events_to_converge_on_known_node);
+  } else {
+    std::snprintf(line, sizeof(line),
+                  "  never converged on a known node (no sure and right event without a new "
+                  "node)\n");
+  }
+  return out + line;
+}
+
+std::string LoopClosureText(const LoopClosureEvaluation& l) {
+  const LoopClosureOptions& o = l.options;
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof(line), "  loop closing, against events at least %d events back:\n",
+                o.lag_events);
+  out += line;
+  std::snprintf(line, sizeof(line),
+                "    true revisits (within %.1f m of one) %d, recognised %d (%s: merged into a "
+                "node that holds one within %.1f m)\n",
+                o.revisit_radius, l.true_revisits, l.recognised, Percent(l.recall).c_str(),
+                o.node_radius);
+  out += line;
+  std::snprintf(line, sizeof(line),
+                "    merges (into a node that holds one) %d, false %d (%s: all it holds farther "
+                "than %.1f m)\n",
+                l.merges, l.false_merges, Percent(l.false_merge_rate).c_str(), o.node_radius);
+  out += line;
+  std::snprintf(line, sizeof(line),
+                "    distinct true places (leaders %.1f m apart) %d: %s new nodes per place (%d "
+                "new nodes)\n",
+                o.revisit_radius, l.distinct_places, Ratio(l.nodes_per_place).c_str(), l.new_nodes);
+  return out + line;
+}
+
+}  // namespace
 
 std::string FormatSlamReportText(const TopoMap& map, const SlamRunSummary& s) {
   std::string out;
@@ -74,23 +184,11 @@ std::string FormatSlamReportText(const TopoMap& map, const SlamRunSummary& s) {
   out += line;
   if (s.evaluation) {
     const SlamEvaluation& e = *s.evaluation;
-    std::snprintf(line, sizeof(line),
-                  "  localization accuracy %.1f %% (%d of %d events within %.1f m)\n",
-                  100.0 * e.accuracy, e.correct_events, e.evaluated_events, s.accuracy_radius);
-    out += line;
-    std::snprintf(line, sizeof(line),
-                  "  on revisits (events that made no node) %.1f %% (%d of %d)\n",
-                  100.0 * e.revisit_accuracy, e.correct_revisits, e.revisit_events);
-    out += line;
-    if (e.events_to_converge) {
-      std::snprintf(line, sizeof(line), "  converged after %d events\n", *e.events_to_converge);
-    } else {
-      std::snprintf(line, sizeof(line), "  never converged (no sure and right event)\n");
-    }
-    out += line;
+    out += LocalizationText(e, s.accuracy_radius);
     std::snprintf(line, sizeof(line), "  node purity %.1f %% (%d of %d places)\n",
                   100.0 * e.node_purity, e.pure_places, e.places);
     out += line;
+    out += LoopClosureText(e.loop_closure);
   } else {
     out += "  no ground truth: accuracy and purity not measured\n";
   }

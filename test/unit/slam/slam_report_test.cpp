@@ -43,12 +43,59 @@ TEST(SlamReport, TraceReportAndPictures) {
     EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
   }
   EXPECT_NE(FormatSlamReportText(map, s).find("node purity 100.0 %"), std::string::npos);
+  // Added keys: no event made a new node, so all (with a truth) are on known nodes; no event is
+  // L = 5 events after another, so there is no revisit and no merge.
+  for (const char* key : {"\"known_node_accuracy\": 1", "\"known_node_events\": 2",
+                          "\"events_to_converge_on_known_node\": 1", "\"loop_closure\": {",
+                          "\"true_revisits\": 0", "\"recall\": null", "\"false_merge_rate\": null",
+                          "\"distinct_places\": 2", "\"nodes_per_place\": 0", "\"lag_events\": 5",
+                          "\"revisit_radius_m\": 1.5", "\"node_radius_m\": 3"}) {
+    EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
+  }
 
   for (const std::string& png : {RenderMapPng(map, trace), RenderEntropyPng(trace, 0.5)}) {
     const std::vector<uchar> bytes(png.begin(), png.end());
     const cv::Mat img = cv::imdecode(bytes, cv::IMREAD_COLOR);
     ASSERT_FALSE(img.empty());
     EXPECT_GT(img.cols, 400);
+  }
+}
+
+// A revisit recognised, one missed: the loop-closing lines of report.txt say so in words.
+TEST(SlamReport, LoopClosingInWords) {
+  TopoMap map;
+  std::vector<EventOutcome> trace;
+  for (int i = 0; i < 7; ++i) {
+    EventOutcome o;
+    o.event = i;
+    o.new_node = i != 5;
+    o.best_node = i == 5 ? 0 : static_cast<int>(map.size());
+    const double x = i == 5 ? 0.5 : i == 6 ? 2.3 : 2.0 * i;  // 5 and 6 come back to 0 and 1
+    o.truth = TruthRecord{1.0 * i, {x, 0, 0}, -1, -1};
+    if (o.new_node) {
+      MapNode n;
+      n.truth_poses = {o.truth->pose};
+      map.AddNode(n);
+    } else {
+      map.node(0).truth_poses.push_back(o.truth->pose);
+    }
+    trace.push_back(o);
+  }
+  SlamRunSummary s;
+  s.events = 7;
+  s.evaluation = EvaluateSlam(map, trace, 2.0, 0.5);
+  const std::string text = FormatSlamReportText(map, s);
+  for (const char* line :
+       {"  on known nodes (events that made no node) 100.0 % (1 of 1)\n",
+        "  converged on a known node after 6 events\n",
+        "  loop closing, against events at least 5 events back:\n",
+        "    true revisits (within 1.5 m of one) 2, recognised 1 (50.0 %: merged into a node that "
+        "holds one within 3.0 m)\n",
+        "    merges (into a node that holds one) 1, false 0 (0.0 %: all it holds farther than 3.0 "
+        "m)\n",
+        "    distinct true places (leaders 1.5 m apart) 5: 1.20 new nodes per place (6 new "
+        "nodes)\n"}) {
+    EXPECT_NE(text.find(line), std::string::npos) << line << "\n" << text;
   }
 }
 

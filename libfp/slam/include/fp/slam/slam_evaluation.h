@@ -7,16 +7,20 @@
 //    trivially where the robot is). That is the accuracy over known nodes (the report gives it
 //    under both names).
 //  - events_to_converge = the 1-based index of the first event that is correctly localized
-//    while the belief is sure (H < α); absent if none is. The first node makes it 1 in every
-//    mapping run, hence events_to_converge_on_known_node: the same counted only on events that
-//    made no new node.
+//    while the belief is sure (H < α); absent if none is. A new node is sure and, until
+//    merges move its position, right: in a mapping run this is the first node or one soon
+//    after, hence events_to_converge_on_known_node, the same counted only on events that made
+//    no new node.
 //  - node purity = the share of all merged places that belong to their node: in the node's
 //    most common room where rooms are known (room >= 0), else within `radius` of its position.
+//  - loop closing: recall of true revisits, false merges, new nodes per distinct true place
+//    (loop_closure_evaluation.h).
 #pragma once
 
 #include <optional>
 #include <vector>
 
+#include "fp/slam/loop_closure_evaluation.h"
 #include "fp/slam/topo_map.h"
 #include "fp/slam/topo_slam.h"
 
@@ -34,13 +38,16 @@ struct SlamEvaluation {
   int places = 0;  ///< merged places with a truth, over all nodes
   int pure_places = 0;
   double node_purity = 0.0;
+  LoopClosureEvaluation loop_closure;
 };
 
 /// Evaluates `trace` (all events of a run) against the map the run ended with; the map's nodes
-/// carry the truth of their merged places. `entropy_threshold` is α.
+/// carry the truth of their merged places. `entropy_threshold` is α. std::nullopt when no
+/// event has a truth.
 std::optional<SlamEvaluation> EvaluateSlam(const TopoMap& map,
                                            const std::vector<EventOutcome>& trace, double radius,
-                                           double entropy_threshold);
+                                           double entropy_threshold,
+                                           const LoopClosureOptions& loop_closure = {});
 
 /// Mean true position of a node's merged places; std::nullopt when it has none.
 std::optional<Pose2D> NodeTruthPosition(const MapNode& node);
