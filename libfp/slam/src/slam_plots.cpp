@@ -1,10 +1,14 @@
 // The two pictures of slam_report.h, drawn with OpenCV.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
+#include <utility>
+#include <vector>
 
 #include "fp/common/error.h"
 #include "fp/slam/slam_report.h"
@@ -62,6 +66,87 @@ std::string Encode(const cv::Mat& img) {
   return std::string(buf.begin(), buf.end());
 }
 
+const cv::Scalar kEdgeColour(160, 160, 160);
+// Near-black: no place type has it, and the text (pure black) is not taken for it in tests.
+const cv::Scalar kLoopClosureColour(40, 40, 40);
+
+// A closed loop: the edge `from` → `to` the event drove, `to` being the event's node.
+struct LoopClosure {
+  int from = -1;
+  int to = -1;
+};
+
+// The trace's loop closures. The closing edge starts at the node the robot was last sure of
+// (topo_slam.h); with mapping on, the only way to close a loop, the sure events are those that
+// wrote the map. The trace does not name that node, so it is recovered here.
+std::vector<LoopClosure> LoopClosures(const std::vector<EventOutcome>& trace) {
+  std::vector<LoopClosure> out;
+  int last_written = -1;
+  for (const EventOutcome& o : trace) {
+    if (o.loop_closure && o.best_node >= 0) out.push_back({last_written, o.best_node});
+    if (o.map_written) last_written = o.best_node;
+  }
+  return out;
+}
+
+// Where a panel draws node `id`, if anywhere.
+using NodePosition = std::function<std::optional<cv::Point>(int id)>;
+
+bool IsNode(const TopoMap& map, int id) {
+  return id >= 0 && static_cast<std::size_t>(id) < map.size();
+}
+
+// The closing edge thick and black, where the map has it, and a black ring at the node.
+void DrawLoopClosures(cv::Mat& img, const TopoMap& map, const std::vector<LoopClosure>& closures,
+                      const NodePosition& at) {
+  for (const LoopClosure& c : closures) {
+    if (!IsNode(map, c.to)) continue;
+    const auto to = at(c.to);
+    if (!to) continue;
+    if (IsNode(map, c.from) && map.FindEdge(c.from, c.to)) {
+      if (const auto from = at(c.from)) {
+        cv::line(img, *from, *to, kLoopClosureColour, 2, cv::LINE_AA);
+      }
+    }
+    cv::circle(img, *to, 8, kLoopClosureColour, 2, cv::LINE_AA);
+  }
+}
+
+void DrawEdges(cv::Mat& img, const TopoMap& map, const NodePosition& at) {
+  for (const MapEdge& e : map.edges()) {
+    const auto a = at(e.from), b = at(e.to);
+    if (a && b) cv::line(img, *a, *b, kEdgeColour, 1, cv::LINE_AA);
+  }
+}
+
+// Each node as a dot coloured by its place type.
+void DrawNodes(cv::Mat& img, const TopoMap& map, const NodePosition& at) {
+  for (const MapNode& n : map.nodes()) {
+    const auto p = at(n.id);
+    if (p) cv::circle(img, *p, 4, TypeColour(n.place.type), cv::FILLED, cv::LINE_AA);
+  }
+}
+
+void DrawTrajectory(cv::Mat& img, const std::vector<cv::Point2d>& path, const Frame& g) {
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    cv::line(img, g(path[i - 1].x, path[i - 1].y), g(path[i].x, path[i].y),
+             cv::Scalar(190, 190, 190), 1, cv::LINE_AA);
+  }
+}
+
+void DrawLegend(cv::Mat& img, int y) {
+  const std::pair<PlaceType, const char*> legend[] = {
+      {PlaceType::kCorridor, "corridor"}, {PlaceType::kLIntersection, "L"},
+      {PlaceType::kTIntersection, "T"},   {PlaceType::kCrossIntersection, "+"},
+      {PlaceType::kRoom, "room"},         {PlaceType::kUnknown, "unknown"}};
+  int x = 10;
+  for (const auto& [type, name] : legend) {
+    cv::circle(img, {x + 5, y}, 5, TypeColour(type), cv::FILLED);
+    cv::putText(img, name, {x + 14, y + 5}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0});
+    x += 100;
+  }
+}
+
 }  // namespace
 
 std::string RenderMapPng(const TopoMap& map, const std::vector<EventOutcome>& trace) {
@@ -69,46 +154,37 @@ std::string RenderMapPng(const TopoMap& map, const std::vector<EventOutcome>& tr
   const bool truth = std::any_of(trace.begin(), trace.end(),
                                  [](const EventOutcome& o) { return o.truth.has_value(); });
   cv::Mat img(panel + 40, truth ? 2 * panel : panel, CV_8UC3, cv::Scalar(255, 255, 255));
+  const std::vector<LoopClosure> closures = LoopClosures(trace);
   std::vector<cv::Point2d> odo;
   for (const MapNode& n : map.nodes()) odo.emplace_back(n.pose.x, n.pose.y);
   const Frame f = FitFrame(odo, 0, panel);
-  for (const MapEdge& e : map.edges()) {
-    const auto& a = map.node(e.from).pose;
-    const auto& b = map.node(e.to).pose;
-    cv::line(img, f(a.x, a.y), f(b.x, b.y), cv::Scalar(160, 160, 160), 1, cv::LINE_AA);
-  }
-  for (const MapNode& n : map.nodes()) {
-    cv::circle(img, f(n.pose.x, n.pose.y), 4, TypeColour(n.place.type), cv::FILLED, cv::LINE_AA);
-  }
-  cv::putText(img, "map (odometry frame)", {10, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0});
+  const NodePosition at_odometry = [&](int id) -> std::optional<cv::Point> {
+    const Pose2D& p = map.node(id).pose;
+    return f(p.x, p.y);
+  };
+  DrawEdges(img, map, at_odometry);
+  DrawLoopClosures(img, map, closures, at_odometry);
+  DrawNodes(img, map, at_odometry);
+  cv::putText(img, "map (odometry frame); black: loop closures", {10, 20}, cv::FONT_HERSHEY_SIMPLEX,
+              0.5, {0, 0, 0});
   if (truth) {
     std::vector<cv::Point2d> tp;
     for (const auto& o : trace) {
       if (o.truth) tp.emplace_back(o.truth->pose.x, o.truth->pose.y);
     }
     const Frame g = FitFrame(tp, panel, panel);
-    for (std::size_t i = 1; i < tp.size(); ++i) {
-      cv::line(img, g(tp[i - 1].x, tp[i - 1].y), g(tp[i].x, tp[i].y), cv::Scalar(190, 190, 190), 1,
-               cv::LINE_AA);
-    }
-    for (const MapNode& n : map.nodes()) {
-      if (const auto p = NodeTruthPosition(n)) {
-        cv::circle(img, g(p->x, p->y), 4, TypeColour(n.place.type), cv::FILLED, cv::LINE_AA);
-      }
-    }
+    DrawTrajectory(img, tp, g);
+    const NodePosition at_truth = [&](int id) -> std::optional<cv::Point> {
+      const auto p = NodeTruthPosition(map.node(id));
+      if (!p) return std::nullopt;
+      return g(p->x, p->y);
+    };
+    DrawLoopClosures(img, map, closures, at_truth);
+    DrawNodes(img, map, at_truth);
     cv::putText(img, "truth: trajectory, nodes at their places' mean", {panel + 10, 20},
                 cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0});
   }
-  const std::pair<PlaceType, const char*> legend[] = {
-      {PlaceType::kCorridor, "corridor"}, {PlaceType::kLIntersection, "L"},
-      {PlaceType::kTIntersection, "T"},   {PlaceType::kCrossIntersection, "+"},
-      {PlaceType::kRoom, "room"},         {PlaceType::kUnknown, "unknown"}};
-  int x = 10;
-  for (const auto& [type, name] : legend) {
-    cv::circle(img, {x + 5, panel + 20}, 5, TypeColour(type), cv::FILLED);
-    cv::putText(img, name, {x + 14, panel + 25}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0});
-    x += 100;
-  }
+  DrawLegend(img, panel + 20);
   return Encode(img);
 }
 

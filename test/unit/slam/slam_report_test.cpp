@@ -99,5 +99,45 @@ TEST(SlamReport, LoopClosingInWords) {
   }
 }
 
+// Pixels of exactly the loop-closure colour (slam_plots.cpp).
+int LoopClosurePixels(const std::string& png) {
+  const std::vector<uchar> bytes(png.begin(), png.end());
+  const cv::Mat img = cv::imdecode(bytes, cv::IMREAD_COLOR);
+  int n = 0;
+  for (auto it = img.begin<cv::Vec3b>(); it != img.end<cv::Vec3b>(); ++it) {
+    n += *it == cv::Vec3b(40, 40, 40) ? 1 : 0;
+  }
+  return n;
+}
+
+// Three nodes in a line, 0 - 1 - 2; the robot, sure at node 2, comes back to node 0: the
+// closing edge 2 → 0 and a ring at node 0 are drawn in the loop-closure colour, in both panels.
+TEST(SlamReport, MapMarksLoopClosures) {
+  TopoMap map;
+  for (int i = 0; i < 3; ++i) {
+    MapNode n;
+    n.pose = {10.0 * i, 10.0 * (i % 2), 0};
+    n.truth_poses = {n.pose};
+    map.AddNode(n);
+  }
+  map.AddTraversal(0, 1, {});
+  map.AddTraversal(1, 2, {});
+  std::vector<EventOutcome> trace(4);
+  for (int i = 0; i < 4; ++i) {
+    trace[i].event = i;
+    trace[i].best_node = i % 3;
+    trace[i].map_written = true;
+    trace[i].truth = TruthRecord{1.0 * i, map.node(i % 3).pose, -1, -1};
+  }
+  const int without = LoopClosurePixels(RenderMapPng(map, trace));
+  trace[3].loop_closure = true;
+  const int rings = LoopClosurePixels(RenderMapPng(map, trace));  // the edge not in the map
+  map.AddTraversal(2, 0, {});
+  const int with_edge = LoopClosurePixels(RenderMapPng(map, trace));
+  EXPECT_EQ(without, 0);
+  EXPECT_GT(rings, 50);
+  EXPECT_GT(with_edge, rings + 1000);  // 2 px wide, 540 px long in each panel
+}
+
 }  // namespace
 }  // namespace fp
