@@ -37,7 +37,8 @@ std::string FormatSlamReportText(const TopoMap& map, const SlamRunSummary& summa
 
 /// map.png: left, the nodes at their odometry poses with the edges, coloured by place type;
 /// right (when the trace has truth), the true trajectory with each node at its mean true
-/// position. PNG bytes.
+/// position; in both, the trace's loop closures in black (closing edge, ring at the node).
+/// PNG bytes.
 std::string RenderMapPng(const TopoMap& map, const std::vector<EventOutcome>& trace);
 
 /// entropy.png: H(b) and the best node's belief over the events, with α. PNG bytes.
