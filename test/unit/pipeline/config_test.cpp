@@ -73,7 +73,8 @@ TEST(ExtractConfig, SampleIniListsTheDefaults) {
     const auto eq = line.find('=');
     // Sections fp-extract does not read are documented in topo-slam.ini and fp-match.ini.
     if (eq == std::string::npos || section == "[matching]" || section == "[topology]" ||
-        section == "[events]" || section == "[localization]" || section == "[mapping]") {
+        section == "[events]" || section == "[scan_odometry]" || section == "[localization]" ||
+        section == "[mapping]") {
       continue;
     }
     std::string key = line.substr(0, eq);
