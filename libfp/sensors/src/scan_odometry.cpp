@@ -1,6 +1,7 @@
 #include "fp/sensors/scan_odometry.h"
 
 #include <cmath>
+#include <cstdint>
 #include <unordered_set>
 
 #include <mrpt/maps/CSimplePointsMap.h>
@@ -79,7 +80,8 @@ Pose2D ScanOdometry::Update(const SensorFrame& frame) {
     icp_->previous = std::move(current);
     icp_->has_previous = true;
   }
-  pose_ = ComposePose(pose_, step);
+  // Disabled, the pose is the wheel reading itself (composing its steps would round).
+  pose_ = options_.enabled ? ComposePose(pose_, step) : *frame.odometry;
   driven_ += std::hypot(step.x, step.y);
   if (!scan_.empty()) past_.push_back({pose_, driven_, scan_});
   while (!past_.empty() && driven_ - past_.front().driven > options_.surroundings_m) {
@@ -91,15 +93,17 @@ Pose2D ScanOdometry::Update(const SensorFrame& frame) {
 PlaceScan ScanOdometry::Surroundings() const {
   // One point per grid cell: the scans overlap, and ICP's cost grows with the points.
   const double cell = options_.surroundings_cell_m;
-  std::unordered_set<long long> taken;
+  std::unordered_set<std::uint64_t> taken;
   PlaceScan out;
   for (const PastScan& past : past_) {
     const Pose2D to_here = RelativePose(pose_, past.pose);
     const double c = std::cos(to_here.phi), s = std::sin(to_here.phi);
     for (const LaserPoint& p : past.points) {
       const ScanPoint q{to_here.x + c * p.x - s * p.y, to_here.y + s * p.x + c * p.y};
-      const long long key = (static_cast<long long>(std::floor(q.x / cell)) << 32) ^
-                            (static_cast<long long>(std::floor(q.y / cell)) & 0xffffffffLL);
+      // The two cell indices packed into one key, as unsigned (shifting a negative is undefined).
+      const auto ix = static_cast<std::uint32_t>(static_cast<std::int32_t>(std::floor(q.x / cell)));
+      const auto iy = static_cast<std::uint32_t>(static_cast<std::int32_t>(std::floor(q.y / cell)));
+      const std::uint64_t key = (static_cast<std::uint64_t>(ix) << 32) | iy;
       if (!taken.insert(key).second) continue;
       out.push_back(q);
     }

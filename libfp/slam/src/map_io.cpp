@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <sstream>
 
@@ -92,13 +93,44 @@ class Fields {
 
 }  // namespace
 
+namespace {
+
+// A node's scan: 'scan points=x,y;x,y;...' in metres, to the millimetre (the scans are on a
+// grid of centimetres).
+std::string FormatScanLine(const PlaceScan& scan) {
+  std::string out = "scan points=";
+  char buf[64];
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    std::snprintf(buf, sizeof(buf), "%s%.3f,%.3f", i ? ";" : "", scan[i].x, scan[i].y);
+    out += buf;
+  }
+  return out + "\n";
+}
+
+PlaceScan ParseScanLine(const Fields& f) {
+  PlaceScan scan;
+  const std::string& text = f.Get("points");
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find(';', start);
+    if (end == std::string::npos) end = text.size();
+    const auto xy = f.Doubles("points", text.substr(start, end - start), ',');
+    if (xy.size() != 2) f.Fail("'points' needs x,y pairs separated by ';'");
+    scan.push_back({xy[0], xy[1]});
+    start = end + 1;
+  }
+  return scan;
+}
+
+}  // namespace
+
 std::string FormatMap(const TopoMap& map) {
   std::string out = "# fingerprint topological map; see README \"Map files\"\n";
   out += "fp-topomap " + std::to_string(kMapFormatVersion) + "\n";
   for (const MapNode& n : map.nodes()) {
     out += "node id=" + std::to_string(n.id) + " type=" + std::string(PlaceTypeName(n.place.type)) +
            " doors=" + FormatDoors(n.place.doors) + " visits=" + std::to_string(n.visits) +
-           " pose=" + PoseText(n.pose);
+           " pose=" + PoseText(n.pose) + " driven=" + Num(n.driven_m);
     if (!n.truth_poses.empty()) {
       out += " truth=";
       for (std::size_t i = 0; i < n.truth_poses.size(); ++i) {
@@ -112,6 +144,7 @@ std::string FormatMap(const TopoMap& map) {
       }
     }
     out += "\nfingerprint " + FormatFingerprint(n.fingerprint) + "\n";
+    if (!n.scan.empty()) out += FormatScanLine(n.scan);
   }
   for (const MapEdge& e : map.edges()) {
     out += "edge from=" + std::to_string(e.from) + " to=" + std::to_string(e.to) +
@@ -172,6 +205,7 @@ MapNode ParseNode(const Fields& f, const TopoMap& map) {
   n.visits = static_cast<int>(f.Integer("visits"));
   if (n.visits < 1) f.Fail("visits must be >= 1");
   n.pose = f.PoseValue("pose", f.Get("pose"));
+  if (f.Has("driven")) n.driven_m = f.Double("driven");  // added later: older maps lack it
   if (f.Has("truth")) ParseTruth(f, n);
   return n;
 }
@@ -233,6 +267,11 @@ TopoMap ParseMap(const std::string& content, const std::string& name) {
     if (keyword == "node") {
       map.AddNode(ParseNode(f, map));
       expect_fingerprint = true;
+    } else if (keyword == "scan") {
+      if (map.empty() || !map.nodes().back().scan.empty()) {
+        f.Fail("a 'scan' line belongs after a node's 'fingerprint' line, once");
+      }
+      map.node(static_cast<int>(map.size()) - 1).scan = ParseScanLine(f);
     } else if (keyword == "edge") {
       AddEdgeLine(f, map);
     } else if (keyword == "end") {

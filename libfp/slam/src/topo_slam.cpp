@@ -5,6 +5,20 @@
 #include <limits>
 
 namespace fp {
+namespace {
+
+// Headings ICP starts from against a node of another session (topo_slam.h).
+constexpr int kGlobalHeadings = 8;
+// The largest heading correction a scan alignment may make against the odometry (radians).
+constexpr double kMaxHeadingCorrection = 0.5;
+// The scan evidence's floor (a share of points, pomdp.h): no overlap, or the fit far from the
+// node; an unbounded distance penalty would make a checked node worse than an unchecked one.
+constexpr double kWorstScanEvidence = -1.0;
+// How far (in drift sigmas, pomdp.h) a scan fit may move the robot from where the odometry
+// puts it.
+constexpr double kPlausibleDriftSigmas = 5.0;
+
+}  // namespace
 
 TopoSlam::TopoSlam(TopoSlamOptions options, TopoMap initial)
     : options_(std::move(options)),
@@ -12,7 +26,8 @@ TopoSlam::TopoSlam(TopoSlamOptions options, TopoMap initial)
       engine_(CostModel(options_.matching), AllRotationOptions{/*with_uncertainty=*/true}),
       map_(std::move(initial)),
       belief_(UniformBelief(map_.size())),
-      first_session_node_(static_cast<int>(map_.size())) {
+      first_session_node_(static_cast<int>(map_.size())),
+      anchored_(map_.empty()) {
   for (const MapNode& node : map_.nodes()) {
     node_scans_.push_back(std::make_unique<PreparedScan>(node.scan));
   }
@@ -26,7 +41,7 @@ int TopoSlam::CreateNode(const PlaceEvent& e) {
   node.fingerprint = e.fingerprint;
   node.fingerprint.id = "node_" + std::to_string(map_.size());
   node.place = e.place;
-  node.pose = e.odometry;
+  node.pose = MapPose(e.odometry);
   node.scan = e.surroundings.empty() ? e.scan : e.surroundings;
   node.driven_m = driven_;
   node_scans_.push_back(std::make_unique<PreparedScan>(node.scan));
@@ -75,7 +90,11 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
   out.best_cost = loc.costs[static_cast<std::size_t>(best)];
   const bool sure = loc.entropy < options_.localization.entropy_threshold;
   if (options_.mapping && sure) UpdateNode(best, e, was_sure, from_last, out);
-  if (sure) RememberSure(best, out.event, e.odometry);
+  if (sure) {
+    RememberSure(best, out.event, e.odometry);
+    const Verification& v = loc.alignments[static_cast<std::size_t>(best)];
+    if (v.done && v.evidence > 0.0) Anchor(best, v.alignment, e.odometry);
+  }
   return out;
 }
 
@@ -95,11 +114,14 @@ TopoSlam::Localization TopoSlam::Localize(const PlaceEvent& e,
   Drive d;
   d.distance = std::hypot(drive.x, drive.y);
   if (last_world) {
+    // The displacement in the map's frame (the odometry's turned by the anchor).
+    const double ox = e.odometry.x - last_world->x, oy = e.odometry.y - last_world->y;
+    const double c = std::cos(map_from_odometry_.phi), s = std::sin(map_from_odometry_.phi);
     d.has_displacement = true;
-    d.dx = e.odometry.x - last_world->x;
-    d.dy = e.odometry.y - last_world->y;
+    d.dx = c * ox - s * oy;
+    d.dy = s * ox + c * oy;
   }
-  const BeliefPrediction prediction = PredictBelief(map_, belief_, d, first_session_node_, lo);
+  const BeliefPrediction prediction = PredictBelief(map_, belief_, d, FirstComparableNode(), lo);
   std::vector<double> prior = prediction.nodes;
   prior.push_back(prediction.new_place);
   const double tau = options_.matching.probability_temperature;
@@ -118,7 +140,7 @@ TopoSlam::Localization TopoSlam::Localize(const PlaceEvent& e,
         -loc.costs[s] / tau + PlaceTypeLogLikelihood(e.place.type, node.place.type, lo);
   }
   log_likelihood[n] = NewPlaceLogLikelihood(e, log_likelihood);
-  VerifyByScans(e, prior, log_likelihood);
+  loc.alignments = VerifyByScans(e, prior, log_likelihood);
   loc.nodes = UpdateBelief(prior, log_likelihood);
   loc.entropy = Entropy(loc.nodes);
   loc.new_place = loc.nodes[n];
@@ -143,11 +165,13 @@ double TopoSlam::NewPlaceLogLikelihood(const PlaceEvent& e,
   return top + std::log(sum / (lo.new_place_prior_count + static_cast<double>(n)));
 }
 
-void TopoSlam::VerifyByScans(const PlaceEvent& e, const std::vector<double>& prior,
-                             std::vector<double>& log_likelihood) const {
+std::vector<TopoSlam::Verification> TopoSlam::VerifyByScans(
+    const PlaceEvent& e, const std::vector<double>& prior,
+    std::vector<double>& log_likelihood) const {
   const LocalizationOptions& lo = options_.localization;
   const std::size_t n = map_.size();
-  if (e.scan.empty() || lo.scan_candidates == 0 || lo.scan_weight == 0.0) return;
+  std::vector<Verification> verified(n);
+  if (e.scan.empty() || lo.scan_candidates == 0 || lo.scan_weight == 0.0) return verified;
   // The candidates: the nodes most probable from the drive alone (where the odometry says the
   // robot is), and those most probable from the drive and the fingerprint.
   std::vector<std::pair<double, std::size_t>> by_drive, by_both;
@@ -170,24 +194,53 @@ void TopoSlam::VerifyByScans(const PlaceEvent& e, const std::vector<double>& pri
   const auto k = static_cast<std::size_t>(lo.scan_candidates);
   take_best(by_drive, (k + 1) / 2);
   take_best(by_both, k - (k + 1) / 2);
-  std::vector<double> evidence(n, -lo.scan_overlap_neutral);  // not verified: no overlap
+  // A node not verified (or whose fit the odometry rules out) counts as the worst a scan can
+  // say, "not here", so that a node is never favoured for having escaped the check; one
+  // without a scan (no lasers) is left out.
+  std::vector<double> evidence(n, 0.0);
+  for (std::size_t s = 0; s < n; ++s) {
+    if (!node_scans_[s]->empty()) evidence[s] = kWorstScanEvidence;
+  }
   const PreparedScan query(e.scan);
   for (const std::size_t s : candidates) {
     const MapNode& node = map_.nodes()[s];
     // ICP from where the odometry puts the robot in the node's frame (nodes of this session):
     // it converges to the nearest fit, and in a corridor, where every spot along it fits, only
     // the odometry tells them apart.
-    const bool same_frame = static_cast<int>(s) >= first_session_node_;
-    const Pose2D at_node = same_frame ? RelativePose(node.pose, e.odometry) : Pose2D{};
-    const ScanAlignment a = scans_.Align(*node_scans_[s], query, at_node);
+    const bool same_frame = static_cast<int>(s) >= FirstComparableNode();
+    ScanAlignment a;
+    bool plausible = true;
+    if (same_frame) {
+      const Pose2D guess = RelativePose(node.pose, MapPose(e.odometry));
+      a = scans_.Align(*node_scans_[s], query, guess);
+      // ICP may slide far from its start (along a corridor, or into a turned fit of sparse
+      // points); a fit the odometry cannot have drifted to is not this place.
+      const double drift =
+          lo.odometry_sigma + lo.drift_per_metre * std::abs(driven_ - node.driven_m);
+      plausible =
+          std::hypot(a.pose.x - guess.x, a.pose.y - guess.y) <= kPlausibleDriftSigmas * drift &&
+          std::abs(std::remainder(a.pose.phi - guess.phi, 2.0 * M_PI)) <= kMaxHeadingCorrection;
+    } else {
+      // A node of another session: no odometry relates the frames, so ICP starts at the node's
+      // spot from every heading (its reach in rotation is a few tens of degrees).
+      for (int k = 0; k < kGlobalHeadings; ++k) {
+        const ScanAlignment b = scans_.Align(*node_scans_[s], query,
+                                             Pose2D{0.0, 0.0, 2.0 * M_PI * k / kGlobalHeadings});
+        if (k == 0 || b.overlap > a.overlap) a = b;
+      }
+    }
+    if (!plausible) continue;  // as if not verified
     // Scans that align say where the robot is; it is at the node's place only when that is
     // near the node (two places an event apart align too).
     const double z = std::hypot(a.pose.x, a.pose.y) / lo.scan_place_radius;
-    evidence[s] = a.overlap - lo.scan_overlap_neutral - 0.5 * z * z / lo.scan_weight;
+    evidence[s] = std::max(kWorstScanEvidence,
+                           a.overlap - lo.scan_overlap_neutral - 0.5 * z * z / lo.scan_weight);
+    verified[s] = Verification{true, a, evidence[s]};
   }
   for (std::size_t s = 0; s < n; ++s) {
     log_likelihood[s] += lo.scan_weight * evidence[s];
   }
+  return verified;
 }
 
 void TopoSlam::AddPlace(const PlaceEvent& e, bool was_sure, const Pose2D& from_last,
@@ -221,6 +274,26 @@ void TopoSlam::UpdateNode(int best, const PlaceEvent& e, bool was_sure, const Po
     }
   }
   out.map_written = true;
+}
+
+void TopoSlam::Anchor(int node_id, const ScanAlignment& at_node, const Pose2D& odometry) {
+  const MapNode& node = map_.node(node_id);
+  // The robot stands at node ⊕ alignment in the map's frame: the anchor maps this odometry
+  // reading there.
+  const Pose2D robot = ComposePose(node.pose, at_node.pose);
+  const Pose2D anchor = ComposePose(robot, RelativePose(odometry, Pose2D{}));
+  if (!anchored_) {
+    // The first anchor onto a map of another session: this session's nodes, made in the
+    // odometry's frame, move into the map's.
+    for (std::size_t s = static_cast<std::size_t>(first_session_node_); s < map_.size(); ++s) {
+      MapNode& mine = map_.node(static_cast<int>(s));
+      mine.pose = ComposePose(anchor, RelativePose(map_from_odometry_, mine.pose));
+    }
+    anchored_ = true;
+  }
+  map_from_odometry_ = anchor;
+  // The drift from here on is counted from this node's making (pomdp.h, drift_per_metre).
+  driven_ = node.driven_m;
 }
 
 void TopoSlam::RememberSure(int node, int event, const Pose2D& odometry) {

@@ -63,9 +63,9 @@ struct LocalizationOptions : public TableOptions<LocalizationOptions> {
   /// aligned distance from the node, r = scan_place_radius; the other nodes count as overlap
   /// 0. 0 candidates: off.
   int scan_candidates = 8;
-  double scan_weight = 10.0;
+  double scan_weight = 15.0;
   double scan_overlap_neutral = 0.5;
-  double scan_place_radius = 1.0;  ///< metres
+  double scan_place_radius = 0.75;  ///< metres
   /// Entropy threshold α (nats): the map is written only while H(b) < α.
   double entropy_threshold = 0.5;
   /// The drive from the last node the robot was sure of is recorded (an edge) when it is sure

@@ -20,16 +20,16 @@ struct MapNode {
   /// by FingerprintUpdate while the robot is sure it is here.
   Fingerprint fingerprint;
   PlaceDescription place;
-  /// Odometry-integrated pose where the node was created (for drawing the map).
+  /// Where the node was created, in the map's frame: the odometry's, re-anchored each time
+  /// the robot was sure of a node (topo_slam.h).
   Pose2D pose;
   /// Place events merged into this node (its creation counts as one).
   int visits = 1;
   /// The laser scan the node was made from (robot frame at `pose`), to verify a revisit by
   /// aligning scans (scan_alignment.h); empty without lasers.
   PlaceScan scan;
-  /// Distance driven in this session's odometry when the node was made (metres); it bounds the
-  /// odometry drift between two nodes made in one session (pomdp.h). Not in map files: nodes
-  /// read from a file were made in another odometry frame and their poses are not compared.
+  /// Distance driven when the node was made (metres), counted from the node the robot was last
+  /// anchored on (topo_slam.h): it bounds the odometry drift between two nodes' poses (pomdp.h).
   double driven_m = 0.0;
   /// Evaluation only: the true positions and rooms of the places merged into this node, when
   /// a ground truth was given (room -1 = unknown). Never used by localization.

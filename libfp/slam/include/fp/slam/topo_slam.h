@@ -90,13 +90,21 @@ class TopoSlam {
   int loop_closures() const { return loop_closures_; }
 
  private:
+  /// A node's scan checked against an event's: where it puts the robot and its evidence
+  /// (the log-likelihood term / scan_weight; > 0: the robot is at the node).
+  struct Verification {
+    bool done = false;
+    ScanAlignment alignment;
+    double evidence = 0.0;
+  };
   /// The POMDP step of one event: the posterior over the nodes and over "a place not in the
-  /// map", its entropy (over both), and each node's matching cost.
+  /// map", its entropy (over both), each node's matching cost and scan verification.
   struct Localization {
     std::vector<double> nodes;
     double new_place = 0.0;
     double entropy = 0.0;
     std::vector<double> costs;
+    std::vector<Verification> alignments;
   };
   Localization Localize(const PlaceEvent& event, const std::optional<Pose2D>& last_odometry) const;
   // The map's first node (an empty map, mapping on).
@@ -113,8 +121,17 @@ class TopoSlam {
   double NewPlaceLogLikelihood(const PlaceEvent& event,
                                const std::vector<double>& log_likelihood) const;
   // Adds to `log_likelihood` the scan verification of the most probable nodes (pomdp.h).
-  void VerifyByScans(const PlaceEvent& event, const std::vector<double>& prior,
-                     std::vector<double>& log_likelihood) const;
+  std::vector<Verification> VerifyByScans(const PlaceEvent& event, const std::vector<double>& prior,
+                                          std::vector<double>& log_likelihood) const;
+  // The robot is sure it is at `node`, where the scans put it: the odometry's frame is
+  // re-anchored there, so the drift since is forgotten (and, the first time on a map of another
+  // session, the map's poses become comparable with the odometry's).
+  void Anchor(int node, const ScanAlignment& at_node, const Pose2D& odometry);
+  // An odometry reading in the map's frame.
+  Pose2D MapPose(const Pose2D& odometry) const { return ComposePose(map_from_odometry_, odometry); }
+  // Nodes from here on have poses comparable with MapPose: all once anchored, else this
+  // session's.
+  int FirstComparableNode() const { return anchored_ ? 0 : first_session_node_; }
 
   TopoSlamOptions options_;
   GlobalAlignment matcher_;      ///< paths for the map update
@@ -128,9 +145,12 @@ class TopoSlam {
   int loop_closures_ = 0;
   std::optional<Pose2D> last_odometry_;
   int last_node_ = -1;          ///< node of the previous event when the robot was sure of it
-  int first_session_node_ = 0;  ///< nodes from here on were made in this odometry frame
-  int last_node_event_ = -1;    ///< the event at which the robot was last sure (of last_node_)
-  Pose2D last_node_odometry_;   ///< and its odometry then
+  int first_session_node_ = 0;  ///< nodes from here on were made in this session
+  /// map pose = map_from_odometry_ ⊕ odometry; identity until the first anchor.
+  Pose2D map_from_odometry_;
+  bool anchored_ = true;       ///< false on a map of another session until the robot is sure on it
+  int last_node_event_ = -1;   ///< the event at which the robot was last sure (of last_node_)
+  Pose2D last_node_odometry_;  ///< and its odometry then
 };
 
 }  // namespace fp
