@@ -88,4 +88,51 @@ std::shared_ptr<const mrpt::obs::CObservation2DRangeScan> PillarRoomScan(double 
   return scan;
 }
 
+std::vector<Wall> PolygonWalls(const std::vector<std::pair<double, double>>& corners) {
+  std::vector<Wall> walls;
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    const auto& [x0, y0] = corners[i];
+    const auto& [x1, y1] = corners[(i + 1) % corners.size()];
+    walls.push_back({x0, y0, x1, y1});
+  }
+  return walls;
+}
+
+double CastAmongWalls(const std::vector<Wall>& walls, double x, double y, double a) {
+  const double dx = std::cos(a), dy = std::sin(a);
+  double best = std::numeric_limits<double>::infinity();
+  for (const Wall& w : walls) {
+    // (x, y) + t·(dx, dy) = (x0, y0) + s·(ex, ey), t > 0, s in [0, 1].
+    const double ex = w.x1 - w.x0, ey = w.y1 - w.y0;
+    const double den = dx * ey - dy * ex;
+    if (std::abs(den) < 1e-12) continue;  // parallel
+    const double qx = w.x0 - x, qy = w.y0 - y;
+    const double t = (qx * ey - qy * ex) / den;
+    const double s = (qx * dy - qy * dx) / den;
+    if (t > 1e-9 && s >= 0.0 && s <= 1.0) best = std::min(best, t);
+  }
+  return best;
+}
+
+std::shared_ptr<const mrpt::obs::CObservation2DRangeScan> WallsScan(const std::vector<Wall>& walls,
+                                                                    const Pose2D& pose,
+                                                                    std::size_t rays,
+                                                                    double aperture) {
+  auto scan = std::make_shared<mrpt::obs::CObservation2DRangeScan>();
+  scan->aperture = static_cast<float>(aperture);
+  scan->rightToLeft = true;
+  scan->maxRange = 30.0f;
+  scan->resizeScan(rays);
+  const double stored = scan->aperture;
+  const double step = stored / static_cast<double>(rays - 1);
+  for (std::size_t i = 0; i < rays; ++i) {
+    const double a = -0.5 * stored + step * static_cast<double>(i);
+    const double r = CastAmongWalls(walls, pose.x, pose.y, pose.phi + a);
+    const bool hit = r < scan->maxRange;
+    scan->setScanRange(i, hit ? static_cast<float>(r) : scan->maxRange);
+    scan->setScanRangeValidity(i, hit);
+  }
+  return scan;
+}
+
 }  // namespace fp::test

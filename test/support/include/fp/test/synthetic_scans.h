@@ -5,6 +5,10 @@
 
 #include <cstddef>
 #include <memory>
+#include <utility>
+#include <vector>
+
+#include "fp/common/pose.h"
 
 namespace fp::test {
 
@@ -34,5 +38,25 @@ mrpt::obs::CObservation2DRangeScan::Ptr FullTurnRoomScan(double w, double h, dou
 /// a laser at (sx, 0) facing syaw on a robot at (3, 2) heading 0, with a deterministic range
 /// noise of ±1 cm.
 std::shared_ptr<const mrpt::obs::CObservation2DRangeScan> PillarRoomScan(double sx, double syaw);
+
+/// A straight wall from (x0, y0) to (x1, y1) (world frame, metres): rooms of any shape, for the
+/// scan matching tests, whose rectangles would let ICP slide along a symmetry.
+struct Wall {
+  double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
+};
+
+/// The walls of the closed polygon through `corners` (in order; the last joins the first).
+std::vector<Wall> PolygonWalls(const std::vector<std::pair<double, double>>& corners);
+
+/// Distance from (x, y) along angle a to the nearest wall; infinity when no wall is hit.
+double CastAmongWalls(const std::vector<Wall>& walls, double x, double y, double a);
+
+/// A scan from a laser at the centre of a robot at `pose` (world frame), facing ahead: `rays`
+/// rays evenly over `aperture`, right to left, ranges up to 30 m (beyond: no return). The rays'
+/// angles follow the scan's stored (float) aperture, as MergeScans reads them.
+std::shared_ptr<const mrpt::obs::CObservation2DRangeScan> WallsScan(const std::vector<Wall>& walls,
+                                                                    const Pose2D& pose,
+                                                                    std::size_t rays,
+                                                                    double aperture);
 
 }  // namespace fp::test
