@@ -28,6 +28,7 @@ fp_unit_tests(sensors
   image_list_test.cpp
   place_topology_test.cpp
   place_extractor_test.cpp
+  scan_odometry_test.cpp
 )
 # fast/: the matching layer's private bounds, tested against the reference alignment.
 fp_unit_tests(matching
