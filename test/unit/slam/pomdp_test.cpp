@@ -84,5 +84,86 @@ TEST(Pomdp, UnexplainedDriveGoesToANewPlaceOrSpreadsTheBelief) {
   for (double p : spread.nodes) EXPECT_NEAR(p, 1.0 / 3, 1e-12);
 }
 
+// A square loop driven in one session, 2 m a side: nodes 0 (0, 0), 1 (2, 0), 2 (2, 2), 3 (0, 2),
+// each made after 2 m more of driving, joined 0 – 1 – 2 – 3 but not 3 – 0: the loop is not
+// closed yet.
+TopoMap OpenSquare() {
+  TopoMap map;
+  const Pose2D poses[] = {{0, 0, 0}, {2, 0, M_PI / 2}, {2, 2, M_PI}, {0, 2, -M_PI / 2}};
+  for (int i = 0; i < 4; ++i) {
+    MapNode n;
+    n.pose = poses[i];
+    n.driven_m = 2.0 * i;
+    map.AddNode(n);
+  }
+  for (int i = 0; i < 3; ++i) map.AddTraversal(i, i + 1, {2, 0, M_PI / 2});
+  return map;
+}
+
+// The drive from node 3 back to where node 0 was made: 2 m in −y.
+Drive BackToTheStart() {
+  Drive d;
+  d.distance = 2.0;
+  d.has_displacement = true;
+  d.dx = 0.0;
+  d.dy = -2.0;
+  return d;
+}
+
+TEST(Pomdp, ANearMoveTakesTheDriveToANodeNoEdgeJoins) {
+  const TopoMap map = OpenSquare();
+  const LocalizationOptions o;
+  const BeliefPrediction p = PredictBelief(map, {0, 0, 0, 1}, BackToTheStart(), 0, o);
+  double mass = 0.0;
+  for (double q : p.nodes) mass += q;
+  // Node 0 is where the drive leads, though no edge says so: it gets most of the node mass.
+  EXPECT_GT(p.nodes[0], 0.5 * mass);
+  for (int t = 1; t < 4; ++t) EXPECT_GT(p.nodes[0], 3 * p.nodes[t]) << "node " << t;
+  // The new place still gets its share (normalised with the near move's weight).
+  EXPECT_GT(p.new_place, 0.1);
+  EXPECT_NEAR(mass + p.new_place, 1.0, 1e-12);
+}
+
+TEST(Pomdp, ANodeMadeLongerAgoGetsLessOfTheNearMove) {
+  const TopoMap recent = OpenSquare();
+  TopoMap long_ago = OpenSquare();
+  // The same offset, but 60 m driven since node 0 instead of 6: its pose has drifted more.
+  long_ago.node(3).driven_m = 60.0;
+  const LocalizationOptions o;
+  const BeliefPrediction near = PredictBelief(recent, {0, 0, 0, 1}, BackToTheStart(), 0, o);
+  const BeliefPrediction far = PredictBelief(long_ago, {0, 0, 0, 1}, BackToTheStart(), 0, o);
+  EXPECT_LT(far.nodes[0], 0.8 * near.nodes[0]);
+  // What it loses goes to the other moves: a new place is now more likely.
+  EXPECT_GT(far.new_place, near.new_place);
+  // Without drift σ is an edge's, from the offset alone: more even than the recent map gives.
+  LocalizationOptions no_drift;
+  no_drift.drift_per_metre = 0.0;
+  const BeliefPrediction exact =
+      PredictBelief(long_ago, {0, 0, 0, 1}, BackToTheStart(), 0, no_drift);
+  EXPECT_GT(exact.nodes[0], near.nodes[0]);
+}
+
+TEST(Pomdp, WithoutNearMovesAnUnjoinedNodeGetsOnlyTheUniformShare) {
+  const TopoMap map = OpenSquare();
+  LocalizationOptions o;
+  o.near_move_weight = 0.0;
+  const BeliefPrediction p = PredictBelief(map, {0, 0, 0, 1}, BackToTheStart(), 0, o);
+  // From node 3: stay (2 m off, σ = 0.5) or the edge to node 2 (expected (2, 0), σ = 0.9), else
+  // a new place or an unmodelled move shared by the 4 nodes.
+  const double stay = std::exp(-0.5 * 16.0);
+  const double miss = std::hypot(0.0 - 2.0, -2.0 - 0.0) / (0.5 + 0.2 * 2.0);
+  const double edge = std::exp(-0.5 * miss * miss);
+  const double total = stay + edge + o.new_place_weight + o.unmodelled_move_weight;
+  const double uniform = o.unmodelled_move_weight / total / 4;
+  EXPECT_NEAR(p.nodes[0], uniform, 1e-12);
+  EXPECT_NEAR(p.nodes[1], uniform, 1e-12);
+  EXPECT_NEAR(p.nodes[2], edge / total + uniform, 1e-12);
+  EXPECT_NEAR(p.nodes[3], stay / total + uniform, 1e-12);
+  EXPECT_NEAR(p.new_place, o.new_place_weight / total, 1e-12);
+  // Nodes of another session (their poses say nothing of this drive) have no near moves either.
+  const BeliefPrediction other = PredictBelief(map, {0, 0, 0, 1}, BackToTheStart(), 4, {});
+  EXPECT_DOUBLE_EQ(other.nodes[0], other.nodes[1]);
+}
+
 }  // namespace
 }  // namespace fp
