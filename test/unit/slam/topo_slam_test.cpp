@@ -110,5 +110,46 @@ TEST(TopoSlam, BuildsALoopThenLocalizesGloballyWithinAFewEvents) {
   EXPECT_GE(lev->accuracy, 0.85);
 }
 
+// Four places with nothing in common, and a revisit of place 0 that misreads four of its ten
+// features: its cost is high in absolute terms (as every cost is for a sensor that matches
+// poorly), yet far lower than any other node's.
+TopoMap FourPlaces() {
+  TopoMap map;
+  for (const char* symbols : {"ccvvAAbnGK", "KKKKGGGGff", "ffffbbbbnn", "GKGKGKGKGK"}) {
+    MapNode n;
+    n.fingerprint = FingerprintFromSymbols(symbols, 0.8);
+    map.AddNode(n);
+  }
+  return map;
+}
+
+EventOutcome PoorRevisit(NewPlaceLikelihood likelihood, double prior_count) {
+  TopoSlamOptions o;
+  o.localization.new_place_likelihood = likelihood;
+  o.localization.new_place_prior_count = prior_count;
+  // A new place as likely as a match of 0.1 per feature: every cost of this map is far above.
+  o.map_update.new_node_dissimilarity = 0.1;
+  TopoSlam slam(o, FourPlaces());
+  PlaceEvent e;
+  e.fingerprint = FingerprintFromSymbols("ccvvnnbnff", 0.8);
+  return slam.Process(e);
+}
+
+TEST(TopoSlam, TheMapAverageNewPlaceLikelihoodRecognisesAPoorlyMatchingRevisit) {
+  // Measured against the map's own nodes alone (no prior places: four nodes outweigh none),
+  // place 0 stands out: recognised.
+  const EventOutcome average = PoorRevisit(NewPlaceLikelihood::kMapAverage, 0.0);
+  EXPECT_FALSE(average.new_node);
+  EXPECT_EQ(average.best_node, 0);
+  // The premise: the revisit costs well above the fixed new place's 0.1 per feature (1 here),
+  // by more than the log prior odds of node 0 against a new place (ln 2.75 from a uniform
+  // belief over four nodes, staying weighing 1, new place and unmodelled move 0.1 each).
+  EXPECT_GT(average.best_cost, 1.0 + 2.0);
+  // Measured against a fixed dissimilarity, it is a new place.
+  EXPECT_TRUE(PoorRevisit(NewPlaceLikelihood::kFixed, 0.0).new_node);
+  // Many prior places at the fixed likelihood outweigh the map's four nodes: as fixed.
+  EXPECT_TRUE(PoorRevisit(NewPlaceLikelihood::kMapAverage, 1e6).new_node);
+}
+
 }  // namespace
 }  // namespace fp
