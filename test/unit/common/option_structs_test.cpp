@@ -26,6 +26,7 @@
 #include "fp/sensors/laser_features.h"
 #include "fp/sensors/place_topology.h"
 #include "fp/sensors/rawlog_io.h"
+#include "fp/sensors/scan_odometry.h"
 #include "fp/simulation/floorplan_world.h"
 #include "fp/simulation/laser_simulator.h"
 #include "fp/simulation/odometry_model.h"
@@ -50,7 +51,7 @@ using AllOptionStructs =
                   MapUpdateOptions, PlaceEventOptions, RawlogOptions, LaserOptions, PanoramaOptions,
                   VisionOptions, ExtractOptions, PlaceTopologyOptions, WorldOptions,
                   SimulatedLaserOptions, CameraOptions, OmniOptions, PlaceOptions, TourOptions,
-                  OdometryNoiseOptions, CarmenOptions>;
+                  OdometryNoiseOptions, CarmenOptions, ScanOdometryOptions>;
 
 template <class O>
 std::string Saved(const O& o) {
