@@ -12,7 +12,7 @@ function(fp_unit_tests layer)
   gtest_discover_tests(fp_${layer}_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endfunction()
 
-fp_unit_tests(common line_reader_test.cpp option_table_test.cpp option_structs_test.cpp)
+fp_unit_tests(common line_reader_test.cpp option_table_test.cpp option_structs_test.cpp pose_test.cpp)
 fp_unit_tests(model
   feature_test.cpp
   uncertainty_test.cpp
@@ -28,6 +28,7 @@ fp_unit_tests(sensors
   image_list_test.cpp
   place_topology_test.cpp
   place_extractor_test.cpp
+  scan_odometry_test.cpp
 )
 # fast/: the matching layer's private bounds, tested against the reference alignment.
 fp_unit_tests(matching
@@ -36,6 +37,7 @@ fp_unit_tests(matching
   min_energy_test.cpp
   all_rotation_alignment_test.cpp
   map_matcher_test.cpp
+  scan_alignment_test.cpp
   fast/alignment_bounds_test.cpp
   fast/windowed_rotation_bound_test.cpp
 )
