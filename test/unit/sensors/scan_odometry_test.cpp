@@ -107,10 +107,9 @@ TEST(ScanOdometry, DisabledReturnsTheWheelOdometry) {
   }
 }
 
-// The header promises the wheel odometry "as it is", but Update re-composes each wheel step
-// (ComposePose(pose, RelativePose(last_wheel, wheel))), which is off by an ulp on some frames
-// (10 of these 55) and may drift by rounding over a long log. Disabled until that is decided.
-TEST(ScanOdometry, DISABLED_DisabledReturnsTheWheelOdometryBitForBit) {
+// Disabled, the poses are the wheel readings themselves: re-composing each wheel step was off by
+// an ulp on 10 of these 55 frames (and would add up over a long log).
+TEST(ScanOdometry, DisabledReturnsTheWheelOdometryBitForBit) {
   const std::vector<Pose2D> truth = TruePath();
   const std::vector<Pose2D> wheels = BiasedWheels(truth);
   ScanOdometryOptions options;
