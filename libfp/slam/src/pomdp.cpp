@@ -63,25 +63,36 @@ BeliefPrediction PredictBelief(const TopoMap& map, const std::vector<double>& be
     const double z = miss / (o.odometry_sigma + o.odometry_sigma_relative * expected_distance);
     return std::exp(-0.5 * z * z);
   };
+  // Where a drive from node `s` began, in the map's frame.
+  const auto start_of = [&](int s, double& x, double& y) {
+    if (s == drive.start_node) {
+      x = drive.start_x, y = drive.start_y;
+    } else {
+      x = map.node(s).pose.x, y = map.node(s).pose.y;
+    }
+  };
   // Weight of moving from `s` to `t` (t == s: staying).
   const auto move_weight = [&](int s, int t, double edge_distance) {
     const bool same_frame =
         drive.has_displacement && s >= first_same_frame_node && t >= first_same_frame_node;
-    if (s == t) return gaussian(drive.distance, 0.0);
     if (same_frame) {
-      const Pose2D& a = map.node(s).pose;
+      double x, y;
+      start_of(s, x, y);
       const Pose2D& b = map.node(t).pose;
-      const double ex = b.x - a.x, ey = b.y - a.y;
+      const double ex = b.x - x, ey = b.y - y;
       return gaussian(std::hypot(drive.dx - ex, drive.dy - ey), std::hypot(ex, ey));
     }
+    if (s == t) return gaussian(drive.distance, 0.0);
     return gaussian(drive.distance - edge_distance, edge_distance);
   };
   // A move from `s` to `t` that no edge records, where their poses put it; the drift between
   // the poses grows with the distance driven between their making.
   const auto near_move = [&](int s, int t) {
+    double x, y;
+    start_of(s, x, y);
     const MapNode& a = map.node(s);
     const MapNode& c = map.node(t);
-    const double ex = c.pose.x - a.pose.x, ey = c.pose.y - a.pose.y;
+    const double ex = c.pose.x - x, ey = c.pose.y - y;
     const double sigma = o.odometry_sigma + o.odometry_sigma_relative * std::hypot(ex, ey) +
                          o.drift_per_metre * std::abs(c.driven_m - a.driven_m);
     const double z = std::hypot(drive.dx - ex, drive.dy - ey) / sigma;

@@ -99,6 +99,7 @@ std::optional<SlamEvaluation> EvaluateSlam(const TopoMap& map,
   EvaluateLocalization(map, trace, radius, entropy_threshold, ev);
   EvaluatePurity(map, radius, ev);
   ev.loop_closure = EvaluateLoopClosures(trace, loop_closure);
+  ev.mapped_ground = EvaluateOnMappedGround(map, trace, radius, entropy_threshold);
   return ev;
 }
 

@@ -56,6 +56,13 @@ void WriteLocalization(JsonWriter& w, const SlamEvaluation& e, double radius) {
   w.Key("known_node_accuracy").Number(e.revisit_accuracy);
   w.Key("known_node_events").Integer(e.revisit_events);
   NumberOrNull(w.Key("events_to_converge_on_known_node"), e.events_to_converge_on_known_node);
+  // Global localization (mapped_ground_evaluation.h).
+  const MappedGroundEvaluation& g = e.mapped_ground;
+  w.Key("mapped_ground_events").Integer(g.events_on_ground);
+  NumberOrNull(w.Key("first_event_on_mapped_ground"), g.first_event_on_ground);
+  NumberOrNull(w.Key("events_to_converge_on_mapped_ground"), g.events_to_converge);
+  w.Key("mapped_ground_events_after_convergence").Integer(g.events_after_convergence);
+  NumberOrNull(w.Key("mapped_ground_accuracy_after_convergence"), g.accuracy_after_convergence);
   w.EndObject();
 }
 
@@ -146,6 +153,24 @@ std::string LocalizationText(const SlamEvaluation& e, double radius) {
   return out + line;
 }
 
+std::string MappedGroundText(const MappedGroundEvaluation& g) {
+  char line[256];
+  if (!g.first_event_on_ground) return "  no event on mapped ground\n";
+  if (!g.events_to_converge) {
+    std::snprintf(line, sizeof(line),
+                  "  on mapped ground (%d events, the first is event %d): never converged\n",
+                  g.events_on_ground, *g.first_event_on_ground);
+    return line;
+  }
+  std::snprintf(line, sizeof(line),
+                "  on mapped ground (%d events, the first is event %d): converged %d events "
+                "after reaching it, then %.1f %% right (%d of %d)\n",
+                g.events_on_ground, *g.first_event_on_ground, *g.events_to_converge,
+                100.0 * g.accuracy_after_convergence.value_or(0.0), g.correct_after_convergence,
+                g.events_after_convergence);
+  return line;
+}
+
 std::string LoopClosureText(const LoopClosureEvaluation& l) {
   const LoopClosureOptions& o = l.options;
   std::string out;
@@ -189,6 +214,7 @@ std::string FormatSlamReportText(const TopoMap& map, const SlamRunSummary& s) {
                   100.0 * e.node_purity, e.pure_places, e.places);
     out += line;
     out += LoopClosureText(e.loop_closure);
+    out += MappedGroundText(e.mapped_ground);
   } else {
     out += "  no ground truth: accuracy and purity not measured\n";
   }

@@ -66,6 +66,7 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
     return out;
   }
   const Localization loc = Localize(e, last_world);
+  start_.reset();  // an anchor holds for the drive that follows it only
   const bool was_sure =
       last_node_ >= 0 && out.event - last_node_event_ <= options_.localization.max_unsure_events;
   const Pose2D from_last = was_sure ? RelativePose(last_node_odometry_, e.odometry) : Pose2D{};
@@ -120,6 +121,11 @@ TopoSlam::Localization TopoSlam::Localize(const PlaceEvent& e,
     d.has_displacement = true;
     d.dx = c * ox - s * oy;
     d.dy = s * ox + c * oy;
+  }
+  if (start_) {
+    d.start_node = start_->node;
+    d.start_x = start_->x;
+    d.start_y = start_->y;
   }
   const BeliefPrediction prediction = PredictBelief(map_, belief_, d, FirstComparableNode(), lo);
   std::vector<double> prior = prediction.nodes;
@@ -292,6 +298,7 @@ void TopoSlam::Anchor(int node_id, const ScanAlignment& at_node, const Pose2D& o
     anchored_ = true;
   }
   map_from_odometry_ = anchor;
+  start_ = Start{node_id, robot.x, robot.y};
   // The drift from here on is counted from this node's making (pomdp.h, drift_per_metre).
   driven_ = node.driven_m;
 }

@@ -91,6 +91,13 @@ struct Drive {
   bool has_displacement = false;
   double dx = 0.0;
   double dy = 0.0;
+  /// When the robot was anchored at a node as the drive began (topo_slam.h), that node and where
+  /// the robot stood (map frame): the moves from that node start there, not at its pose (a node
+  /// is a place a metre or two wide, and a drive shorter than the way to the next node may
+  /// leave the robot at the same one).
+  int start_node = -1;
+  double start_x = 0.0;
+  double start_y = 0.0;
 };
 
 /// Σ_s T(s, a, s') b(s) for every node s' and for "a place not in the map".

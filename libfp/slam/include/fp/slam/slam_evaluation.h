@@ -14,13 +14,15 @@
 //  - node purity = the share of all merged places that belong to their node: in the node's
 //    most common room where rooms are known (room >= 0), else within `radius` of its position.
 //  - loop closing: recall of true revisits, false merges, new nodes per distinct true place
-//    (loop_closure_evaluation.h).
+//    (loop_closure_evaluation.h);
+//  - global localization on mapped ground (mapped_ground_evaluation.h).
 #pragma once
 
 #include <optional>
 #include <vector>
 
 #include "fp/slam/loop_closure_evaluation.h"
+#include "fp/slam/mapped_ground_evaluation.h"
 #include "fp/slam/topo_map.h"
 #include "fp/slam/topo_slam.h"
 
@@ -39,6 +41,7 @@ struct SlamEvaluation {
   int pure_places = 0;
   double node_purity = 0.0;
   LoopClosureEvaluation loop_closure;
+  MappedGroundEvaluation mapped_ground;
 };
 
 /// Evaluates `trace` (all events of a run) against the map the run ended with; the map's nodes
