@@ -30,7 +30,7 @@ class StageTimer {
 
 TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
                               const std::function<void(double, int)>& progress) {
-  double t_read = 0, t_slam = 0;
+  double t_read = 0, t_odometry = 0, t_slam = 0;
   const auto start = Clock::now();
   std::vector<TruthRecord> truth;
   if (!in.truth.empty()) truth = ReadTruthFile(in.truth);
@@ -58,7 +58,10 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
     }
     if (!more) break;
     if (frame.scans.empty() && frame.images.empty()) continue;
-    integrated = odometry.Update(frame);
+    {
+      StageTimer t(t_odometry);
+      integrated = odometry.Update(frame);
+    }
     if (!places.Consider(frame, in.rawlog, fingerprint, &place)) continue;
 
     PlaceEvent e;
@@ -92,6 +95,7 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
   s.evaluation = EvaluateSlam(result.map, result.trace, in.accuracy_radius,
                               cfg.localization.entropy_threshold);
   s.timings = {{"read", t_read},
+               {"odometry", t_odometry},
                {"topology", places.topology_seconds()},
                {"extraction", places.extract_seconds()},
                {"localization", t_slam},
