@@ -45,6 +45,8 @@ void ExpectLoopsClosed(const TopoSlamRunResult& run, const std::string& what) {
   ASSERT_TRUE(run.summary.evaluation) << what;
   const LoopClosureEvaluation& l = run.summary.evaluation->loop_closure;
   ASSERT_TRUE(l.recall && l.false_merge_rate && l.nodes_per_place) << what;
+  ::testing::Test::RecordProperty(what + " recognised", l.recognised);
+  ::testing::Test::RecordProperty(what + " false merges", l.false_merges);
   EXPECT_GT(l.true_revisits, 8) << what;  // a log that revisits little would prove nothing
   EXPECT_GE(*l.recall, 0.80) << what << ": " << l.recognised << " of " << l.true_revisits;
   EXPECT_LE(*l.false_merge_rate, 0.01) << what << ": " << l.false_merges << " of " << l.merges;
@@ -126,7 +128,7 @@ std::vector<std::string> LinesOfGz(const std::string& path) {
 // The first half of the intel log mapped, the second localized on that map from a uniform
 // belief (mapping off), as the issue splits it: by lines, the header (# and PARAM lines) kept
 // in both. Measured: 112 events, 81 on mapped ground from the first one on, converged 4 events
-// after, then 84.6 % right (66 of 78). The issue's target, 95 % within 5 events, is not met.
+// after, then 93.6 % right (73 of 78). The issue's target, 95 % within 5 events, is not met.
 TEST(GlobalLocalization, SecondHalfOfIntelOnAMapOfTheFirst) {
   const std::vector<std::string> lines = LinesOfGz(kShared + "/carmen/intel-corrected.log.gz");
   ASSERT_GT(lines.size(), 1000u);
@@ -158,7 +160,10 @@ TEST(GlobalLocalization, SecondHalfOfIntelOnAMapOfTheFirst) {
   ASSERT_TRUE(g.events_to_converge.has_value());
   EXPECT_LE(*g.events_to_converge, 5);
   ASSERT_TRUE(g.accuracy_after_convergence.has_value());
-  EXPECT_GE(*g.accuracy_after_convergence, 0.80)
+  RecordProperty("events_to_converge", *g.events_to_converge);
+  RecordProperty("correct_after_convergence", g.correct_after_convergence);
+  RecordProperty("events_after_convergence", g.events_after_convergence);
+  EXPECT_GE(*g.accuracy_after_convergence, 0.90)
       << g.correct_after_convergence << " of " << g.events_after_convergence;
   mrpt::system::deleteFilesInDirectory(dir, true);
 }

@@ -23,6 +23,7 @@ const OptionTable<LocalizationOptions>& LocalizationOptions::Table() {
                       {"fixed", NewPlaceLikelihood::kFixed}}),
       RealKey("new_place_prior_count", &O::new_place_prior_count, AtLeast(0)),
       IntegerKey("scan_candidates", &O::scan_candidates, AtLeast(0)),
+      IntegerKey("scan_candidates_near", &O::scan_candidates_near, AtLeast(0)),
       RealKey("scan_weight", &O::scan_weight, AtLeast(0)),
       RealKey("scan_overlap_neutral", &O::scan_overlap_neutral, Interval('[', 0, 1, ']')),
       RealKey("scan_place_radius", &O::scan_place_radius, Above(0)),

@@ -178,11 +178,18 @@ std::vector<TopoSlam::Verification> TopoSlam::VerifyByScans(
   const std::size_t n = map_.size();
   std::vector<Verification> verified(n);
   if (e.scan.empty() || lo.scan_candidates == 0 || lo.scan_weight == 0.0) return verified;
-  // The candidates: the nodes most probable from the drive alone (where the odometry says the
-  // robot is), and those most probable from the drive and the fingerprint.
-  std::vector<std::pair<double, std::size_t>> by_drive, by_both;
+  // The candidates: the nodes nearest where the odometry puts the robot (poses comparable with
+  // it; the belief may lag a node behind along a corridor), the nodes most probable from the
+  // drive alone, and those most probable from the drive and the fingerprint.
+  std::vector<std::pair<double, std::size_t>> by_drive, by_both, by_position;
+  const Pose2D robot = MapPose(e.odometry);
   for (std::size_t s = 0; s < n; ++s) {
-    if (prior[s] <= 0.0 || node_scans_[s]->empty()) continue;
+    if (node_scans_[s]->empty()) continue;
+    if (static_cast<int>(s) >= FirstComparableNode()) {
+      const Pose2D& p = map_.nodes()[s].pose;
+      by_position.emplace_back(-std::hypot(p.x - robot.x, p.y - robot.y), s);
+    }
+    if (prior[s] <= 0.0) continue;
     by_drive.emplace_back(std::log(prior[s]), s);
     by_both.emplace_back(std::log(prior[s]) + log_likelihood[s], s);
   }
@@ -198,6 +205,7 @@ std::vector<TopoSlam::Verification> TopoSlam::VerifyByScans(
     }
   };
   const auto k = static_cast<std::size_t>(lo.scan_candidates);
+  take_best(by_position, static_cast<std::size_t>(lo.scan_candidates_near));
   take_best(by_drive, (k + 1) / 2);
   take_best(by_both, k - (k + 1) / 2);
   // A node not verified (or whose fit the odometry rules out) counts as the worst a scan can

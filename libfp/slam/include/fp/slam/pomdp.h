@@ -58,11 +58,15 @@ struct LocalizationOptions : public TableOptions<LocalizationOptions> {
   NewPlaceLikelihood new_place_likelihood = NewPlaceLikelihood::kMapAverage;
   double new_place_prior_count = 5.0;
   /// Scan verification (topo_slam.h): `scan_candidates` nodes (half the most probable from the
-  /// drive, half from the drive and the fingerprint) have their scan aligned with the event's;
-  /// log-likelihood += scan_weight · (overlap − scan_overlap_neutral) − d²/(2 r²), d the
-  /// aligned distance from the node, r = scan_place_radius; the other nodes count as overlap
-  /// 0. 0 candidates: off.
+  /// drive, half from the drive and the fingerprint) and `scan_candidates_near` more have their
+  /// surroundings aligned with the event's scan; log-likelihood += scan_weight · max(−1,
+  /// overlap − scan_overlap_neutral − d²/(2 r² scan_weight)), d the aligned distance from the
+  /// node, r = scan_place_radius; a node not checked, or whose fit the odometry rules out,
+  /// counts as −1 ("not here"). 0 candidates: off.
   int scan_candidates = 8;
+  /// The nodes nearest the robot's position in the map's frame (poses comparable with the
+  /// odometry's: this session's, or a map's once anchored on it).
+  int scan_candidates_near = 2;
   double scan_weight = 15.0;
   double scan_overlap_neutral = 0.5;
   double scan_place_radius = 0.75;  ///< metres
