@@ -23,6 +23,8 @@ TopoMap SampleMap() {
   map.node(1).truth_rooms = {3, -1};
   map.node(2).visits = 4;
   map.node(2).pose = {1e-9, 12.5, -3.0};
+  map.node(2).driven_m = 37.25;
+  map.node(0).scan = {{1.25, -0.5}, {-3.125, 2.0}, {0.001, 7.5}};
   return map;
 }
 
@@ -48,7 +50,26 @@ TEST(MapIo, RoundTripsThroughItsFile) {
   EXPECT_EQ(back.node(1).truth_rooms, map.node(1).truth_rooms);
   ASSERT_EQ(back.edges().size(), 2u);
   EXPECT_DOUBLE_EQ(back.edges()[1].distance, 2.0);
+  // The scan (to the millimetre) and the distance driven, which the scan check and the drift
+  // bound use.
+  ASSERT_EQ(back.node(0).scan.size(), 3u);
+  EXPECT_DOUBLE_EQ(back.node(0).scan[1].x, -3.125);
+  EXPECT_DOUBLE_EQ(back.node(0).scan[2].x, 0.001);
+  EXPECT_DOUBLE_EQ(back.node(0).scan[2].y, 7.5);
+  EXPECT_TRUE(back.node(1).scan.empty());
+  EXPECT_DOUBLE_EQ(back.node(2).driven_m, 37.25);
   std::remove(path.c_str());
+}
+
+TEST(MapIo, ReadsMapsWrittenBeforeScansAndDrivenDistances) {
+  // A file of the first format version without the later 'scan' line and 'driven' field.
+  const TopoMap map = ParseMap(
+      "fp-topomap 1\nnode id=0 type=room doors=none visits=1 pose=1,2,0\n"
+      "fingerprint symbols=c u=0.9 bearing=0.5 value=2\nend nodes=1 edges=0\n",
+      "old.map");
+  ASSERT_EQ(map.size(), 1u);
+  EXPECT_TRUE(map.node(0).scan.empty());
+  EXPECT_DOUBLE_EQ(map.node(0).driven_m, 0.0);
 }
 
 TEST(MapIo, CorruptOrTruncatedFilesFailClearlyAndLeaveTheFileIntact) {
@@ -65,6 +86,15 @@ TEST(MapIo, CorruptOrTruncatedFilesFailClearlyAndLeaveTheFileIntact) {
   ExpectMapError("fp-topomap 1\nend nodes=1 edges=0\n", "counts do not match");
   ExpectMapError("fp-topomap 1\nedge from=0 to=1 odometry=0,0,0 distance=1 traversals=1\n",
                  "does not join two distinct nodes");
+  ExpectMapError("fp-topomap 1\nscan points=1,2\n", "belongs after a node");
+  ExpectMapError(
+      "fp-topomap 1\nnode id=0 type=room doors=none visits=1 pose=0,0,0\n"
+      "fingerprint symbols=c u=0.9 bearing=0.5 value=2\nscan points=1,2,3\n",
+      "needs x,y pairs");
+  ExpectMapError(
+      "fp-topomap 1\nnode id=0 type=room doors=none visits=1 pose=0,0,0\n"
+      "fingerprint symbols=c u=0.9 bearing=0.5 value=2\nscan points=1,x\n",
+      "not a finite number");
 
   // A failed read changes nothing on disk; a failed write leaves the old file as it was.
   const std::string path = ::testing::TempDir() + "topo_map_intact.map";
