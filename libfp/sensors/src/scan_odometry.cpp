@@ -52,15 +52,16 @@ Pose2D ScanOdometry::Update(const SensorFrame& frame) {
   scan_ = frame.scans.empty() ? std::vector<LaserPoint>() : MergeScans(frame.scans, laser_);
   if (!frame.odometry) {
     // No motion is known: the frames may be unrelated places (a places-mode rawlog), so the
-    // scans are not aligned either.
+    // scans are not aligned either, and nothing places the earlier scans around this one.
     icp_->has_previous = false;
+    past_.clear();
     return pose_;
   }
   Pose2D step;
   if (last_wheel_) {
     step = RelativePose(*last_wheel_, *frame.odometry);
   } else {
-    pose_ = *frame.odometry;  // disabled, the poses are the wheel odometry's
+    pose_ = *frame.odometry;  // the estimate starts at the first wheel reading
   }
   last_wheel_ = frame.odometry;
   if (options_.enabled && !scan_.empty()) {
