@@ -171,6 +171,32 @@ double TopoSlam::NewPlaceLogLikelihood(const PlaceEvent& e,
   return top + std::log(sum / (lo.new_place_prior_count + static_cast<double>(n)));
 }
 
+std::optional<ScanAlignment> TopoSlam::AlignWithinDrift(std::size_t s, const PreparedScan& query,
+                                                        const Pose2D& guess) const {
+  const LocalizationOptions& lo = options_.localization;
+  const double drift =
+      lo.odometry_sigma + lo.drift_per_metre * std::abs(driven_ - map_.nodes()[s].driven_m);
+  // ICP reaches about its first correspondence distance; where the odometry may have drifted
+  // farther than a place is wide, it also starts a drift sigma away on either axis.
+  std::vector<Pose2D> seeds{guess};
+  if (drift > lo.scan_place_radius) {
+    for (const auto& [dx, dy] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}}) {
+      seeds.push_back({guess.x + dx * drift, guess.y + dy * drift, guess.phi});
+    }
+  }
+  std::optional<ScanAlignment> best;
+  for (const Pose2D& seed : seeds) {
+    const ScanAlignment a = scans_.Align(*node_scans_[s], query, seed);
+    // ICP may slide far from its start (along a corridor, or into a turned fit of sparse
+    // points); a fit the odometry cannot have drifted to is not this place.
+    const bool plausible =
+        std::hypot(a.pose.x - guess.x, a.pose.y - guess.y) <= kPlausibleDriftSigmas * drift &&
+        std::abs(std::remainder(a.pose.phi - guess.phi, 2.0 * M_PI)) <= kMaxHeadingCorrection;
+    if (plausible && (!best || a.overlap > best->overlap)) best = a;
+  }
+  return best;
+}
+
 std::vector<TopoSlam::Verification> TopoSlam::VerifyByScans(
     const PlaceEvent& e, const std::vector<double>& prior,
     std::vector<double>& log_likelihood) const {
@@ -225,15 +251,10 @@ std::vector<TopoSlam::Verification> TopoSlam::VerifyByScans(
     ScanAlignment a;
     bool plausible = true;
     if (same_frame) {
-      const Pose2D guess = RelativePose(node.pose, MapPose(e.odometry));
-      a = scans_.Align(*node_scans_[s], query, guess);
-      // ICP may slide far from its start (along a corridor, or into a turned fit of sparse
-      // points); a fit the odometry cannot have drifted to is not this place.
-      const double drift =
-          lo.odometry_sigma + lo.drift_per_metre * std::abs(driven_ - node.driven_m);
-      plausible =
-          std::hypot(a.pose.x - guess.x, a.pose.y - guess.y) <= kPlausibleDriftSigmas * drift &&
-          std::abs(std::remainder(a.pose.phi - guess.phi, 2.0 * M_PI)) <= kMaxHeadingCorrection;
+      const std::optional<ScanAlignment> fit =
+          AlignWithinDrift(s, query, RelativePose(node.pose, MapPose(e.odometry)));
+      plausible = fit.has_value();
+      if (fit) a = *fit;
     } else {
       // A node of another session: no odometry relates the frames, so ICP starts at the node's
       // spot from every heading (its reach in rotation is a few tens of degrees).

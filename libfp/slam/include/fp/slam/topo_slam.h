@@ -123,6 +123,10 @@ class TopoSlam {
   // Adds to `log_likelihood` the scan verification of the most probable nodes (pomdp.h).
   std::vector<Verification> VerifyByScans(const PlaceEvent& event, const std::vector<double>& prior,
                                           std::vector<double>& log_likelihood) const;
+  // ICP of the event's scan against node `s` (of a comparable pose) from the odometry's guess
+  // (and, where the drift may exceed a place, from around it): the best fit the drift allows.
+  std::optional<ScanAlignment> AlignWithinDrift(std::size_t s, const PreparedScan& query,
+                                                const Pose2D& guess) const;
   // The robot is sure it is at `node`, where the scans put it: the odometry's frame is
   // re-anchored there, so the drift since is forgotten (and, the first time on a map of another
   // session, the map's poses become comparable with the odometry's).
