@@ -49,6 +49,7 @@ fp_unit_tests(slam
   slam_report_test.cpp
   slam_evaluation_test.cpp
   loop_closure_evaluation_test.cpp
+  topo_slam_scans_test.cpp
 )
 fp_unit_tests(evaluation place_recognition_test.cpp appearance_histogram_test.cpp)
 fp_unit_tests(calibration experience_test.cpp calibration_test.cpp)
