@@ -61,8 +61,8 @@ void Replay(const std::string& log, const std::string& rawlog, const std::string
 
 class CarmenLoops : public ::testing::TestWithParam<const char*> {};
 
-// Measured: intel 138/145 recognised, 0 of 138 merges false, 0.83 nodes per place; aces 26/29,
-// 0/26, 0.90; freiburg-101 31/31, 0/35, 0.77; orebro 17/20, 0/18, 0.96.
+// Measured: intel 138/145 recognised, 0 of 138 merges false, 0.83 nodes per place; aces 28/29,
+// 0/28, 0.88; freiburg-101 31/31, 0/35, 0.75; orebro 17/20, 0/18, 0.96.
 TEST_P(CarmenLoops, RecognisesRevisitsWithoutFalseMerges) {
   const std::string name = GetParam();
   const std::string dir = ScratchDir(name);
