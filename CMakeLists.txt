@@ -33,7 +33,7 @@ if(FP_SANITIZE)
 endif()
 
 # MRPT 2.5 from Debian 12. Its targets do not carry OpenCV's include directories, so OpenCV is
-# found separately (DESIGN.md §10).
+# found separately (docs/design.md "MRPT pitfalls").
 find_package(MRPT 2.5 REQUIRED COMPONENTS config system math poses obs maps graphs slam)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Ceres REQUIRED)

@@ -5,11 +5,11 @@
 // share_pruned_by_window, exact_per_query, bytes_per_node (the matcher's prepared data and
 // bounds) and fingerprint_bytes_per_node (the stored Fingerprint objects).
 //
-// Fingerprints are drawn like extracted ones (DESIGN.md §3). The repository holds no extracted
-// dataset yet; the distribution follows snapshots of the extraction work on this machine
-// (laser-only CARMEN logs: ~20 features, 'n' 72–84 %, 'e' 13–28 %, 'c' 3–7 %; panoramas: ~28
-// features, 'v' 41 %, 'n' 39 %, hues 20 % led by 'B'/'C'), combined for a robot with both
-// sensors:
+// Fingerprints are drawn like extracted ones (docs/design.md "Features and fingerprints"). The
+// repository holds no extracted dataset yet; the distribution follows snapshots of the extraction
+// work on this machine (laser-only CARMEN logs: ~20 features, 'n' 72–84 %, 'e' 13–28 %, 'c' 3–7 %;
+// panoramas: ~28 features, 'v' 41 %, 'n' 39 %, hues 20 % led by 'B'/'C'), combined for a robot with
+// both sensors:
 //   length       normal(40, 9) clamped to [16, 64] (typical 20–60);
 //   symbols      'n' 42 % (and a following 'n' with probability 0.4: runs of empty space),
 //                'v' 18 %, 'e' 12 %, 'c' 8 %, 'f' 3 %, 'b' 2 % (rare), hues 15 % (led by

@@ -67,7 +67,7 @@ RawlogReader::RawlogReader(const std::string& path, RawlogOptions options)
   if (!stream_->open(path)) throw Error(path + ": cannot open rawlog file");
   file_size_ = stream_->getTotalBytesCount();
   if (file_size_ == 0) throw Error(path + ": rawlog file is empty");
-  // External images live in "<folder>/<name>_Images" (DESIGN.md §10).
+  // External images live in "<folder>/<name>_Images" (docs/design.md "MRPT pitfalls").
   const std::string folder = mrpt::system::extractFileDirectory(path);
   const std::string images = (folder.empty() ? std::string(".") : folder) + "/" +
                              mrpt::system::extractFileName(path) + "_Images";

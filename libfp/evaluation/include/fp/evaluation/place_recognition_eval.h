@@ -1,8 +1,8 @@
-// The paper's evaluation protocol (§6, DESIGN.md §8) for any place-recognition method: one
-// reference per place, every other observation of a place with references is a query; a query
-// succeeds when the best reference has its label; its rank is the position of the first
-// reference with its label. Works on a dissimilarity matrix, so fingerprint matchers and the
-// histogram baseline are scored the same way.
+// The paper's evaluation protocol (§6; docs/design.md "Data and evaluation") for any
+// place-recognition method: one reference per place, every other observation of a place with
+// references is a query; a query succeeds when the best reference has its label; its rank is the
+// position of the first reference with its label. Works on a dissimilarity matrix, so fingerprint
+// matchers and the histogram baseline are scored the same way.
 #pragma once
 
 #include <string>

@@ -1,8 +1,8 @@
-// When topo-slam takes a fingerprint (paper §5, DESIGN.md §6): the robot reaches a new place
-// when it has driven `travel_distance` since the last place event, or — once it has driven at
-// least `min_travel` — when the place type seen by the lasers changes or the fingerprint has
-// become dissimilar (Dissimilarity() above `dissimilarity`) from the last event's. Frames
-// without odometry (e.g. a places-mode rawlog) are all place events.
+// When topo-slam takes a fingerprint (paper §5; docs/design.md "Localization and mapping"): the
+// robot reaches a new place when it has driven `travel_distance` since the last place event, or —
+// once it has driven at least `min_travel` — when the place type seen by the lasers changes or the
+// fingerprint has become dissimilar (Dissimilarity() above `dissimilarity`) from the last event's.
+// Frames without odometry (e.g. a places-mode rawlog) are all place events.
 #pragma once
 
 #include <optional>

@@ -1,6 +1,6 @@
 // The costs of fingerprint matching (paper §4): what it costs to align two features and to
 // skip one (an occlusion). The paper fixes these "experimentally in function of the
-// similarity between characters"; our defaults follow DESIGN.md §5:
+// similarity between characters"; our defaults follow docs/design.md "Matching":
 //   same symbol                               0
 //   two hues, circular bin distance d (0..8)  min(d * hue_step_cost, hue_max_cost)
 //   'f' and 'c', or 'f' and 'v'               virtual_partial_cost  ('f' is partly both)

@@ -21,7 +21,8 @@
 
 namespace fp {
 
-/// Which sensor a feature comes from; matching across modalities is expensive (DESIGN.md §5).
+/// Which sensor a feature comes from; matching across modalities is expensive
+/// (docs/design.md "Matching").
 enum class Modality : std::uint8_t { kCamera, kLaser, kFused, kEmptySpace };
 
 /// The kind of a feature; hue patches share one kind and differ by their bin.

@@ -1,5 +1,5 @@
-// Laser features of one place (paper §2.1, DESIGN.md §3): corners 'c', segment ends 'e' and
-// beacons 'b' from the 2D range scans of one sensory frame.
+// Laser features of one place (paper §2.1; docs/design.md "Features and fingerprints"): corners
+// 'c', segment ends 'e' and beacons 'b' from the 2D range scans of one sensory frame.
 //
 // All scans are merged into one point set in the robot frame (each scan's sensorPose), so one
 // laser or two, 180° or 360°, either rightToLeft, give one view around the robot. Invalid

@@ -6,8 +6,8 @@
 //  - observations-only: consecutive observations whose timestamps lie within
 //    `frame_window_s` of the frame's first observation form one frame (a second scan from the
 //    same sensor label starts a new frame); CObservationOdometry sets the odometry pose.
-// Externally stored images are looked up in "<folder>/<rawlog name>_Images" (DESIGN.md §10:
-// CRawlog::detectImagesDirectory() gets that path wrong).
+// Externally stored images are looked up in "<folder>/<rawlog name>_Images" (docs/design.md "MRPT
+// pitfalls": CRawlog::detectImagesDirectory() gets that path wrong).
 #pragma once
 
 #include <mrpt/obs/obs_frwds.h>

@@ -1,5 +1,5 @@
-// Camera features of one place (paper §2.1, DESIGN.md §3): vertical edges 'v' and hue patches
-// 'A'..'P' from an unwrapped 360° panorama.
+// Camera features of one place (paper §2.1; docs/design.md "Features and fingerprints"): vertical
+// edges 'v' and hue patches 'A'..'P' from an unwrapped 360° panorama.
 //
 // Real photographs (exposure changes, lamps, bright floors, textured ceilings, equipment) flood
 // a naive extractor with spurious features, so the rules below are robust by construction:

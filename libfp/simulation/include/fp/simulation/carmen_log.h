@@ -1,5 +1,5 @@
-// Real laser logs in CARMEN's text format (Radish logs, DESIGN.md §8), read so that fp-simulate
-// can replay them as MRPT rawlogs. Two laser messages are understood:
+// Real laser logs in CARMEN's text format (Radish logs; docs/design.md "Data and evaluation"), read
+// so that fp-simulate can replay them as MRPT rawlogs. Two laser messages are understood:
 //   FLASER n r1..rn x y theta odom_x odom_y odom_theta timestamp [host logger_timestamp]
 //     (old format: a 180° front laser; x y theta is the robot pose — in the *-corrected logs the
 //     SLAM-corrected one, our ground truth)

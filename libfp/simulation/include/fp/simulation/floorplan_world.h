@@ -9,7 +9,7 @@
 // laser sees a corner. Long stretches are cut every `stretch_max_length` metres; stretches shorter
 // than `min_stretch_length` (jagged scanned walls, staircase diagonals) merge into a neighbour.
 // Reflectors (beacons, 'b') are a seeded sparse set of short wall pieces. Same image + same seed →
-// same world. DESIGN.md §3, §8.
+// same world. See docs/design.md "Features and fingerprints" and "Data and evaluation".
 //
 // Frame: the map origin is the image's bottom-left corner; x to the right, y up; cell (col, row)
 // with row 0 at the top of the image covers x in [col·res, (col+1)·res), y in

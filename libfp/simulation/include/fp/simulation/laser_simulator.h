@@ -2,8 +2,8 @@
 // together 360°), simulated against a FloorplanWorld. Each scan is an MRPT
 // CObservation2DRangeScan (aperture π, rightToLeft, ray i at −π/2 + i·π/(rays−1) in the sensor
 // frame) whose intensity channel is high on the world's reflectors, so that the beacon extractor
-// (DESIGN.md §3) has something to find. Ranges: exact grid ray casting plus Gaussian noise;
-// dropouts and rays beyond max_range are invalid.
+// (docs/design.md "Features and fingerprints") has something to find. Ranges: exact grid ray
+// casting plus Gaussian noise; dropouts and rays beyond max_range are invalid.
 #pragma once
 
 #include <memory>

@@ -1,8 +1,8 @@
 // Odometry for simulated and replayed runs: pose increments between consecutive true poses,
 // corrupted with a seeded Gaussian noise model whose standard deviations grow with the distance
 // and the turn (the linear Gaussian model of MRPT's CActionRobotMovement2D, so the stored
-// covariance matches the noise actually added). The POMDP's actions (DESIGN.md §6) come from
-// these increments.
+// covariance matches the noise actually added). The POMDP's actions (docs/design.md "Localization
+// and mapping") come from these increments.
 #pragma once
 
 #include <memory>

@@ -1,7 +1,7 @@
 // A catadioptric omnidirectional image with an equiangular mirror (the paper's camera,
-// Tapus et al. 2004, §2; DESIGN.md §3: "each pixel covers the same view angle"), made from an
-// unwrapped panorama so that the camera extractor's unwrapping path can be tested against the
-// panorama it should recover.
+// Tapus et al. 2004, §2; docs/design.md "Features and fingerprints": "each pixel covers the same
+// view angle"), made from an unwrapped panorama so that the camera extractor's unwrapping path can
+// be tested against the panorama it should recover.
 //
 // Model, seen from above with the robot's front at the top of the image: the pixel of robot
 // bearing β (counter-clockwise from the front) and elevation e is

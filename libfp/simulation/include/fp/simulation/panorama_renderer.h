@@ -6,7 +6,8 @@
 // stretch's colour between the floor and wall_height (shaded with distance), the ceiling above
 // and the floor below; furniture (changed plan) and people are drawn to their heights in front.
 // Per image, exposure (a log-normal gain) and a hue shift are drawn from the noise options, so
-// the camera features see the lighting changes of real panoramas (DESIGN.md §3, §8).
+// the camera features see the lighting changes of real panoramas (docs/design.md "Features and
+// fingerprints"; "Data and evaluation").
 #pragma once
 
 #include <cstdint>

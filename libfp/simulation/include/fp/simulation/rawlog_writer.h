@@ -1,8 +1,9 @@
-// Writing MRPT rawlogs in the actions/sensory-frames format (DESIGN.md §8): a gzip stream of
-// serialized CActionCollection / CSensoryFrame pairs, as RawLogViewer, rawlog-edit and MRPT's
-// SLAM apps read them. The rawlog is written to a temporary file beside the target and renamed
-// over it only by Commit(), so a failed run never leaves a half-written rawlog under the final
-// name (DESIGN.md §9). The gzip header carries no time stamp, so equal content gives equal bytes.
+// Writing MRPT rawlogs in the actions/sensory-frames format (docs/design.md "Data and evaluation"):
+// a gzip stream of serialized CActionCollection / CSensoryFrame pairs, as RawLogViewer, rawlog-edit
+// and MRPT's SLAM apps read them. The rawlog is written to a temporary file beside the target and
+// renamed over it only by Commit(), so a failed run never leaves a half-written rawlog under the
+// final name (docs/design.md "Conventions"). The gzip header carries no time stamp, so equal
+// content gives equal bytes.
 #pragma once
 
 #include <memory>

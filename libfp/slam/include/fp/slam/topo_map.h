@@ -2,7 +2,8 @@
 // place type and doors; edges join places the robot drove between, with the odometry of the
 // drive. Node ids are dense indices 0..N-1 and nodes are never removed, so a belief over the
 // map is a plain vector indexed by node id. (MRPT's hmtslam classes are broken in Debian's
-// MRPT 2.5.8 and a graph this small needs nothing of CDirectedGraph; DESIGN.md §6.)
+// MRPT 2.5.8 and a graph this small needs nothing of CDirectedGraph;
+// docs/design.md "MRPT pitfalls".)
 #pragma once
 
 #include <optional>
