@@ -15,3 +15,11 @@ add_test(NAME layering COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scrip
 add_test(NAME layering_self_test
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layers --self-test)
 set_tests_properties(layering layering_self_test PROPERTIES LABELS lint)
+
+# Nothing tracked cites the out-of-tree design brief or the ../shared folder beside the checkout
+# (scripts/check-citations: the design notes are docs/design.md; naming the data path
+# ../shared/datasets stays allowed), and the check itself catches each kind of citation.
+add_test(NAME citations COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-citations)
+add_test(NAME citations_self_test
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-citations --self-test)
+set_tests_properties(citations citations_self_test PROPERTIES LABELS lint)
