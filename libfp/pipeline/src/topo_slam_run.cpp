@@ -57,6 +57,9 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
       more = reader.Next(frame);
     }
     if (!more) break;
+    ++result.summary.frames;
+    result.summary.frames_with_scans += frame.scans.empty() ? 0 : 1;
+    result.summary.frames_with_images += frame.images.empty() ? 0 : 1;
     if (frame.scans.empty() && frame.images.empty()) continue;
     {
       StageTimer t(t_odometry);
@@ -85,8 +88,14 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
     if (progress) progress(reader.Progress(), static_cast<int>(result.trace.size()));
   }
 
-  result.map = slam.map();
   SlamRunSummary& s = result.summary;
+  if (s.frames_with_scans == 0 && s.frames_with_images == 0) {
+    // Nothing describes a place: an empty map with exit 0 would look like a run.
+    throw Error(in.rawlog + ": none of its " + std::to_string(s.frames) +
+                " frames has a 2D laser scan (CObservation2DRangeScan) or a camera image "
+                "(CObservationImage): nothing to describe places with");
+  }
+  result.map = slam.map();
   s.input = in.rawlog;
   s.events = static_cast<int>(result.trace.size());
   s.loop_closures = slam.loop_closures();

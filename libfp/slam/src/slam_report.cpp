@@ -94,6 +94,9 @@ std::string FormatSlamReportJson(const TopoMap& map, const SlamRunSummary& s) {
   w.Key("edges").Integer(static_cast<long long>(map.edges().size()));
   w.Key("loop_closures").Integer(s.loop_closures);
   w.Key("map_writes").Integer(s.map_writes);
+  w.Key("frames").Integer(s.frames);
+  w.Key("frames_with_scans").Integer(s.frames_with_scans);
+  w.Key("frames_with_images").Integer(s.frames_with_images);
   if (s.evaluation) {
     WriteLocalization(w, *s.evaluation, s.accuracy_radius);
     w.Key("node_purity").Number(s.evaluation->node_purity);
@@ -206,6 +209,12 @@ std::string FormatSlamReportText(const TopoMap& map, const SlamRunSummary& s) {
                 "loop closures\n",
                 s.input.c_str(), s.events, s.map_writes, map.size(), map.edges().size(),
                 s.loop_closures);
+  out += line;
+  std::snprintf(line, sizeof(line), "  sensors: %d frames, %d with laser scans, %d with images%s\n",
+                s.frames, s.frames_with_scans, s.frames_with_images,
+                s.frames_with_images == 0  ? " (no camera: fingerprints from the lasers alone)"
+                : s.frames_with_scans == 0 ? " (no laser: fingerprints from the camera alone)"
+                                           : "");
   out += line;
   if (s.evaluation) {
     const SlamEvaluation& e = *s.evaluation;

@@ -20,7 +20,8 @@ namespace fp {
 namespace {
 
 // Ten frames 0.4 m apart: odometry, then a 360° scan of a 6 m × 4 m room.
-std::string WriteLog() {
+// Ten frames 0.4 m apart, each with odometry and (unless `with_scans` is false) a laser scan.
+std::string WriteLog(bool with_scans = true) {
   const std::string path = mrpt::system::getTempFileName() + "_run.rawlog";
   mrpt::io::CFileGZOutputStream out(path);
   auto arch = mrpt::serialization::archiveFrom(out);
@@ -29,9 +30,11 @@ std::string WriteLog() {
     auto odo = mrpt::obs::CObservationOdometry::Create();
     odo->timestamp = mrpt::Clock::fromDouble(t);
     odo->odometry = mrpt::poses::CPose2D(rx, ry, 0);
+    arch << *odo;
+    if (!with_scans) continue;
     auto scan = test::FullTurnRoomScan(6.0, 4.0, rx, ry);
     scan->timestamp = mrpt::Clock::fromDouble(t + 0.01);
-    arch << *odo << *scan;
+    arch << *scan;
   }
   return path;
 }
@@ -105,6 +108,29 @@ TEST(ExtractionRun, EventsModeTakesTheFramesTopoSlamTakes) {
     EXPECT_DOUBLE_EQ(places[i].pose->x, slam.trace[i].odometry.x) << i;
   }
   mrpt::system::deleteFile(log);
+}
+
+TEST(TopoSlamRun, ARawlogWithoutLaserOrCameraIsAnErrorNamingIt) {
+  // Odometry alone describes no place: an empty map with exit 0 would look like a run.
+  const std::string log = WriteLog(/*with_scans=*/false);
+  TopoSlamInputs in;
+  in.rawlog = log;
+  try {
+    RunTopoSlam(Config(), in);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(log), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("laser scan"), std::string::npos) << e.what();
+  }
+  // With scans, the summary counts the frames and their sensors.
+  const std::string good = WriteLog();
+  in.rawlog = good;
+  const TopoSlamRunResult r = RunTopoSlam(Config(), in);
+  EXPECT_EQ(r.summary.frames_with_scans, r.summary.frames);
+  EXPECT_GE(r.summary.frames, 10);
+  EXPECT_EQ(r.summary.frames_with_images, 0);
+  mrpt::system::deleteFile(log);
+  mrpt::system::deleteFile(good);
 }
 
 }  // namespace
