@@ -92,23 +92,9 @@ TEST(ScanOdometry, EndsMuchCloserToTheTruthThanBiasedWheels) {
   EXPECT_EQ(odometry.untrusted_frames(), 0);
 }
 
-TEST(ScanOdometry, DisabledReturnsTheWheelOdometry) {
-  const std::vector<Pose2D> truth = TruePath();
-  const std::vector<Pose2D> wheels = BiasedWheels(truth);
-  ScanOdometryOptions options;
-  options.enabled = false;
-  ScanOdometry odometry{options, LaserOptions()};
-  for (std::size_t k = 0; k < truth.size(); ++k) {
-    const Pose2D p = odometry.Update(Frame(k, truth[k], wheels[k]));
-    // The scans (which would pull the pose towards the truth) must change nothing.
-    EXPECT_NEAR(p.x, wheels[k].x, 1e-12) << "frame " << k;
-    EXPECT_NEAR(p.y, wheels[k].y, 1e-12) << "frame " << k;
-    EXPECT_NEAR(p.phi, wheels[k].phi, 1e-12) << "frame " << k;
-  }
-}
-
-// Disabled, the poses are the wheel readings themselves: re-composing each wheel step was off by
-// an ulp on 10 of these 55 frames (and would add up over a long log).
+// Disabled, the poses are the wheel readings themselves: the scans (which would pull the pose
+// towards the truth) change nothing, and re-composing each wheel step was off by an ulp on 10 of
+// these 55 frames (and would add up over a long log).
 TEST(ScanOdometry, DisabledReturnsTheWheelOdometryBitForBit) {
   const std::vector<Pose2D> truth = TruePath();
   const std::vector<Pose2D> wheels = BiasedWheels(truth);
