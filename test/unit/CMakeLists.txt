@@ -12,7 +12,8 @@ function(fp_unit_tests layer)
   gtest_discover_tests(fp_${layer}_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endfunction()
 
-fp_unit_tests(common line_reader_test.cpp option_table_test.cpp option_structs_test.cpp pose_test.cpp)
+fp_unit_tests(common line_reader_test.cpp option_table_test.cpp option_structs_test.cpp pose_test.cpp
+  truth_track_test.cpp)
 fp_unit_tests(model
   feature_test.cpp
   uncertainty_test.cpp

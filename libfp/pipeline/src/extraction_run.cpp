@@ -1,9 +1,10 @@
 #include "fp/pipeline/extraction_run.h"
 
 #include <chrono>
+#include <optional>
 
 #include "fp/common/error.h"
-#include "fp/common/truth_io.h"
+#include "fp/common/truth_track.h"
 #include "fp/events/place_event_source.h"
 #include "fp/sensors/image_list.h"
 #include "fp/sensors/place_extractor.h"
@@ -27,8 +28,8 @@ std::vector<Fingerprint> ExtractFromRawlog(const std::string& path, const std::s
                                            const Config& cfg, ExtractionStats& stats,
                                            const ProgressCallback& progress,
                                            std::vector<PlaceDescriptor>* descriptors) {
-  std::vector<TruthRecord> truth;
-  if (!truth_path.empty()) truth = ReadTruthFile(truth_path);
+  std::optional<TruthTrack> truth;
+  if (!truth_path.empty()) truth.emplace(truth_path);
   PlaceEventSource places(cfg.PlaceEvents());
   const PlaceExtractorOptions extraction = cfg.Extraction();
   RawlogReader reader(path, cfg.rawlog);
@@ -41,13 +42,8 @@ std::vector<Fingerprint> ExtractFromRawlog(const std::string& path, const std::s
     const bool is_place = places.Consider(frame, path, f);
     stats.extract_seconds = places.extract_seconds() + places.topology_seconds();
     if (!is_place) continue;
-    if (!truth_path.empty()) {
-      if (frame.index >= truth.size()) {
-        throw Error(truth_path + ": has " + std::to_string(truth.size()) +
-                    " records but the rawlog has more frames (frame " +
-                    std::to_string(frame.index) + ")");
-      }
-      const TruthRecord& t = truth[frame.index];
+    if (truth) {
+      const TruthRecord t = truth->At(frame.index, frame.timestamp, path);
       f.label = t.room >= 0 ? "room_" + std::to_string(t.room) : "";
       f.pose = t.pose;
     } else if (frame.odometry) {

@@ -1,9 +1,10 @@
 #include "fp/pipeline/topo_slam_run.h"
 
 #include <chrono>
+#include <optional>
 
 #include "fp/common/error.h"
-#include "fp/common/truth_io.h"
+#include "fp/common/truth_track.h"
 #include "fp/events/place_event_source.h"
 #include "fp/sensors/rawlog_io.h"
 #include "fp/sensors/scan_odometry.h"
@@ -32,8 +33,8 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
                               const std::function<void(double, int)>& progress) {
   double t_read = 0, t_odometry = 0, t_slam = 0;
   const auto start = Clock::now();
-  std::vector<TruthRecord> truth;
-  if (!in.truth.empty()) truth = ReadTruthFile(in.truth);
+  std::optional<TruthTrack> truth;
+  if (!in.truth.empty()) truth.emplace(in.truth);
 
   TopoSlamOptions so;
   so.mapping = in.mapping;
@@ -74,13 +75,7 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
     e.place = place;
     for (const LaserPoint& p : odometry.last_scan()) e.scan.push_back({p.x, p.y});
     e.surroundings = odometry.Surroundings();
-    if (!truth.empty()) {
-      if (frame.index >= truth.size()) {
-        throw Error(in.truth + ": " + std::to_string(truth.size()) + " lines, but " + in.rawlog +
-                    " has a frame " + std::to_string(frame.index + 1));
-      }
-      e.truth = truth[frame.index];
-    }
+    if (truth) e.truth = truth->At(frame.index, frame.timestamp, in.rawlog);
     {
       StageTimer t(t_slam);
       result.trace.push_back(slam.Process(e));

@@ -1,13 +1,18 @@
-// Ground-truth files: where each place (or sensory frame) of a rawlog really was.
+// Ground-truth files: where each place (or sensory frame) of a rawlog really was. Two formats
+// are read (every line of a file has the same number of fields):
 //
-//   # comment lines start with '#'
-//   # timestamp x y phi room place
-//   1700000000.250000 3.25 -1.5 1.5708 4 0
+//  - ours, one line per sensory frame in rawlog order (what fp-simulate writes):
+//      # comment lines start with '#'
+//      # timestamp x y phi room place
+//      1700000000.250000 3.25 -1.5 1.5708 4 0
+//    timestamp (seconds, UNIX epoch, as written by mrpt::Clock::toDouble), pose x y (m) and phi
+//    (rad) in the map frame, room id (an integer, -1 where unknown) and place index (an integer;
+//    -1 where the frame is not one of the protocol's places);
+//  - MRPT's trajectories, `timestamp x y phi` (carmen2rawlog's `.gt.txt`, the `.GT.txt` of
+//    MRPT's simulator), with '%' comment lines: poses along the drive, not one per frame
+//    (truth_track.h looks a frame up by its timestamp); room and place read as -1.
 //
-// One line per place / sensory frame, in rawlog order: timestamp (seconds, UNIX epoch, as
-// written by mrpt::Clock::toDouble), pose x y (m) and phi (rad) in the map frame, room id (an
-// integer, -1 where unknown) and place index (an integer; -1 where the frame is not one of
-// the protocol's places). Fields are separated by blanks.
+// Fields are separated by blanks.
 #pragma once
 
 #include <string>
@@ -24,8 +29,12 @@ struct TruthRecord {
   int place = -1;
 };
 
-/// Reads a truth file; throws fp::Error "file:line: reason" for a malformed line.
-std::vector<TruthRecord> ReadTruthFile(const std::string& path);
+/// Which of the two formats above a truth file is in.
+enum class TruthFormat { kPerFrame, kTrajectory };
+
+/// Reads a truth file of either format; `format`, when given, receives which. Throws fp::Error
+/// "file:line: reason" for a malformed line (or one whose field count differs from the first's).
+std::vector<TruthRecord> ReadTruthFile(const std::string& path, TruthFormat* format = nullptr);
 
 /// The file content for `records`, with a header comment; `comment` lines (without '#') are
 /// added to the header.
