@@ -60,6 +60,7 @@ std::vector<Fingerprint> ExtractFromRawlog(const std::string& path, const std::s
     out.push_back(std::move(f));
     if (progress) progress(reader.Progress(), out.size());
   }
+  reader.CheckSelectedLabelsSeen();
   stats.format = reader.format() == RawlogFormat::kObservationsOnly ? "observations-only"
                                                                     : "actions/sensory-frames";
   return out;

@@ -83,6 +83,7 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
     if (progress) progress(reader.Progress(), static_cast<int>(result.trace.size()));
   }
 
+  reader.CheckSelectedLabelsSeen();
   SlamRunSummary& s = result.summary;
   if (s.frames_with_scans == 0 && s.frames_with_images == 0) {
     // Nothing describes a place: an empty map with exit 0 would look like a run.

@@ -21,12 +21,40 @@ namespace fp {
 const OptionTable<RawlogOptions>& RawlogOptions::Table() {
   static const OptionTable<RawlogOptions> table{{
       RealKey("frame_window_s", &RawlogOptions::frame_window_s, AtLeast(0)),
+      StringKey("laser_labels", &RawlogOptions::laser_labels),
+      StringKey("camera_labels", &RawlogOptions::camera_labels),
   }};
   return table;
 }
 
+namespace {
+
+// The labels of a comma-separated list, blanks around each trimmed; throws fp::Error naming
+// `key` for an empty item ("a,,b").
+std::set<std::string> LabelList(const std::string& list, const char* key) {
+  std::set<std::string> out;
+  if (list.find_first_not_of(" \t") == std::string::npos) return out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = list.find(',', start);
+    std::string item = list.substr(start, comma == std::string::npos ? comma : comma - start);
+    const std::size_t a = item.find_first_not_of(" \t");
+    const std::size_t b = item.find_last_not_of(" \t");
+    if (a == std::string::npos) {
+      throw Error(std::string("[rawlog] ") + key + ": empty label in '" + list + "'");
+    }
+    out.insert(item.substr(a, b - a + 1));
+    if (comma == std::string::npos) return out;
+    start = comma + 1;
+  }
+}
+
+}  // namespace
+
 void RawlogOptions::Validate() const {
   Table().Validate(*this);
+  LabelList(laser_labels, "laser_labels");
+  LabelList(camera_labels, "camera_labels");
 }
 
 namespace {
@@ -62,6 +90,8 @@ Pose2D ToPose(const mrpt::poses::CPose2D& p) {
 RawlogReader::RawlogReader(const std::string& path, RawlogOptions options)
     : path_(path), options_(options) {
   options_.Validate();
+  lasers_wanted_ = LabelList(options_.laser_labels, "laser_labels");
+  cameras_wanted_ = LabelList(options_.camera_labels, "camera_labels");
   if (!mrpt::system::fileExists(path)) throw Error(path + ": rawlog file not found");
   stream_ = std::make_unique<mrpt::io::CFileGZInputStream>();
   if (!stream_->open(path)) throw Error(path + ": cannot open rawlog file");
@@ -108,6 +138,19 @@ std::shared_ptr<mrpt::serialization::CSerializable> RawlogReader::ReadObject() {
 
 void RawlogReader::AddObservation(SensorFrame& frame,
                                   const std::shared_ptr<mrpt::obs::CObservation>& obs) {
+  // A sensor not selected is skipped as if the log did not have it.
+  const auto selected = [&](const std::set<std::string>& wanted, std::set<std::string>& seen) {
+    seen.insert(obs->sensorLabel);
+    return wanted.empty() || wanted.count(obs->sensorLabel) > 0;
+  };
+  if (dynamic_cast<const mrpt::obs::CObservation2DRangeScan*>(obs.get()) &&
+      !selected(lasers_wanted_, lasers_seen_)) {
+    return;
+  }
+  if (dynamic_cast<const mrpt::obs::CObservationImage*>(obs.get()) &&
+      !selected(cameras_wanted_, cameras_seen_)) {
+    return;
+  }
   if (frame.scans.empty() && frame.images.empty() && frame.timestamp == 0.0) {
     frame.timestamp = mrpt::Clock::toDouble(obs->timestamp);
   }
@@ -183,6 +226,22 @@ bool RawlogReader::Next(SensorFrame& frame) {
     throw Error(path_ + ": rawlog entry " + std::to_string(entry_ - 1) + ": unexpected object " +
                 obj->GetRuntimeClass()->className + " (not rawlog content)");
   }
+}
+
+void RawlogReader::CheckSelectedLabelsSeen() const {
+  const auto check = [&](const std::set<std::string>& wanted, const std::set<std::string>& seen,
+                         const char* key, const char* what) {
+    for (const std::string& label : wanted) {
+      if (seen.count(label)) continue;
+      std::string have;
+      for (const std::string& l : seen) have += (have.empty() ? "" : ", ") + ("'" + l + "'");
+      throw Error(path_ + ": [rawlog] " + key + " names '" + label + "', but the rawlog has no " +
+                  what + " labelled so (" + (have.empty() ? "it has none" : "its labels: " + have) +
+                  ")");
+    }
+  };
+  check(lasers_wanted_, lasers_seen_, "laser_labels", "2D laser scan");
+  check(cameras_wanted_, cameras_seen_, "camera_labels", "camera image");
 }
 
 std::vector<SensorFrame> ReadRawlog(const std::string& path, const RawlogOptions& options) {

@@ -15,6 +15,9 @@
 
 #include <cmath>
 #include <fstream>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "fp/common/error.h"
 
@@ -57,6 +60,52 @@ TEST(RawlogReader, ObservationsOnlyLogsAreGroupedByTimeAndSensor) {
   EXPECT_EQ(frames[2].index, 2u);
   ASSERT_TRUE(frames[2].odometry);  // the last odometry carries over
   EXPECT_DOUBLE_EQ(frames[2].odometry->phi, 0.5);
+}
+
+TEST(RawlogReader, SensorsAreSelectedByLabelAndAnAbsentLabelIsAnError) {
+  const std::string path = mrpt::system::getTempFileName() + "_labels.rawlog";
+  {
+    mrpt::io::CFileGZOutputStream out(path);
+    auto arch = mrpt::serialization::archiveFrom(out);
+    arch << *TimedScan("front", 100.01) << *TimedScan("rear", 100.02);  // frame 0
+    arch << *TimedScan("rear", 101.0);                                  // frame 1
+  }
+  RawlogOptions front;
+  front.laser_labels = " front ";
+  RawlogReader reader(path, front);
+  std::vector<SensorFrame> frames;
+  for (SensorFrame f; reader.Next(f);) frames.push_back(f);
+  // The frames are those of the whole log (the truth files count them), without the rear scans.
+  ASSERT_EQ(frames.size(), 2u);
+  ASSERT_EQ(frames[0].scans.size(), 1u);
+  EXPECT_EQ(frames[0].scans[0]->sensorLabel, "front");
+  EXPECT_TRUE(frames[1].scans.empty());
+  EXPECT_EQ(reader.laser_labels_seen(), (std::set<std::string>{"front", "rear"}));
+  EXPECT_NO_THROW(reader.CheckSelectedLabelsSeen());
+
+  RawlogOptions typo;
+  typo.laser_labels = "front,LASER";
+  RawlogReader wrong(path, typo);
+  for (SensorFrame f; wrong.Next(f);) {
+  }
+  try {
+    wrong.CheckSelectedLabelsSeen();
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), path +
+                                         ": [rawlog] laser_labels names 'LASER', but the rawlog "
+                                         "has no 2D laser scan labelled so (its labels: 'front', "
+                                         "'rear')");
+  }
+  RawlogOptions empty_item;
+  empty_item.camera_labels = "a,,b";
+  try {
+    RawlogReader bad(path, empty_item);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "[rawlog] camera_labels: empty label in 'a,,b'");
+  }
+  mrpt::system::deleteFile(path);
 }
 
 TEST(RawlogReader, SensoryFrameLogsAccumulateOdometry) {

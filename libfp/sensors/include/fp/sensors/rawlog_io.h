@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,11 @@ struct RawlogOptions : public TableOptions<RawlogOptions> {
   /// Observations-only logs: observations within this many seconds of a frame's first
   /// observation belong to that frame (key frame_window_s).
   double frame_window_s = 0.1;
+  /// Which sensors to read, by the sensorLabel of their observations: comma-separated lists
+  /// of labels (blanks around a label ignored); empty = every 2D laser scanner / every camera.
+  /// The others' observations are skipped as if absent (keys laser_labels, camera_labels).
+  std::string laser_labels;
+  std::string camera_labels;
 
   /// Throws fp::Error naming the key of an invalid value.
   void Validate() const;
@@ -77,6 +83,13 @@ class RawlogReader {
   /// Fraction of the file consumed so far, in [0, 1] (for progress reports).
   double Progress() const;
   const std::string& path() const { return path_; }
+  /// The sensor labels of the 2D scans / camera images read so far (selected or not).
+  const std::set<std::string>& laser_labels_seen() const { return lasers_seen_; }
+  const std::set<std::string>& camera_labels_seen() const { return cameras_seen_; }
+  /// After the whole log: throws fp::Error naming the rawlog, the key and the labels it has
+  /// when a label of laser_labels or camera_labels never appeared (a typo would otherwise
+  /// read as a robot without that sensor).
+  void CheckSelectedLabelsSeen() const;
 
  private:
   /// Reads one object; nullptr at a clean end of file.
@@ -91,6 +104,8 @@ class RawlogReader {
   std::size_t next_index_ = 0;
   RawlogFormat format_ = RawlogFormat::kUnknown;
   std::optional<Pose2D> odometry_;
+  std::set<std::string> lasers_wanted_, cameras_wanted_;  ///< empty: all
+  std::set<std::string> lasers_seen_, cameras_seen_;
   /// Observations-only logs: the observation read ahead that starts the next frame.
   std::shared_ptr<mrpt::obs::CObservation> pending_;
 };
