@@ -51,6 +51,8 @@ fp_unit_tests(slam
   slam_evaluation_test.cpp
   loop_closure_evaluation_test.cpp
   topo_slam_scans_test.cpp
+  map_scene_test.cpp
+  map_graph_test.cpp
 )
 fp_unit_tests(evaluation place_recognition_test.cpp appearance_histogram_test.cpp)
 fp_unit_tests(calibration experience_test.cpp calibration_test.cpp)

@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <sstream>
 
@@ -24,6 +25,26 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
       std::remove(tmp.c_str());
       throw Error(path + ": write failed");
     }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
+    std::remove(tmp.c_str());
+    throw Error(path + ": cannot replace the file (" + reason + ")");
+  }
+}
+
+void WriteFileAtomicallyWith(const std::string& path, const std::string& what,
+                             const std::function<bool(const std::string& temp_path)>& write) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  bool written = false;
+  try {
+    written = write(tmp);
+  } catch (const std::exception&) {
+    written = false;
+  }
+  if (!written) {
+    std::remove(tmp.c_str());
+    throw Error(path + ": cannot write " + what);
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string reason = std::strerror(errno);

@@ -1,6 +1,8 @@
 // The two pictures of slam_report.h, drawn with OpenCV.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <opencv2/core.hpp>
@@ -11,27 +13,18 @@
 #include <vector>
 
 #include "fp/common/error.h"
+#include "fp/slam/map_drawing.h"
 #include "fp/slam/slam_report.h"
 
 namespace fp {
 namespace {
 
+cv::Scalar Bgr(const std::array<std::uint8_t, 3>& rgb) {
+  return {double(rgb[2]), double(rgb[1]), double(rgb[0])};
+}
+
 cv::Scalar TypeColour(PlaceType t) {
-  switch (t) {
-    case PlaceType::kCorridor:
-      return {200, 120, 0};
-    case PlaceType::kTIntersection:
-      return {0, 160, 0};
-    case PlaceType::kCrossIntersection:
-      return {0, 120, 200};
-    case PlaceType::kLIntersection:
-      return {160, 0, 160};
-    case PlaceType::kRoom:
-      return {0, 0, 200};
-    case PlaceType::kUnknown:
-      break;
-  }
-  return {120, 120, 120};
+  return Bgr(PlaceTypeRgb(t));
 }
 
 // Maps world coordinates into a square panel with a margin, y up.
@@ -68,26 +61,7 @@ std::string Encode(const cv::Mat& img) {
 
 const cv::Scalar kEdgeColour(160, 160, 160);
 // Near-black: no place type has it, and the text (pure black) is not taken for it in tests.
-const cv::Scalar kLoopClosureColour(40, 40, 40);
-
-// A closed loop: the edge `from` → `to` the event drove, `to` being the event's node.
-struct LoopClosure {
-  int from = -1;
-  int to = -1;
-};
-
-// The trace's loop closures. The closing edge starts at the node the robot was last sure of
-// (topo_slam.h); with mapping on, the only way to close a loop, the sure events are those that
-// wrote the map. The trace does not name that node, so it is recovered here.
-std::vector<LoopClosure> LoopClosures(const std::vector<EventOutcome>& trace) {
-  std::vector<LoopClosure> out;
-  int last_written = -1;
-  for (const EventOutcome& o : trace) {
-    if (o.loop_closure && o.best_node >= 0) out.push_back({last_written, o.best_node});
-    if (o.map_written) last_written = o.best_node;
-  }
-  return out;
-}
+const cv::Scalar kLoopClosureColour = Bgr(kLoopClosureRgb);
 
 // Where a panel draws node `id`, if anywhere.
 using NodePosition = std::function<std::optional<cv::Point>(int id)>;

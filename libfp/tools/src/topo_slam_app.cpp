@@ -12,7 +12,9 @@
 #include "fp/common/atomic_file.h"
 #include "fp/pipeline/config.h"
 #include "fp/pipeline/topo_slam_run.h"
+#include "fp/slam/map_graph.h"
 #include "fp/slam/map_io.h"
+#include "fp/slam/map_scene.h"
 #include "fp/slam/slam_report.h"
 #include "fp/tools/apps.h"
 
@@ -25,9 +27,13 @@ class TopoSlamApp : public App {
       : App("topo-slam",
             "topo-slam: topological localization and mapping with fingerprints and uncertainty "
             "(Tapus, Tomatis & Siegwart 2004) on an MRPT rawlog. Writes trace.csv, report.json, "
-            "report.txt, map.png and entropy.png into --out-dir."),
+            "report.txt, map.png, map.3Dscene (SceneViewer3D), map.graph (MRPT pose graph) and "
+            "entropy.png into --out-dir."),
         input_("i", "input", "Rawlog (either MRPT format)", true, "", "IN.rawlog", cmd()),
-        truth_("t", "truth", "Ground truth (README, .truth)", false, "", "IN.truth", cmd()),
+        truth_("t", "truth",
+               "Ground truth: ours (.truth) or MRPT's (carmen2rawlog .gt.txt, simulator .GT.txt); "
+               "README",
+               false, "", "IN.truth", cmd()),
         config_("c", "config", "INI config", false, "", "CONFIG.ini", cmd()),
         map_in_("", "map-in", "Start from this map (global localization)", false, "", "MAP", cmd()),
         map_out_("", "map-out", "Write the map here (mapping on; with --map-in: continue mapping)",
@@ -52,12 +58,24 @@ class TopoSlamApp : public App {
     }
     const TopoSlamRunResult r = RunTopoSlam(cfg, in, ProgressLine());
     if (!quiet_.getValue()) std::cerr << "\n";
+    // One sensor missing is a run, but not what the paper's robot sees: say so where it shows.
+    const SlamRunSummary& seen = r.summary;
+    if (seen.frames_with_images == 0) {
+      std::cerr << "topo-slam: warning: " << in.rawlog
+                << " has no camera image (CObservationImage): fingerprints from the lasers alone\n";
+    } else if (seen.frames_with_scans == 0) {
+      std::cerr << "topo-slam: warning: " << in.rawlog
+                << " has no 2D laser scan (CObservation2DRangeScan): fingerprints from the camera "
+                   "alone, no scan odometry\n";
+    }
     if (!map_out_.getValue().empty()) WriteMapFile(map_out_.getValue(), r.map);
     WriteFileAtomically(dir + "/trace.csv", FormatTraceCsv(r.trace));
     WriteFileAtomically(dir + "/report.json", FormatSlamReportJson(r.map, r.summary));
     const std::string text = FormatSlamReportText(r.map, r.summary);
     WriteFileAtomically(dir + "/report.txt", text);
     WriteFileAtomically(dir + "/map.png", RenderMapPng(r.map, r.trace));
+    WriteMapScene(dir + "/map.3Dscene", r.map, r.trace);
+    WriteMapGraph(dir + "/map.graph", r.map);
     WriteFileAtomically(dir + "/entropy.png",
                         RenderEntropyPng(r.trace, cfg.localization.entropy_threshold));
     std::cout << text;

@@ -1,0 +1,27 @@
+#include "fp/slam/map_graph.h"
+
+#include <mrpt/graphs/CNetworkOfPoses.h>
+#include <mrpt/poses/CPose2D.h>
+
+#include "fp/common/atomic_file.h"
+
+namespace fp {
+
+void WriteMapGraph(const std::string& path, const TopoMap& map) {
+  mrpt::graphs::CNetworkOfPoses2D graph;
+  for (const MapNode& n : map.nodes()) {
+    graph.nodes[static_cast<mrpt::graphs::TNodeID>(n.id)] =
+        mrpt::poses::CPose2D(n.pose.x, n.pose.y, n.pose.phi);
+  }
+  for (const MapEdge& e : map.edges()) {
+    graph.insertEdge(static_cast<mrpt::graphs::TNodeID>(e.from),
+                     static_cast<mrpt::graphs::TNodeID>(e.to),
+                     mrpt::poses::CPose2D(e.odometry.x, e.odometry.y, e.odometry.phi));
+  }
+  WriteFileAtomicallyWith(path, "the pose graph", [&](const std::string& temp) {
+    graph.saveToTextFile(temp);
+    return true;
+  });
+}
+
+}  // namespace fp

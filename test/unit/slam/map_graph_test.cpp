@@ -1,0 +1,52 @@
+#include "fp/slam/map_graph.h"
+
+#include <gtest/gtest.h>
+
+#include <mrpt/graphs/CNetworkOfPoses.h>
+#include <mrpt/system/filesystem.h>
+
+#include "fp/common/error.h"
+
+namespace fp {
+namespace {
+
+TEST(MapGraph, LoadsBackAsAnMrptPoseGraphWithTheNodesPosesAndTheEdgesOdometry) {
+  TopoMap map;
+  const double xy[3][2] = {{0, 0}, {3, 0}, {3, 2}};
+  for (const auto& p : xy) {
+    MapNode n;
+    n.fingerprint = FingerprintFromSymbols("cv");
+    n.pose = {p[0], p[1], 0.5};
+    map.AddNode(n);
+  }
+  map.AddTraversal(0, 1, {3, 0, 0});
+  map.AddTraversal(1, 2, {0, 2, 1.5});
+  map.AddTraversal(2, 0, {-3, -2, 0});
+  const std::string path = mrpt::system::getTempFileName() + ".graph";
+  WriteMapGraph(path, map);
+
+  mrpt::graphs::CNetworkOfPoses2D graph;
+  graph.loadFromTextFile(path);
+  ASSERT_EQ(graph.nodes.size(), 3u);
+  EXPECT_NEAR(graph.nodes.at(2).x(), 3.0, 1e-9);
+  EXPECT_NEAR(graph.nodes.at(2).y(), 2.0, 1e-9);
+  EXPECT_NEAR(graph.nodes.at(2).phi(), 0.5, 1e-9);
+  EXPECT_EQ(graph.edgeCount(), 3u);
+  const auto& e12 = graph.getEdge(1, 2);
+  EXPECT_NEAR(e12.y(), 2.0, 1e-9);
+  EXPECT_NEAR(e12.phi(), 1.5, 1e-9);
+  EXPECT_TRUE(graph.edgeExists(2, 0));
+}
+
+TEST(MapGraph, AnUnwritableFolderIsAnErrorNamingThePath) {
+  const std::string path = "/nonexistent-folder-fp/map.graph";
+  try {
+    WriteMapGraph(path, TopoMap());
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": cannot write the pose graph");
+  }
+}
+
+}  // namespace
+}  // namespace fp
