@@ -19,3 +19,9 @@ add_test(NAME table1_ordering
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/table1_regression.py order
                  ${CMAKE_CURRENT_BINARY_DIR}/table1)
 set_tests_properties(table1_ordering PROPERTIES LABELS regression FIXTURES_REQUIRED table1)
+
+# The README's "Your own data" example, run as written (exit 77: its MRPT dataset is absent).
+add_test(NAME readme_own_data
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/readme_own_data.py
+                 ${PROJECT_BINARY_DIR})
+set_tests_properties(readme_own_data PROPERTIES LABELS regression SKIP_RETURN_CODE 77)
