@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <set>
 
 #include "fp/common/error.h"
 #include "fp/common/json_writer.h"
@@ -91,7 +90,8 @@ struct RecognitionTally {
   std::vector<int> right_ref;          // each query's best reference of its own label, or -1
   std::vector<double> heading_errors;  // degrees, queries ranked right with both poses known
   double rank_sum = 0.0;
-  int reference_labels = 0;  // labels that have a reference (the R of "rank R + 1")
+  std::vector<int> references_per_label;  // by label index
+  int reference_labels = 0;               // labels that have a reference (the R of "rank R + 1")
 };
 
 // Every label, references' first then queries', in order of first appearance, appended to
@@ -122,11 +122,12 @@ struct LabelRanking {
 
 LabelRanking RankLabels(const std::vector<double>& costs,
                         const std::vector<Fingerprint>& references,
-                        const std::map<std::string, int>& label_index, std::size_t nl) {
+                        const std::map<std::string, int>& label_index, std::size_t nl, int held) {
   LabelRanking lr{std::vector<double>(nl, std::numeric_limits<double>::infinity()),
                   std::vector<int>(nl, -1),
                   {}};
   for (std::size_t r = 0; r < references.size(); ++r) {
+    if (static_cast<int>(r) == held) continue;
     const int l = label_index.at(references[r].label);
     if (costs[r] < lr.best[static_cast<std::size_t>(l)]) {
       lr.best[static_cast<std::size_t>(l)] = costs[r];
@@ -142,20 +143,27 @@ LabelRanking RankLabels(const std::vector<double>& costs,
   return lr;
 }
 
-// Ranks the true label of `query` by its scores `s`; records the rank and the confusion in
-// `res`, the rest in `t`.
+// Ranks the true label of `query` by its scores `s` over the references but `held` (-1: none);
+// records the rank and the confusion in `res`, the rest in `t`.
 void TallyQuery(const Fingerprint& query, QueryScores s, const std::vector<Fingerprint>& references,
-                const std::map<std::string, int>& label_index, RecognitionResult& res,
+                int held, const std::map<std::string, int>& label_index, RecognitionResult& res,
                 RecognitionTally& t) {
   const std::size_t nl = res.labels.size();
-  const LabelRanking lr = RankLabels(s.costs, references, label_index, nl);
+  const LabelRanking lr = RankLabels(s.costs, references, label_index, nl, held);
   const std::vector<int>& order = lr.order;
   const int truth = label_index.at(query.label);
   const auto pos = std::find(order.begin(), order.end(), truth);
   // A label not ranked (no reference of it, or none that scored finitely) comes after all the
-  // reference labels.
+  // reference labels (those of the held-out reference only when another reference has it).
+  int reference_labels = t.reference_labels;
+  if (held >= 0) {
+    const int l = label_index.at(references[static_cast<std::size_t>(held)].label);
+    if (t.references_per_label[static_cast<std::size_t>(l)] == 1) --reference_labels;
+    // The held-out reference is none for this query: no probability mass for the fit either.
+    s.costs[static_cast<std::size_t>(held)] = std::numeric_limits<double>::infinity();
+  }
   const int rank =
-      pos == order.end() ? t.reference_labels + 1 : static_cast<int>(pos - order.begin()) + 1;
+      pos == order.end() ? reference_labels + 1 : static_cast<int>(pos - order.begin()) + 1;
   res.ranks.push_back(rank);
   t.rank_sum += rank;
   ++t.rank_counts[static_cast<std::size_t>(std::min<int>(rank, static_cast<int>(nl) + 1))];
@@ -206,25 +214,30 @@ void Summarise(RecognitionTally& t, RecognitionResult& res) {
 
 RecognitionResult EvaluateRecognition(const std::string& name,
                                       const std::vector<Fingerprint>& references,
-                                      const std::vector<Fingerprint>& queries,
-                                      const Ranker& ranker) {
+                                      const std::vector<Fingerprint>& queries, const Ranker& ranker,
+                                      const std::vector<int>& held_out) {
   RecognitionResult res;
   res.name = name;
   res.queries = static_cast<int>(queries.size());
   res.references = static_cast<int>(references.size());
   if (references.empty()) throw Error("place recognition: no references");
+  if (!held_out.empty() && held_out.size() != queries.size())
+    throw Error("place recognition: held-out list size mismatch");
   const std::map<std::string, int> label_index = IndexLabels(references, queries, res.labels);
   const std::size_t nl = res.labels.size();
   res.confusion.assign(nl, std::vector<int>(nl, 0));
   RecognitionTally tally;
   tally.rank_counts.assign(nl + 2, 0);
-  std::set<std::string> reference_labels;
-  for (const Fingerprint& r : references) reference_labels.insert(r.label);
-  tally.reference_labels = static_cast<int>(reference_labels.size());
+  tally.references_per_label.assign(nl, 0);
+  for (const Fingerprint& r : references) {
+    if (tally.references_per_label[static_cast<std::size_t>(label_index.at(r.label))]++ == 0)
+      ++tally.reference_labels;
+  }
   for (std::size_t q = 0; q < queries.size(); ++q) {
     QueryScores s = ranker(q);
     if (s.costs.size() != references.size()) throw Error("place recognition: ranker size mismatch");
-    TallyQuery(queries[q], std::move(s), references, label_index, res, tally);
+    const int held = held_out.empty() ? -1 : held_out[q];
+    TallyQuery(queries[q], std::move(s), references, held, label_index, res, tally);
   }
   Summarise(tally, res);
   return res;
@@ -241,6 +254,27 @@ void SplitFirstPerLabel(const std::vector<Fingerprint>& all, std::vector<Fingerp
     } else {
       queries->push_back(f);
     }
+  }
+}
+
+RecognitionResult EvaluateRecognition(const std::string& name, const RecognitionSets& sets,
+                                      const Ranker& ranker) {
+  return EvaluateRecognition(name, sets.references, sets.queries, ranker, sets.held_out);
+}
+
+void SplitLeaveOneOut(const std::vector<Fingerprint>& all, std::vector<Fingerprint>* refs,
+                      std::vector<Fingerprint>* queries, std::vector<int>* held_out) {
+  std::map<std::string, int> count;
+  for (const Fingerprint& f : all) {
+    if (!f.label.empty()) ++count[f.label];
+  }
+  for (const Fingerprint& f : all) {
+    if (f.label.empty()) continue;
+    if (count[f.label] >= 2) {
+      queries->push_back(f);
+      held_out->push_back(static_cast<int>(refs->size()));
+    }
+    refs->push_back(f);
   }
 }
 
@@ -293,9 +327,11 @@ void WriteResult(JsonWriter& w, const RecognitionResult& r) {
 }  // namespace
 
 std::string FormatRecognitionJson(const std::vector<RecognitionResult>& matchers,
-                                  const std::vector<RecognitionResult>& baselines) {
+                                  const std::vector<RecognitionResult>& baselines,
+                                  const std::string& protocol) {
   JsonWriter w;
   w.BeginObject();
+  w.Key("protocol").String(protocol);
   const RecognitionResult* any =
       !matchers.empty() ? &matchers[0] : (!baselines.empty() ? &baselines[0] : nullptr);
   w.Key("queries").Integer(any ? any->queries : 0);
@@ -310,10 +346,26 @@ std::string FormatRecognitionJson(const std::vector<RecognitionResult>& matchers
   return w.str();
 }
 
-RecognitionSets ReadRecognitionSets(const std::string& labelled, const std::string& references,
-                                    const std::string& queries) {
+RecognitionSets ReadRecognitionSets(const std::string& protocol, const std::string& labelled,
+                                    const std::string& references, const std::string& queries) {
   RecognitionSets sets;
-  if (references == "first-per-label") {
+  if (!protocol.empty() && protocol != kFirstPerLabel && protocol != kLeaveOneOut) {
+    throw Error("--protocol: unknown protocol '" + protocol +
+                "' (first-per-label or leave-one-out)");
+  }
+  if (protocol == kLeaveOneOut) {
+    if (labelled.empty()) throw Error("--protocol leave-one-out needs -i LABELLED.fp");
+    if (!references.empty()) throw Error("--references is not used with --protocol leave-one-out");
+    if (!queries.empty()) throw Error("--queries is not used with --protocol leave-one-out");
+    sets.protocol = kLeaveOneOut;
+    SplitLeaveOneOut(ReadFingerprintFile(labelled), &sets.references, &sets.queries,
+                     &sets.held_out);
+    if (sets.references.empty()) throw Error(labelled + ": no labelled fingerprints");
+    if (sets.queries.empty())
+      throw Error(labelled + ": no label has two fingerprints, nothing to leave out");
+    return sets;
+  }
+  if (references == kFirstPerLabel || (references.empty() && !labelled.empty())) {
     if (labelled.empty()) throw Error("--references first-per-label needs -i FILE");
     SplitFirstPerLabel(ReadFingerprintFile(labelled), &sets.references, &sets.queries);
     if (sets.references.empty()) throw Error(labelled + ": no labelled fingerprints");
@@ -325,7 +377,11 @@ RecognitionSets ReadRecognitionSets(const std::string& labelled, const std::stri
       SplitFirstPerLabel(ReadFingerprintFile(queries), &unused, &sets.queries);
     }
   } else {
+    if (references.empty()) throw Error("either -i LABELLED.fp or --references REFS.fp is needed");
     if (!labelled.empty()) throw Error("-i is only used with --references first-per-label");
+    if (!protocol.empty())
+      throw Error("--protocol splits -i's file; it is not used with a reference file");
+    sets.protocol = kGivenSets;
     if (queries.empty()) throw Error("--queries is required with a reference file");
     sets.references = ReadFingerprintFile(references);
     sets.queries = ReadFingerprintFile(queries);
@@ -348,8 +404,8 @@ std::vector<RecognitionResult> EvaluateBaselines(const RecognitionSets& sets,
     const bool any = std::any_of(r.begin(), r.end(), [](const auto& v) { return !v.empty(); });
     if (!any) continue;  // that sensor was not used
     rows.push_back(EvaluateRecognition(
-        kind == DescriptorKind::kColour ? "colour_histogram" : "range_histogram", sets.references,
-        sets.queries, DescriptorRanker(r, q)));
+        kind == DescriptorKind::kColour ? "colour_histogram" : "range_histogram", sets,
+        DescriptorRanker(r, q)));
   }
   return rows;
 }

@@ -16,15 +16,21 @@ class FpEvalApp : public App {
   FpEvalApp()
       : App("fp-eval",
             "fp-eval: place recognition as in the paper's Table 1. Either --references REFS.fp "
-            "--queries QUERIES.fp, or -i LABELLED.fp --references first-per-label (the first "
-            "fingerprint of each label is its reference, the others are queries); adding "
-            "--queries OTHER.fp to the latter takes the queries from OTHER.fp instead (its "
-            "fingerprints that are not the first of their label), e.g. the same places in a "
-            "changed world."),
+            "--queries QUERIES.fp, or -i LABELLED.fp with --protocol first-per-label (the "
+            "default; also --references first-per-label: the first fingerprint of each label is "
+            "its reference, the others are queries; adding --queries OTHER.fp takes the queries "
+            "from OTHER.fp instead, its fingerprints that are not the first of their label, e.g. "
+            "the same places in a changed world) or --protocol leave-one-out (every fingerprint "
+            "whose label has two or more is a query against all the others; single places are "
+            "distractors only)."),
         input_("i", "input", "Labelled fingerprints (.fp)", false, "", "LABELLED.fp", cmd()),
-        refs_("r", "references", "Reference fingerprints (.fp), or first-per-label", true, "",
+        refs_("r", "references", "Reference fingerprints (.fp), or first-per-label", false, "",
               "REFS.fp", cmd()),
         queries_("q", "queries", "Query fingerprints (.fp)", false, "", "QUERIES.fp", cmd()),
+        protocol_("p", "protocol",
+                  "How -i's labelled fingerprints split: first-per-label (default) or "
+                  "leave-one-out",
+                  false, "", "NAME", cmd()),
         matchers_("m", "matchers",
                   "all, or a comma list of min_energy, global_alignment, "
                   "global_alignment_uncertainty",
@@ -42,13 +48,13 @@ class FpEvalApp : public App {
   void Run() override {
     const Config cfg = LoadConfig(config_.getValue());
     const auto kinds = ParseMatcherList(matchers_.getValue(), "--matchers");
-    const RecognitionSets sets =
-        ReadRecognitionSets(input_.getValue(), refs_.getValue(), queries_.getValue());
+    const RecognitionSets sets = ReadRecognitionSets(protocol_.getValue(), input_.getValue(),
+                                                     refs_.getValue(), queries_.getValue());
     std::vector<RecognitionResult> results;
     for (MatcherKind kind : kinds) {
       const auto matcher = MakeMatcher(kind, cfg.matching);
       results.push_back(
-          EvaluateRecognition(std::string(MatcherName(kind)), sets.references, sets.queries,
+          EvaluateRecognition(std::string(MatcherName(kind)), sets,
                               MatcherRanker(*matcher, sets.references, sets.queries)));
     }
     // The peer baselines, in the same harness, reported apart from the matchers.
@@ -61,16 +67,20 @@ class FpEvalApp : public App {
     }
     std::vector<RecognitionResult> rows = results;
     rows.insert(rows.end(), baselines.begin(), baselines.end());
-    std::cout << sets.references.size() << " references, " << sets.queries.size() << " queries\n"
+    std::cout << "protocol: " << sets.protocol << "\n"
+              << sets.references.size() << " references"
+              << (sets.held_out.empty() ? "" : " (each query's own entry held out)") << ", "
+              << sets.queries.size() << " queries\n"
               << FormatRecognitionTable(rows);
     if (!json_.getValue().empty()) {
-      WriteFileAtomically(json_.getValue(), FormatRecognitionJson(results, baselines));
+      WriteFileAtomically(json_.getValue(),
+                          FormatRecognitionJson(results, baselines, sets.protocol));
     }
   }
 
  private:
-  TCLAP::ValueArg<std::string> input_, refs_, queries_, matchers_, config_, json_, descriptors_,
-      query_descriptors_;
+  TCLAP::ValueArg<std::string> input_, refs_, queries_, protocol_, matchers_, config_, json_,
+      descriptors_, query_descriptors_;
 };
 
 }  // namespace

@@ -13,6 +13,13 @@
 //    right reference normalised over all references (golden-section search on log τ), i.e.
 //    the calibration of the cost → probability mapping on these data.
 // Any ranker plugs in: the three matchers, or a baseline that scores references (histograms).
+// Two protocols split one labelled file (fp-eval --protocol):
+//  - first-per-label (the paper's): the first fingerprint of each label is its reference, the
+//    others are queries;
+//  - leave-one-out: every fingerprint whose label has at least two is a query against ALL the
+//    others (its own entry held out); a label with one fingerprint is a distractor only
+//    (reference, never query). Every same-place pair is then tried both ways, and the labels
+//    of single places compete with the right one as in first-per-label.
 #pragma once
 
 #include <functional>
@@ -53,11 +60,13 @@ struct RecognitionResult {
   std::vector<int> ranks;  ///< per query
 };
 
-/// Runs the protocol for one ranker.
+/// Runs the protocol for one ranker. `held_out`, when not empty, gives per query the index of
+/// a reference that is not one for that query (leave-one-out: the query itself; -1: none); its
+/// cost is ignored and its label only counts in R when another reference has it.
 RecognitionResult EvaluateRecognition(const std::string& name,
                                       const std::vector<Fingerprint>& references,
-                                      const std::vector<Fingerprint>& queries,
-                                      const Ranker& ranker);
+                                      const std::vector<Fingerprint>& queries, const Ranker& ranker,
+                                      const std::vector<int>& held_out = {});
 
 /// The ranker of a matcher (all rotations; heading from the match).
 Ranker MatcherRanker(const Matcher& matcher, const std::vector<Fingerprint>& references,
@@ -74,23 +83,46 @@ Ranker DescriptorRanker(const std::vector<std::vector<float>>& references,
 void SplitFirstPerLabel(const std::vector<Fingerprint>& all, std::vector<Fingerprint>* references,
                         std::vector<Fingerprint>* queries);
 
-/// The paper-like text table (one row per result) and the JSON report (schema in README).
+/// Leave-one-out: every labelled fingerprint is a reference (file order); those whose label
+/// has at least two fingerprints are also queries, and `held_out[q]` is the index of query q
+/// among the references. Unlabelled fingerprints are skipped.
+void SplitLeaveOneOut(const std::vector<Fingerprint>& all, std::vector<Fingerprint>* references,
+                      std::vector<Fingerprint>* queries, std::vector<int>* held_out);
+
+/// The protocol names of fp-eval --protocol.
+inline constexpr const char* kFirstPerLabel = "first-per-label";
+inline constexpr const char* kLeaveOneOut = "leave-one-out";
+/// The protocol name of two separate files (--references REFS.fp --queries QUERIES.fp).
+inline constexpr const char* kGivenSets = "given";
+
+/// The paper-like text table (one row per result) and the JSON report (schema in README);
+/// `protocol` (kFirstPerLabel, kLeaveOneOut or kGivenSets) is the report's "protocol" key.
 std::string FormatRecognitionTable(const std::vector<RecognitionResult>& results);
 std::string FormatRecognitionJson(const std::vector<RecognitionResult>& matchers,
-                                  const std::vector<RecognitionResult>& baselines);
+                                  const std::vector<RecognitionResult>& baselines,
+                                  const std::string& protocol = kFirstPerLabel);
 
 /// The references and queries of one evaluation, as fp-eval is told them.
 struct RecognitionSets {
+  std::string protocol = kFirstPerLabel;
   std::vector<Fingerprint> references;
   std::vector<Fingerprint> queries;
+  std::vector<int> held_out;  ///< leave-one-out: query q is references[held_out[q]]; else empty
 };
-/// Either `references` = "first-per-label" with `labelled` a labelled .fp file (its first
-/// fingerprint of each label is the reference, the rest queries; a `queries` file, when given,
-/// supplies the queries instead: its fingerprints that are not the first of their label), or
-/// `references` and `queries` two .fp files (`labelled` empty). Throws fp::Error naming the
-/// file or option on a wrong combination, an empty reference set or no queries.
-RecognitionSets ReadRecognitionSets(const std::string& labelled, const std::string& references,
-                                    const std::string& queries);
+/// `protocol` empty or kFirstPerLabel, with `labelled` a labelled .fp file: its first
+/// fingerprint of each label is the reference, the rest queries (a `queries` file, when given,
+/// supplies the queries instead: its fingerprints that are not the first of their label);
+/// `references` = "first-per-label" says the same. kLeaveOneOut with `labelled`: the
+/// leave-one-out split of it (SplitLeaveOneOut; no `queries`). With `references` and `queries`
+/// two .fp files (`labelled` and `protocol` empty) the protocol is kGivenSets. Throws fp::Error
+/// naming the file or option on a wrong combination or protocol name, an empty reference set
+/// or no queries.
+RecognitionSets ReadRecognitionSets(const std::string& protocol, const std::string& labelled,
+                                    const std::string& references, const std::string& queries);
+
+/// EvaluateRecognition on the sets (their held-out references excluded per query).
+RecognitionResult EvaluateRecognition(const std::string& name, const RecognitionSets& sets,
+                                      const Ranker& ranker);
 
 /// The peer baselines' rows (colour and range histograms) for the sets, from the descriptor
 /// files of the references and of the queries (fp-extract --descriptors); a baseline whose
