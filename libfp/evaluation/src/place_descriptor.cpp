@@ -13,6 +13,7 @@
 #include "fp/common/error.h"
 #include "fp/common/line_reader.h"
 #include "fp/evaluation/appearance_histogram.h"
+#include "fp/evaluation/fourier_signature.h"
 #include "fp/sensors/laser_features.h"
 #include "fp/sensors/panorama.h"
 
@@ -40,13 +41,20 @@ std::vector<float> ColourDescriptor(const Panorama& panorama) {
   return Flatten(AppearanceHistogram(panorama.image));
 }
 
+void DescribePanorama(const Panorama& panorama, PlaceDescriptor& d) {
+  d.colour = ColourDescriptor(panorama);
+  FourierSignatureOptions fourier;
+  fourier.coefficients = kFourierCoefficients;
+  d.fourier = FourierSignature(panorama, fourier);
+}
+
 PlaceDescriptor DescribeFrame(const SensorFrame& frame, const PlaceExtractorOptions& options,
                               const std::string& source) {
   PlaceDescriptor d;
   d.id = std::to_string(frame.index);
   if (options.extract.use_camera && !frame.images.empty()) {
     const std::string where = source + ": frame " + std::to_string(frame.index) + " image 0";
-    d.colour = ColourDescriptor(PanoramaFromObservation(*frame.images[0], options.panorama, where));
+    DescribePanorama(PanoramaFromObservation(*frame.images[0], options.panorama, where), d);
   }
   if (options.extract.use_laser) {
     std::vector<float> h(kRangeBins, 0.0f);
@@ -74,12 +82,16 @@ double DescriptorDistance(const std::vector<float>& a, const std::vector<float>&
 }
 
 std::string FormatDescriptorFile(const std::vector<PlaceDescriptor>& ds) {
-  std::string out = "# place descriptors v1 (peer baselines): id label colour range\n";
+  std::string out = "# place descriptors v1 (peer baselines): id label colour range [fourier]\n";
   for (const PlaceDescriptor& d : ds) {
     out += "id=" + d.id + " label=" + (d.label.empty() ? "-" : d.label) + " colour=";
     AppendList(out, d.colour);
     out += " range=";
     AppendList(out, d.range);
+    if (!d.fourier.empty()) {
+      out += " fourier=";
+      AppendList(out, d.fourier);
+    }
     out += "\n";
   }
   return out;
@@ -125,6 +137,13 @@ std::vector<PlaceDescriptor> ReadDescriptorFile(const std::string& path) {
         parse_list(d.colour);
       } else if (key == "range") {
         parse_list(d.range);
+      } else if (key == "fourier") {
+        parse_list(d.fourier);
+        if (d.fourier.size() % (2 * kFourierCoefficients) != 0)
+          throw ParseError(path, number,
+                           "'fourier': " + std::to_string(d.fourier.size()) +
+                               " values are not bands of " + std::to_string(kFourierCoefficients) +
+                               " complex coefficients");
       } else {
         throw ParseError(path, number, "unknown field '" + key + "'");
       }
@@ -144,7 +163,10 @@ std::vector<std::vector<float>> DescriptorsOf(const std::vector<PlaceDescriptor>
   for (const auto& f : fingerprints) {
     const auto it = by_id.find(f.id);
     if (it == by_id.end()) throw Error(file + ": no descriptor for fingerprint id '" + f.id + "'");
-    out.push_back(kind == DescriptorKind::kColour ? it->second->colour : it->second->range);
+    const PlaceDescriptor& d = *it->second;
+    out.push_back(kind == DescriptorKind::kColour  ? d.colour
+                  : kind == DescriptorKind::kRange ? d.range
+                                                   : d.fourier);
   }
   return out;
 }

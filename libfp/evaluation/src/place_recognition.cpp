@@ -7,6 +7,7 @@
 
 #include "fp/common/error.h"
 #include "fp/common/json_writer.h"
+#include "fp/evaluation/fourier_signature.h"
 #include "fp/evaluation/place_descriptor.h"
 #include "fp/model/fingerprint_io.h"
 
@@ -77,6 +78,20 @@ Ranker DescriptorRanker(const std::vector<std::vector<float>>& references,
   return [&references, &queries](std::size_t q) {
     QueryScores s;
     for (const auto& r : references) s.costs.push_back(DescriptorDistance(r, queries[q]));
+    return s;
+  };
+}
+
+Ranker FourierSignatureRanker(const std::vector<std::vector<float>>& references,
+                              const std::vector<std::vector<float>>& queries) {
+  return [&references, &queries](std::size_t q) {
+    QueryScores s;
+    for (const auto& r : references) {
+      s.costs.push_back(FourierSignatureDistance(r, queries[q], kFourierCoefficients));
+      s.headings.push_back(r.empty() || queries[q].empty()
+                               ? 0.0
+                               : FourierSignatureHeading(queries[q], r, kFourierCoefficients));
+    }
     return s;
   };
 }
@@ -398,14 +413,19 @@ std::vector<RecognitionResult> EvaluateBaselines(const RecognitionSets& sets,
   const auto query_desc =
       query_descriptors == reference_descriptors ? ref_desc : ReadDescriptorFile(query_descriptors);
   std::vector<RecognitionResult> rows;
-  for (const DescriptorKind kind : {DescriptorKind::kColour, DescriptorKind::kRange}) {
+  for (const DescriptorKind kind :
+       {DescriptorKind::kColour, DescriptorKind::kRange, DescriptorKind::kFourier}) {
     const auto r = DescriptorsOf(ref_desc, sets.references, reference_descriptors, kind);
     const auto q = DescriptorsOf(query_desc, sets.queries, query_descriptors, kind);
     const bool any = std::any_of(r.begin(), r.end(), [](const auto& v) { return !v.empty(); });
-    if (!any) continue;  // that sensor was not used
-    rows.push_back(EvaluateRecognition(
-        kind == DescriptorKind::kColour ? "colour_histogram" : "range_histogram", sets,
-        DescriptorRanker(r, q)));
+    if (!any) continue;  // that sensor was not used (or an older file without that key)
+    if (kind == DescriptorKind::kFourier) {
+      rows.push_back(EvaluateRecognition("fourier_signature", sets, FourierSignatureRanker(r, q)));
+    } else {
+      rows.push_back(EvaluateRecognition(
+          kind == DescriptorKind::kColour ? "colour_histogram" : "range_histogram", sets,
+          DescriptorRanker(r, q)));
+    }
   }
   return rows;
 }

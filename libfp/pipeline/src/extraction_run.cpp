@@ -94,7 +94,13 @@ std::vector<Fingerprint> ExtractFromImageList(const std::string& csv, const Conf
     f.id = std::to_string(i);
     f.label = e.label;
     f.pose = e.pose;
-    if (descriptors) descriptors->push_back({f.id, f.label, ColourDescriptor(panorama), {}});
+    if (descriptors) {
+      PlaceDescriptor d;
+      d.id = f.id;
+      d.label = f.label;
+      DescribePanorama(panorama, d);
+      descriptors->push_back(std::move(d));
+    }
     Count(f, stats);
     out.push_back(std::move(f));
     if (progress) progress(static_cast<double>(i + 1) / entries.size(), out.size());

@@ -4,9 +4,13 @@
 //    Nourbakhsh, ICRA 2000; appearance_histogram.h), the camera baseline;
 //  - range: the rotation-invariant histogram of the lasers' ranges around the robot
 //    (`range_bins` bins over [0, range_max] m, normalised), the laser baseline — what a
-//    user would try before fingerprints: the room's size and shape without any order.
-// Descriptor files (.desc): one line per place, `id=… label=… colour=v,v,… range=v,v,…`
-// (either list may be empty), ids as in the fingerprint file they go with.
+//    user would try before fingerprints: the room's size and shape without any order;
+//  - fourier: the Fourier signature of the panorama (Menegatti et al. 2004;
+//    fourier_signature.h), rotation invariant with a heading from its phases.
+// Descriptor files (.desc): one line per place, `id=… label=… colour=v,v,… range=v,v,…
+// [fourier=v,v,…]` (any list may be empty; `fourier` was added later and is written only when
+// there is a camera image: files without it still read), ids as in the fingerprint file they go
+// with.
 #pragma once
 
 #include <string>
@@ -23,9 +27,14 @@ struct Panorama;
 struct PlaceDescriptor {
   std::string id;
   std::string label;
-  std::vector<float> colour;  ///< H×S histogram, sum 1; empty without camera
-  std::vector<float> range;   ///< range histogram, sum 1; empty without laser returns
+  std::vector<float> colour;   ///< H×S histogram, sum 1; empty without camera
+  std::vector<float> range;    ///< range histogram, sum 1; empty without laser returns
+  std::vector<float> fourier;  ///< Fourier signature (kFourierCoefficients per band); empty
+                               ///< without camera
 };
+
+/// The coefficients per band the .desc files store (FourierSignatureOptions' default).
+inline constexpr int kFourierCoefficients = 16;
 
 inline constexpr int kRangeBins = 32;
 inline constexpr double kRangeMax = 8.0;
@@ -39,6 +48,9 @@ PlaceDescriptor DescribeFrame(const SensorFrame& frame, const PlaceExtractorOpti
 /// The colour descriptor of a panorama (photos).
 std::vector<float> ColourDescriptor(const Panorama& panorama);
 
+/// The camera descriptors of a panorama (colour, fourier) filled into `d`.
+void DescribePanorama(const Panorama& panorama, PlaceDescriptor& d);
+
 /// χ² distance (symmetric, cv::HISTCMP_CHISQR_ALT) between two histograms of equal size;
 /// +inf when either is empty (no information: ranked last).
 double DescriptorDistance(const std::vector<float>& a, const std::vector<float>& b);
@@ -47,7 +59,7 @@ std::string FormatDescriptorFile(const std::vector<PlaceDescriptor>& descriptors
 /// Reads a .desc file; throws fp::Error "file:line: reason" for a malformed line.
 std::vector<PlaceDescriptor> ReadDescriptorFile(const std::string& path);
 
-enum class DescriptorKind { kColour, kRange };
+enum class DescriptorKind { kColour, kRange, kFourier };
 /// The descriptor of each fingerprint (matched by id), of the given kind. Throws fp::Error
 /// "FILE: no descriptor for fingerprint id 'ID'" when one is missing from `all` (read from
 /// `file`).

@@ -78,6 +78,12 @@ Ranker MatcherRanker(const Matcher& matcher, const std::vector<Fingerprint>& ref
 Ranker DescriptorRanker(const std::vector<std::vector<float>>& references,
                         const std::vector<std::vector<float>>& queries);
 
+/// The ranker of the Fourier-signature baseline (fourier_signature.h): the L1 distance of the
+/// magnitudes, the heading from the phases. Signatures as the .desc files store them
+/// (kFourierCoefficients per band).
+Ranker FourierSignatureRanker(const std::vector<std::vector<float>>& references,
+                              const std::vector<std::vector<float>>& queries);
+
 /// Splits labelled fingerprints: the first of each label becomes its reference, the rest
 /// queries (file order). Unlabelled fingerprints are skipped.
 void SplitFirstPerLabel(const std::vector<Fingerprint>& all, std::vector<Fingerprint>* references,
@@ -124,9 +130,9 @@ RecognitionSets ReadRecognitionSets(const std::string& protocol, const std::stri
 RecognitionResult EvaluateRecognition(const std::string& name, const RecognitionSets& sets,
                                       const Ranker& ranker);
 
-/// The peer baselines' rows (colour and range histograms) for the sets, from the descriptor
-/// files of the references and of the queries (fp-extract --descriptors); a baseline whose
-/// sensor was not used (no reference has that descriptor) is left out.
+/// The peer baselines' rows (colour and range histograms, Fourier signature) for the sets, from the
+/// descriptor files of the references and of the queries (fp-extract --descriptors); a baseline
+/// whose sensor was not used (no reference has that descriptor) is left out.
 std::vector<RecognitionResult> EvaluateBaselines(const RecognitionSets& sets,
                                                  const std::string& reference_descriptors,
                                                  const std::string& query_descriptors);
