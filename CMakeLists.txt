@@ -35,7 +35,7 @@ endif()
 # MRPT 2.5 from Debian 12. Its targets do not carry OpenCV's include directories, so OpenCV is
 # found separately (docs/design.md "MRPT pitfalls").
 find_package(MRPT 2.5 REQUIRED COMPONENTS config system math poses obs maps graphs slam)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d)
 find_package(Ceres REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 # TCLAP ships header-only inside MRPT (no CMake package of its own).

@@ -14,6 +14,7 @@
 #include "fp/common/line_reader.h"
 #include "fp/evaluation/appearance_histogram.h"
 #include "fp/evaluation/fourier_signature.h"
+#include "fp/evaluation/sift_descriptors.h"
 #include "fp/sensors/laser_features.h"
 #include "fp/sensors/panorama.h"
 
@@ -46,6 +47,7 @@ void DescribePanorama(const Panorama& panorama, PlaceDescriptor& d) {
   FourierSignatureOptions fourier;
   fourier.coefficients = kFourierCoefficients;
   d.fourier = FourierSignature(panorama, fourier);
+  d.sift = SiftDescriptors(panorama);
 }
 
 PlaceDescriptor DescribeFrame(const SensorFrame& frame, const PlaceExtractorOptions& options,

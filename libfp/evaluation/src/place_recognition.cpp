@@ -3,12 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 
+#include <mrpt/system/filesystem.h>
 #include "fp/common/error.h"
 #include "fp/common/json_writer.h"
+
+#include "fp/evaluation/bag_of_words.h"
 #include "fp/evaluation/fourier_signature.h"
 #include "fp/evaluation/place_descriptor.h"
+#include "fp/evaluation/sift_descriptors.h"
 #include "fp/model/fingerprint_io.h"
 
 namespace fp {
@@ -425,6 +430,27 @@ std::vector<RecognitionResult> EvaluateBaselines(const RecognitionSets& sets,
       rows.push_back(EvaluateRecognition(
           kind == DescriptorKind::kColour ? "colour_histogram" : "range_histogram", sets,
           DescriptorRanker(r, q)));
+    }
+  }
+  // The bag of words, from the sidecar SIFT files (left out when there are none).
+  const std::string ref_sift = SiftFileFor(reference_descriptors);
+  const std::string query_sift = SiftFileFor(query_descriptors);
+  if (mrpt::system::fileExists(ref_sift) && mrpt::system::fileExists(query_sift)) {
+    const auto ref_by_id = ReadSiftFile(ref_sift);
+    const auto query_by_id = query_sift == ref_sift ? ref_by_id : ReadSiftFile(query_sift);
+    const auto of = [](const std::map<std::string, cv::Mat>& by_id,
+                       const std::vector<Fingerprint>& fps) {
+      std::vector<cv::Mat> out;
+      for (const Fingerprint& f : fps) {
+        const auto it = by_id.find(f.id);
+        out.push_back(it == by_id.end() ? cv::Mat() : it->second);  // none: no camera
+      }
+      return out;
+    };
+    const auto r = of(ref_by_id, sets.references), q = of(query_by_id, sets.queries);
+    if (std::any_of(r.begin(), r.end(), [](const cv::Mat& m) { return !m.empty(); })) {
+      rows.push_back(
+          EvaluateRecognition("bag_of_words", sets, BagOfWordsRanker(r, q, sets.held_out)));
     }
   }
   return rows;

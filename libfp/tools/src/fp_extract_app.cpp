@@ -2,11 +2,13 @@
 // formats; laser corners, segment ends and beacons, camera edges and hue patches, fused) with
 // one fingerprint per sensory frame or per place event, or a CSV list of 360° photos (one
 // vision-only fingerprint each; fp/pipeline/extraction_run.h).
+#include <algorithm>
 #include <chrono>
 #include <iomanip>
 #include <iostream>
 
 #include "fp/common/atomic_file.h"
+#include "fp/evaluation/sift_descriptors.h"
 #include "fp/model/fingerprint_io.h"
 #include "fp/pipeline/config.h"
 #include "fp/pipeline/extraction_run.h"
@@ -56,8 +58,9 @@ class FpExtractApp : public App {
                 false, "", "CONFIG.ini", cmd()),
         output_("o", "output", "Output fingerprint file", true, "", "OUT.fp", cmd()),
         descriptors_("", "descriptors",
-                     "Also write the peer baselines' descriptors (colour and range histograms) "
-                     "for fp-eval",
+                     "Also write the peer baselines' descriptors (colour and range histograms, "
+                     "Fourier signature; the SIFT descriptors of the bag of words beside it, "
+                     "OUT.desc.sift.yml.gz) for fp-eval",
                      false, "", "OUT.desc", cmd()) {
     cmd().xorAdd(input_, images_);
   }
@@ -80,7 +83,12 @@ class FpExtractApp : public App {
       }
     }
     WriteFingerprintFile(output_.getValue(), fps);
-    if (want) WriteFileAtomically(descriptors_.getValue(), FormatDescriptorFile(descs));
+    if (want) {
+      WriteFileAtomically(descriptors_.getValue(), FormatDescriptorFile(descs));
+      // The bag-of-words baseline's SIFT descriptors, too many for the text file: beside it.
+      if (std::any_of(descs.begin(), descs.end(), [](const auto& d) { return !d.sift.empty(); }))
+        WriteSiftFile(SiftFileFor(descriptors_.getValue()), descs);
+    }
     Summarize(stats, fps.size(), std::chrono::duration<double>(Clock::now() - t0).count());
   }
 

@@ -6,13 +6,16 @@
 //    (`range_bins` bins over [0, range_max] m, normalised), the laser baseline — what a
 //    user would try before fingerprints: the room's size and shape without any order;
 //  - fourier: the Fourier signature of the panorama (Menegatti et al. 2004;
-//    fourier_signature.h), rotation invariant with a heading from its phases.
+//    fourier_signature.h), rotation invariant with a heading from its phases;
+//  - sift: the SIFT descriptors of the panorama for the bag-of-words baseline (bag_of_words.h),
+//    not in the .desc file but in its sidecar (sift_descriptors.h).
 // Descriptor files (.desc): one line per place, `id=… label=… colour=v,v,… range=v,v,…
 // [fourier=v,v,…]` (any list may be empty; `fourier` was added later and is written only when
 // there is a camera image: files without it still read), ids as in the fingerprint file they go
 // with.
 #pragma once
 
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
@@ -31,6 +34,7 @@ struct PlaceDescriptor {
   std::vector<float> range;    ///< range histogram, sum 1; empty without laser returns
   std::vector<float> fourier;  ///< Fourier signature (kFourierCoefficients per band); empty
                                ///< without camera
+  cv::Mat sift;  ///< SIFT descriptors (N × 128, CV_8U); empty without camera; sidecar file
 };
 
 /// The coefficients per band the .desc files store (FourierSignatureOptions' default).
@@ -48,7 +52,7 @@ PlaceDescriptor DescribeFrame(const SensorFrame& frame, const PlaceExtractorOpti
 /// The colour descriptor of a panorama (photos).
 std::vector<float> ColourDescriptor(const Panorama& panorama);
 
-/// The camera descriptors of a panorama (colour, fourier) filled into `d`.
+/// The camera descriptors of a panorama (colour, fourier, sift) filled into `d`.
 void DescribePanorama(const Panorama& panorama, PlaceDescriptor& d);
 
 /// χ² distance (symmetric, cv::HISTCMP_CHISQR_ALT) between two histograms of equal size;

@@ -1,0 +1,41 @@
+// What the bag-of-words baseline (bag_of_words.h) knows of a panorama: its SIFT descriptors
+// (Lowe 2004; cv::SIFT of OpenCV's features2d), kept raw because the vocabulary is trained at
+// evaluation time on the references only (for leave-one-out: on all places but the query).
+// They are too many for the text .desc file, so fp-extract --descriptors OUT.desc writes them
+// beside it to OUT.desc.sift.yml.gz (SiftFileFor), an OpenCV FileStorage file (gzip, base64
+// matrices): one CV_8U matrix (N × 128) per place id.
+#pragma once
+
+#include <map>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+namespace fp {
+
+struct Panorama;
+struct PlaceDescriptor;
+
+/// The defaults are the best of a few tried on real photos (README "fp-eval").
+struct SiftOptions {
+  int max_features = 1000;  ///< the strongest keypoints kept (cv::SIFT nfeatures)
+  double low_deg = -90.0;   ///< elevation range searched (degrees, up > 0), clipped to the image
+  double high_deg = 90.0;
+};
+
+/// The SIFT descriptors (N × 128, CV_8U) of the panorama's grey image within the elevation
+/// range. Throws fp::Error for an empty panorama or an empty range.
+cv::Mat SiftDescriptors(const Panorama& panorama, const SiftOptions& options = {});
+
+/// The sidecar file of a .desc file: `desc_path` + ".sift.yml.gz".
+std::string SiftFileFor(const std::string& desc_path);
+
+/// Writes the `sift` matrices of the descriptors (places without any are left out) to `path`,
+/// atomically (temp file + rename). Throws fp::Error naming the path when the write fails.
+void WriteSiftFile(const std::string& path, const std::vector<PlaceDescriptor>& descriptors);
+
+/// Reads a sidecar file: place id → descriptors. Throws fp::Error naming the file when it
+/// cannot be read or a matrix is not N × 128 CV_8U.
+std::map<std::string, cv::Mat> ReadSiftFile(const std::string& path);
+
+}  // namespace fp

@@ -1,0 +1,90 @@
+#include "fp/evaluation/sift_descriptors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "fp/common/error.h"
+#include "fp/evaluation/place_descriptor.h"
+#include "fp/sensors/panorama.h"
+
+namespace fp {
+namespace {
+constexpr int kSiftSize = 128;
+}  // namespace
+
+cv::Mat SiftDescriptors(const Panorama& panorama, const SiftOptions& options) {
+  if (panorama.image.empty()) throw Error("SIFT: empty panorama");
+  const int rows = panorama.image.rows;
+  const int top = static_cast<int>(std::clamp(
+      std::floor(panorama.ElevationToRow(options.high_deg * M_PI / 180.0)), 0.0, double(rows)));
+  const int bottom = static_cast<int>(std::clamp(
+      std::ceil(panorama.ElevationToRow(options.low_deg * M_PI / 180.0)), 0.0, double(rows)));
+  if (bottom - top < 16) throw Error("SIFT: the elevation range is not in the image");
+  cv::Mat grey;
+  cv::cvtColor(panorama.image.rowRange(top, bottom), grey, cv::COLOR_BGR2GRAY);
+  const cv::Ptr<cv::SIFT> sift = cv::SIFT::create(options.max_features, 3, 0.04, 10, 1.6, CV_8U);
+  std::vector<cv::KeyPoint> keypoints;
+  cv::Mat descriptors;
+  sift->detectAndCompute(grey, cv::noArray(), keypoints, descriptors);
+  if (descriptors.empty()) return cv::Mat(0, kSiftSize, CV_8U);
+  return descriptors;
+}
+
+std::string SiftFileFor(const std::string& desc_path) {
+  return desc_path + ".sift.yml.gz";
+}
+
+void WriteSiftFile(const std::string& path, const std::vector<PlaceDescriptor>& descriptors) {
+  // FileStorage picks the format and compression from the name, so the temporary file keeps
+  // the ending; renamed over `path` once complete.
+  const std::string tmp = path + ".tmp.yml.gz";
+  try {
+    cv::FileStorage fs(tmp, cv::FileStorage::WRITE | cv::FileStorage::BASE64);
+    if (!fs.isOpened()) throw Error(path + ": cannot write the SIFT file");
+    fs << "format"
+       << "fp-sift v1";
+    fs << "places"
+       << "[";
+    for (const PlaceDescriptor& d : descriptors) {
+      if (d.sift.empty()) continue;
+      fs << "{"
+         << "id" << d.id << "sift" << d.sift << "}";
+    }
+    fs << "]";
+    fs.release();
+  } catch (const cv::Exception& e) {
+    std::remove(tmp.c_str());
+    throw Error(path + ": cannot write the SIFT file (" + e.what() + ")");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw Error(path + ": cannot write the SIFT file");
+  }
+}
+
+std::map<std::string, cv::Mat> ReadSiftFile(const std::string& path) {
+  std::map<std::string, cv::Mat> out;
+  try {
+    cv::FileStorage fs(path, cv::FileStorage::READ);
+    if (!fs.isOpened()) throw Error(path + ": cannot open the SIFT file");
+    if (static_cast<std::string>(fs["format"]) != "fp-sift v1")
+      throw Error(path + ": not an fp-sift v1 file");
+    for (const cv::FileNode& place : fs["places"]) {
+      const std::string id = place["id"];
+      cv::Mat m;
+      place["sift"] >> m;
+      if (id.empty()) throw Error(path + ": a place without an id");
+      if (m.type() != CV_8U || m.cols != kSiftSize)
+        throw Error(path + ": place '" + id + "': not N × 128 8-bit SIFT descriptors");
+      out[id] = m;
+    }
+  } catch (const cv::Exception& e) {
+    throw Error(path + ": cannot read the SIFT file (" + e.what() + ")");
+  }
+  return out;
+}
+
+}  // namespace fp
