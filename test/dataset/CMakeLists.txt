@@ -1,13 +1,16 @@
 # Tests on real data (label "dataset"): /usr/share/mrpt/datasets and ../shared/datasets — the SENA
 # rawlog, the 360° photos, the CARMEN logs replayed (carmen_replay_test: the replay itself on the
 # first lines of a real log; carmen_extraction_test: extraction on the whole replays;
-# loop_closure_dataset_test: topo-slam's loop closing and global localization on them).
+# loop_closure_dataset_test: topo-slam's loop closing and global localization on them;
+# place_recognition_dataset_test: fp-eval's rows, matchers and peer baselines, under both
+# protocols on the photos).
 find_package(ZLIB REQUIRED)
 add_executable(fp_dataset_tests
   extraction_dataset_test.cpp
   carmen_replay_test.cpp
   carmen_extraction_test.cpp
   loop_closure_dataset_test.cpp
+  place_recognition_dataset_test.cpp
 )
 target_link_libraries(fp_dataset_tests PRIVATE fp fp_test_support ZLIB::ZLIB GTest::gtest
                       GTest::gtest_main)
