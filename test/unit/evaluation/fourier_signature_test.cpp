@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "fp/common/error.h"
+#include "fp/evaluation/place_recognition.h"
 #include "fp/model/feature.h"
 #include "fp/sensors/panorama.h"
 
@@ -74,6 +75,29 @@ TEST(FourierSignature, PhasesGiveTheHeadingInTheMatchersConvention) {
           << "direction " << direction << " shift " << shift << ": " << heading;
     }
   }
+}
+
+TEST(FourierSignature, ItsRankerFillsTheHeadingColumnAsTheMatchersDo) {
+  // Two places; each query is its place turned by a known heading, with the poses saying so.
+  std::vector<Fingerprint> refs(2), queries(2);
+  std::vector<std::vector<float>> ref_sigs, query_sigs;
+  const int shifts[2] = {64, -150};
+  for (int i = 0; i < 2; ++i) {
+    const cv::Mat scene = RandomScene(10 + i);
+    const Panorama ref = Make(scene), query = Make(Rolled(scene, shifts[i]));
+    refs[i].label = queries[i].label = "place" + std::to_string(i);
+    refs[i].pose = Pose2D{0, 0, 0.3};
+    queries[i].pose = Pose2D{0, 0,
+                             0.3 + ref.geometry.ColumnToBearing(0.0, 512) -
+                                 ref.geometry.ColumnToBearing(shifts[i], 512)};
+    ref_sigs.push_back(FourierSignature(ref));
+    query_sigs.push_back(FourierSignature(query));
+  }
+  const RecognitionResult r =
+      EvaluateRecognition("fourier", refs, queries, FourierSignatureRanker(ref_sigs, query_sigs));
+  EXPECT_EQ(r.right, 2);
+  EXPECT_EQ(r.heading_samples, 2);
+  EXPECT_LT(r.heading_error_mean_deg, 0.5);
 }
 
 TEST(FourierSignature, InvalidOptionsAreErrors) {

@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "fp/common/atomic_file.h"
 #include "fp/test/launch_app.h"
 
 namespace fp {
@@ -37,6 +38,25 @@ TEST(Tools, FpMatchRanksTheDemoFingerprints) {
   mrpt::system::deleteFile(json);
 }
 
+TEST(Tools, FpEvalLeavesOneOutOfTheDemoQueries) {
+  // The demo queries: three places, three fingerprints each; every one a query against the
+  // eight others.
+  const std::string json = mrpt::system::getTempFileName() + "_eval.json";
+  const std::string demo = std::string(FP_SOURCE_DIR) + "/datasets/demo/";
+  testing::internal::CaptureStdout();
+  const Outcome o = Launch(
+      *MakeFpEvalApp(), {"-i", demo + "queries.fp", "--protocol", "leave-one-out", "--json", json});
+  const std::string out = testing::internal::GetCapturedStdout();
+  EXPECT_EQ(o.status, kExitOk) << o.err;
+  EXPECT_NE(out.find("protocol: leave-one-out"), std::string::npos) << out;
+  EXPECT_NE(out.find("9 references (each query's own entry held out), 9 queries"),
+            std::string::npos)
+      << out;
+  const std::string report = ReadWholeFile(json);
+  EXPECT_NE(report.find("\"protocol\": \"leave-one-out\""), std::string::npos) << report;
+  mrpt::system::deleteFile(json);
+}
+
 TEST(Tools, ErrorsNameTheOptionOrTheFile) {
   EXPECT_EQ(Launch(*MakeFpMatchApp(), {"-r", "a.fp", "-q", "b.fp", "-k", "99999999999"}).status,
             kExitUsage);
@@ -46,6 +66,10 @@ TEST(Tools, ErrorsNameTheOptionOrTheFile) {
   const Outcome eval = Launch(*MakeFpEvalApp(), {"-r", "first-per-label"});
   EXPECT_EQ(eval.status, kExitFailure);
   EXPECT_NE(eval.err.find("needs -i"), std::string::npos) << eval.err;
+  const Outcome protocol = Launch(*MakeFpEvalApp(), {"-i", "x.fp", "--protocol", "every-other"});
+  EXPECT_EQ(protocol.status, kExitFailure);
+  EXPECT_NE(protocol.err.find("--protocol: unknown protocol 'every-other'"), std::string::npos)
+      << protocol.err;
   const Outcome rooms =
       Launch(*MakeFpSimulateApp(), {"-f", "plan.png", "--rooms", "abc", "-o", "x"});
   EXPECT_EQ(rooms.status, kExitFailure);
