@@ -12,7 +12,8 @@
 //  - fitted τ: the temperature of exp(−cost/τ) that maximises the mean log-probability of the
 //    right reference normalised over all references (golden-section search on log τ), i.e.
 //    the calibration of the cost → probability mapping on these data.
-// Any ranker plugs in: the three matchers, or a baseline that scores references (histograms).
+// Any ranker plugs in: the three matchers, or a peer baseline that scores references (colour
+// and range histograms, Fourier signature, bag of words).
 // Two protocols split one labelled file (fp-eval --protocol):
 //  - first-per-label (the paper's): the first fingerprint of each label is its reference, the
 //    others are queries;
