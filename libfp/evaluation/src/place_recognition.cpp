@@ -1,15 +1,14 @@
 #include "fp/evaluation/place_recognition.h"
 
+#include <mrpt/system/filesystem.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
 
-#include <mrpt/system/filesystem.h>
 #include "fp/common/error.h"
 #include "fp/common/json_writer.h"
-
 #include "fp/evaluation/bag_of_words.h"
 #include "fp/evaluation/fourier_signature.h"
 #include "fp/evaluation/place_descriptor.h"
