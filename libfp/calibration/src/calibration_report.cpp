@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "fp/common/chart.h"
 #include "fp/common/error.h"
 #include "fp/common/json_writer.h"
 
@@ -89,11 +90,35 @@ std::string FormatCalibrationText(const std::vector<TypeCalibration>& types) {
   return out;
 }
 
+namespace {
+
+// What a type's extraction value is, with its unit (uncertainty.h).
+const char* ValueName(FeatureType type) {
+  switch (type) {
+    case FeatureType::kVerticalEdge:
+      return "edge gradient (grey levels / pixel)";
+    case FeatureType::kHue:
+      return "hue patch mean saturation (0..1)";
+    case FeatureType::kCorner:
+    case FeatureType::kSegmentEnd:
+      return "distance from the robot (m)";
+    default:
+      return "extraction value";
+  }
+}
+
+}  // namespace
+
 std::string RenderCalibrationPng(const std::vector<TypeCalibration>& types,
                                  const std::vector<ReobservationSample>& samples) {
-  const int pw = 420, ph = 320, m = 40;
+  // One chart per type: u(value) before and after the fit over the data — the histogram of the
+  // samples' values (grey bars, scaled to the tallest) and each bin's re-observed share (green
+  // dots, larger with more samples).
+  const int pw = 460, ph = 380, left = 60, right = 20, top = 50, bottom = 80;
   cv::Mat img(ph, pw * static_cast<int>(std::max<std::size_t>(types.size(), 1)), CV_8UC3,
               cv::Scalar(255, 255, 255));
+  const cv::Scalar histogram_colour(225, 225, 225), observed_colour(0, 140, 0);
+  const cv::Scalar before_colour(160, 160, 160), after_colour(200, 60, 0);
   for (std::size_t k = 0; k < types.size(); ++k) {
     const TypeCalibration& t = types[k];
     const int x0 = static_cast<int>(k) * pw;
@@ -110,12 +135,8 @@ std::string RenderCalibrationPng(const std::vector<TypeCalibration>& types,
       for (const auto* s : mine) lo = std::min(lo, s->value), hi = std::max(hi, s->value);
     }
     const double span = hi - lo > 0 ? hi - lo : 1.0;
-    const auto px = [&](double v) {
-      return x0 + m + static_cast<int>((v - lo) / span * (pw - 2 * m));
-    };
-    const auto py = [&](double u) { return ph - m - static_cast<int>(u * (ph - 2 * m)); };
-    cv::rectangle(img, {px(lo), py(1.0)}, {px(hi), py(0.0)}, {0, 0, 0});
-    // Binned observed rates.
+    const Chart chart(img, cv::Rect(x0 + left, top, pw - left - right, ph - top - bottom), lo,
+                      lo + span, 0.0, 1.0);
     const int bins = 12;
     std::vector<int> n(bins, 0), hit(bins, 0);
     for (const auto* s : mine) {
@@ -123,29 +144,40 @@ std::string RenderCalibrationPng(const std::vector<TypeCalibration>& types,
       ++n[b];
       hit[b] += s->reobserved;
     }
+    const int most = std::max(1, *std::max_element(n.begin(), n.end()));
+    for (int b = 0; b < bins; ++b) {
+      const double a = lo + b * span / bins, z = lo + (b + 1) * span / bins;
+      cv::rectangle(img, chart.At(a, static_cast<double>(n[b]) / most), chart.At(z, 0.0),
+                    histogram_colour, cv::FILLED);
+    }
+    chart.DrawAxes(ValueName(t.type), "u, re-observed share");
     for (int b = 0; b < bins; ++b) {
       if (n[b] == 0) continue;
       const double v = lo + (b + 0.5) * span / bins;
       const int r = 2 + static_cast<int>(std::min(8.0, std::sqrt(n[b]) / 3));
-      cv::circle(img, {px(v), py(static_cast<double>(hit[b]) / n[b])}, r, {0, 140, 0}, cv::FILLED);
+      cv::circle(img, chart.At(v, static_cast<double>(hit[b]) / n[b]), r, observed_colour,
+                 cv::FILLED, cv::LINE_AA);
     }
     for (int pass = 0; pass < 2; ++pass) {
       const UncertaintyBounds& bnd = pass == 0 ? t.before : t.after;
-      const cv::Scalar colour = pass == 0 ? cv::Scalar(160, 160, 160) : cv::Scalar(200, 60, 0);
-      cv::Point prev;
+      std::vector<cv::Point2d> curve;
       for (int i = 0; i <= 100; ++i) {
         const double v = lo + span * i / 100.0;
-        const cv::Point p{px(v), py(bnd.Evaluate(v))};
-        if (i) cv::line(img, prev, p, colour, 2, cv::LINE_AA);
-        prev = p;
+        curve.emplace_back(v, bnd.Evaluate(v));
       }
+      chart.Polyline(curve, pass == 0 ? before_colour : after_colour, 2);
     }
     char title[128];
-    std::snprintf(title, sizeof(title), "%s (%d samples)%s", std::string(TypeName(t.type)).c_str(),
+    std::snprintf(title, sizeof(title), "%s: %d samples%s", std::string(TypeName(t.type)).c_str(),
                   t.samples, t.fitted ? "" : " - not fitted");
-    cv::putText(img, title, {x0 + m, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0});
-    std::snprintf(title, sizeof(title), "value %.3g .. %.3g", lo, hi);
-    cv::putText(img, title, {x0 + m, ph - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0});
+    cv::putText(img, title, {x0 + left, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1,
+                cv::LINE_8);
+    DrawLegend(img, {x0 + 10, ph - 28},
+               {{"u before", before_colour, LegendEntry::Mark::kLine},
+                {"u fitted", after_colour, LegendEntry::Mark::kLine},
+                {"re-observed share", observed_colour, LegendEntry::Mark::kDot}});
+    DrawLegend(img, {x0 + 10, ph - 8},
+               {{"samples per bin (tallest = 1)", histogram_colour, LegendEntry::Mark::kLine}});
   }
   std::vector<uchar> buf;
   if (!cv::imencode(".png", img, buf)) throw Error("cannot encode PNG");

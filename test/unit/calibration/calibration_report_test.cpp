@@ -1,0 +1,54 @@
+#include "fp/calibration/calibration_report.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace fp {
+namespace {
+
+// Pixels within `tolerance` (per channel) of `bgr`.
+int PixelsOf(const cv::Mat& img, const cv::Vec3b& bgr, int tolerance) {
+  int n = 0;
+  for (auto it = img.begin<cv::Vec3b>(); it != img.end<cv::Vec3b>(); ++it) {
+    bool near = true;
+    for (int k = 0; k < 3; ++k) near = near && std::abs((*it)[k] - bgr[k]) <= tolerance;
+    n += near ? 1 : 0;
+  }
+  return n;
+}
+
+// The plot is not blank: per type, the histogram of the data, the re-observed shares, the
+// curves before and after (colours of calibration_report.cpp), and tick labels on the axes.
+TEST(CalibrationReport, PlotShowsHistogramSharesBothCurvesAndAxes) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> value(0.0, 80.0), unit(0.0, 1.0);
+  std::vector<ReobservationSample> samples;
+  for (int i = 0; i < 500; ++i) {
+    const double v = value(rng);
+    samples.push_back({FeatureType::kVerticalEdge, v, unit(rng) < 0.5 + v / 200});
+  }
+  TypeCalibration t;
+  t.type = FeatureType::kVerticalEdge;
+  t.samples = 500;
+  t.fitted = true;
+  t.before = {20.0, 60.0, 0.6, 0.99};
+  t.after = {10.0, 50.0, 0.5, 0.9};
+  const std::string png = RenderCalibrationPng({t}, samples);
+  const cv::Mat img = cv::imdecode(std::vector<uchar>(png.begin(), png.end()), cv::IMREAD_COLOR);
+  ASSERT_FALSE(img.empty());
+  EXPECT_GT(PixelsOf(img, {225, 225, 225}, 0), 5000);  // histogram bars
+  EXPECT_GT(PixelsOf(img, {0, 140, 0}, 0), 40);        // re-observed shares
+  EXPECT_GT(PixelsOf(img, {160, 160, 160}, 20), 300);  // u before
+  EXPECT_GT(PixelsOf(img, {200, 60, 0}, 20), 300);     // u fitted
+  // Tick labels left of the chart (x < 60) and under it.
+  EXPECT_GT(PixelsOf(img(cv::Rect(0, 50, 58, 250)), {0, 0, 0}, 60), 30);
+  EXPECT_GT(PixelsOf(img(cv::Rect(60, 302, 380, 16)), {0, 0, 0}, 60), 30);
+}
+
+}  // namespace
+}  // namespace fp
