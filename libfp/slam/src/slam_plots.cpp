@@ -1,8 +1,9 @@
-// The two pictures of slam_report.h, drawn with OpenCV.
+// The two pictures of slam_report.h, drawn with OpenCV on the charts of fp/common/chart.h.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <opencv2/core.hpp>
@@ -12,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "fp/common/chart.h"
 #include "fp/common/error.h"
 #include "fp/slam/map_drawing.h"
 #include "fp/slam/slam_report.h"
@@ -27,31 +29,16 @@ cv::Scalar TypeColour(PlaceType t) {
   return Bgr(PlaceTypeRgb(t));
 }
 
-// Maps world coordinates into a square panel with a margin, y up.
-struct Frame {
-  double min_x = 0, min_y = 0, scale = 1;
-  int x0 = 0, size = 500;
-  cv::Point operator()(double x, double y) const {
-    return {x0 + 30 + static_cast<int>((x - min_x) * scale),
-            size - 30 - static_cast<int>((y - min_y) * scale)};
-  }
-};
+const cv::Scalar kEdgeColour(160, 160, 160);
+const cv::Scalar kTrajectoryColour(190, 190, 190);
+// Near-black: no place type has it, and the text (pure black) is not taken for it in tests.
+const cv::Scalar kLoopClosureColour = Bgr(kLoopClosureRgb);
+const cv::Scalar kWallColour(215, 205, 195);  // the floor plan under the truth: light, bluish
 
-Frame FitFrame(const std::vector<cv::Point2d>& pts, int x0, int size) {
-  Frame f;
-  f.x0 = x0;
-  f.size = size;
-  if (pts.empty()) return f;
-  double max_x = -std::numeric_limits<double>::infinity(), max_y = max_x;
-  f.min_x = f.min_y = std::numeric_limits<double>::infinity();
-  for (const auto& p : pts) {
-    f.min_x = std::min(f.min_x, p.x), f.min_y = std::min(f.min_y, p.y);
-    max_x = std::max(max_x, p.x), max_y = std::max(max_y, p.y);
-  }
-  const double span = std::max({max_x - f.min_x, max_y - f.min_y, 1.0});
-  f.scale = (size - 60) / span;
-  return f;
-}
+// Map panels: a square chart of equal scale on both axes, with room for the tick labels.
+constexpr int kPanel = 600;
+constexpr int kChartLeft = 60, kChartTop = 40, kChartSize = 500;
+constexpr int kLegendHeight = 40;
 
 std::string Encode(const cv::Mat& img) {
   std::vector<uchar> buf;
@@ -59,9 +46,46 @@ std::string Encode(const cv::Mat& img) {
   return std::string(buf.begin(), buf.end());
 }
 
-const cv::Scalar kEdgeColour(160, 160, 160);
-// Near-black: no place type has it, and the text (pure black) is not taken for it in tests.
-const cv::Scalar kLoopClosureColour = Bgr(kLoopClosureRgb);
+// The chart of panel `k` (0 left, 1 right) around `pts`: equal metres per pixel on both axes,
+// a metre of margin.
+Chart FitChart(cv::Mat& img, int k, const std::vector<cv::Point2d>& pts) {
+  double min_x = 0, max_x = 1, min_y = 0, max_y = 1;
+  if (!pts.empty()) {
+    min_x = min_y = std::numeric_limits<double>::infinity();
+    max_x = max_y = -min_x;
+    for (const auto& p : pts) {
+      min_x = std::min(min_x, p.x), max_x = std::max(max_x, p.x);
+      min_y = std::min(min_y, p.y), max_y = std::max(max_y, p.y);
+    }
+  }
+  const double span = std::max({max_x - min_x, max_y - min_y, 1.0}) + 2.0;
+  const double cx = 0.5 * (min_x + max_x), cy = 0.5 * (min_y + max_y);
+  return Chart(img, cv::Rect(k * kPanel + kChartLeft, kChartTop, kChartSize, kChartSize),
+               cx - span / 2, cx + span / 2, cy - span / 2, cy + span / 2);
+}
+
+// The floor plan's walls (its dark pixels) under `chart`: plan pixel (col, row) is the square
+// of side `resolution` metres whose corner is at (col, rows − 1 − row) · resolution (the
+// simulator's frame: origin at the image's bottom-left corner, y up).
+void DrawFloorPlan(cv::Mat& img, const Chart& chart, const FloorPlanUnderlay& plan) {
+  const cv::Rect& area = chart.area();
+  // Plan pixel centre → chart pixel, as an affine map (x and y scale, y flipped).
+  const cv::Point2d a = chart.Project(0.0, 0.0), b = chart.Project(1.0, 1.0);
+  const double sx = (b.x - a.x) * plan.resolution, sy = (b.y - a.y) * plan.resolution;
+  const double rows = plan.image.rows;
+  cv::Mat m = (cv::Mat_<double>(2, 3) << sx, 0, a.x - area.x + 0.5 * sx, 0, -sy,
+               a.y - area.y + (rows - 0.5) * sy);
+  cv::Mat grey;
+  if (plan.image.channels() == 1) {
+    grey = plan.image;
+  } else {
+    cv::cvtColor(plan.image, grey, cv::COLOR_BGR2GRAY);
+  }
+  cv::Mat warped;
+  cv::warpAffine(grey, warped, m, area.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, 255);
+  cv::Mat roi = img(area);
+  roi.setTo(kWallColour, warped < 128);
+}
 
 // Where a panel draws node `id`, if anywhere.
 using NodePosition = std::function<std::optional<cv::Point>(int id)>;
@@ -101,95 +125,110 @@ void DrawNodes(cv::Mat& img, const TopoMap& map, const NodePosition& at) {
   }
 }
 
-void DrawTrajectory(cv::Mat& img, const std::vector<cv::Point2d>& path, const Frame& g) {
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    cv::line(img, g(path[i - 1].x, path[i - 1].y), g(path[i].x, path[i].y),
-             cv::Scalar(190, 190, 190), 1, cv::LINE_AA);
-  }
-}
-
-void DrawLegend(cv::Mat& img, int y) {
-  const std::pair<PlaceType, const char*> legend[] = {
+void DrawMapLegend(cv::Mat& img, bool truth, bool plan) {
+  std::vector<LegendEntry> entries;
+  const std::pair<PlaceType, const char*> types[] = {
       {PlaceType::kCorridor, "corridor"}, {PlaceType::kLIntersection, "L"},
       {PlaceType::kTIntersection, "T"},   {PlaceType::kCrossIntersection, "+"},
       {PlaceType::kRoom, "room"},         {PlaceType::kUnknown, "unknown"}};
-  int x = 10;
-  for (const auto& [type, name] : legend) {
-    cv::circle(img, {x + 5, y}, 5, TypeColour(type), cv::FILLED);
-    cv::putText(img, name, {x + 14, y + 5}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0});
-    x += 100;
+  for (const auto& [type, name] : types) {
+    entries.push_back({name, TypeColour(type), LegendEntry::Mark::kDot});
   }
+  entries.push_back({"edge", kEdgeColour, LegendEntry::Mark::kLine});
+  entries.push_back({"loop closure", kLoopClosureColour, LegendEntry::Mark::kRing});
+  if (truth) entries.push_back({"true trajectory", kTrajectoryColour, LegendEntry::Mark::kLine});
+  if (plan) entries.push_back({"floor plan", kWallColour, LegendEntry::Mark::kLine});
+  DrawLegend(img, {10, img.rows - 14}, entries);
 }
 
 }  // namespace
 
-std::string RenderMapPng(const TopoMap& map, const std::vector<EventOutcome>& trace) {
-  const int panel = 600;
+std::string RenderMapPng(const TopoMap& map, const std::vector<EventOutcome>& trace,
+                         const std::optional<FloorPlanUnderlay>& plan) {
   const bool truth = std::any_of(trace.begin(), trace.end(),
                                  [](const EventOutcome& o) { return o.truth.has_value(); });
-  cv::Mat img(panel + 40, truth ? 2 * panel : panel, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::Mat img(kPanel + kLegendHeight, truth ? 2 * kPanel : kPanel, CV_8UC3,
+              cv::Scalar(255, 255, 255));
   const std::vector<LoopClosure> closures = LoopClosures(trace);
   std::vector<cv::Point2d> odo;
   for (const MapNode& n : map.nodes()) odo.emplace_back(n.pose.x, n.pose.y);
-  const Frame f = FitFrame(odo, 0, panel);
+  const Chart left = FitChart(img, 0, odo);
   const NodePosition at_odometry = [&](int id) -> std::optional<cv::Point> {
     const Pose2D& p = map.node(id).pose;
-    return f(p.x, p.y);
+    return left.At(p.x, p.y);
   };
+  left.DrawAxes("x (m)", "y (m)");
   DrawEdges(img, map, at_odometry);
   DrawLoopClosures(img, map, closures, at_odometry);
   DrawNodes(img, map, at_odometry);
-  cv::putText(img, "map (odometry frame); black: loop closures", {10, 20}, cv::FONT_HERSHEY_SIMPLEX,
-              0.5, {0, 0, 0});
+  cv::putText(img, "map (odometry frame, re-anchored)", {kChartLeft, 20}, cv::FONT_HERSHEY_SIMPLEX,
+              0.5, {0, 0, 0}, 1, cv::LINE_8);
   if (truth) {
     std::vector<cv::Point2d> tp;
     for (const auto& o : trace) {
       if (o.truth) tp.emplace_back(o.truth->pose.x, o.truth->pose.y);
     }
-    const Frame g = FitFrame(tp, panel, panel);
-    DrawTrajectory(img, tp, g);
+    const Chart right = FitChart(img, 1, tp);
+    if (plan) DrawFloorPlan(img, right, *plan);
+    right.DrawAxes("x (m)", "y (m)");
+    right.Polyline(tp, kTrajectoryColour);
     const NodePosition at_truth = [&](int id) -> std::optional<cv::Point> {
       const auto p = NodeTruthPosition(map.node(id));
       if (!p) return std::nullopt;
-      return g(p->x, p->y);
+      return right.At(p->x, p->y);
     };
     DrawLoopClosures(img, map, closures, at_truth);
     DrawNodes(img, map, at_truth);
-    cv::putText(img, "truth: trajectory, nodes at their places' mean", {panel + 10, 20},
-                cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0});
+    cv::putText(img, "truth: trajectory, nodes at their places' mean", {kPanel + kChartLeft, 20},
+                cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1, cv::LINE_8);
   }
-  DrawLegend(img, panel + 20);
+  DrawMapLegend(img, truth, plan.has_value());
   return Encode(img);
 }
 
 std::string RenderEntropyPng(const std::vector<EventOutcome>& trace, double alpha) {
-  const int w = 900, h = 360, left = 50, right = 20, top = 30, bottom = 40;
+  // Two charts over the events: the entropy with α above, the best node's belief below; the
+  // events that made a node and those that closed a loop marked on both.
+  const int w = 960, h = 520, left = 70, right = 30;
   cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
   double max_h = alpha;
   for (const auto& o : trace) max_h = std::max(max_h, o.entropy);
   max_h = std::max(max_h * 1.1, 1e-3);
-  const int n = std::max<int>(static_cast<int>(trace.size()) - 1, 1);
-  const auto px = [&](int i) { return left + (w - left - right) * i / n; };
-  const auto py = [&](double v, double top_value) {
-    return h - bottom - static_cast<int>((h - top - bottom) * v / top_value);
-  };
-  cv::rectangle(img, {left, top}, {w - right, h - bottom}, {0, 0, 0});
-  cv::line(img, {left, py(alpha, max_h)}, {w - right, py(alpha, max_h)}, {0, 0, 200}, 1);
-  for (std::size_t i = 1; i < trace.size(); ++i) {
-    const int a = static_cast<int>(i) - 1, b = static_cast<int>(i);
-    cv::line(img, {px(a), py(trace[i - 1].entropy, max_h)}, {px(b), py(trace[i].entropy, max_h)},
-             {200, 0, 0}, 1, cv::LINE_AA);
-    cv::line(img, {px(a), py(trace[i - 1].best_belief, 1.0)},
-             {px(b), py(trace[i].best_belief, 1.0)}, {0, 150, 0}, 1, cv::LINE_AA);
+  const double last = std::max<double>(static_cast<double>(trace.size()) - 1.0, 1.0);
+  const Chart top(img, cv::Rect(left, 40, w - left - right, 190), 0.0, last, 0.0, max_h);
+  const Chart bottom(img, cv::Rect(left, 290, w - left - right, 150), 0.0, last, 0.0, 1.0);
+  const cv::Scalar entropy_colour(200, 0, 0), alpha_colour(0, 0, 200), belief_colour(0, 150, 0);
+  const cv::Scalar new_node_colour(0, 140, 255);
+  for (std::size_t i = 0; i < trace.size(); ++i) {
+    const double x = static_cast<double>(i);
+    if (trace[i].loop_closure) {
+      for (const Chart* c : {&top, &bottom}) {
+        cv::line(img, c->At(x, 0.0), c->At(x, c == &top ? max_h : 1.0), kLoopClosureColour, 1);
+      }
+    }
+    if (trace[i].new_node) {
+      const cv::Point p = top.At(x, 0.0);
+      cv::circle(img, {p.x, p.y - 4}, 3, new_node_colour, cv::FILLED, cv::LINE_AA);
+    }
   }
-  char label[128];
-  std::snprintf(label, sizeof(label),
-                "blue: entropy H(b) [0, %.2f nats]   red: alpha = %.2f   "
-                "green: belief of the best node [0, 1]",
-                max_h, alpha);
-  cv::putText(img, label, {left, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0});
-  std::snprintf(label, sizeof(label), "place events 0..%zu", trace.empty() ? 0 : trace.size() - 1);
-  cv::putText(img, label, {left, h - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0});
+  std::vector<cv::Point2d> entropy, belief;
+  for (std::size_t i = 0; i < trace.size(); ++i) {
+    entropy.emplace_back(static_cast<double>(i), trace[i].entropy);
+    belief.emplace_back(static_cast<double>(i), trace[i].best_belief);
+  }
+  top.DrawAxes("place event", "H(b) (nats)");
+  bottom.DrawAxes("place event", "belief of the best node");
+  top.Polyline(entropy, entropy_colour);
+  char label[64];
+  std::snprintf(label, sizeof(label), "alpha = %.2f", alpha);
+  top.HorizontalLine(alpha, alpha_colour, label);
+  bottom.Polyline(belief, belief_colour);
+  DrawLegend(img, {left, h - 14},
+             {{"entropy H(b)", entropy_colour, LegendEntry::Mark::kLine},
+              {"alpha (sure below)", alpha_colour, LegendEntry::Mark::kLine},
+              {"best node's belief", belief_colour, LegendEntry::Mark::kLine},
+              {"new node", new_node_colour, LegendEntry::Mark::kDot},
+              {"loop closure", kLoopClosureColour, LegendEntry::Mark::kLine}});
   return Encode(img);
 }
 

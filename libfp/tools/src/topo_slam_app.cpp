@@ -8,6 +8,8 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <opencv2/imgcodecs.hpp>
+#include <optional>
 
 #include "fp/common/atomic_file.h"
 #include "fp/pipeline/config.h"
@@ -41,6 +43,13 @@ class TopoSlamApp : public App {
         out_dir_("o", "out-dir", "Folder for the trace, report, pictures", true, "", "DIR", cmd()),
         radius_("", "radius", "Accuracy radius (m): an event is right within it", false, 2.0, "M",
                 cmd()),
+        floorplan_("", "floorplan",
+                   "Floor plan to draw under the truth in map.png (the plan the rawlog was "
+                   "simulated in: dark pixels are walls, origin at its bottom-left corner)",
+                   false, "", "PLAN.png", cmd()),
+        floorplan_resolution_("", "floorplan-resolution",
+                              "Metres per pixel of --floorplan (fp-simulate's default)", false,
+                              0.05, "M", cmd()),
         quiet_("q", "quiet", "No progress on stderr", cmd()) {}
 
   void Run() override {
@@ -52,6 +61,17 @@ class TopoSlamApp : public App {
     if (!map_in_.getValue().empty()) in.initial = ReadMapFile(map_in_.getValue());
     in.mapping = map_in_.getValue().empty() || !map_out_.getValue().empty();
     if (!(in.accuracy_radius > 0)) throw Error("--radius: must be > 0");
+    std::optional<FloorPlanUnderlay> plan;
+    if (!floorplan_.getValue().empty()) {
+      if (!(floorplan_resolution_.getValue() > 0)) {
+        throw Error("--floorplan-resolution: must be > 0");
+      }
+      plan = FloorPlanUnderlay{cv::imread(floorplan_.getValue(), cv::IMREAD_GRAYSCALE),
+                               floorplan_resolution_.getValue()};
+      if (plan->image.empty()) {
+        throw Error(floorplan_.getValue() + ": cannot read the floor plan image");
+      }
+    }
     const std::string dir = out_dir_.getValue();
     if (!mrpt::system::directoryExists(dir) && !mrpt::system::createDirectory(dir)) {
       throw Error(dir + ": cannot create the output folder");
@@ -73,7 +93,7 @@ class TopoSlamApp : public App {
     WriteFileAtomically(dir + "/report.json", FormatSlamReportJson(r.map, r.summary));
     const std::string text = FormatSlamReportText(r.map, r.summary);
     WriteFileAtomically(dir + "/report.txt", text);
-    WriteFileAtomically(dir + "/map.png", RenderMapPng(r.map, r.trace));
+    WriteFileAtomically(dir + "/map.png", RenderMapPng(r.map, r.trace, plan));
     WriteMapScene(dir + "/map.3Dscene", r.map, r.trace);
     WriteMapGraph(dir + "/map.graph", r.map);
     WriteFileAtomically(dir + "/entropy.png",
@@ -98,6 +118,8 @@ class TopoSlamApp : public App {
 
   TCLAP::ValueArg<std::string> input_, truth_, config_, map_in_, map_out_, out_dir_;
   TCLAP::ValueArg<double> radius_;
+  TCLAP::ValueArg<std::string> floorplan_;
+  TCLAP::ValueArg<double> floorplan_resolution_;
   TCLAP::SwitchArg quiet_;
 };
 

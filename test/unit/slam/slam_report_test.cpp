@@ -4,6 +4,11 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
 namespace fp {
 namespace {
 
@@ -99,15 +104,107 @@ TEST(SlamReport, LoopClosingInWords) {
   }
 }
 
-// Pixels of exactly the loop-closure colour (slam_plots.cpp).
-int LoopClosurePixels(const std::string& png) {
+cv::Mat Decode(const std::string& png) {
   const std::vector<uchar> bytes(png.begin(), png.end());
-  const cv::Mat img = cv::imdecode(bytes, cv::IMREAD_COLOR);
+  return cv::imdecode(bytes, cv::IMREAD_COLOR);
+}
+
+// Pixels within `tolerance` (per channel) of `bgr` in `img`, above its last `skip_bottom` rows.
+int PixelsOf(const cv::Mat& img, const cv::Vec3b& bgr, int tolerance = 0, int skip_bottom = 0) {
   int n = 0;
-  for (auto it = img.begin<cv::Vec3b>(); it != img.end<cv::Vec3b>(); ++it) {
-    n += *it == cv::Vec3b(40, 40, 40) ? 1 : 0;
+  for (int r = 0; r < img.rows - skip_bottom; ++r) {
+    for (int c = 0; c < img.cols; ++c) {
+      const cv::Vec3b& p = img.at<cv::Vec3b>(r, c);
+      bool near = true;
+      for (int k = 0; k < 3; ++k) near = near && std::abs(p[k] - bgr[k]) <= tolerance;
+      n += near ? 1 : 0;
+    }
   }
   return n;
+}
+
+// Pixels of exactly the loop-closure colour (map_drawing.h) in the map's panels (the legend, in
+// the bottom 40 rows, shows it too).
+int LoopClosurePixels(const std::string& png) {
+  return PixelsOf(Decode(png), cv::Vec3b(40, 40, 40), 0, 40);
+}
+
+// The pictures are not blank: every element the legend names is drawn, in its colour (BGR,
+// slam_plots.cpp and map_drawing.h), and the axes carry tick labels (black text left of and
+// below each chart).
+TEST(SlamReport, PicturesShowTheirNodesTrajectoryAxesAndMarks) {
+  TopoMap map;
+  for (int i = 0; i < 4; ++i) {
+    MapNode n;
+    n.pose = {3.0 * i, 0.0, 0};
+    n.place.type = i % 2 ? PlaceType::kCorridor : PlaceType::kRoom;
+    n.truth_poses = {{3.0 * i, 1.0, 0}};
+    map.AddNode(n);
+  }
+  for (int i = 0; i < 3; ++i) map.AddTraversal(i, i + 1, {3, 0, 0});
+  std::vector<EventOutcome> trace(6);
+  for (int i = 0; i < 6; ++i) {
+    trace[i].event = i;
+    trace[i].best_node = std::min(i, 3);
+    trace[i].new_node = i < 4;
+    trace[i].map_written = true;
+    trace[i].entropy = 0.1 * i;
+    trace[i].best_belief = 1.0 - 0.1 * i;
+    trace[i].truth = TruthRecord{1.0 * i, {3.0 * std::min(i, 3), 1.0, 0}, -1, -1};
+  }
+  trace[5].loop_closure = true;
+  const cv::Mat map_png = Decode(RenderMapPng(map, trace));
+  EXPECT_GT(PixelsOf(map_png, {0, 0, 200}, 0, 40), 60);        // room nodes, both panels
+  EXPECT_GT(PixelsOf(map_png, {200, 120, 0}, 0, 40), 60);      // corridor nodes
+  EXPECT_GT(PixelsOf(map_png, {160, 160, 160}, 30, 40), 300);  // edges
+  EXPECT_GT(PixelsOf(map_png, {190, 190, 190}, 20, 40), 200);  // the true trajectory
+  // Tick labels: black text left of the left chart (x < 60) and below it (rows 540..570).
+  EXPECT_GT(PixelsOf(map_png(cv::Rect(0, 40, 58, 500)), {0, 0, 0}, 60), 30);
+  EXPECT_GT(PixelsOf(map_png(cv::Rect(60, 542, 500, 20)), {0, 0, 0}, 60), 30);
+  // The legend row names the types in their colours.
+  EXPECT_GT(PixelsOf(map_png(cv::Rect(0, map_png.rows - 40, map_png.cols, 40)), {0, 0, 200}), 20);
+
+  const cv::Mat entropy = Decode(RenderEntropyPng(trace, 0.25));
+  const int legend = 30;
+  EXPECT_GT(PixelsOf(entropy, {200, 0, 0}, 40, legend), 100);      // H(b)
+  EXPECT_GT(PixelsOf(entropy, {0, 0, 200}, 0, legend), 400);       // α across the chart
+  EXPECT_GT(PixelsOf(entropy, {0, 150, 0}, 40, legend), 100);      // the best node's belief
+  EXPECT_GT(PixelsOf(entropy, {0, 140, 255}, 0, legend), 4 * 15);  // 4 new-node dots
+  EXPECT_GT(PixelsOf(entropy, {40, 40, 40}, 0, legend), 300);      // the loop closure, both charts
+  EXPECT_GT(PixelsOf(entropy(cv::Rect(0, 40, 68, 190)), {0, 0, 0}, 60), 30);  // H ticks
+}
+
+// Under the truth the floor plan's walls lie where the truth frame puts them: a 1 m square of
+// wall around the point where a node sits is drawn centred on that node.
+TEST(SlamReport, FloorPlanUnderTheTruthIsInTheTruthFrame) {
+  TopoMap map;
+  MapNode n;
+  n.truth_poses = {{4.5, 5.5, 0}};
+  map.AddNode(n);
+  std::vector<EventOutcome> trace(2);
+  trace[0].best_node = trace[1].best_node = 0;
+  trace[0].truth = TruthRecord{0, {0, 0, 0}, -1, -1};
+  trace[1].truth = TruthRecord{1, {10, 10, 0}, -1, -1};
+  // 10 cm pixels, origin at the bottom-left corner: cols 40..49 are x 4..5 m, rows 40..49
+  // (of 100) are y 5..6 m.
+  FloorPlanUnderlay plan{cv::Mat(100, 100, CV_8UC1, cv::Scalar(255)), 0.1};
+  plan.image(cv::Rect(40, 40, 10, 10)).setTo(0);
+  const cv::Mat img = Decode(RenderMapPng(map, trace, plan));
+  cv::Point2d walls(0, 0), node(0, 0);
+  int nw = 0, nn = 0;
+  for (int r = 0; r < img.rows - 40; ++r) {
+    for (int c = img.cols / 2; c < img.cols; ++c) {
+      const cv::Vec3b& p = img.at<cv::Vec3b>(r, c);
+      if (p == cv::Vec3b(215, 205, 195)) walls += cv::Point2d(c, r), ++nw;
+      if (p == cv::Vec3b(120, 120, 120)) node += cv::Point2d(c, r), ++nn;  // unknown type
+    }
+  }
+  ASSERT_GT(nw, 100);
+  ASSERT_GT(nn, 10);
+  walls /= nw;
+  node /= nn;
+  EXPECT_NEAR(walls.x, node.x, 2.0);
+  EXPECT_NEAR(walls.y, node.y, 2.0);
 }
 
 // Three nodes in a line, 0 - 1 - 2; the robot, sure at node 2, comes back to node 0: the

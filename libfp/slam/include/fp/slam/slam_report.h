@@ -2,6 +2,7 @@
 // text) and the two pictures (map.png, entropy.png). Schemas in README "topo-slam".
 #pragma once
 
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 #include <utility>
@@ -38,13 +39,23 @@ std::string FormatSlamReportJson(const TopoMap& map, const SlamRunSummary& summa
 /// report.txt (the same for people).
 std::string FormatSlamReportText(const TopoMap& map, const SlamRunSummary& summary);
 
+/// A floor plan to draw under the truth panel of map.png: its dark pixels are walls; pixel
+/// (col, row) covers [col, col + 1) × [rows − 1 − row, rows − row) · `resolution` metres (the
+/// frame of fp-simulate's worlds: origin at the bottom-left corner, y up).
+struct FloorPlanUnderlay {
+  cv::Mat image;             ///< 8-bit grey or BGR
+  double resolution = 0.05;  ///< metres per pixel
+};
+
 /// map.png: left, the nodes at their odometry poses with the edges, coloured by place type;
 /// right (when the trace has truth), the true trajectory with each node at its mean true
-/// position; in both, the trace's loop closures in black (closing edge, ring at the node).
-/// PNG bytes.
-std::string RenderMapPng(const TopoMap& map, const std::vector<EventOutcome>& trace);
+/// position, over `plan` when given; in both, the trace's loop closures in black (closing edge,
+/// ring at the node), axes in metres (equal scale), a legend. PNG bytes.
+std::string RenderMapPng(const TopoMap& map, const std::vector<EventOutcome>& trace,
+                         const std::optional<FloorPlanUnderlay>& plan = std::nullopt);
 
-/// entropy.png: H(b) and the best node's belief over the events, with α. PNG bytes.
+/// entropy.png: above, H(b) over the events with α; below, the best node's belief; events that
+/// made a new node and loop closures marked; axes with ticks, a legend. PNG bytes.
 std::string RenderEntropyPng(const std::vector<EventOutcome>& trace, double entropy_threshold);
 
 }  // namespace fp
