@@ -65,6 +65,7 @@ fp_unit_tests(simulation
   panorama_renderer_test.cpp
   omni_camera_test.cpp
   carmen_log_test.cpp
+  photo_replay_test.cpp
   sensor_rig_test.cpp
   simulation_test.cpp
 )

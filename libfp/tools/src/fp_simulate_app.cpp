@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iostream>
 
+#include "fp/simulation/photo_replay.h"
 #include "fp/simulation/simulation.h"
 #include "fp/tools/apps.h"
 
@@ -39,6 +40,10 @@ class FpSimulateApp : public App {
         panorama_("", "panorama", "Panorama size WIDTHxHEIGHT", false, "", "WxH", cmd()),
         omni_("", "omni", "Also a catadioptric omni image CAMERA_OMNI (equiangular mirror)", cmd()),
         carmen_("", "carmen", "Replay this CARMEN log (plain or .gz)", false, "", "LOG", cmd()),
+        photos_("", "photos",
+                "Replay your own 360° photos as a drive: a list 'path,label,x,y,phi' in the "
+                "order taken (README 'Your own data')",
+                false, "", "LIST.csv", cmd()),
         seed_("s", "seed", "Random seed (same seed = same bytes)", false, 0, "N", cmd()),
         config_("c", "config", "INI config (see fp-simulate.ini)", false, "", "CONFIG.ini", cmd()),
         output_("o", "output", "Output rawlog", true, "", "OUT.rawlog", cmd()),
@@ -47,10 +52,13 @@ class FpSimulateApp : public App {
   void Run() override {
     const SimulatorConfig cfg = Configure();
     SimulationSummary summary;
-    if (!carmen_.getValue().empty()) {
-      if (!floorplan_.getValue().empty()) {
-        throw Error("--carmen and --floorplan: give one of them, not both");
-      }
+    const int sources =
+        !carmen_.getValue().empty() + !floorplan_.getValue().empty() + !photos_.getValue().empty();
+    if (sources > 1) throw Error("--floorplan, --carmen, --photos: give one of them");
+    if (!photos_.getValue().empty()) {
+      summary =
+          ReplayPhotos(photos_.getValue(), output_.getValue(), truth_.getValue(), cfg, Progress);
+    } else if (!carmen_.getValue().empty()) {
       summary = ReplayCarmen(carmen_.getValue(), output_.getValue(), truth_.getValue(),
                              seed_.getValue(), cfg, Progress);
       if (summary.timestamps_fixed > 0) {
@@ -96,7 +104,7 @@ class FpSimulateApp : public App {
   }
 
   FloorplanRequest Request() {
-    if (floorplan_.getValue().empty()) throw Error("--floorplan or --carmen is required");
+    if (floorplan_.getValue().empty()) throw Error("--floorplan, --carmen or --photos is required");
     FloorplanRequest req;
     req.floorplan = floorplan_.getValue();
     req.rooms_image = rooms_image_.getValue();
@@ -121,7 +129,7 @@ class FpSimulateApp : public App {
   TCLAP::ValueArg<int> people_;
   TCLAP::ValueArg<std::string> panorama_;
   TCLAP::SwitchArg omni_;
-  TCLAP::ValueArg<std::string> carmen_;
+  TCLAP::ValueArg<std::string> carmen_, photos_;
   TCLAP::ValueArg<unsigned> seed_;
   TCLAP::ValueArg<std::string> config_, output_, truth_;
 };
