@@ -25,3 +25,8 @@ add_test(NAME readme_own_data
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/readme_own_data.py
                  ${PROJECT_BINARY_DIR})
 set_tests_properties(readme_own_data PROPERTIES LABELS regression SKIP_RETURN_CODE 77)
+
+# scripts/batch (GNU parallel) on a job that runs and one that fails (exit 77: no MRPT dataset).
+add_test(NAME batch_runs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(batch_runs PROPERTIES LABELS regression SKIP_RETURN_CODE 77)
