@@ -6,7 +6,7 @@ endif()
 find_library(PARASAIL_LIBRARY parasail)
 find_path(PARASAIL_INCLUDE_DIR parasail.h)
 
-add_executable(matchers_benchmark matchers_benchmark.cpp map_benchmark.cpp)
+add_executable(matchers_benchmark matchers_benchmark.cpp map_benchmark.cpp slam_benchmark.cpp)
 target_link_libraries(matchers_benchmark PRIVATE fp fp_test_support benchmark::benchmark)
 if(PARASAIL_LIBRARY AND PARASAIL_INCLUDE_DIR)
   # parasail is the peer baseline: a SIMD Needleman-Wunsch, run once per rotation.

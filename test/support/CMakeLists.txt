@@ -4,6 +4,7 @@
 # header (include/fp/test/, namespace fp::test). No GoogleTest in here: the benchmarks link it.
 add_library(fp_test_support STATIC
   src/box_worlds.cpp
+  src/extracted_like_fingerprints.cpp
   src/hand_made_maps.cpp
   src/launch_app.cpp
   src/noisy_copies.cpp

@@ -66,6 +66,7 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
     return out;
   }
   const Localization loc = Localize(e, last_world);
+  fingerprint_alignments_ += loc.costs.size();
   start_.reset();  // an anchor holds for the drive that follows it only
   const bool was_sure =
       last_node_ >= 0 && out.event - last_node_event_ <= options_.localization.max_unsure_events;

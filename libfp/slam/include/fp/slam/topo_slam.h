@@ -21,6 +21,8 @@
 // has them, are aligned from the node's own spot.
 #pragma once
 
+#include <cstdint>
+
 #include <memory>
 #include <optional>
 #include <vector>
@@ -88,6 +90,9 @@ class TopoSlam {
   const TopoMap& map() const { return map_; }
   const std::vector<double>& belief() const { return belief_; }
   int loop_closures() const { return loop_closures_; }
+  /// Fingerprint alignments computed so far, over all events (each event aligns its fingerprint
+  /// with every node exactly; the scale benchmark's share_exact).
+  std::uint64_t fingerprint_alignments() const { return fingerprint_alignments_; }
 
  private:
   /// A node's scan checked against an event's: where it puts the robot and its evidence
@@ -147,6 +152,7 @@ class TopoSlam {
   std::vector<double> belief_;
   int events_ = 0;
   int loop_closures_ = 0;
+  std::uint64_t fingerprint_alignments_ = 0;
   std::optional<Pose2D> last_odometry_;
   int last_node_ = -1;          ///< node of the previous event when the robot was sure of it
   int first_session_node_ = 0;  ///< nodes from here on were made in this session

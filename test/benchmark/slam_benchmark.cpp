@@ -1,0 +1,157 @@
+// topo-slam's main job at scale (issue 19): one place event (TopoSlam::Process: the POMDP step
+// over the whole map, localization only) on maps of 1k, 10k and 100k nodes, in two regimes:
+//  - slam/tracking/<nodes>: the belief has converged (the robot drives along the map, each
+//    event a fresh observation of the next node, 1.5 m on);
+//  - slam/global/<nodes>: a uniform belief (the first event of a global localization: a new
+//    TopoSlam on the map, whose construction is not timed).
+// Counters: ms_per_event (this thread's CPU time: the machine is shared), bytes_per_node (the
+// resident memory a TopoSlam on the map adds — its copy of the map, fingerprints included, and
+// its per-node data — over the nodes), share_exact (the share
+// of the map's nodes whose fingerprint the event aligned exactly: fingerprint_alignments()).
+// The map (fp/test/extracted_like_fingerprints.h): places of 10 similar nodes, as a robot makes
+// them, on a serpentine path 1.5 m per node, each joined to the next by an edge; no laser scans,
+// so the scan check (a bounded number of ICP alignments per event) is left out.
+#include <benchmark/benchmark.h>
+
+#include <time.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <map>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "fp/slam/topo_slam.h"
+#include "fp/test/extracted_like_fingerprints.h"
+
+namespace {
+
+constexpr double kNodeSpacing = 1.5;  // metres: topo-slam's travel_distance
+constexpr int kRowLength = 100;       // nodes per row of the serpentine path
+
+double ThreadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+double ResidentBytes() {
+  std::ifstream statm("/proc/self/statm");
+  double size = 0, resident = 0;
+  statm >> size >> resident;
+  return resident * static_cast<double>(sysconf(_SC_PAGESIZE));
+}
+
+fp::Pose2D PathPose(int i) {
+  const int row = i / kRowLength, col = i % kRowLength;
+  const int x = row % 2 == 0 ? col : kRowLength - 1 - col;
+  return {kNodeSpacing * x, 3.0 * kNodeSpacing * row, 0.0};
+}
+
+struct ScaleSet {
+  fp::TopoMap map;
+  std::vector<fp::Fingerprint> fingerprints;
+  double bytes_per_node = 0.0;
+};
+
+const ScaleSet& Scale(int nodes) {
+  static std::map<int, std::unique_ptr<ScaleSet>> cache;
+  auto& slot = cache[nodes];
+  if (slot) return *slot;
+  slot = std::make_unique<ScaleSet>();
+  std::mt19937 rng(7 + nodes);
+  slot->fingerprints = fp::test::MapLikeFingerprints(rng, nodes, true);
+  for (int i = 0; i < nodes; ++i) {
+    fp::MapNode n;
+    n.fingerprint = slot->fingerprints[static_cast<std::size_t>(i)];
+    n.pose = PathPose(i);
+    n.driven_m = kNodeSpacing * i;
+    slot->map.AddNode(std::move(n));
+    if (i > 0) slot->map.AddTraversal(i - 1, i, fp::RelativePose(PathPose(i - 1), PathPose(i)));
+  }
+  {
+    const double before = ResidentBytes();
+    fp::TopoSlamOptions options;
+    options.mapping = false;
+    const fp::TopoSlam probe(options, slot->map);
+    slot->bytes_per_node = (ResidentBytes() - before) / nodes;
+  }
+  return *slot;
+}
+
+fp::PlaceEvent EventAt(const ScaleSet& s, int node, std::mt19937& rng) {
+  fp::PlaceEvent e;
+  e.odometry = PathPose(node);
+  e.timestamp = node;
+  e.fingerprint = fp::test::ObserveExtractedLike(
+      rng, s.fingerprints[static_cast<std::size_t>(node)], /*rotate=*/false);
+  return e;
+}
+
+void BM_Tracking(benchmark::State& state) {
+  const int nodes = static_cast<int>(state.range(0));
+  const ScaleSet& s = Scale(nodes);
+  fp::TopoSlamOptions options;
+  options.mapping = false;
+  fp::TopoSlam slam(options, s.map);
+  std::mt19937 rng(11);
+  int node = 0;
+  // Converge first: a few events along the path from node 0.
+  for (; node < 5; ++node) slam.Process(EventAt(s, node, rng));
+  const std::uint64_t aligned_before = slam.fingerprint_alignments();
+  double cpu_ms = 0.0;
+  for (auto _ : state) {
+    const fp::PlaceEvent e = EventAt(s, node % nodes, rng);
+    const double start = ThreadCpuMs();
+    benchmark::DoNotOptimize(slam.Process(e));
+    cpu_ms += ThreadCpuMs() - start;
+    ++node;
+  }
+  const double events = static_cast<double>(state.iterations());
+  state.counters["ms_per_event"] = cpu_ms / events;
+  state.counters["bytes_per_node"] = s.bytes_per_node;
+  state.counters["share_exact"] =
+      static_cast<double>(slam.fingerprint_alignments() - aligned_before) / (events * nodes);
+}
+
+void BM_Global(benchmark::State& state) {
+  const int nodes = static_cast<int>(state.range(0));
+  const ScaleSet& s = Scale(nodes);
+  fp::TopoSlamOptions options;
+  options.mapping = false;
+  std::mt19937 rng(13);
+  double cpu_ms = 0.0, aligned = 0.0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto slam = std::make_unique<fp::TopoSlam>(options, s.map);
+    const fp::PlaceEvent e = EventAt(s, static_cast<int>(rng() % nodes), rng);
+    state.ResumeTiming();
+    const double start = ThreadCpuMs();
+    benchmark::DoNotOptimize(slam->Process(e));
+    cpu_ms += ThreadCpuMs() - start;
+    aligned += static_cast<double>(slam->fingerprint_alignments());
+    state.PauseTiming();
+    slam.reset();
+    state.ResumeTiming();
+  }
+  const double events = static_cast<double>(state.iterations());
+  state.counters["ms_per_event"] = cpu_ms / events;
+  state.counters["bytes_per_node"] = s.bytes_per_node;
+  state.counters["share_exact"] = aligned / (events * nodes);
+}
+
+BENCHMARK(BM_Tracking)
+    ->Name("slam/tracking")
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Global)
+    ->Name("slam/global")
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
