@@ -44,6 +44,7 @@ int EnvironmentCap() {
 
 // Per-thread scratch of the screening (sizes grow to the largest pair seen).
 struct Scratch {
+  std::vector<double> pair_half;  // per-feature half costs of an appearance pair
   std::vector<std::uint16_t> cost, row;
   std::vector<std::int32_t> prefix, abandon;
   std::vector<int> screened;    // screened value per rotation
@@ -90,7 +91,10 @@ void ExactStrip(const detail::ExactInput& in, int k, int i, double* row, double*
   for (int s = 0; s < R; ++s) {
     // The strip's substitution costs first, in a loop that vectorises (the DP below is bound
     // by its additions, so it should not also form the products).
-    const double* hr = in.half + static_cast<std::size_t>(in.symbol[i + s]) * 2 * n + k;
+    const double* hr =
+        (in.pair_half != nullptr ? in.pair_half + static_cast<std::size_t>(i + s) * 2 * n
+                                 : in.half + static_cast<std::size_t>(in.symbol[i + s]) * 2 * n) +
+        k;
     const double ur = in.u_r[i + s];
     double* out = sub + static_cast<std::size_t>(s) * n;
     for (int j = 0; j < n; ++j) out[j] = hr[j] * (ur + uq[j]);
@@ -240,6 +244,7 @@ void AllRotationAlignment::PrepareReferenceInto(const Fingerprint& reference,
     r.gap[i] = costs_.Occlusion() * u;
     r.gap_sum += r.gap[i];
   }
+  KeepAppearances(reference, r.appearance_features);
 }
 
 PreparedQuery AllRotationAlignment::PrepareQuery(const Fingerprint& query) const {
@@ -274,6 +279,7 @@ void AllRotationAlignment::PrepareQueryInto(const Fingerprint& query, PreparedQu
     q.gap[t] = costs_.Occlusion() * q.u[t];
     q.gap_sum += q.gap[t];
   }
+  KeepAppearances(query, q.appearance_features);
   for (int t = n; t < q.width; ++t) {  // cyclic columns
     q.u[t] = q.u[t - n];
     q.gap[t] = q.gap[t - n];
@@ -293,14 +299,47 @@ void AllRotationAlignment::PrepareQueryInto(const Fingerprint& query, PreparedQu
   }
 }
 
+void AllRotationAlignment::KeepAppearances(const Fingerprint& f, std::vector<Feature>& out) const {
+  out.clear();
+  if (!costs_.uses_appearance()) return;
+  const bool any = std::any_of(f.features.begin(), f.features.end(),
+                               [](const Feature& x) { return !x.appearance.empty(); });
+  if (any) out = f.features;
+}
+
 const char* AllRotationAlignment::kernel_name() const {
   return kKernelSets[level_].name;
+}
+
+bool AllRotationAlignment::HasAppearancePair(const PreparedReference& r, const PreparedQuery& q) {
+  return !r.appearance_features.empty() && !q.appearance_features.empty();
+}
+
+// The per-feature half costs of an appearance pair: FeatureSubstitution·0.5, the factor of the
+// reference's (cost·0.5)·(u_a + u_b), m rows of 2n cyclic columns.
+void AllRotationAlignment::FillPairHalf(const PreparedReference& r, const PreparedQuery& q,
+                                        std::vector<double>& out) const {
+  const int m = r.m, n = q.n;
+  out.resize(static_cast<std::size_t>(m) * 2 * n);
+  for (int i = 0; i < m; ++i) {
+    double* row = out.data() + static_cast<std::size_t>(i) * 2 * n;
+    for (int t = 0; t < n; ++t) {
+      row[t] = costs_.FeatureSubstitution(r.appearance_features[i], q.appearance_features[t]) * 0.5;
+    }
+    std::copy(row, row + n, row + n);
+  }
 }
 
 double AllRotationAlignment::ExactRotationCost(const PreparedReference& reference,
                                                const PreparedQuery& query, int rotation) const {
   std::vector<double> row;
-  return ExactCost(MakeExactInput(reference, query), query.n == 0 ? 0 : rotation, row);
+  detail::ExactInput in = MakeExactInput(reference, query);
+  std::vector<double> pair_half;
+  if (HasAppearancePair(reference, query)) {
+    FillPairHalf(reference, query, pair_half);
+    in.pair_half = pair_half.data();
+  }
+  return ExactCost(in, query.n == 0 ? 0 : rotation, row);
 }
 
 RotationMatch AllRotationAlignment::Best(const Fingerprint& reference,
@@ -454,6 +493,16 @@ std::optional<RotationMatch> AllRotationAlignment::BestWithin(const PreparedRefe
     if (best.cost > limit) return std::nullopt;
     return best;
   };
+  if (HasAppearancePair(r, q)) {
+    // Per-feature costs: no symbol-indexed screening; the portable exact DP on every rotation.
+    FillPairHalf(r, q, s.pair_half);
+    detail::ExactInput in = MakeExactInput(r, q);
+    in.pair_half = s.pair_half.data();
+    std::vector<int>& ks = s.candidates;
+    ks.clear();
+    for (int k = 0; k < std::max(n, 1); ++k) ks.push_back(k);
+    return finish(ExactBest(in, ks, 0, s.exact_row));
+  }
   const int path_length = m + n;
   if (n <= 1 || path_length > kMaxScreenedPathLength || !r.screenable || !q.screenable) {
     // One rotation (or none): nothing to screen. Huge pairs or negative/NaN u: no certified

@@ -18,6 +18,8 @@ const OptionTable<CostOptions>& CostOptions::Table() {
       RealKey("segment_end_cost", &O::segment_end_cost, AtLeast(0)),
       RealKey("same_modality_cost", &O::same_modality_cost, AtLeast(0)),
       RealKey("cross_modality_cost", &O::cross_modality_cost, AtLeast(0)),
+      RealKey("appearance_cost", &O::appearance_cost, AtLeast(0)),
+      RealKey("appearance_scale", &O::appearance_scale, Above(0)),
       RealKey("probability_temperature", &O::probability_temperature, Above(0)),
       RealKey("min_energy_occlusion", &O::min_energy_occlusion, AtLeast(0)),
       RealKey("min_energy_mismatch", &O::min_energy_mismatch, AtLeast(0)),
@@ -30,7 +32,10 @@ void CostOptions::Validate() const {
   Table().Validate(*this);
 }
 
-CostModel::CostModel(const CostOptions& o) : occlusion_(o.occlusion_cost) {
+CostModel::CostModel(const CostOptions& o)
+    : occlusion_(o.occlusion_cost),
+      appearance_cost_(o.appearance_cost),
+      appearance_scale_(o.appearance_scale) {
   o.Validate();
   for (int i = 0; i < kSymbolCount; ++i) {
     for (int j = 0; j < kSymbolCount; ++j) {
@@ -69,6 +74,14 @@ CostModel::CostModel(double mismatch, double occlusion) : occlusion_(occlusion) 
   for (int i = 0; i < kSymbolCount; ++i) {
     for (int j = 0; j < kSymbolCount; ++j) table_[i][j] = (i == j) ? 0.0 : mismatch;
   }
+}
+
+double CostModel::FeatureSubstitution(const Feature& a, const Feature& b) const {
+  const double symbols = Substitution(a.symbol, b.symbol);
+  if (appearance_cost_ <= 0.0 || a.symbol != b.symbol) return symbols;
+  const std::optional<double> d = AppearanceDistance(a.appearance, b.appearance);
+  if (!d) return symbols;
+  return symbols + appearance_cost_ * std::min(1.0, *d / appearance_scale_);
 }
 
 CostModel CostModel::Uniform(double mismatch, double occlusion) {

@@ -35,7 +35,7 @@ GlobalAlignment::PairTable GlobalAlignment::Tabulate(const Fingerprint& r,
       const Feature& b = q.features[j];
       t.sub[static_cast<std::size_t>(i) * t.n + j] = with_uncertainty_
                                                          ? costs_.SubstitutionWithUncertainty(a, b)
-                                                         : costs_.Substitution(a.symbol, b.symbol);
+                                                         : costs_.FeatureSubstitution(a, b);
     }
   }
   for (int j = 0; j < t.n; ++j) {

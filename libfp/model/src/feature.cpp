@@ -92,6 +92,16 @@ double AngularDistance(double a, double b) {
   return d > M_PI ? 2.0 * M_PI - d : d;
 }
 
+std::optional<double> AppearanceDistance(const Appearance& a, const Appearance& b) {
+  if (a.empty() || a.size != b.size) return std::nullopt;
+  double sum = 0.0;
+  for (int k = 0; k < a.size; ++k) {
+    const double d = static_cast<double>(a.values[k]) - static_cast<double>(b.values[k]);
+    sum += d * d;
+  }
+  return std::sqrt(sum);
+}
+
 std::string_view TypeName(FeatureType type) {
   switch (type) {
     case FeatureType::kVerticalEdge:

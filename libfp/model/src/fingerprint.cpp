@@ -20,7 +20,7 @@ Fingerprint FingerprintFromSymbols(const std::string& symbols, double u) {
     if (!IsValidSymbol(symbols[i])) {
       throw Error(std::string("symbol '") + symbols[i] + "' is not in the fingerprint alphabet");
     }
-    fp.features.push_back(Feature{symbols[i], step * static_cast<double>(i), u, 0.0});
+    fp.features.push_back(Feature{symbols[i], step * static_cast<double>(i), u, 0.0, {}});
   }
   return fp;
 }

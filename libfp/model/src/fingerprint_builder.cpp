@@ -121,7 +121,7 @@ std::vector<Feature> FuseCornersAndEdges(const std::vector<Feature>& fs, double 
     const Feature& c = fs[p.corner];
     const Feature& v = fs[p.edge];
     merged.push_back(Feature{'f', CircularMean(c.bearing, v.bearing),
-                             UncertaintyModel::Virtual(c.u, v.u), c.value});
+                             UncertaintyModel::Virtual(c.u, v.u), c.value, v.appearance});
   }
   for (std::size_t i = 0; i < fs.size(); ++i) {
     if (!used[i]) merged.push_back(fs[i]);
@@ -145,7 +145,7 @@ void AppendEmptySpace(double from, double gap, const std::vector<FingerprintBuil
     for (const auto& p : parts) {
       const double len = p.second - p.first;
       if (at <= len) {
-        all.push_back(Feature{'n', WrapBearing(p.first + at), u, seen});
+        all.push_back(Feature{'n', WrapBearing(p.first + at), u, seen, {}});
         break;
       }
       at -= len;

@@ -1,5 +1,6 @@
 #include "fp/model/fingerprint_io.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -25,6 +26,25 @@ void AppendList(std::string& out, const std::vector<Feature>& fs, double Feature
   for (std::size_t i = 0; i < fs.size(); ++i) {
     if (i) out.push_back(',');
     AppendNumber(out, fs[i].*member);
+  }
+}
+
+void AppendNumber(std::string& out, float x) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), x);
+  out.append(buf, r.ptr);
+}
+
+// One entry per feature, comma-separated; an entry is its components separated by ':', empty
+// for a feature without appearance.
+void AppendAppearances(std::string& out, const std::vector<Feature>& fs) {
+  for (std::size_t i = 0; i < fs.size(); ++i) {
+    if (i) out.push_back(',');
+    const Appearance& a = fs[i].appearance;
+    for (int k = 0; k < a.size; ++k) {
+      if (k) out.push_back(':');
+      AppendNumber(out, a.values[k]);
+    }
   }
 }
 
@@ -99,6 +119,36 @@ class LineParser {
     return out;
   }
 
+  // The `appearance` field: one entry per feature (see AppendAppearances).
+  std::vector<Appearance> Appearances(std::string_view text) const {
+    std::vector<Appearance> out;
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t comma = text.find(',', start);
+      const std::string_view entry = text.substr(
+          start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+      Appearance a;
+      std::size_t from = 0;
+      while (!entry.empty()) {
+        const std::size_t colon = entry.find(':', from);
+        if (a.size == kMaxAppearance) {
+          Fail("'appearance': more than " + std::to_string(kMaxAppearance) +
+               " numbers for one feature");
+        }
+        a.values[a.size++] = static_cast<float>(
+            Number("appearance",
+                   entry.substr(from, colon == std::string_view::npos ? std::string_view::npos
+                                                                      : colon - from)));
+        if (colon == std::string_view::npos) break;
+        from = colon + 1;
+      }
+      out.push_back(a);
+      if (comma == std::string_view::npos) break;
+      start = comma + 1;
+    }
+    return out;
+  }
+
  private:
   std::string file_;
   std::size_t line_;
@@ -126,6 +176,14 @@ std::string FormatFingerprint(const Fingerprint& f) {
   AppendList(out, f.features, &Feature::bearing);
   out += " value=";
   AppendList(out, f.features, &Feature::value);
+  // Optional (added after v1): written only when a feature has an appearance, so files of
+  // fingerprints without any stay exactly as before.
+  const bool any_appearance = std::any_of(f.features.begin(), f.features.end(),
+                                          [](const Feature& x) { return !x.appearance.empty(); });
+  if (any_appearance) {
+    out += " appearance=";
+    AppendAppearances(out, f.features);
+  }
   return out;
 }
 
@@ -145,7 +203,8 @@ Fingerprint ParseFingerprint(std::string_view line, const std::string& file,
       p.Fail("expected key=value, found '" + std::string(token) + "'");
     }
     const std::string key(token.substr(0, eq));
-    static const char* kKeys[] = {"id", "label", "pose", "symbols", "u", "bearing", "value"};
+    static const char* kKeys[] = {"id", "label",   "pose",  "symbols",
+                                  "u",  "bearing", "value", "appearance"};
     bool known = false;
     for (const char* k : kKeys) known = known || key == k;
     if (!known) p.Fail("unknown field '" + key + "'");
@@ -178,6 +237,10 @@ Fingerprint ParseFingerprint(std::string_view line, const std::string& file,
   check_count("u", us.size());
   check_count("bearing", bearings.size());
   check_count("value", values.size());
+  const auto appearances = fields.count("appearance") && !symbols.empty()
+                               ? p.Appearances(fields["appearance"])
+                               : std::vector<Appearance>(symbols.size());
+  check_count("appearance", appearances.size());
 
   f.features.reserve(symbols.size());
   for (std::size_t k = 0; k < symbols.size(); ++k) {
@@ -188,7 +251,7 @@ Fingerprint ParseFingerprint(std::string_view line, const std::string& file,
     if (us[k] < 0.0 || us[k] > 1.0) p.Fail("uncertainty outside [0, 1]" + pos);
     if (bearings[k] < 0.0 || bearings[k] >= 2.0 * M_PI) p.Fail("bearing outside [0, 2π)" + pos);
     if (k > 0 && bearings[k] < bearings[k - 1]) p.Fail("bearings not in increasing order" + pos);
-    f.features.push_back(Feature{symbols[k], bearings[k], us[k], values[k]});
+    f.features.push_back(Feature{symbols[k], bearings[k], us[k], values[k], appearances[k]});
   }
   return f;
 }

@@ -35,12 +35,12 @@ std::vector<Feature> HandMadeFeatures(const std::string& target) {
     if (!first) bearing += step;
     first = false;
     if (s == 'f') {
-      laser.push_back(Feature{'c', bearing, 0.8, 2.0});
-      camera.push_back(Feature{'v', bearing + 0.5 * kDeg, 0.9, 40.0});
+      laser.push_back(Feature{'c', bearing, 0.8, 2.0, {}});
+      camera.push_back(Feature{'v', bearing + 0.5 * kDeg, 0.9, 40.0, {}});
     } else if (s == 'c' || s == 'b' || s == 'e') {
-      laser.push_back(Feature{s, bearing, 0.9, 1.5});
+      laser.push_back(Feature{s, bearing, 0.9, 1.5, {}});
     } else {
-      camera.push_back(Feature{s, bearing, 0.7, 0.5});
+      camera.push_back(Feature{s, bearing, 0.7, 0.5, {}});
     }
     ++i;
   }

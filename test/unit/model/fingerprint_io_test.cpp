@@ -27,7 +27,7 @@ Fingerprint RandomFingerprint(std::mt19937& rng) {
   for (int i = 0; i < n; ++i) bearings.push_back(WrapBearing(unit(rng) * 2 * M_PI));
   std::sort(bearings.begin(), bearings.end());
   for (int i = 0; i < n; ++i) {
-    f.features.push_back(Feature{SymbolAt(sym(rng)), bearings[i], unit(rng), unit(rng) * 300});
+    f.features.push_back(Feature{SymbolAt(sym(rng)), bearings[i], unit(rng), unit(rng) * 300, {}});
   }
   return f;
 }

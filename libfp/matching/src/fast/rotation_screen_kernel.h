@@ -80,6 +80,10 @@ struct ExactInput {
   const double* half = nullptr;          ///< kSymbolCount rows of 2n (cyclic)
   const double* u_q = nullptr;           ///< >= 2n, cyclic
   const double* gap_q = nullptr;         ///< >= 2n, cyclic
+  /// Features with appearances: m rows of 2n (cyclic), the half cost of each reference
+  /// feature against each query column, used instead of half[symbol]. Only the portable
+  /// exact DP (all_rotation_alignment.cpp ExactCost) reads it; the SIMD kernels never see it.
+  const double* pair_half = nullptr;
 };
 
 /// out[l] = the reference's double cost of rotation k + l, l in [0, 4) (AVX2) or [0, 8)

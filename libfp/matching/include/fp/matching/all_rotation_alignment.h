@@ -19,6 +19,8 @@
 // Trade-off against GlobalAlignment: 10–50× faster on 20–80 features and identical costs and
 // rotations, but no alignment path (use GlobalAlignment::MatchAtRotation for that) and a
 // per-query preparation that pays off only when one query meets many references (MapMatcher).
+// Fingerprints whose features carry appearances (cost_model.h) have per-feature costs: such a
+// pair skips the screening and runs the exact DP on every rotation (still the reference's bits).
 #pragma once
 
 #include <cstdint>
@@ -59,6 +61,10 @@ struct PreparedReference {
   /// All u finite and >= 0, so every cost is >= 0, which the screening's bounds assume;
   /// otherwise the engine runs the exact DP on every rotation.
   bool screenable = true;
+  /// The features, kept only when the cost model uses appearance and one of them has one:
+  /// a pair of two such fingerprints has per-feature costs (cost_model.h), which the
+  /// symbol-indexed screening cannot express, so it takes the exact DP on every rotation.
+  std::vector<Feature> appearance_features;
 };
 
 /// A query fingerprint (the DP's columns, rotated) in the engine's layout: per-column data
@@ -71,14 +77,15 @@ struct PreparedReference {
 struct PreparedQuery {
   int n = 0;
   int width = 0;
-  std::vector<std::uint8_t> symbol;  ///< n entries
-  std::vector<double> u;             ///< width entries
-  std::vector<double> gap;           ///< width entries
-  std::vector<double> half;          ///< kSymbolCount rows of 2n entries
-  std::vector<double> query_term;    ///< kSymbolCount rows of n entries
-  double gap_sum = 0.0;              ///< sum of the n gaps (double)
-  double max_u = 0.0;                ///< largest u (0 for an empty query)
-  bool screenable = true;            ///< as PreparedReference::screenable
+  std::vector<std::uint8_t> symbol;          ///< n entries
+  std::vector<double> u;                     ///< width entries
+  std::vector<double> gap;                   ///< width entries
+  std::vector<double> half;                  ///< kSymbolCount rows of 2n entries
+  std::vector<double> query_term;            ///< kSymbolCount rows of n entries
+  double gap_sum = 0.0;                      ///< sum of the n gaps (double)
+  double max_u = 0.0;                        ///< largest u (0 for an empty query)
+  bool screenable = true;                    ///< as PreparedReference::screenable
+  std::vector<Feature> appearance_features;  ///< as PreparedReference::appearance_features
 
   const double* HalfRow(int symbol_index) const {
     return half.data() + static_cast<std::size_t>(symbol_index) * 2 * n;
@@ -137,6 +144,11 @@ class AllRotationAlignment {
   // left as they were, for a caller that pairs the query with references using only those.
   void PrepareQueryInto(const Fingerprint& query, PreparedQuery& out,
                         std::uint32_t symbols = ~0u) const;
+  // The features of `f` when they carry appearances the cost model uses, else nothing.
+  void KeepAppearances(const Fingerprint& f, std::vector<Feature>& out) const;
+  static bool HasAppearancePair(const PreparedReference& r, const PreparedQuery& q);
+  void FillPairHalf(const PreparedReference& r, const PreparedQuery& q,
+                    std::vector<double>& out) const;
 
   CostModel costs_;
   AllRotationOptions options_;

@@ -11,6 +11,11 @@
 // With uncertainty (§4.1) every cost involving a feature is weighted by how sure we are of it:
 //   align(a, b) = cost(a, b) * (u_a + u_b) / 2,   skip(a) = occlusion_cost * u_a,
 // so an uncertain map feature that is not seen costs little.
+// Appearance: two features of one symbol that both carry an appearance (feature.h; camera
+// features) and look different are not the same feature seen again, so their cost(a, b) gains
+//   appearance_cost * min(1, AppearanceDistance(a, b) / appearance_scale),
+// only ever added (an appearance never makes a pair cheaper than its symbols), so that the
+// order constraint of the alignment becomes the geometric verification of appearance matches.
 #pragma once
 
 #include <array>
@@ -30,6 +35,12 @@ struct CostOptions : public TableOptions<CostOptions> {
   double segment_end_cost = 0.3;
   double same_modality_cost = 0.8;
   double cross_modality_cost = 1.0;
+  /// Added to the cost of two features of one symbol whose appearances differ by
+  /// appearance_scale or more (linear below); 0 switches appearance off.
+  double appearance_cost = 0.3;
+  /// The appearance distance (feature.h: CIE Lab units for camera features) at which two
+  /// features of one symbol count as different.
+  double appearance_scale = 60.0;
   /// τ of the likelihood exp(-cost / τ) (see MatchLikelihood in matcher.h). 1 rather than 2:
   /// with τ = 2 the POMDP did not recognise a revisit (cost ≈ 1) over the motion model's
   /// choice of a neighbour (cost ≈ 6) in the synthetic loop of topo_slam_test. To be fitted
@@ -62,9 +73,16 @@ class CostModel {
   /// Cost of skipping one feature.
   double Occlusion() const { return occlusion_; }
 
-  /// With uncertainty (§4.1): cost(a, b) * (u_a + u_b) / 2.
+  /// Cost of aligning feature a with feature b: their symbols' cost plus, for one symbol and
+  /// two appearances, the appearance term (file comment). Exactly Substitution(a.symbol,
+  /// b.symbol) when either has no appearance or appearance_cost is 0.
+  double FeatureSubstitution(const Feature& a, const Feature& b) const;
+  /// True when FeatureSubstitution may differ from the symbols' cost (appearance_cost > 0).
+  bool uses_appearance() const { return appearance_cost_ > 0.0; }
+
+  /// With uncertainty (§4.1): cost(a, b) * (u_a + u_b) / 2, cost = FeatureSubstitution.
   double SubstitutionWithUncertainty(const Feature& a, const Feature& b) const {
-    return Substitution(a.symbol, b.symbol) * 0.5 * (a.u + b.u);
+    return FeatureSubstitution(a, b) * 0.5 * (a.u + b.u);
   }
   /// With uncertainty (§4.1): occlusion * u.
   double OcclusionWithUncertainty(const Feature& a) const { return occlusion_ * a.u; }
@@ -73,6 +91,8 @@ class CostModel {
   CostModel(double mismatch, double occlusion);
   std::array<std::array<double, kSymbolCount>, kSymbolCount> table_{};
   double occlusion_ = 0.6;
+  double appearance_cost_ = 0.0;
+  double appearance_scale_ = 1.0;
 };
 
 }  // namespace fp

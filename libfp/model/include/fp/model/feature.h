@@ -74,6 +74,32 @@ double AngularDistance(double a, double b);
 /// Stable name of a type, as used in configs and reports ("edge", "hue", "corner", ...).
 std::string_view TypeName(FeatureType type);
 
+/// Most components an appearance descriptor has (an edge's two sides, three each).
+inline constexpr int kMaxAppearance = 6;
+
+/// What a camera feature looks like, so that two features of one symbol can still be told
+/// apart when aligned (docs/design.md "Features and fingerprints"): a few numbers whose
+/// Euclidean distance says how different two features look, e.g. the colours (CIE Lab) of
+/// the two sides of a vertical edge or a hue patch's mean colour. Optional: size 0 = none
+/// (laser features, features read from files without one, the builder's 'f' and 'n').
+struct Appearance {
+  std::array<float, kMaxAppearance> values{};
+  std::uint8_t size = 0;
+
+  bool empty() const { return size == 0; }
+  friend bool operator==(const Appearance& a, const Appearance& b) {
+    if (a.size != b.size) return false;
+    for (int k = 0; k < a.size; ++k) {
+      if (a.values[k] != b.values[k]) return false;
+    }
+    return true;
+  }
+};
+
+/// Euclidean distance between two appearances of the same size; std::nullopt when either is
+/// empty or their sizes differ (nothing to compare).
+std::optional<double> AppearanceDistance(const Appearance& a, const Appearance& b);
+
 /// One feature. A plain value type; a Fingerprint keeps them in angular order.
 struct Feature {
   char symbol = 'n';
@@ -84,12 +110,15 @@ struct Feature {
   /// The extraction value u came from: gradient for 'v', saturation·value strength for hues,
   /// distance to the robot (m) for 'c'/'e'/'f', reflected intensity for 'b', gap (rad) for 'n'.
   double value = 0.0;
+  /// How the feature looks (camera features; empty otherwise).
+  Appearance appearance;
 
   FeatureType type() const { return TypeOf(symbol); }
   Modality modality() const { return ModalityOf(symbol); }
 
   friend bool operator==(const Feature& a, const Feature& b) {
-    return a.symbol == b.symbol && a.bearing == b.bearing && a.u == b.u && a.value == b.value;
+    return a.symbol == b.symbol && a.bearing == b.bearing && a.u == b.u && a.value == b.value &&
+           a.appearance == b.appearance;
   }
   friend bool operator!=(const Feature& a, const Feature& b) { return !(a == b); }
 };

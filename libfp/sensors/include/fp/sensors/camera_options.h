@@ -80,6 +80,14 @@ struct VisionOptions : public TableOptions<VisionOptions> {
   double hue_merge_gap_deg = 2.0;
   double hue_min_width_deg = 4.0;
   int hue_max = 10;
+  /// Appearance of each feature (feature.h; matched per cost_model.h): CIE Lab after a
+  /// shades-of-grey white balance, lightness relative to the band's mean; for an edge the
+  /// mean colour of each side over appearance_side_deg (past one column of the edge itself),
+  /// for a hue patch its mean colour.
+  bool appearance = false;
+  double appearance_side_deg = 3.0;
+  /// The Minkowski norm p of the shades-of-grey white balance (1 = grey world; large = max-RGB).
+  double appearance_grey_norm = 6.0;
 
   /// Throws fp::Error naming the key of an invalid value.
   void Validate() const;
