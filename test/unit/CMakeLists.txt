@@ -32,6 +32,7 @@ fp_unit_tests(sensors
 )
 # fast/: the matching layer's private bounds, tested against the reference alignment.
 fp_unit_tests(matching
+  cost_model_test.cpp
   matcher_test.cpp
   global_alignment_test.cpp
   min_energy_test.cpp

@@ -152,6 +152,47 @@ TEST(AllRotationAlignment, OtherCostModels) {
   }
 }
 
+// Features with appearances have per-feature costs (cost_model.h): the engine must still
+// equal the reference bit for bit, whichever side has them, with or without uncertainty.
+TEST(AllRotationAlignment, FeaturesWithAppearancesEqualTheReference) {
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<float> lab(-40.0f, 40.0f);
+  const auto with_appearances = [&](Fingerprint f, bool all) {
+    for (Feature& x : f.features) {
+      if (!all && rng() % 2) continue;
+      x.appearance.size = 3;
+      for (int k = 0; k < 3; ++k) x.appearance.values[k] = lab(rng);
+    }
+    return f;
+  };
+  CostOptions o;
+  o.appearance_cost = 0.5;
+  o.appearance_scale = 30.0;
+  int differs = 0;
+  for (bool u : {true, false}) {
+    const Engines e(u, CostModel(o));
+    for (int t = 0; t < 200; ++t) {
+      // Few symbols, so that many pairs share one and the appearance term matters.
+      const Fingerprint r = with_appearances(Random(rng, 40, "vvvAnn", t % 2), t % 3 == 0);
+      const Fingerprint q = with_appearances(Random(rng, 40, "vvvAnn", t % 2), t % 3 == 1);
+      ExpectSame(e, r, q);
+      const double cost = e.reference.Cost(r, q);
+      // An appearance only ever adds to a pair's cost.
+      CostOptions off = o;
+      off.appearance_cost = 0.0;
+      const double without = GlobalAlignment(CostModel(off), u).Cost(r, q);
+      EXPECT_GE(cost, without);
+      differs += cost > without;
+      const PreparedReference pr = e.automatic.PrepareReference(r);
+      const PreparedQuery pq = e.automatic.PrepareQuery(q);
+      const int k = e.reference.Match(r, q).rotation;
+      EXPECT_EQ(Bits(e.automatic.ExactRotationCost(pr, pq, k)),
+                Bits(e.reference.CostAtRotation(r, q, k)));
+    }
+  }
+  EXPECT_GT(differs, 100);
+}
+
 TEST(AllRotationAlignment, WithinLimitIsExactOrProvablyAbove) {
   std::mt19937 rng(12);
   const std::string pool = "nnnnnnnnccccvvvvfeeABGKb";

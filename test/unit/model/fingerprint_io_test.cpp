@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -38,6 +39,60 @@ TEST(FingerprintIo, ParseOfFormatIsIdentity) {
     const Fingerprint f = RandomFingerprint(rng);
     const std::string line = FormatFingerprint(f);
     EXPECT_EQ(ParseFingerprint(line), f) << line;
+  }
+}
+
+// Some features with an appearance of 1..kMaxAppearance components (the optional field).
+Fingerprint WithAppearances(std::mt19937& rng, Fingerprint f) {
+  std::uniform_real_distribution<float> lab(-100.0f, 100.0f);
+  for (Feature& x : f.features) {
+    if (rng() % 3 == 0) continue;
+    x.appearance.size = static_cast<std::uint8_t>(1 + rng() % kMaxAppearance);
+    for (int k = 0; k < x.appearance.size; ++k) x.appearance.values[k] = lab(rng);
+  }
+  return f;
+}
+
+TEST(FingerprintIo, AppearancesReadBackExactly) {
+  std::mt19937 rng(11);
+  int with_field = 0;
+  for (int t = 0; t < 300; ++t) {
+    const Fingerprint f = WithAppearances(rng, RandomFingerprint(rng));
+    const std::string line = FormatFingerprint(f);
+    with_field += line.find(" appearance=") != std::string::npos;
+    EXPECT_EQ(ParseFingerprint(line), f) << line;
+  }
+  EXPECT_GT(with_field, 200);
+}
+
+TEST(FingerprintIo, WithoutAppearancesTheLineIsAsBefore) {
+  const std::string old = "id=a symbols=vAn u=0.9,0.8,0.5 bearing=0.1,1,2 value=3,0.5,1";
+  const Fingerprint f = ParseFingerprint(old);
+  for (const Feature& x : f.features) EXPECT_TRUE(x.appearance.empty());
+  EXPECT_EQ(FormatFingerprint(f), old);
+  const Fingerprint g = ParseFingerprint(old + " appearance=1:2:3:4:5:6,-7.5,");
+  EXPECT_EQ(g.features[0].appearance.size, 6);
+  EXPECT_EQ(g.features[0].appearance.values[5], 6.0f);
+  EXPECT_EQ(g.features[1].appearance.size, 1);
+  EXPECT_EQ(g.features[1].appearance.values[0], -7.5f);
+  EXPECT_TRUE(g.features[2].appearance.empty());
+}
+
+TEST(FingerprintIo, MalformedAppearancesAreNamed) {
+  const std::string base = "symbols=vv u=1,1 bearing=0,1 value=0,0 appearance=";
+  for (const auto& [tail, reason] : std::vector<std::pair<std::string, std::string>>{
+           {"1:2", "'appearance' has 1 numbers for 2 symbols"},
+           {"1:2,3,4", "'appearance' has 3 numbers for 2 symbols"},
+           {"1:2:3:4:5:6:7,", "more than 6 numbers"},
+           {"1:x,2", "'appearance': 'x' is not a number"},
+           {"1::2,3", "'appearance': '' is not a number"}}) {
+    try {
+      ParseFingerprint(base + tail, "f.fp", 4);
+      ADD_FAILURE() << tail << " was accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("f.fp:4"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
+    }
   }
 }
 

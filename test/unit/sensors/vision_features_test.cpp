@@ -51,6 +51,39 @@ TEST(VisionFeatures, EdgesAndHuesOfASyntheticPanoramaAtTheRightAzimuths) {
   EXPECT_TRUE(blue);
 }
 
+TEST(VisionFeatures, AppearancesDescribeEachSide) {
+  const Panorama pano =
+      MakePanorama(test::BandAndPatchesPanorama(), PanoramaOptions(), "synthetic");
+  VisionOptions o;
+  o.appearance = true;
+  const VisionFeatureExtractor ex{o, UncertaintyModel()};
+  const auto bearing = [&](double column) { return pano.geometry.ColumnToBearing(column, 1024); };
+  bool left_border = false, red = false;
+  for (const auto& f : ex.Extract(pano)) {
+    if (f.symbol == 'v') {
+      ASSERT_EQ(f.appearance.size, 6);  // Lab of one side, then of the other
+      // The dark band (columns 300-339) is darker than the grey around it: at its first border
+      // the side at higher columns is the darker one.
+      if (AngularDistance(f.bearing, bearing(299.5)) < 1.5 * kDeg) {
+        left_border = true;
+        EXPECT_GT(f.appearance.values[0], f.appearance.values[3] + 10.0f);
+      }
+    } else {
+      ASSERT_EQ(f.appearance.size, 3);  // the patch's mean Lab
+      if (f.symbol == 'A') {
+        red = true;
+        EXPECT_GT(f.appearance.values[1], 20.0f);  // a*: red
+      }
+    }
+  }
+  EXPECT_TRUE(left_border);
+  EXPECT_TRUE(red);
+  // Off (the default): no appearance at all.
+  for (const auto& f : VisionFeatureExtractor(VisionOptions(), UncertaintyModel()).Extract(pano)) {
+    EXPECT_TRUE(f.appearance.empty());
+  }
+}
+
 TEST(VisionFeatures, ExposureChangeKeepsTheEdges) {
   // Log-intensity gradients: halving the exposure leaves the edges where they are.
   const cv::Mat bright = test::BandAndPatchesPanorama();

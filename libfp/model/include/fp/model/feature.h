@@ -102,6 +102,12 @@ std::optional<double> AppearanceDistance(const Appearance& a, const Appearance& 
 
 /// One feature. A plain value type; a Fingerprint keeps them in angular order.
 struct Feature {
+  Feature() = default;
+  // A constructor rather than aggregate initialisation, so that the many Feature{symbol,
+  // bearing, u, value} written before appearances existed stay complete initialisations.
+  Feature(char symbol_, double bearing_, double u_, double value_, Appearance appearance_ = {})
+      : symbol(symbol_), bearing(bearing_), u(u_), value(value_), appearance(appearance_) {}
+
   char symbol = 'n';
   /// Bearing in the robot frame, radians in [0, 2π), counter-clockwise from the robot's front.
   double bearing = 0.0;
