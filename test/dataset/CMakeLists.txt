@@ -5,6 +5,7 @@
 find_package(ZLIB REQUIRED)
 add_executable(fp_dataset_tests
   extraction_dataset_test.cpp
+  heading_dataset_test.cpp
   carmen_replay_test.cpp
   carmen_extraction_test.cpp
   loop_closure_dataset_test.cpp
