@@ -56,6 +56,22 @@ void BM_CameraPanorama1024(benchmark::State& state) {
 }
 BENCHMARK(BM_CameraPanorama1024)->Unit(benchmark::kMillisecond);
 
+// The camera features with appearances ([camera] appearance = true: Lab sides of each edge, a
+// patch's mean Lab) against the default extractor in the same run: Arg(0) is the default,
+// Arg(1) the same with appearances. The budget is 20 ms per 1024×512 photo on one core.
+void BM_CameraAppearance1024(benchmark::State& state) {
+  fp::Config cfg;
+  cfg.camera.appearance = state.range(0) != 0;
+  const fp::PlaceExtractor extractor(cfg.Extraction());
+  const cv::Mat image = Panorama1024();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        extractor.CameraFeatures(fp::MakePanorama(image, cfg.panorama, "bench")));
+  }
+  state.SetLabel(cfg.camera.appearance ? "with appearances" : "default");
+}
+BENCHMARK(BM_CameraAppearance1024)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();
