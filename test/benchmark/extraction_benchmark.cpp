@@ -56,9 +56,10 @@ void BM_CameraPanorama1024(benchmark::State& state) {
 }
 BENCHMARK(BM_CameraPanorama1024)->Unit(benchmark::kMillisecond);
 
-// The camera features with appearances ([camera] appearance = true: Lab sides of each edge, a
-// patch's mean Lab) against the default extractor in the same run: Arg(0) is the default,
-// Arg(1) the same with appearances. The budget is 20 ms per 1024×512 photo on one core.
+// The camera features without appearances (Arg(0): the default, the extractor as before) and
+// with them (Arg(1): [camera] appearance = true, each edge's profile down the band), in the
+// same run.
+// The budget is 20 ms per 1024×512 photo on one core.
 void BM_CameraAppearance1024(benchmark::State& state) {
   fp::Config cfg;
   cfg.camera.appearance = state.range(0) != 0;

@@ -25,46 +25,33 @@ int Wrap(int i, int n) {
   return ((i % n) + n) % n;
 }
 
-// Per column of the band: its mean CIE Lab colour after a shades-of-grey white balance
-// (Finlayson & Trezzi 2004: each channel's gain makes its Minkowski p-mean the grey p-mean,
-// which removes the light's colour cast more robustly than grey world, p = 1, on lamps and
-// coloured floors), lightness minus the band's mean (an exposure change shifts every L).
-// OpenCV has no colour constancy in its main modules (xphoto is contrib): the gains are a
-// few lines here.
-std::vector<cv::Vec3f> ColumnColours(const cv::Mat& band, double p) {
-  cv::Mat f;
-  band.convertTo(f, CV_32FC3, 1.0 / 255.0);
-  cv::Mat powered;
-  cv::pow(f, p, powered);
-  const cv::Scalar pm = cv::mean(powered);
-  double norms[3], grey = 0.0;
-  for (int k = 0; k < 3; ++k) {
-    norms[k] = std::pow(std::max(pm[k], 1e-12), 1.0 / p);
-    grey += norms[k] / 3.0;
+// An edge's appearance: its signed gradient down the band, in `cells` equal runs of rows
+// (averaged over the edge's column and its two neighbours, which the sub-column peak straddles),
+// scaled to unit length. Where along its height an edge is strong (a door frame over the whole
+// band, a table's leg only low, a window's frame only high) and its sign survive a change of
+// exposure (the gradient is of the log intensity) and of the light's strength (the scale).
+Appearance VerticalProfile(const cv::Mat& dx, int column, int cells) {
+  const int w = dx.cols;
+  Appearance a;
+  a.size = static_cast<std::uint8_t>(cells);
+  double norm = 0.0;
+  for (int k = 0; k < cells; ++k) {
+    const int r0 = k * dx.rows / cells;
+    const int r1 = std::max(r0 + 1, (k + 1) * dx.rows / cells);
+    double sum = 0.0;
+    for (int r = r0; r < r1; ++r) {
+      const float* row = dx.ptr<float>(r);
+      for (int d = -1; d <= 1; ++d) sum += row[Wrap(column + d, w)];
+    }
+    const double mean = sum / (3.0 * (r1 - r0));
+    a.values[k] = static_cast<float>(mean);
+    norm += mean * mean;
   }
-  cv::Scalar gain;
-  for (int k = 0; k < 3; ++k) gain[k] = std::clamp(grey / norms[k], 0.25, 4.0);
-  cv::multiply(f, gain, f);
-  cv::min(f, 1.0, f);
-  cv::Mat lab;
-  cv::cvtColor(f, lab, cv::COLOR_BGR2Lab);  // float: L in [0, 100], a and b about ±100
-  cv::Mat columns;
-  cv::reduce(lab, columns, 0, cv::REDUCE_AVG, CV_32F);
-  const float mean_l = static_cast<float>(cv::mean(columns)[0]);
-  std::vector<cv::Vec3f> out(static_cast<std::size_t>(columns.cols));
-  for (int c = 0; c < columns.cols; ++c) {
-    out[c] = columns.at<cv::Vec3f>(0, c);
-    out[c][0] -= mean_l;
+  norm = std::sqrt(norm);
+  for (int k = 0; k < cells; ++k) {
+    a.values[k] = norm > 1e-12 ? static_cast<float>(a.values[k] / norm) : 0.0f;
   }
-  return out;
-}
-
-// Mean of `count` columns from `first` (circular), appended to `a` (3 components).
-void AppendMeanColour(const std::vector<cv::Vec3f>& cols, int first, int count, Appearance& a) {
-  const int w = static_cast<int>(cols.size());
-  cv::Vec3f sum(0, 0, 0);
-  for (int k = 0; k < count; ++k) sum += cols[Wrap(first + k, w)];
-  for (int k = 0; k < 3; ++k) a.values[a.size++] = sum[k] / static_cast<float>(std::max(count, 1));
+  return a;
 }
 }  // namespace
 
@@ -96,8 +83,7 @@ const OptionTable<VisionOptions>& VisionOptions::Table() {
       RealKey("hue_min_width_deg", &O::hue_min_width_deg, AtLeast(0)),
       IntegerKey("hue_max", &O::hue_max, AtLeast(0), "0 = no limit"),
       BoolKey("appearance", &O::appearance),
-      RealKey("appearance_side_deg", &O::appearance_side_deg, Interval('(', 0, 45, ']')),
-      RealKey("appearance_grey_norm", &O::appearance_grey_norm, AtLeast(1)),
+      IntegerKey("appearance_cells", &O::appearance_cells, Interval('[', 1, kMaxAppearance, ']')),
   }};
   return table;
 }
@@ -233,17 +219,11 @@ std::vector<Feature> VisionFeatureExtractor::ExtractEdges(const Panorama& pano) 
   if (options_.edge_max > 0 && static_cast<int>(peaks.size()) > options_.edge_max) {
     peaks.resize(options_.edge_max);
   }
-  std::vector<cv::Vec3f> colours;
-  if (options_.appearance) colours = ColumnColours(band, options_.appearance_grey_norm);
-  const int side = std::max(
-      1, static_cast<int>(std::lround(options_.appearance_side_deg * kDeg / (2 * M_PI) * w)));
   for (const Peak& p : peaks) {
     Feature fe;
     if (options_.appearance) {
-      // The two sides, past the column of the edge itself (which mixes both).
-      const int c = static_cast<int>(std::lround(p.column));
-      AppendMeanColour(colours, c - 1 - side, side, fe.appearance);
-      AppendMeanColour(colours, c + 2, side, fe.appearance);
+      fe.appearance = VerticalProfile(dx, Wrap(static_cast<int>(std::lround(p.column)), w),
+                                      options_.appearance_cells);
     }
     fe.symbol = 'v';
     fe.bearing = pano.geometry.ColumnToBearing(p.column, w);
@@ -441,13 +421,8 @@ std::vector<Feature> VisionFeatureExtractor::ExtractHues(const Panorama& pano) c
   if (options_.hue_max > 0 && static_cast<int>(kept.size()) > options_.hue_max) {
     kept.resize(options_.hue_max);
   }
-  std::vector<cv::Vec3f> colours;
-  if (options_.appearance) colours = ColumnColours(band, options_.appearance_grey_norm);
   for (const HuePatch& p : kept) {
     Feature fe;
-    if (options_.appearance) {
-      AppendMeanColour(colours, static_cast<int>(p.first), p.width, fe.appearance);
-    }
     fe.symbol = HueSymbol(p.bin);
     fe.bearing = pano.geometry.ColumnToBearing(p.first + 0.5 * (p.width - 1), w);
     fe.value = p.saturation;

@@ -83,7 +83,7 @@ TEST(FingerprintIo, MalformedAppearancesAreNamed) {
   for (const auto& [tail, reason] : std::vector<std::pair<std::string, std::string>>{
            {"1:2", "'appearance' has 1 numbers for 2 symbols"},
            {"1:2,3,4", "'appearance' has 3 numbers for 2 symbols"},
-           {"1:2:3:4:5:6:7,", "more than 6 numbers"},
+           {"1:2:3:4:5:6:7:8:9:10:11:12:13,", "more than 12 numbers"},
            {"1:x,2", "'appearance': 'x' is not a number"},
            {"1::2,3", "'appearance': '' is not a number"}}) {
     try {

@@ -51,33 +51,33 @@ TEST(VisionFeatures, EdgesAndHuesOfASyntheticPanoramaAtTheRightAzimuths) {
   EXPECT_TRUE(blue);
 }
 
-TEST(VisionFeatures, AppearancesDescribeEachSide) {
+TEST(VisionFeatures, EdgeAppearanceIsItsSignedProfileDownTheBand) {
   const Panorama pano =
       MakePanorama(test::BandAndPatchesPanorama(), PanoramaOptions(), "synthetic");
-  VisionOptions o;
-  o.appearance = true;
-  const VisionFeatureExtractor ex{o, UncertaintyModel()};
+  VisionOptions on;
+  on.appearance = true;
+  const VisionFeatureExtractor ex{on, UncertaintyModel()};
   const auto bearing = [&](double column) { return pano.geometry.ColumnToBearing(column, 1024); };
-  bool left_border = false, red = false;
+  const float even = 1.0f / std::sqrt(12.0f);  // a full-height edge: every cell alike
+  int borders = 0;
   for (const auto& f : ex.Extract(pano)) {
-    if (f.symbol == 'v') {
-      ASSERT_EQ(f.appearance.size, 6);  // Lab of one side, then of the other
-      // The dark band (columns 300-339) is darker than the grey around it: at its first border
-      // the side at higher columns is the darker one.
-      if (AngularDistance(f.bearing, bearing(299.5)) < 1.5 * kDeg) {
-        left_border = true;
-        EXPECT_GT(f.appearance.values[0], f.appearance.values[3] + 10.0f);
-      }
-    } else {
-      ASSERT_EQ(f.appearance.size, 3);  // the patch's mean Lab
-      if (f.symbol == 'A') {
-        red = true;
-        EXPECT_GT(f.appearance.values[1], 20.0f);  // a*: red
-      }
+    if (f.symbol != 'v') {
+      EXPECT_TRUE(f.appearance.empty()) << f.symbol;  // hue patches carry none
+      continue;
     }
+    ASSERT_EQ(f.appearance.size, 12);
+    double norm = 0.0;
+    for (int k = 0; k < 12; ++k) norm += f.appearance.values[k] * f.appearance.values[k];
+    EXPECT_NEAR(norm, 1.0, 1e-5);
+    // The dark band (columns 300-339) spans the whole height: into it the gradient is negative
+    // in every cell, out of it positive.
+    const bool into = AngularDistance(f.bearing, bearing(299.5)) < 1.5 * kDeg;
+    const bool out = AngularDistance(f.bearing, bearing(339.5)) < 1.5 * kDeg;
+    if (!into && !out) continue;
+    ++borders;
+    for (int k = 0; k < 12; ++k) EXPECT_NEAR(f.appearance.values[k], into ? -even : even, 0.02f);
   }
-  EXPECT_TRUE(left_border);
-  EXPECT_TRUE(red);
+  EXPECT_EQ(borders, 2);
   // Off (the default): no appearance at all.
   for (const auto& f : VisionFeatureExtractor(VisionOptions(), UncertaintyModel()).Extract(pano)) {
     EXPECT_TRUE(f.appearance.empty());

@@ -37,10 +37,10 @@ struct CostOptions : public TableOptions<CostOptions> {
   double cross_modality_cost = 1.0;
   /// Added to the cost of two features of one symbol whose appearances differ by
   /// appearance_scale or more (linear below); 0 switches appearance off.
-  double appearance_cost = 0.3;
-  /// The appearance distance (feature.h: CIE Lab units for camera features) at which two
-  /// features of one symbol count as different.
-  double appearance_scale = 60.0;
+  double appearance_cost = 0.5;
+  /// The appearance distance (feature.h) at which two features of one symbol count as
+  /// different; camera edges' profiles have unit length, so their distance is in [0, 2].
+  double appearance_scale = 1.5;
   /// τ of the likelihood exp(-cost / τ) (see MatchLikelihood in matcher.h). 1 rather than 2:
   /// with τ = 2 the POMDP did not recognise a revisit (cost ≈ 1) over the motion model's
   /// choice of a neighbour (cost ≈ 6) in the synthetic loop of topo_slam_test. To be fitted

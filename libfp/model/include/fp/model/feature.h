@@ -74,13 +74,13 @@ double AngularDistance(double a, double b);
 /// Stable name of a type, as used in configs and reports ("edge", "hue", "corner", ...).
 std::string_view TypeName(FeatureType type);
 
-/// Most components an appearance descriptor has (an edge's two sides, three each).
-inline constexpr int kMaxAppearance = 6;
+/// Most components an appearance descriptor has (an edge's profile down the wall band).
+inline constexpr int kMaxAppearance = 12;
 
 /// What a camera feature looks like, so that two features of one symbol can still be told
 /// apart when aligned (docs/design.md "Features and fingerprints"): a few numbers whose
-/// Euclidean distance says how different two features look, e.g. the colours (CIE Lab) of
-/// the two sides of a vertical edge or a hue patch's mean colour. Optional: size 0 = none
+/// Euclidean distance says how different two features look, e.g. where along its height a
+/// vertical edge is strong (vision_features.h). Optional: size 0 = none
 /// (laser features, features read from files without one, the builder's 'f' and 'n').
 struct Appearance {
   std::array<float, kMaxAppearance> values{};

@@ -80,14 +80,13 @@ struct VisionOptions : public TableOptions<VisionOptions> {
   double hue_merge_gap_deg = 2.0;
   double hue_min_width_deg = 4.0;
   int hue_max = 10;
-  /// Appearance of each feature (feature.h; matched per cost_model.h): CIE Lab after a
-  /// shades-of-grey white balance, lightness relative to the band's mean; for an edge the
-  /// mean colour of each side over appearance_side_deg (past one column of the edge itself),
-  /// for a hue patch its mean colour.
+  /// Appearance of each edge (feature.h; matched per cost_model.h): its signed gradient down
+  /// the band in appearance_cells runs of rows, scaled to unit length (vision_features.h).
+  /// Off by default: on the real photos it raised the right share on average but lowered the
+  /// mean rank and first-per-label at the default band (docs/design.md "Features and
+  /// fingerprints").
   bool appearance = false;
-  double appearance_side_deg = 3.0;
-  /// The Minkowski norm p of the shades-of-grey white balance (1 = grey world; large = max-RGB).
-  double appearance_grey_norm = 6.0;
+  int appearance_cells = 12;
 
   /// Throws fp::Error naming the key of an invalid value.
   void Validate() const;

@@ -22,6 +22,12 @@
 //    bridged over gaps up to hue_merge_gap_deg, at least hue_min_width_deg wide, are patches.
 //    At most hue_max patches (largest first). value = the patch's mean saturation (u per
 //    uncertainty.h's hue bounds). A wide patch is reported once, at its centre.
+//  - Appearance (appearance, off by default): each edge carries its signed gradient down the
+//    band in appearance_cells equal runs of rows (over its column and the two beside it),
+//    scaled to unit length: where along its height the edge is strong and its sign, which the
+//    alignment's appearance term (cost_model.h) compares. Hue patches carry none (their mean
+//    Lab colour was tried and lowered recognition on real photos, docs/design.md "Features
+//    and fingerprints").
 // NaiveVisionOptions() switches all of this off (whole image, fixed threshold, no gating) for
 // comparison.
 #pragma once
