@@ -24,6 +24,35 @@ double Median(std::vector<double> v) {
 int Wrap(int i, int n) {
   return ((i % n) + n) % n;
 }
+
+// An edge's appearance: its signed gradient down the band, in `cells` equal runs of rows
+// (averaged over the edge's column and its two neighbours, which the sub-column peak straddles),
+// scaled to unit length. Where along its height an edge is strong (a door frame over the whole
+// band, a table's leg only low, a window's frame only high) and its sign survive a change of
+// exposure (the gradient is of the log intensity) and of the light's strength (the scale).
+Appearance VerticalProfile(const cv::Mat& dx, int column, int cells) {
+  const int w = dx.cols;
+  Appearance a;
+  a.size = static_cast<std::uint8_t>(cells);
+  double norm = 0.0;
+  for (int k = 0; k < cells; ++k) {
+    const int r0 = k * dx.rows / cells;
+    const int r1 = std::max(r0 + 1, (k + 1) * dx.rows / cells);
+    double sum = 0.0;
+    for (int r = r0; r < r1; ++r) {
+      const float* row = dx.ptr<float>(r);
+      for (int d = -1; d <= 1; ++d) sum += row[Wrap(column + d, w)];
+    }
+    const double mean = sum / (3.0 * (r1 - r0));
+    a.values[k] = static_cast<float>(mean);
+    norm += mean * mean;
+  }
+  norm = std::sqrt(norm);
+  for (int k = 0; k < cells; ++k) {
+    a.values[k] = norm > 1e-12 ? static_cast<float>(a.values[k] / norm) : 0.0f;
+  }
+  return a;
+}
 }  // namespace
 
 const OptionTable<VisionOptions>& VisionOptions::Table() {
@@ -53,6 +82,8 @@ const OptionTable<VisionOptions>& VisionOptions::Table() {
       RealKey("hue_merge_gap_deg", &O::hue_merge_gap_deg, AtLeast(0)),
       RealKey("hue_min_width_deg", &O::hue_min_width_deg, AtLeast(0)),
       IntegerKey("hue_max", &O::hue_max, AtLeast(0), "0 = no limit"),
+      BoolKey("appearance", &O::appearance),
+      IntegerKey("appearance_cells", &O::appearance_cells, Interval('[', 1, kMaxAppearance, ']')),
   }};
   return table;
 }
@@ -83,6 +114,7 @@ VisionOptions NaiveVisionOptions() {
   o.hue_merge_gap_deg = 0.0;
   o.hue_min_width_deg = 0.0;
   o.hue_max = 0;
+  o.appearance = false;
   return o;
 }
 
@@ -189,6 +221,10 @@ std::vector<Feature> VisionFeatureExtractor::ExtractEdges(const Panorama& pano) 
   }
   for (const Peak& p : peaks) {
     Feature fe;
+    if (options_.appearance) {
+      fe.appearance = VerticalProfile(dx, Wrap(static_cast<int>(std::lround(p.column)), w),
+                                      options_.appearance_cells);
+    }
     fe.symbol = 'v';
     fe.bearing = pano.geometry.ColumnToBearing(p.column, w);
     fe.value = p.value;

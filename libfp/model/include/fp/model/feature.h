@@ -74,8 +74,40 @@ double AngularDistance(double a, double b);
 /// Stable name of a type, as used in configs and reports ("edge", "hue", "corner", ...).
 std::string_view TypeName(FeatureType type);
 
+/// Most components an appearance descriptor has (an edge's profile down the wall band).
+inline constexpr int kMaxAppearance = 12;
+
+/// What a camera feature looks like, so that two features of one symbol can still be told
+/// apart when aligned (docs/design.md "Features and fingerprints"): a few numbers whose
+/// Euclidean distance says how different two features look, e.g. where along its height a
+/// vertical edge is strong (vision_features.h). Optional: size 0 = none
+/// (laser features, features read from files without one, the builder's 'f' and 'n').
+struct Appearance {
+  std::array<float, kMaxAppearance> values{};
+  std::uint8_t size = 0;
+
+  bool empty() const { return size == 0; }
+  friend bool operator==(const Appearance& a, const Appearance& b) {
+    if (a.size != b.size) return false;
+    for (int k = 0; k < a.size; ++k) {
+      if (a.values[k] != b.values[k]) return false;
+    }
+    return true;
+  }
+};
+
+/// Euclidean distance between two appearances of the same size; std::nullopt when either is
+/// empty or their sizes differ (nothing to compare).
+std::optional<double> AppearanceDistance(const Appearance& a, const Appearance& b);
+
 /// One feature. A plain value type; a Fingerprint keeps them in angular order.
 struct Feature {
+  Feature() = default;
+  // A constructor rather than aggregate initialisation, so that the many Feature{symbol,
+  // bearing, u, value} written before appearances existed stay complete initialisations.
+  Feature(char symbol_, double bearing_, double u_, double value_, Appearance appearance_ = {})
+      : symbol(symbol_), bearing(bearing_), u(u_), value(value_), appearance(appearance_) {}
+
   char symbol = 'n';
   /// Bearing in the robot frame, radians in [0, 2π), counter-clockwise from the robot's front.
   double bearing = 0.0;
@@ -84,12 +116,15 @@ struct Feature {
   /// The extraction value u came from: gradient for 'v', saturation·value strength for hues,
   /// distance to the robot (m) for 'c'/'e'/'f', reflected intensity for 'b', gap (rad) for 'n'.
   double value = 0.0;
+  /// How the feature looks (camera features; empty otherwise).
+  Appearance appearance;
 
   FeatureType type() const { return TypeOf(symbol); }
   Modality modality() const { return ModalityOf(symbol); }
 
   friend bool operator==(const Feature& a, const Feature& b) {
-    return a.symbol == b.symbol && a.bearing == b.bearing && a.u == b.u && a.value == b.value;
+    return a.symbol == b.symbol && a.bearing == b.bearing && a.u == b.u && a.value == b.value &&
+           a.appearance == b.appearance;
   }
   friend bool operator!=(const Feature& a, const Feature& b) { return !(a == b); }
 };

@@ -80,6 +80,13 @@ struct VisionOptions : public TableOptions<VisionOptions> {
   double hue_merge_gap_deg = 2.0;
   double hue_min_width_deg = 4.0;
   int hue_max = 10;
+  /// Appearance of each edge (feature.h; matched per cost_model.h): its signed gradient down
+  /// the band in appearance_cells runs of rows, scaled to unit length (vision_features.h).
+  /// Off by default: on the real photos it raised the right share on average but lowered the
+  /// mean rank and first-per-label at the default band (docs/design.md "Features and
+  /// fingerprints").
+  bool appearance = false;
+  int appearance_cells = 12;
 
   /// Throws fp::Error naming the key of an invalid value.
   void Validate() const;
