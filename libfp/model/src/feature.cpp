@@ -93,9 +93,9 @@ double AngularDistance(double a, double b) {
 }
 
 std::optional<double> AppearanceDistance(const Appearance& a, const Appearance& b) {
-  if (a.empty() || a.size != b.size) return std::nullopt;
+  if (a.empty() || a.size() != b.size()) return std::nullopt;
   double sum = 0.0;
-  for (int k = 0; k < a.size; ++k) {
+  for (std::size_t k = 0; k < a.size(); ++k) {
     const double d = static_cast<double>(a.values[k]) - static_cast<double>(b.values[k]);
     sum += d * d;
   }

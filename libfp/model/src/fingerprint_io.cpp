@@ -41,7 +41,7 @@ void AppendAppearances(std::string& out, const std::vector<Feature>& fs) {
   for (std::size_t i = 0; i < fs.size(); ++i) {
     if (i) out.push_back(',');
     const Appearance& a = fs[i].appearance;
-    for (int k = 0; k < a.size; ++k) {
+    for (std::size_t k = 0; k < a.size(); ++k) {
       if (k) out.push_back(':');
       AppendNumber(out, a.values[k]);
     }
@@ -131,14 +131,14 @@ class LineParser {
       std::size_t from = 0;
       while (!entry.empty()) {
         const std::size_t colon = entry.find(':', from);
-        if (a.size == kMaxAppearance) {
+        if (a.size() == static_cast<std::size_t>(kMaxAppearance)) {
           Fail("'appearance': more than " + std::to_string(kMaxAppearance) +
                " numbers for one feature");
         }
-        a.values[a.size++] = static_cast<float>(
+        a.values.push_back(static_cast<float>(
             Number("appearance",
                    entry.substr(from, colon == std::string_view::npos ? std::string_view::npos
-                                                                      : colon - from)));
+                                                                      : colon - from))));
         if (colon == std::string_view::npos) break;
         from = colon + 1;
       }

@@ -33,7 +33,7 @@ int Wrap(int i, int n) {
 Appearance VerticalProfile(const cv::Mat& dx, int column, int cells) {
   const int w = dx.cols;
   Appearance a;
-  a.size = static_cast<std::uint8_t>(cells);
+  a.values.resize(static_cast<std::size_t>(cells));
   double norm = 0.0;
   for (int k = 0; k < cells; ++k) {
     const int r0 = k * dx.rows / cells;
@@ -44,7 +44,7 @@ Appearance VerticalProfile(const cv::Mat& dx, int column, int cells) {
       for (int d = -1; d <= 1; ++d) sum += row[Wrap(column + d, w)];
     }
     const double mean = sum / (3.0 * (r1 - r0));
-    a.values[k] = static_cast<float>(mean);
+    a.values[static_cast<std::size_t>(k)] = static_cast<float>(mean);
     norm += mean * mean;
   }
   norm = std::sqrt(norm);

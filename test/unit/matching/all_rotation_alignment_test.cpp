@@ -160,8 +160,8 @@ TEST(AllRotationAlignment, FeaturesWithAppearancesEqualTheReference) {
   const auto with_appearances = [&](Fingerprint f, bool all) {
     for (Feature& x : f.features) {
       if (!all && rng() % 2) continue;
-      x.appearance.size = 3;
-      for (int k = 0; k < 3; ++k) x.appearance.values[k] = lab(rng);
+      x.appearance.values.resize(3);
+      for (float& v : x.appearance.values) v = lab(rng);
     }
     return f;
   };

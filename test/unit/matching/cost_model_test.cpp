@@ -12,7 +12,7 @@ namespace {
 Feature WithAppearance(char symbol, std::initializer_list<float> values) {
   Feature f;
   f.symbol = symbol;
-  for (float v : values) f.appearance.values[f.appearance.size++] = v;
+  for (float v : values) f.appearance.values.push_back(v);
   return f;
 }
 

@@ -65,7 +65,7 @@ TEST(VisionFeatures, EdgeAppearanceIsItsSignedProfileDownTheBand) {
       EXPECT_TRUE(f.appearance.empty()) << f.symbol;  // hue patches carry none
       continue;
     }
-    ASSERT_EQ(f.appearance.size, 12);
+    ASSERT_EQ(f.appearance.size(), 12u);
     double norm = 0.0;
     for (int k = 0; k < 12; ++k) norm += f.appearance.values[k] * f.appearance.values[k];
     EXPECT_NEAR(norm, 1.0, 1e-5);

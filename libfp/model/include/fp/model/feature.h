@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 namespace fp {
 
@@ -83,17 +84,14 @@ inline constexpr int kMaxAppearance = 12;
 /// vertical edge is strong (vision_features.h). Optional: size 0 = none
 /// (laser features, features read from files without one, the builder's 'f' and 'n').
 struct Appearance {
-  std::array<float, kMaxAppearance> values{};
-  std::uint8_t size = 0;
+  /// At most kMaxAppearance numbers. A vector, not an array: a feature without appearance (the
+  /// default, and every laser feature) then costs 24 bytes, not 52, in every fingerprint of a
+  /// map (a node's memory; the scale benchmark's bytes_per_node).
+  std::vector<float> values;
 
-  bool empty() const { return size == 0; }
-  friend bool operator==(const Appearance& a, const Appearance& b) {
-    if (a.size != b.size) return false;
-    for (int k = 0; k < a.size; ++k) {
-      if (a.values[k] != b.values[k]) return false;
-    }
-    return true;
-  }
+  bool empty() const { return values.empty(); }
+  std::size_t size() const { return values.size(); }
+  friend bool operator==(const Appearance& a, const Appearance& b) { return a.values == b.values; }
 };
 
 /// Euclidean distance between two appearances of the same size; std::nullopt when either is
