@@ -1,63 +1,241 @@
 #include "fp/common/atomic_file.h"
 
+#include <dirent.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "fp/common/error.h"
+#include "fp/common/input_file.h"
 
 namespace fp {
+namespace {
 
-void WriteFileAtomically(const std::string& path, const std::string& content) {
-  // The pid keeps two processes writing the same target from sharing a temp file.
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(path + ": cannot open for writing (" + std::strerror(errno) + ")");
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw Error(path + ": write failed");
+std::string Reason() {
+  return std::strerror(errno);
+}
+
+std::string FolderOf(const std::string& path) {
+  const auto slash = path.rfind('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+std::string BaseOf(const std::string& path) {
+  const auto slash = path.rfind('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// Whether `path` (followed if a symlink: /dev/stdout is one) exists and is not a regular file or a
+// directory: a device, a FIFO or a socket, which are written through.
+bool IsWrittenThrough(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
+}
+
+// A symlink's final target (the regular file to replace); other paths as they are.
+std::string Resolve(const std::string& path) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return path;
+  std::error_code ec;
+  const auto target = std::filesystem::weakly_canonical(path, ec);
+  return ec ? path : target.string();
+}
+
+void CheckFolder(const std::string& shown, const std::string& folder) {
+  struct stat st {};
+  if (::stat(folder.c_str(), &st) != 0) {
+    throw Error(shown + ": cannot write: folder " + folder + " does not exist");
+  }
+  if (!S_ISDIR(st.st_mode)) throw Error(shown + ": cannot write: " + folder + " is not a folder");
+  if (::access(folder.c_str(), W_OK) != 0) {
+    throw Error(shown + ": cannot write: folder " + folder + " is not writable (" + Reason() + ")");
+  }
+}
+
+// Opens `path` for writing without blocking on a FIFO that has no reader (ENXIO), then makes
+// the descriptor blocking again for the writes.
+int OpenForWriting(const std::string& shown, const std::string& path, int flags) {
+  const int fd = ::open(path.c_str(), flags | O_WRONLY | O_NONBLOCK | O_CLOEXEC, 0666);
+  if (fd < 0) {
+    if (errno == ENXIO) throw Error(shown + ": cannot write: no process is reading the FIFO");
+    throw Error(shown + ": cannot open for writing (" + Reason() + ")");
+  }
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  return fd;
+}
+
+// Removes TARGET.tmp.PID files of processes that no longer run (killed while writing).
+void RemoveStaleTemps(const std::string& target) {
+  const std::string prefix = BaseOf(target) + ".tmp.";
+  const std::string folder = FolderOf(target);
+  DIR* dir = ::opendir(folder.c_str());
+  if (!dir) return;
+  while (const dirent* e = ::readdir(dir)) {
+    const std::string name = e->d_name;
+    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string pid_text = name.substr(prefix.size());
+    if (pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long pid = std::strtol(pid_text.c_str(), nullptr, 10);
+    if (pid > 0 && pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+      ::unlink((folder + "/" + name).c_str());
     }
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
-    std::remove(tmp.c_str());
-    throw Error(path + ": cannot replace the file (" + reason + ")");
+  ::closedir(dir);
+}
+
+}  // namespace
+
+void CheckWritable(const std::string& path) {
+  const std::string target = IsWrittenThrough(path) ? path : Resolve(path);
+  struct stat st {};
+  if (::stat(target.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) throw Error(path + ": cannot write: is a directory");
+    if (S_ISFIFO(st.st_mode)) {
+      ::close(OpenForWriting(path, target, 0));  // fails when nothing reads it
+      return;
+    }
+    if (!S_ISREG(st.st_mode)) {
+      if (::access(target.c_str(), W_OK) != 0) {
+        throw Error(path + ": cannot write (" + Reason() + ")");
+      }
+      return;
+    }
   }
+  CheckFolder(path, FolderOf(target));
+}
+
+void CheckWritableFolder(const std::string& dir) {
+  struct stat st {};
+  if (::stat(dir.c_str(), &st) == 0) {
+    if (!S_ISDIR(st.st_mode)) throw Error(dir + ": cannot write: not a folder");
+    if (::access(dir.c_str(), W_OK) != 0) {
+      throw Error(dir + ": cannot write: folder not writable (" + Reason() + ")");
+    }
+    return;
+  }
+  std::string trimmed = dir;
+  while (trimmed.size() > 1 && trimmed.back() == '/') trimmed.pop_back();
+  CheckFolder(dir, FolderOf(trimmed));
+}
+
+PendingFile::PendingFile(const std::string& path) : path_(path), through_(IsWrittenThrough(path)) {
+  CheckWritable(path);
+  target_ = through_ ? path : Resolve(path);
+  if (through_) {
+    write_path_ = path;
+    return;
+  }
+  RemoveStaleTemps(target_);
+  // The pid keeps two processes writing the same target from sharing a temp file, and tells a
+  // later run whether the temp file's writer is gone.
+  write_path_ = target_ + ".tmp." + std::to_string(::getpid());
+  const int fd = OpenForWriting(path_, write_path_, O_CREAT | O_TRUNC);
+  ::close(fd);
+}
+
+PendingFile::~PendingFile() {
+  if (!done_ && !through_) ::unlink(write_path_.c_str());
+}
+
+void PendingFile::Write(const std::string& content) {
+  const int fd = OpenForWriting(path_, write_path_, through_ ? 0 : O_TRUNC);
+  const char* p = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string why = n < 0 ? Reason() : "nothing written";
+      ::close(fd);
+      throw Error(path_ + ": write failed (" + why + ")");
+    }
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  if (!through_ && ::fsync(fd) != 0) {
+    const std::string why = Reason();
+    ::close(fd);
+    throw Error(path_ + ": write failed (" + why + ")");
+  }
+  if (::close(fd) != 0) throw Error(path_ + ": write failed (" + Reason() + ")");
+}
+
+void PendingFile::Sync() const {
+  if (through_) return;
+  // What a library wrote through its own stream: reopened, so that it reaches the disk before the
+  // rename makes it the target (else a crash could leave an empty file under the final name).
+  const int fd = ::open(write_path_.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    const std::string why = Reason();
+    if (fd >= 0) ::close(fd);
+    throw Error(path_ + ": write failed (" + why + ")");
+  }
+  ::close(fd);
+}
+
+void PendingFile::Rename() {
+  if (through_) {
+    done_ = true;
+    return;
+  }
+  if (std::rename(write_path_.c_str(), target_.c_str()) != 0) {
+    throw Error(path_ + ": cannot replace the file (" + Reason() + ")");
+  }
+  done_ = true;
+  // The rename itself reaches the disk with the folder's entry.
+  const int dir = ::open(FolderOf(target_).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir >= 0) {
+    ::fsync(dir);
+    ::close(dir);
+  }
+}
+
+void PendingFile::Commit() {
+  Sync();
+  Rename();
+}
+
+void PendingFile::CommitAll(const std::vector<PendingFile*>& files) {
+  for (const PendingFile* f : files) f->Sync();
+  for (PendingFile* f : files) f->Rename();
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& content) {
+  PendingFile file(path);
+  file.Write(content);
+  file.Commit();
 }
 
 void WriteFileAtomicallyWith(const std::string& path, const std::string& what,
                              const std::function<bool(const std::string& temp_path)>& write) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  PendingFile file(path);
   bool written = false;
   try {
-    written = write(tmp);
+    written = write(file.write_path());
   } catch (const std::exception&) {
     written = false;
   }
-  if (!written) {
-    std::remove(tmp.c_str());
-    throw Error(path + ": cannot write " + what);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
-    std::remove(tmp.c_str());
-    throw Error(path + ": cannot replace the file (" + reason + ")");
-  }
+  if (!written) throw Error(path + ": cannot write " + what);
+  file.Commit();
 }
 
 std::string ReadWholeFile(const std::string& path) {
+  RequireRegularFile(path, "file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open (" + std::strerror(errno) + ")");
   std::ostringstream ss;
   ss << in.rdbuf();
+  if (in.bad()) throw Error(path + ": read error");
   return ss.str();
 }
 

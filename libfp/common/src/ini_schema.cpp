@@ -7,9 +7,56 @@
 #include <algorithm>
 #include <vector>
 
+#include "fp/common/atomic_file.h"
 #include "fp/common/error.h"
+#include "fp/common/input_file.h"
 
 namespace fp {
+namespace {
+
+// MRPT's CConfigFile reads anything: binary bytes, or keys before the first [section] (which it
+// files under the section "" that no loader asks for), so a PNG or a .fp given as -c was a
+// config of defaults. The file must look like an INI before MRPT parses it.
+void CheckIniText(const std::string& text, const std::string& path) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) {
+      throw Error(path + ": not an INI file (binary content at byte " + std::to_string(i) + ")");
+    }
+  }
+  bool in_section = false;
+  std::size_t number = 0, start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(start, end - start);
+    start = end + 1;
+    ++number;
+    const auto a = line.find_first_not_of(" \t\r");
+    if (a == std::string::npos) continue;
+    line = line.substr(a, line.find_last_not_of(" \t\r") - a + 1);
+    if (line[0] == '#' || line[0] == ';' || line.rfind("//", 0) == 0) continue;
+    if (line[0] == '[') {
+      if (line.back() != ']' || line.size() < 3) {
+        throw ParseError(path, number, "not an INI file: malformed section header '" + line + "'");
+      }
+      in_section = true;
+      continue;
+    }
+    if (line.find('=') == std::string::npos) {
+      throw ParseError(path, number,
+                       "not an INI file: expected '[section]' or 'key = value', found '" +
+                           line.substr(0, 60) + "'");
+    }
+    if (!in_section) {
+      throw ParseError(
+          path, number,
+          "not an INI file: key before the first [section] ('" + line.substr(0, 60) + "')");
+    }
+  }
+}
+
+}  // namespace
 
 void CheckKnownKeys(const mrpt::config::CConfigFileBase& ini, const std::string& defaults,
                     const std::string& path) {
@@ -35,7 +82,8 @@ void CheckKnownKeys(const mrpt::config::CConfigFileBase& ini, const std::string&
 
 void ReadConfigFile(const std::string& path, const std::string& defaults,
                     const std::function<void(const mrpt::config::CConfigFileBase&)>& load) {
-  if (!mrpt::system::fileExists(path)) throw Error(path + ": config file not found");
+  RequireRegularFile(path, "config file");
+  CheckIniText(ReadWholeFile(path), path);
   try {
     mrpt::config::CConfigFile ini(path);
     CheckKnownKeys(ini, defaults, path);

@@ -9,11 +9,13 @@
 
 #include "fp/common/atomic_file.h"
 #include "fp/common/error.h"
+#include "fp/common/input_file.h"
 #include "fp/common/line_reader.h"
 
 namespace fp {
 
 std::vector<TruthRecord> ReadTruthFile(const std::string& path, TruthFormat* format) {
+  RequireRegularFile(path, "truth file");
   std::ifstream in(path);
   if (!in) throw Error(path + ": cannot open truth file");
   std::vector<TruthRecord> out;

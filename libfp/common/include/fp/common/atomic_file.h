@@ -1,24 +1,74 @@
-// Writing output files so that nothing already saved is lost: the content goes to a temporary
-// file beside the target, which is renamed over the target only once it is complete.
+// Writing output files so that nothing already saved is lost. A regular file (or a new one) is
+// written to a temporary file beside it, flushed to disk (fsync) and renamed over the target
+// only once complete; anything else the user names — a device (/dev/null, /dev/full), a FIFO,
+// /dev/stdout — is written through, because renaming a file over it would replace the device
+// node or the symlink instead of writing to it. A symlink is followed: its target is replaced.
+// Temp files are "TARGET.tmp.PID"; one whose process is gone (killed) is removed the next time
+// the same target is written, so a kill -9 leaves no temp file behind for good.
 #pragma once
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace fp {
 
-/// Writes `content` to `path` atomically (temp file in the same folder + rename). Throws
-/// fp::Error naming the path when the folder is missing or the write fails; the previous
-/// file at `path`, if any, is then left untouched.
+/// Throws fp::Error "PATH: cannot write ...: REASON" unless `path` can be written: its folder
+/// exists and is writable, and it is not a directory (a FIFO must have a reader). For checking
+/// every output before a long run starts.
+void CheckWritable(const std::string& path);
+
+/// The same for an output folder that the run may create: `dir` is a writable folder, or does
+/// not exist and its parent is a writable folder.
+void CheckWritableFolder(const std::string& dir);
+
+/// One output being written: write to write_path() (or use Write), then Commit(). Until then
+/// the target keeps its old content; a PendingFile destroyed uncommitted removes its temp file.
+class PendingFile {
+ public:
+  /// Checks the target (CheckWritable), removes its stale temps and creates the temp file.
+  explicit PendingFile(const std::string& path);
+  ~PendingFile();
+  PendingFile(const PendingFile&) = delete;
+  PendingFile& operator=(const PendingFile&) = delete;
+
+  /// The target as the user named it.
+  const std::string& path() const { return path_; }
+  /// Where the content goes: the temp file, or the target itself when it is written through.
+  const std::string& write_path() const { return write_path_; }
+  /// Writes all of `content` to write_path() (replacing what it holds), every write and the
+  /// close checked; throws fp::Error "PATH: write failed (REASON)".
+  void Write(const std::string& content);
+  /// fsync, then rename over the target (and fsync its folder); nothing for a write-through.
+  void Commit();
+
+  /// Commits several outputs of one run together: all are flushed to disk first, then renamed,
+  /// so that a failure (a full disk) commits none of them.
+  static void CommitAll(const std::vector<PendingFile*>& files);
+
+ private:
+  void Sync() const;
+  void Rename();
+  std::string path_;        // as named
+  std::string target_;      // the symlink's target, else path_
+  std::string write_path_;  // temp, or target_ when written through
+  bool through_ = false;
+  bool done_ = false;
+};
+
+/// Writes `content` to `path` atomically (PendingFile). Throws fp::Error naming the path when
+/// the folder is missing or the write fails; the previous file at `path`, if any, is then left
+/// untouched.
 void WriteFileAtomically(const std::string& path, const std::string& content);
 
 /// The same for a library that writes files itself (MRPT's scene and graph savers): `write`
-/// writes the temp file whose path it is given and returns false (or throws) on failure, in
-/// which case fp::Error "PATH: cannot write WHAT" is thrown and the previous file is kept.
+/// writes the file whose path it is given and returns false (or throws) on failure, in which
+/// case fp::Error "PATH: cannot write WHAT" is thrown and the previous file is kept.
 void WriteFileAtomicallyWith(const std::string& path, const std::string& what,
                              const std::function<bool(const std::string& temp_path)>& write);
 
-/// Reads a whole file; throws fp::Error naming the path when it cannot be opened.
+/// Reads a whole file; throws fp::Error naming the path when it is not a regular file or cannot
+/// be read.
 std::string ReadWholeFile(const std::string& path);
 
 }  // namespace fp

@@ -1,0 +1,17 @@
+// An error message as one printable line. Messages quote what they read (a field, a line), and
+// MRPT's exceptions carry a location and a call-stack backtrace over many lines; a message from
+// a binary file would print its bytes to the terminal. The tools print every error through this.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace fp {
+
+/// `text` on one line: MRPT's "==== MRPT exception ====" banner, its "Message:" label and
+/// everything from its "Location:" or backtrace on are dropped; line breaks and tabs become
+/// blanks; other control bytes, DEL and bytes that are not valid UTF-8 become "\xNN"; at most
+/// `max_chars` bytes are kept (then "...").
+std::string OneLineMessage(std::string_view text, std::size_t max_chars = 600);
+
+}  // namespace fp
