@@ -25,7 +25,8 @@ const OptionTable<FingerprintBuilderOptions>& FingerprintBuilderOptions::Table()
   using O = FingerprintBuilderOptions;
   static const OptionTable<O> table{{
       RealKey("fusion_tolerance_deg", &O::fusion_tolerance_deg, Interval('[', 0, 180, ')')),
-      RealKey("empty_space_step_deg", &O::empty_space_step_deg, Interval('(', 0, 360, ']')),
+      RealKey("empty_space_step_deg", &O::empty_space_step_deg,
+              Interval('[', kMinEmptySpaceStepDeg, 360, ']')),
   }};
   return table;
 }

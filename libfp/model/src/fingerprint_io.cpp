@@ -8,6 +8,7 @@
 
 #include "fp/common/atomic_file.h"
 #include "fp/common/error.h"
+#include "fp/common/input_file.h"
 #include "fp/common/line_reader.h"
 
 namespace fp {
@@ -165,6 +166,10 @@ Fingerprint ParseFingerprint(std::string_view line, const std::string& file,
     f.pose = Pose2D{v[0], v[1], v[2]};
   }
   const std::string_view symbols = fields["symbols"];
+  if (symbols.size() > kMaxFingerprintFeatures) {
+    p.Fail(std::to_string(symbols.size()) + " features: a fingerprint has at most " +
+           std::to_string(kMaxFingerprintFeatures));
+  }
   const auto us = p.List("u", fields["u"]);
   const auto bearings = p.List("bearing", fields["bearing"]);
   const auto values = fields.count("value") ? p.List("value", fields["value"])
@@ -202,6 +207,7 @@ std::vector<Fingerprint> ReadFingerprints(std::istream& in, const std::string& n
 }
 
 std::vector<Fingerprint> ReadFingerprintFile(const std::string& path) {
+  RequireRegularFile(path, "fingerprint file");
   std::ifstream in(path);
   if (!in) throw Error(path + ": cannot open fingerprint file");
   return ReadFingerprints(in, path);

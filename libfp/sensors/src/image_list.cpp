@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "fp/common/error.h"
+#include "fp/common/input_file.h"
 #include "fp/common/line_reader.h"
 
 namespace fp {
@@ -35,10 +36,9 @@ double ParseNumber(const std::string& s, const std::string& file, std::size_t li
 }  // namespace
 
 std::vector<ImageListEntry> ReadImageList(const std::string& csv_path) {
+  RequireRegularFile(csv_path, "image list");
   std::ifstream in(csv_path);
-  if (!mrpt::system::fileExists(csv_path) || !in) {
-    throw Error(csv_path + ": image list not found");
-  }
+  if (!in) throw Error(csv_path + ": cannot open the image list");
   std::string folder = mrpt::system::extractFileDirectory(csv_path);
   std::vector<ImageListEntry> entries;
   std::string text;

@@ -10,13 +10,14 @@
 #include <sstream>
 
 #include "fp/common/error.h"
+#include "fp/common/input_file.h"
 
 namespace fp {
 
 namespace {
 
 std::string ReadMaybeGz(const std::string& path) {
-  if (!mrpt::system::fileExists(path)) throw Error(path + ": CARMEN log not found");
+  RequireRegularFile(path, "CARMEN log");
   gzFile f = gzopen(path.c_str(), "rb");
   if (!f) throw Error(path + ": cannot open the CARMEN log");
   std::string text;

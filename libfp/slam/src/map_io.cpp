@@ -3,12 +3,14 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <sstream>
 
 #include "fp/common/atomic_file.h"
 #include "fp/common/error.h"
 #include "fp/common/line_reader.h"
+#include "fp/common/strict_number.h"
 #include "fp/model/fingerprint_io.h"
 
 namespace fp {
@@ -50,14 +52,20 @@ class Fields {
     return it->second;
   }
   double Double(const std::string& key) const { return ParseDouble(key, Get(key)); }
-  long Integer(const std::string& key) const {
-    const std::string& s = Get(key);
-    long v = 0;
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size()) {
-      Fail("'" + key + "': '" + s + "' is not an integer");
+  // An int in [low, high], strictly: "4294967296" is out of range, not node 0.
+  int Integer(const std::string& key, int low = 0,
+              int high = std::numeric_limits<int>::max()) const {
+    return IntegerValue(key, Get(key), low, high);
+  }
+  int IntegerValue(const std::string& key, const std::string& s, int low, int high) const {
+    long long v = 0;
+    const NumberStatus status = ParseStrictNumber(s, v);
+    if (status == NumberStatus::kNotANumber) Fail("'" + key + "': '" + s + "' is not an integer");
+    if (status == NumberStatus::kOutOfRange || v < low || v > high) {
+      Fail("'" + key + "': '" + s + "' is out of range [" + std::to_string(low) + ", " +
+           std::to_string(high) + "]");
     }
-    return v;
+    return static_cast<int>(v);
   }
   std::vector<double> Doubles(const std::string& key, const std::string& text, char sep) const {
     std::vector<double> out;
@@ -184,15 +192,23 @@ void ParseTruth(const Fields& f, MapNode& n) {
     if (end == std::string::npos) break;
     start = end + 1;
   }
-  for (double r : f.Doubles("rooms", f.Get("rooms"), ','))
-    n.truth_rooms.push_back(static_cast<int>(r));
+  // Rooms are integers (-1: none); a real such as 1e300 cast to int was undefined behaviour.
+  const std::string& rooms = f.Get("rooms");
+  for (std::size_t start = 0; start <= rooms.size();) {
+    const auto end = rooms.find(',', start);
+    n.truth_rooms.push_back(
+        f.IntegerValue("rooms", rooms.substr(start, end == std::string::npos ? end : end - start),
+                       -1, std::numeric_limits<int>::max()));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
   if (n.truth_rooms.size() != n.truth_poses.size()) f.Fail("'rooms' and 'truth' differ in length");
 }
 
 // A node line (its fingerprint follows on the next line), the next node of `map`.
 MapNode ParseNode(const Fields& f, const TopoMap& map) {
   if (!map.edges().empty()) f.Fail("node after the edges");
-  if (f.Integer("id") != static_cast<long>(map.size())) {
+  if (f.Integer("id") != static_cast<int>(map.size())) {
     f.Fail("node ids must be 0, 1, ... in order; expected " + std::to_string(map.size()));
   }
   MapNode n;
@@ -202,8 +218,7 @@ MapNode ParseNode(const Fields& f, const TopoMap& map) {
   const auto doors = ParseDoors(f.Get("doors"));
   if (!doors) f.Fail("malformed doors '" + f.Get("doors") + "'");
   n.place.doors = *doors;
-  n.visits = static_cast<int>(f.Integer("visits"));
-  if (n.visits < 1) f.Fail("visits must be >= 1");
+  n.visits = f.Integer("visits", 1);
   n.pose = f.PoseValue("pose", f.Get("pose"));
   if (f.Has("driven")) n.driven_m = f.Double("driven");  // added later: older maps lack it
   if (f.Has("truth")) ParseTruth(f, n);
@@ -213,12 +228,12 @@ MapNode ParseNode(const Fields& f, const TopoMap& map) {
 // An edge line, added to `map` (which rejects edges between unknown nodes).
 void AddEdgeLine(const Fields& f, TopoMap& map) {
   MapEdge e;
-  e.from = static_cast<int>(f.Integer("from"));
-  e.to = static_cast<int>(f.Integer("to"));
+  e.from = f.Integer("from");
+  e.to = f.Integer("to");
   e.odometry = f.PoseValue("odometry", f.Get("odometry"));
   e.distance = f.Double("distance");
-  e.traversals = static_cast<int>(f.Integer("traversals"));
-  if (e.traversals < 1 || e.distance < 0) f.Fail("traversals must be >= 1 and distance >= 0");
+  e.traversals = f.Integer("traversals", 1);
+  if (e.distance < 0) f.Fail("distance must be >= 0");
   try {
     map.AddEdge(e);
   } catch (const Error& err) {
@@ -228,8 +243,8 @@ void AddEdgeLine(const Fields& f, TopoMap& map) {
 
 // The 'end' line: its counts must be those read.
 void CheckEnd(const Fields& f, const TopoMap& map) {
-  if (f.Integer("nodes") != static_cast<long>(map.size()) ||
-      f.Integer("edges") != static_cast<long>(map.edges().size())) {
+  if (f.Integer("nodes") != static_cast<int>(map.size()) ||
+      f.Integer("edges") != static_cast<int>(map.edges().size())) {
     f.Fail("the 'end' line's counts do not match the nodes and edges read");
   }
 }

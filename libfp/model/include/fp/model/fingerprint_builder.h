@@ -20,12 +20,17 @@
 
 namespace fp {
 
+/// The smallest empty-space step (degrees): a smaller one fills a gap with more 'n' features than
+/// any sensor resolves (1e-6 made 360 million) and no matcher could align them.
+inline constexpr double kMinEmptySpaceStepDeg = 1.0;
+
 /// INI section [fingerprint].
 struct FingerprintBuilderOptions : public TableOptions<FingerprintBuilderOptions> {
   static constexpr const char* kSection = "fingerprint";
   /// Largest bearing difference (degrees) at which a corner and an edge are one 'f'.
   double fusion_tolerance_deg = 2.0;
   /// Angle (degrees) that one 'n' stands for (the paper's 20°).
+  /// In [kMinEmptySpaceStepDeg, 360]: at most 360 'n' features in a fingerprint.
   double empty_space_step_deg = 20.0;
 
   /// Throws fp::Error naming the key of an invalid value.

@@ -12,6 +12,7 @@
 // that reads back to the same double, so ParseFingerprint(FormatFingerprint(f)) == f.
 #pragma once
 
+#include <cstddef>
 #include <istream>
 #include <string>
 #include <string_view>
@@ -20,6 +21,11 @@
 #include "fp/model/fingerprint.h"
 
 namespace fp {
+
+/// The most features a fingerprint read from a file may have: matching is cubic in the length
+/// (all rotations of a global alignment), so 400,000 features never finished; the extraction
+/// gives a few dozen, at most ~400 with the finest empty-space step.
+inline constexpr std::size_t kMaxFingerprintFeatures = 4096;
 
 /// One line (no trailing newline) for `fingerprint`.
 std::string FormatFingerprint(const Fingerprint& fingerprint);
