@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "fp/common/error.h"
+#include "fp/sensors/image_file.h"
 
 namespace fp {
 
@@ -132,10 +133,7 @@ Panorama MakePanorama(const cv::Mat& input, const PanoramaOptions& options,
 }
 
 cv::Mat LoadImageFile(const std::string& path) {
-  if (!mrpt::system::fileExists(path)) throw Error(path + ": image file not found");
-  cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
-  if (img.empty()) throw Error(path + ": not a readable image (JPEG, PNG, ...)");
-  return img;
+  return ReadImageFile(path, "image file");
 }
 
 Panorama PanoramaFromObservation(const mrpt::obs::CObservationImage& observation,

@@ -1,7 +1,6 @@
 #include "fp/sensors/rawlog_io.h"
 
 #include <mrpt/img/CImage.h>
-#include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
@@ -15,6 +14,9 @@
 #include <cmath>
 
 #include "fp/common/error.h"
+#include "fp/common/error_text.h"
+#include "fp/common/input_file.h"
+#include "fp/sensors/gzip_stream.h"
 
 namespace fp {
 
@@ -59,28 +61,6 @@ void RawlogOptions::Validate() const {
 
 namespace {
 
-// Counts the uncompressed bytes an archive consumes, so that an end of file inside an object
-// (a truncated log) can be told from the clean end between two objects. CFileGZInputStream's
-// own position is in compressed bytes and buffered, which cannot tell them apart.
-class CountingStream : public mrpt::io::CStream {
- public:
-  explicit CountingStream(mrpt::io::CFileGZInputStream& in) : in_(in) {}
-  size_t Read(void* buffer, size_t count) override {
-    const size_t n = in_.Read(buffer, count);
-    bytes_ += n;
-    return n;
-  }
-  size_t Write(const void*, size_t) override { return 0; }
-  uint64_t Seek(int64_t, TSeekOrigin) override { return bytes_; }
-  uint64_t getTotalBytesCount() const override { return in_.getTotalBytesCount(); }
-  uint64_t getPosition() const override { return bytes_; }
-  uint64_t bytes() const { return bytes_; }
-
- private:
-  mrpt::io::CFileGZInputStream& in_;
-  uint64_t bytes_ = 0;
-};
-
 Pose2D ToPose(const mrpt::poses::CPose2D& p) {
   return Pose2D{p.x(), p.y(), p.phi()};
 }
@@ -92,9 +72,8 @@ RawlogReader::RawlogReader(const std::string& path, RawlogOptions options)
   options_.Validate();
   lasers_wanted_ = LabelList(options_.laser_labels, "laser_labels");
   cameras_wanted_ = LabelList(options_.camera_labels, "camera_labels");
-  if (!mrpt::system::fileExists(path)) throw Error(path + ": rawlog file not found");
-  stream_ = std::make_unique<mrpt::io::CFileGZInputStream>();
-  if (!stream_->open(path)) throw Error(path + ": cannot open rawlog file");
+  RequireRegularFile(path, "rawlog file");
+  stream_ = std::make_unique<GzipInputStream>(path);
   file_size_ = stream_->getTotalBytesCount();
   if (file_size_ == 0) throw Error(path + ": rawlog file is empty");
   // External images live in "<folder>/<name>_Images" (docs/design.md "MRPT pitfalls").
@@ -108,31 +87,39 @@ RawlogReader::~RawlogReader() = default;
 
 double RawlogReader::Progress() const {
   if (!stream_ || file_size_ == 0) return 1.0;
-  return std::min(1.0, static_cast<double>(stream_->getPosition()) / file_size_);
+  // In compressed bytes, as the file size is: the uncompressed position of a gzip rawlog would
+  // pass 100 % early.
+  return std::min(1.0, static_cast<double>(stream_->compressed_position()) / file_size_);
 }
 
 std::shared_ptr<mrpt::serialization::CSerializable> RawlogReader::ReadObject() {
-  CountingStream counting(*stream_);
-  auto archive = mrpt::serialization::archiveFrom(counting);
+  auto archive = mrpt::serialization::archiveFrom(*stream_);
   const std::string where = path_ + ": rawlog entry " + std::to_string(entry_) + ": ";
+  const uint64_t start = stream_->getPosition();
+  // A gzip stream cut short or corrupt stops the stream (MRPT then sees an end of file): that is
+  // the error to report, whatever MRPT made of the bytes before it.
+  const auto stream_failure = [&]() {
+    if (!stream_->failure().empty()) throw Error(path_ + ": " + stream_->failure());
+  };
   try {
     auto obj = archive.ReadObject();
+    stream_failure();
     ++entry_;
     if (!obj) throw Error(where + "null object in the rawlog");
     return obj;
   } catch (const Error&) {
     throw;
   } catch (const mrpt::serialization::CExceptionEOF&) {
-    if (counting.bytes() == 0) return nullptr;
+    stream_failure();
+    if (stream_->getPosition() == start) return nullptr;
     throw Error(where + "file is truncated (end of file inside an object)");
+  } catch (const std::bad_alloc&) {
+    stream_failure();
+    throw Error(where + "corrupt data (an object claims more memory than there is)");
   } catch (const std::exception& e) {
-    if (counting.bytes() == 0 || stream_->checkEOF()) {
-      if (counting.bytes() == 0) return nullptr;
-      throw Error(where + "file is truncated (end of file inside an object)");
-    }
-    std::string msg = e.what();
-    if (msg.size() > 300) msg = msg.substr(0, 300) + "...";
-    throw Error(where + "corrupt data (not an MRPT rawlog?): " + msg);
+    stream_failure();
+    if (stream_->getPosition() == start) return nullptr;
+    throw Error(where + "corrupt data (not an MRPT rawlog?): " + OneLineMessage(e.what(), 200));
   }
 }
 

@@ -12,6 +12,7 @@
 #include <random>
 
 #include "fp/common/error.h"
+#include "fp/sensors/image_file.h"
 
 namespace fp {
 
@@ -40,9 +41,7 @@ namespace {
 
 // Grey levels of an image; transparent pixels (alpha < 128) count as black (not free).
 cv::Mat LoadGrey(const std::string& path, const char* what) {
-  if (!mrpt::system::fileExists(path)) throw Error(path + ": " + what + " not found");
-  const cv::Mat img = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (img.empty()) throw Error(path + ": " + what + " is not a readable image");
+  const cv::Mat img = ReadImageFile(path, what, kMaxPlanPixels, /*unchanged=*/true);
   cv::Mat img8;
   if (img.depth() != CV_8U) {
     img.convertTo(img8, CV_8U, img.depth() == CV_16U ? 1.0 / 257.0 : 1.0);
@@ -152,11 +151,7 @@ FloorplanWorld::FloorplanWorld(const std::string& floorplan, const std::string& 
   const std::vector<int> labels = LabelComponents(width_, height_, free_mask, count);
   Build(labels, seed);
   if (!wall_colours.empty()) {
-    if (!mrpt::system::fileExists(wall_colours)) {
-      throw Error(wall_colours + ": wall colours image not found");
-    }
-    const cv::Mat colours = cv::imread(wall_colours, cv::IMREAD_COLOR);
-    if (colours.empty()) throw Error(wall_colours + ": wall colours image is not a readable image");
+    const cv::Mat colours = ReadImageFile(wall_colours, "wall colours image", kMaxPlanPixels);
     same_size(colours, wall_colours);
     painted_.assign(n, {0, 0, 0});
     is_painted_.assign(n, 0);

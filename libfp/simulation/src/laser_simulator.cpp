@@ -13,7 +13,7 @@ namespace fp {
 const OptionTable<SimulatedLaserOptions>& SimulatedLaserOptions::Table() {
   using O = SimulatedLaserOptions;
   static const OptionTable<O> table{{
-      IntegerKey("rays", &O::rays, AtLeast(2)),
+      IntegerKey("rays", &O::rays, Interval('[', 2, kMaxRays, ']')),
       RealKey("max_range", &O::max_range, Above(0)),
       RealKey("range_noise", &O::range_noise, AtLeast(0)),
       RealKey("dropout_probability", &O::dropout_probability, Interval('[', 0, 1, ']')),

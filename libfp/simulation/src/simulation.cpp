@@ -7,6 +7,7 @@
 #include <mrpt/obs/CSensoryFrame.h>
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "fp/common/error.h"
@@ -44,7 +45,14 @@ SimulationSummary SimulateFloorplan(const FloorplanRequest& req, const Simulator
     throw Error("--mode: unknown mode '" + req.mode + "' (use places or path)");
   }
   if (req.output.empty()) throw Error("-o: an output rawlog is required");
-  if (req.people < 0) throw Error("--people " + std::to_string(req.people) + ": must be >= 0");
+  if (req.people < 0 || req.people > kMaxPeople) {
+    throw Error("--people " + std::to_string(req.people) + ": must be in [0, " +
+                std::to_string(kMaxPeople) + "]");
+  }
+  if (req.places < 1 || req.places > kMaxPlacesPerRoom) {
+    throw Error("--places " + std::to_string(req.places) + ": must be in [1, " +
+                std::to_string(kMaxPlacesPerRoom) + "]");
+  }
   const FloorplanWorld world(req.floorplan, req.rooms_image, req.changed_plan, config.world,
                              req.seed, req.wall_colours);
   SimulationSummary summary;
@@ -78,6 +86,9 @@ SimulationSummary SimulateFloorplan(const FloorplanRequest& req, const Simulator
     dt = config.path.step / kTourSpeed;
     odometry = true;
   }
+  // The truth's file first: an unwritable truth fails before anything is simulated.
+  std::optional<PendingFile> truth_file;
+  if (!req.truth.empty()) truth_file.emplace(req.truth);
   RawlogWriter writer(req.output);
   std::vector<TruthRecord> truth;
   Pose2D previous;
@@ -104,15 +115,18 @@ SimulationSummary SimulateFloorplan(const FloorplanRequest& req, const Simulator
     truth.push_back(rec);
     if (progress) progress(i + 1, poses.size());
   }
-  writer.Commit();
-  summary.frames = writer.frames();
-  if (!req.truth.empty()) {
+  // The rawlog and its truth are committed together: a failure writing either commits neither.
+  if (truth_file) {
     auto comment = Header(req.mode + " " + req.floorplan, req.seed);
     if (!req.rooms_image.empty()) comment.push_back("rooms " + req.rooms_image);
     if (!req.changed_plan.empty()) comment.push_back("changed " + req.changed_plan);
     if (!req.wall_colours.empty()) comment.push_back("wall colours " + req.wall_colours);
-    WriteTruthFile(req.truth, truth, comment);
+    truth_file->Write(FormatTruth(truth, comment));
+    writer.Commit({&*truth_file});
+  } else {
+    writer.Commit();
   }
+  summary.frames = writer.frames();
   return summary;
 }
 
@@ -121,6 +135,8 @@ SimulationSummary ReplayCarmen(const std::string& log, const std::string& output
                                const SimulatorConfig& config, const ProgressFn& progress) {
   if (output.empty()) throw Error("-o: an output rawlog is required");
   const std::vector<CarmenScan> scans = ReadCarmenLog(log);
+  std::optional<PendingFile> truth_file;
+  if (!truth_path.empty()) truth_file.emplace(truth_path);
   RawlogWriter writer(output);
   std::vector<TruthRecord> truth;
   std::mt19937 odo_rng = Stream(seed, kOdometryStream, 0);
@@ -173,9 +189,13 @@ SimulationSummary ReplayCarmen(const std::string& log, const std::string& output
     truth.push_back(rec);
     if (progress) progress(i + 1, scans.size());
   }
-  writer.Commit();
+  if (truth_file) {
+    truth_file->Write(FormatTruth(truth, Header("carmen " + log, seed)));
+    writer.Commit({&*truth_file});
+  } else {
+    writer.Commit();
+  }
   summary.frames = writer.frames();
-  if (!truth_path.empty()) WriteTruthFile(truth_path, truth, Header("carmen " + log, seed));
   return summary;
 }
 

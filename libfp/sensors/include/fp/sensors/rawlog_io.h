@@ -22,14 +22,13 @@
 #include "fp/common/option_table.h"
 #include "fp/model/fingerprint.h"
 
-namespace mrpt::io {
-class CFileGZInputStream;
-}
 namespace mrpt::serialization {
 class CSerializable;
 }
 
 namespace fp {
+
+class GzipInputStream;
 
 /// INI section [rawlog].
 struct RawlogOptions : public TableOptions<RawlogOptions> {
@@ -98,7 +97,7 @@ class RawlogReader {
 
   std::string path_;
   RawlogOptions options_;
-  std::unique_ptr<mrpt::io::CFileGZInputStream> stream_;
+  std::unique_ptr<GzipInputStream> stream_;
   std::uint64_t file_size_ = 0;
   std::size_t entry_ = 0;
   std::size_t next_index_ = 0;

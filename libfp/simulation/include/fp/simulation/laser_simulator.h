@@ -20,10 +20,14 @@ class CObservation2DRangeScan;
 
 namespace fp {
 
+/// The most rays a simulated 180° scan may have (0.018° apart; real scanners have a few hundred
+/// to ~1100): each frame holds two scans, and two billion rays were 12 GB.
+inline constexpr int kMaxRays = 10000;
+
 /// Laser parameters; INI section [simulated_laser] (fp-extract's [laser] is another thing).
 struct SimulatedLaserOptions : public TableOptions<SimulatedLaserOptions> {
   static constexpr const char* kSection = "simulated_laser";
-  int rays = 361;                    ///< rays: rays per 180° scan (>= 2)
+  int rays = 361;                    ///< rays: rays per 180° scan, in [2, kMaxRays]
   double max_range = 30.0;           ///< max_range: m; farther rays are invalid
   double range_noise = 0.01;         ///< range_noise: std. dev. of the range (m)
   double dropout_probability = 0.0;  ///< dropout_probability: chance a ray returns nothing

@@ -17,6 +17,11 @@
 
 namespace fp {
 
+/// Caps of what a request may ask for (README "Exit statuses and limits"): the frames and their
+/// truth stay in memory, and each person is placed by rejection sampling around the robot.
+inline constexpr int kMaxPlacesPerRoom = 10000;
+inline constexpr int kMaxPeople = 1000;
+
 /// What to simulate from a floor plan.
 struct FloorplanRequest {
   std::string floorplan;        ///< the plan image (dark = occupied)
@@ -26,8 +31,8 @@ struct FloorplanRequest {
   std::string mode = "places";  ///< "places" or "path"
   int rooms = 7;                ///< places mode: the N largest rooms (if room_ids is empty)
   std::string room_ids;         ///< comma list of room ids (places: those rooms; path: the tour's)
-  int places = 11;              ///< places per room
-  int people = 0;               ///< moving occluders around the robot in every frame
+  int places = 11;              ///< places per room, in [1, kMaxPlacesPerRoom]
+  int people = 0;               ///< moving occluders around the robot in every frame, <= kMaxPeople
   std::uint32_t seed = 0;
   std::string output;  ///< the rawlog
   std::string truth;   ///< the truth file (optional)
