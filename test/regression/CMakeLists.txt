@@ -25,3 +25,10 @@ add_test(NAME readme_own_data
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/readme_own_data.py
                  ${PROJECT_BINARY_DIR})
 set_tests_properties(readme_own_data PROPERTIES LABELS regression SKIP_RETURN_CODE 77)
+
+# Hostile inputs against every tool (issue 17): each case's exit status and one-line message,
+# outputs never replacing devices or symlinks, injected write errors, kill -9 loops.
+add_test(NAME hostile_inputs
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile_inputs.py
+                 ${PROJECT_BINARY_DIR})
+set_tests_properties(hostile_inputs PROPERTIES LABELS regression TIMEOUT 900)

@@ -1,8 +1,12 @@
 #include "fp/tools/app.h"
 
+#include <unistd.h>
+
 #include <iostream>
 #include <optional>
 #include <vector>
+
+#include "fp/common/error_text.h"
 
 namespace fp {
 
@@ -34,16 +38,20 @@ bool App::Initialize(int argc, const char* const* argv) {
   return parsed;
 }
 
+bool ShowProgress() {
+  return ::isatty(STDERR_FILENO) == 1;
+}
+
 int RunApp(App& app, int argc, const char* const* argv, std::ostream& err) {
   try {
     if (!app.Initialize(argc, argv)) return kExitOk;
     app.Run();
     return kExitOk;
   } catch (const UsageError& e) {
-    err << app.name() << ": " << e.what() << "\n";
+    err << app.name() << ": " << OneLineMessage(e.what()) << "\n";
     return kExitUsage;
   } catch (const std::exception& e) {
-    err << app.name() << ": " << e.what() << "\n";
+    err << app.name() << ": " << OneLineMessage(e.what()) << "\n";
     return kExitFailure;
   }
 }

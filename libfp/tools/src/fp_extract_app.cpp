@@ -19,12 +19,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Progress on stderr, at most twice a second.
+// Progress on a terminal's stderr, at most twice a second.
 class Progress {
  public:
   void operator()(double fraction, std::size_t fingerprints) {
     const auto now = Clock::now();
-    if (now - last_ < std::chrono::milliseconds(500)) return;
+    if (!show_ || now - last_ < std::chrono::milliseconds(500)) return;
     last_ = now;
     std::cerr << "\rfp-extract: " << std::fixed << std::setprecision(0) << 100.0 * fraction << "% ("
               << fingerprints << " fingerprints)" << std::flush;
@@ -36,6 +36,7 @@ class Progress {
 
  private:
   Clock::time_point last_ = Clock::now();
+  bool show_ = ShowProgress();
   bool shown_ = false;
 };
 
@@ -67,6 +68,9 @@ class FpExtractApp : public App {
 
   void Run() override {
     const auto t0 = Clock::now();
+    // Every output checked before the extraction, which may take long.
+    CheckWritable(output_.getValue());
+    if (!descriptors_.getValue().empty()) CheckWritable(descriptors_.getValue());
     const Config cfg = LoadConfig(config_.getValue());
     ExtractionStats stats;
     std::vector<Fingerprint> fps;

@@ -28,6 +28,10 @@ class FpMatchApp : public App {
         json_("", "json", "Also write the report as JSON to FILE", false, "", "FILE", cmd()) {}
 
   void Run() override {
+    if (top_.getValue() < 0) {
+      throw UsageError("-k " + std::to_string(top_.getValue()) + ": must be >= 0 (0 = all)");
+    }
+    if (!json_.getValue().empty()) CheckWritable(json_.getValue());
     const Config cfg = LoadConfig(config_.getValue());
     const auto kinds = ParseMatcherList(matcher_.getValue(), "--matcher");
     const auto references = ReadFingerprintFile(refs_.getValue());
@@ -43,7 +47,8 @@ class FpMatchApp : public App {
 
  private:
   TCLAP::ValueArg<std::string> refs_, queries_, matcher_, config_;
-  TCLAP::ValueArg<unsigned> top_;
+  // int, not unsigned: TCLAP reads "-3" into an unsigned as 4294967293.
+  TCLAP::ValueArg<int> top_;
   TCLAP::ValueArg<std::string> json_;
 };
 

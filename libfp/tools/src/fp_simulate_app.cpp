@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iostream>
 
+#include "fp/common/atomic_file.h"
 #include "fp/simulation/simulation.h"
 #include "fp/tools/apps.h"
 
@@ -45,14 +46,30 @@ class FpSimulateApp : public App {
         truth_("t", "truth", "Output ground truth", false, "", "OUT.truth", cmd()) {}
 
   void Run() override {
+    const auto in_range = [](TCLAP::ValueArg<int>& arg, int low, int high) {
+      if (arg.getValue() < low || arg.getValue() > high) {
+        throw UsageError("--" + arg.getName() + " " + std::to_string(arg.getValue()) +
+                         ": must be in [" + std::to_string(low) + ", " + std::to_string(high) +
+                         "] (at most " + std::to_string(high) + ")");
+      }
+    };
+    in_range(places_, 1, kMaxPlacesPerRoom);
+    if (seed_.getValue() < 0 || seed_.getValue() > 4294967295LL) {
+      throw UsageError("--seed " + std::to_string(seed_.getValue()) +
+                       ": must be in [0, 4294967295]");
+    }
+    in_range(people_, 0, kMaxPeople);
+    // Both outputs checked before the simulation, which may take long.
+    CheckWritable(output_.getValue());
+    if (!truth_.getValue().empty()) CheckWritable(truth_.getValue());
     const SimulatorConfig cfg = Configure();
     SimulationSummary summary;
     if (!carmen_.getValue().empty()) {
       if (!floorplan_.getValue().empty()) {
         throw Error("--carmen and --floorplan: give one of them, not both");
       }
-      summary = ReplayCarmen(carmen_.getValue(), output_.getValue(), truth_.getValue(),
-                             seed_.getValue(), cfg, Progress);
+      summary = ReplayCarmen(carmen_.getValue(), output_.getValue(), truth_.getValue(), Seed(), cfg,
+                             Progress);
       if (summary.timestamps_fixed > 0) {
         std::cerr << "fp-simulate: " << carmen_.getValue() << ": " << summary.timestamps_fixed
                   << " scans were not newer than the previous one; re-stamped 0.1 s after it\n";
@@ -74,13 +91,17 @@ class FpSimulateApp : public App {
   }
 
  private:
+  // On a terminal's stderr only.
   static void Progress(std::size_t done, std::size_t total) {
+    if (!ShowProgress()) return;
     const std::size_t every = std::max<std::size_t>(1, total / 10);
     if (done == total || done % every == 0) {
       std::cerr << "\rfp-simulate: frame " << done << "/" << total << (done == total ? "\n" : "")
                 << std::flush;
     }
   }
+
+  std::uint32_t Seed() { return static_cast<std::uint32_t>(seed_.getValue()); }
 
   // The config file with the command line's overrides.
   SimulatorConfig Configure() {
@@ -107,7 +128,7 @@ class FpSimulateApp : public App {
     SetRooms(rooms_.getValue(), room_ids_.isSet(), req);
     req.places = places_.getValue();
     req.people = people_.getValue();
-    req.seed = seed_.getValue();
+    req.seed = Seed();
     req.output = output_.getValue();
     req.truth = truth_.getValue();
     return req;
@@ -122,7 +143,8 @@ class FpSimulateApp : public App {
   TCLAP::ValueArg<std::string> panorama_;
   TCLAP::SwitchArg omni_;
   TCLAP::ValueArg<std::string> carmen_;
-  TCLAP::ValueArg<unsigned> seed_;
+  // long long, not unsigned: TCLAP reads "-1" into an unsigned as 4294967295.
+  TCLAP::ValueArg<long long> seed_;
   TCLAP::ValueArg<std::string> config_, output_, truth_;
 };
 

@@ -8,6 +8,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <vector>
 
 #include "fp/common/atomic_file.h"
 #include "fp/pipeline/config.h"
@@ -53,11 +54,15 @@ class TopoSlamApp : public App {
     in.mapping = map_in_.getValue().empty() || !map_out_.getValue().empty();
     if (!(in.accuracy_radius > 0)) throw Error("--radius: must be > 0");
     const std::string dir = out_dir_.getValue();
+    // Every output checked before the run, which may take long.
+    CheckWritableFolder(dir);
     if (!mrpt::system::directoryExists(dir) && !mrpt::system::createDirectory(dir)) {
       throw Error(dir + ": cannot create the output folder");
     }
-    const TopoSlamRunResult r = RunTopoSlam(cfg, in, ProgressLine());
-    if (!quiet_.getValue()) std::cerr << "\n";
+    if (!map_out_.getValue().empty()) CheckWritable(map_out_.getValue());
+    const bool progress = !quiet_.getValue() && ShowProgress();
+    const TopoSlamRunResult r = RunTopoSlam(cfg, in, ProgressLine(progress));
+    if (progress) std::cerr << "\n";
     // One sensor missing is a run, but not what the paper's robot sees: say so where it shows.
     const SlamRunSummary& seen = r.summary;
     if (seen.frames_with_images == 0) {
@@ -68,28 +73,37 @@ class TopoSlamApp : public App {
                 << " has no 2D laser scan (CObservation2DRangeScan): fingerprints from the camera "
                    "alone, no scan odometry\n";
     }
-    if (!map_out_.getValue().empty()) WriteMapFile(map_out_.getValue(), r.map);
-    WriteFileAtomically(dir + "/trace.csv", FormatTraceCsv(r.trace));
-    WriteFileAtomically(dir + "/report.json", FormatSlamReportJson(r.map, r.summary));
+    // The outputs of the run are committed together: all written and flushed first, so that a
+    // full disk commits none of them (the previous run's files stay as they were).
+    std::vector<std::unique_ptr<PendingFile>> files;
+    const auto pending = [&files](const std::string& path) -> PendingFile& {
+      files.push_back(std::make_unique<PendingFile>(path));
+      return *files.back();
+    };
+    if (!map_out_.getValue().empty()) pending(map_out_.getValue()).Write(FormatMap(r.map));
+    pending(dir + "/trace.csv").Write(FormatTraceCsv(r.trace));
+    pending(dir + "/report.json").Write(FormatSlamReportJson(r.map, r.summary));
     const std::string text = FormatSlamReportText(r.map, r.summary);
-    WriteFileAtomically(dir + "/report.txt", text);
-    WriteFileAtomically(dir + "/map.png", RenderMapPng(r.map, r.trace));
-    WriteMapScene(dir + "/map.3Dscene", r.map, r.trace);
-    WriteMapGraph(dir + "/map.graph", r.map);
-    WriteFileAtomically(dir + "/entropy.png",
-                        RenderEntropyPng(r.trace, cfg.localization.entropy_threshold));
+    pending(dir + "/report.txt").Write(text);
+    pending(dir + "/map.png").Write(RenderMapPng(r.map, r.trace));
+    WriteMapScene(pending(dir + "/map.3Dscene").write_path(), r.map, r.trace);
+    WriteMapGraph(pending(dir + "/map.graph").write_path(), r.map);
+    pending(dir + "/entropy.png")
+        .Write(RenderEntropyPng(r.trace, cfg.localization.entropy_threshold));
+    std::vector<PendingFile*> all;
+    for (const auto& f : files) all.push_back(f.get());
+    PendingFile::CommitAll(all);
     std::cout << text;
   }
 
  private:
-  // Progress on stderr, at most twice a second, unless --quiet.
-  std::function<void(double, int)> ProgressLine() {
-    const bool quiet = quiet_.getValue();
+  // Progress on stderr, at most twice a second, if `show`.
+  static std::function<void(double, int)> ProgressLine(bool show) {
     auto last =
         std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
-    return [quiet, last](double fraction, int events) {
+    return [show, last](double fraction, int events) {
       const auto now = std::chrono::steady_clock::now();
-      if (quiet || now - *last < std::chrono::milliseconds(500)) return;
+      if (!show || now - *last < std::chrono::milliseconds(500)) return;
       *last = now;
       std::cerr << "\rtopo-slam: " << std::fixed << std::setprecision(0) << 100.0 * fraction
                 << "% of the rawlog, " << events << " place events" << std::flush;

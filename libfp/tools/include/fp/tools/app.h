@@ -50,6 +50,10 @@ class App {
   TCLAP::CmdLine cmd_;
 };
 
+/// Whether progress lines (rewritten in place with '\r') are shown: only when stderr is a
+/// terminal, since in a log file they would pile up into one long line.
+bool ShowProgress();
+
 /// Initialize, then Run: kExitOk, kExitUsage for a UsageError, kExitFailure for any other
 /// exception, with one line "NAME: reason" on `err`.
 int RunApp(App& app, int argc, const char* const* argv, std::ostream& err);
