@@ -56,8 +56,13 @@ std::string OneLineMessage(std::string_view text, std::size_t max_chars) {
       out.erase(at, std::string(label).size());
     }
   }
-  while (!out.empty() && out.back() == ' ') out.pop_back();
-  return out;
+  // The labels leave blanks behind them ("0:  Stored"): one blank between words.
+  std::string single;
+  for (const char c : out) {
+    if (c != ' ' || single.empty() || single.back() != ' ') single.push_back(c);
+  }
+  while (!single.empty() && single.back() == ' ') single.pop_back();
+  return single;
 }
 
 }  // namespace fp

@@ -44,7 +44,9 @@ TEST(MapGraph, AnUnwritableFolderIsAnErrorNamingThePath) {
     WriteMapGraph(path, TopoMap());
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": cannot write the pose graph");
+    // The folder is checked before anything is written.
+    EXPECT_EQ(std::string(e.what()),
+              path + ": cannot write: folder /nonexistent-folder-fp does not exist");
   }
 }
 

@@ -113,7 +113,9 @@ TEST(MapScene, AnUnwritableFolderIsAnErrorNamingThePath) {
     WriteMapScene(path, run.map, run.trace);
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": cannot write the 3D scene");
+    // The folder is checked before anything is written.
+    EXPECT_EQ(std::string(e.what()),
+              path + ": cannot write: folder /nonexistent-folder-fp does not exist");
   }
 }
 
