@@ -83,6 +83,13 @@ def jpeg(width, height):
     return b"\xff\xd8" + dqt + sof + dht + sos + scan + b"\xff\xd9"
 
 
+def noise(n, seed=17):
+    """n random bytes, the same in every run."""
+    import random
+    rng = random.Random(seed)
+    return bytes(rng.randrange(256) for _ in range(n))
+
+
 def write(path, data, mode="wb"):
     with open(path, mode) as f:
         f.write(data)
@@ -245,7 +252,7 @@ def cases(shared):
         r"c\.ini:\d+: .*before the first \[section\]",
         setup=config("probability_temperature = 2\n[matching]\n"))
     add("config_random_bytes", "fp-match", M + ["-c", "c.ini"], 1, r"c\.ini: not an INI file \(binary content",
-        setup=lambda w: write(os.path.join(w, "c.ini"), os.urandom(16384)))
+        setup=lambda w: write(os.path.join(w, "c.ini"), noise(16384)))
     add("config_is_png", "fp-match", M + ["-c", PLAN], 1, r"small_office\.png: not an INI file \(binary content")
     add("config_is_fp", "fp-match", M + ["-c", DEMO_REFS], 1, r"references\.fp:\d+: not an INI file: key before the first \[section\]")
     add("config_is_directory", "fp-match", M + ["-c", "."], 1, r"\.: .*(directory|not a regular)")
@@ -261,7 +268,7 @@ def cases(shared):
         r"r\.fp:1: 'u': '0\.9x' is not a number",
         setup=lambda w: write(os.path.join(w, "r.fp"), "symbols=c u=0.9x bearing=0.1\n", "w"))
     add("fp_binary", "fp-match", ["-r", "r.fp", "-q", DEMO_QUERIES], 1, r"r\.fp:\d+: ",
-        setup=lambda w: write(os.path.join(w, "r.fp"), os.urandom(4096)))
+        setup=lambda w: write(os.path.join(w, "r.fp"), noise(4096)))
     add("fp_too_long", "fp-match", ["-r", "r.fp", "-q", DEMO_QUERIES], 1,
         r"r\.fp:1: .*features.*at most",
         setup=lambda w: write(os.path.join(w, "r.fp"), fingerprint_line(400000), "w"))
@@ -302,21 +309,28 @@ def cases(shared):
                               re.sub(r"(?m) (-?\d+) (-?\d+)$", r" 4294967296 \2", open(truth).read(), 1),
                               "w"))
 
-    # Rawlogs.
+    # Rawlogs (fp-simulate writes them gzip-compressed).
     def cut_gzip(w):
-        data = gzip.compress(open(rawlog, "rb").read(), 1)
+        data = open(rawlog, "rb").read()
+        assert data[:2] == b"\x1f\x8b"
         write(os.path.join(w, "cut.rawlog"), data[:20])
     add("rawlog_gzip_cut_after_header", "topo-slam", ["-i", "cut.rawlog", "-o", "D", "--map-out",
                                                       "D/m.map"], 1,
-        r"cut\.rawlog: .*(truncated|corrupt)", setup=cut_gzip)
+        r"cut\.rawlog: truncated gzip file", setup=cut_gzip, check=no_file("D/m.map"))
 
     def corrupt_gzip(w):
-        data = bytearray(gzip.compress(open(rawlog, "rb").read(), 1))
+        data = bytearray(open(rawlog, "rb").read())
         mid = len(data) // 2
-        data[mid:mid + 64] = os.urandom(64)
+        data[mid:mid + 64] = noise(64)
         write(os.path.join(w, "bad.rawlog"), bytes(data))
     add("rawlog_gzip_corrupt_middle", "fp-extract", ["-i", "bad.rawlog", "-o", "x.fp"], 1,
-        r"bad\.rawlog: ", setup=corrupt_gzip, check=no_file("x.fp"))
+        r"bad\.rawlog: .*corrupt", setup=corrupt_gzip, check=no_file("x.fp"))
+
+    def cut_middle(w):
+        data = open(rawlog, "rb").read()
+        write(os.path.join(w, "cut.rawlog"), data[:len(data) // 2])
+    add("rawlog_gzip_cut_middle", "fp-extract", ["-i", "cut.rawlog", "-o", "x.fp"], 1,
+        r"cut\.rawlog: truncated gzip file", setup=cut_middle, check=no_file("x.fp"))
     add("rawlog_is_png", "topo-slam", ["-i", PLAN, "-o", "D"], 1, r"small_office\.png: ")
     add("rawlog_is_fp", "fp-extract", ["-i", DEMO_REFS, "-o", "x.fp"], 1, r"references\.fp: ")
     add("rawlog_is_directory", "topo-slam", ["-i", ".", "-o", "D"], 1, r"\.: ")

@@ -16,7 +16,11 @@ std::string ZlibReason(gzFile f, int* code = nullptr) {
   const char* text = gzerror(f, &err);
   if (code) *code = err;
   if (err == Z_ERRNO) return std::strerror(errno);
-  return text && *text ? text : "zlib error " + std::to_string(err);
+  if (!text || !*text) return "zlib error " + std::to_string(err);
+  // zlib's message starts with the file's path, which the caller's message names already.
+  const std::string message = text;
+  const auto colon = message.rfind(": ");
+  return colon == std::string::npos ? message : message.substr(colon + 2);
 }
 
 }  // namespace
