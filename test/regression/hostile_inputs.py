@@ -442,6 +442,13 @@ def cases(shared):
     add("fp_out_unwritable_first", "fp-extract", ["-i", rawlog, "-o", "nodir/x.fp"], 1,
         r"nodir/x\.fp: .*", check=lambda w, r: None if len(r.stderr.splitlines()) <= 1 else
         "worked before failing: %r" % r.stderr[:200])
+    add("eval_json_unwritable_first", "fp-eval", ["-i", DEMO_REFS, "--json", "nodir/e.json"], 1,
+        r"nodir/e\.json: cannot write", check=lambda w, r: None if len(r.stderr.splitlines()) <= 1
+        else "worked before failing: %r" % r.stderr[:200])
+    add("calibrate_out_unwritable_first", "fp-calibrate",
+        ["-i", rawlog, "-t", truth, "-o", "nodir/c.ini"], 1, r"nodir/c\.ini: cannot write",
+        check=lambda w, r: None if len(r.stderr.splitlines()) <= 1
+        else "worked before failing: %r" % r.stderr[:200])
     add("simulate_truth_unwritable", "fp-simulate", S + ["-m", "path", "-t", "nodir/x.truth"], 1,
         r"nodir/x\.truth: ", check=no_file("x.rawlog"))
     add("stale_temp_removed", "fp-match", M + ["--json", "out.json"], 0, r"",

@@ -42,6 +42,10 @@ class FpCalibrateApp : public App {
     const std::string& in = input_.getValue();
     const bool is_fp = in.size() >= 3 && in.compare(in.size() - 3, 3, ".fp") == 0;
     if (is_fp && truth_.isSet()) throw Error("--truth: only with a rawlog input");
+    // Every output checked before the experience is read and fitted.
+    for (const std::string& out : {output_.getValue(), json_.getValue(), plot_.getValue()}) {
+      if (!out.empty()) CheckWritable(out);
+    }
     const Config cfg = LoadConfig(config_.getValue());
     const ExperienceOptions eo = Association(is_fp);
     std::vector<Fingerprint> sequence;

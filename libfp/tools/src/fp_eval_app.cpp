@@ -46,6 +46,7 @@ class FpEvalApp : public App {
                            "", "FILE.desc", cmd()) {}
 
   void Run() override {
+    if (!json_.getValue().empty()) CheckWritable(json_.getValue());  // before the evaluation
     const Config cfg = LoadConfig(config_.getValue());
     const auto kinds = ParseMatcherList(matchers_.getValue(), "--matchers");
     const RecognitionSets sets = ReadRecognitionSets(protocol_.getValue(), input_.getValue(),
