@@ -309,6 +309,10 @@ def cases(shared):
                               re.sub(r"(?m) (-?\d+) (-?\d+)$", r" 4294967296 \2", open(truth).read(), 1),
                               "w"))
 
+    add("truth_vertical_tab_line", "fp-extract", ["-i", rawlog, "--truth", "t.truth", "-o", "x.fp"],
+        0, r"fingerprints",
+        setup=lambda w: write(os.path.join(w, "t.truth"), "\v\n" + open(truth).read(), "w"))
+
     # Rawlogs (fp-simulate writes them gzip-compressed).
     def cut_gzip(w):
         data = open(rawlog, "rb").read()
