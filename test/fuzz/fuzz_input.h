@@ -1,0 +1,30 @@
+// What the libFuzzer harnesses share: the input as text, and as a file for the parsers that
+// take a path (one per process, in /tmp, rewritten for every input).
+#pragma once
+
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+namespace fp::fuzz {
+
+inline std::string Text(const std::uint8_t* data, std::size_t size) {
+  return std::string(reinterpret_cast<const char*>(data), size);
+}
+
+/// `data` written to this process's input file; its path.
+inline const std::string& AsFile(const std::uint8_t* data, std::size_t size,
+                                 const char* extension) {
+  static const std::string path = "/tmp/fp_fuzz_" + std::to_string(::getpid()) + "." + extension;
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (f) {
+    std::fwrite(data, 1, size, f);
+    std::fclose(f);
+  }
+  return path;
+}
+
+}  // namespace fp::fuzz
