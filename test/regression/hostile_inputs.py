@@ -310,7 +310,7 @@ def cases(shared):
                               "w"))
 
     add("truth_vertical_tab_line", "fp-extract", ["-i", rawlog, "--truth", "t.truth", "-o", "x.fp"],
-        0, r"fingerprints",
+        0, r"ms per fingerprint",
         setup=lambda w: write(os.path.join(w, "t.truth"), "\v\n" + open(truth).read(), "w"))
 
     # Rawlogs (fp-simulate writes them gzip-compressed).
