@@ -30,3 +30,10 @@ set_tests_properties(readme_own_data PROPERTIES LABELS regression SKIP_RETURN_CO
 add_test(NAME batch_runs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(batch_runs PROPERTIES LABELS regression SKIP_RETURN_CODE 77)
+
+# Hostile inputs against every tool (issue 17): each case's exit status and one-line message,
+# outputs never replacing devices or symlinks, injected write errors, kill -9 loops.
+add_test(NAME hostile_inputs
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile_inputs.py
+                 ${PROJECT_BINARY_DIR})
+set_tests_properties(hostile_inputs PROPERTIES LABELS regression TIMEOUT 900)
