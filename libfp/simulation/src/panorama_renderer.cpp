@@ -146,16 +146,22 @@ std::shared_ptr<mrpt::obs::CObservationImage> MakeImageObservation(const RgbImag
       q[2] = p[0];
     }
   }
+  return MakeImageObservation(bgr, label, camera_height);
+}
+
+std::shared_ptr<mrpt::obs::CObservationImage> MakeImageObservation(const cv::Mat& bgr,
+                                                                   const std::string& label,
+                                                                   double camera_height) {
   auto obs = std::make_shared<mrpt::obs::CObservationImage>();
   obs->sensorLabel = label;
   obs->cameraPose = mrpt::poses::CPose3D(0.0, 0.0, camera_height, 0.0, 0.0, 0.0);
   obs->image = mrpt::img::CImage(bgr, mrpt::img::DEEP_COPY);
   // Not a pinhole camera: the size is the image's, the "focal length" is pixels per radian
   // along the image's width and the principal point its centre (no distortion).
-  obs->cameraParams.ncols = static_cast<std::uint32_t>(image.width);
-  obs->cameraParams.nrows = static_cast<std::uint32_t>(image.height);
-  const double f = image.width / (2.0 * M_PI);
-  obs->cameraParams.setIntrinsicParamsFromValues(f, f, 0.5 * image.width, 0.5 * image.height);
+  obs->cameraParams.ncols = static_cast<std::uint32_t>(bgr.cols);
+  obs->cameraParams.nrows = static_cast<std::uint32_t>(bgr.rows);
+  const double f = bgr.cols / (2.0 * M_PI);
+  obs->cameraParams.setIntrinsicParamsFromValues(f, f, 0.5 * bgr.cols, 0.5 * bgr.rows);
   obs->cameraParams.dist.fill(0.0);
   return obs;
 }

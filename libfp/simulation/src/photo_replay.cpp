@@ -1,6 +1,5 @@
 #include "fp/simulation/photo_replay.h"
 
-#include <mrpt/img/CImage.h>
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CObservationImage.h>
 #include <mrpt/obs/CSensoryFrame.h>
@@ -15,6 +14,7 @@
 #include "fp/sensors/image_list.h"
 #include "fp/sensors/panorama.h"
 #include "fp/simulation/odometry_model.h"
+#include "fp/simulation/panorama_renderer.h"
 #include "fp/simulation/rawlog_writer.h"
 
 namespace fp {
@@ -22,21 +22,6 @@ namespace {
 
 constexpr double kEpoch = 1700000000.0;  // the first photo's timestamp (s)
 constexpr double kPhotoInterval = 1.0;   // seconds between photos
-
-std::shared_ptr<mrpt::obs::CObservationImage> PhotoObservation(const cv::Mat& bgr, double time) {
-  auto obs = std::make_shared<mrpt::obs::CObservationImage>();
-  obs->sensorLabel = kCameraPanoLabel;
-  obs->timestamp = mrpt::Clock::fromDouble(time);
-  obs->image = mrpt::img::CImage(bgr, mrpt::img::DEEP_COPY);
-  // Not a pinhole camera: as the simulator's panoramas (panorama_renderer.h), the "focal
-  // length" is pixels per radian along the width and the principal point the image centre.
-  obs->cameraParams.ncols = static_cast<std::uint32_t>(bgr.cols);
-  obs->cameraParams.nrows = static_cast<std::uint32_t>(bgr.rows);
-  const double f = bgr.cols / (2.0 * M_PI);
-  obs->cameraParams.setIntrinsicParamsFromValues(f, f, 0.5 * bgr.cols, 0.5 * bgr.rows);
-  obs->cameraParams.dist.fill(0.0);
-  return obs;
-}
 
 }  // namespace
 
@@ -66,7 +51,10 @@ SimulationSummary ReplayPhotos(const std::string& list, const std::string& outpu
     }
     const double time = kEpoch + kPhotoInterval * static_cast<double>(i);
     mrpt::obs::CSensoryFrame frame;
-    frame.insert(PhotoObservation(image, time));
+    // The camera's height is unknown for a photo: at the robot's origin.
+    auto photo = MakeImageObservation(image, kCameraPanoLabel, 0.0);
+    photo->timestamp = mrpt::Clock::fromDouble(time);
+    frame.insert(photo);
     if (i > 0) {
       const Pose2D& a = *photos[i - 1].pose;
       writer.Append(*MakeOdometryAction(PoseIncrement(a, *p.pose), config.odometry, time), frame);

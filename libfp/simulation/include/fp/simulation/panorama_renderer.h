@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <opencv2/core.hpp>
 #include <random>
 #include <string>
 #include <vector>
@@ -66,6 +67,10 @@ RgbImage RenderPanorama(const FloorplanWorld& world, const Pose2D& robot,
 /// camera_height; cameraParams: the image size, fx = fy = width/2π pixels per radian, principal
 /// point at the centre, no distortion); its timestamp is left for the caller.
 std::shared_ptr<mrpt::obs::CObservationImage> MakeImageObservation(const RgbImage& image,
+                                                                   const std::string& label,
+                                                                   double camera_height);
+/// The same for an 8-bit BGR image (a photo: fp-simulate --photos).
+std::shared_ptr<mrpt::obs::CObservationImage> MakeImageObservation(const cv::Mat& bgr,
                                                                    const std::string& label,
                                                                    double camera_height);
 
