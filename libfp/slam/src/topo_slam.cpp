@@ -68,6 +68,7 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
   const Localization loc = Localize(e, last_world);
   fingerprint_alignments_ += loc.costs.size();
   start_.reset();  // an anchor holds for the drive that follows it only
+  Reframe(e, loc);
   const bool was_sure =
       last_node_ >= 0 && out.event - last_node_event_ <= options_.localization.max_unsure_events;
   const Pose2D from_last = was_sure ? RelativePose(last_node_odometry_, e.odometry) : Pose2D{};
@@ -90,12 +91,17 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
   out.best_belief = belief_[static_cast<std::size_t>(best)];
   out.entropy = loc.entropy;
   out.best_cost = loc.costs[static_cast<std::size_t>(best)];
-  const bool sure = loc.entropy < options_.localization.entropy_threshold;
+  // Sure of a node: the belief's entropy is low and its mass is on that node, not on "a place
+  // not in the map" (which, with mapping off, the robot may be sure of too).
+  const bool sure = loc.entropy < options_.localization.entropy_threshold &&
+                    loc.nodes[static_cast<std::size_t>(best)] > loc.new_place;
   if (options_.mapping && sure) UpdateNode(best, e, was_sure, from_last, out);
   if (sure) {
     RememberSure(best, out.event, e.odometry);
     const Verification& v = loc.alignments[static_cast<std::size_t>(best)];
-    if (v.done && v.evidence > 0.0) Anchor(best, v.alignment, e.odometry);
+    const bool trusted =
+        anchored_ || v.alignment.overlap >= options_.localization.first_anchor_overlap;
+    if (v.done && v.evidence > 0.0 && trusted) Anchor(best, v.alignment, e.odometry);
   }
   return out;
 }
@@ -331,6 +337,24 @@ void TopoSlam::Anchor(int node_id, const ScanAlignment& at_node, const Pose2D& o
   start_ = Start{node_id, robot.x, robot.y};
   // The drift from here on is counted from this node's making (pomdp.h, drift_per_metre).
   driven_ = node.driven_m;
+}
+
+void TopoSlam::Reframe(const PlaceEvent& e, const Localization& loc) {
+  // The best fit among the nodes checked whose poses are comparable with the odometry's.
+  const Verification* fit = nullptr;
+  int fit_node = -1;
+  for (std::size_t s = static_cast<std::size_t>(FirstComparableNode()); s < map_.size(); ++s) {
+    const Verification& v = loc.alignments[s];
+    if (v.done && (!fit || v.alignment.overlap > fit->alignment.overlap)) {
+      fit = &v;
+      fit_node = static_cast<int>(s);
+    }
+  }
+  if (!fit || fit->alignment.overlap < options_.localization.reframe_overlap) return;
+  // The robot stands at node ⊕ alignment; unlike Anchor, the drift's count and the next drive's
+  // start are left alone: the robot need not be at that node's place (only see its walls).
+  const Pose2D robot = ComposePose(map_.node(fit_node).pose, fit->alignment.pose);
+  map_from_odometry_ = ComposePose(robot, RelativePose(e.odometry, Pose2D{}));
 }
 
 void TopoSlam::RememberSure(int node, int event, const Pose2D& odometry) {

@@ -126,6 +126,36 @@ TEST(TopoSlamScans, ClosesTheLoopByScansWhereFingerprintsTellNothing) {
   EXPECT_GE(run.loop_closures, 1);
 }
 
+// A place seen from `truth` with the odometry at `odometry`.
+PlaceEvent EventAt(const Pose2D& truth, const Pose2D& odometry, double timestamp) {
+  PlaceEvent e;
+  e.timestamp = timestamp;
+  e.odometry = odometry;
+  e.scan = Scan(Hall(), truth);
+  e.truth = TruthRecord{timestamp, truth, -1, -1};
+  return e;
+}
+
+TEST(TopoSlamScans, ANewNodeIsPlacedWhereTheWallsSayNotWhereTheDriftSays) {
+  // The robot drives 4 m along the hall; the odometry says 5 m. The second place is new (4 m from
+  // the node), and 73 % of its scan fits the first node's (the rest: walls the first one did not
+  // see), so the test re-frames from that overlap on.
+  const Pose2D start{3.0, 2.5, 0.0};
+  const std::vector<PlaceEvent> events{EventAt(start, Pose2D{}, 0.0),
+                                       EventAt({7.0, 2.5, 0.0}, Pose2D{5.0, 0.0, 0.0}, 1.0)};
+  const auto second_node_x = [&](const TopoSlamOptions& options) {
+    const MappingRun run = Mapping(options, events);
+    EXPECT_EQ(run.map.size(), 2u);
+    return run.map.size() == 2 ? run.map.nodes()[1].pose.x : 0.0;
+  };
+  TopoSlamOptions off;
+  off.localization.reframe_overlap = 2.0;      // never
+  EXPECT_NEAR(second_node_x(off), 5.0, 1e-9);  // the drift's word
+  TopoSlamOptions on;
+  on.localization.reframe_overlap = 0.7;
+  EXPECT_NEAR(second_node_x(on), 4.0, 0.15);  // the walls'
+}
+
 TEST(TopoSlamScans, LocalizesGloballyOnTheMapFromAnotherOdometryFrame) {
   const MappingRun mapped = Mapping(TopoSlamOptions(), Drive(1, 0.0, Pose2D{}));
   // A new session: its odometry starts elsewhere and turned, the map's poses mean nothing to it

@@ -70,6 +70,14 @@ struct LocalizationOptions : public TableOptions<LocalizationOptions> {
   double scan_weight = 15.0;
   double scan_overlap_neutral = 0.5;
   double scan_place_radius = 0.75;  ///< metres
+  /// A scan fit this good (overlap) against a node whose pose is comparable with the odometry's
+  /// re-anchors the odometry's frame where the fit puts the robot, sure of a place or not: a new
+  /// node is then placed where the map's walls say, not where the drift says (topo_slam.h).
+  /// 1 = only exact fits; values above 1 turn it off.
+  double reframe_overlap = 0.95;
+  /// On a map of another session, the first anchor's fit must be this good (overlap): its
+  /// heading comes from a search over all headings, and a wrong first anchor is never undone.
+  double first_anchor_overlap = 0.85;
   /// Entropy threshold α (nats): the map is written only while H(b) < α.
   double entropy_threshold = 0.5;
   /// The drive from the last node the robot was sure of is recorded (an edge) when it is sure

@@ -15,6 +15,9 @@
 //     updated (fingerprint_update.h) and the drive from the previous node is recorded; a new
 //     edge between two known nodes closes a loop;
 //   - otherwise no map write: the robot keeps localizing.
+// Sure means H(b) < α with the mass on the node, not on "a place not in the map". Whenever a
+// checked node's scan fits the event's almost exactly, the odometry's frame is re-anchored where
+// the fit puts the robot (Reframe), so that new nodes are placed where the walls are.
 // With an initial map and mapping off this is global localization from a uniform belief;
 // nodes of an initial map were made in another odometry frame, so their poses are not compared
 // with this session's drives (only the driven distance is), and their scans, when the map file
@@ -136,6 +139,10 @@ class TopoSlam {
   // re-anchored there, so the drift since is forgotten (and, the first time on a map of another
   // session, the map's poses become comparable with the odometry's).
   void Anchor(int node, const ScanAlignment& at_node, const Pose2D& odometry);
+  // Where one of the checked nodes' scans fits the event's almost exactly
+  // (reframe_overlap), the odometry's frame is re-anchored there, whatever the belief: the
+  // metric part of the map then stays consistent even through places that become new nodes.
+  void Reframe(const PlaceEvent& event, const Localization& loc);
   // An odometry reading in the map's frame.
   Pose2D MapPose(const Pose2D& odometry) const { return ComposePose(map_from_odometry_, odometry); }
   // Nodes from here on have poses comparable with MapPose: all once anchored, else this
