@@ -53,16 +53,27 @@ void ExpectLoopsClosed(const TopoSlamRunResult& run, const std::string& what) {
   EXPECT_LE(*l.nodes_per_place, 1.3) << what;
 }
 
-// A CARMEN log replayed as `fp-simulate --carmen LOG --seed 1` does.
-void Replay(const std::string& log, const std::string& rawlog, const std::string& truth) {
+// A CARMEN log replayed as `fp-simulate --carmen LOG --seed SEED` does.
+void Replay(const std::string& log, const std::string& rawlog, const std::string& truth,
+            int seed = 1) {
   ASSERT_TRUE(mrpt::system::fileExists(log)) << log;
-  ReplayCarmen(log, rawlog, truth, 1, SimulatorConfig());
+  ReplayCarmen(log, rawlog, truth, seed, SimulatorConfig());
 }
 
 class CarmenLoops : public ::testing::TestWithParam<const char*> {};
 
-// Measured: intel 138/145 recognised, 0 of 138 merges false, 0.83 nodes per place; aces 28/29,
-// 0/28, 0.88; freiburg-101 31/31, 0/35, 0.75; orebro 17/20, 0/18, 0.96.
+// The intel replay with odometry-noise seed 4, where one missed revisit used to start a parallel
+// copy of a corridor that nothing rejoined (91/141 recognised, 2 false merges). Measured with
+// re-framing: 129/141, 0 of 132 merges false, 0.86 nodes per place.
+TEST(CarmenLoopsOtherNoise, IntelWithSeed4) {
+  const std::string dir = ScratchDir("intel_seed4");
+  Replay(kShared + "/carmen/intel-corrected.log.gz", dir + "/r.rawlog", dir + "/r.truth", 4);
+  ExpectLoopsClosed(Map(TopoSlamConfig(), dir + "/r.rawlog", dir + "/r.truth"), "intel seed 4");
+  mrpt::system::deleteFilesInDirectory(dir, true);
+}
+
+// Measured: intel 135/145 recognised, 0 of 136 merges false, 0.83 nodes per place; aces 28/29,
+// 0/28, 0.88; freiburg-101 31/31, 0/36, 0.72; orebro 17/20, 0/18, 0.96.
 TEST_P(CarmenLoops, RecognisesRevisitsWithoutFalseMerges) {
   const std::string name = GetParam();
   const std::string dir = ScratchDir(name);
@@ -127,9 +138,11 @@ std::vector<std::string> LinesOfGz(const std::string& path) {
 
 // The first half of the intel log mapped, the second localized on that map from a uniform
 // belief (mapping off), as the issue splits it: by lines, the header (# and PARAM lines) kept
-// in both. Measured: 112 events, 81 on mapped ground from the first one on, converged 4 events
-// after, then 93.6 % right (73 of 78). The issue's target, 95 % within 5 events, is not met.
-TEST(GlobalLocalization, SecondHalfOfIntelOnAMapOfTheFirst) {
+// in both. Measured (noise seed 1): 112 events, 82 on mapped ground from the first one on,
+// converged 4 events after, then 92.4 % right (73 of 79); seed 2, where a wrong first anchor
+// used to leave it 5.8 % right: 6 events, 93.6 %. The issue's target, 95 % within 5 events, is
+// not met.
+void ExpectGlobalLocalizationOnIntelHalves(int seed, int max_events_to_converge) {
   const std::vector<std::string> lines = LinesOfGz(kShared + "/carmen/intel-corrected.log.gz");
   ASSERT_GT(lines.size(), 1000u);
   std::string header, first, second;
@@ -138,11 +151,11 @@ TEST(GlobalLocalization, SecondHalfOfIntelOnAMapOfTheFirst) {
     if (is_header) header += lines[i];
     (i < lines.size() / 2 ? first : second) += is_header ? "" : lines[i];
   }
-  const std::string dir = ScratchDir("intel_halves");
+  const std::string dir = ScratchDir("intel_halves_" + std::to_string(seed));
   WriteFileAtomically(dir + "/first.log", header + first);
   WriteFileAtomically(dir + "/second.log", header + second);
-  Replay(dir + "/first.log", dir + "/first.rawlog", dir + "/first.truth");
-  Replay(dir + "/second.log", dir + "/second.rawlog", dir + "/second.truth");
+  Replay(dir + "/first.log", dir + "/first.rawlog", dir + "/first.truth", seed);
+  Replay(dir + "/second.log", dir + "/second.rawlog", dir + "/second.truth", seed);
   const Config cfg = TopoSlamConfig();
   const TopoSlamRunResult mapped = Map(cfg, dir + "/first.rawlog", dir + "/first.truth");
   WriteMapFile(dir + "/first.map", mapped.map);  // through the file, as --map-out/--map-in
@@ -158,14 +171,22 @@ TEST(GlobalLocalization, SecondHalfOfIntelOnAMapOfTheFirst) {
   EXPECT_EQ(run.summary.map_writes, 0);
   EXPECT_GT(g.events_on_ground, run.summary.events / 2);
   ASSERT_TRUE(g.events_to_converge.has_value());
-  EXPECT_LE(*g.events_to_converge, 5);
+  EXPECT_LE(*g.events_to_converge, max_events_to_converge);
   ASSERT_TRUE(g.accuracy_after_convergence.has_value());
-  RecordProperty("events_to_converge", *g.events_to_converge);
-  RecordProperty("correct_after_convergence", g.correct_after_convergence);
-  RecordProperty("events_after_convergence", g.events_after_convergence);
+  ::testing::Test::RecordProperty("events_to_converge", *g.events_to_converge);
+  ::testing::Test::RecordProperty("correct_after_convergence", g.correct_after_convergence);
+  ::testing::Test::RecordProperty("events_after_convergence", g.events_after_convergence);
   EXPECT_GE(*g.accuracy_after_convergence, 0.90)
       << g.correct_after_convergence << " of " << g.events_after_convergence;
   mrpt::system::deleteFilesInDirectory(dir, true);
+}
+
+TEST(GlobalLocalization, SecondHalfOfIntelOnAMapOfTheFirst) {
+  ExpectGlobalLocalizationOnIntelHalves(1, 5);
+}
+
+TEST(GlobalLocalization, SecondHalfOfIntelOnAMapOfTheFirstWithOtherOdometryNoise) {
+  ExpectGlobalLocalizationOnIntelHalves(2, 6);
 }
 
 }  // namespace

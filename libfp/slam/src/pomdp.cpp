@@ -68,7 +68,7 @@ BeliefPrediction PredictBelief(const TopoMap& map, const std::vector<double>& be
   };
   // Where a drive from node `s` began, in the map's frame.
   const auto start_of = [&](int s, double& x, double& y) {
-    if (s == drive.start_node) {
+    if (drive.has_start) {
       x = drive.start_x, y = drive.start_y;
     } else {
       x = map.node(s).pose.x, y = map.node(s).pose.y;

@@ -67,7 +67,6 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
   }
   const Localization loc = Localize(e, last_world);
   fingerprint_alignments_ += loc.costs.size();
-  start_.reset();  // an anchor holds for the drive that follows it only
   Reframe(e, loc);
   const bool was_sure =
       last_node_ >= 0 && out.event - last_node_event_ <= options_.localization.max_unsure_events;
@@ -129,10 +128,13 @@ TopoSlam::Localization TopoSlam::Localize(const PlaceEvent& e,
     d.dx = c * ox - s * oy;
     d.dy = s * ox + c * oy;
   }
-  if (start_) {
-    d.start_node = start_->node;
-    d.start_x = start_->x;
-    d.start_y = start_->y;
+  if (last_world) {
+    // The drive began where the previous event's odometry puts the robot in the map's frame
+    // (the odometry as re-anchored on the scans since).
+    const Pose2D from = MapPose(*last_world);
+    d.has_start = true;
+    d.start_x = from.x;
+    d.start_y = from.y;
   }
   const BeliefPrediction prediction = PredictBelief(map_, belief_, d, FirstComparableNode(), lo);
   std::vector<double> prior = prediction.nodes;
@@ -334,7 +336,6 @@ void TopoSlam::Anchor(int node_id, const ScanAlignment& at_node, const Pose2D& o
     anchored_ = true;
   }
   map_from_odometry_ = anchor;
-  start_ = Start{node_id, robot.x, robot.y};
   // The drift from here on is counted from this node's making (pomdp.h, drift_per_metre).
   driven_ = node.driven_m;
 }
@@ -351,8 +352,8 @@ void TopoSlam::Reframe(const PlaceEvent& e, const Localization& loc) {
     }
   }
   if (!fit || fit->alignment.overlap < options_.localization.reframe_overlap) return;
-  // The robot stands at node ⊕ alignment; unlike Anchor, the drift's count and the next drive's
-  // start are left alone: the robot need not be at that node's place (only see its walls).
+  // The robot stands at node ⊕ alignment; unlike Anchor, the drift's count is left alone: the
+  // robot need not be at that node's place (only see its walls).
   const Pose2D robot = ComposePose(map_.node(fit_node).pose, fit->alignment.pose);
   map_from_odometry_ = ComposePose(robot, RelativePose(e.odometry, Pose2D{}));
 }

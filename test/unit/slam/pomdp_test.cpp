@@ -67,6 +67,25 @@ TEST(Pomdp, TheDrivesDirectionTellsTheEdgesApart) {
   EXPECT_NEAR(q.nodes[0], q.nodes[2], 1e-12);
 }
 
+TEST(Pomdp, ADriveStartsWhereTheRobotStoodNotAtTheNodesPose) {
+  TopoMap map = ThreeNodeLine();  // nodes on a line, 2 m apart
+  for (int i = 0; i < 3; ++i) map.node(i).pose = {2.0 * i, 0.0, 0.0};
+  LocalizationOptions o;
+  o.odometry_sigma_relative = 0.0;
+  // The robot, believed at node 0, stood 1.2 m past it and drove 0.8 m on in +x.
+  Drive d;
+  d.distance = 0.8;
+  d.has_displacement = true;
+  d.dx = 0.8;
+  const BeliefPrediction from_pose = PredictBelief(map, {1.0, 0.0, 0.0}, d, 0, o);
+  EXPECT_GT(from_pose.nodes[0], from_pose.nodes[1]);  // 0.8 m from node 0's pose: still there
+  d.has_start = true;
+  d.start_x = 1.2;
+  const BeliefPrediction from_robot = PredictBelief(map, {1.0, 0.0, 0.0}, d, 0, o);
+  EXPECT_GT(from_robot.nodes[1], 0.8);  // 2.0 m from node 0's pose: at node 1
+  EXPECT_LT(from_robot.nodes[0], 0.05);
+}
+
 TEST(Pomdp, UnexplainedDriveGoesToANewPlaceOrSpreadsTheBelief) {
   const TopoMap map = ThreeNodeLine();
   LocalizationOptions o;

@@ -103,11 +103,11 @@ struct Drive {
   bool has_displacement = false;
   double dx = 0.0;
   double dy = 0.0;
-  /// When the robot was anchored at a node as the drive began (topo_slam.h), that node and where
-  /// the robot stood (map frame): the moves from that node start there, not at its pose (a node
-  /// is a place a metre or two wide, and a drive shorter than the way to the next node may
-  /// leave the robot at the same one).
-  int start_node = -1;
+  /// Where the robot stood as the drive began, in the map's frame (topo_slam.h: the odometry
+  /// there, as re-anchored on the scans), when known: the moves between nodes whose poses are
+  /// comparable with it start there, not at the node's pose. A node is a place a metre or two
+  /// wide; a robot that left from its far side is not where a drive from its pose would put it.
+  bool has_start = false;
   double start_x = 0.0;
   double start_y = 0.0;
 };

@@ -168,11 +168,6 @@ class TopoSlam {
   bool anchored_ = true;       ///< false on a map of another session until the robot is sure on it
   int last_node_event_ = -1;   ///< the event at which the robot was last sure (of last_node_)
   Pose2D last_node_odometry_;  ///< and its odometry then
-  struct Start {
-    int node;
-    double x, y;  ///< map frame
-  };
-  std::optional<Start> start_;  ///< set by Anchor: where the next drive begins (pomdp.h Drive)
 };
 
 }  // namespace fp
