@@ -3,7 +3,8 @@
 # first lines of a real log; carmen_extraction_test: extraction on the whole replays;
 # loop_closure_dataset_test: topo-slam's loop closing and global localization on them;
 # place_recognition_dataset_test: fp-eval's rows, matchers and peer baselines, under both
-# protocols on the photos).
+# protocols on the photos; office_rooms_dataset_test: the offices of the plans' ground-truth
+# segmentations).
 find_package(ZLIB REQUIRED)
 add_executable(fp_dataset_tests
   extraction_dataset_test.cpp
@@ -12,9 +13,11 @@ add_executable(fp_dataset_tests
   carmen_extraction_test.cpp
   loop_closure_dataset_test.cpp
   place_recognition_dataset_test.cpp
+  office_rooms_dataset_test.cpp
 )
 target_link_libraries(fp_dataset_tests PRIVATE fp fp_test_support ZLIB::ZLIB GTest::gtest
                       GTest::gtest_main)
 target_compile_definitions(fp_dataset_tests PRIVATE FP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
                           FP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(fp_dataset_tests PROPERTIES LABELS dataset DISCOVERY_TIMEOUT 60)
+

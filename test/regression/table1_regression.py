@@ -3,8 +3,10 @@
 regression (ctest label "regression"). Standard library only.
 
   table1_regression.py run PLAN OUT_DIR   runs scripts/table1 on PLAN (seed 1, both sensors,
-                                          fixed heading), writes OUT_DIR/PLAN.json and checks
-                                          it against the floors measured below
+                                          fixed heading, the 7 largest rooms: --room-kind any,
+                                          as when the floors were measured), writes
+                                          OUT_DIR/PLAN.json and checks it against the floors
+                                          measured below
   table1_regression.py order OUT_DIR      checks the paper's ordering on the mean over plans:
                                           with uncertainty >= without >= minimum energy
 
@@ -24,7 +26,7 @@ MATCHERS = ["min_energy", "global_alignment", "global_alignment_uncertainty"]
 PLANS = ["office_a", "office_b", "office_c", "lab_intel", "lab_a_scan", "Freiburg52_scan"]
 
 # Measured (success rate %, mean rank) per plan and matcher: scripts/table1 --seed 1
-# --sensors both, fixed heading, empty world.
+# --sensors both --room-kind any, fixed heading, empty world.
 MEASURED = {
     "office_a": {"min_energy": (50.00, 2.51), "global_alignment": (50.00, 2.54),
                  "global_alignment_uncertainty": (60.00, 2.33)},
@@ -50,7 +52,8 @@ def run(plan, out_dir):
     cmd = ["bash", os.path.join(ROOT, "scripts", "table1"),
            "--floorplan", os.path.join(PLANS_DIR, plan + ".png"),
            "--rooms-image", os.path.join(PLANS_DIR, plan + "_gt_segmentation.png"),
-           "--seed", "1", "--sensors", "both", "--work", work, "--json", out]
+           "--seed", "1", "--sensors", "both", "--room-kind", "any", "--work", work,
+           "--json", out]
     subprocess.run(cmd, check=True)
     with open(out) as f:
         report = json.load(f)

@@ -70,6 +70,7 @@ fp_unit_tests(simulation
   photo_replay_test.cpp
   sensor_rig_test.cpp
   simulation_test.cpp
+  room_kind_test.cpp
 )
 find_package(ZLIB REQUIRED)
 target_link_libraries(fp_simulation_tests PRIVATE ZLIB::ZLIB)  # carmen_log_test writes gzip

@@ -188,6 +188,8 @@ FloorplanWorld::FloorplanWorld(int width, int height, const std::vector<std::uin
 
 void FloorplanWorld::Build(const std::vector<int>& labels, std::uint32_t seed) {
   BuildRooms(labels);
+  doorway_.assign(labels.size(), 0);
+  for (std::size_t i = 0; i < labels.size(); ++i) doorway_[i] = !wall_[i] && labels[i] < 0;
   // Clearance: distance from each free cell to the nearest wall or furniture cell.
   cv::Mat free_img(height_, width_, CV_8U);
   for (int i = 0; i < width_ * height_; ++i) {

@@ -15,12 +15,19 @@ const OptionTable<PlaceOptions>& PlaceOptions::Table() {
       RealKey("min_wall_distance", &O::min_wall_distance, AtLeast(0)),
       RealKey("heading_deg", &O::heading_deg),
       BoolKey("random_heading", &O::random_heading),
+      EnumerationKey("room_kind", &O::room_kind,
+                     {{"offices", RoomKind::kOffices}, {"any", RoomKind::kAny}}),
+      RealKey("office_min_area", &O::office, &OfficeRule::min_area, AtLeast(0)),
+      RealKey("office_max_area", &O::office, &OfficeRule::max_area, Above(0)),
+      RealKey("office_max_elongation", &O::office, &OfficeRule::max_elongation, AtLeast(1)),
+      IntegerKey("office_max_doors", &O::office, &OfficeRule::max_doors, AtLeast(1)),
   }};
   return table;
 }
 
 void PlaceOptions::Validate() const {
   Table().Validate(*this);
+  Table().RequireAtMost(*this, "office_min_area", "office_max_area");
 }
 
 std::vector<int> LargestRooms(const FloorplanWorld& world, int count) {

@@ -31,7 +31,9 @@ std::mt19937 Stream(std::uint32_t seed, std::uint32_t purpose, std::uint32_t ind
   std::seed_seq seq{seed, purpose, index};
   return std::mt19937(seq);
 }
-enum : std::uint32_t { kPlacesStream = 1, kFrameStream = 2, kOdometryStream = 3 };
+// kRoomsStream draws the offices (room_kind = offices); a stream of its own, so that
+// room_kind = any gives the same bytes as before it existed.
+enum : std::uint32_t { kPlacesStream = 1, kFrameStream = 2, kOdometryStream = 3, kRoomsStream = 4 };
 
 std::vector<std::string> Header(const std::string& what, std::uint32_t seed) {
   return {"fp-simulate " + what, "seed " + std::to_string(seed)};
@@ -65,8 +67,14 @@ SimulationSummary SimulateFloorplan(const FloorplanRequest& req, const Simulator
   double dt = 1.0;
   bool odometry = false;
   if (req.mode == "places") {
+    // Room ids given are used as given; a count draws that many rooms of the room kind.
+    std::mt19937 rooms_rng = Stream(req.seed, kRoomsStream, 0);
+    const std::string plan = req.rooms_image.empty()
+                                 ? req.floorplan
+                                 : req.floorplan + " (rooms " + req.rooms_image + ")";
     const std::vector<int> rooms = req.room_ids.empty()
-                                       ? LargestRooms(world, req.rooms)
+                                       ? ChooseRooms(world, req.rooms, config.places.room_kind,
+                                                     config.places.office, plan, rooms_rng)
                                        : ParseRoomIds(world, req.room_ids, "--rooms/--room-ids");
     std::mt19937 rng = Stream(req.seed, kPlacesStream, 0);
     for (const Place& p : SamplePlaces(world, rooms, req.places, config.places, rng)) {

@@ -31,8 +31,13 @@ class FpSimulateApp : public App {
                       "keep that colour",
                       false, "", "COLOURS.png", cmd()),
         mode_("m", "mode", "places or path", false, "places", "MODE", cmd()),
-        rooms_("", "rooms", "places mode: the N largest rooms, or a comma list of room ids (3,5,8)",
-               false, "7", "N|LIST", cmd()),
+        rooms_("", "rooms",
+               "places mode: N rooms of --room-kind, or a comma list of room ids (3,5,8)", false,
+               "7", "N|LIST", cmd()),
+        room_kind_("", "room-kind",
+                   "places mode, --rooms N: offices (N office-like rooms drawn from the seed; "
+                   "default, [places] room_kind) or any (the N largest rooms)",
+                   false, "", "offices|any", cmd()),
         room_ids_("", "room-ids", "Comma list of room ids (instead of --rooms)", false, "", "LIST",
                   cmd()),
         places_("", "places", "places mode: places per room", false, 11, "M", cmd()),
@@ -119,6 +124,15 @@ class FpSimulateApp : public App {
       throw Error("--resolution " + std::to_string(cfg.world.resolution) + ": must be > 0");
     }
     if (random_heading_.getValue()) cfg.places.random_heading = true;
+    if (room_kind_.isSet()) {
+      if (room_kind_.getValue() == "offices") {
+        cfg.places.room_kind = RoomKind::kOffices;
+      } else if (room_kind_.getValue() == "any") {
+        cfg.places.room_kind = RoomKind::kAny;
+      } else {
+        throw UsageError("--room-kind '" + room_kind_.getValue() + "': use offices or any");
+      }
+    }
     if (omni_.getValue()) cfg.omni.enabled = true;
     if (!panorama_.getValue().empty()) ParsePanoramaSize(panorama_.getValue(), cfg.camera);
     return cfg;
@@ -144,7 +158,8 @@ class FpSimulateApp : public App {
 
   TCLAP::ValueArg<std::string> floorplan_;
   TCLAP::ValueArg<double> resolution_;
-  TCLAP::ValueArg<std::string> rooms_image_, changed_, wall_colours_, mode_, rooms_, room_ids_;
+  TCLAP::ValueArg<std::string> rooms_image_, changed_, wall_colours_, mode_, rooms_, room_kind_,
+      room_ids_;
   TCLAP::ValueArg<int> places_;
   TCLAP::SwitchArg random_heading_;
   TCLAP::ValueArg<int> people_;

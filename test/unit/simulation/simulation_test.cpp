@@ -39,6 +39,7 @@ SimulatorConfig SmallConfig() {
   c.camera.width = 128;  // small images keep the tests fast
   c.camera.height = 64;
   c.laser.rays = 181;
+  c.places.room_kind = RoomKind::kAny;  // the places tests expect the largest rooms
   return c;
 }
 
@@ -177,6 +178,11 @@ TEST(SimulateFloorplan, BadInputGivesOneClearError) {
   FloorplanRequest too_many = OfficeRequest("places", base);
   too_many.rooms = 50;
   EXPECT_NE(message(too_many, cfg).find("only 7 rooms"), std::string::npos);
+  SimulatorConfig offices = cfg;
+  offices.places.room_kind = RoomKind::kOffices;
+  const std::string few = message(too_many, offices);
+  EXPECT_NE(few.find("small_office.png (rooms "), std::string::npos) << few;
+  EXPECT_NE(few.find("rooms qualify as offices"), std::string::npos) << few;
 
   const std::string black = base + "_black.png";
   cv::imwrite(black, cv::Mat(20, 30, CV_8U, cv::Scalar(0)));

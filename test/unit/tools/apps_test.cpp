@@ -74,6 +74,10 @@ TEST(Tools, ErrorsNameTheOptionOrTheFile) {
       Launch(*MakeFpSimulateApp(), {"-f", "plan.png", "--rooms", "abc", "-o", "x"});
   EXPECT_EQ(rooms.status, kExitFailure);
   EXPECT_NE(rooms.err.find("--rooms 'abc'"), std::string::npos) << rooms.err;
+  const Outcome kind =
+      Launch(*MakeFpSimulateApp(), {"-f", "plan.png", "--room-kind", "largest", "-o", "x"});
+  EXPECT_EQ(kind.status, kExitUsage);
+  EXPECT_NE(kind.err.find("--room-kind 'largest'"), std::string::npos) << kind.err;
   const Outcome size =
       Launch(*MakeFpSimulateApp(), {"-f", "p.png", "--panorama", "10y5", "-o", "x"});
   EXPECT_EQ(size.status, kExitFailure);

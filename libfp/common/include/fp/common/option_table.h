@@ -80,6 +80,15 @@ OptionField<O> IntegerKey(std::string name, int O::*member, OptionRange range = 
       OptionKey{std::move(name), OptionKind::kInteger, range, {}, std::move(note)}, member);
 }
 
+/// An integer key at `(o.*part).*member`, as the real one above.
+template <class O, class Part>
+OptionField<O> IntegerKey(std::string name, Part O::*part, int Part::*member,
+                          OptionRange range = {}, std::string note = {}) {
+  return option_detail::Field<O, int>(
+      OptionKey{std::move(name), OptionKind::kInteger, range, {}, std::move(note)},
+      [ part, member ](auto& o) -> auto& { return (o.*part).*member; });
+}
+
 template <class O>
 OptionField<O> BoolKey(std::string name, bool O::*member) {
   return option_detail::Field(OptionKey{std::move(name), OptionKind::kBool, {}, {}, {}}, member);

@@ -117,6 +117,10 @@ class FloorplanWorld {
   int RoomAt(double x, double y) const;
   /// Room id of a cell (row-major index); -1 if none.
   int RoomOfCell(int index) const { return room_of_cell_[index]; }
+  /// True if the cell is free in the plan but in no region of the rooms image: a doorway's
+  /// closing line of the ground-truth segmentation (in the raster constructor: a free cell
+  /// labelled −1). Without a rooms image no cell is.
+  bool IsDoorway(int index) const { return doorway_[index] != 0; }
   /// Distance (m) from the centre of each cell to the nearest occupied cell (0 on occupied).
   const std::vector<float>& clearance() const { return clearance_; }
 
@@ -153,6 +157,7 @@ class FloorplanWorld {
   std::vector<std::uint8_t> wall_;       // occupied in the base plan
   std::vector<std::uint8_t> furniture_;  // occupied only in the changed plan
   std::vector<int> room_of_cell_;
+  std::vector<std::uint8_t> doorway_;  // free in the plan, closed in the rooms image
   std::vector<Room> rooms_;
   std::vector<float> clearance_;
   std::vector<int> stretch_of_cell_;  // -1 for non-boundary cells

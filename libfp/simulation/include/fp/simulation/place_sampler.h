@@ -1,7 +1,7 @@
-// The paper's evaluation protocol (Tapus et al. 2004, §6, Table 1): a number of rooms, and in
-// each room a number of places where the robot takes a fingerprint. Places are seeded random
-// cells of the room that keep a minimum distance to every wall (collision-free for a robot of
-// that radius); the heading is fixed or uniformly random.
+// The paper's evaluation protocol (Tapus et al. 2004, §6, Table 1): a number of rooms (offices by
+// default: room_kind.h), and in each room a number of places where the robot takes a fingerprint.
+// Places are seeded random cells of the room that keep a minimum distance to every wall
+// (collision-free for a robot of that radius); the heading is fixed or uniformly random.
 #pragma once
 
 #include <random>
@@ -10,6 +10,7 @@
 
 #include "fp/common/option_table.h"
 #include "fp/simulation/floorplan_world.h"
+#include "fp/simulation/room_kind.h"
 
 namespace fp {
 
@@ -19,6 +20,11 @@ struct PlaceOptions : public TableOptions<PlaceOptions> {
   double min_wall_distance = 0.4;  ///< min_wall_distance: clearance of every place (m)
   double heading_deg = 0.0;        ///< heading_deg: fixed heading in the map frame (degrees)
   bool random_heading = false;     ///< random_heading: uniform heading instead of heading_deg
+  /// room_kind: which rooms `--rooms N` draws from: offices (OfficeRule, seeded) or any (the
+  /// N largest)
+  RoomKind room_kind = RoomKind::kOffices;
+  /// office_min_area, office_max_area, office_max_elongation, office_max_doors: the rule
+  OfficeRule office;
 
   /// Throws fp::Error naming the first invalid key.
   void Validate() const;

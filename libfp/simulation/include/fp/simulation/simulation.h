@@ -29,7 +29,7 @@ struct FloorplanRequest {
   std::string changed_plan;     ///< optional changed building (e.g. NAME_furnitures.png)
   std::string wall_colours;     ///< optional image: coloured wall pixels keep that colour
   std::string mode = "places";  ///< "places" or "path"
-  int rooms = 7;                ///< places mode: the N largest rooms (if room_ids is empty)
+  int rooms = 7;                ///< places mode: N rooms of [places] room_kind (if no room_ids)
   std::string room_ids;         ///< comma list of room ids (places: those rooms; path: the tour's)
   int places = 11;              ///< places per room, in [1, kMaxPlacesPerRoom]
   int people = 0;               ///< moving occluders around the robot in every frame, <= kMaxPeople
@@ -67,8 +67,8 @@ SimulationSummary ReplayCarmen(const std::string& log, const std::string& output
 /// "WxH" (e.g. 1024x512) into camera.width and .height; throws fp::Error naming --panorama.
 void ParsePanoramaSize(const std::string& text, CameraOptions& camera);
 
-/// fp-simulate's --rooms: a count N (the N largest rooms) or a comma list of room ids, set in
-/// `request`; `room_ids_given` is whether --room-ids was given too (a conflict with a list).
+/// fp-simulate's --rooms: a count N (N rooms of [places] room_kind) or a comma list of room ids,
+/// set in `request`; `room_ids_given` is whether --room-ids was given too (a conflict with a list).
 /// Throws fp::Error naming --rooms.
 void SetRooms(const std::string& text, bool room_ids_given, FloorplanRequest& request);
 
