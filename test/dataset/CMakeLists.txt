@@ -21,3 +21,12 @@ target_compile_definitions(fp_dataset_tests PRIVATE FP_SHARED_DIR="${PROJECT_SOU
                           FP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(fp_dataset_tests PROPERTIES LABELS dataset DISCOVERY_TIMEOUT 60)
 
+# scripts/camera-realism (simulated vs real panoramas) on a few images: its output parses. Run by
+# Debian's python3, which has python3-opencv and python3-numpy (exit 77, skipped, without them).
+find_program(FP_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(FP_DEBIAN_PYTHON3)
+  add_test(NAME camera_realism
+           COMMAND ${FP_DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/camera_realism_test.py
+                   ${PROJECT_BINARY_DIR})
+  set_tests_properties(camera_realism PROPERTIES LABELS dataset SKIP_RETURN_CODE 77)
+endif()
