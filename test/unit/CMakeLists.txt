@@ -71,6 +71,7 @@ fp_unit_tests(simulation
   sensor_rig_test.cpp
   simulation_test.cpp
   room_kind_test.cpp
+  realistic_appearance_test.cpp
 )
 find_package(ZLIB REQUIRED)
 target_link_libraries(fp_simulation_tests PRIVATE ZLIB::ZLIB)  # carmen_log_test writes gzip

@@ -28,6 +28,11 @@ const OptionTable<WorldOptions>& WorldOptions::Table() {
       RealKey("reflector_width", &O::reflector_width, Above(0)),
       RealKey("furniture_height", &O::furniture_height, Above(0)),
       RealKey("person_radius", &O::person_radius, Above(0)),
+      EnumerationKey("appearance", &O::appearance,
+                     {{"flat", WallAppearance::kFlat}, {"realistic", WallAppearance::kRealistic}}),
+      RealKey("poster_probability", &O::poster_probability, Interval('[', 0, 1, ']')),
+      RealKey("window_probability", &O::window_probability, Interval('[', 0, 1, ']')),
+      RealKey("door_height", &O::door_height, Above(0)),
   }};
   return table;
 }

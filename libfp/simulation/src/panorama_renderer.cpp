@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "fp/common/error.h"
 #include "fp/sensors/panorama_geometry.h"
@@ -29,6 +30,8 @@ const OptionTable<CameraOptions>& CameraOptions::Table() {
       RealKey("exposure_noise", &O::exposure_noise, AtLeast(0)),
       RealKey("hue_noise_deg", &O::hue_noise_deg, AtLeast(0)),
       RealKey("pixel_noise", &O::pixel_noise, AtLeast(0)),
+      RealKey("vertical_shading", &O::vertical_shading, Interval('[', 0, 1, ']')),
+      RealKey("blur_sigma", &O::blur_sigma, Interval('[', 0, 20, ']')),
   }};
   return table;
 }
@@ -65,9 +68,12 @@ RgbImage RenderPanorama(const FloorplanWorld& world, const Pose2D& robot, const 
   std::normal_distribution<double> normal(0.0, 1.0);
   const double gain = o.gain * std::exp(o.exposure_noise * normal(rng));
   const double hue_shift = o.hue_shift_deg + o.hue_noise_deg * normal(rng);
-  const auto tint = [&](const Rgb& rgb, double d) {
+  // h: the height (m) of the point seen; walls lit from the ceiling darken towards the floor.
+  const auto tint = [&](const Rgb& rgb, double d, double h) {
     auto hsv = RgbToHsv(rgb);
-    const double shade = gain / (1.0 + d / o.shading_distance);
+    const double height = std::clamp(h / o.wall_height, 0.0, 1.0);
+    const double shade =
+        gain / (1.0 + d / o.shading_distance) * (1.0 - o.vertical_shading * (1.0 - height));
     return HsvToRgb(hsv[0] + hue_shift, hsv[1], std::min(1.0, hsv[2] * shade));
   };
   const Rgb ceiling = Shade({225, 225, 220}, std::min(1.0, gain));
@@ -99,7 +105,12 @@ RgbImage RenderPanorama(const FloorplanWorld& world, const Pose2D& robot, const 
                             ? world.CastRay(robot.x, robot.y, angle, o.max_range, {}, false)
                             : solid;
     const bool has_wall = wall.hit;
-    if (has_wall) spans.push_back({wall.range, 0.0, o.wall_height, world.CellColour(wall.cell)});
+    if (has_wall) {
+      if (const Decoration* deco = world.DecorationAt(wall.cell)) {
+        spans.push_back({wall.range, deco->bottom, std::min(deco->top, o.wall_height), deco->rgb});
+      }
+      spans.push_back({wall.range, 0.0, o.wall_height, world.CellColour(wall.cell)});
+    }
     for (int row = 0; row < o.height; ++row) {
       const double elev = (0.5 - (row + 0.5) / o.height) * M_PI;
       const double tan_e = std::tan(elev);
@@ -108,7 +119,7 @@ RgbImage RenderPanorama(const FloorplanWorld& world, const Pose2D& robot, const 
       for (const Span& s : spans) {
         const double h = hc + s.d * tan_e;  // height at which this row meets the span's plane
         if (h >= s.bottom && h <= s.top) {
-          px = tint(s.rgb, s.d);
+          px = tint(s.rgb, s.d, h);
           done = true;
           break;
         }
@@ -124,8 +135,25 @@ RgbImage RenderPanorama(const FloorplanWorld& world, const Pose2D& robot, const 
         }
       }
       std::uint8_t* out = &img.rgb[3 * (static_cast<std::size_t>(row) * o.width + col)];
+      for (int k = 0; k < 3; ++k) out[k] = px[k];
+    }
+  }
+  // Optics, then the sensor: blur (columns wrap around: the image is a full turn), then noise,
+  // drawn column by column as always so that the noise of an unblurred image is unchanged.
+  if (o.blur_sigma > 0.0) {
+    const cv::Mat view(o.height, o.width, CV_8UC3, img.rgb.data());
+    const int pad = std::min(o.width, static_cast<int>(std::ceil(3.0 * o.blur_sigma)) + 1);
+    cv::Mat wrapped, blurred;
+    cv::copyMakeBorder(view, wrapped, 0, 0, pad, pad, cv::BORDER_WRAP);
+    cv::GaussianBlur(wrapped, blurred, cv::Size(0, 0), o.blur_sigma, o.blur_sigma,
+                     cv::BORDER_REFLECT);
+    blurred(cv::Rect(pad, 0, o.width, o.height)).copyTo(view);
+  }
+  for (int col = 0; col < o.width; ++col) {
+    for (int row = 0; row < o.height; ++row) {
+      std::uint8_t* out = &img.rgb[3 * (static_cast<std::size_t>(row) * o.width + col)];
       for (int k = 0; k < 3; ++k) {
-        const double v = px[k] + o.pixel_noise * normal(rng);
+        const double v = out[k] + o.pixel_noise * normal(rng);
         out[k] = static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
       }
     }

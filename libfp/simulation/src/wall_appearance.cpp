@@ -10,6 +10,7 @@
 
 #include "fp/simulation/colour.h"
 #include "fp/simulation/floorplan_world.h"
+#include "fp/simulation/wall_palette.h"
 
 namespace fp {
 
@@ -213,20 +214,30 @@ void FloorplanWorld::BuildAppearance(std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> hue(0.0, 360.0), sat(0.35, 0.9), val(0.45, 0.95),
       unit(0.0, 1.0);
+  const bool realistic = options_.appearance == WallAppearance::kRealistic;
   stretch_rgb_.clear();
-  for (std::size_t k = 0; k < stretch_cells.size(); ++k) {
-    const double hh = hue(rng), ss = sat(rng), vv = val(rng);
-    stretch_rgb_.push_back(HsvToRgb(hh, ss, vv));
+  if (realistic) {
+    PaintRealistically(facing, stretch_cells, rng);
+  } else {
+    for (std::size_t k = 0; k < stretch_cells.size(); ++k) {
+      const double hh = hue(rng), ss = sat(rng), vv = val(rng);
+      stretch_rgb_.push_back(HsvToRgb(hh, ss, vv));
+    }
   }
   reflector_.assign(n, 0);
   const double half = 0.5 * options_.reflector_width / options_.resolution;
   reflector_count_ = PlaceReflectors(w, stretch_cells, half, options_.reflector_probability, rng,
                                      unit, reflector_);
+  if (realistic) Decorate(facing, stretch_cells, rng);
   // Furniture pieces: one seeded colour per connected piece.
   int pieces = 0;
   const std::vector<int> piece = LabelComponents(w, h, furniture_, pieces);
   const int base = static_cast<int>(stretch_rgb_.size());
   for (int p = 0; p < pieces; ++p) {
+    if (realistic) {
+      stretch_rgb_.push_back(DrawFurniture(rng));
+      continue;
+    }
     const double hh = hue(rng), ss = sat(rng), vv = val(rng);
     stretch_rgb_.push_back(HsvToRgb(hh, ss, 0.6 * vv));
   }

@@ -9,7 +9,10 @@
 // laser sees a corner. Long stretches are cut every `stretch_max_length` metres; stretches shorter
 // than `min_stretch_length` (jagged scanned walls, staircase diagonals) merge into a neighbour.
 // Reflectors (beacons, 'b') are a seeded sparse set of short wall pieces. Same image + same seed →
-// same world. See docs/design.md "Features and fingerprints" and "Data and evaluation".
+// same world. That is the flat appearance; the realistic one (WallAppearance::kRealistic,
+// realistic_appearance.cpp) paints each room with one colour measured on real photos, lights
+// each facing differently (so corners stay edges) and hangs decorations on the walls. See
+// docs/design.md "Features and fingerprints" and "Data and evaluation".
 //
 // Frame: the map origin is the image's bottom-left corner; x to the right, y up; cell (col, row)
 // with row 0 at the top of the image covers x in [col·res, (col+1)·res), y in
@@ -18,6 +21,7 @@
 
 #include <array>
 #include <cstdint>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -25,6 +29,12 @@
 #include "fp/common/pose.h"
 
 namespace fp {
+
+/// How the walls look to the camera.
+enum class WallAppearance {
+  kFlat,       ///< every wall stretch its own random saturated colour (distinct, unrealistic)
+  kRealistic,  ///< rooms painted as real ones, posters, door frames, windows (wall_palette.h)
+};
 
 /// The world's parameters; INI section [world].
 struct WorldOptions : public TableOptions<WorldOptions> {
@@ -38,6 +48,10 @@ struct WorldOptions : public TableOptions<WorldOptions> {
   double reflector_width = 0.10;        ///< reflector_width: reflector size along the wall (m)
   double furniture_height = 0.8;        ///< furniture_height: height of changed-plan obstacles (m)
   double person_radius = 0.25;          ///< person_radius: moving occluders' radius (m)
+  WallAppearance appearance = WallAppearance::kFlat;  ///< appearance: flat or realistic
+  double poster_probability = 0.45;  ///< poster_probability: realistic, per stretch, one poster
+  double window_probability = 0.5;   ///< window_probability: realistic, per exterior stretch
+  double door_height = 2.05;         ///< door_height: realistic, door frames' height (m)
 
   /// Throws fp::Error naming the first invalid key.
   void Validate() const;
@@ -59,6 +73,14 @@ struct RayHit {
   bool hit = false;    ///< false: nothing within max_range
   int cell = -1;       ///< row-major index of the hit cell, -1 for a person or no hit
   int person = -1;     ///< index of the hit person (moving occluder), -1 otherwise
+};
+
+/// Something on a wall that the camera sees over part of its height (realistic appearance): a
+/// poster or picture, a window, a door frame.
+struct Decoration {
+  std::array<std::uint8_t, 3> rgb{{0, 0, 0}};
+  double bottom = 0.0;  ///< above the floor (m)
+  double top = 0.0;     ///< above the floor (m)
 };
 
 /// A moving occluder (a person): a disc in the map frame.
@@ -132,6 +154,12 @@ class FloorplanWorld {
 
   /// Colour (R, G, B) of the wall stretch of a hit cell; furniture cells get their piece's colour.
   std::array<std::uint8_t, 3> CellColour(int cell) const;
+  /// The decoration on a wall cell (realistic appearance), or nullptr.
+  const Decoration* DecorationAt(int cell) const {
+    return cell >= 0 && !decoration_of_cell_.empty() && decoration_of_cell_[cell] >= 0
+               ? &decorations_[decoration_of_cell_[cell]]
+               : nullptr;
+  }
   /// True if the hit cell lies on a reflector.
   bool IsReflector(int cell) const { return cell >= 0 && reflector_[cell] != 0; }
   /// True if the cell is furniture from the changed plan (lower than the walls).
@@ -150,6 +178,11 @@ class FloorplanWorld {
   void Build(const std::vector<int>& room_labels, std::uint32_t seed);
   void BuildRooms(const std::vector<int>& labels);
   void BuildAppearance(std::uint32_t seed);
+  // Realistic appearance (realistic_appearance.cpp): paint per room, posters, frames, windows.
+  void PaintRealistically(const std::vector<int>& facing,
+                          const std::vector<std::vector<int>>& stretch_cells, std::mt19937& rng);
+  void Decorate(const std::vector<int>& facing, const std::vector<std::vector<int>>& stretch_cells,
+                std::mt19937& rng);
 
   WorldOptions options_;
   int width_ = 0;
@@ -163,6 +196,8 @@ class FloorplanWorld {
   std::vector<int> stretch_of_cell_;  // -1 for non-boundary cells
   std::vector<std::array<std::uint8_t, 3>> stretch_rgb_;
   std::vector<std::uint8_t> reflector_;
+  std::vector<int> decoration_of_cell_;  // empty for the flat appearance
+  std::vector<Decoration> decorations_;
   std::vector<std::array<std::uint8_t, 3>> painted_;  // wall_colours image; empty if none
   std::vector<std::uint8_t> is_painted_;
   std::size_t reflector_count_ = 0;

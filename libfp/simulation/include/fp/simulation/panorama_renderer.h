@@ -4,7 +4,10 @@
 // columns turning clockwise), so the camera feature extractor reads bearings back with the same
 // convention. Row r looks at elevation (0.5 − (r + 0.5)/H)·π. Each column shows the hit wall
 // stretch's colour between the floor and wall_height (shaded with distance), the ceiling above
-// and the floor below; furniture (changed plan) and people are drawn to their heights in front.
+// and the floor below; furniture (changed plan) and people are drawn to their heights in front;
+// a realistic world's decorations (posters, windows, door frames) over their heights of the
+// wall. Lit from the ceiling, walls may darken towards the floor (vertical_shading); the image
+// may be blurred (blur_sigma) before the sensor noise (pixel_noise).
 // Per image, exposure (a log-normal gain) and a hue shift are drawn from the noise options, so
 // the camera features see the lighting changes of real panoramas (docs/design.md "Features and
 // fingerprints"; "Data and evaluation").
@@ -41,6 +44,8 @@ struct CameraOptions : public TableOptions<CameraOptions> {
   double exposure_noise = 0.05;    ///< exposure_noise: std. dev. of log(gain) per image
   double hue_noise_deg = 2.0;      ///< hue_noise_deg: std. dev. of a per-image hue shift
   double pixel_noise = 0.0;        ///< pixel_noise: std. dev. of per-pixel noise (grey levels)
+  double vertical_shading = 0.0;   ///< vertical_shading: walls darker by this at the floor
+  double blur_sigma = 0.0;         ///< blur_sigma: Gaussian optical blur (pixels), before noise
 
   /// Throws fp::Error naming the first invalid key.
   void Validate() const;
