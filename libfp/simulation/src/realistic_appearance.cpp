@@ -5,7 +5,9 @@
 // Why per room and per facing: in a real room the walls share one paint, and a corner shows as a
 // change of brightness (the walls face the light differently), not of colour; so the vertical
 // edges the camera sees at corners stay, while the saturated colours are left to the small
-// things that have them in real rooms (posters, equipment).
+// things that have them in real rooms (posters, equipment). Why few paints per building: the
+// offices of one building are mostly painted alike, which is what makes them hard to tell apart
+// by colour — a paint of its own per room would hand a colour histogram every room's identity.
 #include <algorithm>
 #include <cmath>
 
@@ -22,6 +24,9 @@ constexpr int kFacingCol[4] = {0, 1, 0, -1};
 constexpr int kFacingRow[4] = {-1, 0, 1, 0};
 // A stretch repainted with a colour of its own (an accent wall, a cupboard along the wall).
 constexpr double kAccentProbability = 0.15;
+// The building's paints: a room takes the first with probability 0.6, else one of the others.
+constexpr int kBuildingPaints = 3;
+constexpr double kMainPaintShare = 0.6;
 // The brightness of a facing: walls that face the room's light less are darker.
 constexpr double kDarkestFacing = 0.85;
 // Door frames: wall cells this close to a doorway (m) are the frame.
@@ -44,9 +49,16 @@ PaletteRgb ScaleValue(const PaletteRgb& rgb, double factor) {
 void FloorplanWorld::PaintRealistically(const std::vector<int>& facing,
                                         const std::vector<std::vector<int>>& stretch_cells,
                                         std::mt19937& rng) {
+  std::vector<PaletteRgb> paints;
+  for (int k = 0; k < kBuildingPaints; ++k) paints.push_back(DrawPaint(rng));
+  std::uniform_int_distribution<int> other(1, kBuildingPaints - 1);
   std::vector<PaletteRgb> room_paint;
-  for (std::size_t r = 0; r < rooms_.size(); ++r) room_paint.push_back(DrawPaint(rng));
-  const PaletteRgb building_paint = DrawPaint(rng);  // walls facing no room (doorways, corridors)
+  for (std::size_t r = 0; r < rooms_.size(); ++r) {
+    const double u = Uniform(rng, 0.0, 1.0);
+    const int k = other(rng);
+    room_paint.push_back(u < kMainPaintShare ? paints[0] : paints[k]);
+  }
+  const PaletteRgb& building_paint = paints[0];  // walls facing no room (doorways, corridors)
   double facing_light[4];
   for (double& f : facing_light) f = Uniform(rng, kDarkestFacing, 1.0);
   for (const auto& cells : stretch_cells) {

@@ -29,10 +29,15 @@ constexpr std::array<double, 12> kSaturatedHue = {0.104, 0.105, 0.046, 0.000, 0.
                                                   0.127, 0.069, 0.137, 0.239, 0.100, 0.066};
 
 // Paint is the band below the saturated tail (the top 10 % are posters, pictures, equipment):
-// saturation quantiles up to 0.85 (S <= 0.4). Paint value takes the upper 65 % of the measured
-// values: the photos' values include the distance shading and the exposure that the renderer
-// applies on top of the paint (× 1/(1 + d/shading_distance), ≈ 0.8 at 2.5 m).
-constexpr double kPaintSaturationTop = 0.85;
+// saturation quantiles up to 0.88 (S <= 0.44), and from 0.25 (S >= 0.05): a building has few
+// paints (realistic_appearance.cpp), and the photos' near-grey pixels are mostly ceilings, floors
+// and lamps' glare at the band's edges, not paint. Paint value takes the upper 30 % of the
+// measured values: the photos' values include the distance shading and the exposure that the
+// renderer applies on top of the paint (× 1/(1 + d/shading_distance), ≈ 0.8 at 2.5 m). Both
+// ranges chosen so that the rendered wall band's medians come out near the photos'
+// (docs/design.md "Camera realism").
+constexpr double kPaintSaturationBottom = 0.25;
+constexpr double kPaintSaturationTop = 0.88;
 constexpr double kPaintValueBottom = 0.7;
 
 // The quantile u in [0, 1] of a distribution given by its deciles (linear between them).
@@ -58,7 +63,8 @@ double Uniform(std::mt19937& rng, double low, double high) {
 
 PaletteRgb DrawPaint(std::mt19937& rng) {
   const double h = DrawHue(kPaintHue, rng);
-  const double s = Quantile(kSaturationDeciles, Uniform(rng, 0.0, kPaintSaturationTop));
+  const double s =
+      Quantile(kSaturationDeciles, Uniform(rng, kPaintSaturationBottom, kPaintSaturationTop));
   const double v = Quantile(kValueDeciles, Uniform(rng, kPaintValueBottom, 1.0));
   return HsvToRgb(h, s, v);
 }
