@@ -29,7 +29,7 @@ constexpr std::array<double, 12> kSaturatedHue = {0.104, 0.105, 0.046, 0.000, 0.
                                                   0.127, 0.069, 0.137, 0.239, 0.100, 0.066};
 
 // Paint is the band below the saturated tail (the top 10 % are posters, pictures, equipment):
-// saturation quantiles up to 0.88 (S <= 0.44), and from 0.25 (S >= 0.05): a building has few
+// saturation quantiles up to 0.88 (S <= 0.47), and from 0.25 (S >= 0.05): a building has few
 // paints (realistic_appearance.cpp), and the photos' near-grey pixels are mostly ceilings, floors
 // and lamps' glare at the band's edges, not paint. Paint value takes the upper 30 % of the
 // measured values: the photos' values include the distance shading and the exposure that the

@@ -32,9 +32,9 @@ TEST(RealisticAppearance, WallsArePaintOfLowSaturationAndSomeCarryPostersOrWindo
     const FloorplanWorld world = test::BoxWorld(test::kBoxSide, Realistic(), seed);
     for (int i = 0; i < world.width() * world.height(); ++i) {
       if (!world.IsOccupied(i % world.width(), i / world.width())) continue;
-      // The measured paint stays below saturation 0.41 (decile 0.85; 8-bit rounding aside); the
-      // flat world has 0.35-0.9.
-      EXPECT_LE(RgbToHsv(world.CellColour(i))[1], 0.42) << "seed " << seed;
+      // The measured paint stays below saturation 0.47 (quantile 0.88; 8-bit rounding aside);
+      // the flat world has 0.35-0.9.
+      EXPECT_LE(RgbToHsv(world.CellColour(i))[1], 0.48) << "seed " << seed;
       if (const Decoration* d = world.DecorationAt(i)) {
         const auto hsv = RgbToHsv(d->rgb);
         EXPECT_LT(d->bottom, d->top);
@@ -91,7 +91,7 @@ TEST(RealisticAppearance, DecorationsAreDrawnOverTheirHeightsOnly) {
         return static_cast<int>((0.5 - elev / M_PI) * pano.height);
       };
       EXPECT_GT(Hsv(pano.at(col, row_at(0.5 * (d->bottom + d->top))))[1], 0.4) << col;
-      EXPECT_LE(Hsv(pano.at(col, row_at(0.3)))[1], 0.42) << col;  // the paint below it
+      EXPECT_LE(Hsv(pano.at(col, row_at(0.3)))[1], 0.48) << col;  // the paint below it
       ++checked;
     }
   }
