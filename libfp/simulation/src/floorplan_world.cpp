@@ -28,6 +28,11 @@ const OptionTable<WorldOptions>& WorldOptions::Table() {
       RealKey("reflector_width", &O::reflector_width, Above(0)),
       RealKey("furniture_height", &O::furniture_height, Above(0)),
       RealKey("person_radius", &O::person_radius, Above(0)),
+      EnumerationKey("appearance", &O::appearance,
+                     {{"flat", WallAppearance::kFlat}, {"realistic", WallAppearance::kRealistic}}),
+      RealKey("poster_probability", &O::poster_probability, Interval('[', 0, 1, ']')),
+      RealKey("window_probability", &O::window_probability, Interval('[', 0, 1, ']')),
+      RealKey("door_height", &O::door_height, Above(0)),
   }};
   return table;
 }
@@ -188,6 +193,8 @@ FloorplanWorld::FloorplanWorld(int width, int height, const std::vector<std::uin
 
 void FloorplanWorld::Build(const std::vector<int>& labels, std::uint32_t seed) {
   BuildRooms(labels);
+  doorway_.assign(labels.size(), 0);
+  for (std::size_t i = 0; i < labels.size(); ++i) doorway_[i] = !wall_[i] && labels[i] < 0;
   // Clearance: distance from each free cell to the nearest wall or furniture cell.
   cv::Mat free_img(height_, width_, CV_8U);
   for (int i = 0; i < width_ * height_; ++i) {
