@@ -2,3 +2,11 @@
 fp_layer(pipeline
   SOURCES config.cpp extraction_run.cpp topo_slam_run.cpp
   DEPS fp_events fp_slam fp_evaluation)
+# The commented defaults, apps/topo-slam/topo-slam.ini, compiled in (DefaultConfigText in
+# config.h): the base that fp-calibrate writes its fit into when no -c is given, so that an
+# installed tool needs no source tree. Re-generated when the sample changes.
+set(fp_default_ini ${PROJECT_SOURCE_DIR}/apps/topo-slam/topo-slam.ini)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${fp_default_ini})
+file(READ ${fp_default_ini} FP_DEFAULT_CONFIG_TEXT)
+configure_file(src/default_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_config.cpp @ONLY)
+target_sources(fp_pipeline PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/default_config.cpp)

@@ -28,13 +28,18 @@ PlaceEventSourceOptions Config::PlaceEvents() const {
   return {Extraction(), topology, events, matching};
 }
 
+std::string ConfigWithSettings(const std::string& base_path,
+                               const std::vector<IniSetting>& settings) {
+  return ApplyIniSettings(base_path.empty() ? DefaultConfigText() : ReadWholeFile(base_path),
+                          settings);
+}
+
 std::string WithUncertainty(const std::string& base_path, const UncertaintyModel& uncertainty) {
   mrpt::config::CConfigFileMemory ini;
-  ini.setContent(base_path.empty() ? FormatConfig(Config()) : ReadWholeFile(base_path));
   uncertainty.saveToConfigFile(ini, UncertaintyModel::kSection);
-  std::string content;
-  ini.getContent(content);
-  return content;
+  std::vector<std::string> keys;
+  ini.getAllKeys(UncertaintyModel::kSection, keys);
+  return ConfigWithSettings(base_path, SectionSettings(uncertainty, keys));
 }
 
 }  // namespace fp

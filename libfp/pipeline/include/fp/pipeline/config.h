@@ -2,8 +2,12 @@
 // ships a commented sample (apps/<tool>/<tool>.ini) that lists every key with its default.
 #pragma once
 
-#include <string>
+#include <mrpt/config/CConfigFileMemory.h>
 
+#include <string>
+#include <vector>
+
+#include "fp/common/ini_edit.h"
 #include "fp/matching/cost_model.h"
 #include "fp/model/fingerprint_builder.h"
 #include "fp/model/uncertainty.h"
@@ -70,9 +74,32 @@ Config LoadConfig(const std::string& path);
 /// The configuration as INI text (every key, as loaded), e.g. to record what a run used.
 std::string FormatConfig(const Config& config);
 
-/// The INI text of the base config file `base_path` (the default config when empty) with its
-/// [uncertainty] section replaced by `uncertainty`, so the other sections the user set are
-/// kept (fp-calibrate's output).
+/// The commented default configuration: apps/topo-slam/topo-slam.ini (every section and key
+/// with its default and what it means), compiled in.
+const std::string& DefaultConfigText();
+
+/// The INI text of the base config file `base_path` (DefaultConfigText() when empty) with the
+/// values of `settings` replaced and every other line — comments included — kept
+/// (ApplyIniSettings in fp/common/ini_edit.h). Throws fp::Error naming the file when it cannot
+/// be read.
+std::string ConfigWithSettings(const std::string& base_path,
+                               const std::vector<IniSetting>& settings);
+
+/// The keys `keys` of `options`' section with their values as the options save them (so that
+/// a value written back reads exactly as loaded).
+template <class Options>
+std::vector<IniSetting> SectionSettings(const Options& options,
+                                        const std::vector<std::string>& keys) {
+  mrpt::config::CConfigFileMemory ini;
+  options.saveToConfigFile(ini, Options::kSection);
+  std::vector<IniSetting> out;
+  for (const std::string& key : keys) {
+    out.push_back({Options::kSection, key, ini.read_string(Options::kSection, key, "")});
+  }
+  return out;
+}
+
+/// ConfigWithSettings with every key of [uncertainty] set from `uncertainty`.
 std::string WithUncertainty(const std::string& base_path, const UncertaintyModel& uncertainty);
 
 }  // namespace fp
