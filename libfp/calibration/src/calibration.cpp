@@ -32,20 +32,23 @@ T Sigmoid(const T& x) {
   return T(1) / (T(1) + exp(-x));
 }
 
-// Negative log-likelihood of standardised samples; parameters: low, w (high = low + e^w) and,
+// Negative log-likelihood of standardised samples; parameters: p0, p1 (the ramp, below) and,
 // when kParams == 4, a and b (max = σ(b), min = max · σ(a)).
 template <int kParams>
 struct NegativeLogLikelihood {
   const std::vector<double>* z;
   const std::vector<bool>* y;
   double fixed_min, fixed_max, k;
+  double lo, hi;  // the standardised values' range
 
   template <typename T>
   bool operator()(const T* p, T* cost) const {
     using std::exp;
     using std::log;
-    const T low = p[0];
-    const T width = exp(p[1]);
+    // The ramp inside the data's range [lo, hi]: low = lo + (hi − lo) σ(p0), high = low +
+    // (hi − low) σ(p1), so lo < low < high < hi.
+    const T low = T(lo) + T(hi - lo) * Sigmoid(p[0]);
+    const T width = (T(hi) - low) * Sigmoid(p[1]);
     T max_u = T(fixed_max), min_u = T(fixed_min);
     if constexpr (kParams == 4) {
       max_u = Sigmoid(p[3]);
@@ -115,6 +118,7 @@ namespace {
 struct Standardised {
   double mean = 0.0;
   double sd = 0.0;
+  double lo = 0.0, hi = 0.0;  // the range of z
   std::vector<double> z;
   std::vector<bool> y;
 };
@@ -132,6 +136,8 @@ Standardised Standardise(const std::vector<ReobservationSample>& samples) {
     d.z.push_back((s.value - d.mean) / d.sd);
     d.y.push_back(s.reobserved);
   }
+  d.lo = *std::min_element(d.z.begin(), d.z.end());
+  d.hi = *std::max_element(d.z.begin(), d.z.end());
   return d;
 }
 
@@ -166,7 +172,7 @@ std::pair<double, double> FifthRates(const Standardised& d) {
   return {rate_low, rate_high};
 }
 
-// Minimises the negative log-likelihood from parameters `p` (low, log width, and with
+// Minimises the negative log-likelihood from parameters `p` (the ramp's p0, p1, and with
 // fit_min_max logit(min / max), logit(max)) with the smooth clamp sharpened step by step.
 void SolveSharpening(const Standardised& d, const UncertaintyBounds& base, bool fit_min_max,
                      const ceres::GradientProblemSolver::Options& so, std::vector<double>& p,
@@ -175,12 +181,12 @@ void SolveSharpening(const Standardised& d, const UncertaintyBounds& base, bool 
     if (fit_min_max) {
       ceres::GradientProblem problem(
           new ceres::AutoDiffFirstOrderFunction<NegativeLogLikelihood<4>, 4>(
-              new NegativeLogLikelihood<4>{&d.z, &d.y, base.min_u, base.max_u, k}));
+              new NegativeLogLikelihood<4>{&d.z, &d.y, base.min_u, base.max_u, k, d.lo, d.hi}));
       ceres::Solve(so, problem, p.data(), &summary);
     } else {
       ceres::GradientProblem problem(
           new ceres::AutoDiffFirstOrderFunction<NegativeLogLikelihood<2>, 2>(
-              new NegativeLogLikelihood<2>{&d.z, &d.y, base.min_u, base.max_u, k}));
+              new NegativeLogLikelihood<2>{&d.z, &d.y, base.min_u, base.max_u, k, d.lo, d.hi}));
       ceres::Solve(so, problem, p.data(), &summary);
     }
   }
@@ -190,8 +196,10 @@ void SolveSharpening(const Standardised& d, const UncertaintyBounds& base, bool 
 UncertaintyBounds BoundsOf(const std::vector<double>& p, const Standardised& d,
                            const UncertaintyBounds& base, bool fit_min_max) {
   UncertaintyBounds candidate = base;
-  candidate.low_bound = d.mean + d.sd * p[0];
-  candidate.high_bound = candidate.low_bound + d.sd * std::exp(p[1]);
+  const double low = d.lo + (d.hi - d.lo) * Sigmoid(p[0]);
+  const double high = low + (d.hi - low) * Sigmoid(p[1]);
+  candidate.low_bound = d.mean + d.sd * low;
+  candidate.high_bound = d.mean + d.sd * high;
   if (fit_min_max) {
     candidate.max_u = 1.0 / (1.0 + std::exp(-p[3]));
     candidate.min_u = candidate.max_u / (1.0 + std::exp(-p[2]));
@@ -216,8 +224,13 @@ BestFit FitFromStarts(const std::vector<ReobservationSample>& samples, const Sta
   BestFit best;
   double best_ll = -std::numeric_limits<double>::infinity();
   for (auto [low, high] : starts) {
-    if (!(high - low > 1e-3) || !std::isfinite(low) || !std::isfinite(high)) continue;
-    std::vector<double> p = {low, std::log(high - low), 0.0, 0.0};
+    if (!std::isfinite(low) || !std::isfinite(high)) continue;
+    // A start outside the data's range (the base bounds may be) is pulled into it.
+    const double span = d.hi - d.lo;
+    low = std::clamp(low, d.lo + 0.01 * span, d.hi - 0.02 * span);
+    high = std::clamp(high, low + 0.01 * span, d.hi - 0.01 * span);
+    std::vector<double> p = {Logit((low - d.lo) / span), Logit((high - low) / (d.hi - low)), 0.0,
+                             0.0};
     if (options.fit_min_max) {
       // min and max start at the re-observation rates of the lowest and highest fifth.
       p[3] = Logit(std::max(rate_high, rate_low));
@@ -259,6 +272,10 @@ TypeCalibration CalibrateType(FeatureType type, const std::vector<ReobservationS
     return c;
   }
   const Standardised d = Standardise(samples);
+  if (!d.z.empty()) {
+    c.value_min = d.mean + d.sd * d.lo;
+    c.value_max = d.mean + d.sd * d.hi;
+  }
   if (!(d.sd > 0.0)) {
     c.message = name + ": every sample has the same value: defaults kept";
     return c;
@@ -285,14 +302,26 @@ UncertaintyModel Calibrate(const std::vector<ReobservationSample>& samples,
   for (FeatureType t : types) {
     std::vector<ReobservationSample> mine;
     for (const auto& s : samples) {
-      const FeatureType st = s.type == FeatureType::kSegmentEnd ? FeatureType::kCorner : s.type;
-      if (st == t) mine.push_back(s);
+      if (BoundsType(s.type) == t) mine.push_back(s);
     }
     TypeCalibration c = CalibrateType(t, mine, *base.BoundsFor(t), options);
     *out.BoundsFor(t) = c.after;
     if (per_type) per_type->push_back(std::move(c));
   }
   return out;
+}
+
+void ScoreHeldOut(const std::vector<ReobservationSample>& held_out,
+                  std::vector<TypeCalibration>& per_type) {
+  for (TypeCalibration& c : per_type) {
+    std::vector<ReobservationSample> mine;
+    for (const auto& s : held_out) {
+      if (BoundsType(s.type) == c.type) mine.push_back(s);
+    }
+    c.held_out_samples = static_cast<int>(mine.size());
+    c.held_out_log_likelihood_before = LogLikelihood(mine, c.before);
+    c.held_out_log_likelihood_after = LogLikelihood(mine, c.after);
+  }
 }
 
 }  // namespace fp

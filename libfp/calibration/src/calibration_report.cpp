@@ -40,9 +40,41 @@ void WriteReliability(JsonWriter& w, const char* key, const std::vector<Reliabil
 
 }  // namespace
 
-std::string FormatCalibrationJson(const std::vector<TypeCalibration>& types) {
+std::string FormatCalibrationJson(const std::vector<TypeCalibration>& types,
+                                  const CalibrationInput& input) {
   JsonWriter w;
   w.BeginObject();
+  w.Key("input").BeginObject();
+  w.Key("experience").String(input.experience);
+  w.Key("truth").String(input.truth);
+  w.Key("association").String(input.association);
+  w.Key("same_place_radius").Number(input.same_place_radius);
+  w.Key("fingerprints").Integer(static_cast<long long>(input.fingerprints));
+  w.Key("held_out_fraction").Number(input.held_out_fraction);
+  w.Key("date").String(input.date);
+  w.EndObject();
+  double fit_before = 0, fit_after = 0, held_before = 0, held_after = 0;
+  int fit_n = 0, held_n = 0;
+  for (const auto& t : types) {
+    fit_before += t.log_likelihood_before;
+    fit_after += t.log_likelihood_after;
+    fit_n += t.samples;
+    held_before += t.held_out_log_likelihood_before;
+    held_after += t.held_out_log_likelihood_after;
+    held_n += t.held_out_samples;
+  }
+  w.Key("log_likelihood").BeginObject();
+  w.Key("fit").BeginObject();
+  w.Key("samples").Integer(fit_n);
+  w.Key("before").Number(fit_before);
+  w.Key("after").Number(fit_after);
+  w.EndObject();
+  w.Key("held_out").BeginObject();
+  w.Key("samples").Integer(held_n);
+  w.Key("before").Number(held_before);
+  w.Key("after").Number(held_after);
+  w.EndObject();
+  w.EndObject();
   w.Key("types").BeginObject();
   for (const auto& t : types) {
     w.Key(TypeName(t.type)).BeginObject();
@@ -52,6 +84,11 @@ std::string FormatCalibrationJson(const std::vector<TypeCalibration>& types) {
     w.Key("message").String(t.message);
     w.Key("log_likelihood_before").Number(t.log_likelihood_before);
     w.Key("log_likelihood_after").Number(t.log_likelihood_after);
+    w.Key("held_out_samples").Integer(t.held_out_samples);
+    w.Key("held_out_log_likelihood_before").Number(t.held_out_log_likelihood_before);
+    w.Key("held_out_log_likelihood_after").Number(t.held_out_log_likelihood_after);
+    w.Key("value_min").Number(t.value_min);
+    w.Key("value_max").Number(t.value_max);
     WriteBounds(w, "before", t.before);
     WriteBounds(w, "after", t.after);
     WriteReliability(w, "reliability_before", t.reliability_before);
@@ -80,6 +117,12 @@ std::string FormatCalibrationText(const std::vector<TypeCalibration>& types) {
     std::snprintf(line, sizeof(line), "  log-likelihood %.2f -> %.2f\n", t.log_likelihood_before,
                   t.log_likelihood_after);
     out += line;
+    if (t.held_out_samples > 0) {
+      std::snprintf(line, sizeof(line), "  held out: %d samples, log-likelihood %.2f -> %.2f\n",
+                    t.held_out_samples, t.held_out_log_likelihood_before,
+                    t.held_out_log_likelihood_after);
+      out += line;
+    }
     out += "  reliability after (predicted u bin: samples, mean predicted, observed rate):\n";
     for (const auto& b : t.reliability_after) {
       std::snprintf(line, sizeof(line), "    [%.2f, %.2f): %5d  %.3f  %.3f\n", b.u_low, b.u_high,
@@ -124,8 +167,7 @@ std::string RenderCalibrationPng(const std::vector<TypeCalibration>& types,
     const int x0 = static_cast<int>(k) * pw;
     std::vector<const ReobservationSample*> mine;
     for (const auto& s : samples) {
-      const FeatureType st = s.type == FeatureType::kSegmentEnd ? FeatureType::kCorner : s.type;
-      if (st == t.type) mine.push_back(&s);
+      if (BoundsType(s.type) == t.type) mine.push_back(&s);
     }
     // The data's range (the fitted bounds may lie far outside it); the bounds without data.
     double lo = std::min(t.before.low_bound, t.after.low_bound);

@@ -1,7 +1,11 @@
 #include "fp/calibration/experience.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <limits>
 #include <map>
+#include <set>
 
 #include "fp/common/error.h"
 #include "fp/matching/global_alignment.h"
@@ -16,7 +20,7 @@ bool HasBounds(char symbol) {
 }
 
 void Record(const GlobalAlignment& ga, const Fingerprint& pass, const Fingerprint& next,
-            std::vector<ReobservationSample>& out) {
+            std::size_t revisit, std::vector<ReobservationSample>& out) {
   const MatchResult m = ga.Match(pass, next);
   for (const AlignedPair& p : m.path) {
     if (p.reference < 0) continue;
@@ -24,7 +28,7 @@ void Record(const GlobalAlignment& ga, const Fingerprint& pass, const Fingerprin
     if (!HasBounds(f.symbol)) continue;
     const bool again =
         p.query >= 0 && next.features[static_cast<std::size_t>(p.query)].symbol == f.symbol;
-    out.push_back({f.type(), f.value, again});
+    out.push_back({f.type(), f.value, again, revisit});
   }
 }
 
@@ -41,26 +45,45 @@ std::vector<ReobservationSample> CollectExperience(const std::vector<Fingerprint
       const std::string& label = sequence[i].label;
       if (label.empty()) continue;
       const auto it = last.find(label);
-      if (it != last.end()) Record(ga, sequence[it->second], sequence[i], out);
+      if (it != last.end()) Record(ga, sequence[it->second], sequence[i], i, out);
       last[label] = i;
     }
     return out;
   }
   // By pose: the next pass of fingerprint i is the first later fingerprint, at least
   // min_frames_apart away in the sequence, within the radius.
+  bool any_pose = false;
   for (std::size_t i = 0; i < sequence.size(); ++i) {
     const auto& a = sequence[i].pose;
-    if (!a) throw Error("experience by pose: fingerprint '" + sequence[i].id + "' has no pose");
+    if (!a) continue;
+    any_pose = true;
     for (std::size_t j = i + static_cast<std::size_t>(o.min_frames_apart) + 1; j < sequence.size();
          ++j) {
       const auto& b = sequence[j].pose;
       if (b && std::hypot(a->x - b->x, a->y - b->y) <= o.same_place_radius) {
-        Record(ga, sequence[i], sequence[j], out);
+        Record(ga, sequence[i], sequence[j], j, out);
         break;
       }
     }
   }
+  if (!any_pose && !sequence.empty()) {
+    throw Error("experience by pose: no fingerprint has a pose (no truth and no odometry)");
+  }
   return out;
+}
+
+void HoldOut(const std::vector<ReobservationSample>& samples, double fraction,
+             std::vector<ReobservationSample>& fit, std::vector<ReobservationSample>& held_out) {
+  fit.clear();
+  held_out.clear();
+  std::set<std::size_t> revisits;
+  for (const auto& s : samples) revisits.insert(s.revisit);
+  const auto kept = static_cast<std::size_t>(
+      std::ceil(std::clamp(fraction, 0.0, 1.0) * static_cast<double>(revisits.size())));
+  // The first revisit held out; every sample of it or later is.
+  std::size_t first_held = std::numeric_limits<std::size_t>::max();
+  if (kept > 0) first_held = *std::prev(revisits.end(), static_cast<std::ptrdiff_t>(kept));
+  for (const auto& s : samples) (s.revisit >= first_held ? held_out : fit).push_back(s);
 }
 
 }  // namespace fp

@@ -9,6 +9,7 @@
 #include "fp/sensors/image_list.h"
 #include "fp/sensors/place_extractor.h"
 #include "fp/sensors/rawlog_io.h"
+#include "fp/sensors/scan_odometry.h"
 
 namespace fp {
 
@@ -27,9 +28,14 @@ void Count(const Fingerprint& f, ExtractionStats& stats) {
 std::vector<Fingerprint> ExtractFromRawlog(const std::string& path, const std::string& truth_path,
                                            const Config& cfg, ExtractionStats& stats,
                                            const ProgressCallback& progress,
-                                           std::vector<PlaceDescriptor>* descriptors) {
+                                           std::vector<PlaceDescriptor>* descriptors,
+                                           OdometrySource odometry) {
   std::optional<TruthTrack> truth;
   if (!truth_path.empty()) truth.emplace(truth_path);
+  std::optional<ScanOdometry> scan_odometry;
+  if (!truth && odometry == OdometrySource::kScanMatched) {
+    scan_odometry.emplace(cfg.scan_odometry, cfg.laser);
+  }
   PlaceEventSource places(cfg.PlaceEvents());
   const PlaceExtractorOptions extraction = cfg.Extraction();
   RawlogReader reader(path, cfg.rawlog);
@@ -39,6 +45,9 @@ std::vector<Fingerprint> ExtractFromRawlog(const std::string& path, const std::s
   while (reader.Next(frame)) {
     ++stats.inputs;
     if (frame.scans.empty() && frame.images.empty()) continue;
+    // Every frame is fed (in order), not only the places: the alignment is frame to frame.
+    std::optional<Pose2D> refined;
+    if (scan_odometry) refined = scan_odometry->Update(frame);
     const bool is_place = places.Consider(frame, path, f);
     stats.extract_seconds = places.extract_seconds() + places.topology_seconds();
     if (!is_place) continue;
@@ -46,6 +55,8 @@ std::vector<Fingerprint> ExtractFromRawlog(const std::string& path, const std::s
       const TruthRecord t = truth->At(frame.index, frame.timestamp, path);
       f.label = t.room >= 0 ? "room_" + std::to_string(t.room) : "";
       f.pose = t.pose;
+    } else if (refined) {
+      f.pose = refined;
     } else if (frame.odometry) {
       f.pose = frame.odometry;
     }

@@ -1,6 +1,9 @@
 // fp-calibrate: fits the uncertainty bounds of paper §3 from experience (passes through the same
 // places) by maximum likelihood with Ceres, and writes them into a config the other tools read.
+#include <ctime>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "fp/calibration/calibration_report.h"
 #include "fp/calibration/experience.h"
@@ -12,6 +15,16 @@
 
 namespace fp {
 namespace {
+
+// Now as ISO 8601 in UTC, e.g. 2026-12-20T10:15:00Z.
+std::string IsoDateNow() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char buf[32];
+  std::strftime(buf, sizeof(buf), "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return buf;
+}
 
 class FpCalibrateApp : public App {
  public:
@@ -36,7 +49,11 @@ class FpCalibrateApp : public App {
                    false, "", "label|pose", cmd()),
         radius_("", "radius", "Same-place radius for --associate pose (m)", false, 0.5, "M", cmd()),
         apart_("", "min-frames-apart", "--associate pose: frames between two passes", false, 10,
-               "K", cmd()) {}
+               "K", cmd()),
+        hold_out_("", "hold-out",
+                  "Share of the revisits (the last ones in time) kept out of the fit and scored "
+                  "apart, in [0, 0.9]",
+                  false, 0.25, "F", cmd()) {}
 
   void Run() override {
     const std::string& in = input_.getValue();
@@ -46,6 +63,10 @@ class FpCalibrateApp : public App {
     for (const std::string& out : {output_.getValue(), json_.getValue(), plot_.getValue()}) {
       if (!out.empty()) CheckWritable(out);
     }
+    const double hold_out = hold_out_.getValue();
+    if (!(hold_out >= 0.0 && hold_out <= 0.9)) {
+      throw Error("--hold-out: " + std::to_string(hold_out) + " is not in [0, 0.9]");
+    }
     const Config cfg = LoadConfig(config_.getValue());
     const ExperienceOptions eo = Association(is_fp);
     std::vector<Fingerprint> sequence;
@@ -53,7 +74,9 @@ class FpCalibrateApp : public App {
       sequence = ReadFingerprintFile(in);
     } else {
       ExtractionStats stats;
-      sequence = ExtractFromRawlog(in, truth_.getValue(), cfg, stats);
+      // Without truth, the passes are told apart by the drive estimate topo-slam uses.
+      sequence = ExtractFromRawlog(in, truth_.getValue(), cfg, stats, {}, nullptr,
+                                   OdometrySource::kScanMatched);
     }
     const auto samples = CollectExperience(sequence, eo, cfg.matching);
     std::cerr << "fp-calibrate: " << sequence.size() << " fingerprints, " << samples.size()
@@ -61,14 +84,20 @@ class FpCalibrateApp : public App {
     if (samples.empty()) {
       throw Error(in + ": no place is passed twice (check --associate), nothing to fit");
     }
+    std::vector<ReobservationSample> fit, held_out;
+    HoldOut(samples, hold_out, fit, held_out);
+    std::cerr << "fp-calibrate: " << fit.size() << " samples fitted, " << held_out.size()
+              << " held out\n";
     CalibrationOptions co;
     co.fit_min_max = fit_min_max_.getValue();
     std::vector<TypeCalibration> per_type;
-    const UncertaintyModel calibrated = Calibrate(samples, cfg.uncertainty, co, &per_type);
-    WriteFileAtomically(output_.getValue(), WithUncertainty(config_.getValue(), calibrated));
+    const UncertaintyModel calibrated = Calibrate(fit, cfg.uncertainty, co, &per_type);
+    ScoreHeldOut(held_out, per_type);
+    const CalibrationInput about = Describe(in, is_fp, sequence, eo, hold_out);
+    WriteFileAtomically(output_.getValue(), CalibratedConfig(calibrated, per_type, about));
     std::cout << FormatCalibrationText(per_type);
     if (!json_.getValue().empty()) {
-      WriteFileAtomically(json_.getValue(), FormatCalibrationJson(per_type));
+      WriteFileAtomically(json_.getValue(), FormatCalibrationJson(per_type, about));
     }
     if (!plot_.getValue().empty()) {
       WriteFileAtomically(plot_.getValue(), RenderCalibrationPng(per_type, samples));
@@ -76,6 +105,56 @@ class FpCalibrateApp : public App {
   }
 
  private:
+  // What the fit was made from (the report's "input", the INI's header).
+  CalibrationInput Describe(const std::string& in, bool is_fp,
+                            const std::vector<Fingerprint>& sequence, const ExperienceOptions& eo,
+                            double hold_out) {
+    CalibrationInput about;
+    about.experience = in;
+    about.truth = truth_.getValue();
+    if (eo.association == ExperienceOptions::Association::kByLabel) {
+      about.association = "label";
+    } else {
+      // A .fp file's poses are whatever it carries; a rawlog's the truth's, else odometry's.
+      about.association = is_fp ? "pose" : truth_.isSet() ? "pose (truth)" : "pose (odometry)";
+      about.same_place_radius = eo.same_place_radius;
+    }
+    about.fingerprints = sequence.size();
+    about.held_out_fraction = hold_out;
+    about.date = IsoDateNow();
+    return about;
+  }
+
+  // The base config (-c, else the commented defaults) with only the fitted keys replaced,
+  // under a header that says what fitted them from what.
+  std::string CalibratedConfig(const UncertaintyModel& calibrated,
+                               const std::vector<TypeCalibration>& per_type,
+                               const CalibrationInput& about) {
+    std::vector<std::string> keys;
+    for (const TypeCalibration& t : per_type) {
+      if (!t.fitted) continue;
+      const std::string prefix(TypeName(t.type));
+      keys.push_back(prefix + "_low_bound");
+      keys.push_back(prefix + "_high_bound");
+      if (fit_min_max_.getValue()) {
+        keys.push_back(prefix + "_min");
+        keys.push_back(prefix + "_max");
+      }
+    }
+    std::string fitted;
+    for (const std::string& k : keys) fitted += (fitted.empty() ? "" : ", ") + k;
+    const std::string base = config_.getValue();
+    std::vector<std::string> header = {
+        "fp-calibrate, " + about.date + ": fitted from experience " + about.experience +
+            (about.truth.empty() ? "" : " with truth " + about.truth) + ", passes associated by " +
+            about.association,
+        "base: " + (base.empty() ? "the defaults (apps/topo-slam/topo-slam.ini)" : base),
+        "fitted: [uncertainty] " +
+            (fitted.empty() ? "nothing (every type kept its base)" : fitted)};
+    return IniCommentBlock(header) + "\n" +
+           ConfigWithSettings(base, SectionSettings(calibrated, keys));
+  }
+
   // How passes through the same place are found: by label or by pose (--associate).
   ExperienceOptions Association(bool is_fp) {
     ExperienceOptions eo;
@@ -96,6 +175,7 @@ class FpCalibrateApp : public App {
   TCLAP::ValueArg<std::string> associate_;
   TCLAP::ValueArg<double> radius_;
   TCLAP::ValueArg<int> apart_;
+  TCLAP::ValueArg<double> hold_out_;
 };
 
 }  // namespace

@@ -92,5 +92,45 @@ TEST(Calibration, CalibratedModelRoundTripsThroughItsIniSection) {
   EXPECT_EQ(back, m);
 }
 
+// The likelihood alone pushes a ramp that starts below the data far out of it (corner low
+// bounds of −15 m on a real tour); the fit keeps every bound inside the values it saw.
+TEST(Calibration, FittedBoundsStayInsideTheRangeTheDataCovers) {
+  std::mt19937 rng(3);
+  // The true ramp starts below the data: distances 2..6 m, u rising from −10 m to 8 m.
+  const UncertaintyBounds truth{-10.0, 8.0, 0.6, 0.99};
+  const auto samples = Draw(FeatureType::kCorner, truth, 5000, 2.0, 6.0, rng);
+  for (bool min_max : {false, true}) {
+    CalibrationOptions o;
+    o.fit_min_max = min_max;
+    const TypeCalibration c =
+        CalibrateType(FeatureType::kCorner, samples, UncertaintyBounds{0.5, 3.0, 0.6, 0.99}, o);
+    ASSERT_TRUE(c.fitted) << c.message;
+    EXPECT_GE(c.after.low_bound, c.value_min) << min_max;
+    EXPECT_LT(c.after.low_bound, c.after.high_bound) << min_max;
+    EXPECT_LE(c.after.high_bound, c.value_max) << min_max;
+    EXPECT_GE(c.value_min, 2.0);
+    EXPECT_LE(c.value_max, 6.0);
+    EXPECT_GE(c.after.min_u, 0.0);
+    EXPECT_LT(c.after.min_u, c.after.max_u);
+    EXPECT_LE(c.after.max_u, 1.0);
+    EXPECT_GT(c.log_likelihood_after, c.log_likelihood_before);
+  }
+}
+
+TEST(Calibration, HeldOutSamplesAreScoredUnderBothBounds) {
+  std::mt19937 rng(8);
+  const UncertaintyBounds truth{10, 30, 0.6, 0.99};
+  const auto fit = Draw(FeatureType::kVerticalEdge, truth, 3000, 0, 50, rng);
+  const auto held = Draw(FeatureType::kVerticalEdge, truth, 1000, 0, 50, rng);
+  std::vector<TypeCalibration> per_type;
+  Calibrate(fit, UncertaintyModel(), CalibrationOptions(), &per_type);
+  ScoreHeldOut(held, per_type);
+  ASSERT_TRUE(per_type[0].fitted);
+  EXPECT_EQ(per_type[0].held_out_samples, 1000);
+  EXPECT_EQ(per_type[0].held_out_log_likelihood_before, LogLikelihood(held, per_type[0].before));
+  EXPECT_GT(per_type[0].held_out_log_likelihood_after, per_type[0].held_out_log_likelihood_before);
+  EXPECT_EQ(per_type[1].held_out_samples, 0);  // no hue
+}
+
 }  // namespace
 }  // namespace fp

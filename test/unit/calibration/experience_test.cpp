@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "fp/common/error.h"
+
 namespace fp {
 namespace {
 
@@ -31,6 +33,39 @@ TEST(Experience, FeaturesOfAPassAreReobservedWhenTheNextPassAlignsTheSameSymbol)
   a2.pose = Pose2D{0.2, 0, 0};
   b1.pose = Pose2D{0.1, 0.1, 0};  // near, but only one frame after a1
   EXPECT_EQ(CollectExperience({a1, b1, a2}, by_pose, CostOptions()).size(), 4u);
+}
+
+// A rawlog's first frame has no odometry yet: it is no pass, rather than an error.
+TEST(Experience, ByPoseAFingerprintWithoutAPoseIsNoPass) {
+  ExperienceOptions by_pose;
+  by_pose.association = ExperienceOptions::Association::kByPose;
+  by_pose.min_frames_apart = 0;
+  Fingerprint first = FingerprintFromSymbols("ccv");
+  Fingerprint a1 = first, a2 = first;
+  a1.pose = Pose2D{0, 0, 0};
+  a2.pose = Pose2D{0.1, 0, 0};
+  const auto samples = CollectExperience({first, a1, a2}, by_pose, CostOptions());
+  ASSERT_EQ(samples.size(), 3u);  // a1's three features, re-observed by a2
+  for (const auto& s : samples) EXPECT_EQ(s.revisit, 2u);
+  EXPECT_THROW(CollectExperience({first, first}, by_pose, CostOptions()), Error);
+}
+
+TEST(Experience, HoldOutKeepsTheLastRevisitsInTime) {
+  std::vector<ReobservationSample> samples;
+  for (std::size_t revisit : {3, 3, 5, 8, 8, 8, 12}) {
+    samples.push_back({FeatureType::kCorner, 1.0, true, revisit});
+  }
+  std::vector<ReobservationSample> fit, held;
+  HoldOut(samples, 0.25, fit, held);  // 4 revisits: the last one (12) is held out
+  ASSERT_EQ(held.size(), 1u);
+  EXPECT_EQ(held[0].revisit, 12u);
+  EXPECT_EQ(fit.size(), 6u);
+  HoldOut(samples, 0.5, fit, held);  // revisits 8 and 12
+  EXPECT_EQ(held.size(), 4u);
+  EXPECT_EQ(fit.size(), 3u);
+  HoldOut(samples, 0.0, fit, held);
+  EXPECT_TRUE(held.empty());
+  EXPECT_EQ(fit.size(), samples.size());
 }
 
 }  // namespace

@@ -8,7 +8,9 @@
 #include <string>
 
 #include "fp/common/atomic_file.h"
+#include "fp/pipeline/config.h"
 #include "fp/test/launch_app.h"
+#include "fp/test/temp_paths.h"
 
 namespace fp {
 namespace {
@@ -81,6 +83,74 @@ TEST(Tools, ErrorsNameTheOptionOrTheFile) {
   const Outcome both =
       Launch(*MakeFpExtractApp(), {"-i", "a.rawlog", "--images", "b.csv", "-o", "x"});
   EXPECT_EQ(both.status, kExitUsage) << both.err;
+}
+
+// A tour of the demo office without a truth file: fp-calibrate associates the passes by the
+// (scan-matched) odometry, fits, and writes the user's base config back with only the fitted
+// values changed, under a header that names the input.
+TEST(Tools, FpCalibrateWithoutTruthAssociatesPassesByOdometryAndKeepsTheBaseConfig) {
+  const std::string rawlog = test::TempPath("tour.rawlog");
+  const std::string office = std::string(FP_SOURCE_DIR) + "/datasets/small_office/";
+  ASSERT_EQ(Launch(*MakeFpSimulateApp(), {"-f", office + "small_office.png", "--rooms-image",
+                                          office + "small_office_gt_segmentation.png", "-m", "path",
+                                          "--seed", "1", "-o", rawlog})
+                .status,
+            kExitOk);
+  const std::string base = test::TempPath("base.ini");
+  const std::string base_text =
+      "# my robot's settings: keep this comment\n"
+      "[matching]\n"
+      "; a hand-set cost\n"
+      "occlusion_cost = 0.55\n"
+      "[uncertainty]\n"
+      "edge_low_bound = 20\n";
+  WriteFileAtomically(base, base_text);
+  const std::string out = test::TempPath("calibrated.ini");
+  const std::string json = test::TempPath("calibration.json");
+  testing::internal::CaptureStdout();
+  const Outcome o =
+      Launch(*MakeFpCalibrateApp(), {"-i", rawlog, "-c", base, "-o", out, "--json", json});
+  testing::internal::GetCapturedStdout();
+  ASSERT_EQ(o.status, kExitOk) << o.err;
+  const std::string ini = ReadWholeFile(out);
+  // The header names the tool, the input and how passes were associated.
+  EXPECT_EQ(ini.rfind("# fp-calibrate, ", 0), 0u) << ini;
+  EXPECT_NE(ini.find("fitted from experience " + rawlog +
+                     ", passes associated by pose "
+                     "(odometry)"),
+            std::string::npos)
+      << ini;
+  EXPECT_NE(ini.find("# base: " + base), std::string::npos) << ini;
+  // Every line of the base is kept but the fitted values; fitted keys the base lacked are
+  // added in its [uncertainty] section.
+  EXPECT_NE(ini.find("# my robot's settings: keep this comment\n[matching]\n; a hand-set cost\n"
+                     "occlusion_cost = 0.55\n[uncertainty]\nedge_low_bound = "),
+            std::string::npos)
+      << ini;
+  EXPECT_EQ(ini.find("edge_low_bound = 20\n"), std::string::npos) << ini;
+  EXPECT_NE(ini.find("edge_high_bound = "), std::string::npos) << ini;
+  const Config calibrated = LoadConfig(out);
+  EXPECT_EQ(calibrated.matching.occlusion_cost, 0.55);
+  EXPECT_FALSE(calibrated.uncertainty.edge == UncertaintyModel().edge);
+  const std::string report = ReadWholeFile(json);
+  for (const char* key : {"\"association\": \"pose (odometry)\"", "\"held_out\": {",
+                          "\"held_out_log_likelihood_after\"", "\"value_min\""}) {
+    EXPECT_NE(report.find(key), std::string::npos) << key << "\n" << report;
+  }
+}
+
+// Without -c the base is the commented defaults: their comments are in the output.
+TEST(Tools, FpCalibrateWritesIntoTheCommentedDefaultsWithoutABase) {
+  const std::string demo = std::string(FP_SOURCE_DIR) + "/datasets/demo/";
+  const std::string out = test::TempPath("calibrated.ini");
+  testing::internal::CaptureStdout();
+  const Outcome o = Launch(*MakeFpCalibrateApp(), {"-i", demo + "queries.fp", "-o", out});
+  testing::internal::GetCapturedStdout();
+  ASSERT_EQ(o.status, kExitOk) << o.err;
+  const std::string ini = ReadWholeFile(out);
+  EXPECT_NE(ini.find("# base: the defaults"), std::string::npos) << ini;
+  EXPECT_NE(ini.find("# Paper §3: u = min if value <= low_bound"), std::string::npos) << ini;
+  EXPECT_NO_THROW(LoadConfig(out));
 }
 
 }  // namespace

@@ -6,11 +6,15 @@
 // The piecewise-linear u(v) has hinges where the gradient vanishes; for the solver the clamp is
 // smoothed, clamp01(t) ≈ [softplus(k t) − softplus(k (t − 1))] / k, with k raised over three
 // solves (4, 16, 64) so that the final fit is that of the hinged model; likelihoods reported
-// are of the exact, hinged model. Constraints by construction: high = low + exp(w) > low, and,
-// when min/max are fitted, max = σ(b), min = max · σ(a), so 0 <= min <= max <= 1. Values are
+// are of the exact, hinged model. Constraints by construction: the ramp lies inside the range
+// of values the experience covers, [lo, hi] (a bound outside it is not supported by any sample,
+// and the likelihood alone drove corner low bounds to −15 m and edge low bounds to −109):
+// low = lo + (hi − lo) σ(p0), high = low + (hi − low) σ(p1), so lo < low < high < hi; when
+// min/max are fitted, max = σ(b), min = max · σ(a), so 0 <= min < max <= 1. Values are
 // standardised (mean 0, standard deviation 1) for the solver and mapped back.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +29,9 @@ struct ReobservationSample {
   FeatureType type = FeatureType::kCorner;
   double value = 0.0;
   bool reobserved = false;
+  /// The position in the sequence of the pass that re-observed it (or not), so that the
+  /// experience can be split in time (HoldOut in experience.h).
+  std::size_t revisit = 0;
 };
 
 /// One row of a reliability table: predicted u in [u_low, u_high), how many samples, and the
@@ -42,13 +49,19 @@ struct TypeCalibration {
   int samples = 0;
   int reobserved = 0;
   bool fitted = false;
-  std::string message;  ///< why not fitted, or the solver's summary line
+  std::string message;     ///< why not fitted, or the solver's summary line
+  double value_min = 0.0;  ///< the range of the samples' values (the fitted ramp lies inside)
+  double value_max = 0.0;
   UncertaintyBounds before;
   UncertaintyBounds after;
   double log_likelihood_before = 0.0;
   double log_likelihood_after = 0.0;
   std::vector<ReliabilityBin> reliability_before;
   std::vector<ReliabilityBin> reliability_after;
+  /// The same likelihoods on the experience kept out of the fit (HoldOut in experience.h).
+  int held_out_samples = 0;
+  double held_out_log_likelihood_before = 0.0;
+  double held_out_log_likelihood_after = 0.0;
 };
 
 struct CalibrationOptions {
@@ -77,5 +90,15 @@ TypeCalibration CalibrateType(FeatureType type, const std::vector<ReobservationS
 UncertaintyModel Calibrate(const std::vector<ReobservationSample>& samples,
                            const UncertaintyModel& base, const CalibrationOptions& options,
                            std::vector<TypeCalibration>* per_type);
+
+/// Fills each type's held-out figures: its samples of `held_out` and their log-likelihood
+/// under the bounds before and after the fit.
+void ScoreHeldOut(const std::vector<ReobservationSample>& held_out,
+                  std::vector<TypeCalibration>& per_type);
+
+/// The type whose bounds a sample's feature uses (segment ends use the corners').
+inline FeatureType BoundsType(FeatureType t) {
+  return t == FeatureType::kSegmentEnd ? FeatureType::kCorner : t;
+}
 
 }  // namespace fp

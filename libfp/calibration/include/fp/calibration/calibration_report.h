@@ -3,6 +3,7 @@
 // fitted curve u(value) over the binned re-observation rates.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -10,7 +11,23 @@
 
 namespace fp {
 
-std::string FormatCalibrationJson(const std::vector<TypeCalibration>& types);
+/// What the fit was made from, for the report.
+struct CalibrationInput {
+  std::string experience;   ///< the input file
+  std::string truth;        ///< its truth file, empty when none
+  std::string association;  ///< "label", "pose (truth)" or "pose (odometry)"
+  double same_place_radius = 0.0;
+  std::size_t fingerprints = 0;
+  double held_out_fraction = 0.0;
+  std::string date;  ///< ISO 8601, UTC
+};
+
+/// The JSON report: "types" (per type: samples, likelihoods before/after on the fitted and on
+/// the held-out part, bounds, the values' range, reliability tables), "input" and
+/// "log_likelihood" summed over the types: {"fit": {"before", "after", "samples"},
+/// "held_out": {...}}.
+std::string FormatCalibrationJson(const std::vector<TypeCalibration>& types,
+                                  const CalibrationInput& input = {});
 std::string FormatCalibrationText(const std::vector<TypeCalibration>& types);
 
 /// One panel per type: the samples binned by value (observed re-observation rate, dot size

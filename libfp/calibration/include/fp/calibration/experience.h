@@ -7,7 +7,9 @@
 // Passes are grouped into places either by label (a room or place id from a truth file) or by
 // position: two fingerprints with poses closer than `same_place_radius` are the same place,
 // provided at least `min_frames_apart` other fingerprints lie between them in the sequence
-// (so that a pass is not "re-observed" by the very next frame of the same drive-by).
+// (so that a pass is not "re-observed" by the very next frame of the same drive-by). The poses
+// are the truth's when a truth file gave them, else the odometry's: a fingerprint without a
+// pose (a rawlog's first frame, before any odometry) is no pass of any place.
 #pragma once
 
 #include <vector>
@@ -25,9 +27,17 @@ struct ExperienceOptions {
   int min_frames_apart = 10;
 };
 
-/// Re-observation samples from a time-ordered sequence of fingerprints.
+/// Re-observation samples from a time-ordered sequence of fingerprints. Throws fp::Error when
+/// associating by pose and no fingerprint has one.
 std::vector<ReobservationSample> CollectExperience(const std::vector<Fingerprint>& sequence,
                                                    const ExperienceOptions& options,
                                                    const CostOptions& costs);
+
+/// The experience split in time: the samples of the last `fraction` of the revisits (by the
+/// revisiting pass's position in the sequence) are `held_out`, the others `fit`. Held out in
+/// time rather than at random because neighbouring frames see nearly the same thing, so a
+/// random split would score the fit on copies of its own data. Fraction 0: nothing held out.
+void HoldOut(const std::vector<ReobservationSample>& samples, double fraction,
+             std::vector<ReobservationSample>& fit, std::vector<ReobservationSample>& held_out);
 
 }  // namespace fp
