@@ -59,7 +59,8 @@ fp_unit_tests(slam
 fp_unit_tests(evaluation place_recognition_test.cpp appearance_histogram_test.cpp
   fourier_signature_test.cpp place_descriptor_test.cpp visual_vocabulary_test.cpp
   bag_of_words_test.cpp)
-fp_unit_tests(calibration experience_test.cpp calibration_test.cpp calibration_report_test.cpp)
+fp_unit_tests(calibration experience_test.cpp calibration_test.cpp calibration_report_test.cpp
+  discriminative_fit_test.cpp)
 # Synthetic box worlds and the small_office demo world (issue 3).
 fp_unit_tests(simulation
   floorplan_world_test.cpp

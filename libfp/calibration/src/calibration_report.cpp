@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
 
 #include "fp/common/chart.h"
 #include "fp/common/error.h"
@@ -38,10 +39,51 @@ void WriteReliability(JsonWriter& w, const char* key, const std::vector<Reliabil
   w.EndArray();
 }
 
+void WriteScore(JsonWriter& w, const char* key, const RecognitionScore& s) {
+  w.Key(key).BeginObject();
+  w.Key("queries").Integer(s.queries);
+  w.Key("mean_log_probability").Number(s.mean_log_probability);
+  w.Key("top1").Number(s.top1);
+  w.EndObject();
+}
+
+void WriteParameters(JsonWriter& w, const char* key, const MatchingParameters& m) {
+  w.Key(key).BeginObject();
+  w.Key("occlusion_cost").Number(m.costs.occlusion_cost);
+  w.Key("same_modality_cost").Number(m.costs.same_modality_cost);
+  w.Key("appearance_cost").Number(m.costs.appearance_cost);
+  w.Key("probability_temperature").Number(m.costs.probability_temperature);
+  WriteBounds(w, "edge", m.uncertainty.edge);
+  WriteBounds(w, "hue", m.uncertainty.hue);
+  WriteBounds(w, "corner", m.uncertainty.corner);
+  w.EndObject();
+}
+
+void WriteRecognition(JsonWriter& w, const DiscriminativeResult& r) {
+  w.Key("recognition").BeginObject();
+  w.Key("fitted").Bool(r.fitted);
+  w.Key("message").String(r.message);
+  w.Key("places").Integer(r.places);
+  w.Key("iterations").Integer(r.iterations);
+  w.Key("best_iteration").Integer(r.best_iteration);
+  w.Key("fit").BeginObject();
+  WriteScore(w, "before", r.fit_before);
+  WriteScore(w, "after", r.fit_after);
+  w.EndObject();
+  w.Key("held_out").BeginObject();
+  WriteScore(w, "before", r.held_out_before);
+  WriteScore(w, "after", r.held_out_after);
+  w.EndObject();
+  WriteParameters(w, "before", r.before);
+  WriteParameters(w, "after", r.after);
+  w.EndObject();
+}
+
 }  // namespace
 
 std::string FormatCalibrationJson(const std::vector<TypeCalibration>& types,
-                                  const CalibrationInput& input) {
+                                  const CalibrationInput& input,
+                                  const DiscriminativeResult* recognition) {
   JsonWriter w;
   w.BeginObject();
   w.Key("input").BeginObject();
@@ -75,6 +117,7 @@ std::string FormatCalibrationJson(const std::vector<TypeCalibration>& types,
   w.Key("after").Number(held_after);
   w.EndObject();
   w.EndObject();
+  if (recognition) WriteRecognition(w, *recognition);
   w.Key("types").BeginObject();
   for (const auto& t : types) {
     w.Key(TypeName(t.type)).BeginObject();
@@ -224,6 +267,38 @@ std::string RenderCalibrationPng(const std::vector<TypeCalibration>& types,
   std::vector<uchar> buf;
   if (!cv::imencode(".png", img, buf)) throw Error("cannot encode PNG");
   return std::string(buf.begin(), buf.end());
+}
+
+std::string FormatRecognitionText(const DiscriminativeResult& r) {
+  std::string out = "recognition (discriminative fit): " + r.message + "\n";
+  char line[256];
+  const auto row = [&](const char* what, const RecognitionScore& b, const RecognitionScore& a) {
+    std::snprintf(
+        line, sizeof(line),
+        "  %s: %d queries, mean log P(own place) %.3f -> %.3f, top-1 %.1f %% -> %.1f %%\n", what,
+        a.queries, b.mean_log_probability, a.mean_log_probability, 100 * b.top1, 100 * a.top1);
+    out += line;
+  };
+  row("fitted", r.fit_before, r.fit_after);
+  row("held out", r.held_out_before, r.held_out_after);
+  std::snprintf(line, sizeof(line),
+                "  occlusion %.3g -> %.3g, same modality %.3g -> %.3g, appearance %.3g -> %.3g, "
+                "tau %.3g -> %.3g\n",
+                r.before.costs.occlusion_cost, r.after.costs.occlusion_cost,
+                r.before.costs.same_modality_cost, r.after.costs.same_modality_cost,
+                r.before.costs.appearance_cost, r.after.costs.appearance_cost,
+                r.before.costs.probability_temperature, r.after.costs.probability_temperature);
+  out += line;
+  for (const auto& [name, b, a] :
+       {std::tuple{"edge", r.before.uncertainty.edge, r.after.uncertainty.edge},
+        std::tuple{"hue", r.before.uncertainty.hue, r.after.uncertainty.hue},
+        std::tuple{"corner", r.before.uncertainty.corner, r.after.uncertainty.corner}}) {
+    std::snprintf(line, sizeof(line),
+                  "  %s: low %.4g high %.4g min %.3f  ->  low %.4g high %.4g min %.3f\n", name,
+                  b.low_bound, b.high_bound, b.min_u, a.low_bound, a.high_bound, a.min_u);
+    out += line;
+  }
+  return out;
 }
 
 }  // namespace fp

@@ -1,11 +1,15 @@
 // fp-calibrate: fits the uncertainty bounds of paper §3 from experience (passes through the same
 // places) by maximum likelihood with Ceres, and writes them into a config the other tools read.
+#include <algorithm>
+#include <cmath>
 #include <ctime>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "fp/calibration/calibration_report.h"
+#include "fp/calibration/discriminative_fit.h"
 #include "fp/calibration/experience.h"
 #include "fp/common/atomic_file.h"
 #include "fp/model/fingerprint_io.h"
@@ -50,6 +54,16 @@ class FpCalibrateApp : public App {
         radius_("", "radius", "Same-place radius for --associate pose (m)", false, 0.5, "M", cmd()),
         apart_("", "min-frames-apart", "--associate pose: frames between two passes", false, 10,
                "K", cmd()),
+        fit_("", "fit",
+             "What to fit: 'likelihood' (u predicts re-observation), 'recognition' (bounds, "
+             "costs and tau so that revisits are matched to their own place), or 'both' "
+             "(recognition's keys win)",
+             false, "both", "likelihood|recognition|both", cmd()),
+        place_radius_("", "place-radius",
+                      "Recognition fit without labels: one place per this radius (m)", false, 2.0,
+                      "M", cmd()),
+        iterations_("", "iterations", "Recognition fit: at most this many solver iterations", false,
+                    25, "N", cmd()),
         hold_out_("", "hold-out",
                   "Share of the revisits (the last ones in time) kept out of the fit and scored "
                   "apart, in [0, 0.9]",
@@ -62,6 +76,10 @@ class FpCalibrateApp : public App {
     // Every output checked before the experience is read and fitted.
     for (const std::string& out : {output_.getValue(), json_.getValue(), plot_.getValue()}) {
       if (!out.empty()) CheckWritable(out);
+    }
+    if (fit_.getValue() != "likelihood" && fit_.getValue() != "recognition" &&
+        fit_.getValue() != "both") {
+      throw Error("--fit: '" + fit_.getValue() + "' is none of likelihood, recognition, both");
     }
     const double hold_out = hold_out_.getValue();
     if (!(hold_out >= 0.0 && hold_out <= 0.9)) {
@@ -94,10 +112,19 @@ class FpCalibrateApp : public App {
     const UncertaintyModel calibrated = Calibrate(fit, cfg.uncertainty, co, &per_type);
     ScoreHeldOut(held_out, per_type);
     const CalibrationInput about = Describe(in, is_fp, sequence, eo, hold_out);
-    WriteFileAtomically(output_.getValue(), CalibratedConfig(calibrated, per_type, about));
+    std::optional<DiscriminativeResult> recognition;
+    if (fit_.getValue() != "likelihood") {
+      recognition = FitRecognition(sequence, eo, cfg, hold_out);
+      std::cerr << "fp-calibrate: recognition: " << recognition->message << "\n";
+    }
+    WriteFileAtomically(output_.getValue(),
+                        CalibratedConfig(calibrated, per_type, recognition, about));
     std::cout << FormatCalibrationText(per_type);
+    if (recognition) std::cout << FormatRecognitionText(*recognition);
     if (!json_.getValue().empty()) {
-      WriteFileAtomically(json_.getValue(), FormatCalibrationJson(per_type, about));
+      WriteFileAtomically(
+          json_.getValue(),
+          FormatCalibrationJson(per_type, about, recognition ? &*recognition : nullptr));
     }
     if (!plot_.getValue().empty()) {
       WriteFileAtomically(plot_.getValue(), RenderCalibrationPng(per_type, samples));
@@ -105,6 +132,29 @@ class FpCalibrateApp : public App {
   }
 
  private:
+  // The discriminative fit (discriminative_fit.h): places are the fingerprints' labels (truth
+  // rooms, a .fp file's labels) or, associating by pose, clusters within --place-radius; the
+  // last --hold-out of the drive is kept out for early stopping.
+  DiscriminativeResult FitRecognition(const std::vector<Fingerprint>& sequence,
+                                      const ExperienceOptions& eo, const Config& cfg,
+                                      double hold_out) {
+    std::vector<std::string> places;
+    bool labelled = false;
+    for (const Fingerprint& f : sequence) labelled = labelled || !f.label.empty();
+    if (labelled &&
+        (truth_.isSet() || eo.association == ExperienceOptions::Association::kByLabel)) {
+      for (const Fingerprint& f : sequence) places.push_back(f.label);
+    } else {
+      places = PlacesByPose(sequence, place_radius_.getValue());
+    }
+    const auto held_out_from = static_cast<std::size_t>(
+        std::floor((1.0 - hold_out) * static_cast<double>(sequence.size())));
+    DiscriminativeOptions o;
+    o.max_iterations = iterations_.getValue();
+    return FitDiscriminatively(sequence, places, held_out_from, cfg.uncertainty,
+                               {cfg.uncertainty, cfg.matching}, o);
+  }
+
   // What the fit was made from (the report's "input", the INI's header).
   CalibrationInput Describe(const std::string& in, bool is_fp,
                             const std::vector<Fingerprint>& sequence, const ExperienceOptions& eo,
@@ -129,8 +179,10 @@ class FpCalibrateApp : public App {
   // under a header that says what fitted them from what.
   std::string CalibratedConfig(const UncertaintyModel& calibrated,
                                const std::vector<TypeCalibration>& per_type,
+                               const std::optional<DiscriminativeResult>& recognition,
                                const CalibrationInput& about) {
     std::vector<std::string> keys;
+    std::vector<IniSetting> settings;
     for (const TypeCalibration& t : per_type) {
       if (!t.fitted) continue;
       const std::string prefix(TypeName(t.type));
@@ -141,18 +193,39 @@ class FpCalibrateApp : public App {
         keys.push_back(prefix + "_max");
       }
     }
+    settings = SectionSettings(calibrated, keys);
+    // The recognition fit is what the matcher uses: its keys win over the likelihood's.
+    if (recognition && recognition->fitted) {
+      std::vector<std::string> u_keys, cost_keys;
+      for (const auto& [section, key] : recognition->fitted_keys) {
+        (section == UncertaintyModel::kSection ? u_keys : cost_keys).push_back(key);
+      }
+      std::vector<IniSetting> more = SectionSettings(recognition->after.uncertainty, u_keys);
+      const std::vector<IniSetting> costs = SectionSettings(recognition->after.costs, cost_keys);
+      more.insert(more.end(), costs.begin(), costs.end());
+      for (const IniSetting& m : more) {
+        auto it = std::find_if(settings.begin(), settings.end(), [&](const IniSetting& s) {
+          return s.section == m.section && s.key == m.key;
+        });
+        if (it == settings.end()) {
+          settings.push_back(m);
+        } else {
+          *it = m;
+        }
+      }
+    }
     std::string fitted;
-    for (const std::string& k : keys) fitted += (fitted.empty() ? "" : ", ") + k;
+    for (const IniSetting& k : settings) {
+      fitted += (fitted.empty() ? "" : ", ") + ("[" + k.section + "] " + k.key);
+    }
     const std::string base = config_.getValue();
     std::vector<std::string> header = {
         "fp-calibrate, " + about.date + ": fitted from experience " + about.experience +
             (about.truth.empty() ? "" : " with truth " + about.truth) + ", passes associated by " +
             about.association,
         "base: " + (base.empty() ? "the defaults (apps/topo-slam/topo-slam.ini)" : base),
-        "fitted: [uncertainty] " +
-            (fitted.empty() ? "nothing (every type kept its base)" : fitted)};
-    return IniCommentBlock(header) + "\n" +
-           ConfigWithSettings(base, SectionSettings(calibrated, keys));
+        "fitted: " + (fitted.empty() ? "nothing (every type kept its base)" : fitted)};
+    return IniCommentBlock(header) + "\n" + ConfigWithSettings(base, settings);
   }
 
   // How passes through the same place are found: by label or by pose (--associate).
@@ -175,6 +248,9 @@ class FpCalibrateApp : public App {
   TCLAP::ValueArg<std::string> associate_;
   TCLAP::ValueArg<double> radius_;
   TCLAP::ValueArg<int> apart_;
+  TCLAP::ValueArg<std::string> fit_;
+  TCLAP::ValueArg<double> place_radius_;
+  TCLAP::ValueArg<int> iterations_;
   TCLAP::ValueArg<double> hold_out_;
 };
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fp/calibration/calibration.h"
+#include "fp/calibration/discriminative_fit.h"
 
 namespace fp {
 
@@ -25,9 +26,14 @@ struct CalibrationInput {
 /// The JSON report: "types" (per type: samples, likelihoods before/after on the fitted and on
 /// the held-out part, bounds, the values' range, reliability tables), "input" and
 /// "log_likelihood" summed over the types: {"fit": {"before", "after", "samples"},
-/// "held_out": {...}}.
+/// "held_out": {...}}; with `recognition`, also "recognition": the discriminative fit's
+/// figures before and after on the fitted and the held-out queries, and its parameters.
 std::string FormatCalibrationJson(const std::vector<TypeCalibration>& types,
-                                  const CalibrationInput& input = {});
+                                  const CalibrationInput& input = {},
+                                  const DiscriminativeResult* recognition = nullptr);
+
+/// The discriminative fit in a few lines of text.
+std::string FormatRecognitionText(const DiscriminativeResult& recognition);
 std::string FormatCalibrationText(const std::vector<TypeCalibration>& types);
 
 /// One panel per type: the samples binned by value (observed re-observation rate, dot size

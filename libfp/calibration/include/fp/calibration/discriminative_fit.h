@@ -1,0 +1,100 @@
+// Fitting what the matcher uses so that it recognises places, not so that u predicts
+// re-observations (calibration.h): the uncertainty bounds per feature type, the occlusion and
+// modality costs of the global alignment, and the temperature τ of the likelihood exp(−cost/τ)
+// (matcher.h), from experience — a time-ordered drive whose fingerprints carry the place they
+// were taken at (a truth room, or a cluster of poses; PlacesByPose).
+//
+// The protocol is the paper's (§6, Table 1): the first fingerprint of each place is its
+// reference, every later one of a place is a query. The objective is discriminative: the mean
+// log-probability that a query is matched to its own place rather than to the others,
+//   log P(own) = −c_own/τ − log Σ_places exp(−c_place/τ),
+// with c the cost of global alignment with uncertainty against the place's reference. The
+// costs are piecewise linear in the parameters (the minimum over alignments), so the gradient
+// is taken by finite differences with a step wide enough to span the kinks; Ceres' gradient
+// solver (L-BFGS) minimises. The last queries in time are kept out of the fit: after every
+// iteration the held-out objective is evaluated and the parameters of its best iteration are
+// kept (early stopping), so that the fit cannot win by learning the fitted queries alone.
+//
+// Parametrised inside their ranges by construction: each type's low/high inside the range of
+// the values the experience holds (lo < low < high < hi, as calibration.h), its min u =
+// max u · σ(a) (so 0 < min < max <= 1), and the costs and τ as exponentials (> 0). Only the
+// ratio of the costs to τ matters to the probabilities, and the cross-modality cost (1 by
+// default) is kept as the unit.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "fp/matching/cost_model.h"
+#include "fp/model/fingerprint.h"
+#include "fp/model/uncertainty.h"
+
+namespace fp {
+
+/// What the matcher and the likelihood use: the fit's parameters.
+struct MatchingParameters {
+  UncertaintyModel uncertainty;
+  CostOptions costs;
+};
+
+struct DiscriminativeOptions {
+  int max_iterations = 20;
+  /// At most this many fitted queries (evenly spread over the drive), for time.
+  int max_queries = 200;
+  /// Finite-difference step in the solver's (unconstrained) parameters.
+  double step = 0.05;
+  /// Fewer values of a type than this → its bounds are not fitted.
+  int min_values = 20;
+};
+
+/// The objective's figures for one set of parameters on one set of queries.
+struct RecognitionScore {
+  int queries = 0;
+  double mean_log_probability = 0.0;  ///< of the own place
+  double top1 = 0.0;                  ///< share of queries whose own place costs least
+};
+
+struct DiscriminativeResult {
+  bool fitted = false;
+  std::string message;  ///< why not, or what was fitted and when it stopped
+  MatchingParameters before, after;
+  int places = 0;
+  RecognitionScore fit_before, fit_after, held_out_before, held_out_after;
+  int iterations = 0;      ///< solver iterations run
+  int best_iteration = 0;  ///< the iteration kept (0: the start, i.e. nothing better held out)
+  /// The INI keys ("section", "key") the fit changed, for writing them back.
+  std::vector<std::pair<std::string, std::string>> fitted_keys;
+};
+
+/// The place of each fingerprint of a drive from its pose: the first fingerprint starts a
+/// place; each later one joins the place whose first fingerprint lies within `radius` (the
+/// nearest), or starts a new one. "" for a fingerprint without a pose.
+std::vector<std::string> PlacesByPose(const std::vector<Fingerprint>& sequence, double radius);
+
+/// The fingerprints' u recomputed from their extraction values under `model` (what extraction
+/// with that model would have given): edges, hues, corners and segment ends through
+/// ForFeature; a virtual feature 'f' moves by half its corner's change (its edge's value is
+/// not kept); beacons and empty space keep theirs.
+Fingerprint RecomputedUncertainty(const Fingerprint& f, const UncertaintyModel& before,
+                                  const UncertaintyModel& after);
+
+/// The Table 1 score of `parameters` on the queries of `sequence` (places `place_of`) from
+/// position `from` to `to` (references: the first fingerprint of each place anywhere).
+RecognitionScore ScoreRecognition(const std::vector<Fingerprint>& sequence,
+                                  const std::vector<std::string>& place_of, std::size_t from,
+                                  std::size_t to, const UncertaintyModel& extracted_with,
+                                  const MatchingParameters& parameters);
+
+/// Fits from the queries before position `held_out_from` and stops early on those after it.
+/// `extracted_with` is the uncertainty model the fingerprints' u were computed with; the fit
+/// starts from `base`. Fewer than two places or no query: not fitted, `base` kept.
+DiscriminativeResult FitDiscriminatively(const std::vector<Fingerprint>& sequence,
+                                         const std::vector<std::string>& place_of,
+                                         std::size_t held_out_from,
+                                         const UncertaintyModel& extracted_with,
+                                         const MatchingParameters& base,
+                                         const DiscriminativeOptions& options);
+
+}  // namespace fp
