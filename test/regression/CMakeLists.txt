@@ -37,3 +37,13 @@ add_test(NAME hostile_inputs
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile_inputs.py
                  ${PROJECT_BINARY_DIR})
 set_tests_properties(hostile_inputs PROPERTIES LABELS regression TIMEOUT 900)
+
+# Learning from experience pays (issue 16): fp-calibrate on a tour of office_a, then Table 1 on
+# the five other plans (against the table1_PLAN tests' default figures) and topo-slam on a tour
+# of office_b, calibrated at least the default; every fitted bound in its physical range.
+add_test(NAME calibration_pays
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/calibration_regression.py
+                 ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/table1
+                 ${CMAKE_CURRENT_BINARY_DIR}/calibration)
+set_tests_properties(calibration_pays PROPERTIES LABELS regression FIXTURES_REQUIRED table1
+                     TIMEOUT 900 ENVIRONMENT "FP_BIN_DIR=${PROJECT_BINARY_DIR}/apps")
