@@ -1,5 +1,6 @@
 // fp-calibrate: fits the uncertainty bounds of paper §3 from experience (passes through the same
-// places) by maximum likelihood with Ceres, and writes them into a config the other tools read.
+// places) by maximum likelihood, and the bounds, alignment costs and τ discriminatively, with
+// Ceres, and writes them into the base config (comments kept) that the other tools read.
 #include <algorithm>
 #include <cmath>
 #include <ctime>
@@ -35,9 +36,11 @@ class FpCalibrateApp : public App {
   FpCalibrateApp()
       : App("fp-calibrate",
             "fp-calibrate: fits low/high (and optionally min/max) of the uncertainty model per "
-            "feature type from experience: a rawlog with revisits (fingerprints are extracted "
-            "at its place events, [extract]) or a time-ordered fingerprint file (.fp), in which "
-            "places are passed more than once."),
+            "feature type by the likelihood of re-observation, and the bounds, the alignment's "
+            "costs and tau so that revisits are matched to their own place, from experience: a "
+            "rawlog with revisits (fingerprints are extracted at its places, [extract]; poses "
+            "from --truth, else the scan-matched odometry) or a time-ordered fingerprint file "
+            "(.fp), in which places are passed more than once."),
         input_("i", "input", "Experience: a rawlog, or time-ordered fingerprints (.fp)", true, "",
                "EXPERIENCE.rawlog", cmd()),
         truth_("t", "truth", "Rawlog input: its ground truth (passes associated by true pose)",
