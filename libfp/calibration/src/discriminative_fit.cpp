@@ -398,8 +398,6 @@ DiscriminativeResult FitDiscriminatively(const std::vector<Fingerprint>& sequenc
   // full evaluation per gradient.
   const Layout layout(types, false);
   std::vector<double> p = layout.From(base);
-  // The start as the layout sees it (bounds pulled into the data's range).
-  const MatchingParameters start = layout.To(p.data(), base);
   Objective* objective = new Objective(sequence, fit, extracted_with, base, layout, options.step);
   ceres::GradientProblem problem(objective);
   EarlyStopping stopping(
@@ -427,8 +425,13 @@ DiscriminativeResult FitDiscriminatively(const std::vector<Fingerprint>& sequenc
   }
   r.iterations = stopping.iterations();
   r.best_iteration = stopping.best_iteration();
+  if (stopping.best_iteration() == 0) {
+    // No iteration did better on the held-out queries than the start: nothing learnt.
+    r.message = "no iteration improved the held-out queries (" + std::to_string(r.iterations) +
+                " tried): base kept";
+    return r;
+  }
   r.after = layout.To(stopping.best().data(), base);
-  if (r.best_iteration == 0) r.after = start;
   r.fit_after = Score(sequence, fit, extracted_with, r.after);
   r.held_out_after = Score(sequence, held, extracted_with, r.after);
   r.fitted_keys = layout.Keys();

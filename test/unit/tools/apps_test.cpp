@@ -122,15 +122,18 @@ TEST(Tools, FpCalibrateWithoutTruthAssociatesPassesByOdometryAndKeepsTheBaseConf
       << ini;
   EXPECT_NE(ini.find("# base: " + base), std::string::npos) << ini;
   // Every line of the base is kept but the fitted values; fitted keys the base lacked are
-  // added in its [uncertainty] section.
-  EXPECT_NE(ini.find("# my robot's settings: keep this comment\n[matching]\n; a hand-set cost\n"
-                     "occlusion_cost = 0.55\n[uncertainty]\nedge_low_bound = "),
+  // added in their section (the recognition fit's [matching] keys, when it learnt anything).
+  EXPECT_NE(ini.find("\n# my robot's settings: keep this comment\n[matching]\n; a hand-set "
+                     "cost\nocclusion_cost = "),
             std::string::npos)
       << ini;
+  EXPECT_NE(ini.find("\n[uncertainty]\nedge_low_bound = "), std::string::npos) << ini;
   EXPECT_EQ(ini.find("edge_low_bound = 20\n"), std::string::npos) << ini;
   EXPECT_NE(ini.find("edge_high_bound = "), std::string::npos) << ini;
   const Config calibrated = LoadConfig(out);
-  EXPECT_EQ(calibrated.matching.occlusion_cost, 0.55);
+  if (ini.find("[matching] occlusion_cost") == std::string::npos) {
+    EXPECT_EQ(calibrated.matching.occlusion_cost, 0.55);  // not fitted: the user's value
+  }
   EXPECT_FALSE(calibrated.uncertainty.edge == UncertaintyModel().edge);
   const std::string report = ReadWholeFile(json);
   for (const char* key : {"\"association\": \"pose (odometry)\"", "\"held_out\": {",

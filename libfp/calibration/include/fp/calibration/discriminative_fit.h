@@ -89,7 +89,8 @@ RecognitionScore ScoreRecognition(const std::vector<Fingerprint>& sequence,
 
 /// Fits from the queries before position `held_out_from` and stops early on those after it.
 /// `extracted_with` is the uncertainty model the fingerprints' u were computed with; the fit
-/// starts from `base`. Fewer than two places or no query: not fitted, `base` kept.
+/// starts from `base`. Fewer than two places, no query, or no iteration better than the start
+/// on the held-out queries: not fitted, `base` kept (and said why).
 DiscriminativeResult FitDiscriminatively(const std::vector<Fingerprint>& sequence,
                                          const std::vector<std::string>& place_of,
                                          std::size_t held_out_from,
