@@ -14,7 +14,7 @@ endfunction()
 
 fp_unit_tests(common line_reader_test.cpp option_table_test.cpp option_structs_test.cpp pose_test.cpp
   truth_track_test.cpp atomic_file_test.cpp error_text_test.cpp strict_number_test.cpp
-  truth_io_test.cpp)
+  truth_io_test.cpp ini_edit_test.cpp)
 fp_unit_tests(model
   feature_test.cpp
   uncertainty_test.cpp
@@ -59,7 +59,8 @@ fp_unit_tests(slam
 fp_unit_tests(evaluation place_recognition_test.cpp appearance_histogram_test.cpp
   fourier_signature_test.cpp place_descriptor_test.cpp visual_vocabulary_test.cpp
   bag_of_words_test.cpp)
-fp_unit_tests(calibration experience_test.cpp calibration_test.cpp calibration_report_test.cpp)
+fp_unit_tests(calibration experience_test.cpp calibration_test.cpp calibration_report_test.cpp
+  discriminative_fit_test.cpp)
 # Synthetic box worlds and the small_office demo world (issue 3).
 fp_unit_tests(simulation
   floorplan_world_test.cpp

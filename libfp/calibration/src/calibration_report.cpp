@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
 
 #include "fp/common/chart.h"
 #include "fp/common/error.h"
@@ -38,11 +39,85 @@ void WriteReliability(JsonWriter& w, const char* key, const std::vector<Reliabil
   w.EndArray();
 }
 
+void WriteScore(JsonWriter& w, const char* key, const RecognitionScore& s) {
+  w.Key(key).BeginObject();
+  w.Key("queries").Integer(s.queries);
+  w.Key("mean_log_probability").Number(s.mean_log_probability);
+  w.Key("top1").Number(s.top1);
+  w.EndObject();
+}
+
+void WriteParameters(JsonWriter& w, const char* key, const MatchingParameters& m) {
+  w.Key(key).BeginObject();
+  w.Key("occlusion_cost").Number(m.costs.occlusion_cost);
+  w.Key("same_modality_cost").Number(m.costs.same_modality_cost);
+  w.Key("appearance_cost").Number(m.costs.appearance_cost);
+  w.Key("probability_temperature").Number(m.costs.probability_temperature);
+  WriteBounds(w, "edge", m.uncertainty.edge);
+  WriteBounds(w, "hue", m.uncertainty.hue);
+  WriteBounds(w, "corner", m.uncertainty.corner);
+  w.EndObject();
+}
+
+void WriteRecognition(JsonWriter& w, const DiscriminativeResult& r) {
+  w.Key("recognition").BeginObject();
+  w.Key("fitted").Bool(r.fitted);
+  w.Key("message").String(r.message);
+  w.Key("places").Integer(r.places);
+  w.Key("iterations").Integer(r.iterations);
+  w.Key("best_iteration").Integer(r.best_iteration);
+  w.Key("fit").BeginObject();
+  WriteScore(w, "before", r.fit_before);
+  WriteScore(w, "after", r.fit_after);
+  w.EndObject();
+  w.Key("held_out").BeginObject();
+  WriteScore(w, "before", r.held_out_before);
+  WriteScore(w, "after", r.held_out_after);
+  w.EndObject();
+  WriteParameters(w, "before", r.before);
+  WriteParameters(w, "after", r.after);
+  w.EndObject();
+}
+
 }  // namespace
 
-std::string FormatCalibrationJson(const std::vector<TypeCalibration>& types) {
+std::string FormatCalibrationJson(const std::vector<TypeCalibration>& types,
+                                  const CalibrationInput& input,
+                                  const DiscriminativeResult* recognition) {
   JsonWriter w;
   w.BeginObject();
+  w.Key("input").BeginObject();
+  w.Key("experience").String(input.experience);
+  w.Key("truth").String(input.truth);
+  w.Key("association").String(input.association);
+  w.Key("same_place_radius").Number(input.same_place_radius);
+  w.Key("fingerprints").Integer(static_cast<long long>(input.fingerprints));
+  w.Key("held_out_fraction").Number(input.held_out_fraction);
+  w.Key("date").String(input.date);
+  w.EndObject();
+  double fit_before = 0, fit_after = 0, held_before = 0, held_after = 0;
+  int fit_n = 0, held_n = 0;
+  for (const auto& t : types) {
+    fit_before += t.log_likelihood_before;
+    fit_after += t.log_likelihood_after;
+    fit_n += t.samples;
+    held_before += t.held_out_log_likelihood_before;
+    held_after += t.held_out_log_likelihood_after;
+    held_n += t.held_out_samples;
+  }
+  w.Key("log_likelihood").BeginObject();
+  w.Key("fit").BeginObject();
+  w.Key("samples").Integer(fit_n);
+  w.Key("before").Number(fit_before);
+  w.Key("after").Number(fit_after);
+  w.EndObject();
+  w.Key("held_out").BeginObject();
+  w.Key("samples").Integer(held_n);
+  w.Key("before").Number(held_before);
+  w.Key("after").Number(held_after);
+  w.EndObject();
+  w.EndObject();
+  if (recognition) WriteRecognition(w, *recognition);
   w.Key("types").BeginObject();
   for (const auto& t : types) {
     w.Key(TypeName(t.type)).BeginObject();
@@ -52,6 +127,11 @@ std::string FormatCalibrationJson(const std::vector<TypeCalibration>& types) {
     w.Key("message").String(t.message);
     w.Key("log_likelihood_before").Number(t.log_likelihood_before);
     w.Key("log_likelihood_after").Number(t.log_likelihood_after);
+    w.Key("held_out_samples").Integer(t.held_out_samples);
+    w.Key("held_out_log_likelihood_before").Number(t.held_out_log_likelihood_before);
+    w.Key("held_out_log_likelihood_after").Number(t.held_out_log_likelihood_after);
+    w.Key("value_min").Number(t.value_min);
+    w.Key("value_max").Number(t.value_max);
     WriteBounds(w, "before", t.before);
     WriteBounds(w, "after", t.after);
     WriteReliability(w, "reliability_before", t.reliability_before);
@@ -80,6 +160,12 @@ std::string FormatCalibrationText(const std::vector<TypeCalibration>& types) {
     std::snprintf(line, sizeof(line), "  log-likelihood %.2f -> %.2f\n", t.log_likelihood_before,
                   t.log_likelihood_after);
     out += line;
+    if (t.held_out_samples > 0) {
+      std::snprintf(line, sizeof(line), "  held out: %d samples, log-likelihood %.2f -> %.2f\n",
+                    t.held_out_samples, t.held_out_log_likelihood_before,
+                    t.held_out_log_likelihood_after);
+      out += line;
+    }
     out += "  reliability after (predicted u bin: samples, mean predicted, observed rate):\n";
     for (const auto& b : t.reliability_after) {
       std::snprintf(line, sizeof(line), "    [%.2f, %.2f): %5d  %.3f  %.3f\n", b.u_low, b.u_high,
@@ -124,8 +210,7 @@ std::string RenderCalibrationPng(const std::vector<TypeCalibration>& types,
     const int x0 = static_cast<int>(k) * pw;
     std::vector<const ReobservationSample*> mine;
     for (const auto& s : samples) {
-      const FeatureType st = s.type == FeatureType::kSegmentEnd ? FeatureType::kCorner : s.type;
-      if (st == t.type) mine.push_back(&s);
+      if (BoundsType(s.type) == t.type) mine.push_back(&s);
     }
     // The data's range (the fitted bounds may lie far outside it); the bounds without data.
     double lo = std::min(t.before.low_bound, t.after.low_bound);
@@ -182,6 +267,38 @@ std::string RenderCalibrationPng(const std::vector<TypeCalibration>& types,
   std::vector<uchar> buf;
   if (!cv::imencode(".png", img, buf)) throw Error("cannot encode PNG");
   return std::string(buf.begin(), buf.end());
+}
+
+std::string FormatRecognitionText(const DiscriminativeResult& r) {
+  std::string out = "recognition (discriminative fit): " + r.message + "\n";
+  char line[256];
+  const auto row = [&](const char* what, const RecognitionScore& b, const RecognitionScore& a) {
+    std::snprintf(
+        line, sizeof(line),
+        "  %s: %d queries, mean log P(own place) %.3f -> %.3f, top-1 %.1f %% -> %.1f %%\n", what,
+        a.queries, b.mean_log_probability, a.mean_log_probability, 100 * b.top1, 100 * a.top1);
+    out += line;
+  };
+  row("fitted", r.fit_before, r.fit_after);
+  row("held out", r.held_out_before, r.held_out_after);
+  std::snprintf(line, sizeof(line),
+                "  occlusion %.3g -> %.3g, same modality %.3g -> %.3g, appearance %.3g -> %.3g, "
+                "tau %.3g -> %.3g\n",
+                r.before.costs.occlusion_cost, r.after.costs.occlusion_cost,
+                r.before.costs.same_modality_cost, r.after.costs.same_modality_cost,
+                r.before.costs.appearance_cost, r.after.costs.appearance_cost,
+                r.before.costs.probability_temperature, r.after.costs.probability_temperature);
+  out += line;
+  for (const auto& [name, b, a] :
+       {std::tuple{"edge", r.before.uncertainty.edge, r.after.uncertainty.edge},
+        std::tuple{"hue", r.before.uncertainty.hue, r.after.uncertainty.hue},
+        std::tuple{"corner", r.before.uncertainty.corner, r.after.uncertainty.corner}}) {
+    std::snprintf(line, sizeof(line),
+                  "  %s: low %.4g high %.4g min %.3f  ->  low %.4g high %.4g min %.3f\n", name,
+                  b.low_bound, b.high_bound, b.min_u, a.low_bound, a.high_bound, a.min_u);
+    out += line;
+  }
+  return out;
 }
 
 }  // namespace fp

@@ -1,8 +1,16 @@
 // fp-calibrate: fits the uncertainty bounds of paper §3 from experience (passes through the same
-// places) by maximum likelihood with Ceres, and writes them into a config the other tools read.
+// places) by maximum likelihood, and the bounds, alignment costs and τ discriminatively, with
+// Ceres, and writes them into the base config (comments kept) that the other tools read.
+#include <algorithm>
+#include <cmath>
+#include <ctime>
 #include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "fp/calibration/calibration_report.h"
+#include "fp/calibration/discriminative_fit.h"
 #include "fp/calibration/experience.h"
 #include "fp/common/atomic_file.h"
 #include "fp/model/fingerprint_io.h"
@@ -13,14 +21,26 @@
 namespace fp {
 namespace {
 
+// Now as ISO 8601 in UTC, e.g. 2026-12-20T10:15:00Z.
+std::string IsoDateNow() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char buf[32];
+  std::strftime(buf, sizeof(buf), "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return buf;
+}
+
 class FpCalibrateApp : public App {
  public:
   FpCalibrateApp()
       : App("fp-calibrate",
             "fp-calibrate: fits low/high (and optionally min/max) of the uncertainty model per "
-            "feature type from experience: a rawlog with revisits (fingerprints are extracted "
-            "at its place events, [extract]) or a time-ordered fingerprint file (.fp), in which "
-            "places are passed more than once."),
+            "feature type by the likelihood of re-observation, and the bounds, the alignment's "
+            "costs and tau so that revisits are matched to their own place, from experience: a "
+            "rawlog with revisits (fingerprints are extracted at its places, [extract]; poses "
+            "from --truth, else the scan-matched odometry) or a time-ordered fingerprint file "
+            "(.fp), in which places are passed more than once."),
         input_("i", "input", "Experience: a rawlog, or time-ordered fingerprints (.fp)", true, "",
                "EXPERIENCE.rawlog", cmd()),
         truth_("t", "truth", "Rawlog input: its ground truth (passes associated by true pose)",
@@ -36,7 +56,21 @@ class FpCalibrateApp : public App {
                    false, "", "label|pose", cmd()),
         radius_("", "radius", "Same-place radius for --associate pose (m)", false, 0.5, "M", cmd()),
         apart_("", "min-frames-apart", "--associate pose: frames between two passes", false, 10,
-               "K", cmd()) {}
+               "K", cmd()),
+        fit_("", "fit",
+             "What to fit: 'likelihood' (u predicts re-observation), 'recognition' (bounds, "
+             "costs and tau so that revisits are matched to their own place), or 'both' "
+             "(recognition's keys win)",
+             false, "both", "likelihood|recognition|both", cmd()),
+        place_radius_("", "place-radius",
+                      "Recognition fit without labels: one place per this radius (m)", false, 2.0,
+                      "M", cmd()),
+        iterations_("", "iterations", "Recognition fit: at most this many solver iterations", false,
+                    25, "N", cmd()),
+        hold_out_("", "hold-out",
+                  "Share of the revisits (the last ones in time) kept out of the fit and scored "
+                  "apart, in [0, 0.9]",
+                  false, 0.25, "F", cmd()) {}
 
   void Run() override {
     const std::string& in = input_.getValue();
@@ -46,6 +80,14 @@ class FpCalibrateApp : public App {
     for (const std::string& out : {output_.getValue(), json_.getValue(), plot_.getValue()}) {
       if (!out.empty()) CheckWritable(out);
     }
+    if (fit_.getValue() != "likelihood" && fit_.getValue() != "recognition" &&
+        fit_.getValue() != "both") {
+      throw Error("--fit: '" + fit_.getValue() + "' is none of likelihood, recognition, both");
+    }
+    const double hold_out = hold_out_.getValue();
+    if (!(hold_out >= 0.0 && hold_out <= 0.9)) {
+      throw Error("--hold-out: " + std::to_string(hold_out) + " is not in [0, 0.9]");
+    }
     const Config cfg = LoadConfig(config_.getValue());
     const ExperienceOptions eo = Association(is_fp);
     std::vector<Fingerprint> sequence;
@@ -53,7 +95,9 @@ class FpCalibrateApp : public App {
       sequence = ReadFingerprintFile(in);
     } else {
       ExtractionStats stats;
-      sequence = ExtractFromRawlog(in, truth_.getValue(), cfg, stats);
+      // Without truth, the passes are told apart by the drive estimate topo-slam uses.
+      sequence = ExtractFromRawlog(in, truth_.getValue(), cfg, stats, {}, nullptr,
+                                   OdometrySource::kScanMatched);
     }
     const auto samples = CollectExperience(sequence, eo, cfg.matching);
     std::cerr << "fp-calibrate: " << sequence.size() << " fingerprints, " << samples.size()
@@ -61,14 +105,29 @@ class FpCalibrateApp : public App {
     if (samples.empty()) {
       throw Error(in + ": no place is passed twice (check --associate), nothing to fit");
     }
+    std::vector<ReobservationSample> fit, held_out;
+    HoldOut(samples, hold_out, fit, held_out);
+    std::cerr << "fp-calibrate: " << fit.size() << " samples fitted, " << held_out.size()
+              << " held out\n";
     CalibrationOptions co;
     co.fit_min_max = fit_min_max_.getValue();
     std::vector<TypeCalibration> per_type;
-    const UncertaintyModel calibrated = Calibrate(samples, cfg.uncertainty, co, &per_type);
-    WriteFileAtomically(output_.getValue(), WithUncertainty(config_.getValue(), calibrated));
+    const UncertaintyModel calibrated = Calibrate(fit, cfg.uncertainty, co, &per_type);
+    ScoreHeldOut(held_out, per_type);
+    const CalibrationInput about = Describe(in, is_fp, sequence, eo, hold_out);
+    std::optional<DiscriminativeResult> recognition;
+    if (fit_.getValue() != "likelihood") {
+      recognition = FitRecognition(sequence, eo, cfg, hold_out);
+      std::cerr << "fp-calibrate: recognition: " << recognition->message << "\n";
+    }
+    WriteFileAtomically(output_.getValue(),
+                        CalibratedConfig(calibrated, per_type, recognition, about));
     std::cout << FormatCalibrationText(per_type);
+    if (recognition) std::cout << FormatRecognitionText(*recognition);
     if (!json_.getValue().empty()) {
-      WriteFileAtomically(json_.getValue(), FormatCalibrationJson(per_type));
+      WriteFileAtomically(
+          json_.getValue(),
+          FormatCalibrationJson(per_type, about, recognition ? &*recognition : nullptr));
     }
     if (!plot_.getValue().empty()) {
       WriteFileAtomically(plot_.getValue(), RenderCalibrationPng(per_type, samples));
@@ -76,6 +135,102 @@ class FpCalibrateApp : public App {
   }
 
  private:
+  // The discriminative fit (discriminative_fit.h): places are the fingerprints' labels (truth
+  // rooms, a .fp file's labels) or, associating by pose, clusters within --place-radius; the
+  // last --hold-out of the drive is kept out for early stopping.
+  DiscriminativeResult FitRecognition(const std::vector<Fingerprint>& sequence,
+                                      const ExperienceOptions& eo, const Config& cfg,
+                                      double hold_out) {
+    std::vector<std::string> places;
+    bool labelled = false;
+    for (const Fingerprint& f : sequence) labelled = labelled || !f.label.empty();
+    if (labelled &&
+        (truth_.isSet() || eo.association == ExperienceOptions::Association::kByLabel)) {
+      for (const Fingerprint& f : sequence) places.push_back(f.label);
+    } else {
+      places = PlacesByPose(sequence, place_radius_.getValue());
+    }
+    const auto held_out_from = static_cast<std::size_t>(
+        std::floor((1.0 - hold_out) * static_cast<double>(sequence.size())));
+    DiscriminativeOptions o;
+    o.max_iterations = iterations_.getValue();
+    return FitDiscriminatively(sequence, places, held_out_from, cfg.uncertainty,
+                               {cfg.uncertainty, cfg.matching}, o);
+  }
+
+  // What the fit was made from (the report's "input", the INI's header).
+  CalibrationInput Describe(const std::string& in, bool is_fp,
+                            const std::vector<Fingerprint>& sequence, const ExperienceOptions& eo,
+                            double hold_out) {
+    CalibrationInput about;
+    about.experience = in;
+    about.truth = truth_.getValue();
+    if (eo.association == ExperienceOptions::Association::kByLabel) {
+      about.association = "label";
+    } else {
+      // A .fp file's poses are whatever it carries; a rawlog's the truth's, else odometry's.
+      about.association = is_fp ? "pose" : truth_.isSet() ? "pose (truth)" : "pose (odometry)";
+      about.same_place_radius = eo.same_place_radius;
+    }
+    about.fingerprints = sequence.size();
+    about.held_out_fraction = hold_out;
+    about.date = IsoDateNow();
+    return about;
+  }
+
+  // The base config (-c, else the commented defaults) with only the fitted keys replaced,
+  // under a header that says what fitted them from what.
+  std::string CalibratedConfig(const UncertaintyModel& calibrated,
+                               const std::vector<TypeCalibration>& per_type,
+                               const std::optional<DiscriminativeResult>& recognition,
+                               const CalibrationInput& about) {
+    std::vector<std::string> keys;
+    std::vector<IniSetting> settings;
+    for (const TypeCalibration& t : per_type) {
+      if (!t.fitted) continue;
+      const std::string prefix(TypeName(t.type));
+      keys.push_back(prefix + "_low_bound");
+      keys.push_back(prefix + "_high_bound");
+      if (fit_min_max_.getValue()) {
+        keys.push_back(prefix + "_min");
+        keys.push_back(prefix + "_max");
+      }
+    }
+    settings = SectionSettings(calibrated, keys);
+    // The recognition fit is what the matcher uses: its keys win over the likelihood's.
+    if (recognition && recognition->fitted) {
+      std::vector<std::string> u_keys, cost_keys;
+      for (const auto& [section, key] : recognition->fitted_keys) {
+        (section == UncertaintyModel::kSection ? u_keys : cost_keys).push_back(key);
+      }
+      std::vector<IniSetting> more = SectionSettings(recognition->after.uncertainty, u_keys);
+      const std::vector<IniSetting> costs = SectionSettings(recognition->after.costs, cost_keys);
+      more.insert(more.end(), costs.begin(), costs.end());
+      for (const IniSetting& m : more) {
+        auto it = std::find_if(settings.begin(), settings.end(), [&](const IniSetting& s) {
+          return s.section == m.section && s.key == m.key;
+        });
+        if (it == settings.end()) {
+          settings.push_back(m);
+        } else {
+          *it = m;
+        }
+      }
+    }
+    std::string fitted;
+    for (const IniSetting& k : settings) {
+      fitted += (fitted.empty() ? "" : ", ") + ("[" + k.section + "] " + k.key);
+    }
+    const std::string base = config_.getValue();
+    std::vector<std::string> header = {
+        "fp-calibrate, " + about.date + ": fitted from experience " + about.experience +
+            (about.truth.empty() ? "" : " with truth " + about.truth) + ", passes associated by " +
+            about.association,
+        "base: " + (base.empty() ? "the defaults (apps/topo-slam/topo-slam.ini)" : base),
+        "fitted: " + (fitted.empty() ? "nothing (every type kept its base)" : fitted)};
+    return IniCommentBlock(header) + "\n" + ConfigWithSettings(base, settings);
+  }
+
   // How passes through the same place are found: by label or by pose (--associate).
   ExperienceOptions Association(bool is_fp) {
     ExperienceOptions eo;
@@ -96,6 +251,10 @@ class FpCalibrateApp : public App {
   TCLAP::ValueArg<std::string> associate_;
   TCLAP::ValueArg<double> radius_;
   TCLAP::ValueArg<int> apart_;
+  TCLAP::ValueArg<std::string> fit_;
+  TCLAP::ValueArg<double> place_radius_;
+  TCLAP::ValueArg<int> iterations_;
+  TCLAP::ValueArg<double> hold_out_;
 };
 
 }  // namespace
