@@ -19,6 +19,13 @@ add_test(NAME table1_ordering
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/table1_regression.py order
                  ${CMAKE_CURRENT_BINARY_DIR}/table1)
 set_tests_properties(table1_ordering PROPERTIES LABELS regression FIXTURES_REQUIRED table1)
+# The offices protocol with the realistic camera on one plan (docs/design.md "Table 1, offices
+# protocol"; floors in the script's MEASURED_OFFICES).
+add_test(NAME table1_offices_Freiburg52_scan
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/table1_regression.py offices
+                 Freiburg52_scan ${CMAKE_CURRENT_BINARY_DIR}/table1_offices)
+set_tests_properties(table1_offices_Freiburg52_scan PROPERTIES LABELS regression
+                     ENVIRONMENT "FP_BIN_DIR=${PROJECT_BINARY_DIR}/apps")
 
 # The README's "Your own data" example, run as written (exit 77: its MRPT dataset is absent).
 add_test(NAME readme_own_data

@@ -9,6 +9,13 @@ regression (ctest label "regression"). Standard library only.
                                           measured below
   table1_regression.py order OUT_DIR      checks the paper's ordering on the mean over plans:
                                           with uncertainty >= without >= minimum energy
+  table1_regression.py offices PLAN OUT_DIR  (PLAN a key of MEASURED_OFFICES) the offices
+                                          protocol with the realistic camera
+                                          (docs/design.md "Table 1, offices protocol"): seed 1,
+                                          both sensors, fixed heading, --room-kind offices,
+                                          --simulator-config apps/fp-simulate/realistic.ini;
+                                          writes OUT_DIR/PLAN_offices.json and checks it against
+                                          MEASURED_OFFICES
 
 The floors are the figures measured when this test was written, less a margin (5 points of
 success rate, 0.25 of mean rank), so that a change that makes matching clearly worse fails
@@ -41,27 +48,40 @@ MEASURED = {
     "Freiburg52_scan": {"min_energy": (54.29, 2.37), "global_alignment": (48.57, 2.30),
                         "global_alignment_uncertainty": (52.86, 2.23)},
 }
+# Measured the same way with the offices protocol and the realistic camera: scripts/table1
+# --seed 1 --sensors both --room-kind offices --simulator-config apps/fp-simulate/realistic.ini,
+# fixed heading, empty world (docs/design.md "Table 1, offices protocol"). One plan only.
+MEASURED_OFFICES = {
+    "Freiburg52_scan": {"min_energy": (77.14, 1.86), "global_alignment": (78.57, 1.79),
+                        "global_alignment_uncertainty": (74.29, 1.80)},
+}
 SUCCESS_MARGIN = 5.0
 RANK_MARGIN = 0.25
 
 
-def run(plan, out_dir):
+def run(plan, out_dir, offices=False):
     os.makedirs(out_dir, exist_ok=True)
-    out = os.path.join(out_dir, plan + ".json")
-    work = os.path.join(out_dir, plan)
+    stem = plan + ("_offices" if offices else "")
+    out = os.path.join(out_dir, stem + ".json")
+    work = os.path.join(out_dir, stem)
     cmd = ["bash", os.path.join(ROOT, "scripts", "table1"),
            "--floorplan", os.path.join(PLANS_DIR, plan + ".png"),
            "--rooms-image", os.path.join(PLANS_DIR, plan + "_gt_segmentation.png"),
-           "--seed", "1", "--sensors", "both", "--room-kind", "any", "--work", work,
-           "--json", out]
+           "--seed", "1", "--sensors", "both", "--work", work, "--json", out]
+    if offices:
+        cmd += ["--room-kind", "offices", "--simulator-config",
+                os.path.join(ROOT, "apps", "fp-simulate", "realistic.ini")]
+    else:
+        cmd += ["--room-kind", "any"]
     subprocess.run(cmd, check=True)
     with open(out) as f:
         report = json.load(f)
+    measured = MEASURED_OFFICES if offices else MEASURED
     failures = []
     for m in MATCHERS:
         got = report["matchers"][m]
         success, rank = 100.0 * got["success_rate"], got["mean_rank"]
-        floor_success, ceil_rank = MEASURED[plan][m]
+        floor_success, ceil_rank = measured[plan][m]
         print("%s %-30s success %6.2f %% (floor %6.2f)  mean rank %.2f (ceiling %.2f)" %
               (plan, m, success, floor_success - SUCCESS_MARGIN, rank, ceil_rank + RANK_MARGIN))
         if success < floor_success - SUCCESS_MARGIN:
@@ -95,6 +115,8 @@ def order(out_dir):
 def main():
     if len(sys.argv) == 4 and sys.argv[1] == "run":
         failures = run(sys.argv[2], sys.argv[3])
+    elif len(sys.argv) == 4 and sys.argv[1] == "offices" and sys.argv[2] in MEASURED_OFFICES:
+        failures = run(sys.argv[2], sys.argv[3], offices=True)
     elif len(sys.argv) == 3 and sys.argv[1] == "order":
         failures = order(sys.argv[2])
     else:
