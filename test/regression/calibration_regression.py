@@ -72,6 +72,8 @@ def table1(plan, config, out):
     cmd = ["bash", os.path.join(ROOT, "scripts", "table1"),
            "--floorplan", os.path.join(PLANS_DIR, plan + ".png"),
            "--rooms-image", os.path.join(PLANS_DIR, plan + "_gt_segmentation.png"),
+           # The table1_PLAN tests, whose JSON is the default's figure, use the 7 largest rooms.
+           "--room-kind", "any",
            "--seed", "1", "--sensors", "both", "-c", config, "--work", out + ".work",
            "--json", out + ".json"]
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
