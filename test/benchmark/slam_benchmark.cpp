@@ -100,12 +100,14 @@ void BM_Tracking(benchmark::State& state) {
   // Converge first: a few events along the path from node 0.
   for (; node < 5; ++node) slam.Process(EventAt(s, node, rng));
   const std::uint64_t aligned_before = slam.fingerprint_alignments();
-  double cpu_ms = 0.0;
+  double cpu_ms = 0.0, unsure = 0.0;
   for (auto _ : state) {
     const fp::PlaceEvent e = EventAt(s, node % nodes, rng);
     const double start = ThreadCpuMs();
-    benchmark::DoNotOptimize(slam.Process(e));
+    const fp::EventOutcome out = slam.Process(e);
     cpu_ms += ThreadCpuMs() - start;
+    benchmark::DoNotOptimize(out);
+    if (!(out.entropy < options.localization.entropy_threshold)) ++unsure;
     ++node;
   }
   const double events = static_cast<double>(state.iterations());
@@ -113,6 +115,8 @@ void BM_Tracking(benchmark::State& state) {
   state.counters["bytes_per_node"] = s.bytes_per_node;
   state.counters["share_exact"] =
       static_cast<double>(slam.fingerprint_alignments() - aligned_before) / (events * nodes);
+  // Events after which the robot was not sure (the next one searches the whole map).
+  state.counters["share_unsure"] = unsure / events;
 }
 
 void BM_Global(benchmark::State& state) {

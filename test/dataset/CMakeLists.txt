@@ -4,7 +4,7 @@
 # loop_closure_dataset_test: topo-slam's loop closing and global localization on them;
 # place_recognition_dataset_test: fp-eval's rows, matchers and peer baselines, under both
 # protocols on the photos; office_rooms_dataset_test: the offices of the plans' ground-truth
-# segmentations).
+# segmentations; sparse_loop_dataset_test: topo-slam's sparse loop against the dense one).
 find_package(ZLIB REQUIRED)
 add_executable(fp_dataset_tests
   extraction_dataset_test.cpp
@@ -14,6 +14,7 @@ add_executable(fp_dataset_tests
   loop_closure_dataset_test.cpp
   place_recognition_dataset_test.cpp
   office_rooms_dataset_test.cpp
+  sparse_loop_dataset_test.cpp
 )
 target_link_libraries(fp_dataset_tests PRIVATE fp fp_test_support ZLIB::ZLIB GTest::gtest
                       GTest::gtest_main)

@@ -22,6 +22,11 @@ const OptionTable<LocalizationOptions>& LocalizationOptions::Table() {
                      {{"map_average", NewPlaceLikelihood::kMapAverage},
                       {"fixed", NewPlaceLikelihood::kFixed}}),
       RealKey("new_place_prior_count", &O::new_place_prior_count, AtLeast(0)),
+      IntegerKey("new_place_sample", &O::new_place_sample, AtLeast(1)),
+      EnumerationKey("align_nodes", &O::align_nodes,
+                     {{"all", NodeAlignment::kAll}, {"plausible", NodeAlignment::kPlausible}}),
+      IntegerKey("top_k", &O::top_k, AtLeast(0)),
+      RealKey("belief_floor", &O::belief_floor, Interval('[', 0, 1, ')')),
       IntegerKey("scan_candidates", &O::scan_candidates, AtLeast(0)),
       IntegerKey("scan_candidates_near", &O::scan_candidates_near, AtLeast(0)),
       RealKey("scan_weight", &O::scan_weight, AtLeast(0)),
@@ -41,8 +46,15 @@ void LocalizationOptions::Validate() const {
 
 double Entropy(const std::vector<double>& belief) {
   double h = 0.0;
+  // Runs of equal probabilities (the nodes a sparse loop did not align, topo_slam.h) share one
+  // logarithm: at 100,000 nodes the logarithms would be most of an event's cost.
+  double last_p = -1.0, last_term = 0.0;
   for (double p : belief) {
-    if (p > 0.0) h -= p * std::log(p);
+    if (p != last_p) {
+      last_p = p;
+      last_term = p > 0.0 ? p * std::log(p) : 0.0;
+    }
+    h -= last_term;
   }
   return h;
 }
@@ -53,7 +65,7 @@ std::vector<double> UniformBelief(std::size_t n) {
 
 BeliefPrediction PredictBelief(const TopoMap& map, const std::vector<double>& belief,
                                const Drive& drive, int first_same_frame_node,
-                               const LocalizationOptions& o) {
+                               const LocalizationOptions& o, double pooled) {
   const std::size_t n = map.size();
   if (belief.size() != n) throw Error("PredictBelief: belief size differs from the map's");
   BeliefPrediction out;
@@ -103,9 +115,10 @@ BeliefPrediction PredictBelief(const TopoMap& map, const std::vector<double>& be
     const double ratio = o.odometry_sigma / sigma;
     return o.near_move_weight * std::exp(-0.5 * z * z) * ratio * ratio;
   };
-  double uniform_mass = 0.0;
+  double uniform_mass = pooled;
   std::vector<std::pair<int, double>> candidates;
-  std::vector<char> joined(n, 0);  // by an edge to the node s at hand, or s itself
+  std::vector<char> joined(n, 0);   // by an edge to the node s at hand, or s itself
+  std::vector<char> reached(n, 0);  // by a move of any node so far
   for (std::size_t s = 0; s < n; ++s) {
     const double b = belief[s];
     if (b <= 0.0) continue;
@@ -134,11 +147,18 @@ BeliefPrediction PredictBelief(const TopoMap& map, const std::vector<double>& be
       uniform_mass += b;
       continue;
     }
-    for (const auto& c : candidates) out.nodes[c.first] += b * c.second / total;
+    for (const auto& c : candidates) {
+      out.nodes[c.first] += b * c.second / total;
+      if (!reached[static_cast<std::size_t>(c.first)]) {
+        reached[static_cast<std::size_t>(c.first)] = 1;
+        out.reached.push_back(c.first);
+      }
+    }
     out.new_place += b * o.new_place_weight / total;
     uniform_mass += b * o.unmodelled_move_weight / total;
   }
-  for (double& p : out.nodes) p += uniform_mass / static_cast<double>(n);
+  out.background = uniform_mass / static_cast<double>(n);
+  for (double& p : out.nodes) p += out.background;
   return out;
 }
 
@@ -161,8 +181,14 @@ std::vector<double> UpdateBelief(const std::vector<double>& prior,
   if (n == 0) return out;
   const double max_ll = *std::max_element(log_likelihood.begin(), log_likelihood.end());
   double total = 0.0;
+  // Runs of equal log-likelihoods (the nodes a sparse loop did not align) share one exp.
+  double last_ll = std::numeric_limits<double>::quiet_NaN(), last_factor = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    out[i] = prior[i] * std::exp(log_likelihood[i] - max_ll);
+    if (!(log_likelihood[i] == last_ll)) {
+      last_ll = log_likelihood[i];
+      last_factor = std::exp(last_ll - max_ll);
+    }
+    out[i] = prior[i] * last_factor;
     total += out[i];
   }
   if (total <= 0.0) {

@@ -18,6 +18,19 @@ constexpr double kWorstScanEvidence = -1.0;
 // puts it.
 constexpr double kPlausibleDriftSigmas = 5.0;
 
+// The nodes whose likelihoods the new-place likelihood averages: all of a map of at most
+// `size` nodes, else `size` evenly spaced through it.
+std::vector<std::size_t> NewPlaceSample(std::size_t nodes, int size) {
+  const auto k = static_cast<std::size_t>(std::max(size, 1));
+  std::vector<std::size_t> sample;
+  if (nodes <= k) {
+    for (std::size_t s = 0; s < nodes; ++s) sample.push_back(s);
+  } else {
+    for (std::size_t j = 0; j < k; ++j) sample.push_back(j * nodes / k);
+  }
+  return sample;
+}
+
 }  // namespace
 
 TopoSlam::TopoSlam(TopoSlamOptions options, TopoMap initial)
@@ -30,10 +43,22 @@ TopoSlam::TopoSlam(TopoSlamOptions options, TopoMap initial)
       anchored_(map_.empty()) {
   for (const MapNode& node : map_.nodes()) {
     node_scans_.push_back(std::make_unique<PreparedScan>(node.scan));
+    node_fingerprints_.push_back(engine_.PrepareReference(node.fingerprint));
   }
   options_.localization.Validate();
   options_.map_update.Validate();
   options_.matching.Validate();
+  if (!map_.empty() && options_.localization.align_nodes == NodeAlignment::kPlausible) {
+    // Anywhere on the map: all of the uniform belief is pooled (nothing to track yet).
+    belief_.assign(map_.size(), 0.0);
+    pooled_ = 1.0;
+  }
+}
+
+std::vector<double> TopoSlam::belief() const {
+  std::vector<double> b = belief_;
+  for (double& p : b) p += pooled_ / static_cast<double>(b.size());
+  return b;
 }
 
 int TopoSlam::CreateNode(const PlaceEvent& e) {
@@ -45,6 +70,7 @@ int TopoSlam::CreateNode(const PlaceEvent& e) {
   node.scan = e.surroundings.empty() ? e.scan : e.surroundings;
   node.driven_m = driven_;
   node_scans_.push_back(std::make_unique<PreparedScan>(node.scan));
+  node_fingerprints_.push_back(engine_.PrepareReference(node.fingerprint));
   if (e.truth) {
     node.truth_poses.push_back(e.truth->pose);
     node.truth_rooms.push_back(e.truth->room);
@@ -65,8 +91,12 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
     if (options_.mapping) StartMap(e, out);
     return out;
   }
-  const Localization loc = Localize(e, last_world);
-  fingerprint_alignments_ += loc.costs.size();
+  // A robot sure of its place at the previous event is near the nodes its motion reaches;
+  // otherwise (global localization, after a new place or a kidnapping) it may be anywhere.
+  const bool sure_just_before = last_node_ >= 0 && last_node_event_ == out.event - 1;
+  const Localization loc = Localize(e, last_world, !sure_just_before);
+  fingerprint_alignments_ += static_cast<std::uint64_t>(
+      std::count(loc.aligned.begin(), loc.aligned.end(), static_cast<char>(1)));
   Reframe(e, loc);
   const bool was_sure =
       last_node_ >= 0 && out.event - last_node_event_ <= options_.localization.max_unsure_events;
@@ -84,12 +114,22 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
     for (double& p : posterior) p /= known;
   }
   belief_ = std::move(posterior);
+  pooled_ = 0.0;
   const auto best =
       static_cast<int>(std::max_element(belief_.begin(), belief_.end()) - belief_.begin());
   out.best_node = best;
   out.best_belief = belief_[static_cast<std::size_t>(best)];
   out.entropy = loc.entropy;
-  out.best_cost = loc.costs[static_cast<std::size_t>(best)];
+  out.best_cost = loc.aligned[static_cast<std::size_t>(best)]
+                      ? loc.costs[static_cast<std::size_t>(best)]
+                      : engine_
+                            .BestWithin(node_fingerprints_[static_cast<std::size_t>(best)],
+                                        engine_.PrepareQuery(e.fingerprint),
+                                        std::numeric_limits<double>::infinity())
+                            ->cost;
+  if (options_.localization.align_nodes == NodeAlignment::kPlausible) {
+    PoolUnlikelyNodes(loc.aligned);
+  }
   // Sure of a node: the belief's entropy is low and its mass is on that node, not on "a place
   // not in the map" (which, with mapping off, the robot may be sure of too).
   const bool sure = loc.entropy < options_.localization.entropy_threshold &&
@@ -108,15 +148,18 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
 void TopoSlam::StartMap(const PlaceEvent& e, EventOutcome& out) {
   out.best_node = CreateNode(e);
   belief_ = {1.0};
+  pooled_ = 0.0;
   out.best_belief = 1.0;
   out.map_written = out.new_node = true;
   RememberSure(out.best_node, out.event, e.odometry);
 }
 
 TopoSlam::Localization TopoSlam::Localize(const PlaceEvent& e,
-                                          const std::optional<Pose2D>& last_world) const {
+                                          const std::optional<Pose2D>& last_world,
+                                          bool search_all) const {
   // One POMDP step over the nodes and "a place not in the map" (the last state).
   const LocalizationOptions& lo = options_.localization;
+  const std::size_t n = map_.size();
   const Pose2D drive = last_world ? RelativePose(*last_world, e.odometry) : Pose2D{};
   Drive d;
   d.distance = std::hypot(drive.x, drive.y);
@@ -136,26 +179,57 @@ TopoSlam::Localization TopoSlam::Localize(const PlaceEvent& e,
     d.start_x = from.x;
     d.start_y = from.y;
   }
-  const BeliefPrediction prediction = PredictBelief(map_, belief_, d, FirstComparableNode(), lo);
+  BeliefPrediction prediction;
+  if (pooled_ > 0.0 &&
+      std::all_of(belief_.begin(), belief_.end(), [](double p) { return p == 0; })) {
+    // Nothing tracked yet (a global localization's start): the pooled mass moves as the uniform
+    // belief it is, as in the dense loop; no node is reached by it (O(nodes + edges), no
+    // alignment).
+    prediction = PredictBelief(map_, std::vector<double>(n, pooled_ / static_cast<double>(n)), d,
+                               FirstComparableNode(), lo);
+    prediction.reached.clear();
+  } else {
+    prediction = PredictBelief(map_, belief_, d, FirstComparableNode(), lo, pooled_);
+  }
   std::vector<double> prior = prediction.nodes;
   prior.push_back(prediction.new_place);
   const double tau = options_.matching.probability_temperature;
-  const std::size_t n = map_.size();
   Localization loc;
-  loc.costs.resize(n);
-  std::vector<double> log_likelihood(n + 1);
+  loc.costs.assign(n, std::numeric_limits<double>::quiet_NaN());
+  loc.aligned.assign(n, 0);
   const PreparedQuery query = engine_.PrepareQuery(e.fingerprint);
-  for (std::size_t s = 0; s < n; ++s) {
-    const MapNode& node = map_.nodes()[s];
-    loc.costs[s] = engine_
-                       .BestWithin(engine_.PrepareReference(node.fingerprint), query,
-                                   std::numeric_limits<double>::infinity())
-                       ->cost;
-    log_likelihood[s] =
-        -loc.costs[s] / tau + PlaceTypeLogLikelihood(e.place.type, node.place.type, lo);
+  const std::vector<std::size_t> sample = NewPlaceSample(n, lo.new_place_sample);
+  if (lo.align_nodes == NodeAlignment::kAll) {
+    for (std::size_t s = 0; s < n; ++s) AlignNode(s, query, loc);
+  } else {
+    // The nodes the belief's moves bring at least belief_floor to (a revisit's near moves reach
+    // every node of the session, most with next to nothing).
+    for (const int s : prediction.reached) {
+      const auto i = static_cast<std::size_t>(s);
+      if (prediction.nodes[i] - prediction.background >= lo.belief_floor) AlignNode(i, query, loc);
+    }
+    for (const std::size_t s : sample) AlignNode(s, query, loc);
+    if (!e.scan.empty() && lo.scan_candidates > 0 && lo.scan_weight > 0.0) {
+      // The scan check's nearest nodes (VerifyByScans) are weighed with their own likelihood.
+      for (const std::size_t s :
+           NearestNodes(MapPose(e.odometry), static_cast<std::size_t>(lo.scan_candidates_near))) {
+        AlignNode(s, query, loc);
+      }
+    }
+    if (search_all) AlignLowestCosts(query, loc);
   }
-  log_likelihood[n] = NewPlaceLogLikelihood(e, log_likelihood);
-  loc.alignments = VerifyByScans(e, prior, log_likelihood);
+  std::vector<double> log_likelihood(n + 1);
+  for (std::size_t s = 0; s < n; ++s) {
+    if (!loc.aligned[s]) continue;
+    log_likelihood[s] =
+        -loc.costs[s] / tau + PlaceTypeLogLikelihood(e.place.type, map_.nodes()[s].place.type, lo);
+  }
+  log_likelihood[n] = NewPlaceLogLikelihood(e, log_likelihood, sample);
+  // A node not aligned is taken to look like an average place, as a place not in the map does.
+  for (std::size_t s = 0; s < n; ++s) {
+    if (!loc.aligned[s]) log_likelihood[s] = log_likelihood[n];
+  }
+  loc.alignments = VerifyByScans(e, prior, loc.aligned, log_likelihood);
   loc.nodes = UpdateBelief(prior, log_likelihood);
   loc.entropy = Entropy(loc.nodes);
   loc.new_place = loc.nodes[n];
@@ -163,21 +237,83 @@ TopoSlam::Localization TopoSlam::Localize(const PlaceEvent& e,
   return loc;
 }
 
+void TopoSlam::AlignNode(std::size_t s, const PreparedQuery& query, Localization& loc) const {
+  if (loc.aligned[s]) return;
+  loc.aligned[s] = 1;
+  loc.costs[s] =
+      engine_.BestWithin(node_fingerprints_[s], query, std::numeric_limits<double>::infinity())
+          ->cost;
+}
+
+void TopoSlam::AlignLowestCosts(const PreparedQuery& query, Localization& loc) const {
+  const auto k = static_cast<std::size_t>(options_.localization.top_k);
+  if (k == 0) return;
+  // A max-heap of the k lowest costs so far; a node tying the k-th is aligned too.
+  std::vector<double> heap;
+  const auto limit = [&] {
+    return heap.size() < k ? std::numeric_limits<double>::infinity() : heap.front();
+  };
+  const auto keep = [&](double cost) {
+    if (heap.size() == k && cost >= heap.front()) return;
+    if (heap.size() == k) {
+      std::pop_heap(heap.begin(), heap.end());
+      heap.pop_back();
+    }
+    heap.push_back(cost);
+    std::push_heap(heap.begin(), heap.end());
+  };
+  for (std::size_t s = 0; s < loc.aligned.size(); ++s) {
+    if (loc.aligned[s]) {
+      keep(loc.costs[s]);
+      continue;
+    }
+    const std::optional<RotationMatch> r =
+        engine_.BestWithin(node_fingerprints_[s], query, limit());
+    if (!r) continue;  // above the k-th best: not among the lowest
+    loc.aligned[s] = 1;
+    loc.costs[s] = r->cost;
+    keep(r->cost);
+  }
+}
+
+std::vector<std::size_t> TopoSlam::NearestNodes(const Pose2D& robot, std::size_t count) const {
+  std::vector<std::pair<double, std::size_t>> by_distance;
+  for (std::size_t s = static_cast<std::size_t>(FirstComparableNode()); s < map_.size(); ++s) {
+    if (node_scans_[s]->empty()) continue;
+    const Pose2D& p = map_.nodes()[s].pose;
+    by_distance.emplace_back(-std::hypot(p.x - robot.x, p.y - robot.y), s);
+  }
+  count = std::min(count, by_distance.size());
+  std::partial_sort(by_distance.begin(), by_distance.begin() + static_cast<std::ptrdiff_t>(count),
+                    by_distance.end(), std::greater<>());
+  std::vector<std::size_t> nearest;
+  for (std::size_t i = 0; i < count; ++i) nearest.push_back(by_distance[i].second);
+  return nearest;
+}
+
+void TopoSlam::PoolUnlikelyNodes(const std::vector<char>& aligned) {
+  for (std::size_t s = 0; s < belief_.size(); ++s) {
+    if (aligned[s] && belief_[s] >= options_.localization.belief_floor) continue;
+    pooled_ += belief_[s];
+    belief_[s] = 0.0;
+  }
+}
+
 double TopoSlam::NewPlaceLogLikelihood(const PlaceEvent& e,
-                                       const std::vector<double>& log_likelihood) const {
+                                       const std::vector<double>& log_likelihood,
+                                       const std::vector<std::size_t>& sample) const {
   const LocalizationOptions& lo = options_.localization;
   const double fixed = -options_.map_update.new_node_dissimilarity *
                        static_cast<double>(e.fingerprint.size()) /
                        options_.matching.probability_temperature;
-  const std::size_t n = map_.size();
-  if (lo.new_place_likelihood == NewPlaceLikelihood::kFixed || n == 0) return fixed;
-  // log((m·exp(fixed) + Σ_s exp(ll_s)) / (m + n)), m = new_place_prior_count, shifted by the
-  // maximum so that it does not underflow.
-  const double top =
-      std::max(fixed, *std::max_element(log_likelihood.begin(), log_likelihood.begin() + n));
+  if (lo.new_place_likelihood == NewPlaceLikelihood::kFixed || sample.empty()) return fixed;
+  // log((m·exp(fixed) + Σ_s exp(ll_s)) / (m + |sample|)), m = new_place_prior_count, shifted by
+  // the maximum so that it does not underflow.
+  double top = fixed;
+  for (const std::size_t s : sample) top = std::max(top, log_likelihood[s]);
   double sum = lo.new_place_prior_count * std::exp(fixed - top);
-  for (std::size_t s = 0; s < n; ++s) sum += std::exp(log_likelihood[s] - top);
-  return top + std::log(sum / (lo.new_place_prior_count + static_cast<double>(n)));
+  for (const std::size_t s : sample) sum += std::exp(log_likelihood[s] - top);
+  return top + std::log(sum / (lo.new_place_prior_count + static_cast<double>(sample.size())));
 }
 
 std::optional<ScanAlignment> TopoSlam::AlignWithinDrift(std::size_t s, const PreparedScan& query,
@@ -207,28 +343,23 @@ std::optional<ScanAlignment> TopoSlam::AlignWithinDrift(std::size_t s, const Pre
 }
 
 std::vector<TopoSlam::Verification> TopoSlam::VerifyByScans(
-    const PlaceEvent& e, const std::vector<double>& prior,
+    const PlaceEvent& e, const std::vector<double>& prior, const std::vector<char>& aligned,
     std::vector<double>& log_likelihood) const {
   const LocalizationOptions& lo = options_.localization;
   const std::size_t n = map_.size();
   std::vector<Verification> verified(n);
   if (e.scan.empty() || lo.scan_candidates == 0 || lo.scan_weight == 0.0) return verified;
   // The candidates: the nodes nearest where the odometry puts the robot (poses comparable with
-  // it; the belief may lag a node behind along a corridor), the nodes most probable from the
-  // drive alone, and those most probable from the drive and the fingerprint.
-  std::vector<std::pair<double, std::size_t>> by_drive, by_both, by_position;
-  const Pose2D robot = MapPose(e.odometry);
+  // it; the belief may lag a node behind along a corridor), and of the nodes aligned, those most
+  // probable from the drive alone and those most probable from the drive and the fingerprint.
+  std::vector<std::pair<double, std::size_t>> by_drive, by_both;
   for (std::size_t s = 0; s < n; ++s) {
-    if (node_scans_[s]->empty()) continue;
-    if (static_cast<int>(s) >= FirstComparableNode()) {
-      const Pose2D& p = map_.nodes()[s].pose;
-      by_position.emplace_back(-std::hypot(p.x - robot.x, p.y - robot.y), s);
-    }
-    if (prior[s] <= 0.0) continue;
+    if (node_scans_[s]->empty() || !aligned[s] || prior[s] <= 0.0) continue;
     by_drive.emplace_back(std::log(prior[s]), s);
     by_both.emplace_back(std::log(prior[s]) + log_likelihood[s], s);
   }
-  std::vector<std::size_t> candidates;
+  std::vector<std::size_t> candidates =
+      NearestNodes(MapPose(e.odometry), static_cast<std::size_t>(lo.scan_candidates_near));
   const auto take_best = [&](std::vector<std::pair<double, std::size_t>>& ranked, std::size_t k) {
     k = std::min(k, ranked.size());
     std::partial_sort(ranked.begin(), ranked.begin() + static_cast<std::ptrdiff_t>(k), ranked.end(),
@@ -240,7 +371,6 @@ std::vector<TopoSlam::Verification> TopoSlam::VerifyByScans(
     }
   };
   const auto k = static_cast<std::size_t>(lo.scan_candidates);
-  take_best(by_position, static_cast<std::size_t>(lo.scan_candidates_near));
   take_best(by_drive, (k + 1) / 2);
   take_best(by_both, k - (k + 1) / 2);
   // A node not verified (or whose fit the odometry rules out) counts as the worst a scan can
@@ -292,6 +422,7 @@ void TopoSlam::AddPlace(const PlaceEvent& e, bool was_sure, const Pose2D& from_l
   const int id = CreateNode(e);
   if (was_sure) map_.AddTraversal(last_node_, id, from_last);
   belief_.assign(map_.size(), 0.0);
+  pooled_ = 0.0;
   belief_[static_cast<std::size_t>(id)] = 1.0;
   out.best_node = id;
   out.best_belief = 1.0;
@@ -305,6 +436,7 @@ void TopoSlam::UpdateNode(int best, const PlaceEvent& e, bool was_sure, const Po
   MapNode& node = map_.node(best);
   const MatchResult match = matcher_.Match(node.fingerprint, e.fingerprint);
   node.fingerprint = UpdateFingerprint(node.fingerprint, e.fingerprint, match, options_.map_update);
+  node_fingerprints_[static_cast<std::size_t>(best)] = engine_.PrepareReference(node.fingerprint);
   ++node.visits;
   if (e.truth) {
     node.truth_poses.push_back(e.truth->pose);

@@ -110,6 +110,59 @@ TEST(TopoSlam, BuildsALoopThenLocalizesGloballyWithinAFewEvents) {
   EXPECT_GE(lev->accuracy, 0.85);
 }
 
+// The sparse loop (align_nodes = plausible) against the dense one on a map five times its
+// new-place sample: the same decisions at every event, mapping two laps and then localizing a
+// kidnapped robot from the uniform belief, with fewer alignments. The beliefs differ by up to
+// 5e-3: a node not aligned counts as an average place, not as what it is.
+TEST(TopoSlam, ThePlausibleLoopDecidesAsTheDenseLoopAligningFewerNodes) {
+  std::mt19937 rng(23);
+  const int n = 40;
+  const SyntheticWorld w = MakeLoop(rng, n);
+  std::vector<PlaceEvent> tour;
+  for (int lap = 0; lap < 2; ++lap) {
+    for (int i = 0; i < n; ++i) tour.push_back(Visit(w, i, rng, lap * n + i));
+  }
+  std::vector<PlaceEvent> kidnapped;
+  for (int k = 0; k < 10; ++k) kidnapped.push_back(Visit(w, (17 + k) % n, rng, 200 + k));
+  TopoSlamOptions dense_options, sparse_options;
+  dense_options.localization.align_nodes = NodeAlignment::kAll;
+  sparse_options.localization.align_nodes = NodeAlignment::kPlausible;
+  for (TopoSlamOptions* o : {&dense_options, &sparse_options}) {
+    o->localization.new_place_sample = 8;
+    o->localization.top_k = 4;
+  }
+  TopoSlam dense(dense_options), sparse(sparse_options);
+  for (std::size_t i = 0; i < tour.size(); ++i) {
+    const EventOutcome d = dense.Process(tour[i]);
+    const EventOutcome s = sparse.Process(tour[i]);
+    ASSERT_EQ(d.best_node, s.best_node) << "event " << i;
+    ASSERT_EQ(d.new_node, s.new_node) << "event " << i;
+    ASSERT_EQ(d.loop_closure, s.loop_closure) << "event " << i;
+    EXPECT_NEAR(d.best_belief, s.best_belief, 5e-3) << "event " << i;
+  }
+  ASSERT_EQ(dense.map().size(), static_cast<std::size_t>(n));
+  EXPECT_GE(sparse.loop_closures(), 1);
+  // On so small a loop the near moves of a sure node reach most of it: fewer, not few.
+  EXPECT_LT(sparse.fingerprint_alignments(), dense.fingerprint_alignments());
+
+  dense_options.mapping = sparse_options.mapping = false;
+  TopoSlam dense_localizer(dense_options, dense.map());
+  TopoSlam sparse_localizer(sparse_options, sparse.map());
+  int right = 0;
+  for (std::size_t k = 0; k < kidnapped.size(); ++k) {
+    const EventOutcome d = dense_localizer.Process(kidnapped[k]);
+    const EventOutcome s = sparse_localizer.Process(kidnapped[k]);
+    EXPECT_EQ(d.best_node, s.best_node) << "kidnapped event " << k;
+    if (s.best_node == static_cast<int>((17 + k) % n)) ++right;
+  }
+  EXPECT_GE(right, 8);
+  EXPECT_LT(sparse_localizer.fingerprint_alignments(), dense_localizer.fingerprint_alignments());
+  // The belief still sums to 1, the pooled mass spread over the nodes.
+  double total = 0.0;
+  for (double p : sparse_localizer.belief()) total += p;
+  EXPECT_NEAR(total, 1.0, 1e-9);
+}
+
 // Four places with nothing in common, and a revisit of place 0 that misreads four of its ten
 // features: its cost is high in absolute terms (as every cost is for a sensor that matches
 // poorly), yet far lower than any other node's.

@@ -42,6 +42,16 @@ enum class NewPlaceLikelihood {
   kFixed,
 };
 
+/// Which nodes' fingerprints an event aligns with its own (topo_slam.h, "At scale").
+enum class NodeAlignment {
+  /// Every node, every event: the dense loop, the reference (O(nodes) alignments per event).
+  kAll,
+  /// The nodes the motion model reaches, the new-place sample, the nodes nearest the robot
+  /// and, when the robot was not sure at the previous event, the top_k of lowest cost; the
+  /// other nodes' mass is pooled (belief_floor).
+  kPlausible,
+};
+
 /// INI section [localization].
 struct LocalizationOptions : public TableOptions<LocalizationOptions> {
   static constexpr const char* kSection = "localization";
@@ -57,6 +67,16 @@ struct LocalizationOptions : public TableOptions<LocalizationOptions> {
   double drift_per_metre = 0.015;
   NewPlaceLikelihood new_place_likelihood = NewPlaceLikelihood::kMapAverage;
   double new_place_prior_count = 5.0;
+  /// The map average is taken over at most this many nodes, evenly spaced through the map (all
+  /// of a smaller map): a sample of places, whose cost does not grow with the map.
+  int new_place_sample = 64;
+  NodeAlignment align_nodes = NodeAlignment::kPlausible;
+  /// With align_nodes = plausible: the nodes of lowest fingerprint cost aligned exactly when the
+  /// robot was not sure at the previous event (global localization, a kidnapping, a loop).
+  int top_k = 16;
+  /// With align_nodes = plausible: a node whose belief falls below this is pooled — its mass
+  /// kept, spread over every node at the next prediction, as an unmodelled move is.
+  double belief_floor = 1e-6;
   /// Scan verification (topo_slam.h): `scan_candidates` nodes (half the most probable from the
   /// drive, half from the drive and the fingerprint) and `scan_candidates_near` more have their
   /// surroundings aligned with the event's scan; log-likelihood += scan_weight · max(−1,
@@ -116,14 +136,22 @@ struct Drive {
 struct BeliefPrediction {
   std::vector<double> nodes;
   double new_place = 0.0;
+  /// What every node got from the moves to anywhere (the unmodelled moves and the pooled mass,
+  /// spread uniformly): a node in `nodes` that no move reached holds exactly this.
+  double background = 0.0;
+  /// The nodes that the belief's own moves reached (stayed at, along an edge, near), each once:
+  /// the nodes the motion model makes plausible.
+  std::vector<int> reached;
 };
 
 /// The prediction step for `drive`. `belief` has one entry per map node; nodes with ids >=
 /// `first_same_frame_node` were made in the drive's odometry frame (their poses compare with
-/// its displacement).
+/// its displacement). `pooled` is belief mass that no node holds (a sparse belief's pruned
+/// nodes, topo_slam.h): the robot may be anywhere with it, so it is spread over every node, as
+/// an unmodelled move is.
 BeliefPrediction PredictBelief(const TopoMap& map, const std::vector<double>& belief,
                                const Drive& drive, int first_same_frame_node,
-                               const LocalizationOptions& options);
+                               const LocalizationOptions& options, double pooled = 0.0);
 
 /// log P(observed type | node type) for one node.
 double PlaceTypeLogLikelihood(PlaceType observed, PlaceType node,

@@ -18,6 +18,13 @@
 // Sure means H(b) < α with the mass on the node, not on "a place not in the map". Whenever a
 // checked node's scan fits the event's almost exactly, the odometry's frame is re-anchored where
 // the fit puts the robot (Reframe), so that new nodes are placed where the walls are.
+// At scale (align_nodes = plausible, pomdp.h): an event aligns its fingerprint exactly only with
+// the nodes the motion model reaches from the belief, an even sample of the map (which the
+// new-place likelihood averages), the nodes nearest the robot and, when the robot was not sure
+// at the previous event, the top_k of lowest cost (an early-abandoning sweep). Every other node
+// is taken to look like an average place (the new-place likelihood) and its posterior mass is
+// pooled with that of nodes below belief_floor: kept, and spread over every node at the next
+// prediction, as an unmodelled move is. The dense loop (align_nodes = all) is the reference.
 // With an initial map and mapping off this is global localization from a uniform belief;
 // nodes of an initial map were made in another odometry frame, so their poses are not compared
 // with this session's drives (only the driven distance is), and their scans, when the map file
@@ -91,10 +98,11 @@ class TopoSlam {
   EventOutcome Process(const PlaceEvent& event);
 
   const TopoMap& map() const { return map_; }
-  const std::vector<double>& belief() const { return belief_; }
+  /// The belief over the nodes, the pooled mass spread over all (sums to 1 on a non-empty map).
+  std::vector<double> belief() const;
   int loop_closures() const { return loop_closures_; }
-  /// Fingerprint alignments computed so far, over all events (each event aligns its fingerprint
-  /// with every node exactly; the scale benchmark's share_exact).
+  /// Exact fingerprint alignments computed so far, over all events (the scale benchmark's
+  /// share_exact; with align_nodes = all, every node at every event).
   std::uint64_t fingerprint_alignments() const { return fingerprint_alignments_; }
 
  private:
@@ -111,10 +119,23 @@ class TopoSlam {
     std::vector<double> nodes;
     double new_place = 0.0;
     double entropy = 0.0;
-    std::vector<double> costs;
+    std::vector<double> costs;  ///< of the nodes aligned (NaN elsewhere)
+    std::vector<char> aligned;  ///< whether each node's fingerprint was aligned exactly
     std::vector<Verification> alignments;
   };
-  Localization Localize(const PlaceEvent& event, const std::optional<Pose2D>& last_odometry) const;
+  /// `search_all`: also align the top_k nodes of lowest cost (align_nodes = plausible).
+  Localization Localize(const PlaceEvent& event, const std::optional<Pose2D>& last_odometry,
+                        bool search_all) const;
+  // Aligns node `s`'s fingerprint with the query into `loc` (once).
+  void AlignNode(std::size_t s, const PreparedQuery& query, Localization& loc) const;
+  // Aligns the top_k nodes of lowest cost: an early-abandoning sweep over every node (each
+  // alignment stops once every rotation is above the k-th best cost so far).
+  void AlignLowestCosts(const PreparedQuery& query, Localization& loc) const;
+  // The nodes with scans whose poses are comparable with the odometry's, nearest `robot`.
+  std::vector<std::size_t> NearestNodes(const Pose2D& robot, std::size_t count) const;
+  // After an event, align_nodes = plausible: the mass of the nodes not aligned or below
+  // belief_floor moves to the pool.
+  void PoolUnlikelyNodes(const std::vector<char>& aligned);
   // The map's first node (an empty map, mapping on).
   void StartMap(const PlaceEvent& event, EventOutcome& out);
   // A new node for a place not in the map, joined to the last sure node.
@@ -124,12 +145,13 @@ class TopoSlam {
                   EventOutcome& out);
   void RememberSure(int node, int event, const Pose2D& odometry);
   int CreateNode(const PlaceEvent& event);
-  // log P(observation | a place not in the map), from the nodes' fingerprint likelihoods
-  // (pomdp.h, new_place_likelihood).
-  double NewPlaceLogLikelihood(const PlaceEvent& event,
-                               const std::vector<double>& log_likelihood) const;
-  // Adds to `log_likelihood` the scan verification of the most probable nodes (pomdp.h).
+  // log P(observation | a place not in the map), from the fingerprint likelihoods of the
+  // nodes in `sample` (pomdp.h, new_place_likelihood).
+  double NewPlaceLogLikelihood(const PlaceEvent& event, const std::vector<double>& log_likelihood,
+                               const std::vector<std::size_t>& sample) const;
+  // Adds to `log_likelihood` the scan verification of the most probable aligned nodes (pomdp.h).
   std::vector<Verification> VerifyByScans(const PlaceEvent& event, const std::vector<double>& prior,
+                                          const std::vector<char>& aligned,
                                           std::vector<double>& log_likelihood) const;
   // ICP of the event's scan against node `s` (of a comparable pose) from the odometry's guess
   // (and, where the drift may exceed a place, from around it): the best fit the drift allows.
@@ -154,9 +176,11 @@ class TopoSlam {
   AllRotationAlignment engine_;  ///< the same costs, fast, for matching against every node
   ScanAligner scans_;            ///< ICP of an event's scan against a node's
   std::vector<std::unique_ptr<PreparedScan>> node_scans_;  ///< per node, ready to align
+  std::vector<PreparedReference> node_fingerprints_;       ///< per node, ready for engine_
   double driven_ = 0.0;  ///< metres driven between this session's events
   TopoMap map_;
   std::vector<double> belief_;
+  double pooled_ = 0.0;  ///< belief mass no node holds (align_nodes = plausible), spread over all
   int events_ = 0;
   int loop_closures_ = 0;
   std::uint64_t fingerprint_alignments_ = 0;
