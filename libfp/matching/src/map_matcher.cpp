@@ -4,6 +4,9 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <string>
+
+#include "fp/common/error.h"
 
 namespace fp {
 namespace {
@@ -27,26 +30,92 @@ MapMatcher::MapMatcher(std::vector<Fingerprint> nodes, const CostModel& costs,
       options_(options),
       engine_(costs, {options.with_uncertainty, options.kernel}),
       bounds_(costs),
-      reference_(costs, options.with_uncertainty) {
+      reference_(costs, options.with_uncertainty),
+      costs_(costs) {
   prepared_.reserve(nodes_.size());
-  int largest = 0;
-  double u_min = 0.0, u_max = 1.0;
   for (const Fingerprint& f : nodes_) {
     prepared_.push_back(engine_.PrepareReference(f));
     profiles_.Add(MakeBoundProfile(f, options_.with_uncertainty));
-    largest = std::max(largest, static_cast<int>(f.size()));
+    window_size_ = std::max(window_size_, static_cast<int>(f.size()));
     // The packed bound profiles count features in 16 bits.
     screenable_ = screenable_ && prepared_.back().screenable && f.size() < 60000;
     for (double u : prepared_.back().u) {
-      u_min = std::min(u_min, u);
-      u_max = std::max(u_max, u);
+      u_min_ = std::min(u_min_, u);
+      u_max_ = std::max(u_max_, u);
     }
   }
-  window_ =
-      std::make_unique<WindowedRotationBound>(costs, options_.with_uncertainty, engine_.uses_avx2(),
-                                              largest, u_min, u_max, engine_.uses_avx512());
-  window_rows_.reserve(nodes_.size());
+  BuildWindow();
+}
+
+void MapMatcher::BuildWindow() {
+  window_ = std::make_unique<WindowedRotationBound>(costs_, options_.with_uncertainty,
+                                                    engine_.uses_avx2(), window_size_, u_min_,
+                                                    u_max_, engine_.uses_avx512());
+  window_rows_.clear();
+  window_rows_.reserve(prepared_.size());
   for (const PreparedReference& p : prepared_) window_rows_.push_back(window_->RowIndex(p));
+  ++generation_;
+}
+
+void MapMatcher::Prepare(std::size_t i) {
+  const Fingerprint& f = nodes_[i];
+  PreparedReference p = engine_.PrepareReference(f);
+  const BoundProfile profile = MakeBoundProfile(f, options_.with_uncertainty);
+  if (i == prepared_.size()) {
+    prepared_.push_back(std::move(p));
+    profiles_.Add(profile);
+    window_rows_.emplace_back();
+  } else {
+    prepared_[i] = std::move(p);
+    profiles_.Replace(i, profile);
+  }
+  screenable_ = screenable_ && prepared_[i].screenable && f.size() < 60000;
+  // The windowed bound's u bands must cover every node's u (else it would not bound); a node
+  // longer than it was built for is only not window-screened, so its size doubles, rarely.
+  bool rebuild = false;
+  for (double u : prepared_[i].u) {
+    if (u < u_min_ || u > u_max_) {
+      u_min_ = std::min(u_min_, u);
+      u_max_ = std::max(u_max_, u);
+      rebuild = true;
+    }
+  }
+  if (static_cast<int>(f.size()) > window_size_) {
+    window_size_ = std::max(2 * window_size_, static_cast<int>(f.size()));
+    rebuild = true;
+  }
+  if (rebuild) {
+    BuildWindow();
+  } else {
+    window_rows_[i] = window_->RowIndex(prepared_[i]);
+  }
+}
+
+std::size_t MapMatcher::Add(Fingerprint node) {
+  nodes_.push_back(std::move(node));
+  Prepare(nodes_.size() - 1);
+  return nodes_.size() - 1;
+}
+
+void MapMatcher::Replace(std::size_t i, Fingerprint node) {
+  if (i >= nodes_.size()) throw Error("MapMatcher::Replace: no node " + std::to_string(i));
+  nodes_[i] = std::move(node);
+  Prepare(i);
+}
+
+MapQuery MapMatcher::PrepareQuery(const Fingerprint& query) const {
+  MapQuery q;
+  q.prepared = engine_.PrepareQuery(query);
+  q.window = window_->Prepare(q.prepared);
+  q.profile = MakeBoundProfile(query, options_.with_uncertainty);
+  q.screenable = q.prepared.screenable && query.size() < 60000;
+  q.generation = generation_;
+  return q;
+}
+
+MapMatch MapMatcher::Cost(std::size_t i, const MapQuery& query) const {
+  const RotationMatch r = *engine_.BestWithin(prepared_[i], query.prepared, kInfinity);
+  return {i, r.cost, r.rotation};
 }
 
 double MapMatcher::PreparedBytesPerNode() const {
@@ -74,22 +143,39 @@ std::vector<MapMatch> MapMatcher::AllCosts(const Fingerprint& query) const {
 // stats, with the steps that offer nodes to it.
 class MapMatcher::TopKSearch {
  public:
-  TopKSearch(const MapMatcher& m, const Fingerprint& query, std::size_t k, TopKResult& out)
+  TopKSearch(const MapMatcher& m, const MapQuery& query, std::size_t k, TopKResult& out)
       : m_(m),
-        q_(m.engine_.PrepareQuery(query)),
-        wq_(m.window_->Prepare(q_)),
+        query_(query),
+        q_(query.prepared),
+        wq_(query.window),
         k_(k),
         heap_(out.matches),
         st_(out.stats),
         // The bounds assume costs >= 0; with a negative or NaN u anywhere, evaluate everything.
-        prune_(m.options_.prune && m.screenable_ && q_.screenable && query.size() < 60000) {}
+        prune_(m.options_.prune && m.screenable_ && query.screenable) {}
 
-  // Offers every node, in node order, or (prune_) those the bounds cannot exclude.
-  void Run(const Fingerprint& query) {
+  // Offers every node, in node order, or (prune_) those the bounds cannot exclude; the known
+  // matches go straight into the top-k (a low k-th cost from the start prunes more).
+  void Run(std::vector<MapMatch> known) {
+    std::sort(known.begin(), known.end(),
+              [](const MapMatch& a, const MapMatch& b) { return a.index < b.index; });
+    known.erase(
+        std::unique(known.begin(), known.end(),
+                    [](const MapMatch& a, const MapMatch& b) { return a.index == b.index; }),
+        known.end());
+    for (const MapMatch& match : known) Keep(match);
+    st_.known = known.size();
+    const auto is_known = [&](std::size_t i) {
+      return std::binary_search(
+          known.begin(), known.end(), MapMatch{i, 0.0, 0},
+          [](const MapMatch& a, const MapMatch& b) { return a.index < b.index; });
+    };
     if (!prune_) {
-      for (std::size_t i = 0; i < m_.nodes_.size(); ++i) Offer(i);
+      for (std::size_t i = 0; i < m_.nodes_.size(); ++i) {
+        if (!is_known(i)) Offer(i);
+      }
     } else {
-      SweepByBounds(query);
+      SweepByBounds(known);
     }
   }
 
@@ -109,7 +195,10 @@ class MapMatcher::TopKSearch {
     }
     ++st_.exact;
     st_.rotations_rescored += static_cast<std::size_t>(r->rescored);
-    const MapMatch match{i, r->cost, r->rotation};
+    Keep({i, r->cost, r->rotation});
+  }
+
+  void Keep(const MapMatch& match) {
     if (heap_.size() < k_) {
       heap_.push_back(match);
       std::push_heap(heap_.begin(), heap_.end(), Better);
@@ -159,9 +248,9 @@ class MapMatcher::TopKSearch {
   // Bounds of every node (O(alphabet) each). A node whose bound exceeds the k-th best cost so
   // far cannot enter the top-k (its cost >= its bound > the k-th cost; a node whose cost equals
   // the k-th may still win on its lower index, so equality is evaluated).
-  void SweepByBounds(const Fingerprint& query) {
+  void SweepByBounds(const std::vector<MapMatch>& known) {
     const std::size_t nodes = m_.nodes_.size();
-    const BoundProfile qp = MakeBoundProfile(query, m_.options_.with_uncertainty);
+    const BoundProfile& qp = query_.profile;
     // Per-thread buffers: a fresh 100k-entry vector per query costs page faults.
     static thread_local std::vector<double> bound;
     static thread_local std::vector<std::pair<double, std::uint32_t>> order;
@@ -171,6 +260,7 @@ class MapMatcher::TopKSearch {
       bound[i] = m_.bounds_.Bound(m_.profiles_, i, qp);
       order[i] = {bound[i], static_cast<std::uint32_t>(i)};
     }
+    for (const MapMatch& m : known) bound[m.index] = order[m.index].first = kInfinity;  // kept
     // Seed with the nodes of lowest bound (the k-th cost falls fast), then sweep the rest in
     // node order, which streams memory, skipping every node whose bound exceeds the k-th cost
     // reached so far.
@@ -193,12 +283,13 @@ class MapMatcher::TopKSearch {
       }
     }
     if (pending_ != kNone) Offer(pending_);
-    st_.pruned_by_bounds = nodes - evaluated;
+    st_.pruned_by_bounds = nodes - evaluated - known.size();
   }
 
   const MapMatcher& m_;
-  const PreparedQuery q_;
-  const WindowedQuery wq_;
+  const MapQuery& query_;
+  const PreparedQuery& q_;
+  const WindowedQuery& wq_;
   const std::size_t k_;
   std::vector<MapMatch>& heap_;
   MapQueryStats& st_;
@@ -207,14 +298,26 @@ class MapMatcher::TopKSearch {
 };
 
 TopKResult MapMatcher::TopK(const Fingerprint& query, std::size_t k) const {
+  return TopK(PrepareQuery(query), k);
+}
+
+TopKResult MapMatcher::TopK(const MapQuery& query, std::size_t k,
+                            const std::vector<MapMatch>& known) const {
+  if (query.generation != generation_) {
+    throw Error("MapMatcher::TopK: the query was prepared before the nodes' bound was rebuilt");
+  }
   TopKResult out;
   out.stats.nodes = nodes_.size();
   if (k == 0 || nodes_.empty()) {
     out.stats.pruned_by_bounds = nodes_.size();
     return out;
   }
+  for (const MapMatch& m : known) {
+    if (m.index >= nodes_.size())
+      throw Error("MapMatcher::TopK: no node " + std::to_string(m.index));
+  }
   TopKSearch search(*this, query, k, out);
-  search.Run(query);
+  search.Run(known);
   std::sort(out.matches.begin(), out.matches.end(), Better);
   return out;
 }

@@ -36,14 +36,14 @@ std::vector<std::size_t> NewPlaceSample(std::size_t nodes, int size) {
 TopoSlam::TopoSlam(TopoSlamOptions options, TopoMap initial)
     : options_(std::move(options)),
       matcher_(CostModel(options_.matching), /*with_uncertainty=*/true),
-      engine_(CostModel(options_.matching), AllRotationOptions{/*with_uncertainty=*/true}),
+      nodes_by_fingerprint_({}, CostModel(options_.matching), MapMatcherOptions{}),
       map_(std::move(initial)),
       belief_(UniformBelief(map_.size())),
       first_session_node_(static_cast<int>(map_.size())),
       anchored_(map_.empty()) {
   for (const MapNode& node : map_.nodes()) {
     node_scans_.push_back(std::make_unique<PreparedScan>(node.scan));
-    node_fingerprints_.push_back(engine_.PrepareReference(node.fingerprint));
+    nodes_by_fingerprint_.Add(node.fingerprint);
   }
   options_.localization.Validate();
   options_.map_update.Validate();
@@ -70,7 +70,7 @@ int TopoSlam::CreateNode(const PlaceEvent& e) {
   node.scan = e.surroundings.empty() ? e.scan : e.surroundings;
   node.driven_m = driven_;
   node_scans_.push_back(std::make_unique<PreparedScan>(node.scan));
-  node_fingerprints_.push_back(engine_.PrepareReference(node.fingerprint));
+  nodes_by_fingerprint_.Add(node.fingerprint);
   if (e.truth) {
     node.truth_poses.push_back(e.truth->pose);
     node.truth_rooms.push_back(e.truth->room);
@@ -122,11 +122,10 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
   out.entropy = loc.entropy;
   out.best_cost = loc.aligned[static_cast<std::size_t>(best)]
                       ? loc.costs[static_cast<std::size_t>(best)]
-                      : engine_
-                            .BestWithin(node_fingerprints_[static_cast<std::size_t>(best)],
-                                        engine_.PrepareQuery(e.fingerprint),
-                                        std::numeric_limits<double>::infinity())
-                            ->cost;
+                      : nodes_by_fingerprint_
+                            .Cost(static_cast<std::size_t>(best),
+                                  nodes_by_fingerprint_.PrepareQuery(e.fingerprint))
+                            .cost;
   if (options_.localization.align_nodes == NodeAlignment::kPlausible) {
     PoolUnlikelyNodes(loc.aligned);
   }
@@ -196,8 +195,9 @@ TopoSlam::Localization TopoSlam::Localize(const PlaceEvent& e,
   const double tau = options_.matching.probability_temperature;
   Localization loc;
   loc.costs.assign(n, std::numeric_limits<double>::quiet_NaN());
+  loc.rotations.assign(n, 0);
   loc.aligned.assign(n, 0);
-  const PreparedQuery query = engine_.PrepareQuery(e.fingerprint);
+  const MapQuery query = nodes_by_fingerprint_.PrepareQuery(e.fingerprint);
   const std::vector<std::size_t> sample = NewPlaceSample(n, lo.new_place_sample);
   if (lo.align_nodes == NodeAlignment::kAll) {
     for (std::size_t s = 0; s < n; ++s) AlignNode(s, query, loc);
@@ -237,42 +237,24 @@ TopoSlam::Localization TopoSlam::Localize(const PlaceEvent& e,
   return loc;
 }
 
-void TopoSlam::AlignNode(std::size_t s, const PreparedQuery& query, Localization& loc) const {
+void TopoSlam::AlignNode(std::size_t s, const MapQuery& query, Localization& loc) const {
   if (loc.aligned[s]) return;
   loc.aligned[s] = 1;
-  loc.costs[s] =
-      engine_.BestWithin(node_fingerprints_[s], query, std::numeric_limits<double>::infinity())
-          ->cost;
+  const MapMatch m = nodes_by_fingerprint_.Cost(s, query);
+  loc.costs[s] = m.cost;
+  loc.rotations[s] = m.rotation;
 }
 
-void TopoSlam::AlignLowestCosts(const PreparedQuery& query, Localization& loc) const {
+void TopoSlam::AlignLowestCosts(const MapQuery& query, Localization& loc) const {
   const auto k = static_cast<std::size_t>(options_.localization.top_k);
-  if (k == 0) return;
-  // A max-heap of the k lowest costs so far; a node tying the k-th is aligned too.
-  std::vector<double> heap;
-  const auto limit = [&] {
-    return heap.size() < k ? std::numeric_limits<double>::infinity() : heap.front();
-  };
-  const auto keep = [&](double cost) {
-    if (heap.size() == k && cost >= heap.front()) return;
-    if (heap.size() == k) {
-      std::pop_heap(heap.begin(), heap.end());
-      heap.pop_back();
-    }
-    heap.push_back(cost);
-    std::push_heap(heap.begin(), heap.end());
-  };
+  // The nodes aligned already start the top-k (a low k-th cost from the start prunes more).
+  std::vector<MapMatch> known;
   for (std::size_t s = 0; s < loc.aligned.size(); ++s) {
-    if (loc.aligned[s]) {
-      keep(loc.costs[s]);
-      continue;
-    }
-    const std::optional<RotationMatch> r =
-        engine_.BestWithin(node_fingerprints_[s], query, limit());
-    if (!r) continue;  // above the k-th best: not among the lowest
-    loc.aligned[s] = 1;
-    loc.costs[s] = r->cost;
-    keep(r->cost);
+    if (loc.aligned[s]) known.push_back({s, loc.costs[s], loc.rotations[s]});
+  }
+  for (const MapMatch& m : nodes_by_fingerprint_.TopK(query, k, known).matches) {
+    loc.aligned[m.index] = 1;
+    loc.costs[m.index] = m.cost;
   }
 }
 
@@ -436,7 +418,7 @@ void TopoSlam::UpdateNode(int best, const PlaceEvent& e, bool was_sure, const Po
   MapNode& node = map_.node(best);
   const MatchResult match = matcher_.Match(node.fingerprint, e.fingerprint);
   node.fingerprint = UpdateFingerprint(node.fingerprint, e.fingerprint, match, options_.map_update);
-  node_fingerprints_[static_cast<std::size_t>(best)] = engine_.PrepareReference(node.fingerprint);
+  nodes_by_fingerprint_.Replace(static_cast<std::size_t>(best), node.fingerprint);
   ++node.visits;
   if (e.truth) {
     node.truth_poses.push_back(e.truth->pose);

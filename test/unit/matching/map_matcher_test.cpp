@@ -8,6 +8,7 @@
 #include <random>
 #include <string>
 
+#include "fp/common/error.h"
 #include "fp/matching/global_alignment.h"
 #include "fp/test/noisy_copies.h"
 #include "fp/test/random_fingerprints.h"
@@ -67,6 +68,55 @@ TEST(MapMatcher, PrunedTopKEqualsUnprunedAndReference) {
     }
   }
   EXPECT_GE(queries, 1000);
+}
+
+// A matcher grown node by node, with nodes replaced (a map being built and updated), answers as
+// one built from the final nodes and as the reference ranking; a node longer than any before
+// and one whose u leaves [0, 1] rebuild its windowed bound, after which an old query is refused.
+TEST(MapMatcher, NodesAddedAndReplacedInPlaceAnswerAsAFreshMatcher) {
+  std::mt19937 rng(29);
+  const CostModel costs;
+  const GlobalAlignment ga(costs, true);
+  MapMatcher grown({}, costs);
+  std::vector<Fingerprint> nodes;
+  for (int i = 0; i < 120; ++i) {
+    Fingerprint f = test::RealisticFingerprint(rng, 0, i == 90 ? 80 : 40, i % 2);
+    if (i == 100) f.features.front().u = 1.4;  // outside the bands built so far
+    nodes.push_back(f);
+    ASSERT_EQ(grown.Add(f), static_cast<std::size_t>(i));
+    if (i % 7 == 3) {  // an update of an earlier node
+      const std::size_t j = rng() % nodes.size();
+      nodes[j] = test::NoisyCopy(rng, nodes[j]);
+      grown.Replace(j, nodes[j]);
+    }
+  }
+  const MapMatcher fresh(nodes, costs);
+  for (int t = 0; t < 60; ++t) {
+    const Fingerprint q = t % 2 ? test::NoisyCopy(rng, nodes[rng() % nodes.size()])
+                                : test::RealisticFingerprint(rng, 0, 45, t % 4 == 0);
+    const std::size_t k = std::vector<std::size_t>{1, 5, 16}[t % 3];
+    const TopKResult a = grown.TopK(q, k);
+    ASSERT_EQ(a.matches, fresh.TopK(q, k).matches) << "query " << t;
+    if (t % 10 == 0) {
+      ASSERT_EQ(a.matches, ReferenceTopK(ga, nodes, q, k)) << "query " << t;
+    }
+    const MapQuery prepared = grown.PrepareQuery(q);
+    const std::size_t i = rng() % nodes.size();
+    EXPECT_EQ(grown.Cost(i, prepared).cost, ga.Cost(nodes[i], q));
+    // Nodes whose costs the caller knows start the top-k: the same answer, fewer evaluated.
+    std::vector<MapMatch> known;
+    for (int j = 0; j < 6; ++j) known.push_back(grown.Cost(rng() % nodes.size(), prepared));
+    known.push_back(known.front());  // a duplicate counts once
+    const TopKResult seeded = grown.TopK(prepared, k, known);
+    ASSERT_EQ(seeded.matches, a.matches) << "query " << t;
+    EXPECT_EQ(seeded.stats.pruned_by_bounds + seeded.stats.pruned_by_window +
+                  seeded.stats.pruned_by_screening + seeded.stats.exact + seeded.stats.known,
+              nodes.size());
+  }
+  const MapQuery old = grown.PrepareQuery(nodes[0]);
+  Fingerprint longest = test::RealisticFingerprint(rng, 0, 200, false);
+  grown.Add(longest);
+  EXPECT_THROW(grown.TopK(old, 3), Error);
 }
 
 TEST(MapMatcher, AllCostsAndPathsEqualTheReference) {

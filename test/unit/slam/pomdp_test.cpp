@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -49,6 +50,46 @@ TEST(Pomdp, OneStepOnAHandMadeMapEqualsTheHandComputedBelief) {
   EXPECT_DOUBLE_EQ(Entropy({1.0, 0.0}), 0.0);
 }
 
+// Pooled mass (a sparse belief's pruned nodes) is spread over every node, as an unmodelled move
+// is; the nodes the belief's own moves reach are listed once each, the others hold exactly the
+// background.
+TEST(Pomdp, PooledMassIsSpreadOverEveryNodeAndTheReachedNodesAreListed) {
+  const TopoMap map = ThreeNodeLine();
+  LocalizationOptions o;
+  o.odometry_sigma_relative = 0.0;
+  Drive drive;
+  drive.distance = 2.0;
+  const BeliefPrediction without = PredictBelief(map, {0.7, 0.0, 0.0}, drive, 0, o);
+  const BeliefPrediction with = PredictBelief(map, {0.7, 0.0, 0.0}, drive, 0, o, 0.3);
+  for (std::size_t s = 0; s < 3; ++s) EXPECT_NEAR(with.nodes[s], without.nodes[s] + 0.1, 1e-12);
+  EXPECT_NEAR(with.background, without.background + 0.1, 1e-12);
+  EXPECT_NEAR(with.new_place, without.new_place, 1e-12);
+  double total = with.new_place;
+  for (double p : with.nodes) total += p;
+  EXPECT_NEAR(total, 1.0, 1e-12);
+  // From node 0: it stays or drives its edge to node 1; node 2 is reached by no move.
+  std::vector<int> reached = with.reached;
+  std::sort(reached.begin(), reached.end());
+  EXPECT_EQ(reached, (std::vector<int>{0, 1}));
+  EXPECT_EQ(with.nodes[2], with.background);
+}
+
+// Runs of equal values (the nodes a sparse loop did not align) give what a value-by-value
+// computation gives.
+TEST(Pomdp, UpdateAndEntropyOverRunsOfEqualValuesEqualTheirDefinitions) {
+  const std::vector<double> prior = {0.1, 0.05, 0.05, 0.05, 0.3, 0.05, 0.4};
+  const std::vector<double> ll = {-1.0, -3.0, -3.0, -3.0, -0.5, -3.0, -2.0};
+  const std::vector<double> post = UpdateBelief(prior, ll);
+  double z = 0.0;
+  for (std::size_t i = 0; i < prior.size(); ++i) z += prior[i] * std::exp(ll[i]);
+  double h = 0.0;
+  for (std::size_t i = 0; i < prior.size(); ++i) {
+    const double p = prior[i] * std::exp(ll[i]) / z;
+    EXPECT_NEAR(post[i], p, 1e-15);
+    h -= p * std::log(p);
+  }
+  EXPECT_NEAR(Entropy(post), h, 1e-15);
+}
 TEST(Pomdp, TheDrivesDirectionTellsTheEdgesApart) {
   TopoMap map = ThreeNodeLine();  // nodes on a line, 2 m apart
   for (int i = 0; i < 3; ++i) map.node(i).pose = {2.0 * i, 0.0, 0.0};

@@ -19,8 +19,7 @@ float RoundDown(double x) {
 
 }  // namespace
 
-void PackedBoundProfiles::Add(const BoundProfile& p) {
-  Record r;
+void PackedBoundProfiles::Store(const BoundProfile& p, Record& r) {
   r.offset = static_cast<std::uint32_t>(values_.size());
   r.symbols = p.symbols;
   r.size = static_cast<std::uint16_t>(p.size);
@@ -28,12 +27,34 @@ void PackedBoundProfiles::Add(const BoundProfile& p) {
   r.start = p.start;
   for (double v : p.u_prefix) values_.push_back(RoundDown(v));
   for (double v : p.symbol_prefix) values_.push_back(RoundDown(v));
+  r.length = static_cast<std::uint32_t>(values_.size() - r.offset);
+}
+
+void PackedBoundProfiles::Add(const BoundProfile& p) {
+  Record r;
+  Store(p, r);
   records_.push_back(r);
 }
 
+void PackedBoundProfiles::Replace(std::size_t i, const BoundProfile& p) {
+  unused_values_ += records_[i].length;
+  Store(p, records_[i]);
+  if (unused_values_ > values_.size() / 2) {
+    // Compact: copy the live values in record order.
+    std::vector<float> live;
+    live.reserve(values_.size() - unused_values_);
+    for (Record& r : records_) {
+      const auto begin = values_.begin() + r.offset;
+      r.offset = static_cast<std::uint32_t>(live.size());
+      live.insert(live.end(), begin, begin + static_cast<std::ptrdiff_t>(r.length));
+    }
+    values_ = std::move(live);
+    unused_values_ = 0;
+  }
+}
+
 std::size_t PackedBoundProfiles::bytes(std::size_t i) const {
-  const std::size_t end = i + 1 < records_.size() ? records_[i + 1].offset : values_.size();
-  return sizeof(Record) + sizeof(float) * (end - records_[i].offset);
+  return sizeof(Record) + sizeof(float) * records_[i].length;
 }
 
 std::size_t BoundProfile::bytes() const {

@@ -9,9 +9,12 @@
 // see all_rotation_alignment.h).
 //
 // Trade-off against calling a Matcher per node (RankReferences): much faster for one query
-// against many nodes and the same results, but an immutable node set built up front (about
-// 50 bytes per feature) and global alignment only; paths and headings are computed with the
-// reference implementation for the returned matches only (MatchTopK).
+// against many nodes and the same results, but the nodes are held prepared (about 50 bytes per
+// feature) and global alignment only; paths and headings are computed with the reference
+// implementation for the returned matches only (MatchTopK). Nodes are added and replaced in
+// place (a map that grows and whose fingerprints are updated, topo_slam.h), each in O(its
+// features); only a node whose u leaves the range the windowed bound was built for re-indexes
+// all nodes (O(total features)), and a node longer than the window's size is not window-screened.
 #pragma once
 
 #include <cstddef>
@@ -54,7 +57,19 @@ struct MapQueryStats {
   std::size_t pruned_by_window = 0;     ///< rejected by the windowed rotation bound
   std::size_t pruned_by_screening = 0;  ///< screened (or abandoned) above the k-th best
   std::size_t exact = 0;                ///< evaluated to their exact cost
+  std::size_t known = 0;                ///< given with their exact cost by the caller
   std::size_t rotations_rescored = 0;   ///< rotations re-run in double
+};
+
+/// A query prepared once for several calls (Cost, TopK).
+struct MapQuery {
+  PreparedQuery prepared;
+  WindowedQuery window;
+  BoundProfile profile;
+  bool screenable = false;  ///< the bounds apply (u finite and >= 0, < 60000 features)
+  /// The matcher's bound when prepared: valid until the next Add or Replace that rebuilds it
+  /// (TopK throws for a stale query).
+  std::uint64_t generation = 0;
 };
 
 struct TopKResult {
@@ -74,9 +89,23 @@ class MapMatcher {
   std::size_t size() const { return nodes_.size(); }
   const Fingerprint& node(std::size_t i) const { return nodes_[i]; }
 
+  /// Appends a node (its index is size() before the call).
+  std::size_t Add(Fingerprint node);
+  /// Replaces node i's fingerprint (a map update).
+  void Replace(std::size_t i, Fingerprint node);
+
+  MapQuery PrepareQuery(const Fingerprint& query) const;
+  /// Node i's exact cost and best rotation.
+  MapMatch Cost(std::size_t i, const MapQuery& query) const;
+
   /// The k nodes of lowest cost (all nodes if k >= size()), exactly as ranking every node by
   /// the reference GlobalAlignment and sorting by (cost, index). k = 0: empty.
   TopKResult TopK(const Fingerprint& query, std::size_t k) const;
+  /// `known`: nodes whose exact costs and rotations (as Cost gives them) the caller has already;
+  /// they enter the top-k as given and are not evaluated again (a low k-th cost from the start
+  /// lets the bounds skip more nodes). The result is the same.
+  TopKResult TopK(const MapQuery& query, std::size_t k,
+                  const std::vector<MapMatch>& known = {}) const;
 
   /// Every node's exact cost and rotation, in node order (no pruning possible).
   std::vector<MapMatch> AllCosts(const Fingerprint& query) const;
@@ -93,6 +122,11 @@ class MapMatcher {
  private:
   class TopKSearch;  // the state and steps of one TopK query
 
+  // Node i's prepared data, bound profile and window rows (i == size(): a new node).
+  void Prepare(std::size_t i);
+  // The windowed bound for the nodes' u range and sizes, and every node's rows.
+  void BuildWindow();
+
   std::vector<Fingerprint> nodes_;
   MapMatcherOptions options_;
   AllRotationAlignment engine_;
@@ -102,6 +136,12 @@ class MapMatcher {
   PackedBoundProfiles profiles_;
   std::vector<std::vector<std::uint16_t>> window_rows_;
   std::unique_ptr<WindowedRotationBound> window_;
+  CostModel costs_;
+  // What window_ was built for: the largest node and the u range.
+  int window_size_ = 0;
+  double u_min_ = 0.0;
+  double u_max_ = 1.0;
+  std::uint64_t generation_ = 0;  // BuildWindow calls
   // Every node's u finite and >= 0 (the bounds assume costs >= 0) and < 60000 features;
   // otherwise TopK evaluates every node exactly.
   bool screenable_ = true;

@@ -21,8 +21,8 @@
 // At scale (align_nodes = plausible, pomdp.h): an event aligns its fingerprint exactly only with
 // the nodes the motion model reaches from the belief, an even sample of the map (which the
 // new-place likelihood averages), the nodes nearest the robot and, when the robot was not sure
-// at the previous event, the top_k of lowest cost (an early-abandoning sweep). Every other node
-// is taken to look like an average place (the new-place likelihood) and its posterior mass is
+// at the previous event, the top_k of lowest cost (MapMatcher::TopK, map_matcher.h). Every other
+// node is taken to look like an average place (the new-place likelihood) and its posterior mass is
 // pooled with that of nodes below belief_floor: kept, and spread over every node at the next
 // prediction, as an unmodelled move is. The dense loop (align_nodes = all) is the reference.
 // With an initial map and mapping off this is global localization from a uniform belief;
@@ -41,6 +41,7 @@
 #include "fp/matching/all_rotation_alignment.h"
 #include "fp/matching/cost_model.h"
 #include "fp/matching/global_alignment.h"
+#include "fp/matching/map_matcher.h"
 #include "fp/matching/scan_alignment.h"
 #include "fp/slam/fingerprint_update.h"
 #include "fp/slam/pomdp.h"
@@ -119,18 +120,18 @@ class TopoSlam {
     std::vector<double> nodes;
     double new_place = 0.0;
     double entropy = 0.0;
-    std::vector<double> costs;  ///< of the nodes aligned (NaN elsewhere)
-    std::vector<char> aligned;  ///< whether each node's fingerprint was aligned exactly
+    std::vector<double> costs;   ///< of the nodes aligned (NaN elsewhere)
+    std::vector<int> rotations;  ///< their best rotations
+    std::vector<char> aligned;   ///< whether each node's fingerprint was aligned exactly
     std::vector<Verification> alignments;
   };
   /// `search_all`: also align the top_k nodes of lowest cost (align_nodes = plausible).
   Localization Localize(const PlaceEvent& event, const std::optional<Pose2D>& last_odometry,
                         bool search_all) const;
   // Aligns node `s`'s fingerprint with the query into `loc` (once).
-  void AlignNode(std::size_t s, const PreparedQuery& query, Localization& loc) const;
-  // Aligns the top_k nodes of lowest cost: an early-abandoning sweep over every node (each
-  // alignment stops once every rotation is above the k-th best cost so far).
-  void AlignLowestCosts(const PreparedQuery& query, Localization& loc) const;
+  void AlignNode(std::size_t s, const MapQuery& query, Localization& loc) const;
+  // Aligns the top_k nodes of lowest cost (MapMatcher::TopK: nodes skipped by lower bounds).
+  void AlignLowestCosts(const MapQuery& query, Localization& loc) const;
   // The nodes with scans whose poses are comparable with the odometry's, nearest `robot`.
   std::vector<std::size_t> NearestNodes(const Pose2D& robot, std::size_t count) const;
   // After an event, align_nodes = plausible: the mass of the nodes not aligned or below
@@ -172,11 +173,11 @@ class TopoSlam {
   int FirstComparableNode() const { return anchored_ ? 0 : first_session_node_; }
 
   TopoSlamOptions options_;
-  GlobalAlignment matcher_;      ///< paths for the map update
-  AllRotationAlignment engine_;  ///< the same costs, fast, for matching against every node
-  ScanAligner scans_;            ///< ICP of an event's scan against a node's
+  GlobalAlignment matcher_;  ///< paths for the map update
+  /// The nodes' fingerprints, prepared for exact costs and the top-k (the same costs, fast).
+  MapMatcher nodes_by_fingerprint_;
+  ScanAligner scans_;  ///< ICP of an event's scan against a node's
   std::vector<std::unique_ptr<PreparedScan>> node_scans_;  ///< per node, ready to align
-  std::vector<PreparedReference> node_fingerprints_;       ///< per node, ready for engine_
   double driven_ = 0.0;  ///< metres driven between this session's events
   TopoMap map_;
   std::vector<double> belief_;

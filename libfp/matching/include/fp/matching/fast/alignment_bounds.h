@@ -59,6 +59,9 @@ class PackedBoundProfiles {
  public:
   /// Appends one reference's profile; its index is size() before the call.
   void Add(const BoundProfile& profile);
+  /// Replaces reference i's profile. Its values are appended (the old ones stay unused until
+  /// they outweigh the live ones, when the store is compacted), so that no other moves.
+  void Replace(std::size_t i, const BoundProfile& profile);
   std::size_t size() const { return records_.size(); }
   /// Bytes held for reference i (its record and its prefix sums).
   std::size_t bytes(std::size_t i) const;
@@ -67,13 +70,18 @@ class PackedBoundProfiles {
   friend class AlignmentLowerBound;
   struct Record {
     std::uint32_t offset = 0;  // u prefix (size + 1 floats), then the symbol blocks
+    std::uint32_t length = 0;  // floats from offset
     std::uint32_t symbols = 0;
     std::uint16_t size = 0;
     std::array<std::uint16_t, kSymbolCount> count{};
     std::array<std::uint16_t, kSymbolCount> start{};  // relative to the symbol blocks
   };
+  // The values of `p` appended to values_ (u prefix, then the symbol blocks), in record `r`.
+  void Store(const BoundProfile& p, Record& r);
+
   std::vector<Record> records_;
   std::vector<float> values_;
+  std::size_t unused_values_ = 0;  // replaced records' old values
 };
 
 /// The two bounds for one cost table. Immutable; cheap to copy.
