@@ -72,8 +72,8 @@ TEST(CarmenLoopsOtherNoise, IntelWithSeed4) {
   mrpt::system::deleteFilesInDirectory(dir, true);
 }
 
-// Measured: intel 135/145 recognised, 0 of 136 merges false, 0.83 nodes per place; aces 28/29,
-// 0/28, 0.88; freiburg-101 31/31, 0/36, 0.72; orebro 17/20, 0/18, 0.96.
+// Measured: intel 135/145 recognised, 0 of 136 merges false, 0.83 nodes per place; aces 27/29,
+// 0/27, 0.89; freiburg-101 31/31, 0/36, 0.72; orebro 17/20, 0/18, 0.96.
 TEST_P(CarmenLoops, RecognisesRevisitsWithoutFalseMerges) {
   const std::string name = GetParam();
   const std::string dir = ScratchDir(name);
