@@ -1,13 +1,15 @@
-// topo-slam's main job at scale (issue 19): one place event (TopoSlam::Process: the POMDP step
-// over the whole map, localization only) on maps of 1k, 10k and 100k nodes, in two regimes:
+// topo-slam's main job at scale (issue 19): one place event (TopoSlam::Process: the POMDP step,
+// localization only) on maps of 1k, 10k and 100k nodes, in two regimes:
 //  - slam/tracking/<nodes>: the belief has converged (the robot drives along the map, each
 //    event a fresh observation of the next node, 1.5 m on);
 //  - slam/global/<nodes>: a uniform belief (the first event of a global localization: a new
 //    TopoSlam on the map, whose construction is not timed).
 // Counters: ms_per_event (this thread's CPU time: the machine is shared), bytes_per_node (the
 // resident memory a TopoSlam on the map adds — its copy of the map, fingerprints included, and
-// its per-node data — over the nodes), share_exact (the share
-// of the map's nodes whose fingerprint the event aligned exactly: fingerprint_alignments()).
+// its per-node data — over the nodes), share_exact (the share of the map's nodes whose
+// fingerprint the event aligned exactly: fingerprint_alignments()); tracking also share_unsure
+// (events after which the robot was not sure) and share_searched (events that searched the whole
+// map for its top_k: map_searches()).
 // The map (fp/test/extracted_like_fingerprints.h): places of 10 similar nodes, as a robot makes
 // them, on a serpentine path 1.5 m per node, each joined to the next by an edge; no laser scans,
 // so the scan check (a bounded number of ICP alignments per event) is left out.
@@ -100,6 +102,7 @@ void BM_Tracking(benchmark::State& state) {
   // Converge first: a few events along the path from node 0.
   for (; node < 5; ++node) slam.Process(EventAt(s, node, rng));
   const std::uint64_t aligned_before = slam.fingerprint_alignments();
+  const std::uint64_t searches_before = slam.map_searches();
   double cpu_ms = 0.0, unsure = 0.0;
   for (auto _ : state) {
     const fp::PlaceEvent e = EventAt(s, node % nodes, rng);
@@ -115,8 +118,11 @@ void BM_Tracking(benchmark::State& state) {
   state.counters["bytes_per_node"] = s.bytes_per_node;
   state.counters["share_exact"] =
       static_cast<double>(slam.fingerprint_alignments() - aligned_before) / (events * nodes);
-  // Events after which the robot was not sure (the next one searches the whole map).
+  // Events after which the robot was not sure, and events that searched the whole map for its
+  // top_k (not sure at the previous event, and much of the belief pooled).
   state.counters["share_unsure"] = unsure / events;
+  state.counters["share_searched"] =
+      static_cast<double>(slam.map_searches() - searches_before) / events;
 }
 
 void BM_Global(benchmark::State& state) {

@@ -26,6 +26,7 @@ const OptionTable<LocalizationOptions>& LocalizationOptions::Table() {
       EnumerationKey("align_nodes", &O::align_nodes,
                      {{"all", NodeAlignment::kAll}, {"plausible", NodeAlignment::kPlausible}}),
       IntegerKey("top_k", &O::top_k, AtLeast(0)),
+      RealKey("lost_pooled_mass", &O::lost_pooled_mass, Interval('[', 0, 1, ']')),
       RealKey("belief_floor", &O::belief_floor, Interval('[', 0, 1, ')')),
       IntegerKey("scan_candidates", &O::scan_candidates, AtLeast(0)),
       IntegerKey("scan_candidates_near", &O::scan_candidates_near, AtLeast(0)),

@@ -91,10 +91,13 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
     if (options_.mapping) StartMap(e, out);
     return out;
   }
-  // A robot sure of its place at the previous event is near the nodes its motion reaches;
-  // otherwise (global localization, after a new place or a kidnapping) it may be anywhere.
+  // A robot sure of its place at the previous event is near the nodes its motion reaches; so is
+  // one unsure between nodes that explained that event well (little of the belief pooled).
+  // Otherwise (global localization, a kidnapping) it may be anywhere: the whole map's top_k.
   const bool sure_just_before = last_node_ >= 0 && last_node_event_ == out.event - 1;
-  const Localization loc = Localize(e, last_world, !sure_just_before);
+  const bool lost = !sure_just_before && pooled_ >= options_.localization.lost_pooled_mass;
+  const Localization loc = Localize(e, last_world, lost);
+  if (lost && options_.localization.align_nodes == NodeAlignment::kPlausible) ++map_searches_;
   fingerprint_alignments_ += static_cast<std::uint64_t>(
       std::count(loc.aligned.begin(), loc.aligned.end(), static_cast<char>(1)));
   Reframe(e, loc);

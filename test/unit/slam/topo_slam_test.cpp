@@ -163,6 +163,37 @@ TEST(TopoSlam, ThePlausibleLoopDecidesAsTheDenseLoopAligningFewerNodes) {
   EXPECT_NEAR(total, 1.0, 1e-9);
 }
 
+// Kidnapped while sure (align_nodes = plausible): the motion model reaches none of the right
+// nodes, so the nodes it tracks explain the next event no better than an average place; much
+// of the belief is pooled, the robot is lost, and the next event searches the whole map.
+TEST(TopoSlam, ASparseLoopKidnappedWhileSureSearchesTheMapAndIsRightAgain) {
+  std::mt19937 rng(31);
+  const int n = 40;
+  const SyntheticWorld w = MakeLoop(rng, n);
+  TopoSlamOptions o;
+  o.localization.new_place_sample = 8;
+  o.localization.top_k = 4;
+  TopoSlam mapper(o);
+  for (int i = 0; i < n; ++i) mapper.Process(Visit(w, i, rng, i));
+  ASSERT_EQ(mapper.map().size(), static_cast<std::size_t>(n));
+  o.mapping = false;
+  TopoSlam localizer(o, mapper.map());
+  // Sure along places 0..5 (the first event searches: nothing is tracked yet).
+  for (int i = 0; i < 6; ++i) localizer.Process(Visit(w, i, rng, 100 + i));
+  const EventOutcome before = localizer.Process(Visit(w, 6, rng, 106));
+  EXPECT_EQ(before.best_node, 6);
+  const std::uint64_t searches = localizer.map_searches();
+  // Carried to place 25 with odometry that says it drove on from place 6.
+  int right = 0;
+  for (int k = 0; k < 6; ++k) {
+    PlaceEvent e = Visit(w, 25 + k, rng, 107 + k);
+    e.odometry = w.poses[static_cast<std::size_t>(7 + k)];
+    if (localizer.Process(e).best_node == 25 + k) ++right;
+  }
+  EXPECT_GT(localizer.map_searches(), searches);
+  EXPECT_GE(right, 4);  // wrong at the kidnapping itself, perhaps one more
+}
+
 // Four places with nothing in common, and a revisit of place 0 that misreads four of its ten
 // features: its cost is high in absolute terms (as every cost is for a sensor that matches
 // poorly), yet far lower than any other node's.

@@ -72,8 +72,11 @@ struct LocalizationOptions : public TableOptions<LocalizationOptions> {
   int new_place_sample = 64;
   NodeAlignment align_nodes = NodeAlignment::kPlausible;
   /// With align_nodes = plausible: the nodes of lowest fingerprint cost aligned exactly when the
-  /// robot was not sure at the previous event (global localization, a kidnapping, a loop).
+  /// robot may be lost: it was not sure at the previous event and at least lost_pooled_mass of
+  /// its belief was pooled then (the nodes it tracks explained that event little better than an
+  /// average place does: global localization, a kidnapping).
   int top_k = 16;
+  double lost_pooled_mass = 0.01;
   /// With align_nodes = plausible: a node whose belief falls below this is pooled — its mass
   /// kept, spread over every node at the next prediction, as an unmodelled move is.
   double belief_floor = 1e-6;

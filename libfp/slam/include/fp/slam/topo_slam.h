@@ -20,9 +20,10 @@
 // the fit puts the robot (Reframe), so that new nodes are placed where the walls are.
 // At scale (align_nodes = plausible, pomdp.h): an event aligns its fingerprint exactly only with
 // the nodes the motion model reaches from the belief, an even sample of the map (which the
-// new-place likelihood averages), the nodes nearest the robot and, when the robot was not sure
-// at the previous event, the top_k of lowest cost (MapMatcher::TopK, map_matcher.h). Every other
-// node is taken to look like an average place (the new-place likelihood) and its posterior mass is
+// new-place likelihood averages), the nodes nearest the robot and, when the robot may be lost
+// (not sure at the previous event, with lost_pooled_mass of its belief pooled), the top_k of
+// lowest cost (MapMatcher::TopK, map_matcher.h). Every other node is taken to look like an
+// average place (the new-place likelihood) and its posterior mass is
 // pooled with that of nodes below belief_floor: kept, and spread over every node at the next
 // prediction, as an unmodelled move is. The dense loop (align_nodes = all) is the reference.
 // With an initial map and mapping off this is global localization from a uniform belief;
@@ -105,6 +106,9 @@ class TopoSlam {
   /// Exact fingerprint alignments computed so far, over all events (the scale benchmark's
   /// share_exact; with align_nodes = all, every node at every event).
   std::uint64_t fingerprint_alignments() const { return fingerprint_alignments_; }
+  /// Events that searched the whole map for its top_k (align_nodes = plausible: the robot may
+  /// have been lost).
+  std::uint64_t map_searches() const { return map_searches_; }
 
  private:
   /// A node's scan checked against an event's: where it puts the robot and its evidence
@@ -125,7 +129,8 @@ class TopoSlam {
     std::vector<char> aligned;   ///< whether each node's fingerprint was aligned exactly
     std::vector<Verification> alignments;
   };
-  /// `search_all`: also align the top_k nodes of lowest cost (align_nodes = plausible).
+  /// `search_all`: also align the top_k nodes of lowest cost (align_nodes = plausible): the
+  /// robot may be lost.
   Localization Localize(const PlaceEvent& event, const std::optional<Pose2D>& last_odometry,
                         bool search_all) const;
   // Aligns node `s`'s fingerprint with the query into `loc` (once).
@@ -185,6 +190,7 @@ class TopoSlam {
   int events_ = 0;
   int loop_closures_ = 0;
   std::uint64_t fingerprint_alignments_ = 0;
+  std::uint64_t map_searches_ = 0;
   std::optional<Pose2D> last_odometry_;
   int last_node_ = -1;          ///< node of the previous event when the robot was sure of it
   int first_session_node_ = 0;  ///< nodes from here on were made in this session
