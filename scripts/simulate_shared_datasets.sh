@@ -11,7 +11,7 @@ mkdir -p "$out"
 run() {  # name, then fp-simulate arguments
   local name=$1; shift
   local start=$SECONDS
-  "$sim" "$@" --seed 1 -o "$out/$name.rawlog" -t "$out/$name.truth" 2>"$out/$name.log"
+  "$sim" "$@" --seed 1 -o "$out/$name.rawlog" --truth-out "$out/$name.truth" 2>"$out/$name.log"
   local frames
   frames=$(rawlog-edit --info -i "$out/$name.rawlog" 2>&1 | sed -n 's/^Overall number of objects *: //p')
   printf '%-28s %6s objects %9s bytes %4ss\n' "$name" "$frames" \
@@ -20,7 +20,7 @@ run() {  # name, then fp-simulate arguments
 for plan in "$shared"/floorplans/*_gt_segmentation.png; do
   name=$(basename "$plan" _gt_segmentation.png)
   for mode in places path; do
-    run "$name.$mode" -f "$shared/floorplans/$name.png" --rooms-image "$plan" -m $mode
+    run "$name.$mode" -f "$shared/floorplans/$name.png" --rooms-image "$plan" -w $mode
   done
 done
 for log in "$shared"/carmen/*.log.gz; do

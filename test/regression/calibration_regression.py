@@ -40,7 +40,8 @@ def tool(bin_dir, name):
 def simulate_tour(bin_dir, plan, stem):
     subprocess.run([tool(bin_dir, "fp-simulate"), "-f", os.path.join(PLANS_DIR, plan + ".png"),
                     "--rooms-image", os.path.join(PLANS_DIR, plan + "_gt_segmentation.png"),
-                    "-m", "path", "--seed", "1", "-o", stem + ".rawlog", "-t", stem + ".truth"],
+                    "-w", "path", "--seed", "1", "-o", stem + ".rawlog", "--truth-out",
+                    stem + ".truth"],
                    check=True, stderr=subprocess.DEVNULL)
 
 
@@ -82,8 +83,8 @@ def table1(plan, config, out):
 
 
 def topo_slam(bin_dir, stem, config, out_dir):
-    cmd = [tool(bin_dir, "topo-slam"), "-i", stem + ".rawlog", "-t", stem + ".truth", "-o",
-           out_dir, "-q"] + (["-c", config] if config else [])
+    cmd = [tool(bin_dir, "topo-slam"), "-i", stem + ".rawlog", "-t", stem + ".truth", "-d",
+           out_dir, "--quiet"] + (["-c", config] if config else [])
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
     with open(os.path.join(out_dir, "report.json")) as f:
         return json.load(f)["loop_closure"]

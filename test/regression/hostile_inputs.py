@@ -227,14 +227,28 @@ def cases(shared):
         return lambda w: write(os.path.join(w, "c.ini"), text, "w")
 
     # Command lines.
-    add("help_does_nothing", "topo-slam", ["-i", rawlog, "-o", "D", "--help"], 0, r"",
+    add("help_does_nothing", "topo-slam", ["-i", rawlog, "-d", "D", "--help"], 0, r"",
         check=no_file("D"))
     add("help_alone", "topo-slam", ["--help"], 0, r"")
     add("version", "fp-match", ["--version"], 0, r"")
-    add("mistyped_option", "topo-slam", ["-i", rawlog, "-o", "D", "--map_out", "m"], 2,
+    add("mistyped_option", "topo-slam", ["-i", rawlog, "-d", "D", "--map_out", "m"], 2,
         r"^topo-slam: .*map_out.*--help", check=no_file("D"))
-    add("option_of_another_tool", "fp-extract", ["-i", rawlog, "-t", truth, "-o", "x.fp"], 2,
+    add("option_of_another_tool", "fp-extract", ["-i", rawlog, "-k", "3", "-o", "x.fp"], 2,
         r"^fp-extract: .*--help", check=no_file("x.fp"))
+    # Letters that changed meaning (README "Option letters"): exit 2 with the new spelling,
+    # before anything is read or written; renamed long options keep working.
+    add("retired_out_dir_letter", "topo-slam", ["-i", rawlog, "-o", "D"], 2,
+        r"^topo-slam: -o: no longer an option of topo-slam .*-d, --out-dir", check=no_file("D"))
+    add("retired_quiet_letter", "topo-slam", ["-i", rawlog, "-d", "D", "-q"], 2,
+        r"^topo-slam: -q: .*--quiet", check=no_file("D"))
+    add("retired_truth_output_letter", "fp-simulate",
+        ["-f", PLAN, "-o", "x.rawlog", "-t", "x.truth"], 2, r"^fp-simulate: -t: .*--truth-out",
+        check=no_file("x.rawlog", "x.truth"))
+    add("retired_mode_letter", "fp-simulate", ["-f", PLAN, "-m", "path", "-o", "x.rawlog"], 2,
+        r"^fp-simulate: -m: .*-w, --mode", check=no_file("x.rawlog"))
+    add("retired_descriptors_letter", "fp-eval", ["-i", DEMO_REFS, "-d", "x.desc"], 2,
+        r"^fp-eval: -d: .*--descriptors")
+    add("old_matcher_name_works", "fp-match", M + ["--matcher", "min_energy"], 0, r"")
     add("integer_overflow_argument", "fp-match", M + ["-k", "99999999999"], 2, r"^fp-match: .*-k")
     add("negative_top", "fp-match", M + ["-k", "-3"], 2, r"^fp-match: .*-k")
 
@@ -245,7 +259,7 @@ def cases(shared):
     add("config_number_with_unit", "fp-match", M + ["-c", "c.ini"], 1,
         r"c\.ini: \[matching\] probability_temperature=2kelvin: not a number",
         setup=config("[matching]\nprobability_temperature = 2kelvin\n"))
-    add("config_not_a_bool", "topo-slam", ["-i", rawlog, "-o", "D", "-c", "c.ini"], 1,
+    add("config_not_a_bool", "topo-slam", ["-i", rawlog, "-d", "D", "-c", "c.ini"], 1,
         r"c\.ini: \[events\] on_type_change=maybe: not a boolean",
         setup=config("[events]\non_type_change = maybe\n"), check=no_file("D"))
     add("config_key_outside_section", "fp-match", M + ["-c", "c.ini"], 1,
@@ -259,7 +273,7 @@ def cases(shared):
     add("config_is_fifo", "fp-match", M + ["-c", "pipe"], 1, r"pipe: .*not a regular file", timeout=20,
         setup=lambda w: os.mkfifo(os.path.join(w, "pipe")))
     add("config_integer_wraps", "fp-simulate",
-        ["-f", PLAN, "-m", "path", "-o", "x.rawlog", "-c", "c.ini"], 1,
+        ["-f", PLAN, "-w", "path", "-o", "x.rawlog", "-c", "c.ini"], 1,
         r"c\.ini: \[simulated_laser\] rays=4294967297: out of the integer range",
         setup=config("[simulated_laser]\nrays = 4294967297\n"), check=no_file("x.rawlog"))
 
@@ -278,7 +292,7 @@ def cases(shared):
 
     # Maps.
     def map_case(name, text, message):
-        add(name, "topo-slam", ["-i", rawlog, "-o", "D", "--map-in", "m.map"], 1, message,
+        add(name, "topo-slam", ["-i", rawlog, "-d", "D", "--map-in", "m.map"], 1, message,
             setup=lambda w: write(os.path.join(w, "m.map"), text, "w"))
     map_case("map_edge_from_wraps",
              map_text(edge_line="edge from=4294967296 to=1 odometry=1,0,0 distance=1 traversals=1"),
@@ -296,9 +310,9 @@ def cases(shared):
     # Truth files.
     add("truth_directory", "fp-extract", ["-i", rawlog, "--truth", ".", "-o", "x.fp"], 1,
         r"\.: .*(directory|not a regular)", check=no_file("x.fp"))
-    add("truth_empty", "topo-slam", ["-i", rawlog, "-t", "t.truth", "-o", "D"], 1,
+    add("truth_empty", "topo-slam", ["-i", rawlog, "-t", "t.truth", "-d", "D"], 1,
         r"t\.truth: truth file without any record", setup=lambda w: write(os.path.join(w, "t.truth"), b""))
-    add("truth_other_run", "topo-slam", ["-i", rawlog, "-t", "t.truth", "-o", "D"], 1,
+    add("truth_other_run", "topo-slam", ["-i", rawlog, "-t", "t.truth", "-d", "D"], 1,
         r"t\.truth: .*",
         setup=lambda w: write(os.path.join(w, "t.truth"),
                               "".join([l for l in open(truth) if not l.startswith("#")][:40]),
@@ -318,7 +332,7 @@ def cases(shared):
         data = open(rawlog, "rb").read()
         assert data[:2] == b"\x1f\x8b"
         write(os.path.join(w, "cut.rawlog"), data[:20])
-    add("rawlog_gzip_cut_after_header", "topo-slam", ["-i", "cut.rawlog", "-o", "D", "--map-out",
+    add("rawlog_gzip_cut_after_header", "topo-slam", ["-i", "cut.rawlog", "-d", "D", "--map-out",
                                                       "D/m.map"], 1,
         r"cut\.rawlog: truncated gzip file", setup=cut_gzip, check=no_file("D/m.map"))
 
@@ -335,12 +349,12 @@ def cases(shared):
         write(os.path.join(w, "cut.rawlog"), data[:len(data) // 2])
     add("rawlog_gzip_cut_middle", "fp-extract", ["-i", "cut.rawlog", "-o", "x.fp"], 1,
         r"cut\.rawlog: truncated gzip file", setup=cut_middle, check=no_file("x.fp"))
-    add("rawlog_is_png", "topo-slam", ["-i", PLAN, "-o", "D"], 1, r"small_office\.png: ")
+    add("rawlog_is_png", "topo-slam", ["-i", PLAN, "-d", "D"], 1, r"small_office\.png: ")
     add("rawlog_is_fp", "fp-extract", ["-i", DEMO_REFS, "-o", "x.fp"], 1, r"references\.fp: ")
-    add("rawlog_is_directory", "topo-slam", ["-i", ".", "-o", "D"], 1, r"\.: ")
+    add("rawlog_is_directory", "topo-slam", ["-i", ".", "-d", "D"], 1, r"\.: ")
     add("rawlog_is_fifo", "fp-extract", ["-i", "pipe", "-o", "x.fp"], 1,
         r"pipe: .*not a regular file", setup=lambda w: os.mkfifo(os.path.join(w, "pipe")))
-    add("rawlog_empty", "topo-slam", ["-i", "e.rawlog", "-o", "D"], 1, r"e\.rawlog: ",
+    add("rawlog_empty", "topo-slam", ["-i", "e.rawlog", "-d", "D"], 1, r"e\.rawlog: ",
         setup=lambda w: write(os.path.join(w, "e.rawlog"), b""))
 
     # Image lists and images.
@@ -381,16 +395,16 @@ def cases(shared):
     add("empty_space_step_tiny", "fp-match", M + ["-c", "c.ini"], 1,
         r"\[fingerprint\] empty_space_step_deg=1e-06: must be",
         setup=config("[fingerprint]\nempty_space_step_deg = 1e-6\n"))
-    add("rays_huge", "fp-simulate", S + ["-m", "path", "-c", "c.ini"], 1,
+    add("rays_huge", "fp-simulate", S + ["-w", "path", "-c", "c.ini"], 1,
         r"\[simulated_laser\] rays=2000000000: must be",
         setup=config("[simulated_laser]\nrays = 2000000000\n"), check=no_file("x.rawlog"))
-    add("places_huge", "fp-simulate", S + ["-m", "places", "--places", "2000000000"], 2,
+    add("places_huge", "fp-simulate", S + ["-w", "places", "--places", "2000000000"], 2,
         r"--places.*at most", check=no_file("x.rawlog"))
-    add("people_huge", "fp-simulate", S + ["-m", "path", "--people", "100000000"], 2,
+    add("people_huge", "fp-simulate", S + ["-w", "path", "--people", "100000000"], 2,
         r"--people.*at most", check=no_file("x.rawlog"))
-    add("panorama_huge", "fp-simulate", S + ["-m", "path", "--panorama", "100000x100000"], 1,
+    add("panorama_huge", "fp-simulate", S + ["-w", "path", "--panorama", "100000x100000"], 1,
         r"\[simulated_camera\] width=100000: must be in", check=no_file("x.rawlog"))
-    add("plan_huge", "fp-simulate", ["-f", "big.png", "-o", "x.rawlog", "-m", "path"], 1,
+    add("plan_huge", "fp-simulate", ["-f", "big.png", "-o", "x.rawlog", "-w", "path"], 1,
         r"big\.png: .*too large", setup=lambda w: big_png(os.path.join(w, "big.png"), 12000, 12000),
         check=no_file("x.rawlog"))
 
@@ -413,7 +427,7 @@ def cases(shared):
         add("output_full_device", "fp-match", M + ["--json", "full"], 1,
             r"full: write failed \(No space left on device\)", setup=device("full", 7),
             check=still_device("full"))
-        add("rawlog_to_full_device", "fp-simulate", S + ["-m", "path"], 1,
+        add("rawlog_to_full_device", "fp-simulate", S + ["-w", "path"], 1,
             r"x\.rawlog: write failed", setup=device("x.rawlog", 7),
             check=still_device("x.rawlog"))
 
@@ -440,7 +454,7 @@ def cases(shared):
         setup=symlink_setup, check=symlink_check)
     add("output_fifo", "fp-extract", ["-i", rawlog, "-o", "pipe"], 1, r"pipe: ",
         setup=lambda w: os.mkfifo(os.path.join(w, "pipe")))
-    add("map_out_unwritable_first", "topo-slam", ["-i", rawlog, "-o", "D", "--map-out",
+    add("map_out_unwritable_first", "topo-slam", ["-i", rawlog, "-d", "D", "--map-out",
                                                   "nodir/m.map"], 1,
         r"nodir/m\.map: .*", check=no_file("D/trace.csv"))
     add("fp_out_unwritable_first", "fp-extract", ["-i", rawlog, "-o", "nodir/x.fp"], 1,
@@ -453,18 +467,22 @@ def cases(shared):
         ["-i", rawlog, "-t", truth, "-o", "nodir/c.ini"], 1, r"nodir/c\.ini: cannot write",
         check=lambda w, r: None if len(r.stderr.splitlines()) <= 1
         else "worked before failing: %r" % r.stderr[:200])
-    add("simulate_truth_unwritable", "fp-simulate", S + ["-m", "path", "-t", "nodir/x.truth"], 1,
+    add("simulate_truth_unwritable", "fp-simulate", S + ["-w", "path", "--truth-out", "nodir/x.truth"], 1,
         r"nodir/x\.truth: ", check=no_file("x.rawlog"))
     add("stale_temp_removed", "fp-match", M + ["--json", "out.json"], 0, r"",
         setup=lambda w: write(os.path.join(w, "out.json.tmp.999999"), "stale", "w"),
         check=no_temp)
-    add("simulate_write_error", "fp-simulate", S + ["-m", "path", "-t", "x.truth"], 1,
+    add("simulate_write_error", "fp-simulate", S + ["-w", "path", "--truth-out", "x.truth"], 1,
         r"x\.rawlog: .*(write|File too large)", limit_file_size=100000,
         check=all_of(no_file("x.rawlog", "x.truth"), no_temp))
     add("extract_write_error", "fp-extract", ["-i", rawlog, "-o", "x.fp"], 1,
         r"x\.fp: .*(write|File too large)", limit_file_size=2000,
         check=all_of(no_file("x.fp"), no_temp))
-    add("progress_not_in_logs", "fp-simulate", S + ["-m", "path"], 0, r"wrote \d+ sensory frames")
+    # The truth written under fp-simulate's former option name (now --truth-out).
+    add("progress_not_in_logs", "fp-simulate", S + ["-w", "path", "--truth", "x.truth"], 0,
+        r"wrote \d+ sensory frames",
+        check=lambda w, _r: None if os.path.exists(os.path.join(w, "x.truth")) and
+        os.path.getsize(os.path.join(w, "x.truth")) > 0 else "--truth (the old name of --truth-out) wrote no truth")
     return out
 
 
@@ -505,8 +523,8 @@ def kill_loop(build, tool, args, output, work, kills=6):
 def make_shared(build, work):
     rawlog = os.path.join(work, "so.rawlog")
     truth = os.path.join(work, "so.truth")
-    r = run_tool(build, "fp-simulate", ["-f", PLAN, "--rooms-image", ROOMS, "-m", "path", "--seed",
-                                        "1", "-o", rawlog, "-t", truth], work)
+    r = run_tool(build, "fp-simulate", ["-f", PLAN, "--rooms-image", ROOMS, "-w", "path", "--seed",
+                                        "1", "-o", rawlog, "--truth-out", truth], work)
     if r.returncode != 0:
         sys.exit("hostile_inputs: cannot simulate the shared rawlog: %s" % r.stderr.decode()[-400:])
     return {"rawlog": rawlog, "truth": truth}
@@ -523,7 +541,7 @@ def main():
     shared = make_shared(build, top)
     failures = 0
     loops = [("kill_topo_slam_map", "topo-slam",
-              ["-i", shared["rawlog"], "-o", "D", "--map-out", "m.map", "-q"], "m.map"),
+              ["-i", shared["rawlog"], "-d", "D", "--map-out", "m.map", "--quiet"], "m.map"),
              ("kill_fp_extract", "fp-extract", ["-i", shared["rawlog"], "-o", "x.fp"], "x.fp")]
     for name, tool, args, output in loops:
         if wanted and name not in wanted:

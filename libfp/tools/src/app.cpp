@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <iostream>
+#include <list>
 #include <optional>
 #include <vector>
 
@@ -30,10 +32,47 @@ App::App(std::string name, const std::string& description)
 
 App::~App() = default;
 
+void App::RetireLetter(char letter, std::string hint) {
+  retired_[letter] = std::move(hint);
+}
+
+void App::KeepOldName(const std::string& old_name, const std::string& new_name) {
+  renamed_["--" + old_name] = "--" + new_name;
+}
+
+std::vector<std::string> App::SpelledAsToday(std::vector<std::string> args) {
+  const std::list<TCLAP::Arg*>& known = cmd_.getArgList();
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    std::string& a = args[i];
+    if (a == "--") break;  // TCLAP's end of options: the rest is not read as options
+    if (a.size() == 2 && a[0] == '-') {
+      const auto old = retired_.find(a[1]);
+      if (old != retired_.end()) {
+        throw UsageError(a + ": no longer an option of " + name_ +
+                         " (a letter means one thing in every tool, README \"Option "
+                         "letters\"); " +
+                         old->second);
+      }
+    }
+    const auto renamed = renamed_.find(a);
+    if (renamed != renamed_.end()) a = renamed->second;
+    // The value of an option that takes one is not an option, even if it looks like one.
+    const bool takes_value = std::any_of(known.begin(), known.end(), [&a](const TCLAP::Arg* arg) {
+      return arg->isValueRequired() && arg->argMatches(a);
+    });
+    if (takes_value) ++i;
+  }
+  return args;
+}
+
 bool App::Initialize(int argc, const char* const* argv) {
-  // TCLAP's parse takes a non-const array of pointers.
-  std::vector<const char*> args(argv, argv + argc);
-  const bool parsed = cmd_.parse(argc, args.data());
+  std::vector<std::string> given;
+  for (int i = 1; i < argc; ++i) given.emplace_back(argv[i]);
+  const std::vector<std::string> today = SpelledAsToday(std::move(given));
+  // TCLAP's parse takes an array of C strings, the program name first.
+  std::vector<const char*> args = {argc > 0 ? argv[0] : name_.c_str()};
+  for (const std::string& a : today) args.push_back(a.c_str());
+  const bool parsed = cmd_.parse(static_cast<int>(args.size()), args.data());
   if (output_->message) throw UsageError(*output_->message + " (see " + name_ + " --help)");
   return parsed;
 }

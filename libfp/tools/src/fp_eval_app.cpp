@@ -37,13 +37,15 @@ class FpEvalApp : public App {
                   false, "all", "LIST", cmd()),
         config_("c", "config", "INI config ([matching] section)", false, "", "CONFIG.ini", cmd()),
         json_("", "json", "Also write the report as JSON to FILE", false, "", "FILE", cmd()),
-        descriptors_("d", "descriptors",
+        descriptors_("", "descriptors",
                      "Peer baselines: descriptors (.desc, fp-extract --descriptors) of -i's or "
                      "--references' fingerprints",
                      false, "", "FILE.desc", cmd()),
         query_descriptors_("", "query-descriptors",
                            "Descriptors of --queries' fingerprints (default: --descriptors)", false,
-                           "", "FILE.desc", cmd()) {}
+                           "", "FILE.desc", cmd()) {
+    RetireLetter('d', "the descriptors are --descriptors (-d is topo-slam's output folder)");
+  }
 
   void Run() override {
     if (!json_.getValue().empty()) CheckWritable(json_.getValue());  // before the evaluation

@@ -49,7 +49,7 @@ class FpExtractApp : public App {
         input_("i", "input", "Input rawlog (either MRPT format)", false, "", "IN.rawlog"),
         images_("", "images", "CSV of 360° equirectangular photos: path,label[,x,y,phi]", false, "",
                 "LIST.csv"),
-        truth_("", "truth",
+        truth_("t", "truth",
                "Ground truth (one record per sensory frame): label room_<id> and pose of each "
                "fingerprint",
                false, "", "IN.truth", cmd()),

@@ -19,13 +19,15 @@ class FpMatchApp : public App {
             "cost (all cyclic rotations), with match probability and heading."),
         refs_("r", "references", "Reference fingerprint file (.fp)", true, "", "REFS.fp", cmd()),
         queries_("q", "queries", "Query fingerprint file (.fp)", true, "", "QUERIES.fp", cmd()),
-        matcher_("m", "matcher",
+        matcher_("m", "matchers",
                  "all, or a comma list of min_energy, global_alignment, "
-                 "global_alignment_uncertainty",
+                 "global_alignment_uncertainty (its former name --matcher works too)",
                  false, "global_alignment_uncertainty", "LIST", cmd()),
         config_("c", "config", "INI config ([matching] section)", false, "", "CONFIG.ini", cmd()),
         top_("k", "top", "References shown per query (0 = all)", false, 5, "K", cmd()),
-        json_("", "json", "Also write the report as JSON to FILE", false, "", "FILE", cmd()) {}
+        json_("", "json", "Also write the report as JSON to FILE", false, "", "FILE", cmd()) {
+    KeepOldName("matcher", "matchers");  // fp-eval's name for the same list
+  }
 
   void Run() override {
     if (top_.getValue() < 0) {
@@ -33,7 +35,7 @@ class FpMatchApp : public App {
     }
     if (!json_.getValue().empty()) CheckWritable(json_.getValue());
     const Config cfg = LoadConfig(config_.getValue());
-    const auto kinds = ParseMatcherList(matcher_.getValue(), "--matcher");
+    const auto kinds = ParseMatcherList(matcher_.getValue(), "--matchers");
     const auto references = ReadFingerprintFile(refs_.getValue());
     const auto queries = ReadFingerprintFile(queries_.getValue());
     if (references.empty()) throw Error(refs_.getValue() + ": no fingerprints in the file");

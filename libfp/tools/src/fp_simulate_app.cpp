@@ -30,7 +30,9 @@ class FpSimulateApp : public App {
                       "Colour image of the plan's size: wall pixels coloured there (not grey) "
                       "keep that colour",
                       false, "", "COLOURS.png", cmd()),
-        mode_("m", "mode", "places or path", false, "places", "MODE", cmd()),
+        mode_("w", "mode",
+              "What the robot does: places (stands at places in rooms) or path (a tour)", false,
+              "places", "places|path", cmd()),
         rooms_("", "rooms",
                "places mode: N rooms of --room-kind, or a comma list of room ids (3,5,8)", false,
                "7", "N|LIST", cmd()),
@@ -53,7 +55,16 @@ class FpSimulateApp : public App {
         seed_("s", "seed", "Random seed (same seed = same bytes)", false, 0, "N", cmd()),
         config_("c", "config", "INI config (see fp-simulate.ini)", false, "", "CONFIG.ini", cmd()),
         output_("o", "output", "Output rawlog", true, "", "OUT.rawlog", cmd()),
-        truth_("t", "truth", "Output ground truth", false, "", "OUT.truth", cmd()) {}
+        truth_("", "truth-out", "Ground truth to write (its former name --truth works too)", false,
+               "", "OUT.truth", cmd()) {
+    KeepOldName("truth", "truth-out");
+    RetireLetter('t',
+                 "the truth to write is --truth-out (-t is a truth to read, in topo-slam, "
+                 "fp-extract, fp-calibrate)");
+    RetireLetter('m',
+                 "the mode is -w, --mode places|path (-m is the matchers of fp-match, "
+                 "fp-eval)");
+  }
 
   void Run() override {
     const auto in_range = [](TCLAP::ValueArg<int>& arg, int low, int high) {

@@ -41,17 +41,20 @@ class TopoSlamApp : public App {
         map_in_("", "map-in", "Start from this map (global localization)", false, "", "MAP", cmd()),
         map_out_("", "map-out", "Write the map here (mapping on; with --map-in: continue mapping)",
                  false, "", "MAP", cmd()),
-        out_dir_("o", "out-dir", "Folder for the trace, report, pictures", true, "", "DIR", cmd()),
+        out_dir_("d", "out-dir", "Folder for the trace, report, pictures", true, "", "DIR", cmd()),
         radius_("", "radius", "Accuracy radius (m): an event is right within it", false, 2.0, "M",
                 cmd()),
-        floorplan_("", "floorplan",
+        floorplan_("f", "floorplan",
                    "Floor plan to draw under the truth in map.png (the plan the rawlog was "
                    "simulated in: dark pixels are walls, origin at its bottom-left corner)",
                    false, "", "PLAN.png", cmd()),
         floorplan_resolution_("", "floorplan-resolution",
                               "Metres per pixel of --floorplan (fp-simulate's default)", false,
                               0.05, "M", cmd()),
-        quiet_("q", "quiet", "No progress on stderr", cmd()) {}
+        quiet_("", "quiet", "No progress on stderr", cmd()) {
+    RetireLetter('o', "the output folder is -d, --out-dir (-o is an output file in every tool)");
+    RetireLetter('q', "no progress is --quiet (-q is the query fingerprints of fp-match, fp-eval)");
+  }
 
   void Run() override {
     const Config cfg = LoadConfig(config_.getValue());

@@ -20,7 +20,10 @@ class CountingApp : public App {
   CountingApp()
       : App("counting", "counting: a test tool."),
         input_("i", "input", "Input", true, "", "IN", cmd()),
-        count_("k", "count", "A count", false, 1, "K", cmd()) {}
+        count_("k", "count", "A count", false, 1, "K", cmd()) {
+    RetireLetter('o', "the output is -i");
+    KeepOldName("number", "count");
+  }
   void Run() override {
     ++runs;
     if (input_.getValue() == "bad") throw Error("bad: not a good input");
@@ -69,6 +72,29 @@ TEST(App, AMalformedCommandLineRunsNothingAndNamesTheOption) {
   }
   CountingApp app;
   EXPECT_NE(Launch(app, {"-i", "x", "--map_out", "m"}).err.find("--map_out"), std::string::npos);
+}
+
+TEST(App, ARetiredLetterIsStatusTwoWithItsHintButNotAsAValue) {
+  CountingApp retired;
+  const Outcome o = Launch(retired, {"-i", "x", "-o", "y"});
+  EXPECT_EQ(o.status, kExitUsage);
+  EXPECT_EQ(retired.runs, 0);
+  EXPECT_NE(o.err.find("counting: -o: no longer an option of counting"), std::string::npos)
+      << o.err;
+  EXPECT_NE(o.err.find("the output is -i"), std::string::npos) << o.err;
+  // The value of -i, or anything after "--", is not an option.
+  CountingApp value;
+  EXPECT_EQ(Launch(value, {"-i", "-o"}).status, kExitOk);
+  EXPECT_EQ(value.runs, 1);
+}
+
+TEST(App, AnOldLongNameIsReadAsTheNewOne) {
+  CountingApp app;
+  EXPECT_EQ(Launch(app, {"-i", "x", "--number", "3"}).status, kExitOk);
+  EXPECT_EQ(app.runs, 1);
+  // Not as a value: "--number" given to -i is the input's name.
+  CountingApp value;
+  EXPECT_EQ(Launch(value, {"-i", "--number"}).status, kExitOk);
 }
 
 TEST(App, ABadInputIsOneLineAndStatusOne) {

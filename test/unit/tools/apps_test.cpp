@@ -21,7 +21,7 @@ using test::Launch;
 TEST(Tools, TopoSlamHelpCreatesNothing) {
   const std::string dir = mrpt::system::getTempFileName() + "_help_out";
   testing::internal::CaptureStdout();
-  const Outcome o = Launch(*MakeTopoSlamApp(), {"-i", "missing.rawlog", "-o", dir, "--help"});
+  const Outcome o = Launch(*MakeTopoSlamApp(), {"-i", "missing.rawlog", "-d", dir, "--help"});
   testing::internal::GetCapturedStdout();
   EXPECT_EQ(o.status, kExitOk);
   EXPECT_FALSE(mrpt::system::directoryExists(dir));
@@ -96,7 +96,7 @@ TEST(Tools, FpCalibrateWithoutTruthAssociatesPassesByOdometryAndKeepsTheBaseConf
   const std::string rawlog = test::TempPath("tour.rawlog");
   const std::string office = std::string(FP_SOURCE_DIR) + "/datasets/small_office/";
   ASSERT_EQ(Launch(*MakeFpSimulateApp(), {"-f", office + "small_office.png", "--rooms-image",
-                                          office + "small_office_gt_segmentation.png", "-m", "path",
+                                          office + "small_office_gt_segmentation.png", "-w", "path",
                                           "--seed", "1", "-o", rawlog})
                 .status,
             kExitOk);

@@ -6,8 +6,10 @@
 #include <mrpt/3rdparty/tclap/CmdLine.h>
 
 #include <iosfwd>
+#include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "fp/common/error.h"
 
@@ -42,12 +44,24 @@ class App {
 
  protected:
   TCLAP::CmdLine& cmd() { return cmd_; }
+  /// A short letter this tool once had with a meaning that the option scheme (README "Option
+  /// letters") gives another: on the command line it is a UsageError that says `hint` (the new
+  /// spelling), never read as something else. Not shown by --help.
+  void RetireLetter(char letter, std::string hint);
+  /// A long option renamed: `--old_name` keeps working as `--new_name`.
+  void KeepOldName(const std::string& old_name, const std::string& new_name);
 
  private:
   class Output;  // TCLAP's output, which records a parse failure instead of printing it
+  // The command line (without the program name) with old names made new. Throws UsageError
+  // for the first retired letter in option position (not the value of an option).
+  std::vector<std::string> SpelledAsToday(std::vector<std::string> args);
+
   std::string name_;
   std::unique_ptr<Output> output_;
   TCLAP::CmdLine cmd_;
+  std::map<char, std::string> retired_;         // letter -> hint at its new spelling
+  std::map<std::string, std::string> renamed_;  // --old -> --new
 };
 
 /// Whether progress lines (rewritten in place with '\r') are shown: only when stderr is a
