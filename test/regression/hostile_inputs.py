@@ -122,10 +122,18 @@ def map_text(node_line=None, edge_line=None, nodes=2):
 
 class Case:
     def __init__(self, name, tool, args, rc, message, setup=None, check=None, stdin=None,
-                 limit_file_size=None, kill_after=None, timeout=TIMEOUT_S):
+                 limit_file_size=None, kill_after=None, timeout=TIMEOUT_S, max_rss_mb=None):
         self.name, self.tool, self.args, self.rc, self.message = name, tool, args, rc, message
         self.setup, self.check, self.stdin = setup, check, stdin
         self.limit_file_size, self.timeout = limit_file_size, timeout
+        self.max_rss_mb = max_rss_mb  # the tool's peak resident memory must stay below this
+
+
+class Finished:
+    """What subprocess.run returns, with the child's peak resident memory (wait4's rusage)."""
+    def __init__(self, returncode, stdout, stderr, max_rss_kb):
+        self.returncode, self.stdout, self.stderr = returncode, stdout, stderr
+        self.max_rss_kb = max_rss_kb
 
 
 def run_tool(build, tool, args, work, limit_file_size=None, timeout=TIMEOUT_S):
@@ -139,9 +147,26 @@ def run_tool(build, tool, args, work, limit_file_size=None, timeout=TIMEOUT_S):
         # 2 GB of address space on top of what the libraries map: the caps must hold below it.
         resource.setrlimit(resource.RLIMIT_AS, (6 << 30, 6 << 30))
 
-    return subprocess.run([exe] + args, cwd=work, stdin=subprocess.DEVNULL,
-                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=timeout,
-                          preexec_fn=limits)
+    # Outputs into files and the child reaped with wait4, not subprocess's wait: its rusage
+    # carries the peak resident memory of this one run.
+    with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
+        p = subprocess.Popen([exe] + args, cwd=work, stdin=subprocess.DEVNULL, stdout=out,
+                             stderr=err, preexec_fn=limits)
+        deadline = time.time() + timeout
+        while True:
+            pid, status, usage = os.wait4(p.pid, os.WNOHANG)
+            if pid:
+                break
+            if time.time() > deadline:
+                p.kill()
+                os.wait4(p.pid, 0)
+                p.returncode = -9  # reaped: keep Popen from waiting again
+                raise subprocess.TimeoutExpired(exe, timeout)
+            time.sleep(0.02)
+        p.returncode = os.waitstatus_to_exitcode(status)
+        out.seek(0)
+        err.seek(0)
+        return Finished(p.returncode, out.read(), err.read(), usage.ru_maxrss)
 
 
 def one_line_problem(stderr):
@@ -182,6 +207,9 @@ def run_case(build, case, work):
             l)]
         if len(errors) > 1:
             problems.append("%d error lines" % len(errors))
+    if case.max_rss_mb is not None and r.max_rss_kb > case.max_rss_mb * 1024:
+        problems.append("peak resident memory %d MB, more than %d MB" %
+                        (r.max_rss_kb // 1024, case.max_rss_mb))
     if case.check and not problems:
         why = case.check(work, r)
         if why:
@@ -341,8 +369,27 @@ def cases(shared):
         mid = len(data) // 2
         data[mid:mid + 64] = noise(64)
         write(os.path.join(w, "bad.rawlog"), bytes(data))
+    # Corrupt bytes decode to lengths that MRPT allocates before it reads (a 756 MiB string
+    # here): refused above kMaxRawlogAllocation (256 MiB), the peak stays near a valid run's
+    # ~105 MB (it was 871 MB before the cap).
     add("rawlog_gzip_corrupt_middle", "fp-extract", ["-i", "bad.rawlog", "-o", "x.fp"], 1,
-        r"bad\.rawlog: .*corrupt", setup=corrupt_gzip, check=no_file("x.fp"))
+        r"bad\.rawlog: .*corrupt", setup=corrupt_gzip, check=no_file("x.fp"), max_rss_mb=512)
+    add("rawlog_gzip_corrupt_middle_topo_slam", "topo-slam", ["-i", "bad.rawlog", "-d", "D"], 1,
+        r"bad\.rawlog: .*corrupt", setup=corrupt_gzip, max_rss_mb=512)
+
+    def huge_label(w):
+        # A valid gzip stream (its CRC right) whose second LASER_FRONT label claims 1.5 GiB:
+        # only the allocation cap stops MRPT from zero-filling that much before the short read.
+        data = gzip.decompress(open(rawlog, "rb").read())
+        label = struct.pack("<I", 11) + b"LASER_FRONT"
+        at = data.find(label, data.find(label) + 1)
+        assert at > 0
+        data = data[:at] + struct.pack("<I", 0x60000000) + data[at + 4:]
+        write(os.path.join(w, "label.rawlog"), gzip.compress(data, compresslevel=1))
+    add("rawlog_length_field_huge", "fp-extract", ["-i", "label.rawlog", "-o", "x.fp"], 1,
+        r"label\.rawlog: rawlog entry \d+: corrupt data \(an object asks for 1536 MiB in one "
+        r"allocation, more than the cap of 256 MiB\)", setup=huge_label, check=no_file("x.fp"),
+        max_rss_mb=512)
 
     def cut_middle(w):
         data = open(rawlog, "rb").read()

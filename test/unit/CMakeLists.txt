@@ -12,7 +12,7 @@ function(fp_unit_tests layer)
   gtest_discover_tests(fp_${layer}_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endfunction()
 
-fp_unit_tests(common line_reader_test.cpp option_table_test.cpp option_structs_test.cpp pose_test.cpp
+fp_unit_tests(common allocation_cap_test.cpp line_reader_test.cpp option_table_test.cpp option_structs_test.cpp pose_test.cpp
   truth_track_test.cpp atomic_file_test.cpp error_text_test.cpp strict_number_test.cpp
   truth_io_test.cpp ini_edit_test.cpp)
 fp_unit_tests(model

@@ -13,6 +13,7 @@
 
 #include <cmath>
 
+#include "fp/common/allocation_cap.h"
 #include "fp/common/error.h"
 #include "fp/common/error_text.h"
 #include "fp/common/input_file.h"
@@ -102,7 +103,11 @@ std::shared_ptr<mrpt::serialization::CSerializable> RawlogReader::ReadObject() {
     if (!stream_->failure().empty()) throw Error(path_ + ": " + stream_->failure());
   };
   try {
-    auto obj = archive.ReadObject();
+    std::shared_ptr<mrpt::serialization::CSerializable> obj;
+    {
+      const AllocationCap cap(kMaxRawlogAllocation);
+      obj = archive.ReadObject();
+    }
     stream_failure();
     ++entry_;
     if (!obj) throw Error(where + "null object in the rawlog");
@@ -113,6 +118,9 @@ std::shared_ptr<mrpt::serialization::CSerializable> RawlogReader::ReadObject() {
     stream_failure();
     if (stream_->getPosition() == start) return nullptr;
     throw Error(where + "file is truncated (end of file inside an object)");
+  } catch (const AllocationCapExceeded& e) {
+    stream_failure();
+    throw Error(where + "corrupt data (an object " + e.what() + ")");
   } catch (const std::bad_alloc&) {
     stream_failure();
     throw Error(where + "corrupt data (an object claims more memory than there is)");

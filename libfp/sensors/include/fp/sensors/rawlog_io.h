@@ -30,6 +30,12 @@ namespace fp {
 
 class GzipInputStream;
 
+/// The largest one allocation that reading one rawlog object may make (an AllocationCap around
+/// MRPT's deserialisation): a length read from corrupt bytes would otherwise allocate up to
+/// 4 GiB for a string and more for a vector before the read notices the data is short. The
+/// largest valid object expected, an 8192x8192 colour image, takes 192 MiB.
+inline constexpr std::size_t kMaxRawlogAllocation = std::size_t{256} << 20;
+
 /// INI section [rawlog].
 struct RawlogOptions : public TableOptions<RawlogOptions> {
   static constexpr const char* kSection = "rawlog";
