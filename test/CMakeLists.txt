@@ -2,6 +2,7 @@ include(GoogleTest)
 add_subdirectory(support)
 add_subdirectory(unit)
 add_subdirectory(dataset)
+add_subdirectory(fault)
 add_subdirectory(regression)
 
 # Every C++ source formatted with the repository's .clang-format.

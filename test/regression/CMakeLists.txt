@@ -45,6 +45,13 @@ add_test(NAME hostile_inputs
                  ${PROJECT_BINARY_DIR})
 set_tests_properties(hostile_inputs PROPERTIES LABELS regression TIMEOUT 900)
 
+# Injected faults (issue 17, "Faults"): topo-slam, fp-extract and fp-simulate under the LD_PRELOAD
+# shim of test/fault (a failed or paused write, fsync, close or rename; kill -9 in the window).
+add_test(NAME injected_faults
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/injected_faults.py
+                 ${PROJECT_BINARY_DIR})
+set_tests_properties(injected_faults PROPERTIES LABELS regression TIMEOUT 900)
+
 # Learning from experience pays (issue 16): fp-calibrate on a tour of office_a, then Table 1 on
 # the five other plans (against the table1_PLAN tests' default figures) and topo-slam on a tour
 # of office_b, calibrated at least the default; every fitted bound in its physical range.

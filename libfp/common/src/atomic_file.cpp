@@ -74,7 +74,25 @@ int OpenForWriting(const std::string& shown, const std::string& path, int flags)
   return fd;
 }
 
-// Removes TARGET.tmp.PID files of processes that no longer run (killed while writing).
+// The writer's pid of a temp file's name after "TARGET.tmp.": "PID", or "PID.tmp.PID..." for the
+// temp file of a writer that was itself given a temp path (a library's atomic write into a
+// PendingFile's write_path()); 0 for any other name.
+long TempWriterPid(const std::string& suffix) {
+  const std::string nested = ".tmp.";
+  std::size_t start = 0;
+  long first = 0;
+  while (true) {
+    const std::size_t end = suffix.find(nested, start);
+    const std::string pid = suffix.substr(start, end == std::string::npos ? end : end - start);
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) return 0;
+    if (first == 0) first = std::strtol(pid.c_str(), nullptr, 10);
+    if (end == std::string::npos) return first;
+    start = end + nested.size();
+  }
+}
+
+// Removes TARGET.tmp.PID files (and TARGET.tmp.PID.tmp.PID) of processes that no longer run
+// (killed while writing).
 void RemoveStaleTemps(const std::string& target) {
   const std::string prefix = BaseOf(target) + ".tmp.";
   const std::string folder = FolderOf(target);
@@ -83,9 +101,7 @@ void RemoveStaleTemps(const std::string& target) {
   while (const dirent* e = ::readdir(dir)) {
     const std::string name = e->d_name;
     if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
-    const std::string pid_text = name.substr(prefix.size());
-    if (pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
-    const long pid = std::strtol(pid_text.c_str(), nullptr, 10);
+    const long pid = TempWriterPid(name.substr(prefix.size()));
     if (pid > 0 && pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
       ::unlink((folder + "/" + name).c_str());
     }

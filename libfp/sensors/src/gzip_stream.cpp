@@ -11,6 +11,9 @@
 namespace fp {
 namespace {
 
+constexpr unsigned kBufferBytes = 1u << 17;         // zlib's input buffer of an output stream
+constexpr unsigned kPieceBytes = kBufferBytes / 2;  // what one gzwrite is given, copied
+
 std::string ZlibReason(gzFile f, int* code = nullptr) {
   int err = Z_OK;
   const char* text = gzerror(f, &err);
@@ -30,7 +33,7 @@ GzipInputStream::GzipInputStream(const std::string& path) : path_(path) {
   if (::stat(path.c_str(), &st) == 0) file_size_ = static_cast<uint64_t>(st.st_size);
   gzFile f = gzopen(path.c_str(), "rb");
   if (!f) throw Error(path + ": cannot open rawlog file (" + std::strerror(errno) + ")");
-  gzbuffer(f, 1 << 17);
+  gzbuffer(f, kBufferBytes);
   file_ = f;
 }
 
@@ -43,7 +46,12 @@ size_t GzipInputStream::Read(void* buffer, size_t count) {
   auto* f = static_cast<gzFile>(file_);
   size_t done = 0;
   while (done < count) {
-    const unsigned chunk = static_cast<unsigned>(std::min<size_t>(count - done, 1u << 30));
+    // Pieces smaller than the stream's buffer (gzbuffer above): zlib copies them into it. A
+    // piece as large as the buffer is deflated from the caller's memory, and when the file's
+    // write fails zlib keeps pointing at it: the close after the error (the destructor, during
+    // unwinding, once a panorama's pixels are freed) deflated freed memory (a SIGSEGV, a
+    // heap-use-after-free under ASan).
+    const unsigned chunk = static_cast<unsigned>(std::min<size_t>(count - done, kPieceBytes));
     const int n = gzread(f, static_cast<char*>(buffer) + done, chunk);
     if (n < 0) {
       failure_ = "corrupt gzip data (" + ZlibReason(f) + ")";
@@ -77,7 +85,7 @@ GzipOutputStream::GzipOutputStream(const std::string& path, const std::string& s
   const std::string mode = "wb" + std::to_string(level);
   gzFile f = gzopen(path.c_str(), mode.c_str());
   if (!f) throw Error(shown + ": cannot write the rawlog (" + std::strerror(errno) + ")");
-  gzbuffer(f, 1 << 17);
+  gzbuffer(f, kBufferBytes);
   file_ = f;
 }
 
@@ -90,7 +98,12 @@ size_t GzipOutputStream::Write(const void* buffer, size_t count) {
   if (!f) throw Error(shown_ + ": write after close");
   size_t done = 0;
   while (done < count) {
-    const unsigned chunk = static_cast<unsigned>(std::min<size_t>(count - done, 1u << 30));
+    // Pieces smaller than the stream's buffer (gzbuffer above): zlib copies them into it. A
+    // piece as large as the buffer is deflated from the caller's memory, and when the file's
+    // write fails zlib keeps pointing at it: the close after the error (the destructor, during
+    // unwinding, once a panorama's pixels are freed) deflated freed memory (a SIGSEGV, a
+    // heap-use-after-free under ASan).
+    const unsigned chunk = static_cast<unsigned>(std::min<size_t>(count - done, kPieceBytes));
     const int n = gzwrite(f, static_cast<const char*>(buffer) + done, chunk);
     if (n <= 0) throw Error(shown_ + ": write failed (" + ZlibReason(f) + ")");
     done += static_cast<size_t>(n);

@@ -88,11 +88,18 @@ TEST_F(AtomicFileTest, RemovesTheStaleTempOfAKilledWriterButNotOfALiveOne) {
   ::waitpid(child, nullptr, 0);  // a pid whose process is gone, as after a kill -9
   const std::string stale = Path("a.txt.tmp." + std::to_string(child));
   const std::string live = Path("a.txt.tmp." + std::to_string(::getppid()));
+  // A library's own atomic write into a PendingFile's temp path (MRPT's map.graph) nests one.
+  const std::string nested = stale + ".tmp." + std::to_string(child);
+  const std::string other = Path("a.txt.tmp." + std::to_string(child) + "x");  // not a temp
   std::ofstream(stale) << "half";
+  std::ofstream(nested) << "half";
   std::ofstream(live) << "busy";
+  std::ofstream(other) << "mine";
   WriteFileAtomically(Path("a.txt"), "new");
   EXPECT_FALSE(fs::exists(stale));
+  EXPECT_FALSE(fs::exists(nested));
   EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(other));
 }
 
 TEST_F(AtomicFileTest, CommitAllRenamesNothingBeforeEveryFileIsWritten) {
