@@ -37,8 +37,15 @@ if(FP_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(FP_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  set(FP_SANITIZERS address,undefined)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    # A double out of an integer's range cast to it (map_io.cpp's rooms=1e300 was one): part of
+    # clang's undefined, named so that it stays on; GCC's undefined does not include it.
+    string(APPEND FP_SANITIZERS ",float-cast-overflow")
+  endif()
+  add_compile_options(-fsanitize=${FP_SANITIZERS} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=${FP_SANITIZERS})
 endif()
 
 # MRPT 2.5 from Debian 12. Its targets do not carry OpenCV's include directories, so OpenCV is

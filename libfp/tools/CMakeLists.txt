@@ -4,5 +4,5 @@ fp_layer(tools
   SOURCES app.cpp fp_match_app.cpp fp_eval_app.cpp fp_extract_app.cpp fp_calibrate_app.cpp
           fp_simulate_app.cpp topo_slam_app.cpp
   DEPS fp_pipeline fp_calibration fp_simulation)
-# TCLAP ships header-only inside MRPT.
-target_include_directories(fp_tools PUBLIC ${TCLAP_INCLUDE_DIR})
+# TCLAP ships header-only inside MRPT; SYSTEM: its headers' unused parameters are not ours to warn of.
+target_include_directories(fp_tools SYSTEM PUBLIC ${TCLAP_INCLUDE_DIR})
