@@ -22,6 +22,7 @@ import struct
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import zlib
 
@@ -147,26 +148,37 @@ def run_tool(build, tool, args, work, limit_file_size=None, timeout=TIMEOUT_S):
         # 2 GB of address space on top of what the libraries map: the caps must hold below it.
         resource.setrlimit(resource.RLIMIT_AS, (6 << 30, 6 << 30))
 
-    # Outputs into files and the child reaped with wait4, not subprocess's wait: its rusage
-    # carries the peak resident memory of this one run.
-    with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
-        p = subprocess.Popen([exe] + args, cwd=work, stdin=subprocess.DEVNULL, stdout=out,
-                             stderr=err, preexec_fn=limits)
-        deadline = time.time() + timeout
-        while True:
-            pid, status, usage = os.wait4(p.pid, os.WNOHANG)
-            if pid:
-                break
-            if time.time() > deadline:
+    # The child reaped with wait4, not subprocess's wait: its rusage carries the peak resident
+    # memory of this one run. stdout and stderr stay pipes (a case writes through
+    # /proc/self/fd/1), drained by threads while the child runs.
+    p = subprocess.Popen([exe] + args, cwd=work, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, preexec_fn=limits)
+    drained = {}
+    readers = [threading.Thread(target=lambda k=k, f=f: drained.__setitem__(k, f.read()))
+               for k, f in (("out", p.stdout), ("err", p.stderr))]
+    for t in readers:
+        t.start()
+    lock, state = threading.Lock(), {"reaped": False, "killed": False}
+
+    def kill():
+        with lock:
+            if not state["reaped"]:
+                state["killed"] = True
                 p.kill()
-                os.wait4(p.pid, 0)
-                p.returncode = -9  # reaped: keep Popen from waiting again
-                raise subprocess.TimeoutExpired(exe, timeout)
-            time.sleep(0.02)
-        p.returncode = os.waitstatus_to_exitcode(status)
-        out.seek(0)
-        err.seek(0)
-        return Finished(p.returncode, out.read(), err.read(), usage.ru_maxrss)
+    timer = threading.Timer(timeout, kill)
+    timer.start()
+    _, status, usage = os.wait4(p.pid, 0)
+    with lock:
+        state["reaped"] = True
+    timer.cancel()
+    for t in readers:
+        t.join()
+    p.stdout.close()
+    p.stderr.close()
+    p.returncode = os.waitstatus_to_exitcode(status)  # reaped: Popen must not wait again
+    if state["killed"]:
+        raise subprocess.TimeoutExpired(exe, timeout)
+    return Finished(p.returncode, drained["out"], drained["err"], usage.ru_maxrss)
 
 
 def one_line_problem(stderr):
