@@ -12,7 +12,7 @@ function(fp_unit_tests layer)
   gtest_discover_tests(fp_${layer}_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endfunction()
 
-fp_unit_tests(common line_reader_test.cpp option_table_test.cpp option_structs_test.cpp pose_test.cpp
+fp_unit_tests(common allocation_cap_test.cpp line_reader_test.cpp option_table_test.cpp option_structs_test.cpp pose_test.cpp
   truth_track_test.cpp atomic_file_test.cpp error_text_test.cpp strict_number_test.cpp
   truth_io_test.cpp ini_edit_test.cpp)
 fp_unit_tests(model
@@ -77,7 +77,7 @@ fp_unit_tests(simulation
 find_package(ZLIB REQUIRED)
 target_link_libraries(fp_simulation_tests PRIVATE ZLIB::ZLIB)  # carmen_log_test writes gzip
 fp_unit_tests(pipeline config_test.cpp extraction_run_test.cpp)
-fp_unit_tests(tools app_test.cpp apps_test.cpp)
+fp_unit_tests(tools app_test.cpp apps_test.cpp option_letters_test.cpp)
 if(FP_SANITIZE)
   # As libfp/slam/CMakeLists.txt: MRPT's opengl objects are allocated misaligned by MRPT itself.
   set_source_files_properties(slam/map_scene_test.cpp PROPERTIES COMPILE_OPTIONS
