@@ -1,4 +1,5 @@
 # Learning the uncertainty bounds from experience with Ceres.
 fp_layer(calibration
   SOURCES calibration.cpp experience.cpp calibration_report.cpp discriminative_fit.cpp
+          new_place_fit.cpp
   DEPS fp_matching Ceres::ceres fp_opencv)

@@ -52,12 +52,12 @@ add_test(NAME injected_faults
                  ${PROJECT_BINARY_DIR})
 set_tests_properties(injected_faults PROPERTIES LABELS regression TIMEOUT 900)
 
-# Learning from experience pays (issue 16): fp-calibrate on a tour of office_a, then Table 1 on
-# the five other plans (against the table1_PLAN tests' default figures) and topo-slam on a tour
-# of office_b, calibrated at least the default; every fitted bound in its physical range.
+# Learning from experience pays (issue 16): fp-calibrate on a tour of office_a, then Table 1
+# (offices protocol, realistic camera) on the five other plans with and without it, and
+# topo-slam on a tour of office_b: calibrated at least 5 points above the default on the mean,
+# every fitted bound in its physical range.
 add_test(NAME calibration_pays
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/calibration_regression.py
-                 ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/table1
-                 ${CMAKE_CURRENT_BINARY_DIR}/calibration)
-set_tests_properties(calibration_pays PROPERTIES LABELS regression FIXTURES_REQUIRED table1
-                     TIMEOUT 900 ENVIRONMENT "FP_BIN_DIR=${PROJECT_BINARY_DIR}/apps")
+                 ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/calibration)
+set_tests_properties(calibration_pays PROPERTIES LABELS regression
+                     TIMEOUT 1800 ENVIRONMENT "FP_BIN_DIR=${PROJECT_BINARY_DIR}/apps")

@@ -2,21 +2,23 @@
 """Learning from experience pays (issue 16), kept as a regression (ctest label "regression").
 Standard library only.
 
-  calibration_regression.py BIN_DIR TABLE1_DIR OUT_DIR
+  calibration_regression.py BIN_DIR OUT_DIR
 
-fp-simulate drives a tour of office_a (seed 1) and fp-calibrate fits on it (with its truth);
-then
+fp-simulate drives a tour of office_a (seed 1, the realistic camera) and fp-calibrate fits on it
+(with its truth); then
   - every fitted bound lies in its physical range (corners' distances >= 0, hues' saturations in
-    [0, 1], edges' gradients >= 0, low < high, 0 <= min < max <= 1) and the INI keeps the
-    commented defaults under a header naming the input;
-  - Table 1 (scripts/table1 -c) on the five other shared plans: global alignment with
-    uncertainty, calibrated, at least the default's (TABLE1_DIR: the table1_PLAN tests' JSON) on
-    the mean by MEAN_GAIN_FLOOR points and on every plan less PLAN_MARGIN;
-  - topo-slam on a tour of office_b: at least as many true revisits recognised, no more false
-    merges.
-Measured when written: Table 1 mean 55.14 % -> 60.00 % (office_b 70.00 -> 71.43, office_c
-50.00 -> 51.43, lab_intel 55.71 -> 61.43, lab_a_scan 47.14 -> 52.86, Freiburg52_scan 52.86 ->
-62.86); topo-slam office_b recognised 86 -> 88 of 100, false merges 0 -> 0.
+    [0, 1], edges' gradients >= 0, low < high, 0 <= min < max <= 1), the new-place
+    dissimilarity is fitted and > 0, and the INI keeps the commented defaults under a header
+    naming the input;
+  - Table 1, offices protocol, realistic camera, both sensors (scripts/table1, the same runs
+    with and without -c) on the five other shared plans: global alignment with uncertainty,
+    calibrated, above the default on the mean by MEAN_GAIN_FLOOR points and on no plan below
+    it by more than PLAN_MARGIN;
+  - topo-slam on a tour of office_b (realistic camera): at least as many true revisits
+    recognised, no more false merges.
+Measured when written: Table 1 mean 72.00 % -> 80.00 % (office_b 71.43 -> 82.86, office_c
+64.29 -> 68.57, lab_intel 74.29 -> 78.57, lab_a_scan 75.71 -> 85.71, Freiburg52_scan 74.29 ->
+84.29); topo-slam office_b recognised 84 -> 87 of 100, false merges 0 -> 0.
 """
 import configparser
 import json
@@ -29,8 +31,9 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 PLANS_DIR = os.path.join(ROOT, "..", "shared", "datasets", "floorplans")
 OTHER_PLANS = ["office_b", "office_c", "lab_intel", "lab_a_scan", "Freiburg52_scan"]
 MATCHER = "global_alignment_uncertainty"
-MEAN_GAIN_FLOOR = 2.0  # measured +4.86 points
-PLAN_MARGIN = 3.0      # measured: no plan below its default
+REALISTIC = os.path.join(ROOT, "apps", "fp-simulate", "realistic.ini")
+MEAN_GAIN_FLOOR = 5.0  # issue 16's target; measured +8.00 points
+PLAN_MARGIN = 1.5      # one query of 70; measured: every plan above its default
 
 
 def tool(bin_dir, name):
@@ -40,7 +43,8 @@ def tool(bin_dir, name):
 def simulate_tour(bin_dir, plan, stem):
     subprocess.run([tool(bin_dir, "fp-simulate"), "-f", os.path.join(PLANS_DIR, plan + ".png"),
                     "--rooms-image", os.path.join(PLANS_DIR, plan + "_gt_segmentation.png"),
-                    "-w", "path", "--seed", "1", "-o", stem + ".rawlog", "--truth-out",
+                    "-c", REALISTIC, "-w", "path", "--seed", "1", "-o", stem + ".rawlog",
+                    "--truth-out",
                     stem + ".truth"],
                    check=True, stderr=subprocess.DEVNULL)
 
@@ -66,6 +70,10 @@ def check_bounds(ini_path):
                                                                                      lo, hi))
         if not (0.0 <= mn < mx <= 1.0):
             failures.append("%s min %g, max %g not 0 <= min < max <= 1" % (t, mn, mx))
+    d = float(ini["mapping"]["new_node_dissimilarity"])
+    print("new_node_dissimilarity %.4g" % d)
+    if "[mapping] new_node_dissimilarity" not in text.split("\n")[2] or not d > 0:
+        failures.append("new_node_dissimilarity not fitted, or not > 0: %g" % d)
     return failures
 
 
@@ -73,10 +81,9 @@ def table1(plan, config, out):
     cmd = ["bash", os.path.join(ROOT, "scripts", "table1"),
            "--floorplan", os.path.join(PLANS_DIR, plan + ".png"),
            "--rooms-image", os.path.join(PLANS_DIR, plan + "_gt_segmentation.png"),
-           # The table1_PLAN tests, whose JSON is the default's figure, use the 7 largest rooms.
-           "--room-kind", "any",
-           "--seed", "1", "--sensors", "both", "-c", config, "--work", out + ".work",
-           "--json", out + ".json"]
+           "--room-kind", "offices", "--simulator-config", REALISTIC,
+           "--seed", "1", "--sensors", "both", "--work", out + ".work",
+           "--json", out + ".json"] + (["-c", config] if config else [])
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
     with open(out + ".json") as f:
         return 100.0 * json.load(f)["matchers"][MATCHER]["success_rate"]
@@ -91,9 +98,9 @@ def topo_slam(bin_dir, stem, config, out_dir):
 
 
 def main():
-    if len(sys.argv) != 4:
+    if len(sys.argv) != 3:
         sys.exit(__doc__)
-    bin_dir, table1_dir, out = sys.argv[1:]
+    bin_dir, out = sys.argv[1:]
     os.makedirs(out, exist_ok=True)
     failures = []
     tour = os.path.join(out, "office_a_tour")
@@ -106,9 +113,8 @@ def main():
 
     default_sum = calibrated_sum = 0.0
     for plan in OTHER_PLANS:
-        with open(os.path.join(table1_dir, plan + ".json")) as f:
-            default = 100.0 * json.load(f)["matchers"][MATCHER]["success_rate"]
-        calibrated = table1(plan, cal, os.path.join(out, "table1_" + plan))
+        default = table1(plan, None, os.path.join(out, "table1_default_" + plan))
+        calibrated = table1(plan, cal, os.path.join(out, "table1_calibrated_" + plan))
         print("%-16s %s: default %6.2f %%  calibrated %6.2f %%" % (plan, MATCHER, default,
                                                                  calibrated))
         default_sum += default

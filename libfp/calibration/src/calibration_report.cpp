@@ -79,11 +79,41 @@ void WriteRecognition(JsonWriter& w, const DiscriminativeResult& r) {
   w.EndObject();
 }
 
+void WriteNewPlaceScore(JsonWriter& w, const char* key, const NewPlaceScore& s) {
+  w.Key(key).BeginObject();
+  w.Key("new_places").Integer(s.new_places);
+  w.Key("revisits").Integer(s.revisits);
+  w.Key("mean_log_probability").Number(s.mean_log_probability);
+  w.Key("new_right").Number(s.new_right);
+  w.Key("revisit_right").Number(s.revisit_right);
+  w.EndObject();
+}
+
+void WriteNewPlace(JsonWriter& w, const NewPlaceFit& r) {
+  w.Key("new_place").BeginObject();
+  w.Key("fitted").Bool(r.fitted);
+  w.Key("message").String(r.message);
+  w.Key("new_node_dissimilarity").BeginObject();
+  w.Key("before").Number(r.before);
+  w.Key("after").Number(r.after);
+  w.EndObject();
+  w.Key("fit").BeginObject();
+  WriteNewPlaceScore(w, "before", r.fit_before);
+  WriteNewPlaceScore(w, "after", r.fit_after);
+  w.EndObject();
+  w.Key("held_out").BeginObject();
+  WriteNewPlaceScore(w, "before", r.held_out_before);
+  WriteNewPlaceScore(w, "after", r.held_out_after);
+  w.EndObject();
+  w.EndObject();
+}
+
 }  // namespace
 
 std::string FormatCalibrationJson(const std::vector<TypeCalibration>& types,
                                   const CalibrationInput& input,
-                                  const DiscriminativeResult* recognition) {
+                                  const DiscriminativeResult* recognition,
+                                  const NewPlaceFit* new_place) {
   JsonWriter w;
   w.BeginObject();
   w.Key("input").BeginObject();
@@ -118,6 +148,7 @@ std::string FormatCalibrationJson(const std::vector<TypeCalibration>& types,
   w.EndObject();
   w.EndObject();
   if (recognition) WriteRecognition(w, *recognition);
+  if (new_place) WriteNewPlace(w, *new_place);
   w.Key("types").BeginObject();
   for (const auto& t : types) {
     w.Key(TypeName(t.type)).BeginObject();
@@ -298,6 +329,25 @@ std::string FormatRecognitionText(const DiscriminativeResult& r) {
                   b.low_bound, b.high_bound, b.min_u, a.low_bound, a.high_bound, a.min_u);
     out += line;
   }
+  return out;
+}
+
+std::string FormatNewPlaceText(const NewPlaceFit& r) {
+  std::string out = "new place (likelihood of a place not in the map): " + r.message + "\n";
+  char line[256];
+  const auto row = [&](const char* what, const NewPlaceScore& b, const NewPlaceScore& a) {
+    std::snprintf(line, sizeof(line),
+                  "  %s: %d new places, %d revisits, mean log P(right) %.3f -> %.3f, new told "
+                  "%.1f %% -> %.1f %%, revisits told %.1f %% -> %.1f %%\n",
+                  what, a.new_places, a.revisits, b.mean_log_probability, a.mean_log_probability,
+                  100 * b.new_right, 100 * a.new_right, 100 * b.revisit_right,
+                  100 * a.revisit_right);
+    out += line;
+  };
+  row("fitted", r.fit_before, r.fit_after);
+  row("held out", r.held_out_before, r.held_out_after);
+  std::snprintf(line, sizeof(line), "  new_node_dissimilarity %.4g -> %.4g\n", r.before, r.after);
+  out += line;
   return out;
 }
 

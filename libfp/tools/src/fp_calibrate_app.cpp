@@ -12,6 +12,7 @@
 #include "fp/calibration/calibration_report.h"
 #include "fp/calibration/discriminative_fit.h"
 #include "fp/calibration/experience.h"
+#include "fp/calibration/new_place_fit.h"
 #include "fp/common/atomic_file.h"
 #include "fp/model/fingerprint_io.h"
 #include "fp/pipeline/config.h"
@@ -55,16 +56,18 @@ class FpCalibrateApp : public App {
                    "rawlog (the truth pose, else odometry), label for a .fp file",
                    false, "", "label|pose", cmd()),
         radius_("", "radius", "Same-place radius for --associate pose (m)", false, 0.5, "M", cmd()),
-        apart_("", "min-frames-apart", "--associate pose: frames between two passes", false, 10,
-               "K", cmd()),
+        apart_("", "min-frames-apart",
+               "--associate pose and the new-place fit: frames between two passes", false, 10, "K",
+               cmd()),
         fit_("", "fit",
              "What to fit: 'likelihood' (u predicts re-observation), 'recognition' (bounds, "
-             "costs and tau so that revisits are matched to their own place), or 'both' "
-             "(recognition's keys win)",
+             "costs and tau so that revisits are matched to their own place, then the "
+             "likelihood of a new place), or 'both' (recognition's keys win)",
              false, "both", "likelihood|recognition|both", cmd()),
-        place_radius_("", "place-radius",
-                      "Recognition fit without labels: one place per this radius (m)", false, 2.0,
-                      "M", cmd()),
+        place_radius_(
+            "", "place-radius",
+            "Recognition fit without labels, and the new-place fit: one place per this radius (m)",
+            false, 2.0, "M", cmd()),
         iterations_("", "iterations", "Recognition fit: at most this many solver iterations", false,
                     25, "N", cmd()),
         hold_out_("", "hold-out",
@@ -120,14 +123,21 @@ class FpCalibrateApp : public App {
       recognition = FitRecognition(sequence, eo, cfg, hold_out);
       std::cerr << "fp-calibrate: recognition: " << recognition->message << "\n";
     }
+    std::optional<NewPlaceFit> new_place;
+    if (fit_.getValue() != "likelihood") {
+      new_place = FitNewPlace(sequence, cfg, recognition->after, hold_out);
+      std::cerr << "fp-calibrate: new place: " << new_place->message << "\n";
+    }
     WriteFileAtomically(output_.getValue(),
-                        CalibratedConfig(calibrated, per_type, recognition, about));
+                        CalibratedConfig(calibrated, per_type, recognition, new_place, about));
     std::cout << FormatCalibrationText(per_type);
     if (recognition) std::cout << FormatRecognitionText(*recognition);
+    if (new_place) std::cout << FormatNewPlaceText(*new_place);
     if (!json_.getValue().empty()) {
       WriteFileAtomically(
           json_.getValue(),
-          FormatCalibrationJson(per_type, about, recognition ? &*recognition : nullptr));
+          FormatCalibrationJson(per_type, about, recognition ? &*recognition : nullptr,
+                                new_place ? &*new_place : nullptr));
     }
     if (!plot_.getValue().empty()) {
       WriteFileAtomically(plot_.getValue(), RenderCalibrationPng(per_type, samples));
@@ -158,6 +168,29 @@ class FpCalibrateApp : public App {
                                {cfg.uncertainty, cfg.matching}, o);
   }
 
+  // The likelihood of a place not in the map (new_place_fit.h), under the matcher the
+  // recognition fit chose: places are clusters of poses within --place-radius (topo-slam's
+  // places, not rooms), else the labels when the fingerprints have no pose; a revisit is at
+  // least --min-frames-apart after its place's first fingerprint.
+  NewPlaceFit FitNewPlace(const std::vector<Fingerprint>& sequence, const Config& cfg,
+                          const MatchingParameters& matcher, double hold_out) {
+    bool posed = false;
+    for (const Fingerprint& f : sequence) posed = posed || f.pose.has_value();
+    std::vector<std::string> places;
+    if (posed) {
+      places = PlacesByPose(sequence, place_radius_.getValue());
+    } else {
+      for (const Fingerprint& f : sequence) places.push_back(f.label);
+    }
+    NewPlaceOptions o;
+    o.prior_count = cfg.localization.new_place_prior_count;
+    o.min_events_apart = apart_.getValue();
+    const auto held_out_from = static_cast<std::size_t>(
+        std::floor((1.0 - hold_out) * static_cast<double>(sequence.size())));
+    return FitNewPlaceLikelihood(sequence, places, held_out_from, cfg.uncertainty, matcher,
+                                 cfg.mapping.new_node_dissimilarity, o);
+  }
+
   // What the fit was made from (the report's "input", the INI's header).
   CalibrationInput Describe(const std::string& in, bool is_fp,
                             const std::vector<Fingerprint>& sequence, const ExperienceOptions& eo,
@@ -183,6 +216,7 @@ class FpCalibrateApp : public App {
   std::string CalibratedConfig(const UncertaintyModel& calibrated,
                                const std::vector<TypeCalibration>& per_type,
                                const std::optional<DiscriminativeResult>& recognition,
+                               const std::optional<NewPlaceFit>& new_place,
                                const CalibrationInput& about) {
     std::vector<std::string> keys;
     std::vector<IniSetting> settings;
@@ -216,6 +250,12 @@ class FpCalibrateApp : public App {
           *it = m;
         }
       }
+    }
+    if (new_place && new_place->fitted) {
+      MapUpdateOptions mapping;
+      mapping.new_node_dissimilarity = new_place->after;
+      const std::vector<IniSetting> more = SectionSettings(mapping, {"new_node_dissimilarity"});
+      settings.insert(settings.end(), more.begin(), more.end());
     }
     std::string fitted;
     for (const IniSetting& k : settings) {

@@ -1,7 +1,9 @@
 // The discriminative fit (fp/calibration/discriminative_fit.h) on a synthetic drive whose
 // revisits lose weak edges and keep strong ones: fitting makes revisits likelier to be matched
-// to their own place, keeps the held-out part no worse and every bound in its range.
+// to their own place, keeps the held-out part no worse and every bound in its range. The
+// new-place fit (fp/calibration/new_place_fit.h) on a drive that meets new places throughout.
 #include "fp/calibration/discriminative_fit.h"
+#include "fp/calibration/new_place_fit.h"
 
 #include <gtest/gtest.h>
 
@@ -140,6 +142,57 @@ TEST(DiscriminativeFit, RecomputedUncertaintyFollowsTheModel) {
   EXPECT_NEAR(g.features[0].u, after.edge.Evaluate(10.0), 1e-12);
   EXPECT_EQ(g.features[1].u, 0.42);
   EXPECT_NEAR(g.features[2].u, 0.8 - 0.5 * 0.09, 1e-12);
+}
+
+// A drive that alternates a new place with a revisit of the place met two new places before:
+// new places and revisits all along it, the held-out end included.
+Drive MakeExploration(int places, unsigned seed) {
+  std::mt19937 rng(seed);
+  const UncertaintyModel model;
+  std::vector<Fingerprint> originals;
+  Drive d;
+  for (int p = 0; p < places; ++p) {
+    originals.push_back(MakePlace(rng, model));
+    d.sequence.push_back(originals.back());
+    d.places.push_back("p" + std::to_string(p));
+    if (p < 2) continue;
+    d.sequence.push_back(Revisit(rng, originals[static_cast<std::size_t>(p - 2)]));
+    d.places.push_back("p" + std::to_string(p - 2));
+  }
+  return d;
+}
+
+TEST(NewPlaceFit, ADissimilarityAboveEveryCostIsBroughtBetweenNewPlacesAndRevisits) {
+  const Drive d = MakeExploration(30, 7);
+  const std::size_t held_out_from = d.sequence.size() * 3 / 4;
+  NewPlaceOptions o;
+  o.min_events_apart = 1;
+  // 5 per feature: far above what any two of these fingerprints cost, so the fixed likelihood
+  // is nothing beside the map's and a new place never beats the best known one.
+  const NewPlaceFit r = FitNewPlaceLikelihood(d.sequence, d.places, held_out_from,
+                                              UncertaintyModel(), MatchingParameters(), 5.0, o);
+  ASSERT_TRUE(r.fitted) << r.message;
+  EXPECT_EQ(r.fit_before.new_places + r.held_out_before.new_places, 29);
+  EXPECT_EQ(r.fit_before.revisits + r.held_out_before.revisits, 28);
+  EXPECT_EQ(r.fit_before.new_right, 0.0);
+  EXPECT_LT(r.after, 1.0);
+  EXPECT_GT(r.after, 0.0);
+  EXPECT_GT(r.held_out_after.mean_log_probability, r.held_out_before.mean_log_probability);
+  EXPECT_GT(r.fit_after.new_right, 0.5);
+  EXPECT_GT(r.fit_after.revisit_right, 0.5);
+}
+
+TEST(NewPlaceFit, WithoutNewPlacesInTheFittedPartTheBaseIsKept) {
+  // Two places, then only revisits of them: one scored new place (the second).
+  const Drive d = MakeDrive(2, 6, 3);
+  NewPlaceOptions o;
+  o.min_events_apart = 1;
+  const NewPlaceFit r = FitNewPlaceLikelihood(d.sequence, d.places, d.sequence.size(),
+                                              UncertaintyModel(), MatchingParameters(), 0.2, o);
+  EXPECT_FALSE(r.fitted);
+  EXPECT_EQ(r.after, 0.2);
+  EXPECT_EQ(r.fit_before.new_places, 1);
+  EXPECT_NE(r.message.find("kept"), std::string::npos);
 }
 
 }  // namespace

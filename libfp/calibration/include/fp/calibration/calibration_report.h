@@ -9,6 +9,7 @@
 
 #include "fp/calibration/calibration.h"
 #include "fp/calibration/discriminative_fit.h"
+#include "fp/calibration/new_place_fit.h"
 
 namespace fp {
 
@@ -27,13 +28,18 @@ struct CalibrationInput {
 /// the held-out part, bounds, the values' range, reliability tables), "input" and
 /// "log_likelihood" summed over the types: {"fit": {"before", "after", "samples"},
 /// "held_out": {...}}; with `recognition`, also "recognition": the discriminative fit's
-/// figures before and after on the fitted and the held-out queries, and its parameters.
+/// figures before and after on the fitted and the held-out queries, and its parameters; with
+/// `new_place`, also "new_place": new_node_dissimilarity before/after and the new-place fit's
+/// figures on the fitted and held-out events (new_place_fit.h).
 std::string FormatCalibrationJson(const std::vector<TypeCalibration>& types,
                                   const CalibrationInput& input = {},
-                                  const DiscriminativeResult* recognition = nullptr);
+                                  const DiscriminativeResult* recognition = nullptr,
+                                  const NewPlaceFit* new_place = nullptr);
 
 /// The discriminative fit in a few lines of text.
 std::string FormatRecognitionText(const DiscriminativeResult& recognition);
+/// The new-place fit in a few lines of text.
+std::string FormatNewPlaceText(const NewPlaceFit& new_place);
 std::string FormatCalibrationText(const std::vector<TypeCalibration>& types);
 
 /// One panel per type: the samples binned by value (observed re-observation rate, dot size

@@ -22,9 +22,11 @@ struct MapUpdateOptions : public TableOptions<MapUpdateOptions> {
   static constexpr const char* kSection = "mapping";
   double unseen_u_decrease = 0.1;
   double min_u = 0.3;
-  /// A new node is made when the best node's cost per feature, cost / ((m + n) / 2), is above
-  /// this (no node matches well enough). On synthetic fingerprints of 12 random features,
-  /// revisits score 0.02–0.15 and other places 0.26–0.34.
+  /// "A place not in the map" is as likely as a match of this cost per feature of the event,
+  /// exp(−d·n/τ) (topo_slam.cpp NewPlaceLogLikelihood; pomdp.h NewPlaceLikelihood): alone with
+  /// `fixed`, as new_place_prior_count places of the map average with `map_average`. In the
+  /// costs' unit, so fp-calibrate fits it with them (new_place_fit.h). On synthetic
+  /// fingerprints of 12 random features, revisits score 0.02–0.15 and other places 0.26–0.34.
   double new_node_dissimilarity = 0.2;
 
   void Validate() const;
