@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <thread>
@@ -31,9 +32,9 @@ struct Event {
   double features = 0.0;    // n
   int own = -1;             // its place's index among the references; -1: a new place
   double log_sum = 0.0;     // S = log Σ_p exp(l_p)
+  double log_places = 0.0;  // log P
   double best = 0.0;        // max_p l_p
   double own_log = 0.0;     // l_own (revisits)
-  double log_places = 0.0;  // log P
 };
 
 // The events of [from, to) that are new places or revisits (the first event of the drive, with
@@ -91,12 +92,13 @@ std::vector<Event> Align(const std::vector<Fingerprint>& sequence,
       for (std::size_t r = 0; r < references.size() && references[r] < i; ++r) {
         ll.push_back(-ga.Cost(reweighted[r], query) / tau);
       }
-      e.best = *std::max_element(ll.begin(), ll.end());
+      const double best = *std::max_element(ll.begin(), ll.end());
       double sum = 0.0;
-      for (double l : ll) sum += std::exp(l - e.best);
-      e.log_sum = e.best + std::log(sum);
-      if (e.own >= 0) e.own_log = ll[static_cast<std::size_t>(e.own)];
+      for (double l : ll) sum += std::exp(l - best);
+      e.log_sum = best + std::log(sum);
       e.log_places = std::log(static_cast<double>(ll.size()));
+      e.best = best;
+      if (e.own >= 0) e.own_log = ll[static_cast<std::size_t>(e.own)];
     }
   };
   std::thread other(run, 1, 2);
@@ -105,67 +107,75 @@ std::vector<Event> Align(const std::vector<Fingerprint>& sequence,
   return events;
 }
 
+// What the likelihood and the posterior take besides d: τ, m and the prior π of a new place.
+struct Model {
+  double tau;
+  double prior_count;                     // m
+  double log_prior_new, log_prior_known;  // log π, log(1 − π)
+};
+
 // The objective's parts at θ = log d: each event's log-probability of its class and its
 // derivative in θ.
 struct EventTerm {
   double log_probability;
   double derivative;
-  double log_new;  // log L_new
+  double new_share;  // P(new)
 };
 
-EventTerm Term(const Event& e, double theta, double tau, double prior_count) {
-  const double f = -std::exp(theta) * e.features / tau;  // log of the fixed likelihood
-  const double a = std::log(prior_count) + f;
+EventTerm Term(const Event& e, double theta, const Model& m) {
+  const double f = -std::exp(theta) * e.features / m.tau;  // log of the fixed likelihood
+  const double a = std::log(m.prior_count) + f;
   const double places = std::exp(e.log_places);
-  const double log_new = LogAddExp(a, e.log_sum) - std::log(prior_count + places);
+  const double log_new = LogAddExp(a, e.log_sum) - std::log(m.prior_count + places);
   const double g = Sigmoid(a - e.log_sum) * f;  // d log L_new / dθ
-  if (e.own < 0) {
-    const double x = log_new - (e.log_sum - e.log_places);
-    return {log_new - LogAddExp(log_new, e.log_sum - e.log_places), g * (1.0 - Sigmoid(x)),
-            log_new};
-  }
-  const double x = e.log_places + log_new - e.log_sum;
-  return {e.own_log - LogAddExp(e.log_places + log_new, e.log_sum), -Sigmoid(x) * g, log_new};
+  // The posterior's normaliser: log(π L_new + (1 − π) mean_p exp(l_p)).
+  const double new_part = m.log_prior_new + log_new;
+  const double known_part = m.log_prior_known + e.log_sum - e.log_places;
+  const double normaliser = LogAddExp(new_part, known_part);
+  const double new_share = Sigmoid(new_part - known_part);  // P(new); d/dθ: new_share · g
+  if (e.own < 0) return {new_part - normaliser, g * (1.0 - new_share), new_share};
+  return {m.log_prior_known - e.log_places + e.own_log - normaliser, -new_share * g, new_share};
 }
 
-NewPlaceScore ScoreEvents(const std::vector<Event>& events, double theta, double tau,
-                          double prior_count, double* gradient = nullptr) {
+NewPlaceScore ScoreEvents(const std::vector<Event>& events, double theta, const Model& m,
+                          double* gradient = nullptr) {
   NewPlaceScore s;
-  double sum_new = 0.0, sum_revisit = 0.0, d_new = 0.0, d_revisit = 0.0;
+  double sum = 0.0, derivative = 0.0;
   for (const Event& e : events) {
-    const EventTerm t = Term(e, theta, tau, prior_count);
+    const EventTerm t = Term(e, theta, m);
+    sum += t.log_probability, derivative += t.derivative;
     if (e.own < 0) {
-      ++s.new_places, sum_new += t.log_probability, d_new += t.derivative;
-      s.new_right += t.log_new > e.best ? 1.0 : 0.0;
+      ++s.new_places;
+      s.new_right += t.new_share > 0.5 ? 1.0 : 0.0;
     } else {
-      ++s.revisits, sum_revisit += t.log_probability, d_revisit += t.derivative;
-      s.revisit_right += e.own_log > t.log_new ? 1.0 : 0.0;
+      ++s.revisits;
+      s.revisit_right += t.new_share < 0.5 ? 1.0 : 0.0;
     }
   }
-  const double nn = std::max(s.new_places, 1), nr = std::max(s.revisits, 1);
-  s.mean_log_probability = 0.5 * (sum_new / nn + sum_revisit / nr);
-  s.new_right /= nn;
-  s.revisit_right /= nr;
-  if (gradient) *gradient = 0.5 * (d_new / nn + d_revisit / nr);
+  const double n = std::max<double>(static_cast<double>(events.size()), 1.0);
+  s.mean_log_probability = sum / n;
+  s.new_right /= std::max(s.new_places, 1);
+  s.revisit_right /= std::max(s.revisits, 1);
+  if (gradient) *gradient = derivative / n;
   return s;
 }
 
-// −(the balanced mean log-probability) of the fitted events, in θ = log d.
+// −(the mean log-probability) of the fitted events, in θ = log d.
 class Objective : public ceres::FirstOrderFunction {
  public:
-  Objective(const std::vector<Event>& events, double tau, double prior_count)
-      : events_(events), tau_(tau), prior_count_(prior_count) {}
+  Objective(const std::vector<Event>& events, const Model& model)
+      : events_(events), model_(model) {}
   int NumParameters() const override { return 1; }
   bool Evaluate(const double* p, double* cost, double* gradient) const override {
     double g = 0.0;
-    *cost = -ScoreEvents(events_, p[0], tau_, prior_count_, &g).mean_log_probability;
+    *cost = -ScoreEvents(events_, p[0], model_, &g).mean_log_probability;
     if (gradient) gradient[0] = -g;
     return std::isfinite(*cost);
   }
 
  private:
   const std::vector<Event>& events_;
-  double tau_, prior_count_;
+  Model model_;
 };
 
 }  // namespace
@@ -178,7 +188,6 @@ NewPlaceFit FitNewPlaceLikelihood(const std::vector<Fingerprint>& sequence,
   NewPlaceFit r;
   r.before = r.after = dissimilarity;
   const double tau = parameters.costs.probability_temperature;
-  const double m = std::max(options.prior_count, 1e-9);  // 0 would leave d nothing to weigh
   const auto events_of = [&](std::size_t from, std::size_t to) {
     return Align(sequence, place_of,
                  EventsToScore(place_of, from, to, options.min_events_apart, options.max_events),
@@ -186,10 +195,18 @@ NewPlaceFit FitNewPlaceLikelihood(const std::vector<Fingerprint>& sequence,
   };
   const std::vector<Event> fit = events_of(0, held_out_from);
   const std::vector<Event> held = events_of(held_out_from, sequence.size());
+  int new_places = 0;
+  for (const Event& e : fit) new_places += e.own < 0 ? 1 : 0;
+  const auto revisits = static_cast<int>(fit.size()) - new_places;
+  // π: the share of new places among the fitted events (for the held-out ones too). m = 0 would
+  // leave d nothing to weigh.
+  const double prior_new = (new_places + 0.5) / (static_cast<double>(fit.size()) + 1.0);
+  const Model m{tau, std::max(options.prior_count, 1e-9), std::log(prior_new),
+                std::log1p(-prior_new)};
   double theta = std::log(dissimilarity);
-  r.fit_before = r.fit_after = ScoreEvents(fit, theta, tau, m);
-  r.held_out_before = r.held_out_after = ScoreEvents(held, theta, tau, m);
-  if (r.fit_before.new_places < 2 || r.fit_before.revisits < 2) {
+  r.fit_before = r.fit_after = ScoreEvents(fit, theta, m);
+  r.held_out_before = r.held_out_after = ScoreEvents(held, theta, m);
+  if (new_places < 2 || revisits < 2) {
     r.message = "fewer than two new places or two revisits fitted: new_node_dissimilarity kept";
     return r;
   }
@@ -204,30 +221,38 @@ NewPlaceFit FitNewPlaceLikelihood(const std::vector<Fingerprint>& sequence,
   }
   if (hi > 0.0) {
     const int steps = 48;
-    double best = ScoreEvents(fit, theta, tau, m).mean_log_probability;
+    double best = ScoreEvents(fit, theta, m).mean_log_probability;
     for (int k = 0; k <= steps; ++k) {
       const double t = std::log(0.5 * lo) + std::log(4.0 * hi / lo) * k / steps;
-      const double v = ScoreEvents(fit, t, tau, m).mean_log_probability;
+      const double v = ScoreEvents(fit, t, m).mean_log_probability;
       if (v > best) best = v, theta = t;
     }
   }
-  ceres::GradientProblem problem(new Objective(fit, tau, m));
+  ceres::GradientProblem problem(new Objective(fit, m));
   ceres::GradientProblemSolver::Options so;
   so.logging_type = ceres::SILENT;
   so.max_num_iterations = options.max_iterations;
   ceres::GradientProblemSolver::Summary summary;
   ceres::Solve(so, problem, &theta, &summary);
-  const NewPlaceScore held_after = ScoreEvents(held, theta, tau, m);
+  const NewPlaceScore fit_after = ScoreEvents(fit, theta, m);
+  const NewPlaceScore held_after = ScoreEvents(held, theta, m);
   const std::string counts = std::to_string(fit.size()) + " fitted and " +
                              std::to_string(held.size()) + " held-out events";
-  if (!std::isfinite(theta) || (!held.empty() && held_after.mean_log_probability <=
-                                                     r.held_out_before.mean_log_probability)) {
-    r.message = "the fit did not raise the held-out objective (" + counts +
+  if (!std::isfinite(theta) ||
+      fit_after.mean_log_probability <= r.fit_before.mean_log_probability) {
+    r.message = "no d does better than the base on the fitted events (" + counts +
                 "): new_node_dissimilarity kept";
     return r;
   }
+  if (!held.empty() && held_after.mean_log_probability <= r.held_out_before.mean_log_probability) {
+    char fitted[64];
+    std::snprintf(fitted, sizeof(fitted), "%.4g", std::exp(theta));
+    r.message = std::string("the fit (d = ") + fitted + ") did not raise the held-out objective (" +
+                counts + "): new_node_dissimilarity kept";
+    return r;
+  }
   r.after = std::exp(theta);
-  r.fit_after = ScoreEvents(fit, theta, tau, m);
+  r.fit_after = fit_after;
   r.held_out_after = held_after;
   r.fitted = true;
   r.message = "new_node_dissimilarity from " + counts + " (" + summary.message + ")";

@@ -168,18 +168,22 @@ TEST(NewPlaceFit, ADissimilarityAboveEveryCostIsBroughtBetweenNewPlacesAndRevisi
   NewPlaceOptions o;
   o.min_events_apart = 1;
   // 5 per feature: far above what any two of these fingerprints cost, so the fixed likelihood
-  // is nothing beside the map's and a new place never beats the best known one.
+  // is nothing beside the map's: no event is taken for a new place.
   const NewPlaceFit r = FitNewPlaceLikelihood(d.sequence, d.places, held_out_from,
                                               UncertaintyModel(), MatchingParameters(), 5.0, o);
   ASSERT_TRUE(r.fitted) << r.message;
   EXPECT_EQ(r.fit_before.new_places + r.held_out_before.new_places, 29);
   EXPECT_EQ(r.fit_before.revisits + r.held_out_before.revisits, 28);
   EXPECT_EQ(r.fit_before.new_right, 0.0);
+  EXPECT_EQ(r.fit_before.revisit_right, 1.0);
   EXPECT_LT(r.after, 1.0);
   EXPECT_GT(r.after, 0.0);
   EXPECT_GT(r.held_out_after.mean_log_probability, r.held_out_before.mean_log_probability);
-  EXPECT_GT(r.fit_after.new_right, 0.5);
-  EXPECT_GT(r.fit_after.revisit_right, 0.5);
+  // Before, every event is taken for a revisit (the fixed likelihood is nothing); after, the new
+  // places are told new, some revisits with them.
+  EXPECT_GT(r.fit_after.new_right, 0.9);
+  EXPECT_GT(r.fit_after.new_right + r.fit_after.revisit_right,
+            r.fit_before.new_right + r.fit_before.revisit_right + 0.25);
 }
 
 TEST(NewPlaceFit, WithoutNewPlacesInTheFittedPartTheBaseIsKept) {

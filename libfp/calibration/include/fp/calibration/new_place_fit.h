@@ -13,15 +13,21 @@
 // The experience is replayed in time order as topo-slam would map it: the map at an event is
 // the first fingerprint (the reference) of every place passed before it. An event at a place
 // not yet passed is a *new place*; an event at a place passed at least `min_events_apart`
-// events earlier is a *revisit* (nearer ones are the same pass). With the prior that an event
-// is new or known with equal odds, a known place's share spread evenly over the P places,
-//   P(new | new place) = L_new / (L_new + mean_p exp(−c_p/τ)),
-//   P(own | revisit)   = exp(−c_own/τ) / (P · L_new + Σ_p exp(−c_p/τ)),
-// and the objective is the mean of the two classes' mean log-probabilities (balanced: a drive
-// has far more revisits than new places, or the reverse). Smooth in log d, but flat where the
-// fixed likelihood is negligible: the best of a grid over the events' costs per feature starts
-// Ceres' gradient solver (L-BFGS, analytic gradient). The last events in time are kept out
-// of the fit; the fit is kept only if it also raises their objective.
+// events earlier is a *revisit* (nearer ones are the same pass). With the prior π that an event
+// is new — the share of new places among the fitted events — and a known place's 1 − π spread
+// evenly over the P places,
+//   P(new | new place) = π L_new / (π L_new + (1 − π) mean_p exp(−c_p/τ)),
+//   P(own | revisit)   = ((1 − π)/P) exp(−c_own/τ) / (the same),
+// and the objective is the mean log-probability of the right class over the events. Smooth in
+// log d, but flat where the fixed likelihood is negligible: the best of a grid over the events'
+// costs per feature starts Ceres' gradient solver (L-BFGS, analytic gradient). The last events
+// in time are kept out of the fit; the fit is kept only if it also raises their objective.
+//
+// Two other objectives were tried and are not used (README "fp-calibrate"): the two classes'
+// means averaged with equal weight drove d to 0.00017 on a drive with five revisits per new
+// place (every event a new place); a choice between "new" and only the place the drive points
+// to, at the odds new_place_weight, gave d = 0.0026 on the office_a tour, with which topo-slam
+// made more nodes and recognised fewer revisits on the other plans than with the base.
 #pragma once
 
 #include <cstddef>
@@ -49,10 +55,8 @@ struct NewPlaceOptions {
 struct NewPlaceScore {
   int new_places = 0;
   int revisits = 0;
-  double mean_log_probability = 0.0;  ///< the mean of the two classes' means
-  /// At equal odds between "new" and the one known place the drive points to (what topo-slam
-  /// decides between when it tracks the robot): the share of new places whose L_new beats
-  /// every known place's likelihood, and of revisits whose own place's beats L_new.
+  double mean_log_probability = 0.0;  ///< of the right class, over the events
+  /// The shares of new places with P(new) > 1/2 and of revisits with P(new) < 1/2.
   double new_right = 0.0;
   double revisit_right = 0.0;
 };
