@@ -47,6 +47,16 @@ void WriteScore(JsonWriter& w, const char* key, const RecognitionScore& s) {
   w.EndObject();
 }
 
+void WriteScore(JsonWriter& w, const char* key, const NewPlaceScore& s) {
+  w.Key(key).BeginObject();
+  w.Key("new_places").Integer(s.new_places);
+  w.Key("revisits").Integer(s.revisits);
+  w.Key("mean_log_probability").Number(s.mean_log_probability);
+  w.Key("new_right").Number(s.new_right);
+  w.Key("revisit_right").Number(s.revisit_right);
+  w.EndObject();
+}
+
 void WriteParameters(JsonWriter& w, const char* key, const MatchingParameters& m) {
   w.Key(key).BeginObject();
   w.Key("occlusion_cost").Number(m.costs.occlusion_cost);
@@ -59,6 +69,20 @@ void WriteParameters(JsonWriter& w, const char* key, const MatchingParameters& m
   w.EndObject();
 }
 
+// "fit" and "held_out", each {"before", "after"}: a fit's scores on both parts of the drive.
+template <class Score>
+void WriteFitAndHeldOut(JsonWriter& w, const Score& fit_before, const Score& fit_after,
+                        const Score& held_before, const Score& held_after) {
+  w.Key("fit").BeginObject();
+  WriteScore(w, "before", fit_before);
+  WriteScore(w, "after", fit_after);
+  w.EndObject();
+  w.Key("held_out").BeginObject();
+  WriteScore(w, "before", held_before);
+  WriteScore(w, "after", held_after);
+  w.EndObject();
+}
+
 void WriteRecognition(JsonWriter& w, const DiscriminativeResult& r) {
   w.Key("recognition").BeginObject();
   w.Key("fitted").Bool(r.fitted);
@@ -66,26 +90,9 @@ void WriteRecognition(JsonWriter& w, const DiscriminativeResult& r) {
   w.Key("places").Integer(r.places);
   w.Key("iterations").Integer(r.iterations);
   w.Key("best_iteration").Integer(r.best_iteration);
-  w.Key("fit").BeginObject();
-  WriteScore(w, "before", r.fit_before);
-  WriteScore(w, "after", r.fit_after);
-  w.EndObject();
-  w.Key("held_out").BeginObject();
-  WriteScore(w, "before", r.held_out_before);
-  WriteScore(w, "after", r.held_out_after);
-  w.EndObject();
+  WriteFitAndHeldOut(w, r.fit_before, r.fit_after, r.held_out_before, r.held_out_after);
   WriteParameters(w, "before", r.before);
   WriteParameters(w, "after", r.after);
-  w.EndObject();
-}
-
-void WriteNewPlaceScore(JsonWriter& w, const char* key, const NewPlaceScore& s) {
-  w.Key(key).BeginObject();
-  w.Key("new_places").Integer(s.new_places);
-  w.Key("revisits").Integer(s.revisits);
-  w.Key("mean_log_probability").Number(s.mean_log_probability);
-  w.Key("new_right").Number(s.new_right);
-  w.Key("revisit_right").Number(s.revisit_right);
   w.EndObject();
 }
 
@@ -97,14 +104,7 @@ void WriteNewPlace(JsonWriter& w, const NewPlaceFit& r) {
   w.Key("before").Number(r.before);
   w.Key("after").Number(r.after);
   w.EndObject();
-  w.Key("fit").BeginObject();
-  WriteNewPlaceScore(w, "before", r.fit_before);
-  WriteNewPlaceScore(w, "after", r.fit_after);
-  w.EndObject();
-  w.Key("held_out").BeginObject();
-  WriteNewPlaceScore(w, "before", r.held_out_before);
-  WriteNewPlaceScore(w, "after", r.held_out_after);
-  w.EndObject();
+  WriteFitAndHeldOut(w, r.fit_before, r.fit_after, r.held_out_before, r.held_out_after);
   w.EndObject();
 }
 

@@ -50,5 +50,29 @@ TEST(CalibrationReport, PlotShowsHistogramSharesBothCurvesAndAxes) {
   EXPECT_GT(PixelsOf(img(cv::Rect(60, 302, 380, 16)), {0, 0, 0}, 60), 30);
 }
 
+// The new-place fit's block: d before and after, and the scores of both parts.
+TEST(CalibrationReport, JsonHasTheNewPlaceFit) {
+  NewPlaceFit n;
+  n.fitted = true;
+  n.message = "fitted";
+  n.before = 0.2;
+  n.after = 0.0125;
+  n.fit_before.new_places = 7;
+  n.held_out_after.revisits = 3;
+  n.held_out_after.mean_log_probability = -0.75;
+  const std::string without = FormatCalibrationJson({});
+  const std::string json = FormatCalibrationJson({}, {}, nullptr, &n);
+  EXPECT_EQ(without.find("\"new_place\""), std::string::npos);
+  const std::size_t at = json.find("\"new_place\"");
+  ASSERT_NE(at, std::string::npos) << json;
+  const std::string block = json.substr(at);
+  for (const char* key : {"\"new_node_dissimilarity\"", "\"before\": 0.2", "\"after\": 0.0125",
+                          "\"held_out\"", "\"new_places\": 7", "\"revisits\": 3",
+                          "\"mean_log_probability\": -0.75", "\"new_right\"",
+                          "\"revisit_right\""}) {
+    EXPECT_NE(block.find(key), std::string::npos) << key << " in " << block;
+  }
+}
+
 }  // namespace
 }  // namespace fp
