@@ -66,10 +66,10 @@ TEST(CalibrationReport, JsonHasTheNewPlaceFit) {
   const std::size_t at = json.find("\"new_place\"");
   ASSERT_NE(at, std::string::npos) << json;
   const std::string block = json.substr(at);
-  for (const char* key : {"\"new_node_dissimilarity\"", "\"before\": 0.2", "\"after\": 0.0125",
-                          "\"held_out\"", "\"new_places\": 7", "\"revisits\": 3",
-                          "\"mean_log_probability\": -0.75", "\"new_right\"",
-                          "\"revisit_right\""}) {
+  for (const char* key :
+       {"\"new_node_dissimilarity\"", "\"before\": 0.2", "\"after\": 0.0125", "\"held_out\"",
+        "\"new_places\": 7", "\"revisits\": 3", "\"mean_log_probability\": -0.75", "\"new_right\"",
+        "\"revisit_right\""}) {
     EXPECT_NE(block.find(key), std::string::npos) << key << " in " << block;
   }
 }
