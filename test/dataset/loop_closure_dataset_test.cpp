@@ -14,21 +14,13 @@
 #include "fp/pipeline/topo_slam_run.h"
 #include "fp/simulation/simulation.h"
 #include "fp/slam/map_io.h"
+#include "shared_plan_tour.h"
 
 namespace fp {
 namespace {
 
-const std::string kShared = std::string(FP_SHARED_DIR) + "/datasets";
-
 Config TopoSlamConfig() {
   return LoadConfig(std::string(FP_SOURCE_DIR) + "/apps/topo-slam/topo-slam.ini");
-}
-
-// A scratch folder for one test's files.
-std::string ScratchDir(const std::string& name) {
-  const std::string dir = mrpt::system::getTempFileName() + "_" + name;
-  mrpt::system::createDirectory(dir);
-  return dir;
 }
 
 // Runs topo-slam on `rawlog` with its truth; mapping from scratch.
@@ -96,13 +88,7 @@ INSTANTIATE_TEST_SUITE_P(SharedLogs, CarmenLoops,
 // 0/50, 0.79.
 TEST(PlanLoops, OfficeTourWithBothSensorsAndWithTheLasersAlone) {
   const std::string dir = ScratchDir("office_a");
-  FloorplanRequest r;
-  r.floorplan = kShared + "/floorplans/office_a.png";
-  r.rooms_image = kShared + "/floorplans/office_a_gt_segmentation.png";
-  r.mode = "path";
-  r.seed = 1;
-  r.output = dir + "/tour.rawlog";
-  r.truth = dir + "/tour.truth";
+  const FloorplanRequest r = SharedPlanTour("office_a", dir);
   ASSERT_TRUE(mrpt::system::fileExists(r.floorplan)) << r.floorplan;
   SimulateFloorplan(r, SimulatorConfig());
   Config cfg = TopoSlamConfig();

@@ -13,17 +13,10 @@
 #include "fp/pipeline/config.h"
 #include "fp/pipeline/topo_slam_run.h"
 #include "fp/simulation/simulation.h"
+#include "shared_plan_tour.h"
 
 namespace fp {
 namespace {
-
-const std::string kShared = std::string(FP_SHARED_DIR) + "/datasets";
-
-std::string ScratchDir(const std::string& name) {
-  const std::string dir = mrpt::system::getTempFileName() + "_" + name;
-  mrpt::system::createDirectory(dir);
-  return dir;
-}
 
 TopoSlamRunResult Run(NodeAlignment alignment, const std::string& rawlog,
                       const std::string& truth) {
@@ -68,13 +61,7 @@ TEST(SparseLoop, GivesTheDenseTraceOnTheAcesReplay) {
 // A tour through office_a with both lasers and the camera: 216 events, 92 nodes.
 TEST(SparseLoop, GivesTheDenseTraceOnAnOfficeTour) {
   const std::string dir = ScratchDir("sparse_office_a");
-  FloorplanRequest r;
-  r.floorplan = kShared + "/floorplans/office_a.png";
-  r.rooms_image = kShared + "/floorplans/office_a_gt_segmentation.png";
-  r.mode = "path";
-  r.seed = 1;
-  r.output = dir + "/tour.rawlog";
-  r.truth = dir + "/tour.truth";
+  const FloorplanRequest r = SharedPlanTour("office_a", dir);
   ASSERT_TRUE(mrpt::system::fileExists(r.floorplan)) << r.floorplan;
   SimulateFloorplan(r, SimulatorConfig());
   ExpectTheDenseTrace(r.output, r.truth);
