@@ -125,9 +125,9 @@ std::vector<std::string> LinesOfGz(const std::string& path) {
 // The first half of the intel log mapped, the second localized on that map from a uniform
 // belief (mapping off), as the issue splits it: by lines, the header (# and PARAM lines) kept
 // in both. Measured (noise seed 1): 112 events, 82 on mapped ground from the first one on,
-// converged 4 events after, then 92.4 % right (73 of 79); seed 2, where a wrong first anchor
-// used to leave it 5.8 % right: 6 events, 93.6 %. The issue's target, 95 % within 5 events, is
-// not met.
+// converged 4 events after, then 97.5 % right (77 of 79); seed 2, where a wrong first anchor
+// used to leave it 5.8 % right: 5 events, 97.5 %. Before the loaded map's scan fits were shared
+// with its nearest nodes (share_map_scan_fits): 92.4 % and 93.6 %.
 void ExpectGlobalLocalizationOnIntelHalves(int seed, int max_events_to_converge) {
   const std::vector<std::string> lines = LinesOfGz(kShared + "/carmen/intel-corrected.log.gz");
   ASSERT_GT(lines.size(), 1000u);
@@ -162,7 +162,7 @@ void ExpectGlobalLocalizationOnIntelHalves(int seed, int max_events_to_converge)
   ::testing::Test::RecordProperty("events_to_converge", *g.events_to_converge);
   ::testing::Test::RecordProperty("correct_after_convergence", g.correct_after_convergence);
   ::testing::Test::RecordProperty("events_after_convergence", g.events_after_convergence);
-  EXPECT_GE(*g.accuracy_after_convergence, 0.90)
+  EXPECT_GE(*g.accuracy_after_convergence, 0.95)
       << g.correct_after_convergence << " of " << g.events_after_convergence;
   mrpt::system::deleteFilesInDirectory(dir, true);
 }
@@ -172,7 +172,7 @@ TEST(GlobalLocalization, SecondHalfOfIntelOnAMapOfTheFirst) {
 }
 
 TEST(GlobalLocalization, SecondHalfOfIntelOnAMapOfTheFirstWithOtherOdometryNoise) {
-  ExpectGlobalLocalizationOnIntelHalves(2, 6);
+  ExpectGlobalLocalizationOnIntelHalves(2, 5);
 }
 
 }  // namespace

@@ -33,6 +33,7 @@ const OptionTable<LocalizationOptions>& LocalizationOptions::Table() {
       RealKey("scan_weight", &O::scan_weight, AtLeast(0)),
       RealKey("scan_overlap_neutral", &O::scan_overlap_neutral, Interval('[', 0, 1, ']')),
       RealKey("scan_place_radius", &O::scan_place_radius, Above(0)),
+      BoolKey("share_map_scan_fits", &O::share_map_scan_fits),
       RealKey("reframe_overlap", &O::reframe_overlap, AtLeast(0)),
       RealKey("first_anchor_overlap", &O::first_anchor_overlap, Interval('[', 0, 1, ']')),
       RealKey("entropy_threshold", &O::entropy_threshold, AtLeast(0)),

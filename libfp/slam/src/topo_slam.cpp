@@ -338,8 +338,10 @@ std::vector<TopoSlam::Verification> TopoSlam::VerifyByScans(
   // it; the belief may lag a node behind along a corridor), and of the nodes aligned, those most
   // probable from the drive alone and those most probable from the drive and the fingerprint.
   std::vector<std::pair<double, std::size_t>> by_drive, by_both;
+  std::vector<std::size_t> eligible;  // the nodes whose belief the scans may speak for
   for (std::size_t s = 0; s < n; ++s) {
     if (node_scans_[s]->empty() || !aligned[s] || prior[s] <= 0.0) continue;
+    eligible.push_back(s);
     by_drive.emplace_back(std::log(prior[s]), s);
     by_both.emplace_back(std::log(prior[s]) + log_likelihood[s], s);
   }
@@ -396,10 +398,44 @@ std::vector<TopoSlam::Verification> TopoSlam::VerifyByScans(
                            a.overlap - lo.scan_overlap_neutral - 0.5 * z * z / lo.scan_weight);
     verified[s] = Verification{true, a, evidence[s]};
   }
+  if (lo.share_map_scan_fits) ShareScanFits(eligible, verified, evidence);
   for (std::size_t s = 0; s < n; ++s) {
     log_likelihood[s] += lo.scan_weight * evidence[s];
   }
   return verified;
+}
+
+void TopoSlam::ShareScanFits(const std::vector<std::size_t>& eligible,
+                             std::vector<Verification>& verified,
+                             std::vector<double>& evidence) const {
+  const LocalizationOptions& lo = options_.localization;
+  // A fit against a node of the loaded map says where the robot stands in that map's frame; the
+  // place there is the map's node nearest that spot, which need not be the node fitted: from
+  // between two nodes the robot often shares more of the farther one's 180° view (a corridor
+  // seen along its length) than of the nearer one's. Only the loaded map's nodes: this
+  // session's nearest nodes are checked from the odometry's guess already (scan_candidates_near),
+  // and sharing there merged events into nodes 3–7 m away on a long-range simulated log
+  // (README, "topo-slam on real logs and plans").
+  const auto loaded = [&](std::size_t s) { return static_cast<int>(s) < first_session_node_; };
+  std::vector<std::size_t> fitted;
+  for (std::size_t s = 0; s < verified.size(); ++s) {
+    if (verified[s].done && loaded(s)) fitted.push_back(s);
+  }
+  for (const std::size_t s : fitted) {
+    const ScanAlignment fit = verified[s].alignment;  // a copy: verified[] changes below
+    const Pose2D robot = ComposePose(map_.nodes()[s].pose, fit.pose);
+    for (const std::size_t t : eligible) {
+      if (t == s || !loaded(t)) continue;
+      const Pose2D& p = map_.nodes()[t].pose;
+      const double z = std::hypot(robot.x - p.x, robot.y - p.y) / lo.scan_place_radius;
+      const double e = fit.overlap - lo.scan_overlap_neutral - 0.5 * z * z / lo.scan_weight;
+      if (e <= evidence[t]) continue;
+      evidence[t] = e;
+      ScanAlignment at_t = fit;
+      at_t.pose = RelativePose(p, robot);
+      verified[t] = Verification{true, at_t, e};
+    }
+  }
 }
 
 void TopoSlam::AddPlace(const PlaceEvent& e, bool was_sure, const Pose2D& from_last,

@@ -182,5 +182,26 @@ TEST(TopoSlamScans, LocalizesGloballyOnTheMapFromAnotherOdometryFrame) {
       << g.correct_after_convergence << " of " << g.events_after_convergence;
 }
 
+TEST(TopoSlamScans, OnALoadedMapTheNodeNearestWhereAFitPutsTheRobotGetsItsEvidence) {
+  // Two nodes 1.5 m apart, made looking opposite ways: `behind` at x = 8.5 facing -x, `here` at
+  // x = 10 facing +x. The robot then stands at `here`'s spot facing -x: its 180° view is mostly
+  // `behind`'s (from 1.5 m further on), and hardly any of `here`'s.
+  const Pose2D behind_pose{8.5, 2.5, M_PI}, here_pose{10.0, 2.5, 0.0};
+  const MappingRun mapped = Mapping(TopoSlamOptions(), {EventAt(behind_pose, behind_pose, 0.0),
+                                                        EventAt(here_pose, here_pose, 1.0)});
+  ASSERT_EQ(mapped.map.size(), 2u);
+  const int behind = 0, here = 1;
+  const auto believed = [&](bool share) {
+    TopoSlamOptions options;
+    options.mapping = false;
+    options.localization.share_map_scan_fits = share;
+    TopoSlam robot(options, mapped.map);
+    // Another session: its odometry's frame is not the map's.
+    return robot.Process(EventAt({10.0, 2.5, M_PI}, Pose2D{-3.0, 7.0, 1.0}, 10.0)).best_node;
+  };
+  EXPECT_EQ(believed(false), behind);  // its own fit: the view it shares best
+  EXPECT_EQ(believed(true), here);     // that fit, at the node nearest where it puts the robot
+}
+
 }  // namespace
 }  // namespace fp

@@ -93,6 +93,11 @@ struct LocalizationOptions : public TableOptions<LocalizationOptions> {
   double scan_weight = 15.0;
   double scan_overlap_neutral = 0.5;
   double scan_place_radius = 0.75;  ///< metres
+  /// On a map of another session (--map-in): a fit against one of its nodes also speaks for
+  /// its other nodes, as if fitted there, with their distance from where it puts the robot:
+  /// the node nearest the robot gets the evidence of the view the robot shares best, wherever
+  /// that view was taken.
+  bool share_map_scan_fits = true;
   /// A scan fit this good (overlap) against a node whose pose is comparable with the odometry's
   /// re-anchors the odometry's frame where the fit puts the robot, sure of a place or not: a new
   /// node is then placed where the map's walls say, not where the drift says (topo_slam.h).

@@ -159,6 +159,11 @@ class TopoSlam {
   std::vector<Verification> VerifyByScans(const PlaceEvent& event, const std::vector<double>& prior,
                                           const std::vector<char>& aligned,
                                           std::vector<double>& log_likelihood) const;
+  // Each scan fit against a node of the loaded map also speaks for the map's `eligible` nodes
+  // near where it puts the robot, with the evidence of its overlap at their distance, where
+  // that is better (share_map_scan_fits).
+  void ShareScanFits(const std::vector<std::size_t>& eligible, std::vector<Verification>& verified,
+                     std::vector<double>& evidence) const;
   // ICP of the event's scan against node `s` (of a comparable pose) from the odometry's guess
   // (and, where the drift may exceed a place, from around it): the best fit the drift allows.
   std::optional<ScanAlignment> AlignWithinDrift(std::size_t s, const PreparedScan& query,
