@@ -38,6 +38,12 @@ add_test(NAME batch_runs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(batch_runs PROPERTIES LABELS regression SKIP_RETURN_CODE 77)
 
+# scripts/loop-closure-table on one shared CARMEN log and one plan (exit 77: no shared datasets).
+add_test(NAME loop_closure_table
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/loop_closure_table_test.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR}/../shared/datasets)
+set_tests_properties(loop_closure_table PROPERTIES LABELS regression SKIP_RETURN_CODE 77)
+
 # Hostile inputs against every tool (issue 17): each case's exit status and one-line message,
 # outputs never replacing devices or symlinks, injected write errors, kill -9 loops.
 add_test(NAME hostile_inputs
