@@ -417,12 +417,13 @@ void TopoSlam::ShareScanFits(const std::vector<std::size_t>& eligible,
   // and sharing there merged events into nodes 3–7 m away on a long-range simulated log
   // (README, "topo-slam on real logs and plans").
   const auto loaded = [&](std::size_t s) { return static_cast<int>(s) < first_session_node_; };
-  std::vector<std::size_t> fitted;
+  // The nodes' own fits, copied: verified[] takes shared ones below, and every own fit is
+  // shared whatever the order.
+  std::vector<std::pair<std::size_t, ScanAlignment>> fits;
   for (std::size_t s = 0; s < verified.size(); ++s) {
-    if (verified[s].done && loaded(s)) fitted.push_back(s);
+    if (verified[s].done && loaded(s)) fits.emplace_back(s, verified[s].alignment);
   }
-  for (const std::size_t s : fitted) {
-    const ScanAlignment fit = verified[s].alignment;  // a copy: verified[] changes below
+  for (const auto& [s, fit] : fits) {
     const Pose2D robot = ComposePose(map_.nodes()[s].pose, fit.pose);
     for (const std::size_t t : eligible) {
       if (t == s || !loaded(t)) continue;
