@@ -13,11 +13,15 @@ struct PreparedScan::Points {
   mrpt::maps::CSimplePointsMap map;
 };
 
-PreparedScan::PreparedScan(const PlaceScan& scan) : points_(std::make_unique<Points>()) {
+PreparedScan::PreparedScan(const PlaceScan& scan) {
+  empty_ = scan.empty();
+  // No point map for an empty scan: an MRPT point map weighs ~0.7 KB even empty, and a map's
+  // nodes without lasers would each carry one (issue 19's memory per node).
+  if (empty_) return;
+  points_ = std::make_unique<Points>();
   points_->map.reserve(scan.size());
   for (const ScanPoint& p : scan)
     points_->map.insertPoint(static_cast<float>(p.x), static_cast<float>(p.y), 0.0f);
-  empty_ = scan.empty();
 }
 
 PreparedScan::~PreparedScan() = default;
