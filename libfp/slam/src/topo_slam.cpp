@@ -31,6 +31,14 @@ std::vector<std::size_t> NewPlaceSample(std::size_t nodes, int size) {
   return sample;
 }
 
+// A scan fit's evidence that the robot is at a node (pomdp.h, scan_candidates): the fit's
+// overlap, less a Gaussian term in the distance from the node where it puts the robot.
+double ScanEvidence(double overlap, double distance, const LocalizationOptions& lo) {
+  const double z = distance / lo.scan_place_radius;
+  return std::max(kWorstScanEvidence,
+                  overlap - lo.scan_overlap_neutral - 0.5 * z * z / lo.scan_weight);
+}
+
 }  // namespace
 
 TopoSlam::TopoSlam(TopoSlamOptions options, TopoMap initial)
@@ -393,9 +401,7 @@ std::vector<TopoSlam::Verification> TopoSlam::VerifyByScans(
     if (!plausible) continue;  // as if not verified
     // Scans that align say where the robot is; it is at the node's place only when that is
     // near the node (two places an event apart align too).
-    const double z = std::hypot(a.pose.x, a.pose.y) / lo.scan_place_radius;
-    evidence[s] = std::max(kWorstScanEvidence,
-                           a.overlap - lo.scan_overlap_neutral - 0.5 * z * z / lo.scan_weight);
+    evidence[s] = ScanEvidence(a.overlap, std::hypot(a.pose.x, a.pose.y), lo);
     verified[s] = Verification{true, a, evidence[s]};
   }
   if (lo.share_map_scan_fits) ShareScanFits(eligible, verified, evidence);
@@ -428,8 +434,7 @@ void TopoSlam::ShareScanFits(const std::vector<std::size_t>& eligible,
     for (const std::size_t t : eligible) {
       if (t == s || !loaded(t)) continue;
       const Pose2D& p = map_.nodes()[t].pose;
-      const double z = std::hypot(robot.x - p.x, robot.y - p.y) / lo.scan_place_radius;
-      const double e = fit.overlap - lo.scan_overlap_neutral - 0.5 * z * z / lo.scan_weight;
+      const double e = ScanEvidence(fit.overlap, std::hypot(robot.x - p.x, robot.y - p.y), lo);
       if (e <= evidence[t]) continue;
       evidence[t] = e;
       ScanAlignment at_t = fit;
