@@ -26,14 +26,13 @@ std::size_t PreparedBytes(const PreparedReference& p) {
 
 MapMatcher::MapMatcher(std::vector<Fingerprint> nodes, const CostModel& costs,
                        const MapMatcherOptions& options)
-    : nodes_(std::move(nodes)),
-      options_(options),
+    : options_(options),
       engine_(costs, {options.with_uncertainty, options.kernel}),
       bounds_(costs),
       reference_(costs, options.with_uncertainty),
       costs_(costs) {
-  prepared_.reserve(nodes_.size());
-  for (const Fingerprint& f : nodes_) {
+  prepared_.reserve(nodes.size());
+  for (const Fingerprint& f : nodes) {
     prepared_.push_back(engine_.PrepareReference(f));
     profiles_.Add(MakeBoundProfile(f, options_.with_uncertainty));
     window_size_ = std::max(window_size_, static_cast<int>(f.size()));
@@ -44,6 +43,7 @@ MapMatcher::MapMatcher(std::vector<Fingerprint> nodes, const CostModel& costs,
       u_max_ = std::max(u_max_, u);
     }
   }
+  if (options_.keep_fingerprints) fingerprints_ = std::move(nodes);
   BuildWindow();
 }
 
@@ -57,8 +57,7 @@ void MapMatcher::BuildWindow() {
   ++generation_;
 }
 
-void MapMatcher::Prepare(std::size_t i) {
-  const Fingerprint& f = nodes_[i];
+void MapMatcher::Prepare(std::size_t i, const Fingerprint& f) {
   PreparedReference p = engine_.PrepareReference(f);
   const BoundProfile profile = MakeBoundProfile(f, options_.with_uncertainty);
   if (i == prepared_.size()) {
@@ -92,15 +91,24 @@ void MapMatcher::Prepare(std::size_t i) {
 }
 
 std::size_t MapMatcher::Add(Fingerprint node) {
-  nodes_.push_back(std::move(node));
-  Prepare(nodes_.size() - 1);
-  return nodes_.size() - 1;
+  const std::size_t i = size();
+  Prepare(i, node);
+  if (options_.keep_fingerprints) fingerprints_.push_back(std::move(node));
+  return i;
 }
 
 void MapMatcher::Replace(std::size_t i, Fingerprint node) {
-  if (i >= nodes_.size()) throw Error("MapMatcher::Replace: no node " + std::to_string(i));
-  nodes_[i] = std::move(node);
-  Prepare(i);
+  if (i >= size()) throw Error("MapMatcher::Replace: no node " + std::to_string(i));
+  Prepare(i, node);
+  if (options_.keep_fingerprints) fingerprints_[i] = std::move(node);
+}
+
+const Fingerprint& MapMatcher::node(std::size_t i) const {
+  if (!options_.keep_fingerprints) {
+    throw Error("MapMatcher::node: the matcher keeps no fingerprints (keep_fingerprints)");
+  }
+  if (i >= size()) throw Error("MapMatcher::node: no node " + std::to_string(i));
+  return fingerprints_[i];
 }
 
 MapQuery MapMatcher::PrepareQuery(const Fingerprint& query) const {
@@ -119,20 +127,20 @@ MapMatch MapMatcher::Cost(std::size_t i, const MapQuery& query) const {
 }
 
 double MapMatcher::PreparedBytesPerNode() const {
-  if (nodes_.empty()) return 0.0;
+  if (prepared_.empty()) return 0.0;
   double total = 0.0;
-  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+  for (std::size_t i = 0; i < size(); ++i) {
     total += static_cast<double>(PreparedBytes(prepared_[i]) + profiles_.bytes(i) +
                                  sizeof(window_rows_[i]) +
                                  window_rows_[i].capacity() * sizeof(std::uint16_t));
   }
-  return total / static_cast<double>(nodes_.size());
+  return total / static_cast<double>(size());
 }
 
 std::vector<MapMatch> MapMatcher::AllCosts(const Fingerprint& query) const {
   const PreparedQuery q = engine_.PrepareQuery(query);
-  std::vector<MapMatch> all(nodes_.size());
-  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+  std::vector<MapMatch> all(size());
+  for (std::size_t i = 0; i < size(); ++i) {
     const RotationMatch r = *engine_.BestWithin(prepared_[i], q, kInfinity);
     all[i] = {i, r.cost, r.rotation};
   }
@@ -171,7 +179,7 @@ class MapMatcher::TopKSearch {
           [](const MapMatch& a, const MapMatch& b) { return a.index < b.index; });
     };
     if (!prune_) {
-      for (std::size_t i = 0; i < m_.nodes_.size(); ++i) {
+      for (std::size_t i = 0; i < m_.size(); ++i) {
         if (!is_known(i)) Offer(i);
       }
     } else {
@@ -249,7 +257,7 @@ class MapMatcher::TopKSearch {
   // far cannot enter the top-k (its cost >= its bound > the k-th cost; a node whose cost equals
   // the k-th may still win on its lower index, so equality is evaluated).
   void SweepByBounds(const std::vector<MapMatch>& known) {
-    const std::size_t nodes = m_.nodes_.size();
+    const std::size_t nodes = m_.size();
     const BoundProfile& qp = query_.profile;
     // Per-thread buffers: a fresh 100k-entry vector per query costs page faults.
     static thread_local std::vector<double> bound;
@@ -307,14 +315,13 @@ TopKResult MapMatcher::TopK(const MapQuery& query, std::size_t k,
     throw Error("MapMatcher::TopK: the query was prepared before the nodes' bound was rebuilt");
   }
   TopKResult out;
-  out.stats.nodes = nodes_.size();
-  if (k == 0 || nodes_.empty()) {
-    out.stats.pruned_by_bounds = nodes_.size();
+  out.stats.nodes = size();
+  if (k == 0 || prepared_.empty()) {
+    out.stats.pruned_by_bounds = size();
     return out;
   }
   for (const MapMatch& m : known) {
-    if (m.index >= nodes_.size())
-      throw Error("MapMatcher::TopK: no node " + std::to_string(m.index));
+    if (m.index >= size()) throw Error("MapMatcher::TopK: no node " + std::to_string(m.index));
   }
   TopKSearch search(*this, query, k, out);
   search.Run(known);
@@ -326,7 +333,7 @@ std::vector<std::pair<std::size_t, MatchResult>> MapMatcher::MatchTopK(const Fin
                                                                        std::size_t k) const {
   std::vector<std::pair<std::size_t, MatchResult>> out;
   for (const MapMatch& m : TopK(query, k).matches) {
-    out.emplace_back(m.index, reference_.MatchAtRotation(nodes_[m.index], query, m.rotation));
+    out.emplace_back(m.index, reference_.MatchAtRotation(node(m.index), query, m.rotation));
   }
   return out;
 }

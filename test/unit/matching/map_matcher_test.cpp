@@ -119,6 +119,38 @@ TEST(MapMatcher, NodesAddedAndReplacedInPlaceAnswerAsAFreshMatcher) {
   EXPECT_THROW(grown.TopK(old, 3), Error);
 }
 
+TEST(MapMatcher, WithoutItsOwnFingerprintCopyAnswersTheSame) {
+  std::mt19937 rng(41);
+  const CostModel costs;
+  MapMatcherOptions lean;
+  lean.keep_fingerprints = false;
+  MapMatcher keeping({}, costs), without({}, costs, lean);
+  std::vector<Fingerprint> nodes;
+  for (int i = 0; i < 60; ++i) {
+    nodes.push_back(test::RealisticFingerprint(rng, 0, 40, i % 2));
+    keeping.Add(nodes.back());
+    without.Add(nodes.back());
+    if (i % 5 == 4) {  // an update of an earlier node
+      const std::size_t j = rng() % nodes.size();
+      nodes[j] = test::NoisyCopy(rng, nodes[j]);
+      keeping.Replace(j, nodes[j]);
+      without.Replace(j, nodes[j]);
+    }
+  }
+  ASSERT_EQ(without.size(), nodes.size());
+  for (int t = 0; t < 20; ++t) {
+    const Fingerprint q = test::NoisyCopy(rng, nodes[rng() % nodes.size()]);
+    ASSERT_EQ(without.TopK(q, 5).matches, keeping.TopK(q, 5).matches) << "query " << t;
+    const std::size_t i = rng() % nodes.size();
+    EXPECT_EQ(without.Cost(i, without.PrepareQuery(q)), keeping.Cost(i, keeping.PrepareQuery(q)));
+  }
+  for (std::size_t i = 0; i < nodes.size(); ++i) ASSERT_EQ(keeping.node(i), nodes[i]);
+  EXPECT_EQ(keeping.MatchTopK(nodes[0], 2).size(), 2u);
+  EXPECT_THROW(without.node(0), Error);
+  EXPECT_THROW(without.MatchTopK(nodes[0], 2), Error);
+  EXPECT_THROW(keeping.node(nodes.size()), Error);
+}
+
 TEST(MapMatcher, AllCostsAndPathsEqualTheReference) {
   std::mt19937 rng(5);
   std::vector<Fingerprint> map;

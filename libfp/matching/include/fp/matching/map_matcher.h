@@ -38,6 +38,11 @@ struct MapMatcherOptions {
   /// Skip nodes by lower bounds and early abandon; false evaluates every node exactly (same
   /// results, used by tests as the unpruned reference).
   bool prune = true;
+  /// Keep a copy of each node's Fingerprint, which node() and MatchTopK read. Costs and the
+  /// top-k need only the prepared data: a caller that holds the fingerprints already (topo-slam's
+  /// map) sets false and saves the copy (about 56 bytes per feature, as much again as the
+  /// prepared data); node() and MatchTopK then throw.
+  bool keep_fingerprints = true;
 };
 
 /// One node's result.
@@ -86,8 +91,9 @@ class MapMatcher {
   MapMatcher(const MapMatcher&) = delete;
   MapMatcher& operator=(const MapMatcher&) = delete;
 
-  std::size_t size() const { return nodes_.size(); }
-  const Fingerprint& node(std::size_t i) const { return nodes_[i]; }
+  std::size_t size() const { return prepared_.size(); }
+  /// Node i's fingerprint (keep_fingerprints only).
+  const Fingerprint& node(std::size_t i) const;
 
   /// Appends a node (its index is size() before the call).
   std::size_t Add(Fingerprint node);
@@ -111,7 +117,8 @@ class MapMatcher {
   std::vector<MapMatch> AllCosts(const Fingerprint& query) const;
 
   /// TopK with each match's full reference result (path, heading) from
-  /// GlobalAlignment::MatchAtRotation; MatchResult equals GlobalAlignment::Match.
+  /// GlobalAlignment::MatchAtRotation; MatchResult equals GlobalAlignment::Match
+  /// (keep_fingerprints only).
   std::vector<std::pair<std::size_t, MatchResult>> MatchTopK(const Fingerprint& query,
                                                              std::size_t k) const;
 
@@ -122,12 +129,13 @@ class MapMatcher {
  private:
   class TopKSearch;  // the state and steps of one TopK query
 
-  // Node i's prepared data, bound profile and window rows (i == size(): a new node).
-  void Prepare(std::size_t i);
+  // Node i's prepared data, bound profile and window rows from its fingerprint `f` (i ==
+  // size(): a new node).
+  void Prepare(std::size_t i, const Fingerprint& f);
   // The windowed bound for the nodes' u range and sizes, and every node's rows.
   void BuildWindow();
 
-  std::vector<Fingerprint> nodes_;
+  std::vector<Fingerprint> fingerprints_;  // keep_fingerprints only
   MapMatcherOptions options_;
   AllRotationAlignment engine_;
   AlignmentLowerBound bounds_;
