@@ -6,13 +6,15 @@
 //    TopoSlam on the map, whose construction is not timed).
 // Counters: ms_per_event (this thread's CPU time: the machine is shared), bytes_per_node (the
 // resident memory a TopoSlam on the map adds — its copy of the map, fingerprints included, and
-// its per-node data — over the nodes), share_exact (the share of the map's nodes whose
-// fingerprint the event aligned exactly: fingerprint_alignments()); tracking also share_unsure
-// (events after which the robot was not sure) and share_searched (events that searched the whole
-// map for its top_k: map_searches()).
-// The map (fp/test/extracted_like_fingerprints.h): places of 10 similar nodes, as a robot makes
-// them, on a serpentine path 1.5 m per node, each joined to the next by an edge; no laser scans,
-// so the scan check (a bounded number of ICP alignments per event) is left out.
+// its per-node data — over the nodes), fingerprint_bytes_per_node (the map's Fingerprint
+// objects, their features and strings), fingerprint_text_bytes_per_node (the same
+// fingerprints as .fp text: issue 19 counts memory beyond it), share_exact (the share of the map's
+// nodes whose fingerprint the event aligned exactly: fingerprint_alignments()); tracking also
+// share_unsure (events after which the robot was not sure) and share_searched (events that searched
+// the whole map for its top_k: map_searches()). The map (fp/test/extracted_like_fingerprints.h):
+// places of 10 similar nodes, as a robot makes them, on a serpentine path 1.5 m per node, each
+// joined to the next by an edge; no laser scans, so the scan check (a bounded number of ICP
+// alignments per event) is left out.
 #include <benchmark/benchmark.h>
 
 #include <time.h>
@@ -24,6 +26,7 @@
 #include <random>
 #include <vector>
 
+#include "fp/model/fingerprint_io.h"
 #include "fp/slam/topo_slam.h"
 #include "fp/test/extracted_like_fingerprints.h"
 
@@ -55,6 +58,8 @@ struct ScaleSet {
   fp::TopoMap map;
   std::vector<fp::Fingerprint> fingerprints;
   double bytes_per_node = 0.0;
+  double fingerprint_bytes_per_node = 0.0;
+  double fingerprint_text_bytes_per_node = 0.0;
 };
 
 const ScaleSet& Scale(int nodes) {
@@ -64,6 +69,17 @@ const ScaleSet& Scale(int nodes) {
   slot = std::make_unique<ScaleSet>();
   std::mt19937 rng(7 + nodes);
   slot->fingerprints = fp::test::MapLikeFingerprints(rng, nodes, true);
+  double object_bytes = 0.0, text_bytes = 0.0;
+  for (const fp::Fingerprint& f : slot->fingerprints) {
+    object_bytes += static_cast<double>(sizeof(f) + f.features.capacity() * sizeof(fp::Feature) +
+                                        f.id.capacity() + f.label.capacity());
+    for (const fp::Feature& feature : f.features) {
+      object_bytes += static_cast<double>(feature.appearance.values.capacity() * sizeof(float));
+    }
+    text_bytes += static_cast<double>(fp::FormatFingerprint(f).size() + 1);  // its line
+  }
+  slot->fingerprint_bytes_per_node = object_bytes / nodes;
+  slot->fingerprint_text_bytes_per_node = text_bytes / nodes;
   for (int i = 0; i < nodes; ++i) {
     fp::MapNode n;
     n.fingerprint = slot->fingerprints[static_cast<std::size_t>(i)];
@@ -116,6 +132,8 @@ void BM_Tracking(benchmark::State& state) {
   const double events = static_cast<double>(state.iterations());
   state.counters["ms_per_event"] = cpu_ms / events;
   state.counters["bytes_per_node"] = s.bytes_per_node;
+  state.counters["fingerprint_bytes_per_node"] = s.fingerprint_bytes_per_node;
+  state.counters["fingerprint_text_bytes_per_node"] = s.fingerprint_text_bytes_per_node;
   state.counters["share_exact"] =
       static_cast<double>(slam.fingerprint_alignments() - aligned_before) / (events * nodes);
   // Events after which the robot was not sure, and events that searched the whole map for its
@@ -148,6 +166,8 @@ void BM_Global(benchmark::State& state) {
   const double events = static_cast<double>(state.iterations());
   state.counters["ms_per_event"] = cpu_ms / events;
   state.counters["bytes_per_node"] = s.bytes_per_node;
+  state.counters["fingerprint_bytes_per_node"] = s.fingerprint_bytes_per_node;
+  state.counters["fingerprint_text_bytes_per_node"] = s.fingerprint_text_bytes_per_node;
   state.counters["share_exact"] = aligned / (events * nodes);
 }
 

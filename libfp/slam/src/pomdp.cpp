@@ -71,6 +71,7 @@ BeliefPrediction PredictBelief(const TopoMap& map, const std::vector<double>& be
   const std::size_t n = map.size();
   if (belief.size() != n) throw Error("PredictBelief: belief size differs from the map's");
   BeliefPrediction out;
+  out.nodes.reserve(n + 1);  // a caller appends the new-place state without a copy
   out.nodes.assign(n, 0.0);
   if (n == 0) {
     out.new_place = 1.0;

@@ -39,12 +39,19 @@ double ScanEvidence(double overlap, double distance, const LocalizationOptions& 
                   overlap - lo.scan_overlap_neutral - 0.5 * z * z / lo.scan_weight);
 }
 
+// The map holds the nodes' fingerprints: the matcher keeps only what costs need.
+MapMatcherOptions FingerprintlessMatcher() {
+  MapMatcherOptions o;
+  o.keep_fingerprints = false;
+  return o;
+}
+
 }  // namespace
 
 TopoSlam::TopoSlam(TopoSlamOptions options, TopoMap initial)
     : options_(std::move(options)),
       matcher_(CostModel(options_.matching), /*with_uncertainty=*/true),
-      nodes_by_fingerprint_({}, CostModel(options_.matching), MapMatcherOptions{}),
+      nodes_by_fingerprint_({}, CostModel(options_.matching), FingerprintlessMatcher()),
       map_(std::move(initial)),
       belief_(UniformBelief(map_.size())),
       first_session_node_(static_cast<int>(map_.size())),
@@ -147,10 +154,13 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
   if (options_.mapping && sure) UpdateNode(best, e, was_sure, from_last, out);
   if (sure) {
     RememberSure(best, out.event, e.odometry);
-    const Verification& v = loc.alignments[static_cast<std::size_t>(best)];
-    const bool trusted =
-        anchored_ || v.alignment.overlap >= options_.localization.first_anchor_overlap;
-    if (v.done && v.evidence > 0.0 && trusted) Anchor(best, v.alignment, e.odometry);
+    const auto v = loc.alignments.find(static_cast<std::size_t>(best));
+    if (v != loc.alignments.end()) {
+      const ScanAlignment& at_best = v->second.alignment;
+      const bool trusted =
+          anchored_ || at_best.overlap >= options_.localization.first_anchor_overlap;
+      if (v->second.evidence > 0.0 && trusted) Anchor(best, at_best, e.odometry);
+    }
   }
   return out;
 }
@@ -201,7 +211,7 @@ TopoSlam::Localization TopoSlam::Localize(const PlaceEvent& e,
   } else {
     prediction = PredictBelief(map_, belief_, d, FirstComparableNode(), lo, pooled_);
   }
-  std::vector<double> prior = prediction.nodes;
+  std::vector<double> prior = std::move(prediction.nodes);  // room for one more: pomdp.h
   prior.push_back(prediction.new_place);
   const double tau = options_.matching.probability_temperature;
   Localization loc;
@@ -217,7 +227,7 @@ TopoSlam::Localization TopoSlam::Localize(const PlaceEvent& e,
     // every node of the session, most with next to nothing).
     for (const int s : prediction.reached) {
       const auto i = static_cast<std::size_t>(s);
-      if (prediction.nodes[i] - prediction.background >= lo.belief_floor) AlignNode(i, query, loc);
+      if (prior[i] - prediction.background >= lo.belief_floor) AlignNode(i, query, loc);
     }
     for (const std::size_t s : sample) AlignNode(s, query, loc);
     if (!e.scan.empty() && lo.scan_candidates > 0 && lo.scan_weight > 0.0) {
@@ -285,11 +295,16 @@ std::vector<std::size_t> TopoSlam::NearestNodes(const Pose2D& robot, std::size_t
 }
 
 void TopoSlam::PoolUnlikelyNodes(const std::vector<char>& aligned) {
+  // A local sum: adding into the member would store and reload it at every node (a chain of
+  // dependent memory round trips, most of a tracking event's own cost at 100,000 nodes).
+  const double floor = options_.localization.belief_floor;
+  double pooled = pooled_;
   for (std::size_t s = 0; s < belief_.size(); ++s) {
-    if (aligned[s] && belief_[s] >= options_.localization.belief_floor) continue;
-    pooled_ += belief_[s];
+    if (aligned[s] && belief_[s] >= floor) continue;
+    pooled += belief_[s];
     belief_[s] = 0.0;
   }
+  pooled_ = pooled;
 }
 
 double TopoSlam::NewPlaceLogLikelihood(const PlaceEvent& e,
@@ -335,12 +350,13 @@ std::optional<ScanAlignment> TopoSlam::AlignWithinDrift(std::size_t s, const Pre
   return best;
 }
 
-std::vector<TopoSlam::Verification> TopoSlam::VerifyByScans(
-    const PlaceEvent& e, const std::vector<double>& prior, const std::vector<char>& aligned,
-    std::vector<double>& log_likelihood) const {
+TopoSlam::Verifications TopoSlam::VerifyByScans(const PlaceEvent& e,
+                                                const std::vector<double>& prior,
+                                                const std::vector<char>& aligned,
+                                                std::vector<double>& log_likelihood) const {
   const LocalizationOptions& lo = options_.localization;
   const std::size_t n = map_.size();
-  std::vector<Verification> verified(n);
+  Verifications verified;
   if (e.scan.empty() || lo.scan_candidates == 0 || lo.scan_weight == 0.0) return verified;
   // The candidates: the nodes nearest where the odometry puts the robot (poses comparable with
   // it; the belief may lag a node behind along a corridor), and of the nodes aligned, those most
@@ -402,7 +418,7 @@ std::vector<TopoSlam::Verification> TopoSlam::VerifyByScans(
     // Scans that align say where the robot is; it is at the node's place only when that is
     // near the node (two places an event apart align too).
     evidence[s] = ScanEvidence(a.overlap, std::hypot(a.pose.x, a.pose.y), lo);
-    verified[s] = Verification{true, a, evidence[s]};
+    verified[s] = Verification{a, evidence[s]};
   }
   if (lo.share_map_scan_fits) ShareScanFits(eligible, verified, evidence);
   for (std::size_t s = 0; s < n; ++s) {
@@ -411,8 +427,7 @@ std::vector<TopoSlam::Verification> TopoSlam::VerifyByScans(
   return verified;
 }
 
-void TopoSlam::ShareScanFits(const std::vector<std::size_t>& eligible,
-                             std::vector<Verification>& verified,
+void TopoSlam::ShareScanFits(const std::vector<std::size_t>& eligible, Verifications& verified,
                              std::vector<double>& evidence) const {
   const LocalizationOptions& lo = options_.localization;
   // A fit against a node of the loaded map says where the robot stands in that map's frame; the
@@ -426,8 +441,8 @@ void TopoSlam::ShareScanFits(const std::vector<std::size_t>& eligible,
   // The nodes' own fits, copied: verified[] takes shared ones below, and every own fit is
   // shared whatever the order.
   std::vector<std::pair<std::size_t, ScanAlignment>> fits;
-  for (std::size_t s = 0; s < verified.size(); ++s) {
-    if (verified[s].done && loaded(s)) fits.emplace_back(s, verified[s].alignment);
+  for (const auto& [s, v] : verified) {
+    if (loaded(s)) fits.emplace_back(s, v.alignment);
   }
   for (const auto& [s, fit] : fits) {
     const Pose2D robot = ComposePose(map_.nodes()[s].pose, fit.pose);
@@ -439,7 +454,7 @@ void TopoSlam::ShareScanFits(const std::vector<std::size_t>& eligible,
       evidence[t] = e;
       ScanAlignment at_t = fit;
       at_t.pose = RelativePose(p, robot);
-      verified[t] = Verification{true, at_t, e};
+      verified[t] = Verification{at_t, e};
     }
   }
 }
@@ -503,11 +518,11 @@ void TopoSlam::Reframe(const PlaceEvent& e, const Localization& loc) {
   // The best fit among the nodes checked whose poses are comparable with the odometry's.
   const Verification* fit = nullptr;
   int fit_node = -1;
-  for (std::size_t s = static_cast<std::size_t>(FirstComparableNode()); s < map_.size(); ++s) {
-    const Verification& v = loc.alignments[s];
-    if (v.done && (!fit || v.alignment.overlap > fit->alignment.overlap)) {
-      fit = &v;
-      fit_node = static_cast<int>(s);
+  for (auto v = loc.alignments.lower_bound(static_cast<std::size_t>(FirstComparableNode()));
+       v != loc.alignments.end(); ++v) {
+    if (!fit || v->second.alignment.overlap > fit->alignment.overlap) {
+      fit = &v->second;
+      fit_node = static_cast<int>(v->first);
     }
   }
   if (!fit || fit->alignment.overlap < options_.localization.reframe_overlap) return;

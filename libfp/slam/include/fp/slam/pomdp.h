@@ -142,7 +142,7 @@ struct Drive {
 
 /// Σ_s T(s, a, s') b(s) for every node s' and for "a place not in the map".
 struct BeliefPrediction {
-  std::vector<double> nodes;
+  std::vector<double> nodes;  ///< with capacity for one more (a caller appends "new place")
   double new_place = 0.0;
   /// What every node got from the moves to anywhere (the unmodelled moves and the pooled mass,
   /// spread uniformly): a node in `nodes` that no move reached holds exactly this.

@@ -34,6 +34,7 @@
 
 #include <cstdint>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -114,10 +115,12 @@ class TopoSlam {
   /// A node's scan checked against an event's: where it puts the robot and its evidence
   /// (the log-likelihood term / scan_weight; > 0: the robot is at the node).
   struct Verification {
-    bool done = false;
     ScanAlignment alignment;
     double evidence = 0.0;
   };
+  /// The nodes whose scans an event checked, in node order (a few of the map's: a dense
+  /// per-node array would be most of a tracking event's cost at 100,000 nodes).
+  using Verifications = std::map<std::size_t, Verification>;
   /// The POMDP step of one event: the posterior over the nodes and over "a place not in the
   /// map", its entropy (over both), each node's matching cost and scan verification.
   struct Localization {
@@ -127,7 +130,7 @@ class TopoSlam {
     std::vector<double> costs;   ///< of the nodes aligned (NaN elsewhere)
     std::vector<int> rotations;  ///< their best rotations
     std::vector<char> aligned;   ///< whether each node's fingerprint was aligned exactly
-    std::vector<Verification> alignments;
+    Verifications alignments;
   };
   /// `search_all`: also align the top_k nodes of lowest cost (align_nodes = plausible): the
   /// robot may be lost.
@@ -156,13 +159,13 @@ class TopoSlam {
   double NewPlaceLogLikelihood(const PlaceEvent& event, const std::vector<double>& log_likelihood,
                                const std::vector<std::size_t>& sample) const;
   // Adds to `log_likelihood` the scan verification of the most probable aligned nodes (pomdp.h).
-  std::vector<Verification> VerifyByScans(const PlaceEvent& event, const std::vector<double>& prior,
-                                          const std::vector<char>& aligned,
-                                          std::vector<double>& log_likelihood) const;
+  Verifications VerifyByScans(const PlaceEvent& event, const std::vector<double>& prior,
+                              const std::vector<char>& aligned,
+                              std::vector<double>& log_likelihood) const;
   // Each scan fit against a node of the loaded map also speaks for the map's `eligible` nodes
   // near where it puts the robot, with the evidence of its overlap at their distance, where
   // that is better (share_map_scan_fits).
-  void ShareScanFits(const std::vector<std::size_t>& eligible, std::vector<Verification>& verified,
+  void ShareScanFits(const std::vector<std::size_t>& eligible, Verifications& verified,
                      std::vector<double>& evidence) const;
   // ICP of the event's scan against node `s` (of a comparable pose) from the odometry's guess
   // (and, where the drift may exceed a place, from around it): the best fit the drift allows.
@@ -184,7 +187,8 @@ class TopoSlam {
 
   TopoSlamOptions options_;
   GlobalAlignment matcher_;  ///< paths for the map update
-  /// The nodes' fingerprints, prepared for exact costs and the top-k (the same costs, fast).
+  /// The nodes' fingerprints, prepared for exact costs and the top-k (the same costs, fast;
+  /// the fingerprints themselves are the map's, not copied).
   MapMatcher nodes_by_fingerprint_;
   ScanAligner scans_;  ///< ICP of an event's scan against a node's
   std::vector<std::unique_ptr<PreparedScan>> node_scans_;  ///< per node, ready to align
