@@ -6,8 +6,9 @@
 //    TopoSlam on the map, whose construction is not timed).
 // Counters: ms_per_event (this thread's CPU time: the machine is shared), bytes_per_node (the
 // resident memory a TopoSlam on the map adds — its copy of the map, fingerprints included, and
-// its per-node data — over the nodes), fingerprint_bytes_per_node (the map's Fingerprint
-// objects, their features and strings), fingerprint_text_bytes_per_node (the same
+// its per-node data — over the nodes), heap_bytes_per_node (the same from the allocator's count
+// of bytes in use, which reused pages do not hide), fingerprint_bytes_per_node (the map's
+// Fingerprint objects, their features and strings), fingerprint_text_bytes_per_node (the same
 // fingerprints as .fp text: issue 19 counts memory beyond it), share_exact (the share of the map's
 // nodes whose fingerprint the event aligned exactly: fingerprint_alignments()); tracking also
 // share_unsure (events after which the robot was not sure) and share_searched (events that searched
@@ -17,6 +18,7 @@
 // alignments per event) is left out.
 #include <benchmark/benchmark.h>
 
+#include <malloc.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -41,6 +43,13 @@ double ThreadCpuMs() {
   return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
 
+// Bytes the allocator has handed out and not had back (glibc): unlike the resident size, not
+// lowered by pages that earlier frees left for reuse.
+double HeapBytesInUse() {
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<double>(m.uordblks + m.hblkhd);
+}
+
 double ResidentBytes() {
   std::ifstream statm("/proc/self/statm");
   double size = 0, resident = 0;
@@ -58,6 +67,7 @@ struct ScaleSet {
   fp::TopoMap map;
   std::vector<fp::Fingerprint> fingerprints;
   double bytes_per_node = 0.0;
+  double heap_bytes_per_node = 0.0;
   double fingerprint_bytes_per_node = 0.0;
   double fingerprint_text_bytes_per_node = 0.0;
 };
@@ -89,11 +99,12 @@ const ScaleSet& Scale(int nodes) {
     if (i > 0) slot->map.AddTraversal(i - 1, i, fp::RelativePose(PathPose(i - 1), PathPose(i)));
   }
   {
-    const double before = ResidentBytes();
+    const double before = ResidentBytes(), heap_before = HeapBytesInUse();
     fp::TopoSlamOptions options;
     options.mapping = false;
     const fp::TopoSlam probe(options, slot->map);
     slot->bytes_per_node = (ResidentBytes() - before) / nodes;
+    slot->heap_bytes_per_node = (HeapBytesInUse() - heap_before) / nodes;
   }
   return *slot;
 }
@@ -132,6 +143,7 @@ void BM_Tracking(benchmark::State& state) {
   const double events = static_cast<double>(state.iterations());
   state.counters["ms_per_event"] = cpu_ms / events;
   state.counters["bytes_per_node"] = s.bytes_per_node;
+  state.counters["heap_bytes_per_node"] = s.heap_bytes_per_node;
   state.counters["fingerprint_bytes_per_node"] = s.fingerprint_bytes_per_node;
   state.counters["fingerprint_text_bytes_per_node"] = s.fingerprint_text_bytes_per_node;
   state.counters["share_exact"] =
@@ -166,6 +178,7 @@ void BM_Global(benchmark::State& state) {
   const double events = static_cast<double>(state.iterations());
   state.counters["ms_per_event"] = cpu_ms / events;
   state.counters["bytes_per_node"] = s.bytes_per_node;
+  state.counters["heap_bytes_per_node"] = s.heap_bytes_per_node;
   state.counters["fingerprint_bytes_per_node"] = s.fingerprint_bytes_per_node;
   state.counters["fingerprint_text_bytes_per_node"] = s.fingerprint_text_bytes_per_node;
   state.counters["share_exact"] = aligned / (events * nodes);
