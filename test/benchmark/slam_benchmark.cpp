@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "fp/model/fingerprint_io.h"
+#include "fp/slam/pomdp.h"
 #include "fp/slam/topo_slam.h"
 #include "fp/test/extracted_like_fingerprints.h"
 
@@ -184,6 +185,40 @@ void BM_Global(benchmark::State& state) {
   state.counters["share_exact"] = aligned / (events * nodes);
 }
 
+// The prediction step alone once the map's poses compare with the odometry (a map of this
+// session, or a loaded one after the first anchor, topo_slam.h): the belief on a few nodes, each
+// of which may move near every node of the map (pomdp.h, near_move_weight). The tracking rows
+// do not reach this case (their map is of another session and has no scans to anchor on).
+void BM_PredictComparable(benchmark::State& state) {
+  const int nodes = static_cast<int>(state.range(0));
+  const ScaleSet& s = Scale(nodes);
+  constexpr int kTracked = 8;  // nodes above belief_floor along the path: a tracking belief
+  std::vector<double> belief(static_cast<std::size_t>(nodes), 0.0);
+  for (int i = 0; i < kTracked; ++i)
+    belief[static_cast<std::size_t>(nodes / 2 + i)] = 1.0 / kTracked;
+  const fp::Pose2D from = PathPose(nodes / 2), to = PathPose(nodes / 2 + 1);
+  fp::Drive d;
+  d.distance = kNodeSpacing;
+  d.has_displacement = d.has_start = true;
+  d.dx = to.x - from.x;
+  d.dy = to.y - from.y;
+  d.start_x = from.x;
+  d.start_y = from.y;
+  const fp::LocalizationOptions options;
+  double cpu_ms = 0.0, reached = 0.0;
+  for (auto _ : state) {
+    const double start = ThreadCpuMs();
+    const fp::BeliefPrediction p = fp::PredictBelief(s.map, belief, d, 0, options);
+    cpu_ms += ThreadCpuMs() - start;
+    reached += static_cast<double>(p.reached.size());
+    benchmark::DoNotOptimize(p);
+  }
+  const double events = static_cast<double>(state.iterations());
+  state.counters["ms_per_event"] = cpu_ms / events;
+  // The share of the map the tracked nodes' moves reach (near moves of any weight).
+  state.counters["share_reached"] = reached / (events * nodes);
+}
+
 BENCHMARK(BM_Tracking)
     ->Name("slam/tracking")
     ->Arg(1000)
@@ -192,6 +227,12 @@ BENCHMARK(BM_Tracking)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Global)
     ->Name("slam/global")
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PredictComparable)
+    ->Name("slam/predict_comparable")
     ->Arg(1000)
     ->Arg(10000)
     ->Arg(100000)
