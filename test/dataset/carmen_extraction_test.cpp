@@ -13,6 +13,7 @@
 #include "fp/sensors/rawlog_io.h"
 #include "fp/simulation/simulation.h"
 #include "fp/test/refound_rate.h"
+#include "fp/test/temp_paths.h"
 
 namespace fp {
 namespace {
@@ -24,8 +25,8 @@ struct Figures {
 
 Figures Replay(const std::string& name) {
   const std::string log = std::string(FP_SHARED_DIR) + "/datasets/carmen/" + name + ".log.gz";
-  const std::string rawlog = ::testing::TempDir() + name + "_replay.rawlog";
-  const std::string truth = ::testing::TempDir() + name + "_replay.truth";
+  const std::string rawlog = test::TempPath(name + "_replay.rawlog");
+  const std::string truth = test::TempPath(name + "_replay.truth");
   ReplayCarmen(log, rawlog, truth, 1, SimulatorConfig());
   const auto frames = ReadRawlog(rawlog);
   const auto records = ReadTruthFile(truth);

@@ -11,6 +11,7 @@
 #include "fp/simulation/carmen_log.h"
 #include "fp/simulation/simulation.h"
 #include "fp/test/rawlog_content.h"
+#include "fp/test/temp_paths.h"
 
 namespace fp {
 namespace {
@@ -30,7 +31,7 @@ TEST(CarmenReplay, FirstLinesOfARealLog) {
   const std::string log = std::string(FP_SHARED_DIR) + "/datasets/carmen/intel-corrected.log.gz";
   ASSERT_TRUE(mrpt::system::fileExists(log)) << log;
   const std::string head = HeadOfGz(log, 400);
-  const std::string dir = mrpt::system::getTempFileName() + "_carmen";
+  const std::string dir = test::TempPath("carmen");
   mrpt::system::createDirectory(dir);
   WriteFileAtomically(dir + "/head.log", head);
   const auto scans = ParseCarmenLog(head, "head");

@@ -21,6 +21,7 @@
 #include "fp/sensors/place_extractor.h"
 #include "fp/sensors/rawlog_io.h"
 #include "fp/test/refound_rate.h"
+#include "fp/test/temp_paths.h"
 
 namespace fp {
 namespace {
@@ -67,7 +68,7 @@ TEST(SenaRawlog, FingerprintsNonEmptyAndCornersReFoundBetweenConsecutiveFrames) 
 
 TEST(SenaRawlog, TruncatedCopyIsReportedAsTruncated) {
   if (!mrpt::system::fileExists(kSena)) GTEST_SKIP() << kSena << " not installed";
-  const std::string path = mrpt::system::getTempFileName() + "_truncated.rawlog";
+  const std::string path = test::TempPath("truncated.rawlog");
   {
     std::ifstream in(kSena, std::ios::binary);
     std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

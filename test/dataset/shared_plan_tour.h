@@ -7,6 +7,7 @@
 #include <string>
 
 #include "fp/simulation/simulation.h"
+#include "fp/test/temp_paths.h"
 
 namespace fp {
 
@@ -14,7 +15,7 @@ inline const std::string kShared = std::string(FP_SHARED_DIR) + "/datasets";
 
 /// A scratch folder for one test's files.
 inline std::string ScratchDir(const std::string& name) {
-  const std::string dir = mrpt::system::getTempFileName() + "_" + name;
+  const std::string dir = test::TempPath(name);
   mrpt::system::createDirectory(dir);
   return dir;
 }

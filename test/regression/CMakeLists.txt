@@ -67,3 +67,8 @@ add_test(NAME calibration_pays
                  ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/calibration)
 set_tests_properties(calibration_pays PROPERTIES LABELS regression
                      TIMEOUT 1800 ENVIRONMENT "FP_BIN_DIR=${PROJECT_BINARY_DIR}/apps")
+
+# The tests leave nothing in the temporary folder (test/support temp_paths.h).
+add_test(NAME temp_files_removed
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/temp_files_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(temp_files_removed PROPERTIES LABELS regression)

@@ -12,6 +12,7 @@ if [ ! -f "$sim/simul.rawlog" ]; then
 fi
 here="$(cd "$(dirname "$0")/../.." && pwd)"
 work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
 cat > "$work/jobs.txt" <<JOBS
 # two jobs
 simul  $sim/simul.rawlog  $sim/simul.rawlog.GT.txt

@@ -16,6 +16,7 @@ import gzip
 import os
 import re
 import resource
+import shutil
 import signal
 import stat
 import struct
@@ -589,6 +590,22 @@ def make_shared(build, work):
     return {"rawlog": rawlog, "truth": truth}
 
 
+def finish(top, failures):
+    """Removes the work folder when every case passed (a ctest run leaves nothing in /tmp);
+    keeps it for a look when one failed. Some cases leave files or folders without permissions."""
+    if failures:
+        print("work files kept in %s" % top)
+        return
+
+    def writable_again(function, path, _):
+        os.chmod(os.path.dirname(path), 0o700)
+        if os.path.isdir(path):
+            os.chmod(path, 0o700)
+        function(path)
+
+    shutil.rmtree(top, onerror=writable_again)
+
+
 def main():
     if sys.argv[1:] == ["--list"]:
         print("\n".join(["kill_topo_slam_map", "kill_fp_extract"] +
@@ -623,6 +640,7 @@ def main():
         print("%s %-32s %5.1fs %s" % (status, case.name, time.time() - t0, why or ""), flush=True)
         failures += why is not None
     print("%d case(s) failed" % failures if failures else "all cases passed")
+    finish(top, failures)
     return 1 if failures else 0
 
 

@@ -213,6 +213,7 @@ def main():
                                                 why or ""), flush=True)
             failures += why is not None
     print("%d case(s) failed" % failures if failures else "all cases passed")
+    h.finish(top, failures)
     return 1 if failures else 0
 
 

@@ -11,6 +11,7 @@ README promises are checked. Exit 77 (skipped) when the example's MRPT dataset i
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -69,6 +70,10 @@ def main():
         failures.append("nodes %d for %d events" % (report["nodes"], report["events"]))
     for f in failures:
         print("FAIL:", f)
+    if failures:
+        print("work files kept in %s" % work)
+    else:
+        shutil.rmtree(work)  # a ctest run leaves nothing in /tmp
     return 1 if failures else 0
 
 

@@ -13,17 +13,19 @@
 #include "fp/simulation/simulation.h"
 #include "fp/slam/map_io.h"
 #include "fp/test/small_office.h"
+#include "fp/test/temp_paths.h"
 
 namespace fp {
 namespace {
 
 std::string Simulate(const std::string& name, const std::string& room_ids, int people) {
-  FloorplanRequest r = test::SmallOfficeRequest("path", ::testing::TempDir() + name);
+  const std::string base = test::TempPath(name);
+  FloorplanRequest r = test::SmallOfficeRequest("path", base);
   r.room_ids = room_ids;
   r.people = people;
   r.seed = 1;
   SimulateFloorplan(r, SimulatorConfig());
-  return ::testing::TempDir() + name;
+  return base;
 }
 
 TEST(TopoSlamRegression, MapsTheSmallOfficeThenLocalizesAKidnappedRobotInIt) {
@@ -44,7 +46,7 @@ TEST(TopoSlamRegression, MapsTheSmallOfficeThenLocalizesAKidnappedRobotInIt) {
   EXPECT_GE(m.node_purity, 0.9);
 
   // The map survives its file.
-  const std::string map_path = ::testing::TempDir() + "office.map";
+  const std::string map_path = test::TempPath("office.map");
   WriteMapFile(map_path, mapped.map);
   TopoSlamInputs loc;
   loc.initial = ReadMapFile(map_path);

@@ -38,6 +38,7 @@
 #include "fp/slam/fingerprint_update.h"
 #include "fp/slam/pomdp.h"
 #include "fp/slam/topo_slam.h"
+#include "fp/test/temp_paths.h"
 
 namespace fp {
 namespace {
@@ -117,7 +118,7 @@ TYPED_TEST(OptionStruct, SavesEveryKeyOfItsTableAndLoadsBackExactly) {
 // without the file's name.
 template <class Load>
 std::string LoadError(Load load, const std::string& content) {
-  const std::string path = ::testing::TempDir() + "option_structs_test.ini";
+  const std::string path = test::TempPath("option_structs_test.ini");
   WriteFileAtomically(path, content);
   try {
     load(path);

@@ -8,13 +8,14 @@
 
 #include "fp/common/error.h"
 #include "fp/common/truth_io.h"
+#include "fp/test/temp_paths.h"
 #include "mrpt/system/filesystem.h"
 
 namespace fp {
 namespace {
 
 std::string WriteTemp(const std::string& content) {
-  const std::string path = mrpt::system::getTempFileName() + ".truth";
+  const std::string path = test::TempPath("file.truth");
   std::ofstream(path) << content;
   return path;
 }

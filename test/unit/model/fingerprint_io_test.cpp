@@ -11,6 +11,7 @@
 
 #include "fp/common/atomic_file.h"
 #include "fp/common/error.h"
+#include "fp/test/temp_paths.h"
 
 namespace fp {
 namespace {
@@ -147,7 +148,7 @@ TEST(FingerprintIo, MissingFileIsNamed) {
 }
 
 TEST(FingerprintIo, WriteIsAtomicAndReadsBack) {
-  const std::string path = ::testing::TempDir() + "fp_io_test.fp";
+  const std::string path = test::TempPath("fp_io_test.fp");
   std::mt19937 rng(3);
   std::vector<Fingerprint> fps = {RandomFingerprint(rng), RandomFingerprint(rng)};
   WriteFingerprintFile(path, fps);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "fp/common/error.h"
+#include "fp/test/temp_paths.h"
 
 namespace fp {
 namespace {
@@ -42,7 +43,7 @@ TEST(Config, SampleConfigsHoldTheDefaultsAndTopoSlamsListsEveryKey) {
 }
 
 TEST(Config, UnknownKeysAndSectionsAreErrorsNamingTheFile) {
-  const std::string path = ::testing::TempDir() + "typo.ini";
+  const std::string path = test::TempPath("typo.ini");
   for (const char* content : {"[matching]\nocclusion_cots = 0.5\n", "[matchign]\nx = 1\n"}) {
     {
       std::ofstream out(path);

@@ -15,6 +15,7 @@
 #include "fp/common/truth_io.h"
 #include "fp/pipeline/topo_slam_run.h"
 #include "fp/test/synthetic_scans.h"
+#include "fp/test/temp_paths.h"
 
 namespace fp {
 namespace {
@@ -22,7 +23,7 @@ namespace {
 // Ten frames 0.4 m apart: odometry, then a 360° scan of a 6 m × 4 m room.
 // Ten frames 0.4 m apart, each with odometry and (unless `with_scans` is false) a laser scan.
 std::string WriteLog(bool with_scans = true) {
-  const std::string path = mrpt::system::getTempFileName() + "_run.rawlog";
+  const std::string path = test::TempPath("run.rawlog");
   mrpt::io::CFileGZOutputStream out(path);
   auto arch = mrpt::serialization::archiveFrom(out);
   for (int k = 0; k < 10; ++k) {
@@ -41,7 +42,7 @@ std::string WriteLog(bool with_scans = true) {
 
 TEST(ExtractionRun, RawlogWithTruthGivesLabelsPosesAndPlaceEvents) {
   const std::string log = WriteLog();
-  const std::string truth = mrpt::system::getTempFileName() + ".truth";
+  const std::string truth = test::TempPath("file.truth");
   std::vector<TruthRecord> records;
   for (int k = 0; k < 10; ++k) {
     records.push_back({100.0 + k, 10.0 + k, 0.0, 0.0, k < 5 ? 3 : -1, k});

@@ -7,12 +7,13 @@
 #include <string>
 
 #include "fp/common/error.h"
+#include "fp/test/temp_paths.h"
 
 namespace fp {
 namespace {
 
 TEST(ImageList, ParsesAndReportsBadLinesWithTheirNumber) {
-  const std::string dir = mrpt::system::getTempFileName() + "_csv";
+  const std::string dir = test::TempPath("csv");
   mrpt::system::createDirectory(dir);
   {
     std::ofstream f(dir + "/ok.csv");

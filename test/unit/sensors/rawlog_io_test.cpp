@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "fp/common/error.h"
+#include "fp/test/temp_paths.h"
 
 namespace fp {
 namespace {
@@ -37,7 +38,7 @@ mrpt::obs::CObservation2DRangeScan::Ptr TimedScan(const std::string& label, doub
 }
 
 TEST(RawlogReader, ObservationsOnlyLogsAreGroupedByTimeAndSensor) {
-  const std::string path = mrpt::system::getTempFileName() + "_obs.rawlog";
+  const std::string path = test::TempPath("obs.rawlog");
   {
     mrpt::io::CFileGZOutputStream out(path);
     auto arch = mrpt::serialization::archiveFrom(out);
@@ -63,7 +64,7 @@ TEST(RawlogReader, ObservationsOnlyLogsAreGroupedByTimeAndSensor) {
 }
 
 TEST(RawlogReader, SensorsAreSelectedByLabelAndAnAbsentLabelIsAnError) {
-  const std::string path = mrpt::system::getTempFileName() + "_labels.rawlog";
+  const std::string path = test::TempPath("labels.rawlog");
   {
     mrpt::io::CFileGZOutputStream out(path);
     auto arch = mrpt::serialization::archiveFrom(out);
@@ -109,7 +110,7 @@ TEST(RawlogReader, SensorsAreSelectedByLabelAndAnAbsentLabelIsAnError) {
 }
 
 TEST(RawlogReader, SensoryFrameLogsAccumulateOdometry) {
-  const std::string path = mrpt::system::getTempFileName() + "_sf.rawlog";
+  const std::string path = test::TempPath("sf.rawlog");
   {
     mrpt::io::CFileGZOutputStream out(path);
     auto arch = mrpt::serialization::archiveFrom(out);
@@ -143,7 +144,7 @@ TEST(RawlogReader, MissingAndCorruptFilesNameTheFile) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/log.rawlog"), std::string::npos);
   }
-  const std::string path = mrpt::system::getTempFileName() + ".rawlog";
+  const std::string path = test::TempPath("file.rawlog");
   {
     std::ofstream f(path, std::ios::binary);
     f << "this is not a rawlog at all, just some text to look like garbage bytes";

@@ -13,13 +13,14 @@
 #include "fp/common/error.h"
 #include "fp/common/truth_io.h"
 #include "fp/sensors/rawlog_io.h"
+#include "fp/test/temp_paths.h"
 
 namespace fp {
 namespace {
 
 // A folder with three 2:1 photos of distinct grey levels and a list of them with poses.
 struct PhotoFolder {
-  std::string dir = mrpt::system::getTempFileName() + "_photos";
+  std::string dir = test::TempPath("photos");
   std::string list = dir + "/list.csv";
   PhotoFolder(const std::string& rows) {
     mrpt::system::createDirectory(dir);

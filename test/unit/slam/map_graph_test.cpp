@@ -6,6 +6,7 @@
 #include <mrpt/system/filesystem.h>
 
 #include "fp/common/error.h"
+#include "fp/test/temp_paths.h"
 
 namespace fp {
 namespace {
@@ -22,7 +23,7 @@ TEST(MapGraph, LoadsBackAsAnMrptPoseGraphWithTheNodesPosesAndTheEdgesOdometry) {
   map.AddTraversal(0, 1, {3, 0, 0});
   map.AddTraversal(1, 2, {0, 2, 1.5});
   map.AddTraversal(2, 0, {-3, -2, 0});
-  const std::string path = mrpt::system::getTempFileName() + ".graph";
+  const std::string path = test::TempPath("file.graph");
   WriteMapGraph(path, map);
 
   mrpt::graphs::CNetworkOfPoses2D graph;

@@ -8,6 +8,7 @@
 #include "fp/common/atomic_file.h"
 #include "fp/common/error.h"
 #include "fp/test/hand_made_maps.h"
+#include "fp/test/temp_paths.h"
 
 namespace fp {
 namespace {
@@ -40,7 +41,7 @@ void ExpectMapError(const std::string& content, const std::string& reason) {
 
 TEST(MapIo, RoundTripsThroughItsFile) {
   const TopoMap map = SampleMap();
-  const std::string path = ::testing::TempDir() + "topo_map_test.map";
+  const std::string path = test::TempPath("topo_map_test.map");
   WriteMapFile(path, map);
   const TopoMap back = ReadMapFile(path);
   EXPECT_EQ(FormatMap(back), FormatMap(map));
@@ -97,7 +98,7 @@ TEST(MapIo, CorruptOrTruncatedFilesFailClearlyAndLeaveTheFileIntact) {
       "not a finite number");
 
   // A failed read changes nothing on disk; a failed write leaves the old file as it was.
-  const std::string path = ::testing::TempDir() + "topo_map_intact.map";
+  const std::string path = test::TempPath("topo_map_intact.map");
   WriteMapFile(path, SampleMap());
   const std::string before = ReadWholeFile(path);
   const std::string truncated = path + ".truncated";

@@ -10,6 +10,7 @@
 #include <mrpt/system/filesystem.h>
 
 #include "fp/common/error.h"
+#include "fp/test/temp_paths.h"
 
 namespace fp {
 namespace {
@@ -60,7 +61,7 @@ int CountSpheres(const CSetOfObjects& set) {
 
 TEST(MapScene, LoadsBackWithItsNodesEdgesLoopClosuresAndTruth) {
   const LoopRun run;
-  const std::string path = mrpt::system::getTempFileName() + ".3Dscene";
+  const std::string path = test::TempPath("file.3Dscene");
   WriteMapScene(path, run.map, run.trace);
   mrpt::opengl::COpenGLScene scene;
   ASSERT_TRUE(scene.loadFromFile(path));
@@ -98,7 +99,7 @@ TEST(MapScene, LoadsBackWithItsNodesEdgesLoopClosuresAndTruth) {
 TEST(MapScene, WithoutTruthOnlyTheMap) {
   LoopRun run;
   for (auto& o : run.trace) o.truth.reset();
-  const std::string path = mrpt::system::getTempFileName() + ".3Dscene";
+  const std::string path = test::TempPath("file.3Dscene");
   WriteMapScene(path, run.map, run.trace);
   mrpt::opengl::COpenGLScene scene;
   ASSERT_TRUE(scene.loadFromFile(path));

@@ -19,7 +19,7 @@ using Outcome = test::LaunchOutcome;
 using test::Launch;
 
 TEST(Tools, TopoSlamHelpCreatesNothing) {
-  const std::string dir = mrpt::system::getTempFileName() + "_help_out";
+  const std::string dir = test::TempPath("help_out");
   testing::internal::CaptureStdout();
   const Outcome o = Launch(*MakeTopoSlamApp(), {"-i", "missing.rawlog", "-d", dir, "--help"});
   testing::internal::GetCapturedStdout();
@@ -28,7 +28,7 @@ TEST(Tools, TopoSlamHelpCreatesNothing) {
 }
 
 TEST(Tools, FpMatchRanksTheDemoFingerprints) {
-  const std::string json = mrpt::system::getTempFileName() + "_match.json";
+  const std::string json = test::TempPath("match.json");
   const std::string demo = std::string(FP_SOURCE_DIR) + "/datasets/demo/";
   testing::internal::CaptureStdout();
   const Outcome o = Launch(*MakeFpMatchApp(), {"-r", demo + "references.fp", "-q",
@@ -43,7 +43,7 @@ TEST(Tools, FpMatchRanksTheDemoFingerprints) {
 TEST(Tools, FpEvalLeavesOneOutOfTheDemoQueries) {
   // The demo queries: three places, three fingerprints each; every one a query against the
   // eight others.
-  const std::string json = mrpt::system::getTempFileName() + "_eval.json";
+  const std::string json = test::TempPath("eval.json");
   const std::string demo = std::string(FP_SOURCE_DIR) + "/datasets/demo/";
   testing::internal::CaptureStdout();
   const Outcome o = Launch(
