@@ -9,7 +9,8 @@
 // its per-node data — over the nodes), heap_bytes_per_node (the same from the allocator's count
 // of bytes in use, which reused pages do not hide), fingerprint_bytes_per_node (the map's
 // Fingerprint objects, their features and strings), fingerprint_text_bytes_per_node (the same
-// fingerprints as .fp text: issue 19 counts memory beyond it), share_exact (the share of the map's
+// fingerprints as .fp text: issue 19 counts memory beyond it), prepared_bytes_per_node (what the
+// matcher holds per node: MapMatcher::PreparedBytesPerNode), share_exact (the share of the map's
 // nodes whose fingerprint the event aligned exactly: fingerprint_alignments()); tracking also
 // share_unsure (events after which the robot was not sure) and share_searched (events that searched
 // the whole map for its top_k: map_searches()). The map (fp/test/extracted_like_fingerprints.h):
@@ -71,6 +72,7 @@ struct ScaleSet {
   double heap_bytes_per_node = 0.0;
   double fingerprint_bytes_per_node = 0.0;
   double fingerprint_text_bytes_per_node = 0.0;
+  double prepared_bytes_per_node = 0.0;
 };
 
 const ScaleSet& Scale(int nodes) {
@@ -90,6 +92,12 @@ const ScaleSet& Scale(int nodes) {
     text_bytes += static_cast<double>(fp::FormatFingerprint(f).size() + 1);  // its line
   }
   slot->fingerprint_bytes_per_node = object_bytes / nodes;
+  {
+    fp::MapMatcherOptions lean;
+    lean.keep_fingerprints = false;  // as topo-slam's
+    slot->prepared_bytes_per_node =
+        fp::MapMatcher(slot->fingerprints, fp::CostModel(), lean).PreparedBytesPerNode();
+  }
   slot->fingerprint_text_bytes_per_node = text_bytes / nodes;
   for (int i = 0; i < nodes; ++i) {
     fp::MapNode n;
@@ -147,6 +155,7 @@ void BM_Tracking(benchmark::State& state) {
   state.counters["heap_bytes_per_node"] = s.heap_bytes_per_node;
   state.counters["fingerprint_bytes_per_node"] = s.fingerprint_bytes_per_node;
   state.counters["fingerprint_text_bytes_per_node"] = s.fingerprint_text_bytes_per_node;
+  state.counters["prepared_bytes_per_node"] = s.prepared_bytes_per_node;
   state.counters["share_exact"] =
       static_cast<double>(slam.fingerprint_alignments() - aligned_before) / (events * nodes);
   // Events after which the robot was not sure, and events that searched the whole map for its
@@ -182,6 +191,7 @@ void BM_Global(benchmark::State& state) {
   state.counters["heap_bytes_per_node"] = s.heap_bytes_per_node;
   state.counters["fingerprint_bytes_per_node"] = s.fingerprint_bytes_per_node;
   state.counters["fingerprint_text_bytes_per_node"] = s.fingerprint_text_bytes_per_node;
+  state.counters["prepared_bytes_per_node"] = s.prepared_bytes_per_node;
   state.counters["share_exact"] = aligned / (events * nodes);
 }
 
