@@ -10,13 +10,14 @@
 // of bytes in use, which reused pages do not hide), fingerprint_bytes_per_node (the map's
 // Fingerprint objects, their features and strings), fingerprint_text_bytes_per_node (the same
 // fingerprints as .fp text: issue 19 counts memory beyond it), prepared_bytes_per_node (what the
-// matcher holds per node: MapMatcher::PreparedBytesPerNode), share_exact (the share of the map's
-// nodes whose fingerprint the event aligned exactly: fingerprint_alignments()); tracking also
-// share_unsure (events after which the robot was not sure) and share_searched (events that searched
-// the whole map for its top_k: map_searches()). The map (fp/test/extracted_like_fingerprints.h):
-// places of 10 similar nodes, as a robot makes them, on a serpentine path 1.5 m per node, each
-// joined to the next by an edge; no laser scans, so the scan check (a bounded number of ICP
-// alignments per event) is left out.
+// matcher holds per node: MapMatcher::PreparedBytesPerNode), construction_ms (a TopoSlam made on
+// the map, its copy and the matcher's preparation: what --map-in costs after parsing), share_exact
+// (the share of the map's nodes whose fingerprint the event aligned exactly:
+// fingerprint_alignments()); tracking also share_unsure (events after which the robot was not sure)
+// and share_searched (events that searched the whole map for its top_k: map_searches()). The map
+// (fp/test/extracted_like_fingerprints.h): places of 10 similar nodes, as a robot makes them, on a
+// serpentine path 1.5 m per node, each joined to the next by an edge; no laser scans, so the scan
+// check (a bounded number of ICP alignments per event) is left out.
 #include <benchmark/benchmark.h>
 
 #include <malloc.h>
@@ -73,6 +74,7 @@ struct ScaleSet {
   double fingerprint_bytes_per_node = 0.0;
   double fingerprint_text_bytes_per_node = 0.0;
   double prepared_bytes_per_node = 0.0;
+  double construction_ms = 0.0;
 };
 
 const ScaleSet& Scale(int nodes) {
@@ -111,7 +113,9 @@ const ScaleSet& Scale(int nodes) {
     const double before = ResidentBytes(), heap_before = HeapBytesInUse();
     fp::TopoSlamOptions options;
     options.mapping = false;
+    const double start = ThreadCpuMs();
     const fp::TopoSlam probe(options, slot->map);
+    slot->construction_ms = ThreadCpuMs() - start;
     slot->bytes_per_node = (ResidentBytes() - before) / nodes;
     slot->heap_bytes_per_node = (HeapBytesInUse() - heap_before) / nodes;
   }
@@ -156,6 +160,7 @@ void BM_Tracking(benchmark::State& state) {
   state.counters["fingerprint_bytes_per_node"] = s.fingerprint_bytes_per_node;
   state.counters["fingerprint_text_bytes_per_node"] = s.fingerprint_text_bytes_per_node;
   state.counters["prepared_bytes_per_node"] = s.prepared_bytes_per_node;
+  state.counters["construction_ms"] = s.construction_ms;
   state.counters["share_exact"] =
       static_cast<double>(slam.fingerprint_alignments() - aligned_before) / (events * nodes);
   // Events after which the robot was not sure, and events that searched the whole map for its
@@ -192,6 +197,7 @@ void BM_Global(benchmark::State& state) {
   state.counters["fingerprint_bytes_per_node"] = s.fingerprint_bytes_per_node;
   state.counters["fingerprint_text_bytes_per_node"] = s.fingerprint_text_bytes_per_node;
   state.counters["prepared_bytes_per_node"] = s.prepared_bytes_per_node;
+  state.counters["construction_ms"] = s.construction_ms;
   state.counters["share_exact"] = aligned / (events * nodes);
 }
 

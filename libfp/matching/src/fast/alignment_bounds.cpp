@@ -64,27 +64,40 @@ std::size_t BoundProfile::bytes() const {
 BoundProfile MakeBoundProfile(const Fingerprint& f, bool with_uncertainty) {
   BoundProfile p;
   p.size = static_cast<int>(f.size());
-  std::array<std::vector<double>, kSymbolCount> by_symbol;
+  // One vector of (symbol, u), sorted once, holds every symbol's block of increasing u in symbol
+  // order: a vector per symbol cost a dozen allocations per node when a 100k-node map was
+  // prepared. NaN u (a fingerprint the bounds are not used for: MapMatcher's screenable) sorts
+  // last, so that the order stays a strict weak one.
+  const auto u_less = [](double a, double b) { return a < b || (!std::isnan(a) && std::isnan(b)); };
+  std::vector<std::pair<int, double>> by_symbol;
   std::vector<double> all;
+  by_symbol.reserve(f.size());
+  all.reserve(f.size());
   for (const Feature& x : f.features) {
     const double u = with_uncertainty ? x.u : 1.0;
-    by_symbol[SymbolIndex(x.symbol)].push_back(u);
+    by_symbol.emplace_back(SymbolIndex(x.symbol), u);
     all.push_back(u);
   }
-  std::sort(all.begin(), all.end());
+  std::sort(all.begin(), all.end(), u_less);
   p.u_prefix.assign(all.size() + 1, 0.0);
   for (std::size_t i = 0; i < all.size(); ++i) p.u_prefix[i + 1] = p.u_prefix[i] + all[i];
+  std::sort(by_symbol.begin(), by_symbol.end(),
+            [&](const std::pair<int, double>& a, const std::pair<int, double>& b) {
+              return a.first != b.first ? a.first < b.first : u_less(a.second, b.second);
+            });
+  p.symbol_prefix.reserve(by_symbol.size() + kSymbolCount);  // its final size
+  std::size_t next = 0;
   for (int s = 0; s < kSymbolCount; ++s) {
-    std::vector<double>& us = by_symbol[s];
-    std::sort(us.begin(), us.end());
-    p.count[s] = static_cast<std::uint16_t>(us.size());
+    const std::size_t first = next;
+    while (next < by_symbol.size() && by_symbol[next].first == s) ++next;
+    p.count[s] = static_cast<std::uint16_t>(next - first);
     p.start[s] = static_cast<std::uint16_t>(p.symbol_prefix.size());
-    if (!us.empty()) p.symbols |= 1u << s;
+    if (next > first) p.symbols |= 1u << s;
     double sum = 0.0;
     p.symbol_prefix.push_back(0.0);
-    for (double u : us) p.symbol_prefix.push_back(sum += u);
+    for (std::size_t i = first; i < next; ++i)
+      p.symbol_prefix.push_back(sum += by_symbol[i].second);
   }
-  p.symbol_prefix.shrink_to_fit();
   return p;
 }
 
