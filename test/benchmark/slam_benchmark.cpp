@@ -203,8 +203,9 @@ void BM_Global(benchmark::State& state) {
 
 // The prediction step alone once the map's poses compare with the odometry (a map of this
 // session, or a loaded one after the first anchor, topo_slam.h): the belief on a few nodes, each
-// of which may move near every node of the map (pomdp.h, near_move_weight). The tracking rows
-// do not reach this case (their map is of another session and has no scans to anchor on).
+// of which may move near the nodes within near_move_max_sigma's reach (pomdp.h), found through
+// the node grid topo-slam keeps. The tracking rows do not reach this case (their map is of
+// another session and has no scans to anchor on).
 void BM_PredictComparable(benchmark::State& state) {
   const int nodes = static_cast<int>(state.range(0));
   const ScaleSet& s = Scale(nodes);
@@ -221,10 +222,12 @@ void BM_PredictComparable(benchmark::State& state) {
   d.start_x = from.x;
   d.start_y = from.y;
   const fp::LocalizationOptions options;
+  fp::NodeGrid grid;  // as topo-slam keeps one
+  grid.Reset(s.map, 0);
   double cpu_ms = 0.0, reached = 0.0;
   for (auto _ : state) {
     const double start = ThreadCpuMs();
-    const fp::BeliefPrediction p = fp::PredictBelief(s.map, belief, d, 0, options);
+    const fp::BeliefPrediction p = fp::PredictBelief(s.map, belief, d, 0, options, 0.0, &grid);
     cpu_ms += ThreadCpuMs() - start;
     reached += static_cast<double>(p.reached.size());
     benchmark::DoNotOptimize(p);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <string>
+
 #include "fp/common/error.h"
 
 namespace fp {
@@ -18,6 +20,7 @@ const OptionTable<LocalizationOptions>& LocalizationOptions::Table() {
       RealKey("new_place_weight", &O::new_place_weight, AtLeast(0)),
       RealKey("near_move_weight", &O::near_move_weight, AtLeast(0)),
       RealKey("drift_per_metre", &O::drift_per_metre, AtLeast(0)),
+      RealKey("near_move_max_sigma", &O::near_move_max_sigma, Above(0)),
       EnumerationKey("new_place_likelihood", &O::new_place_likelihood,
                      {{"map_average", NewPlaceLikelihood::kMapAverage},
                       {"fixed", NewPlaceLikelihood::kFixed}}),
@@ -67,9 +70,16 @@ std::vector<double> UniformBelief(std::size_t n) {
 
 BeliefPrediction PredictBelief(const TopoMap& map, const std::vector<double>& belief,
                                const Drive& drive, int first_same_frame_node,
-                               const LocalizationOptions& o, double pooled) {
+                               const LocalizationOptions& o, double pooled, const NodeGrid* grid) {
   const std::size_t n = map.size();
   if (belief.size() != n) throw Error("PredictBelief: belief size differs from the map's");
+  const int first_near = std::max(first_same_frame_node, 0);
+  if (grid &&
+      (grid->first_node() != first_near || static_cast<std::size_t>(first_near) + grid->size() !=
+                                               std::max(n, static_cast<std::size_t>(first_near)))) {
+    throw Error("PredictBelief: the node grid does not hold the map's nodes from " +
+                std::to_string(first_near));
+  }
   BeliefPrediction out;
   out.nodes.reserve(n + 1);  // a caller appends the new-place state without a copy
   out.nodes.assign(n, 0.0);
@@ -113,6 +123,7 @@ BeliefPrediction PredictBelief(const TopoMap& map, const std::vector<double>& be
     const double ex = c.pose.x - x, ey = c.pose.y - y;
     const double sigma = o.odometry_sigma + o.odometry_sigma_relative * std::hypot(ex, ey) +
                          o.drift_per_metre * std::abs(c.driven_m - a.driven_m);
+    if (sigma > o.near_move_max_sigma) return 0.0;  // as vague as the unmodelled move
     const double z = std::hypot(drive.dx - ex, drive.dy - ey) / sigma;
     if (z > 6.0) return 0.0;  // exp(−18): nothing next to the other moves
     const double ratio = o.odometry_sigma / sigma;
@@ -122,6 +133,7 @@ BeliefPrediction PredictBelief(const TopoMap& map, const std::vector<double>& be
   std::vector<std::pair<int, double>> candidates;
   std::vector<char> joined(n, 0);   // by an edge to the node s at hand, or s itself
   std::vector<char> reached(n, 0);  // by a move of any node so far
+  std::vector<int> within;          // a node's near-move reach in the grid
   for (std::size_t s = 0; s < n; ++s) {
     const double b = belief[s];
     if (b <= 0.0) continue;
@@ -137,10 +149,29 @@ BeliefPrediction PredictBelief(const TopoMap& map, const std::vector<double>& be
     }
     if (drive.has_displacement && si >= first_same_frame_node && o.near_move_weight > 0.0 &&
         b > 1e-9) {  // the near moves of a node the belief all but excludes change nothing
-      for (std::size_t t = static_cast<std::size_t>(first_same_frame_node); t < n; ++t) {
-        if (joined[t]) continue;
-        const double w = near_move(si, static_cast<int>(t));
-        if (w > 0.0) candidates.emplace_back(static_cast<int>(t), w);
+      const auto offer = [&](int t) {
+        if (joined[static_cast<std::size_t>(t)]) return;
+        const double w = near_move(si, t);
+        if (w > 0.0) candidates.emplace_back(t, w);
+      };
+      if (!grid) {
+        for (int t = first_near; t < static_cast<int>(n); ++t) offer(t);
+      } else {
+        // Only the nodes within reach, in id order as above (the same sums, bit for bit). A near
+        // move has σ <= near_move_max_sigma, so the node lies within (max − σ0) / relative of
+        // the drive's start, and z <= 6 puts it within 6 · max of where the drive ends.
+        double x, y;
+        start_of(si, x, y);
+        double reach = std::hypot(drive.dx, drive.dy) + 6.0 * o.near_move_max_sigma;
+        if (o.odometry_sigma_relative > 0.0) {
+          reach = std::min(reach,
+                           (o.near_move_max_sigma - o.odometry_sigma) / o.odometry_sigma_relative);
+        }
+        reach = std::max(reach, 0.0) * (1.0 + 1e-9) + 1e-9;  // rounding: never a node short
+        within.clear();
+        grid->Within(x, y, reach, within);
+        std::sort(within.begin(), within.end());
+        for (const int t : within) offer(t);
       }
     }
     for (const auto& c : candidates) joined[static_cast<std::size_t>(c.first)] = 0;

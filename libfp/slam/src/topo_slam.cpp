@@ -60,6 +60,7 @@ TopoSlam::TopoSlam(TopoSlamOptions options, TopoMap initial)
     node_scans_.push_back(std::make_unique<PreparedScan>(node.scan));
     nodes_by_fingerprint_.Add(node.fingerprint);
   }
+  near_grid_.Reset(map_, FirstComparableNode());
   options_.localization.Validate();
   options_.map_update.Validate();
   options_.matching.Validate();
@@ -90,7 +91,9 @@ int TopoSlam::CreateNode(const PlaceEvent& e) {
     node.truth_poses.push_back(e.truth->pose);
     node.truth_rooms.push_back(e.truth->room);
   }
-  return map_.AddNode(std::move(node));
+  const int id = map_.AddNode(std::move(node));
+  near_grid_.Add(map_, id);  // this session's nodes always compare with the odometry
+  return id;
 }
 
 EventOutcome TopoSlam::Process(const PlaceEvent& e) {
@@ -206,10 +209,10 @@ TopoSlam::Localization TopoSlam::Localize(const PlaceEvent& e,
     // belief it is, as in the dense loop; no node is reached by it (O(nodes + edges), no
     // alignment).
     prediction = PredictBelief(map_, std::vector<double>(n, pooled_ / static_cast<double>(n)), d,
-                               FirstComparableNode(), lo);
+                               FirstComparableNode(), lo, 0.0, &near_grid_);
     prediction.reached.clear();
   } else {
-    prediction = PredictBelief(map_, belief_, d, FirstComparableNode(), lo, pooled_);
+    prediction = PredictBelief(map_, belief_, d, FirstComparableNode(), lo, pooled_, &near_grid_);
   }
   std::vector<double> prior = std::move(prediction.nodes);  // room for one more: pomdp.h
   prior.push_back(prediction.new_place);
@@ -508,6 +511,7 @@ void TopoSlam::Anchor(int node_id, const ScanAlignment& at_node, const Pose2D& o
       mine.pose = ComposePose(anchor, RelativePose(map_from_odometry_, mine.pose));
     }
     anchored_ = true;
+    near_grid_.Reset(map_, FirstComparableNode());  // every node now, at its moved pose
   }
   map_from_odometry_ = anchor;
   // The drift from here on is counted from this node's making (pomdp.h, drift_per_metre).

@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
+#include "fp/common/error.h"
+#include "fp/slam/node_grid.h"
 #include "fp/test/hand_made_maps.h"
 
 namespace fp {
@@ -223,6 +226,102 @@ TEST(Pomdp, WithoutNearMovesAnUnjoinedNodeGetsOnlyTheUniformShare) {
   // Nodes of another session (their poses say nothing of this drive) have no near moves either.
   const BeliefPrediction other = PredictBelief(map, {0, 0, 0, 1}, BackToTheStart(), 4, {});
   EXPECT_DOUBLE_EQ(other.nodes[0], other.nodes[1]);
+}
+
+TEST(Pomdp, ANearMoveVaguerThanTheMaximumIsLeftOut) {
+  TopoMap long_ago = OpenSquare();
+  // 1000 m driven since node 0: σ = 0.5 + 0.2 · 2 + 0.015 · 994 > 15 m, above the default 10.
+  long_ago.node(3).driven_m = 1000.0;
+  const LocalizationOptions o;
+  const BeliefPrediction left_out = PredictBelief(long_ago, {0, 0, 0, 1}, BackToTheStart(), 0, o);
+  EXPECT_DOUBLE_EQ(left_out.nodes[0], left_out.nodes[1]);  // the uniform share alone
+  LocalizationOptions vaguer = o;
+  vaguer.near_move_max_sigma = 20.0;
+  const BeliefPrediction kept = PredictBelief(long_ago, {0, 0, 0, 1}, BackToTheStart(), 0, vaguer);
+  EXPECT_GT(kept.nodes[0], left_out.nodes[0]);  // the near move's weight, small as it is
+}
+
+// A large map of one session: nodes scattered over `extent` metres (a few with poses far out or
+// not finite), a chain of edges, driven distances that grow along it.
+TopoMap ScatteredMap(std::mt19937& rng, int nodes, double extent) {
+  TopoMap map;
+  std::uniform_real_distribution<double> coordinate(0.0, extent), turn(-M_PI, M_PI);
+  for (int i = 0; i < nodes; ++i) {
+    MapNode n;
+    n.pose = {coordinate(rng), coordinate(rng), turn(rng)};
+    if (i % 500 == 7) n.pose.x = 1e12;  // beyond every cell
+    if (i % 700 == 11) n.pose.y = std::nan("");
+    n.driven_m = 1.5 * i + coordinate(rng) * 0.01;
+    map.AddNode(n);
+    if (i > 0) map.AddTraversal(i - 1, i, {1.5, 0.0, 0.0});
+  }
+  return map;
+}
+
+TEST(Pomdp, ANodeGridGivesTheSamePredictionBitForBit) {
+  std::mt19937 rng(5);
+  for (const double extent : {30.0, 400.0}) {
+    const TopoMap map = ScatteredMap(rng, 2000, extent);
+    for (const int first : {0, 600}) {
+      NodeGrid grid(extent > 100 ? 16.0 : 4.0);
+      grid.Reset(map, first);
+      for (int trial = 0; trial < 6; ++trial) {
+        std::vector<double> belief(map.size(), 0.0);
+        for (int k = 0; k < 8; ++k) belief[rng() % map.size()] += 0.125;
+        std::uniform_real_distribution<double> step(-3.0, 3.0), spot(0.0, extent);
+        Drive d;
+        d.has_displacement = true;
+        d.dx = step(rng);
+        d.dy = step(rng);
+        d.distance = std::hypot(d.dx, d.dy);
+        d.has_start = trial % 2 == 0;
+        d.start_x = spot(rng);
+        d.start_y = spot(rng);
+        LocalizationOptions o;
+        if (trial == 5) o.near_move_max_sigma = 1e9;  // the grid's whole-map fallback
+        const BeliefPrediction linear = PredictBelief(map, belief, d, first, o, 0.01);
+        const BeliefPrediction gridded = PredictBelief(map, belief, d, first, o, 0.01, &grid);
+        ASSERT_EQ(gridded.nodes, linear.nodes) << "extent " << extent << " trial " << trial;
+        ASSERT_EQ(gridded.reached, linear.reached);
+        ASSERT_EQ(gridded.new_place, linear.new_place);
+        ASSERT_EQ(gridded.background, linear.background);
+        if (extent > 100 && trial != 5) {
+          EXPECT_LT(linear.reached.size(), map.size() / 4);  // near moves stay near
+        }
+      }
+      NodeGrid stale(16.0);
+      stale.Reset(map, first + 1);
+      EXPECT_THROW(
+          PredictBelief(map, std::vector<double>(map.size(), 0.0), Drive{}, first, {}, 0.0, &stale),
+          Error);
+    }
+  }
+}
+
+TEST(NodeGrid, WithinHoldsEveryNodeInTheDiscAndNodesComeInOrder) {
+  std::mt19937 rng(9);
+  const TopoMap map = ScatteredMap(rng, 3000, 200.0);
+  NodeGrid grid(8.0);
+  grid.Reset(map, 100);
+  EXPECT_EQ(grid.size(), map.size() - 100);
+  for (int q = 0; q < 50; ++q) {
+    const double x = (rng() % 2400) / 10.0 - 20.0, y = (rng() % 2400) / 10.0 - 20.0;
+    const double r = (rng() % 400) / 10.0;
+    std::vector<int> got;
+    grid.Within(x, y, r, got);
+    std::sort(got.begin(), got.end());
+    ASSERT_TRUE(std::adjacent_find(got.begin(), got.end()) == got.end());  // each node once
+    for (int id = 100; id < static_cast<int>(map.size()); ++id) {
+      const Pose2D& p = map.node(id).pose;
+      const bool inside = std::hypot(p.x - x, p.y - y) <= r;
+      const bool odd = !std::isfinite(p.x) || !std::isfinite(p.y) || std::abs(p.x) > 1e6;
+      if (inside || odd) {
+        ASSERT_TRUE(std::binary_search(got.begin(), got.end(), id)) << "node " << id;
+      }
+    }
+  }
+  EXPECT_THROW(grid.Add(map, 5), Error);  // not the next node
+  EXPECT_THROW(NodeGrid(0.0), Error);
 }
 
 }  // namespace

@@ -12,10 +12,13 @@
 // say — how a loop closes: the drift between the two poses grows with the distance driven
 // between their making, so σ gains drift_per_metre · |driven(s′) − driven(s)|, and the weight,
 // `near_move_weight` · exp(−z²/2) · (odometry_sigma/σ)², is a density: a node whose pose says
-// little (large σ) shares its weight with the many places that pose could be. A move the map does
-// not model (to any node, uniformly: what re-localizes a kidnapped robot and closes loops) weighs
-// `unmodelled_move_weight`, a move to a new place `new_place_weight`; the weights of s's
-// candidates are normalised. So a drive that an edge explains goes mostly along it, and one
+// little (large σ) shares its weight with the many places that pose could be, up to σ =
+// `near_move_max_sigma`, beyond which the pose says nothing the unmodelled move does not (it
+// bounds the reach of near moves: with `odometry_sigma_relative` > 0, to
+// (near_move_max_sigma − odometry_sigma) / odometry_sigma_relative from the drive's start). A move
+// the map does not model (to any node, uniformly: what re-localizes a kidnapped robot and closes
+// loops) weighs `unmodelled_move_weight`, a move to a new place `new_place_weight`; the weights of
+// s's candidates are normalised. So a drive that an edge explains goes mostly along it, and one
 // that nothing explains is shared between a new place and a jump to any node.
 // O: the fingerprint likelihood exp(−cost/τ) (matcher.h) times P(place type), which is
 // `place_type_agreement` when the observed type equals the node's, else its complement spread
@@ -26,6 +29,7 @@
 
 #include "fp/common/option_table.h"
 #include "fp/model/place.h"
+#include "fp/slam/node_grid.h"
 #include "fp/slam/topo_map.h"
 
 namespace fp {
@@ -65,6 +69,10 @@ struct LocalizationOptions : public TableOptions<LocalizationOptions> {
   double near_move_weight = 0.5;
   /// Odometry drift between two nodes per metre driven between their making (metres/metre).
   double drift_per_metre = 0.015;
+  /// A near move whose σ exceeds this (metres) is left out: a pose that vague says no more
+  /// than the unmodelled move does, and without the bound every tracked node's near moves
+  /// would reach every node of a large map (README, "slam/predict_comparable").
+  double near_move_max_sigma = 10.0;
   NewPlaceLikelihood new_place_likelihood = NewPlaceLikelihood::kMapAverage;
   double new_place_prior_count = 5.0;
   /// The map average is taken over at most this many nodes, evenly spaced through the map (all
@@ -156,10 +164,13 @@ struct BeliefPrediction {
 /// `first_same_frame_node` were made in the drive's odometry frame (their poses compare with
 /// its displacement). `pooled` is belief mass that no node holds (a sparse belief's pruned
 /// nodes, topo_slam.h): the robot may be anywhere with it, so it is spread over every node, as
-/// an unmodelled move is.
+/// an unmodelled move is. `grid`, when given, holds exactly the nodes from
+/// `first_same_frame_node` on (else fp::Error): the near moves then visit only the nodes within
+/// their reach (near_move_max_sigma) instead of all; the result is the same, bit for bit.
 BeliefPrediction PredictBelief(const TopoMap& map, const std::vector<double>& belief,
                                const Drive& drive, int first_same_frame_node,
-                               const LocalizationOptions& options, double pooled = 0.0);
+                               const LocalizationOptions& options, double pooled = 0.0,
+                               const NodeGrid* grid = nullptr);
 
 /// log P(observed type | node type) for one node.
 double PlaceTypeLogLikelihood(PlaceType observed, PlaceType node,

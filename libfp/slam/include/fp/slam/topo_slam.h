@@ -46,6 +46,7 @@
 #include "fp/matching/map_matcher.h"
 #include "fp/matching/scan_alignment.h"
 #include "fp/slam/fingerprint_update.h"
+#include "fp/slam/node_grid.h"
 #include "fp/slam/pomdp.h"
 #include "fp/slam/topo_map.h"
 
@@ -192,6 +193,8 @@ class TopoSlam {
   MapMatcher nodes_by_fingerprint_;
   ScanAligner scans_;  ///< ICP of an event's scan against a node's
   std::vector<std::unique_ptr<PreparedScan>> node_scans_;  ///< per node, ready to align
+  /// The nodes from FirstComparableNode() on, by cell: the prediction's near moves (pomdp.h).
+  NodeGrid near_grid_;
   double driven_ = 0.0;  ///< metres driven between this session's events
   TopoMap map_;
   std::vector<double> belief_;
