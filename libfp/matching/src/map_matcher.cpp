@@ -90,17 +90,17 @@ void MapMatcher::Prepare(std::size_t i, const Fingerprint& f) {
   }
 }
 
-std::size_t MapMatcher::Add(Fingerprint node) {
+std::size_t MapMatcher::Add(const Fingerprint& node) {
   const std::size_t i = size();
   Prepare(i, node);
-  if (options_.keep_fingerprints) fingerprints_.push_back(std::move(node));
+  if (options_.keep_fingerprints) fingerprints_.push_back(node);
   return i;
 }
 
-void MapMatcher::Replace(std::size_t i, Fingerprint node) {
+void MapMatcher::Replace(std::size_t i, const Fingerprint& node) {
   if (i >= size()) throw Error("MapMatcher::Replace: no node " + std::to_string(i));
   Prepare(i, node);
-  if (options_.keep_fingerprints) fingerprints_[i] = std::move(node);
+  if (options_.keep_fingerprints) fingerprints_[i] = node;
 }
 
 const Fingerprint& MapMatcher::node(std::size_t i) const {

@@ -95,10 +95,11 @@ class MapMatcher {
   /// Node i's fingerprint (keep_fingerprints only).
   const Fingerprint& node(std::size_t i) const;
 
-  /// Appends a node (its index is size() before the call).
-  std::size_t Add(Fingerprint node);
+  /// Appends a node (its index is size() before the call). By reference: without
+  /// keep_fingerprints nothing is copied (a map of 100,000 nodes loads without 100,000 copies).
+  std::size_t Add(const Fingerprint& node);
   /// Replaces node i's fingerprint (a map update).
-  void Replace(std::size_t i, Fingerprint node);
+  void Replace(std::size_t i, const Fingerprint& node);
 
   MapQuery PrepareQuery(const Fingerprint& query) const;
   /// Node i's exact cost and best rotation.
