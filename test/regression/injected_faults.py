@@ -54,8 +54,10 @@ def faults(tool, counts):
            ("close_last_eio", "close", c, "EIO", True),
            ("rename_first_eio", "rename", 1, "EIO", True),
            ("rename_last_eio", "rename", r, "EIO", True)]
-    if tool == "fp-simulate":
-        # Every write of the gzip rawlog and the truth failing once (a transient EIO).
+    if tool in ("fp-simulate", "topo-slam"):
+        # Every write failing once (a transient EIO): fp-simulate's gzip rawlog and truth, each of
+        # topo-slam's outputs (map.3Dscene and map.graph included, which MRPT's savers wrote
+        # without checking).
         out += [("write_%d_transient_eio" % n, "write", n, "EIO", True) for n in range(2, w)]
     return out
 

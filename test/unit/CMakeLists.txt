@@ -14,7 +14,7 @@ endfunction()
 
 fp_unit_tests(common allocation_cap_test.cpp line_reader_test.cpp option_table_test.cpp option_structs_test.cpp pose_test.cpp
   truth_track_test.cpp atomic_file_test.cpp error_text_test.cpp strict_number_test.cpp
-  truth_io_test.cpp ini_edit_test.cpp)
+  truth_io_test.cpp ini_edit_test.cpp gzip_bytes_test.cpp)
 fp_unit_tests(model
   feature_test.cpp
   uncertainty_test.cpp
@@ -76,6 +76,7 @@ fp_unit_tests(simulation
 )
 find_package(ZLIB REQUIRED)
 target_link_libraries(fp_simulation_tests PRIVATE ZLIB::ZLIB)  # carmen_log_test writes gzip
+target_link_libraries(fp_common_tests PRIVATE ZLIB::ZLIB)  # gzip_bytes_test inflates
 fp_unit_tests(pipeline config_test.cpp extraction_run_test.cpp)
 fp_unit_tests(tools app_test.cpp apps_test.cpp option_letters_test.cpp)
 if(FP_SANITIZE)

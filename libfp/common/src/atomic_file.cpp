@@ -232,19 +232,6 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
   file.Commit();
 }
 
-void WriteFileAtomicallyWith(const std::string& path, const std::string& what,
-                             const std::function<bool(const std::string& temp_path)>& write) {
-  PendingFile file(path);
-  bool written = false;
-  try {
-    written = write(file.write_path());
-  } catch (const std::exception&) {
-    written = false;
-  }
-  if (!written) throw Error(path + ": cannot write " + what);
-  file.Commit();
-}
-
 std::string ReadWholeFile(const std::string& path) {
   RequireRegularFile(path, "file");
   std::ifstream in(path, std::ios::binary);

@@ -3,11 +3,13 @@
 #include <mrpt/graphs/CNetworkOfPoses.h>
 #include <mrpt/poses/CPose2D.h>
 
+#include <sstream>
+
 #include "fp/common/atomic_file.h"
 
 namespace fp {
 
-void WriteMapGraph(const std::string& path, const TopoMap& map) {
+std::string MapGraphText(const TopoMap& map) {
   mrpt::graphs::CNetworkOfPoses2D graph;
   for (const MapNode& n : map.nodes()) {
     graph.nodes[static_cast<mrpt::graphs::TNodeID>(n.id)] =
@@ -18,10 +20,15 @@ void WriteMapGraph(const std::string& path, const TopoMap& map) {
                      static_cast<mrpt::graphs::TNodeID>(e.to),
                      mrpt::poses::CPose2D(e.odometry.x, e.odometry.y, e.odometry.phi));
   }
-  WriteFileAtomicallyWith(path, "the pose graph", [&](const std::string& temp) {
-    graph.saveToTextFile(temp);
-    return true;
-  });
+  // In memory, then through our checked writer: saveToTextFile's stream leaves a failed write
+  // unreported (a transient EIO committed a short graph with exit status 0).
+  std::ostringstream text;
+  graph.writeAsText(text);
+  return text.str();
+}
+
+void WriteMapGraph(const std::string& path, const TopoMap& map) {
+  WriteFileAtomically(path, MapGraphText(map));
 }
 
 }  // namespace fp

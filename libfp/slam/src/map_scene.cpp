@@ -1,11 +1,13 @@
 #include "fp/slam/map_scene.h"
 
+#include <mrpt/io/CMemoryStream.h>
 #include <mrpt/opengl/CAxis.h>
 #include <mrpt/opengl/COpenGLScene.h>
 #include <mrpt/opengl/CSetOfLines.h>
 #include <mrpt/opengl/CSetOfObjects.h>
 #include <mrpt/opengl/CSphere.h>
 #include <mrpt/opengl/CText.h>
+#include <mrpt/serialization/CArchive.h>
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "fp/common/atomic_file.h"
+#include "fp/common/gzip_bytes.h"
 #include "fp/slam/map_drawing.h"
 #include "fp/slam/slam_evaluation.h"
 
@@ -100,8 +103,7 @@ CSetOfObjects::Ptr Panel(const char* name, const char* label, const TopoMap& map
 
 }  // namespace
 
-void WriteMapScene(const std::string& path, const TopoMap& map,
-                   const std::vector<EventOutcome>& trace) {
+std::string MapSceneFile(const TopoMap& map, const std::vector<EventOutcome>& trace) {
   const std::vector<LoopClosure> closures = LoopClosures(trace);
   mrpt::opengl::COpenGLScene scene;
   Box map_box;
@@ -128,8 +130,18 @@ void WriteMapScene(const std::string& path, const TopoMap& map,
     truth->setLocation(shift, map_box.empty() ? 0.0f : map_box.min_y - truth_box.min_y, 0.0);
     scene.insert(truth);
   }
-  WriteFileAtomicallyWith(path, "the 3D scene",
-                          [&](const std::string& temp) { return scene.saveToFile(temp); });
+  // Serialised in memory and compressed here (gzip_bytes.h: saveToFile does not report a failed
+  // write); level 1, CFileGZOutputStream's default that saveToFile uses.
+  mrpt::io::CMemoryStream serialised;
+  mrpt::serialization::archiveFrom(serialised) << scene;
+  return GzipBytes(std::string(static_cast<const char*>(serialised.getRawBufferData()),
+                               serialised.getTotalBytesCount()),
+                   1);
+}
+
+void WriteMapScene(const std::string& path, const TopoMap& map,
+                   const std::vector<EventOutcome>& trace) {
+  WriteFileAtomically(path, MapSceneFile(map, trace));
 }
 
 }  // namespace fp

@@ -109,8 +109,8 @@ class TopoSlamApp : public App {
     const std::string text = FormatSlamReportText(r.map, r.summary);
     pending(dir + "/report.txt").Write(text);
     pending(dir + "/map.png").Write(RenderMapPng(r.map, r.trace, plan));
-    WriteMapScene(pending(dir + "/map.3Dscene").write_path(), r.map, r.trace);
-    WriteMapGraph(pending(dir + "/map.graph").write_path(), r.map);
+    pending(dir + "/map.3Dscene").Write(MapSceneFile(r.map, r.trace));
+    pending(dir + "/map.graph").Write(MapGraphText(r.map));
     pending(dir + "/entropy.png")
         .Write(RenderEntropyPng(r.trace, cfg.localization.entropy_threshold));
     std::vector<PendingFile*> all;

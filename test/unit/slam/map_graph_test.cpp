@@ -11,7 +11,8 @@
 namespace fp {
 namespace {
 
-TEST(MapGraph, LoadsBackAsAnMrptPoseGraphWithTheNodesPosesAndTheEdgesOdometry) {
+// Three nodes, each edge driven once.
+TopoMap Triangle() {
   TopoMap map;
   const double xy[3][2] = {{0, 0}, {3, 0}, {3, 2}};
   for (const auto& p : xy) {
@@ -23,6 +24,11 @@ TEST(MapGraph, LoadsBackAsAnMrptPoseGraphWithTheNodesPosesAndTheEdgesOdometry) {
   map.AddTraversal(0, 1, {3, 0, 0});
   map.AddTraversal(1, 2, {0, 2, 1.5});
   map.AddTraversal(2, 0, {-3, -2, 0});
+  return map;
+}
+
+TEST(MapGraph, LoadsBackAsAnMrptPoseGraphWithTheNodesPosesAndTheEdgesOdometry) {
+  const TopoMap map = Triangle();
   const std::string path = test::TempPath("file.graph");
   WriteMapGraph(path, map);
 
@@ -37,6 +43,16 @@ TEST(MapGraph, LoadsBackAsAnMrptPoseGraphWithTheNodesPosesAndTheEdgesOdometry) {
   EXPECT_NEAR(e12.y(), 2.0, 1e-9);
   EXPECT_NEAR(e12.phi(), 1.5, 1e-9);
   EXPECT_TRUE(graph.edgeExists(2, 0));
+}
+
+TEST(MapGraph, AFailedWriteIsAnErrorNamingThePath) {
+  // saveToTextFile reports no failed write; the graph's writes are checked.
+  try {
+    WriteMapGraph("/dev/full", Triangle());
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "/dev/full: write failed (No space left on device)");
+  }
 }
 
 TEST(MapGraph, AnUnwritableFolderIsAnErrorNamingThePath) {

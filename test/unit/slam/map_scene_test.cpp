@@ -96,6 +96,17 @@ TEST(MapScene, LoadsBackWithItsNodesEdgesLoopClosuresAndTruth) {
   EXPECT_LT(std::abs(truth->getPose().x + 100.0 - 4.0), 20.0);
 }
 
+TEST(MapScene, AFailedWriteIsAnErrorNamingThePath) {
+  // COpenGLScene::saveToFile reports success on a full disk; the scene's writes are checked.
+  const LoopRun run;
+  try {
+    WriteMapScene("/dev/full", run.map, run.trace);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "/dev/full: write failed (No space left on device)");
+  }
+}
+
 TEST(MapScene, WithoutTruthOnlyTheMap) {
   LoopRun run;
   for (auto& o : run.trace) o.truth.reset();

@@ -7,7 +7,6 @@
 // the same target is written, so a kill -9 leaves no temp file behind for good.
 #pragma once
 
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -60,12 +59,6 @@ class PendingFile {
 /// the folder is missing or the write fails; the previous file at `path`, if any, is then left
 /// untouched.
 void WriteFileAtomically(const std::string& path, const std::string& content);
-
-/// The same for a library that writes files itself (MRPT's scene and graph savers): `write`
-/// writes the file whose path it is given and returns false (or throws) on failure, in which
-/// case fp::Error "PATH: cannot write WHAT" is thrown and the previous file is kept.
-void WriteFileAtomicallyWith(const std::string& path, const std::string& what,
-                             const std::function<bool(const std::string& temp_path)>& write);
 
 /// Reads a whole file; throws fp::Error naming the path when it is not a regular file or cannot
 /// be read.

@@ -11,8 +11,11 @@
 
 namespace fp {
 
-/// Writes `map`'s pose graph to `path` (atomically). Throws fp::Error naming the path when it
-/// cannot be written.
+/// `map`'s pose graph as MRPT's text (CNetworkOfPoses2D::writeAsText).
+std::string MapGraphText(const TopoMap& map);
+
+/// Writes MapGraphText to `path` atomically (temp file + rename; every write, flush and close
+/// checked). Throws fp::Error naming the path when it cannot be written.
 void WriteMapGraph(const std::string& path, const TopoMap& map);
 
 }  // namespace fp

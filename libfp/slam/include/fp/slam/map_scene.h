@@ -17,8 +17,12 @@
 
 namespace fp {
 
-/// Writes the scene of `map` and `trace` to `path` (gzip, as COpenGLScene::saveToFile writes;
-/// atomically: temp file + rename). Throws fp::Error naming the path when it cannot be written.
+/// The `.3Dscene` file of `map` and `trace`: the serialised scene, gzip (level 1), as
+/// COpenGLScene::saveToFile writes it and loadFromFile / SceneViewer3D read it.
+std::string MapSceneFile(const TopoMap& map, const std::vector<EventOutcome>& trace);
+
+/// Writes MapSceneFile to `path` atomically (temp file + rename; every write, flush and close
+/// checked). Throws fp::Error naming the path when it cannot be written.
 void WriteMapScene(const std::string& path, const TopoMap& map,
                    const std::vector<EventOutcome>& trace);
 
