@@ -20,8 +20,9 @@ class TempRoot {
   std::string NewFolder() {
     const std::lock_guard<std::mutex> lock(mutex_);
     if (path_.empty()) {
-      const char* tmp = std::getenv("TMPDIR");
-      std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/fp_tests_XXXXXX";
+      // $TMPDIR, else /tmp (std::filesystem's choice on POSIX).
+      const std::string pattern =
+          (std::filesystem::temp_directory_path() / "fp_tests_XXXXXX").string();
       std::vector<char> buffer(pattern.begin(), pattern.end());
       buffer.push_back('\0');
       if (!::mkdtemp(buffer.data())) {
