@@ -84,8 +84,8 @@ INSTANTIATE_TEST_SUITE_P(SharedLogs, CarmenLoops,
                          });
 
 // A tour through a real plan with both lasers and the camera, then the lasers alone.
-// Measured: office_a 42/51 recognised, 0/42 false, 0.84 nodes per place; lasers alone 44/51,
-// 0/50, 0.79.
+// Measured: office_a 42/51 recognised, 0/42 false, 0.84 nodes per place; lasers alone 45/51,
+// 0/51, 0.78.
 TEST(PlanLoops, OfficeTourWithBothSensorsAndWithTheLasersAlone) {
   const std::string dir = ScratchDir("office_a");
   const FloorplanRequest r = SharedPlanTour("office_a", dir);

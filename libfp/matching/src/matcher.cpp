@@ -1,5 +1,7 @@
 #include "fp/matching/matcher.h"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -108,27 +110,120 @@ std::vector<RankedReference> RankReferences(const Matcher& matcher,
   return ranked;
 }
 
+namespace {
+
+// Features whose value is their distance from the robot (feature.h).
+bool Ranged(char symbol) {
+  return symbol == 'c' || symbol == 'e' || symbol == 'f';
+}
+
+// The parallax fit of HeadingFromPath: at least this many pairs (three unknowns, and a margin
+// against a wrong pair), ranges floored (a corner at the robot's feet would weigh without
+// bound), a fixed number of Gauss–Newton steps (more did not lower the error on the offices
+// protocol, and on changed rooms raised it: 6.5 deg after 6 steps, 7.6 after 12, before the
+// run-off check below) with Huber weights of this threshold (about a vertical edge's spread);
+// a fit that puts the robots more than this many mean ranges apart has run off (the circular
+// mean is kept).
+constexpr std::size_t kMinParallaxPairs = 6;
+constexpr double kMinParallaxRangeM = 0.3;
+constexpr int kParallaxIterations = 6;
+constexpr double kParallaxHuberRad = 5.0 * M_PI / 180.0;
+constexpr double kMaxParallaxShiftRanges = 10.0;
+
+}  // namespace
+
 double HeadingFromPath(const Fingerprint& reference, const Fingerprint& query,
                        const std::vector<AlignedPair>& path) {
-  double s_same = 0.0, c_same = 0.0, s_all = 0.0, c_all = 0.0;
-  int same = 0, all = 0;
+  // The pairs that speak for the heading: those of identical symbols (any aligned pair if none).
+  bool any_same = false;
+  for (const AlignedPair& p : path) {
+    any_same =
+        any_same || (p.reference >= 0 && p.query >= 0 &&
+                     reference.features[p.reference].symbol == query.features[p.query].symbol);
+  }
+  std::vector<std::pair<const Feature*, const Feature*>> pairs;
+  double sin_sum = 0.0, cos_sum = 0.0;
   for (const AlignedPair& p : path) {
     if (p.reference < 0 || p.query < 0) continue;
     const Feature& a = reference.features[p.reference];
     const Feature& b = query.features[p.query];
-    const double d = a.bearing - b.bearing;
-    s_all += std::sin(d);
-    c_all += std::cos(d);
-    ++all;
-    if (a.symbol == b.symbol) {
-      s_same += std::sin(d);
-      c_same += std::cos(d);
-      ++same;
+    if (any_same && a.symbol != b.symbol) continue;
+    pairs.emplace_back(&a, &b);
+    sin_sum += std::sin(a.bearing - b.bearing);
+    cos_sum += std::cos(a.bearing - b.bearing);
+  }
+  if (pairs.empty()) return 0.0;
+  const double mean = WrapBearing(std::atan2(sin_sum, cos_sum));
+
+  // The two robots stand apart (a place is a room, not a spot): a feature is seen from the
+  // query robot at a bearing that differs by more than the heading, by the parallax of the
+  // translation between them, largest for the nearest features. The circular mean takes that
+  // for noise, and it is not: it is most of the error between two spots of one office. So the
+  // heading is fitted with the translation t: each feature is put at its range r along its
+  // query bearing q (corners, segment ends and virtual features have one; the others take the
+  // mean of those, or any common range when there is none: the fit is the same up to the
+  // scale of t), and (heading, t) minimise the reference bearings' residuals, Gauss–Newton from
+  // (mean, 0) with Huber weights against wrong pairs (a changed room). Empty-space features are
+  // left out: their bearings split a gap evenly and do not move with the robot as a point
+  // does. Measured on the offices protocol (README, "Heading from a match"): the median heading
+  // error of global alignment with uncertainty 5.16 -> 3.05 deg with random headings.
+  double range_sum = 0.0;
+  int ranged = 0;
+  for (const auto& [a, b] : pairs) {
+    if (Ranged(b->symbol) && b->value > 0.0) {
+      range_sum += b->value;
+      ++ranged;
     }
   }
-  if (same > 0) return WrapBearing(std::atan2(s_same, c_same));
-  if (all > 0) return WrapBearing(std::atan2(s_all, c_all));
-  return 0.0;
+  const double mean_range = ranged > 0 ? range_sum / ranged : 1.0;
+  struct Point {
+    double reference_bearing, x, y;  // the feature in the query robot's frame
+  };
+  std::vector<Point> points;
+  for (const auto& [a, b] : pairs) {
+    if (b->symbol == 'n') continue;
+    const double r =
+        Ranged(b->symbol) && b->value > 0.0 ? std::max(kMinParallaxRangeM, b->value) : mean_range;
+    points.push_back({a->bearing, r * std::cos(b->bearing), r * std::sin(b->bearing)});
+  }
+  if (points.size() < kMinParallaxPairs) return mean;
+  double heading = mean, tx = 0.0, ty = 0.0;
+  std::vector<double> weight(points.size(), 1.0), residual(points.size());
+  for (int iteration = 0; iteration < kParallaxIterations; ++iteration) {
+    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+    const double c = std::cos(heading), s = std::sin(heading);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Point& p = points[i];
+      // The point in the reference robot's frame: turned by the heading, moved by t.
+      const double rx = c * p.x - s * p.y, ry = s * p.x + c * p.y;
+      const double x = rx + tx, y = ry + ty, rho2 = x * x + y * y;
+      if (rho2 < 1e-6) return mean;  // a feature on the reference robot: no bearing
+      residual[i] = std::remainder(p.reference_bearing - std::atan2(y, x), 2.0 * M_PI);
+      // d bearing / d (heading, t_x, t_y).
+      const Eigen::Vector3d j((x * rx + y * ry) / rho2, -y / rho2, x / rho2);
+      normal += weight[i] * j * j.transpose();
+      rhs += weight[i] * residual[i] * j;
+    }
+    const Eigen::LDLT<Eigen::Matrix3d> solver(normal);
+    // Bearings bunched on one side cannot tell a turn from a translation: keep the mean.
+    if (solver.info() != Eigen::Success || solver.rcond() < 1e-6) return mean;
+    const Eigen::Vector3d step = solver.solve(rhs);
+    heading += step[0];
+    tx += step[1];
+    ty += step[2];
+    // Two spots of one place are not many ranges apart: a fit that runs off is not kept.
+    if (!std::isfinite(heading) || std::hypot(tx, ty) > kMaxParallaxShiftRanges * mean_range) {
+      return mean;
+    }
+    // The next step's weights from this one's residuals (the first step weighs all pairs
+    // alike: before t is fitted, the parallax itself looks like an outlier).
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const double e = std::abs(residual[i]);
+      weight[i] = e <= kParallaxHuberRad ? 1.0 : kParallaxHuberRad / e;
+    }
+  }
+  return WrapBearing(heading);
 }
 
 double Dissimilarity(double cost, std::size_t m, std::size_t n) {

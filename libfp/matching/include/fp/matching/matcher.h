@@ -44,8 +44,7 @@ struct MatchResult {
   /// from its feature 0. The smallest k wins ties.
   int rotation = 0;
   /// Heading of the query robot relative to the reference robot (radians, in [0, 2π)):
-  /// circular mean of bearing(reference) - bearing(query) over aligned identical symbols
-  /// (over all aligned pairs if none are identical; 0 if nothing is aligned).
+  /// HeadingFromPath of the alignment path.
   double heading = 0.0;
   /// The alignment of the best rotation, in order.
   std::vector<AlignedPair> path;
@@ -87,7 +86,12 @@ std::vector<RankedReference> RankReferences(const Matcher& matcher,
                                             const std::vector<Fingerprint>& references,
                                             const Fingerprint& query, double temperature);
 
-/// Heading implied by an alignment (see MatchResult::heading).
+/// Heading implied by an alignment: over the aligned pairs of identical symbols (all aligned
+/// pairs if none are identical), the heading that, with a translation between the two robots,
+/// best explains the reference bearings of the features placed at their ranges (the parallax
+/// between two spots of one place; matcher.cpp); the pairs' circular mean of bearing(reference)
+/// - bearing(query) when fewer than six pairs (empty space left out) remain or their bearings
+/// cannot tell a turn from a translation; 0 if nothing is aligned.
 double HeadingFromPath(const Fingerprint& reference, const Fingerprint& query,
                        const std::vector<AlignedPair>& path);
 
