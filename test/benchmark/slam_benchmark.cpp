@@ -89,7 +89,9 @@ const ScaleSet& Scale(int nodes) {
     object_bytes += static_cast<double>(sizeof(f) + f.features.capacity() * sizeof(fp::Feature) +
                                         f.id.capacity() + f.label.capacity());
     for (const fp::Feature& feature : f.features) {
-      object_bytes += static_cast<double>(feature.appearance.values.capacity() * sizeof(float));
+      if (feature.appearance.empty()) continue;  // its values: a vector behind a pointer
+      object_bytes += static_cast<double>(sizeof(std::vector<float>) +
+                                          feature.appearance.values().capacity() * sizeof(float));
     }
     text_bytes += static_cast<double>(fp::FormatFingerprint(f).size() + 1);  // its line
   }

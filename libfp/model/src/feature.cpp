@@ -92,11 +92,29 @@ double AngularDistance(double a, double b) {
   return d > M_PI ? 2.0 * M_PI - d : d;
 }
 
+Appearance::Appearance(std::vector<float> values)
+    : values_(values.empty() ? nullptr
+                             : std::make_unique<const std::vector<float>>(std::move(values))) {}
+
+Appearance::Appearance(const Appearance& other)
+    : values_(other.values_ ? std::make_unique<const std::vector<float>>(*other.values_)
+                            : nullptr) {}
+
+Appearance& Appearance::operator=(const Appearance& other) {
+  if (this != &other) *this = Appearance(other);
+  return *this;
+}
+
+const std::vector<float>& Appearance::values() const {
+  static const std::vector<float> kNone;
+  return values_ ? *values_ : kNone;
+}
+
 std::optional<double> AppearanceDistance(const Appearance& a, const Appearance& b) {
   if (a.empty() || a.size() != b.size()) return std::nullopt;
   double sum = 0.0;
   for (std::size_t k = 0; k < a.size(); ++k) {
-    const double d = static_cast<double>(a.values[k]) - static_cast<double>(b.values[k]);
+    const double d = static_cast<double>(a[k]) - static_cast<double>(b[k]);
     sum += d * d;
   }
   return std::sqrt(sum);

@@ -44,7 +44,7 @@ void AppendAppearances(std::string& out, const std::vector<Feature>& fs) {
     const Appearance& a = fs[i].appearance;
     for (std::size_t k = 0; k < a.size(); ++k) {
       if (k) out.push_back(':');
-      AppendNumber(out, a.values[k]);
+      AppendNumber(out, a[k]);
     }
   }
 }
@@ -128,7 +128,7 @@ class LineParser {
       const std::size_t comma = text.find(',', start);
       const std::string_view entry = text.substr(
           start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
-      Appearance a;
+      std::vector<float> a;
       std::size_t from = 0;
       while (!entry.empty()) {
         const std::size_t colon = entry.find(':', from);
@@ -136,14 +136,14 @@ class LineParser {
           Fail("'appearance': more than " + std::to_string(kMaxAppearance) +
                " numbers for one feature");
         }
-        a.values.push_back(static_cast<float>(
+        a.push_back(static_cast<float>(
             Number("appearance",
                    entry.substr(from, colon == std::string_view::npos ? std::string_view::npos
                                                                       : colon - from))));
         if (colon == std::string_view::npos) break;
         from = colon + 1;
       }
-      out.push_back(a);
+      out.emplace_back(std::move(a));
       if (comma == std::string_view::npos) break;
       start = comma + 1;
     }

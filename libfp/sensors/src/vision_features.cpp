@@ -32,8 +32,7 @@ int Wrap(int i, int n) {
 // exposure (the gradient is of the log intensity) and of the light's strength (the scale).
 Appearance VerticalProfile(const cv::Mat& dx, int column, int cells) {
   const int w = dx.cols;
-  Appearance a;
-  a.values.resize(static_cast<std::size_t>(cells));
+  std::vector<float> a(static_cast<std::size_t>(cells));
   double norm = 0.0;
   for (int k = 0; k < cells; ++k) {
     const int r0 = k * dx.rows / cells;
@@ -44,14 +43,14 @@ Appearance VerticalProfile(const cv::Mat& dx, int column, int cells) {
       for (int d = -1; d <= 1; ++d) sum += row[Wrap(column + d, w)];
     }
     const double mean = sum / (3.0 * (r1 - r0));
-    a.values[static_cast<std::size_t>(k)] = static_cast<float>(mean);
+    a[static_cast<std::size_t>(k)] = static_cast<float>(mean);
     norm += mean * mean;
   }
   norm = std::sqrt(norm);
   for (int k = 0; k < cells; ++k) {
-    a.values[k] = norm > 1e-12 ? static_cast<float>(a.values[k] / norm) : 0.0f;
+    a[k] = norm > 1e-12 ? static_cast<float>(a[k] / norm) : 0.0f;
   }
-  return a;
+  return Appearance(std::move(a));
 }
 }  // namespace
 

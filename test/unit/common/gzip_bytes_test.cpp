@@ -34,7 +34,9 @@ TEST(GzipBytes, IsOneGzipMemberThatInflatesBackToTheBytes) {
     EXPECT_EQ(static_cast<unsigned char>(gz[0]), 0x1f);  // gzip magic
     EXPECT_EQ(static_cast<unsigned char>(gz[1]), 0x8b);
     EXPECT_EQ(Gunzip(gz, bytes.size()), bytes) << "level " << level;
-    if (level > 0) EXPECT_LT(gz.size(), bytes.size());
+    if (level > 0) {
+      EXPECT_LT(gz.size(), bytes.size());
+    }
   }
   // No time stamp: equal bytes, equal file.
   EXPECT_EQ(GzipBytes(bytes, 1), GzipBytes(bytes, 1));

@@ -160,8 +160,9 @@ TEST(AllRotationAlignment, FeaturesWithAppearancesEqualTheReference) {
   const auto with_appearances = [&](Fingerprint f, bool all) {
     for (Feature& x : f.features) {
       if (!all && rng() % 2) continue;
-      x.appearance.values.resize(3);
-      for (float& v : x.appearance.values) v = lab(rng);
+      std::vector<float> values(3);
+      for (float& v : values) v = lab(rng);
+      x.appearance = Appearance(std::move(values));
     }
     return f;
   };

@@ -12,7 +12,7 @@ namespace {
 Feature WithAppearance(char symbol, std::initializer_list<float> values) {
   Feature f;
   f.symbol = symbol;
-  for (float v : values) f.appearance.values.push_back(v);
+  f.appearance = Appearance(std::vector<float>(values));
   return f;
 }
 

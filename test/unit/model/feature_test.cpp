@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 namespace fp {
 namespace {
@@ -44,6 +45,31 @@ TEST(Feature, BearingsWrap) {
   EXPECT_LT(WrapBearing(-1e-18), 2 * M_PI);
   EXPECT_NEAR(AngularDistance(0.1, 2 * M_PI - 0.1), 0.2, 1e-12);
   EXPECT_NEAR(AngularDistance(0.0, M_PI), M_PI, 1e-12);
+}
+
+TEST(Appearance, CopiesAreDeepAndNoValuesIsNone) {
+  EXPECT_TRUE(Appearance(std::vector<float>{}).empty());
+  EXPECT_EQ(Appearance(), Appearance(std::vector<float>{}));
+  Appearance a(std::vector<float>{1.0f, -2.5f});
+  const Appearance b = a;
+  Appearance c;
+  c = b;
+  a = Appearance(std::vector<float>{3.0f});  // changes a, not its copies
+  EXPECT_EQ(b.values(), (std::vector<float>{1.0f, -2.5f}));
+  EXPECT_EQ(c, b);
+  EXPECT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0], 3.0f);
+  EXPECT_NE(a, b);
+  EXPECT_EQ(*AppearanceDistance(b, c), 0.0);
+  EXPECT_FALSE(AppearanceDistance(a, b).has_value());  // sizes differ
+  EXPECT_TRUE(Appearance().values().empty());
+}
+
+// A map holds tens of features per node (issue 19's bytes per node): the appearance, which
+// laser features never have, is one pointer in each.
+TEST(Feature, WithoutAppearanceTakesFourWordsAndTheSymbol) {
+  EXPECT_EQ(sizeof(Appearance), sizeof(void*));
+  EXPECT_LE(sizeof(Feature), 3 * sizeof(double) + sizeof(void*) + alignof(double));
 }
 
 }  // namespace

@@ -48,8 +48,9 @@ Fingerprint WithAppearances(std::mt19937& rng, Fingerprint f) {
   std::uniform_real_distribution<float> lab(-100.0f, 100.0f);
   for (Feature& x : f.features) {
     if (rng() % 3 == 0) continue;
-    x.appearance.values.resize(1 + rng() % kMaxAppearance);
-    for (float& v : x.appearance.values) v = lab(rng);
+    std::vector<float> values(1 + rng() % kMaxAppearance);
+    for (float& v : values) v = lab(rng);
+    x.appearance = Appearance(std::move(values));
   }
   return f;
 }
@@ -73,9 +74,9 @@ TEST(FingerprintIo, WithoutAppearancesTheLineIsAsBefore) {
   EXPECT_EQ(FormatFingerprint(f), old);
   const Fingerprint g = ParseFingerprint(old + " appearance=1:2:3:4:5:6,-7.5,");
   EXPECT_EQ(g.features[0].appearance.size(), 6u);
-  EXPECT_EQ(g.features[0].appearance.values[5], 6.0f);
+  EXPECT_EQ(g.features[0].appearance[5], 6.0f);
   EXPECT_EQ(g.features[1].appearance.size(), 1u);
-  EXPECT_EQ(g.features[1].appearance.values[0], -7.5f);
+  EXPECT_EQ(g.features[1].appearance[0], -7.5f);
   EXPECT_TRUE(g.features[2].appearance.empty());
 }
 

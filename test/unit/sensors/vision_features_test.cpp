@@ -67,7 +67,7 @@ TEST(VisionFeatures, EdgeAppearanceIsItsSignedProfileDownTheBand) {
     }
     ASSERT_EQ(f.appearance.size(), 12u);
     double norm = 0.0;
-    for (int k = 0; k < 12; ++k) norm += f.appearance.values[k] * f.appearance.values[k];
+    for (int k = 0; k < 12; ++k) norm += f.appearance[k] * f.appearance[k];
     EXPECT_NEAR(norm, 1.0, 1e-5);
     // The dark band (columns 300-339) spans the whole height: into it the gradient is negative
     // in every cell, out of it positive.
@@ -75,7 +75,7 @@ TEST(VisionFeatures, EdgeAppearanceIsItsSignedProfileDownTheBand) {
     const bool out = AngularDistance(f.bearing, bearing(339.5)) < 1.5 * kDeg;
     if (!into && !out) continue;
     ++borders;
-    for (int k = 0; k < 12; ++k) EXPECT_NEAR(f.appearance.values[k], into ? -even : even, 0.02f);
+    for (int k = 0; k < 12; ++k) EXPECT_NEAR(f.appearance[k], into ? -even : even, 0.02f);
   }
   EXPECT_EQ(borders, 2);
   // Off (the default): no appearance at all.

@@ -15,9 +15,12 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace fp {
@@ -81,17 +84,36 @@ inline constexpr int kMaxAppearance = 12;
 /// What a camera feature looks like, so that two features of one symbol can still be told
 /// apart when aligned (docs/design.md "Features and fingerprints"): a few numbers whose
 /// Euclidean distance says how different two features look, e.g. where along its height a
-/// vertical edge is strong (vision_features.h). Optional: size 0 = none
+/// vertical edge is strong (vision_features.h). Optional: empty = none
 /// (laser features, features read from files without one, the builder's 'f' and 'n').
-struct Appearance {
-  /// At most kMaxAppearance numbers. A vector, not an array: a feature without appearance (the
-  /// default, and every laser feature) then costs 24 bytes, not 52, in every fingerprint of a
-  /// map (a node's memory; the scale benchmark's bytes_per_node).
-  std::vector<float> values;
+class Appearance {
+ public:
+  Appearance() = default;
+  /// At most kMaxAppearance numbers; none gives an empty appearance.
+  explicit Appearance(std::vector<float> values);
+  Appearance(const Appearance& other);
+  Appearance& operator=(const Appearance& other);
+  Appearance(Appearance&&) noexcept = default;
+  Appearance& operator=(Appearance&&) noexcept = default;
+  ~Appearance() = default;
 
-  bool empty() const { return values.empty(); }
-  std::size_t size() const { return values.size(); }
-  friend bool operator==(const Appearance& a, const Appearance& b) { return a.values == b.values; }
+  /// The numbers; an empty vector when there are none.
+  const std::vector<float>& values() const;
+  bool empty() const { return values_ == nullptr; }
+  std::size_t size() const { return values_ ? values_->size() : 0; }
+  float operator[](std::size_t k) const { return (*values_)[k]; }
+
+  friend bool operator==(const Appearance& a, const Appearance& b) {
+    return a.values() == b.values();
+  }
+  friend bool operator!=(const Appearance& a, const Appearance& b) { return !(a == b); }
+
+ private:
+  // One pointer, null when there are none, rather than a vector held in place: a feature
+  // without appearance (the default, and every laser feature) then costs 8 bytes for it, not
+  // 24, in every fingerprint of a map (a node's memory; the scale benchmark's bytes_per_node).
+  // Never points to an empty vector, so that empty() is the pointer's test.
+  std::unique_ptr<const std::vector<float>> values_;
 };
 
 /// Euclidean distance between two appearances of the same size; std::nullopt when either is
@@ -104,7 +126,11 @@ struct Feature {
   // A constructor rather than aggregate initialisation, so that the many Feature{symbol,
   // bearing, u, value} written before appearances existed stay complete initialisations.
   Feature(char symbol_, double bearing_, double u_, double value_, Appearance appearance_ = {})
-      : symbol(symbol_), bearing(bearing_), u(u_), value(value_), appearance(appearance_) {}
+      : symbol(symbol_),
+        bearing(bearing_),
+        u(u_),
+        value(value_),
+        appearance(std::move(appearance_)) {}
 
   char symbol = 'n';
   /// Bearing in the robot frame, radians in [0, 2π), counter-clockwise from the robot's front.
