@@ -98,7 +98,7 @@ void ExactStrip(const detail::ExactInput& in, int k, int i, double* row, double*
     const double ur = in.u_r[i + s];
     double* out = sub + static_cast<std::size_t>(s) * n;
     for (int j = 0; j < n; ++j) out[j] = hr[j] * (ur + uq[j]);
-    gr[s] = in.gap_r[i + s];
+    gr[s] = in.occlusion * ur;
     edge += gr[s];  // the reference's left_edge += gr, row after row
     b[s] = edge;
   }
@@ -121,7 +121,7 @@ detail::ExactInput MakeExactInput(const PreparedReference& r, const PreparedQuer
   in.n = q.n;
   in.symbol = r.symbol.data();
   in.u_r = r.u.data();
-  in.gap_r = r.gap.data();
+  in.occlusion = r.occlusion;
   in.half = q.half.data();
   in.u_q = q.u.data();
   in.gap_q = q.gap.data();
@@ -229,7 +229,7 @@ void AllRotationAlignment::PrepareReferenceInto(const Fingerprint& reference,
   r.m = static_cast<int>(reference.size());
   r.symbol.resize(r.m);
   r.u.resize(r.m);
-  r.gap.resize(r.m);
+  r.occlusion = costs_.Occlusion();
   r.gap_sum = 0.0;
   r.max_u = 0.0;
   r.screenable = true;
@@ -241,8 +241,8 @@ void AllRotationAlignment::PrepareReferenceInto(const Fingerprint& reference,
     r.u[i] = u;
     r.max_u = std::max(r.max_u, u);
     // occlusion·u is the reference's OcclusionWithUncertainty; occlusion·1 is exactly occlusion.
-    r.gap[i] = costs_.Occlusion() * u;
-    r.gap_sum += r.gap[i];
+    const double gap = r.occlusion * u;
+    r.gap_sum += gap;
   }
   KeepAppearances(reference, r.appearance_features);
 }
@@ -411,7 +411,7 @@ detail::QuantiseInput QuantiseInputFor(const PreparedReference& r, const Prepare
   qi.width = q.width;
   qi.symbol = r.symbol.data();
   qi.u_r = r.u.data();
-  qi.gap_r = r.gap.data();
+  qi.occlusion = r.occlusion;
   qi.half = q.half.data();
   qi.query_term = q.query_term.data();
   qi.inv = inv;
@@ -448,7 +448,8 @@ void SetEarlyAbandon(const PreparedReference& r, const PreparedQuery& q, double 
   double gr_sum = 0.0;
   s.abandon[0] = 0;
   for (int i = 1; i <= m; ++i) {
-    gr_sum += r.gap[i - 1];
+    const double gap = r.occlusion * r.u[i - 1];
+    gr_sum += gap;
     const double fgr = std::floor(gr_sum * down);
     s.abandon[i] = static_cast<std::int32_t>(
         std::floor(std::min(limit * inv + detail::kScreenTop - fgr + h + 0.5, 1e9)));

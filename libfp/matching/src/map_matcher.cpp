@@ -19,7 +19,7 @@ bool Better(const MapMatch& a, const MapMatch& b) {
 }
 
 std::size_t PreparedBytes(const PreparedReference& p) {
-  return sizeof(p) + p.symbol.capacity() + sizeof(double) * (p.u.capacity() + p.gap.capacity());
+  return sizeof(p) + p.symbol.capacity() + sizeof(double) * p.u.capacity();
 }
 
 }  // namespace

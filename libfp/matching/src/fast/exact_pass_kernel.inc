@@ -24,9 +24,10 @@ inline void ExactVectorStrip(const fp::detail::ExactInput& in, int k, int i, dou
   double edge = *left_edge;
   for (int s = 0; s < R; ++s) {
     hr[s] = in.half + static_cast<long>(in.symbol[i + s]) * 2 * n + k;
-    gr[s] = DOps::Set1(in.gap_r[i + s]);
+    const double gap = in.occlusion * in.u_r[i + s];  // the reference's skip of row i + s
+    gr[s] = DOps::Set1(gap);
     ur[s] = DOps::Set1(in.u_r[i + s]);
-    edge += in.gap_r[i + s];  // the reference's left_edge += gr, row after row
+    edge += gap;  // the reference's left_edge += gr, row after row
     l[s] = DOps::Set1(edge);
   }
   const double* gq = in.gap_q + k;

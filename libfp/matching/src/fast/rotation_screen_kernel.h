@@ -39,14 +39,14 @@ inline constexpr int kScreenAbandoned = 1 << 30;
 
 /// Inputs of the quantisation of one pair's costs (see all_rotation_alignment.cpp):
 ///   cost[i·width + t] = floor(clamp((gap_r[i] + term_σ[t] − half_σ[t]·u_r[i])·inv + 1/2,
-///                                   0, 65535)),   σ = symbol[i],
+///                                   0, 65535)),   σ = symbol[i], gap_r[i] = occlusion·u_r[i],
 /// in double without FMA (the same integers in both instantiations), where term_σ and half_σ
 /// are PreparedQuery::QueryTermRow(σ) and HalfRow(σ): −s'(i, t)·inv rounded to nearest.
 struct QuantiseInput {
   int m = 0, n = 0, width = 0;
   const std::uint8_t* symbol = nullptr;  ///< reference symbols, m
   const double* u_r = nullptr;           ///< reference u, m
-  const double* gap_r = nullptr;         ///< reference skips, m
+  double occlusion = 0.0;                ///< reference skip i = occlusion·u_r[i]
   const double* half = nullptr;          ///< query half-costs, kSymbolCount rows of 2n
   const double* query_term = nullptr;    ///< kSymbolCount rows of n
   double inv = 1.0;                      ///< steps per cost unit
@@ -76,7 +76,7 @@ struct ExactInput {
   int m = 0, n = 0;
   const std::uint8_t* symbol = nullptr;  ///< reference symbols, m
   const double* u_r = nullptr;           ///< m
-  const double* gap_r = nullptr;         ///< m
+  double occlusion = 0.0;                ///< reference skip i = occlusion·u_r[i]
   const double* half = nullptr;          ///< kSymbolCount rows of 2n (cyclic)
   const double* u_q = nullptr;           ///< >= 2n, cyclic
   const double* gap_q = nullptr;         ///< >= 2n, cyclic

@@ -36,7 +36,8 @@ inline void QuantiseRows(const fp::detail::QuantiseInput& in, std::uint16_t* cos
     const double* half = in.half + static_cast<long>(in.symbol[i]) * 2 * n;
     const double* term = in.query_term + static_cast<long>(in.symbol[i]) * n;
     std::uint16_t* out = cost + static_cast<long>(i) * w;
-    QuantiseRow(half, term, in.u_r[i], in.gap_r[i], in.inv, n, out);
+    const double gap = in.occlusion * in.u_r[i];  // the reference's skip of row i
+    QuantiseRow(half, term, in.u_r[i], gap, in.inv, n, out);
     Cycle(out, n, w);  // cyclic columns
   }
 }

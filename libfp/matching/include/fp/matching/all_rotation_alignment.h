@@ -55,9 +55,12 @@ struct PreparedReference {
   int m = 0;
   std::vector<std::uint8_t> symbol;  ///< SymbolIndex per feature
   std::vector<double> u;             ///< uncertainty, or 1 when uncertainty is off
-  std::vector<double> gap;           ///< skip cost per feature, as the reference computes it
-  double gap_sum = 0.0;              ///< sum of gap (double)
-  double max_u = 0.0;                ///< largest u (0 for an empty reference)
+  /// The skip cost of feature i, as the reference computes it, is occlusion·u[i]: formed where
+  /// it is used rather than stored, since a stored copy cost 8 bytes per feature of every map
+  /// node (issue 19's bytes per node) and the product is the same bits either way.
+  double occlusion = 0.0;
+  double gap_sum = 0.0;  ///< sum of the skip costs (double, in feature order)
+  double max_u = 0.0;    ///< largest u (0 for an empty reference)
   /// All u finite and >= 0, so every cost is >= 0, which the screening's bounds assume;
   /// otherwise the engine runs the exact DP on every rotation.
   bool screenable = true;
