@@ -92,7 +92,15 @@ std::string NeighboursOfTheDefaults() {
 
 template <class O>
 class OptionStruct : public ::testing::Test {};
-TYPED_TEST_SUITE(OptionStruct, AllOptionStructs::Gtest);
+// Names the instantiations by index, as gtest's default does; given explicitly because clang's
+// -Wpedantic warns when the macro's variadic argument is left out.
+struct ByIndex {
+  template <class T>
+  static std::string GetName(int i) {
+    return std::to_string(i);
+  }
+};
+TYPED_TEST_SUITE(OptionStruct, AllOptionStructs::Gtest, ByIndex);
 
 TYPED_TEST(OptionStruct, SavesEveryKeyOfItsTableAndLoadsBackExactly) {
   using O = TypeParam;

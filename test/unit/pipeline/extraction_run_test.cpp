@@ -45,7 +45,7 @@ TEST(ExtractionRun, RawlogWithTruthGivesLabelsPosesAndPlaceEvents) {
   const std::string truth = test::TempPath("file.truth");
   std::vector<TruthRecord> records;
   for (int k = 0; k < 10; ++k) {
-    records.push_back({100.0 + k, 10.0 + k, 0.0, 0.0, k < 5 ? 3 : -1, k});
+    records.push_back({100.0 + k, {10.0 + k, 0.0, 0.0}, k < 5 ? 3 : -1, k});
   }
   WriteTruthFile(truth, records);
 

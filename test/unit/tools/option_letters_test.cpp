@@ -2,6 +2,13 @@
 // --help lists is the README table's letter, with the table's long option, in exactly the tools
 // the table names; the letters that meant something else before are exit status 2 with one
 // line that gives the new spelling.
+
+// GCC 12 with ASan reports -Wmaybe-uninitialized inside libstdc++'s std::regex (its NFA states'
+// std::function, inlined from <regex>): a false positive of the standard library's own code.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
 #include <gtest/gtest.h>
 
 #include <algorithm>

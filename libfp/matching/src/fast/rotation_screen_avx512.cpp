@@ -14,7 +14,10 @@
 #if defined(__AVX512F__) && defined(__AVX512BW__)
 // GCC 12's AVX-512 intrinsics pass a deliberately uninitialised "merge source" to the builtins,
 // which -Wmaybe-uninitialized reports once inlined (GCC bug 105593); nothing here reads it.
+// (clang has no such warning group and would warn about the pragma.)
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <immintrin.h>
 
 namespace fp {
