@@ -18,8 +18,7 @@ add_executable(fp_dataset_tests
 )
 target_link_libraries(fp_dataset_tests PRIVATE fp fp_test_support ZLIB::ZLIB GTest::gtest
                       GTest::gtest_main)
-target_compile_definitions(fp_dataset_tests PRIVATE FP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
-                          FP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(fp_dataset_tests PRIVATE FP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 gtest_discover_tests(fp_dataset_tests PROPERTIES LABELS dataset DISCOVERY_TIMEOUT 60)
 
 # scripts/camera-realism (simulated vs real panoramas) on a few images: its output parses. Run by

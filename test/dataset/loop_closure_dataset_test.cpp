@@ -14,13 +14,14 @@
 #include "fp/pipeline/topo_slam_run.h"
 #include "fp/simulation/simulation.h"
 #include "fp/slam/map_io.h"
+#include "fp/test/source_dir.h"
 #include "shared_plan_tour.h"
 
 namespace fp {
 namespace {
 
 Config TopoSlamConfig() {
-  return LoadConfig(std::string(FP_SOURCE_DIR) + "/apps/topo-slam/topo-slam.ini");
+  return LoadConfig(test::SourceDir() + "/apps/topo-slam/topo-slam.ini");
 }
 
 // Runs topo-slam on `rawlog` with its truth; mapping from scratch.

@@ -13,6 +13,7 @@
 #include "fp/pipeline/config.h"
 #include "fp/pipeline/topo_slam_run.h"
 #include "fp/simulation/simulation.h"
+#include "fp/test/source_dir.h"
 #include "shared_plan_tour.h"
 
 namespace fp {
@@ -20,7 +21,7 @@ namespace {
 
 TopoSlamRunResult Run(NodeAlignment alignment, const std::string& rawlog,
                       const std::string& truth) {
-  Config cfg = LoadConfig(std::string(FP_SOURCE_DIR) + "/apps/topo-slam/topo-slam.ini");
+  Config cfg = LoadConfig(test::SourceDir() + "/apps/topo-slam/topo-slam.ini");
   cfg.localization.align_nodes = alignment;
   TopoSlamInputs in;
   in.rawlog = rawlog;

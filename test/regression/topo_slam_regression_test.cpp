@@ -13,6 +13,7 @@
 #include "fp/simulation/simulation.h"
 #include "fp/slam/map_io.h"
 #include "fp/test/small_office.h"
+#include "fp/test/source_dir.h"
 #include "fp/test/temp_paths.h"
 
 namespace fp {
@@ -29,7 +30,7 @@ std::string Simulate(const std::string& name, const std::string& room_ids, int p
 }
 
 TEST(TopoSlamRegression, MapsTheSmallOfficeThenLocalizesAKidnappedRobotInIt) {
-  const Config cfg = LoadConfig(std::string(FP_SOURCE_DIR) + "/apps/topo-slam/topo-slam.ini");
+  const Config cfg = LoadConfig(test::SourceDir() + "/apps/topo-slam/topo-slam.ini");
   const std::string tour = Simulate("office_tour", "", 0);
   TopoSlamInputs in;
   in.rawlog = tour + ".rawlog";

@@ -1,7 +1,7 @@
 # fp_test_support: what the unit, dataset and regression tests and the benchmarks share — random
 # fingerprints and noisy copies, synthetic scans, panoramas and box worlds, reading rawlogs back,
-# hand-made maps, the small office world, temporary paths, launching a tool. One concept per
-# header (include/fp/test/, namespace fp::test). No GoogleTest in here: the benchmarks link it.
+# hand-made maps, the small office world, temporary paths, launching a tool, the source folder.
+# One concept per header (include/fp/test/, namespace fp::test). No GoogleTest in here: the benchmarks link it.
 add_library(fp_test_support STATIC
   src/box_worlds.cpp
   src/extracted_like_fingerprints.cpp
@@ -12,6 +12,7 @@ add_library(fp_test_support STATIC
   src/rawlog_content.cpp
   src/refound_rate.cpp
   src/small_office.cpp
+  src/source_dir.cpp
   src/synthetic_panoramas.cpp
   src/synthetic_scans.cpp
   src/temp_paths.cpp

@@ -8,7 +8,6 @@ function(fp_unit_tests layer)
   list(TRANSFORM ARGN PREPEND ${layer}/)
   add_executable(fp_${layer}_tests ${ARGN})
   target_link_libraries(fp_${layer}_tests PRIVATE fp fp_test_support GTest::gtest GTest::gtest_main)
-  target_compile_definitions(fp_${layer}_tests PRIVATE FP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(fp_${layer}_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endfunction()
 

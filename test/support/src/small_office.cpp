@@ -1,9 +1,11 @@
 #include "fp/test/small_office.h"
 
+#include "fp/test/source_dir.h"
+
 namespace fp::test {
 
 std::string SmallOfficeDir() {
-  return std::string(FP_SOURCE_DIR) + "/datasets/small_office/";
+  return SourceDir() + "/datasets/small_office/";
 }
 
 FloorplanRequest SmallOfficeRequest(const std::string& mode, const std::string& base) {

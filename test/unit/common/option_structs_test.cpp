@@ -38,6 +38,7 @@
 #include "fp/slam/fingerprint_update.h"
 #include "fp/slam/pomdp.h"
 #include "fp/slam/topo_slam.h"
+#include "fp/test/source_dir.h"
 #include "fp/test/temp_paths.h"
 
 namespace fp {
@@ -223,7 +224,7 @@ TEST(OptionStructs, EachSampleIniListsEveryKeyOfItsSectionsWithTheDefault) {
   const auto checks = SectionChecks(AllOptionStructs());
   for (const char* sample : {"apps/fp-match/fp-match.ini", "apps/fp-extract/fp-extract.ini",
                              "apps/topo-slam/topo-slam.ini", "apps/fp-simulate/fp-simulate.ini"}) {
-    mrpt::config::CConfigFile ini(std::string(FP_SOURCE_DIR) + "/" + sample);
+    mrpt::config::CConfigFile ini(test::SourceDir() + "/" + sample);
     std::vector<std::string> sections;
     ini.getAllSections(sections);
     EXPECT_FALSE(sections.empty()) << sample;

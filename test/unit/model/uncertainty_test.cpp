@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "fp/common/error.h"
+#include "fp/test/source_dir.h"
 
 namespace fp {
 namespace {
@@ -60,7 +61,7 @@ TEST(Uncertainty, IniRoundTripAndValidation) {
 
 TEST(Uncertainty, SampleIniLoads) {
   // The sample config shipped with the apps documents every key with its default.
-  mrpt::config::CConfigFile ini(std::string(FP_SOURCE_DIR) + "/apps/fp-match/fp-match.ini");
+  mrpt::config::CConfigFile ini(test::SourceDir() + "/apps/fp-match/fp-match.ini");
   UncertaintyModel m;
   m.loadFromConfigFile(ini, UncertaintyModel::kSection);
   EXPECT_EQ(m, UncertaintyModel());

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "fp/common/error.h"
+#include "fp/test/source_dir.h"
 #include "fp/test/temp_paths.h"
 
 namespace fp {
@@ -24,10 +25,10 @@ TEST(Config, SampleConfigsHoldTheDefaultsAndTopoSlamsListsEveryKey) {
   const std::string defaults = FormatConfig(Config());
   for (const char* sample : {"/apps/fp-match/fp-match.ini", "/apps/fp-extract/fp-extract.ini",
                              "/apps/topo-slam/topo-slam.ini"}) {
-    const Config c = LoadConfig(std::string(FP_SOURCE_DIR) + sample);
+    const Config c = LoadConfig(test::SourceDir() + sample);
     EXPECT_EQ(FormatConfig(c), defaults) << sample;
   }
-  mrpt::config::CConfigFile full(std::string(FP_SOURCE_DIR) + "/apps/topo-slam/topo-slam.ini");
+  mrpt::config::CConfigFile full(test::SourceDir() + "/apps/topo-slam/topo-slam.ini");
   mrpt::config::CConfigFileMemory known;
   known.setContent(defaults);
   std::vector<std::string> sections;
@@ -61,10 +62,10 @@ TEST(Config, UnknownKeysAndSectionsAreErrorsNamingTheFile) {
 
 TEST(ExtractConfig, SampleIniListsTheDefaults) {
   const Config defaults;
-  const Config sample = LoadConfig(std::string(FP_SOURCE_DIR) + "/apps/fp-extract/fp-extract.ini");
+  const Config sample = LoadConfig(test::SourceDir() + "/apps/fp-extract/fp-extract.ini");
   EXPECT_EQ(FormatConfig(sample), FormatConfig(defaults));
   // Every key of the sections fp-extract reads is written out in the sample.
-  std::ifstream in(std::string(FP_SOURCE_DIR) + "/apps/fp-extract/fp-extract.ini");
+  std::ifstream in(test::SourceDir() + "/apps/fp-extract/fp-extract.ini");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   std::stringstream formatted(FormatConfig(defaults));
   std::string line, section;

@@ -8,6 +8,7 @@
 
 #include "fp/common/atomic_file.h"
 #include "fp/common/error.h"
+#include "fp/test/source_dir.h"
 #include "fp/test/temp_paths.h"
 
 namespace fp {
@@ -16,7 +17,7 @@ namespace {
 using test::TempPath;
 
 TEST(SimulatorConfig, SampleIniListsEveryKeyWithItsDefault) {
-  const std::string ini = std::string(FP_SOURCE_DIR) + "/apps/fp-simulate/fp-simulate.ini";
+  const std::string ini = test::SourceDir() + "/apps/fp-simulate/fp-simulate.ini";
   const SimulatorConfig loaded = LoadSimulatorConfig(ini);
   EXPECT_EQ(FormatSimulatorConfig(loaded), FormatSimulatorConfig(SimulatorConfig{}));
   // Every key the code knows appears in the sample, in its section.

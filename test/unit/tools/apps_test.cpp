@@ -10,6 +10,7 @@
 #include "fp/common/atomic_file.h"
 #include "fp/pipeline/config.h"
 #include "fp/test/launch_app.h"
+#include "fp/test/source_dir.h"
 #include "fp/test/temp_paths.h"
 
 namespace fp {
@@ -29,7 +30,7 @@ TEST(Tools, TopoSlamHelpCreatesNothing) {
 
 TEST(Tools, FpMatchRanksTheDemoFingerprints) {
   const std::string json = test::TempPath("match.json");
-  const std::string demo = std::string(FP_SOURCE_DIR) + "/datasets/demo/";
+  const std::string demo = test::SourceDir() + "/datasets/demo/";
   testing::internal::CaptureStdout();
   const Outcome o = Launch(*MakeFpMatchApp(), {"-r", demo + "references.fp", "-q",
                                                demo + "queries.fp", "-k", "2", "--json", json});
@@ -44,7 +45,7 @@ TEST(Tools, FpEvalLeavesOneOutOfTheDemoQueries) {
   // The demo queries: three places, three fingerprints each; every one a query against the
   // eight others.
   const std::string json = test::TempPath("eval.json");
-  const std::string demo = std::string(FP_SOURCE_DIR) + "/datasets/demo/";
+  const std::string demo = test::SourceDir() + "/datasets/demo/";
   testing::internal::CaptureStdout();
   const Outcome o = Launch(
       *MakeFpEvalApp(), {"-i", demo + "queries.fp", "--protocol", "leave-one-out", "--json", json});
@@ -94,7 +95,7 @@ TEST(Tools, ErrorsNameTheOptionOrTheFile) {
 // values changed, under a header that names the input.
 TEST(Tools, FpCalibrateWithoutTruthAssociatesPassesByOdometryAndKeepsTheBaseConfig) {
   const std::string rawlog = test::TempPath("tour.rawlog");
-  const std::string office = std::string(FP_SOURCE_DIR) + "/datasets/small_office/";
+  const std::string office = test::SourceDir() + "/datasets/small_office/";
   ASSERT_EQ(Launch(*MakeFpSimulateApp(), {"-f", office + "small_office.png", "--rooms-image",
                                           office + "small_office_gt_segmentation.png", "-w", "path",
                                           "--seed", "1", "-o", rawlog})
@@ -148,7 +149,7 @@ TEST(Tools, FpCalibrateWithoutTruthAssociatesPassesByOdometryAndKeepsTheBaseConf
 
 // Without -c the base is the commented defaults: their comments are in the output.
 TEST(Tools, FpCalibrateWritesIntoTheCommentedDefaultsWithoutABase) {
-  const std::string demo = std::string(FP_SOURCE_DIR) + "/datasets/demo/";
+  const std::string demo = test::SourceDir() + "/datasets/demo/";
   const std::string out = test::TempPath("calibrated.ini");
   testing::internal::CaptureStdout();
   const Outcome o = Launch(*MakeFpCalibrateApp(), {"-i", demo + "queries.fp", "-o", out});

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "fp/test/launch_app.h"
+#include "fp/test/source_dir.h"
 #include "fp/tools/apps.h"
 
 namespace fp {
@@ -63,7 +64,7 @@ std::map<char, std::string> HelpLetters(App& app) {
 
 // The README's table under "### Option letters": | `-i` | `--input` | meaning | tools |.
 std::map<char, Letter> ReadmeScheme() {
-  std::ifstream readme(std::string(FP_SOURCE_DIR) + "/README.md");
+  std::ifstream readme(test::SourceDir() + "/README.md");
   std::map<char, Letter> scheme;
   bool in_section = false;
   const std::regex row(R"(^\| `-([A-Za-z0-9])` \| `--([A-Za-z0-9-]+)` \|[^|]*\| ([^|]*) \|$)");
