@@ -37,6 +37,8 @@ struct Past {
   bool true_revisit = false;  ///< some earlier event within the revisit radius
   bool held = false;          ///< i's best node holds an earlier event
   bool held_near = false;     ///< ... one within the node radius
+  /// i's best node is that of one of the last lag − 1 events, within the node radius.
+  bool recent_near = false;
 };
 
 Past LookBack(const std::vector<TrueEvent>& events, std::size_t i, const LoopClosureOptions& o) {
@@ -44,8 +46,13 @@ Past LookBack(const std::vector<TrueEvent>& events, std::size_t i, const LoopClo
   const TrueEvent& e = events[i];
   for (std::size_t j = 0; j < i; ++j) {
     const TrueEvent& earlier = events[j];
-    if (earlier.index > e.index - o.lag_events) continue;
     const double d = Distance(e, earlier);
+    if (earlier.index > e.index - o.lag_events) {
+      past.recent_near =
+          past.recent_near ||
+          (e.best_node >= 0 && earlier.best_node == e.best_node && d <= o.node_radius);
+      continue;
+    }
     past.true_revisit = past.true_revisit || d <= o.revisit_radius;
     if (e.best_node < 0 || earlier.best_node != e.best_node) continue;
     past.held = true;
@@ -75,7 +82,11 @@ LoopClosureEvaluation EvaluateLoopClosures(const std::vector<EventOutcome>& trac
     const Past past = LookBack(events, i, options);
     const bool merged = !events[i].new_node && past.held;
     ev.true_revisits += past.true_revisit ? 1 : 0;
-    ev.recognised += past.true_revisit && merged && past.held_near ? 1 : 0;
+    const bool recognised = past.true_revisit && merged && past.held_near;
+    ev.recognised += recognised ? 1 : 0;
+    ev.missed_as_new_node += past.true_revisit && events[i].new_node ? 1 : 0;
+    ev.missed_into_recent_node +=
+        past.true_revisit && !events[i].new_node && !past.held && past.recent_near ? 1 : 0;
     ev.merges += merged ? 1 : 0;
     ev.false_merges += merged && !past.held_near ? 1 : 0;
     ev.new_nodes += events[i].new_node ? 1 : 0;

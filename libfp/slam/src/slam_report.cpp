@@ -71,6 +71,8 @@ void WriteLoopClosure(JsonWriter& w, const LoopClosureEvaluation& l) {
   w.Key("true_revisits").Integer(l.true_revisits);
   w.Key("recognised").Integer(l.recognised);
   NumberOrNull(w.Key("recall"), l.recall);
+  w.Key("missed_as_new_node").Integer(l.missed_as_new_node);
+  w.Key("missed_into_recent_node").Integer(l.missed_into_recent_node);
   w.Key("merges").Integer(l.merges);
   w.Key("false_merges").Integer(l.false_merges);
   NumberOrNull(w.Key("false_merge_rate"), l.false_merge_rate);
@@ -186,6 +188,11 @@ std::string LoopClosureText(const LoopClosureEvaluation& l) {
                 "node that holds one within %.1f m)\n",
                 o.revisit_radius, l.true_revisits, l.recognised, Percent(l.recall).c_str(),
                 o.node_radius);
+  out += line;
+  std::snprintf(line, sizeof(line),
+                "    revisits missed: %d made a new node, %d took a node within %.1f m that only "
+                "the last %d events hold (turned round)\n",
+                l.missed_as_new_node, l.missed_into_recent_node, o.node_radius, o.lag_events - 1);
   out += line;
   std::snprintf(line, sizeof(line),
                 "    merges (into a node that holds one) %d, false %d (%s: all it holds farther "

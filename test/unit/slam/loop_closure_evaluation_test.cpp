@@ -81,6 +81,21 @@ TEST(LoopClosureEvaluation, MergeIntoANodeHeldOnlyByRecentEventsIsNotAMerge) {
   EXPECT_EQ(later.recognised, 1);
 }
 
+TEST(LoopClosureEvaluation, AMissedRevisitMadeANewNodeOrTurnedRoundIntoARecentOne) {
+  std::vector<EventOutcome> trace = NewNodesOnALine(5);  // x = 0, 2, 4, 6, 8
+  trace.push_back(At(5, 5, true, 9.0));                  // on to a dead end: node 5
+  trace.push_back(At(6, 5, false, 8.8));   // turned round there: node 5, made 1 event ago
+  trace.push_back(At(7, 4, false, 8.2));   // back at event 4, 3 events ago: not a revisit
+  trace.push_back(At(8, 6, true, 6.2));    // back at event 3 (5 back), but a new node
+  trace.push_back(At(9, 5, false, 8.0));   // event 4 is 5 back, node 5 (events 5, 6) 1 m off
+  trace.push_back(At(10, 0, false, 0.0));  // back at event 0, merged into its node
+  const LoopClosureEvaluation ev = EvaluateLoopClosures(trace);
+  EXPECT_EQ(ev.true_revisits, 3);            // events 8, 9 and 10
+  EXPECT_EQ(ev.recognised, 1);               // event 10
+  EXPECT_EQ(ev.missed_as_new_node, 1);       // event 8
+  EXPECT_EQ(ev.missed_into_recent_node, 1);  // event 9: node 5 is near, only events 5–6 hold it
+}
+
 TEST(LoopClosureEvaluation, DistinctPlacesAreLeadersInEventOrder) {
   // 0 leads; 1.5 is within 1.5 m of it; 2.9 leads; 3 is 0.1 m from 2.9; 4.5 is 1.6 m from the
   // leader 2.9 (1.5 m from 3, which is no leader), so it leads.

@@ -96,6 +96,8 @@ TEST(SlamReport, LoopClosingInWords) {
         "  loop closing, against events at least 5 events back:\n",
         "    true revisits (within 1.5 m of one) 2, recognised 1 (50.0 %: merged into a node that "
         "holds one within 3.0 m)\n",
+        "    revisits missed: 1 made a new node, 0 took a node within 3.0 m that only the last 4 "
+        "events hold (turned round)\n",
         "    merges (into a node that holds one) 1, false 0 (0.0 %: all it holds farther than 3.0 "
         "m)\n",
         "    distinct true places (leaders 1.5 m apart) 5: 1.20 new nodes per place (6 new "

@@ -5,6 +5,10 @@
 //  - True revisit: event i lies within `revisit_radius` of some event j <= i - lag.
 //  - Recognised: a true revisit that made no new node, whose best node holds an event within
 //    `node_radius` of event i. recall = recognised / true revisits.
+//  - A true revisit not recognised either made a new node, or merged into a node that only the
+//    last lag − 1 events hold, one of them within `node_radius` (the robot turned round in a
+//    dead end and took the node it made on the way in: the right place, but no loop closed),
+//    or neither (a false merge, or a recent node far off).
 //  - Merge: an event that made no new node, whose best node holds an event. False merge: a
 //    merge whose held events all lie farther than `node_radius`. false merge rate = false
 //    merges / merges.
@@ -32,7 +36,9 @@ struct LoopClosureEvaluation {
   LoopClosureOptions options;
   int true_revisits = 0;
   int recognised = 0;
-  std::optional<double> recall;  ///< absent without true revisits
+  std::optional<double> recall;     ///< absent without true revisits
+  int missed_as_new_node = 0;       ///< true revisits that made a new node
+  int missed_into_recent_node = 0;  ///< ... merged into a near node held only by recent events
   int merges = 0;
   int false_merges = 0;
   std::optional<double> false_merge_rate;  ///< absent without merges
