@@ -1,7 +1,8 @@
 # fp_test_support: what the unit, dataset and regression tests and the benchmarks share — random
 # fingerprints and noisy copies, synthetic scans, panoramas and box worlds, reading rawlogs back,
 # hand-made maps, the small office world, temporary paths, launching a tool, the source folder.
-# One concept per header (include/fp/test/, namespace fp::test). No GoogleTest in here: the benchmarks link it.
+# One concept per header (include/fp/test/, namespace fp::test). No GoogleTest in here: the
+# benchmarks link it.
 add_library(fp_test_support STATIC
   src/box_worlds.cpp
   src/extracted_like_fingerprints.cpp
