@@ -9,7 +9,8 @@
 // its per-node data — over the nodes), heap_bytes_per_node (the same from the allocator's count
 // of bytes in use, which reused pages do not hide), fingerprint_bytes_per_node (the map's
 // Fingerprint objects, their features and strings), fingerprint_text_bytes_per_node (the same
-// fingerprints as .fp text: issue 19 counts memory beyond it), prepared_bytes_per_node (what the
+// fingerprints as .fp text: issue 19 counts memory beyond it), beyond_text_bytes_per_node
+// (heap_bytes_per_node − fingerprint_text_bytes_per_node), prepared_bytes_per_node (what the
 // matcher holds per node: MapMatcher::PreparedBytesPerNode), construction_ms (a TopoSlam made on
 // the map, its copy and the matcher's preparation: what --map-in costs after parsing), share_exact
 // (the share of the map's nodes whose fingerprint the event aligned exactly:
@@ -84,8 +85,19 @@ const ScaleSet& Scale(int nodes) {
   slot = std::make_unique<ScaleSet>();
   std::mt19937 rng(7 + nodes);
   slot->fingerprints = fp::test::MapLikeFingerprints(rng, nodes, true);
+  for (int i = 0; i < nodes; ++i) {
+    fp::MapNode n;
+    n.fingerprint = slot->fingerprints[static_cast<std::size_t>(i)];
+    n.pose = PathPose(i);
+    n.driven_m = kNodeSpacing * i;
+    slot->map.AddNode(std::move(n));
+    if (i > 0) slot->map.AddTraversal(i - 1, i, fp::RelativePose(PathPose(i - 1), PathPose(i)));
+  }
+  // Counted on the map's nodes (copies, their vectors without the spare capacity that the
+  // generator's growth left): what a TopoSlam made on the map holds.
   double object_bytes = 0.0, text_bytes = 0.0;
-  for (const fp::Fingerprint& f : slot->fingerprints) {
+  for (const fp::MapNode& n : slot->map.nodes()) {
+    const fp::Fingerprint& f = n.fingerprint;
     object_bytes += static_cast<double>(sizeof(f) + f.features.capacity() * sizeof(fp::Feature) +
                                         f.id.capacity() + f.label.capacity());
     for (const fp::Feature& feature : f.features) {
@@ -103,14 +115,6 @@ const ScaleSet& Scale(int nodes) {
         fp::MapMatcher(slot->fingerprints, fp::CostModel(), lean).PreparedBytesPerNode();
   }
   slot->fingerprint_text_bytes_per_node = text_bytes / nodes;
-  for (int i = 0; i < nodes; ++i) {
-    fp::MapNode n;
-    n.fingerprint = slot->fingerprints[static_cast<std::size_t>(i)];
-    n.pose = PathPose(i);
-    n.driven_m = kNodeSpacing * i;
-    slot->map.AddNode(std::move(n));
-    if (i > 0) slot->map.AddTraversal(i - 1, i, fp::RelativePose(PathPose(i - 1), PathPose(i)));
-  }
   {
     const double before = ResidentBytes(), heap_before = HeapBytesInUse();
     fp::TopoSlamOptions options;
@@ -161,6 +165,8 @@ void BM_Tracking(benchmark::State& state) {
   state.counters["heap_bytes_per_node"] = s.heap_bytes_per_node;
   state.counters["fingerprint_bytes_per_node"] = s.fingerprint_bytes_per_node;
   state.counters["fingerprint_text_bytes_per_node"] = s.fingerprint_text_bytes_per_node;
+  state.counters["beyond_text_bytes_per_node"] =
+      s.heap_bytes_per_node - s.fingerprint_text_bytes_per_node;
   state.counters["prepared_bytes_per_node"] = s.prepared_bytes_per_node;
   state.counters["construction_ms"] = s.construction_ms;
   state.counters["share_exact"] =
@@ -198,6 +204,8 @@ void BM_Global(benchmark::State& state) {
   state.counters["heap_bytes_per_node"] = s.heap_bytes_per_node;
   state.counters["fingerprint_bytes_per_node"] = s.fingerprint_bytes_per_node;
   state.counters["fingerprint_text_bytes_per_node"] = s.fingerprint_text_bytes_per_node;
+  state.counters["beyond_text_bytes_per_node"] =
+      s.heap_bytes_per_node - s.fingerprint_text_bytes_per_node;
   state.counters["prepared_bytes_per_node"] = s.prepared_bytes_per_node;
   state.counters["construction_ms"] = s.construction_ms;
   state.counters["share_exact"] = aligned / (events * nodes);

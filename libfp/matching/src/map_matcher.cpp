@@ -45,15 +45,14 @@ MapMatcher::MapMatcher(std::vector<Fingerprint> nodes, const CostModel& costs,
   }
   if (options_.keep_fingerprints) fingerprints_ = std::move(nodes);
   BuildWindow();
+  window_rows_.reserve(prepared_.size());
+  for (const PreparedReference& p : prepared_) window_rows_.push_back(window_->RowIndex(p));
 }
 
 void MapMatcher::BuildWindow() {
   window_ = std::make_unique<WindowedRotationBound>(costs_, options_.with_uncertainty,
                                                     engine_.uses_avx2(), window_size_, u_min_,
                                                     u_max_, engine_.uses_avx512());
-  window_rows_.clear();
-  window_rows_.reserve(prepared_.size());
-  for (const PreparedReference& p : prepared_) window_rows_.push_back(window_->RowIndex(p));
   ++generation_;
 }
 
@@ -83,11 +82,16 @@ void MapMatcher::Prepare(std::size_t i, const Fingerprint& f) {
     window_size_ = std::max(2 * window_size_, static_cast<int>(f.size()));
     rebuild = true;
   }
-  if (rebuild) {
-    BuildWindow();
-  } else {
-    window_rows_[i] = window_->RowIndex(prepared_[i]);
-  }
+  // A node's rows do not depend on what the bound was built for (RowIndex).
+  if (rebuild) BuildWindow();
+  window_rows_[i] = window_->RowIndex(prepared_[i]);
+}
+
+void MapMatcher::Reserve(std::size_t nodes, std::size_t features) {
+  prepared_.reserve(prepared_.size() + nodes);
+  window_rows_.reserve(window_rows_.size() + nodes);
+  profiles_.Reserve(nodes, features);
+  if (options_.keep_fingerprints) fingerprints_.reserve(fingerprints_.size() + nodes);
 }
 
 std::size_t MapMatcher::Add(const Fingerprint& node) {
@@ -131,8 +135,7 @@ double MapMatcher::PreparedBytesPerNode() const {
   double total = 0.0;
   for (std::size_t i = 0; i < size(); ++i) {
     total += static_cast<double>(PreparedBytes(prepared_[i]) + profiles_.bytes(i) +
-                                 sizeof(window_rows_[i]) +
-                                 window_rows_[i].capacity() * sizeof(std::uint16_t));
+                                 sizeof(window_rows_[i]) + window_rows_[i].capacity());
   }
   return total / static_cast<double>(size());
 }

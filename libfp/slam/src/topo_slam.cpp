@@ -56,6 +56,10 @@ TopoSlam::TopoSlam(TopoSlamOptions options, TopoMap initial)
       belief_(UniformBelief(map_.size())),
       first_session_node_(static_cast<int>(map_.size())),
       anchored_(map_.empty()) {
+  std::size_t features = 0;
+  for (const MapNode& node : map_.nodes()) features += node.fingerprint.size();
+  nodes_by_fingerprint_.Reserve(map_.size(), features);
+  node_scans_.reserve(map_.size());
   for (const MapNode& node : map_.nodes()) {
     node_scans_.push_back(std::make_unique<PreparedScan>(node.scan));
     nodes_by_fingerprint_.Add(node.fingerprint);

@@ -24,10 +24,16 @@ void PackedBoundProfiles::Store(const BoundProfile& p, Record& r) {
   r.symbols = p.symbols;
   r.size = static_cast<std::uint16_t>(p.size);
   r.count = p.count;
-  r.start = p.start;
-  for (double v : p.u_prefix) values_.push_back(RoundDown(v));
-  for (double v : p.symbol_prefix) values_.push_back(RoundDown(v));
-  r.length = static_cast<std::uint32_t>(values_.size() - r.offset);
+  for (int k = 1; k <= p.size; ++k) values_.push_back(RoundDown(p.u_prefix[k]));
+  for (int s = 0; s < kSymbolCount; ++s) {
+    for (int k = 1; k <= p.count[s]; ++k)
+      values_.push_back(RoundDown(p.symbol_prefix[p.start[s] + k]));
+  }
+}
+
+void PackedBoundProfiles::Reserve(std::size_t references, std::size_t features) {
+  records_.reserve(records_.size() + references);
+  values_.reserve(values_.size() + 2 * features);
 }
 
 void PackedBoundProfiles::Add(const BoundProfile& p) {
@@ -37,7 +43,7 @@ void PackedBoundProfiles::Add(const BoundProfile& p) {
 }
 
 void PackedBoundProfiles::Replace(std::size_t i, const BoundProfile& p) {
-  unused_values_ += records_[i].length;
+  unused_values_ += 2 * std::size_t{records_[i].size};
   Store(p, records_[i]);
   if (unused_values_ > values_.size() / 2) {
     // Compact: copy the live values in record order.
@@ -46,7 +52,7 @@ void PackedBoundProfiles::Replace(std::size_t i, const BoundProfile& p) {
     for (Record& r : records_) {
       const auto begin = values_.begin() + r.offset;
       r.offset = static_cast<std::uint32_t>(live.size());
-      live.insert(live.end(), begin, begin + static_cast<std::ptrdiff_t>(r.length));
+      live.insert(live.end(), begin, begin + 2 * std::ptrdiff_t{r.size});
     }
     values_ = std::move(live);
     unused_values_ = 0;
@@ -54,7 +60,7 @@ void PackedBoundProfiles::Replace(std::size_t i, const BoundProfile& p) {
 }
 
 std::size_t PackedBoundProfiles::bytes(std::size_t i) const {
-  return sizeof(Record) + sizeof(float) * records_[i].length;
+  return sizeof(Record) + sizeof(float) * 2 * std::size_t{records_[i].size};
 }
 
 std::size_t BoundProfile::bytes() const {
@@ -152,22 +158,24 @@ namespace fp {
 double AlignmentLowerBound::Bound(const PackedBoundProfiles& refs, std::size_t i,
                                   const BoundProfile& q) const {
   const PackedBoundProfiles::Record& r = refs.records_[i];
+  // u_prefix[k − 1] = the sum of the k smallest u (the sum of none, 0, is not stored).
   const float* u_prefix = refs.values_.data() + r.offset;
-  const float* symbol_prefix = u_prefix + r.size + 1;
   double length = 0.0;
   if (r.size > q.size) {
-    length = occlusion_ * u_prefix[r.size - q.size];
+    length = occlusion_ * u_prefix[r.size - q.size - 1];
   } else if (q.size > r.size) {
     length = occlusion_ * q.u_prefix[q.size - r.size];
   }
   double sum = 0.0;
+  const float* block = u_prefix + r.size;  // symbol s's block: block[k − 1] for k = 1..count
   for (int s = 0; s < kSymbolCount; ++s) {
     const int excess = static_cast<int>(r.count[s]) - static_cast<int>(q.count[s]);
     if (excess > 0) {
-      sum += symbol_prefix[r.start[s] + excess] * Delta(s, q.symbols);
+      sum += block[excess - 1] * Delta(s, q.symbols);
     } else if (excess < 0) {
       sum += q.symbol_prefix[q.start[s] - excess] * Delta(s, r.symbols);
     }
+    block += r.count[s];
   }
   return std::max(length, sum) * kMargin;
 }

@@ -120,8 +120,8 @@ struct WindowInput {
   int columns = 0;  ///< n + W − 1
   const std::uint16_t* rows = nullptr;
   int row_stride = 0;
-  const std::uint16_t* row_index = nullptr;  ///< m entries
-  const int* offset = nullptr;               ///< columns + 1 entries, offset[0] unused
+  const std::uint8_t* row_index = nullptr;  ///< m entries
+  const int* offset = nullptr;              ///< columns + 1 entries, offset[0] unused
 };
 
 /// Two references' windowed DPs against one query at once, A in lanes 0–15 and B in lanes
@@ -133,8 +133,8 @@ struct WindowPairInput {
   int columns = 0;
   const std::uint16_t* rows = nullptr;
   int row_stride = 0;
-  const std::uint16_t* row_index_a = nullptr;  ///< m_a entries
-  const std::uint16_t* row_index_b = nullptr;  ///< m_b entries
+  const std::uint8_t* row_index_a = nullptr;  ///< m_a entries
+  const std::uint8_t* row_index_b = nullptr;  ///< m_b entries
   int zero_row = 0;
   const int* offset = nullptr;
 };

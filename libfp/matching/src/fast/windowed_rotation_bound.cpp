@@ -20,12 +20,13 @@ WindowedRotationBound::WindowedRotationBound(const CostModel& costs, bool with_u
   band_low_ = {std::min(0.0, u_min), 0.6, 0.7, 0.8, 0.9, 0.99};
 }
 
-std::vector<std::uint16_t> WindowedRotationBound::RowIndex(const PreparedReference& r) const {
-  std::vector<std::uint16_t> index(r.m);
+std::vector<std::uint8_t> WindowedRotationBound::RowIndex(const PreparedReference& r) const {
+  static_assert(kSymbolCount * kBands < 256, "a row index (and the zero row) fits a byte");
+  std::vector<std::uint8_t> index(r.m);
   for (int i = 0; i < r.m; ++i) {
     int band = 0;
     while (band < kBands - 1 && r.u[i] > band_high_[band]) ++band;
-    index[i] = static_cast<std::uint16_t>(r.symbol[i] * kBands + band);
+    index[i] = static_cast<std::uint8_t>(r.symbol[i] * kBands + band);
   }
   return index;
 }
@@ -81,7 +82,7 @@ WindowedQuery WindowedRotationBound::Prepare(const PreparedQuery& q) const {
 }
 
 bool WindowedRotationBound::Above(const PreparedReference& r,
-                                  const std::vector<std::uint16_t>& row_index,
+                                  const std::vector<std::uint8_t>& row_index,
                                   const WindowedQuery& q, double limit) const {
   if (q.n <= 1 || r.m == 0 || r.m > max_reference_size_) return false;
   static thread_local std::vector<std::uint16_t> scratch;
@@ -106,9 +107,9 @@ bool WindowedRotationBound::Rejects(const PreparedReference& r, const WindowedQu
 }
 
 std::array<bool, 2> WindowedRotationBound::AbovePair(const PreparedReference& a,
-                                                     const std::vector<std::uint16_t>& rows_a,
+                                                     const std::vector<std::uint8_t>& rows_a,
                                                      const PreparedReference& b,
-                                                     const std::vector<std::uint16_t>& rows_b,
+                                                     const std::vector<std::uint8_t>& rows_b,
                                                      const WindowedQuery& q, double limit) const {
   const auto screenable = [&](const PreparedReference& r) {
     return r.m > 0 && r.m <= max_reference_size_;

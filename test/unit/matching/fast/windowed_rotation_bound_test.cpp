@@ -96,5 +96,32 @@ TEST(WindowedRotationBound, PairedPassGivesEachReferencesOwnVerdict) {
   EXPECT_GT(rejected, compared / 10);  // verdicts of both kinds were compared
 }
 
+// A map computes a node's rows once (MapMatcher): they must not depend on the u range or size
+// the bound was built for, since the map rebuilds the bound as it grows.
+TEST(WindowedRotationBound, AReferencesRowsDoNotDependOnTheRangeTheBoundWasBuiltFor) {
+  std::mt19937 rng(43);
+  std::uniform_real_distribution<double> wide_u(-0.5, 2.0);
+  const CostModel costs;
+  const AllRotationAlignment engine(costs, {true, ScreenKernel::kAuto});
+  const WindowedRotationBound narrow(costs, true, engine.uses_avx2(), 40, 0.2, 1.0);
+  const WindowedRotationBound wide(costs, true, engine.uses_avx2(), 400, -0.5, 2.0);
+  int outside_unit_range = 0;
+  for (int t = 0; t < 200; ++t) {
+    Fingerprint f = Random(rng, 40, "nnnvvecbfBCK");
+    for (Feature& x : f.features) {
+      if (t % 2) x.u = wide_u(rng);
+      outside_unit_range += x.u < 0.0 || x.u > 1.0;
+    }
+    const PreparedReference p = engine.PrepareReference(f);
+    const std::vector<std::uint8_t> rows = narrow.RowIndex(p);
+    ASSERT_EQ(rows, wide.RowIndex(p)) << f.symbols();
+    ASSERT_EQ(rows.size(), f.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      ASSERT_EQ(rows[i] / WindowedRotationBound::kBands, SymbolIndex(f.features[i].symbol));
+    }
+  }
+  EXPECT_GT(outside_unit_range, 100);  // u beyond [0, 1] fall in the outer bands of both
+}
+
 }  // namespace
 }  // namespace fp

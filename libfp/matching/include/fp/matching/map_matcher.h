@@ -9,12 +9,13 @@
 // see all_rotation_alignment.h).
 //
 // Trade-off against calling a Matcher per node (RankReferences): much faster for one query
-// against many nodes and the same results, but the nodes are held prepared (about 50 bytes per
-// feature) and global alignment only; paths and headings are computed with the reference
-// implementation for the returned matches only (MatchTopK). Nodes are added and replaced in
-// place (a map that grows and whose fingerprints are updated, topo_slam.h), each in O(its
-// features); only a node whose u leaves the range the windowed bound was built for re-indexes
-// all nodes (O(total features)), and a node longer than the window's size is not window-screened.
+// against many nodes and the same results, but the nodes are held prepared (18 bytes per
+// feature and about 0.2 KB per node: u, symbols, the bounds' sums, the window's rows) and global
+// alignment only; paths and headings are computed with the reference implementation for the
+// returned matches only (MatchTopK). Nodes are added and replaced in place (a map that grows
+// and whose fingerprints are updated, topo_slam.h), each in O(its features); a node whose u
+// leaves the range the windowed bound was built for, or that is longer than its window, rebuilds
+// that bound's tables (O(alphabet), not O(total features)).
 #pragma once
 
 #include <cstddef>
@@ -40,8 +41,8 @@ struct MapMatcherOptions {
   bool prune = true;
   /// Keep a copy of each node's Fingerprint, which node() and MatchTopK read. Costs and the
   /// top-k need only the prepared data: a caller that holds the fingerprints already (topo-slam's
-  /// map) sets false and saves the copy (about 56 bytes per feature, as much again as the
-  /// prepared data); node() and MatchTopK then throw.
+  /// map) sets false and saves the copy (40 bytes per feature, twice the prepared data);
+  /// node() and MatchTopK then throw.
   bool keep_fingerprints = true;
 };
 
@@ -95,6 +96,9 @@ class MapMatcher {
   /// Node i's fingerprint (keep_fingerprints only).
   const Fingerprint& node(std::size_t i) const;
 
+  /// Room for `nodes` more nodes of `features` features in all (a map loaded node by node then
+  /// holds no spare capacity; optional, results do not change).
+  void Reserve(std::size_t nodes, std::size_t features);
   /// Appends a node (its index is size() before the call). By reference: without
   /// keep_fingerprints nothing is copied (a map of 100,000 nodes loads without 100,000 copies).
   std::size_t Add(const Fingerprint& node);
@@ -133,7 +137,7 @@ class MapMatcher {
   // Node i's prepared data, bound profile and window rows from its fingerprint `f` (i ==
   // size(): a new node).
   void Prepare(std::size_t i, const Fingerprint& f);
-  // The windowed bound for the nodes' u range and sizes, and every node's rows.
+  // The windowed bound for the nodes' u range and sizes (the nodes' rows in it stay valid).
   void BuildWindow();
 
   std::vector<Fingerprint> fingerprints_;  // keep_fingerprints only
@@ -142,8 +146,8 @@ class MapMatcher {
   AlignmentLowerBound bounds_;
   GlobalAlignment reference_;
   std::vector<PreparedReference> prepared_;
+  std::vector<std::vector<std::uint8_t>> window_rows_;  // WindowedRotationBound::RowIndex
   PackedBoundProfiles profiles_;
-  std::vector<std::vector<std::uint16_t>> window_rows_;
   std::unique_ptr<WindowedRotationBound> window_;
   CostModel costs_;
   // What window_ was built for: the largest node and the u range.

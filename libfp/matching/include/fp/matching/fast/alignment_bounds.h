@@ -54,9 +54,16 @@ BoundProfile MakeBoundProfile(const Fingerprint& f, bool with_uncertainty);
 
 /// Many references' profiles packed for streaming (one fixed record per reference and one
 /// contiguous array of prefix sums, stored as floats rounded down so that the bounds computed
-/// from them stay lower bounds).
+/// from them stay lower bounds). A record holds 2·size floats: the sums of the 1, 2, ..., size
+/// smallest u, then per symbol in index order the sums of its 1, 2, ..., count smallest u. The
+/// sums of none (0) and the blocks' starts (the counts' running sum) are not stored: a map
+/// node then costs 56 bytes and 8 per feature here, not 104 and 8 per feature plus 92.
 class PackedBoundProfiles {
  public:
+  /// Room for `references` more references of `features` features in all, so that a map
+  /// prepared node by node holds no spare capacity (a vector grown by doubling can hold
+  /// almost as much again unused: about 0.36 KB a node at 100,000 nodes).
+  void Reserve(std::size_t references, std::size_t features);
   /// Appends one reference's profile; its index is size() before the call.
   void Add(const BoundProfile& profile);
   /// Replaces reference i's profile. Its values are appended (the old ones stay unused until
@@ -69,14 +76,12 @@ class PackedBoundProfiles {
  private:
   friend class AlignmentLowerBound;
   struct Record {
-    std::uint32_t offset = 0;  // u prefix (size + 1 floats), then the symbol blocks
-    std::uint32_t length = 0;  // floats from offset
+    std::uint32_t offset = 0;  // into values_: 2·size floats, as above
     std::uint32_t symbols = 0;
     std::uint16_t size = 0;
     std::array<std::uint16_t, kSymbolCount> count{};
-    std::array<std::uint16_t, kSymbolCount> start{};  // relative to the symbol blocks
   };
-  // The values of `p` appended to values_ (u prefix, then the symbol blocks), in record `r`.
+  // The values of `p` appended to values_, in record `r`.
   void Store(const BoundProfile& p, Record& r);
 
   std::vector<Record> records_;

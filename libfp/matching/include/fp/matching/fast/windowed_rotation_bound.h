@@ -50,20 +50,21 @@ class WindowedRotationBound {
   WindowedRotationBound(const CostModel& costs, bool with_uncertainty, bool avx2,
                         int max_reference_size, double u_min, double u_max, bool avx512 = false);
 
-  /// Per reference feature: its (symbol, u band) row.
-  std::vector<std::uint16_t> RowIndex(const PreparedReference& reference) const;
+  /// Per reference feature: its (symbol, u band) row, symbol·kBands + band < 133. A byte each
+  /// (a map keeps them for every node: issue 19's bytes per node). The bands' inner edges are
+  /// fixed, so a reference's rows stay valid when the bound is rebuilt for a wider u range or
+  /// larger references.
+  std::vector<std::uint8_t> RowIndex(const PreparedReference& reference) const;
   /// The query's rows (O(22·6·n)).
   WindowedQuery Prepare(const PreparedQuery& query) const;
   /// True only if the exact all-rotation cost (as GlobalAlignment computes it) is > limit.
   /// False for empty or one-feature queries and empty references (no screening).
-  bool Above(const PreparedReference& reference, const std::vector<std::uint16_t>& row_index,
+  bool Above(const PreparedReference& reference, const std::vector<std::uint8_t>& row_index,
              const WindowedQuery& query, double limit) const;
   /// Above for two references: {Above(a), Above(b)}, in one SIMD pass with AVX-512 (the two
   /// DPs side by side; on Zen 5 class CPUs a 512-bit operation costs what a 256-bit one does).
-  std::array<bool, 2> AbovePair(const PreparedReference& a,
-                                const std::vector<std::uint16_t>& rows_a,
-                                const PreparedReference& b,
-                                const std::vector<std::uint16_t>& rows_b,
+  std::array<bool, 2> AbovePair(const PreparedReference& a, const std::vector<std::uint8_t>& rows_a,
+                                const PreparedReference& b, const std::vector<std::uint8_t>& rows_b,
                                 const WindowedQuery& query, double limit) const;
 
  private:
