@@ -18,6 +18,8 @@ const OptionTable<ScanOdometryOptions>& ScanOdometryOptions::Table() {
       RealKey("max_correspondence_m", &O::max_correspondence_m, Above(0)),
       IntegerKey("max_iterations", &O::max_iterations, AtLeast(1)),
       RealKey("min_goodness", &O::min_goodness, Interval('[', 0, 1, ']')),
+      RealKey("keyframe_distance_m", &O::keyframe_distance_m, AtLeast(0)),
+      RealKey("keyframe_angle_deg", &O::keyframe_angle_deg, Interval('[', 0, 180, ']')),
       RealKey("surroundings_m", &O::surroundings_m, AtLeast(0)),
       RealKey("surroundings_cell_m", &O::surroundings_cell_m, Above(0)),
   }};
@@ -30,8 +32,10 @@ void ScanOdometryOptions::Validate() const {
 
 struct ScanOdometry::Icp {
   mrpt::slam::CICP icp;
-  mrpt::maps::CSimplePointsMap previous;
-  bool has_previous = false;
+  mrpt::maps::CSimplePointsMap keyframe;  ///< the scan later ones are aligned with
+  Pose2D keyframe_pose;                   ///< the refined pose it was taken at
+  bool has_keyframe = false;
+  bool keyframe_is_last_frame = false;  ///< taken at the frame before this one
 };
 
 ScanOdometry::ScanOdometry(const ScanOdometryOptions& options, const LaserOptions& laser)
@@ -53,7 +57,7 @@ Pose2D ScanOdometry::Update(const SensorFrame& frame) {
   if (!frame.odometry) {
     // No motion is known: the frames may be unrelated places (a places-mode rawlog), so the
     // scans are not aligned either, and nothing places the earlier scans around this one.
-    icp_->has_previous = false;
+    icp_->has_keyframe = false;
     past_.clear();
     return pose_;
   }
@@ -64,26 +68,44 @@ Pose2D ScanOdometry::Update(const SensorFrame& frame) {
     pose_ = *frame.odometry;  // the estimate starts at the first wheel reading
   }
   last_wheel_ = frame.odometry;
+  // Disabled, the pose is the wheel reading itself (composing its steps would round).
+  Pose2D next = options_.enabled ? ComposePose(pose_, step) : *frame.odometry;
+  Pose2D moved = step;  // from the last frame's pose to `next`
+  const bool was_keyframe = icp_->keyframe_is_last_frame;
+  icp_->keyframe_is_last_frame = false;
   if (options_.enabled && !scan_.empty()) {
     mrpt::maps::CSimplePointsMap current;
     for (const LaserPoint& p : scan_) current.insertPoint(p.x, p.y, 0.0);
-    if (icp_->has_previous) {
+    bool trusted = false;
+    if (icp_->has_keyframe) {
+      // The wheels' guess of this frame in the keyframe's frame (the step itself when the
+      // keyframe is the frame before: frame to frame exactly as without keyframes).
+      const Pose2D guess = was_keyframe ? step : RelativePose(icp_->keyframe_pose, next);
       mrpt::slam::CICP::TReturnInfo info;
-      const auto pdf = icp_->icp.Align(&icp_->previous, &current,
-                                       mrpt::poses::CPose2D(step.x, step.y, step.phi), info);
-      if (info.goodness >= options_.min_goodness) {
+      const auto pdf = icp_->icp.Align(&icp_->keyframe, &current,
+                                       mrpt::poses::CPose2D(guess.x, guess.y, guess.phi), info);
+      trusted = info.goodness >= options_.min_goodness;
+      if (trusted) {
         const mrpt::poses::CPose2D m = pdf->getMeanVal();
-        step = Pose2D{m.x(), m.y(), m.phi()};
+        const Pose2D aligned{m.x(), m.y(), m.phi()};
+        next =
+            was_keyframe ? ComposePose(pose_, aligned) : ComposePose(icp_->keyframe_pose, aligned);
+        moved = was_keyframe ? aligned : RelativePose(pose_, next);
       } else {
-        ++untrusted_;
+        ++untrusted_;  // the wheels' guess stays, and this scan is the next keyframe
       }
     }
-    icp_->previous = std::move(current);
-    icp_->has_previous = true;
+    const Pose2D from_keyframe = RelativePose(icp_->keyframe_pose, next);
+    if (!trusted || std::hypot(from_keyframe.x, from_keyframe.y) >= options_.keyframe_distance_m ||
+        std::abs(from_keyframe.phi) >= options_.keyframe_angle_deg * M_PI / 180.0) {
+      icp_->keyframe = std::move(current);
+      icp_->keyframe_pose = next;
+      icp_->has_keyframe = true;
+      icp_->keyframe_is_last_frame = true;
+    }
   }
-  // Disabled, the pose is the wheel reading itself (composing its steps would round).
-  pose_ = options_.enabled ? ComposePose(pose_, step) : *frame.odometry;
-  driven_ += std::hypot(step.x, step.y);
+  pose_ = next;
+  driven_ += std::hypot(moved.x, moved.y);
   if (!scan_.empty()) past_.push_back({pose_, driven_, scan_});
   while (!past_.empty() && driven_ - past_.front().driven > options_.surroundings_m) {
     past_.pop_front();

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <set>
 #include <utility>
@@ -166,6 +167,53 @@ TEST(ScanOdometry, SurroundingsForgetFramesBeyondTheirDistance) {
   for (const ScanPoint& p : odometry.Surroundings()) {
     EXPECT_GT(here.y + s * p.x + c * p.y, 1.0) << "a point of the south wall is still there";
   }
+}
+
+// A corridor 2 m wide and 24 m long with a door recess every 4 m on alternate sides, driven
+// 6 m along its middle in steps of 3 cm (a robot logging at 10–40 Hz).
+std::vector<Wall> DoorCorridor() {
+  std::vector<std::pair<double, double>> corners{{0, 0}};
+  for (double x = 2; x < 24; x += 8) {  // recesses 1 m wide, 0.5 m deep, below then above
+    corners.insert(corners.end(), {{x, 0}, {x, -0.5}, {x + 1, -0.5}, {x + 1, 0}});
+  }
+  corners.insert(corners.end(), {{24, 0}, {24, 2}});
+  for (double x = 23; x > 0; x -= 8) {
+    corners.insert(corners.end(), {{x, 2}, {x, 2.5}, {x - 1, 2.5}, {x - 1, 2}});
+  }
+  corners.push_back({0, 2});
+  return test::PolygonWalls(corners);
+}
+
+// How far the odometry ends from the truth after the corridor drive, with wheels 5 % long.
+double CorridorDriveError(const ScanOdometryOptions& options) {
+  const std::vector<Wall> walls = DoorCorridor();
+  std::vector<Pose2D> truth;
+  for (int i = 0; i <= 200; ++i) truth.push_back({1.0 + 0.03 * i, 1.0, 0.0});
+  const std::vector<Pose2D> wheels = BiasedWheels(truth);
+  ScanOdometry odometry{options, LaserOptions()};
+  Pose2D refined;
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    SensorFrame f;
+    f.index = k;
+    f.scans.push_back(test::WallsScan(walls, truth[k], 361, M_PI));
+    f.odometry = wheels[k];
+    refined = odometry.Update(f);
+  }
+  return Distance(refined, truth.back());
+}
+
+// Aligned frame to frame, steps much smaller than the points' spacing draw point-to-point ICP
+// towards no motion, and the shortfall adds up; against keyframes (the default) it does not.
+TEST(ScanOdometry, SmallStepsAlignedWithKeyframesDoNotShortenTheDrive) {
+  ScanOdometryOptions frame_to_frame;
+  frame_to_frame.keyframe_distance_m = 0.0;
+  frame_to_frame.keyframe_angle_deg = 0.0;
+  const double keyframes = CorridorDriveError(ScanOdometryOptions());
+  const double frames = CorridorDriveError(frame_to_frame);
+  std::printf("corridor drive of 6 m: %.3f m off with keyframes, %.3f m frame to frame\n",
+              keyframes, frames);
+  EXPECT_LT(keyframes, 0.1);
+  EXPECT_LT(keyframes, frames / 3);
 }
 
 }  // namespace

@@ -10,6 +10,16 @@
 // pose stays and its scan is not aligned (such a log may be a set of unrelated places, a
 // places-mode rawlog), as the wheel odometry alone would leave it. The estimate starts at the first
 // wheel pose, in the wheel odometry's frame.
+//
+// Each scan is aligned with a keyframe, the last scan kept, rather than with the previous
+// frame's: a new keyframe is taken once the robot is `keyframe_distance_m` or
+// `keyframe_angle_deg` away from the last one. Why: between two frames a few centimetres apart
+// (a robot logging at 10–40 Hz), each point's nearest neighbour in the other scan is mostly the
+// one of the same ray, so point-to-point ICP is drawn towards no motion, and the shortfall adds
+// up frame after frame (MRPT's simul.rawlog, 6 cm a frame: aligned frame to frame, a drive 14 %
+// shorter than the truth's while the wheels' was 2 % longer). Against a keyframe the motion is
+// large against the points' spacing, and its error does not grow with the frames between two
+// keyframes. Frames farther apart than that (the CARMEN replays) are each a keyframe.
 #pragma once
 
 #include <deque>
@@ -35,6 +45,10 @@ struct ScanOdometryOptions : public TableOptions<ScanOdometryOptions> {
   int max_iterations = 60;
   /// Share of matched points below which an alignment is not trusted.
   double min_goodness = 0.3;
+  /// A frame becomes the keyframe the next ones are aligned with once it is this far (metres)
+  /// or this turned (degrees) from the last keyframe; either 0: every frame (frame to frame).
+  double keyframe_distance_m = 0.5;
+  double keyframe_angle_deg = 10.0;
   /// The surroundings of a frame (Surroundings()) gather the scans of the frames over the last
   /// `surroundings_m` metres driven, on a grid of `surroundings_cell_m` (one point per cell).
   double surroundings_m = 8.0;
