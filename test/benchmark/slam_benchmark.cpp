@@ -8,7 +8,7 @@
 // resident memory a TopoSlam on the map adds — its copy of the map, fingerprints included, and
 // its per-node data — over the nodes), heap_bytes_per_node (the same from the allocator's count
 // of bytes in use, which reused pages do not hide), fingerprint_bytes_per_node (the map's
-// Fingerprint objects, their features and strings), fingerprint_text_bytes_per_node (the same
+// fingerprints as its nodes hold them, packed), fingerprint_text_bytes_per_node (the same
 // fingerprints as .fp text: issue 19 counts memory beyond it), beyond_text_bytes_per_node
 // (heap_bytes_per_node − fingerprint_text_bytes_per_node), prepared_bytes_per_node (what the
 // matcher holds per node: MapMatcher::PreparedBytesPerNode), construction_ms (a TopoSlam made on
@@ -87,25 +87,18 @@ const ScaleSet& Scale(int nodes) {
   slot->fingerprints = fp::test::MapLikeFingerprints(rng, nodes, true);
   for (int i = 0; i < nodes; ++i) {
     fp::MapNode n;
-    n.fingerprint = slot->fingerprints[static_cast<std::size_t>(i)];
+    n.fingerprint = fp::PackedFingerprint(slot->fingerprints[static_cast<std::size_t>(i)]);
     n.pose = PathPose(i);
     n.driven_m = kNodeSpacing * i;
     slot->map.AddNode(std::move(n));
     if (i > 0) slot->map.AddTraversal(i - 1, i, fp::RelativePose(PathPose(i - 1), PathPose(i)));
   }
-  // Counted on the map's nodes (copies, their vectors without the spare capacity that the
-  // generator's growth left): what a TopoSlam made on the map holds.
+  // Counted on the map's nodes, as a TopoSlam made on the map holds them: packed
+  // (packed_fingerprint.h), their block and the object in place.
   double object_bytes = 0.0, text_bytes = 0.0;
   for (const fp::MapNode& n : slot->map.nodes()) {
-    const fp::Fingerprint& f = n.fingerprint;
-    object_bytes += static_cast<double>(sizeof(f) + f.features.capacity() * sizeof(fp::Feature) +
-                                        f.id.capacity() + f.label.capacity());
-    for (const fp::Feature& feature : f.features) {
-      if (feature.appearance.empty()) continue;  // its values: a vector behind a pointer
-      object_bytes += static_cast<double>(sizeof(std::vector<float>) +
-                                          feature.appearance.values().capacity() * sizeof(float));
-    }
-    text_bytes += static_cast<double>(fp::FormatFingerprint(f).size() + 1);  // its line
+    object_bytes += static_cast<double>(sizeof(n.fingerprint) + n.fingerprint.heap_bytes());
+    text_bytes += static_cast<double>(fp::FormatFingerprint(n.fingerprint.Unpack()).size() + 1);
   }
   slot->fingerprint_bytes_per_node = object_bytes / nodes;
   {

@@ -19,6 +19,7 @@ fp_unit_tests(model
   uncertainty_test.cpp
   fingerprint_builder_test.cpp
   fingerprint_io_test.cpp
+  packed_fingerprint_test.cpp
 )
 fp_unit_tests(sensors
   rawlog_io_test.cpp

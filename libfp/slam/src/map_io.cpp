@@ -151,7 +151,7 @@ std::string FormatMap(const TopoMap& map) {
         out += std::to_string(n.truth_rooms[i]);
       }
     }
-    out += "\nfingerprint " + FormatFingerprint(n.fingerprint) + "\n";
+    out += "\nfingerprint " + FormatFingerprint(n.fingerprint.Unpack()) + "\n";
     if (!n.scan.empty()) out += FormatScanLine(n.scan);
   }
   for (const MapEdge& e : map.edges()) {
@@ -273,8 +273,8 @@ TopoMap ParseMap(const std::string& content, const std::string& name) {
     if (expect_fingerprint) {
       if (keyword != "fingerprint")
         throw ParseError(name, number, "expected the node's 'fingerprint' line");
-      map.node(static_cast<int>(map.size()) - 1).fingerprint = ParseFingerprint(
-          std::string_view(line).substr(line.find(keyword) + keyword.size()), name, number);
+      map.node(static_cast<int>(map.size()) - 1).fingerprint = PackedFingerprint(ParseFingerprint(
+          std::string_view(line).substr(line.find(keyword) + keyword.size()), name, number));
       expect_fingerprint = false;
       continue;
     }

@@ -62,7 +62,7 @@ TopoSlam::TopoSlam(TopoSlamOptions options, TopoMap initial)
   node_scans_.reserve(map_.size());
   for (const MapNode& node : map_.nodes()) {
     node_scans_.push_back(std::make_unique<PreparedScan>(node.scan));
-    nodes_by_fingerprint_.Add(node.fingerprint);
+    nodes_by_fingerprint_.Add(node.fingerprint.Unpack());
   }
   near_grid_.Reset(map_, FirstComparableNode());
   options_.localization.Validate();
@@ -83,14 +83,15 @@ std::vector<double> TopoSlam::belief() const {
 
 int TopoSlam::CreateNode(const PlaceEvent& e) {
   MapNode node;
-  node.fingerprint = e.fingerprint;
-  node.fingerprint.id = "node_" + std::to_string(map_.size());
+  Fingerprint fingerprint = e.fingerprint;
+  fingerprint.id = "node_" + std::to_string(map_.size());
+  node.fingerprint = PackedFingerprint(fingerprint);
   node.place = e.place;
   node.pose = MapPose(e.odometry);
   node.scan = e.surroundings.empty() ? e.scan : e.surroundings;
   node.driven_m = driven_;
   node_scans_.push_back(std::make_unique<PreparedScan>(node.scan));
-  nodes_by_fingerprint_.Add(node.fingerprint);
+  nodes_by_fingerprint_.Add(fingerprint);
   if (e.truth) {
     node.truth_poses.push_back(e.truth->pose);
     node.truth_rooms.push_back(e.truth->room);
@@ -483,9 +484,11 @@ void TopoSlam::AddPlace(const PlaceEvent& e, bool was_sure, const Pose2D& from_l
 void TopoSlam::UpdateNode(int best, const PlaceEvent& e, bool was_sure, const Pose2D& from_last,
                           EventOutcome& out) {
   MapNode& node = map_.node(best);
-  const MatchResult match = matcher_.Match(node.fingerprint, e.fingerprint);
-  node.fingerprint = UpdateFingerprint(node.fingerprint, e.fingerprint, match, options_.map_update);
-  nodes_by_fingerprint_.Replace(static_cast<std::size_t>(best), node.fingerprint);
+  const Fingerprint known = node.fingerprint.Unpack();
+  const MatchResult match = matcher_.Match(known, e.fingerprint);
+  const Fingerprint updated = UpdateFingerprint(known, e.fingerprint, match, options_.map_update);
+  node.fingerprint = PackedFingerprint(updated);
+  nodes_by_fingerprint_.Replace(static_cast<std::size_t>(best), updated);
   ++node.visits;
   if (e.truth) {
     node.truth_poses.push_back(e.truth->pose);

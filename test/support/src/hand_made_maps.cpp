@@ -6,7 +6,7 @@ TopoMap ThreeNodeLine() {
   TopoMap map;
   for (const char* s : {"cccvvA", "bbGGvc", "AAcbnn"}) {
     MapNode n;
-    n.fingerprint = FingerprintFromSymbols(s);
+    n.fingerprint = PackedFingerprint(FingerprintFromSymbols(s));
     map.AddNode(n);
   }
   map.AddTraversal(0, 1, {2.0, 0.0, 0.0});

@@ -246,7 +246,7 @@ bool JoinsAfterUnsureEvents(int unsure, int max_unsure_events) {
   TopoMap map;
   for (const char* symbols : {"ccccvvvv", "AAAAbbbb"}) {
     MapNode n;
-    n.fingerprint = FingerprintFromSymbols(symbols);
+    n.fingerprint = PackedFingerprint(FingerprintFromSymbols(symbols));
     map.AddNode(n);
   }
   TopoSlamOptions o;
@@ -255,13 +255,13 @@ bool JoinsAfterUnsureEvents(int unsure, int max_unsure_events) {
   o.localization.max_unsure_events = max_unsure_events;
   TopoSlam slam(o, map);
   PlaceEvent e;
-  e.fingerprint = map.node(0).fingerprint;
+  e.fingerprint = map.node(0).fingerprint.Unpack();
   EXPECT_LT(slam.Process(e).entropy, o.localization.entropy_threshold);
   e.fingerprint = FingerprintFromSymbols("");  // as far from both nodes
   for (int i = 0; i < unsure; ++i) {
     EXPECT_GE(slam.Process(e).entropy, o.localization.entropy_threshold);
   }
-  e.fingerprint = map.node(1).fingerprint;
+  e.fingerprint = map.node(1).fingerprint.Unpack();
   const EventOutcome last = slam.Process(e);
   EXPECT_EQ(last.best_node, 1);
   EXPECT_LT(last.entropy, o.localization.entropy_threshold);

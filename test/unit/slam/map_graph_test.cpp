@@ -17,7 +17,7 @@ TopoMap Triangle() {
   const double xy[3][2] = {{0, 0}, {3, 0}, {3, 2}};
   for (const auto& p : xy) {
     MapNode n;
-    n.fingerprint = FingerprintFromSymbols("cv");
+    n.fingerprint = PackedFingerprint(FingerprintFromSymbols("cv"));
     n.pose = {p[0], p[1], 0.5};
     map.AddNode(n);
   }

@@ -47,7 +47,7 @@ TEST(MapIo, RoundTripsThroughItsFile) {
   EXPECT_EQ(FormatMap(back), FormatMap(map));
   ASSERT_EQ(back.size(), 3u);
   EXPECT_EQ(back.node(1).place, map.node(1).place);
-  EXPECT_EQ(back.node(1).fingerprint, map.node(1).fingerprint);
+  EXPECT_EQ(back.node(1).fingerprint.Unpack(), map.node(1).fingerprint.Unpack());
   EXPECT_EQ(back.node(1).truth_rooms, map.node(1).truth_rooms);
   ASSERT_EQ(back.edges().size(), 2u);
   EXPECT_DOUBLE_EQ(back.edges()[1].distance, 2.0);

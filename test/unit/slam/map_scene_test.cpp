@@ -27,7 +27,7 @@ struct LoopRun {
     const double xy[4][2] = {{0, 0}, {4, 0}, {4, 4}, {0, 4}};
     for (int i = 0; i < 4; ++i) {
       MapNode n;
-      n.fingerprint = FingerprintFromSymbols("cv");
+      n.fingerprint = PackedFingerprint(FingerprintFromSymbols("cv"));
       n.pose = {xy[i][0], xy[i][1], 0};
       n.place.type = i == 0 ? PlaceType::kRoom : PlaceType::kCorridor;
       n.truth_poses = {{xy[i][0] + 100, xy[i][1] - 50, 0}};

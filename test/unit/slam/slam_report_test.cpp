@@ -16,7 +16,7 @@ TEST(SlamReport, TraceReportAndPictures) {
   TopoMap map;
   for (int i = 0; i < 3; ++i) {
     MapNode n;
-    n.fingerprint = FingerprintFromSymbols("ccv");
+    n.fingerprint = PackedFingerprint(FingerprintFromSymbols("ccv"));
     n.pose = {1.0 * i, 0.5 * i, 0};
     n.place.type = i == 1 ? PlaceType::kCorridor : PlaceType::kRoom;
     n.truth_poses = {{2.0 * i, 0, 0}};

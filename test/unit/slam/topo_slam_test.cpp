@@ -17,7 +17,7 @@ TEST(TopoSlam, EntropyGatingBlocksMapWritesAboveAlpha) {
     TopoMap map;
     for (int i = 0; i < 2; ++i) {
       MapNode n;
-      n.fingerprint = FingerprintFromSymbols("ccvvAAbn", 0.8);
+      n.fingerprint = PackedFingerprint(FingerprintFromSymbols("ccvvAAbn", 0.8));
       map.AddNode(n);
     }
     TopoSlamOptions o;
@@ -201,7 +201,7 @@ TopoMap FourPlaces() {
   TopoMap map;
   for (const char* symbols : {"ccvvAAbnGK", "KKKKGGGGff", "ffffbbbbnn", "GKGKGKGKGK"}) {
     MapNode n;
-    n.fingerprint = FingerprintFromSymbols(symbols, 0.8);
+    n.fingerprint = PackedFingerprint(FingerprintFromSymbols(symbols, 0.8));
     map.AddNode(n);
   }
   return map;

@@ -9,7 +9,7 @@
 #include <optional>
 #include <vector>
 
-#include "fp/model/fingerprint.h"
+#include "fp/model/packed_fingerprint.h"
 #include "fp/model/place.h"
 #include "fp/model/place_scan.h"
 
@@ -18,8 +18,9 @@ namespace fp {
 struct MapNode {
   int id = -1;
   /// The place's fingerprint, in the frame of the robot when the node was created; updated
-  /// by FingerprintUpdate while the robot is sure it is here.
-  Fingerprint fingerprint;
+  /// by FingerprintUpdate while the robot is sure it is here. Packed (packed_fingerprint.h):
+  /// read it with fingerprint.Unpack(), set it with PackedFingerprint(f).
+  PackedFingerprint fingerprint;
   PlaceDescription place;
   /// Where the node was created, in the map's frame: the odometry's, re-anchored each time
   /// the robot was sure of a node (topo_slam.h).
