@@ -3,7 +3,8 @@
 // same decisions at every event — believed node, map writes, new nodes, loop closures — and the
 // same belief wherever the dense one is above the floor (the trace prints it to 6 digits), while
 // the sparse loop aligns only a share of the nodes. Measured on every shared log and plan path
-// (both sensor sets) and the intel halves, seeds 1–5: the same decisions everywhere.
+// (both sensor sets) and the intel halves, seeds 1–5: the same decisions everywhere (seed 1
+// again since the scan odometry's keyframes: the same).
 #include <gtest/gtest.h>
 #include <mrpt/system/filesystem.h>
 
