@@ -29,6 +29,7 @@ void PackedBoundProfiles::Store(const BoundProfile& p, Record& r) {
     for (int k = 1; k <= p.count[s]; ++k)
       values_.push_back(RoundDown(p.symbol_prefix[p.start[s] + k]));
   }
+  r.length = static_cast<std::uint32_t>(values_.size() - r.offset);
 }
 
 void PackedBoundProfiles::Reserve(std::size_t references, std::size_t features) {
@@ -43,7 +44,7 @@ void PackedBoundProfiles::Add(const BoundProfile& p) {
 }
 
 void PackedBoundProfiles::Replace(std::size_t i, const BoundProfile& p) {
-  unused_values_ += 2 * std::size_t{records_[i].size};
+  unused_values_ += records_[i].length;
   Store(p, records_[i]);
   if (unused_values_ > values_.size() / 2) {
     // Compact: copy the live values in record order.
@@ -52,7 +53,7 @@ void PackedBoundProfiles::Replace(std::size_t i, const BoundProfile& p) {
     for (Record& r : records_) {
       const auto begin = values_.begin() + r.offset;
       r.offset = static_cast<std::uint32_t>(live.size());
-      live.insert(live.end(), begin, begin + 2 * std::ptrdiff_t{r.size});
+      live.insert(live.end(), begin, begin + static_cast<std::ptrdiff_t>(r.length));
     }
     values_ = std::move(live);
     unused_values_ = 0;
@@ -60,7 +61,7 @@ void PackedBoundProfiles::Replace(std::size_t i, const BoundProfile& p) {
 }
 
 std::size_t PackedBoundProfiles::bytes(std::size_t i) const {
-  return sizeof(Record) + sizeof(float) * 2 * std::size_t{records_[i].size};
+  return sizeof(Record) + sizeof(float) * records_[i].length;
 }
 
 std::size_t BoundProfile::bytes() const {

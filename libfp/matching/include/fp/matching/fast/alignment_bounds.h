@@ -54,10 +54,10 @@ BoundProfile MakeBoundProfile(const Fingerprint& f, bool with_uncertainty);
 
 /// Many references' profiles packed for streaming (one fixed record per reference and one
 /// contiguous array of prefix sums, stored as floats rounded down so that the bounds computed
-/// from them stay lower bounds). A record holds 2·size floats: the sums of the 1, 2, ..., size
-/// smallest u, then per symbol in index order the sums of its 1, 2, ..., count smallest u. The
-/// sums of none (0) and the blocks' starts (the counts' running sum) are not stored: a map
-/// node then costs 56 bytes and 8 per feature here, not 104 and 8 per feature plus 92.
+/// from them stay lower bounds). A record's floats: the sums of the 1, 2, ..., size smallest u,
+/// then per symbol in index order the sums of its 1, 2, ..., count smallest u (2·size in all).
+/// The sums of none (0) and the blocks' starts (the counts' running sum) are not stored: a map
+/// node then costs 60 bytes and 8 per feature here, not 104 and 8 per feature plus 92.
 class PackedBoundProfiles {
  public:
   /// Room for `references` more references of `features` features in all, so that a map
@@ -76,7 +76,8 @@ class PackedBoundProfiles {
  private:
   friend class AlignmentLowerBound;
   struct Record {
-    std::uint32_t offset = 0;  // into values_: 2·size floats, as above
+    std::uint32_t offset = 0;  // into values_, as above
+    std::uint32_t length = 0;  // floats from offset (2·size; counted, as a count may saturate)
     std::uint32_t symbols = 0;
     std::uint16_t size = 0;
     std::array<std::uint16_t, kSymbolCount> count{};
