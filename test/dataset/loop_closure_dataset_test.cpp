@@ -8,6 +8,7 @@
 #include <zlib.h>
 
 #include <string>
+#include <utility>
 
 #include "fp/common/atomic_file.h"
 #include "fp/pipeline/config.h"
@@ -65,8 +66,8 @@ TEST(CarmenLoopsOtherNoise, IntelWithSeed4) {
   mrpt::system::deleteFilesInDirectory(dir, true);
 }
 
-// Measured: intel 135/145 recognised, 0 of 136 merges false, 0.83 nodes per place; aces 27/29,
-// 0/27, 0.89; freiburg-101 31/31, 0/36, 0.72; orebro 17/20, 0/18, 0.96.
+// Measured: intel 136/145 recognised, 0 of 137 merges false, 0.81 nodes per place; aces 27/29,
+// 0/27, 0.89; freiburg-101 31/31, 0/37, 0.72; orebro 17/20, 0/18, 0.96.
 TEST_P(CarmenLoops, RecognisesRevisitsWithoutFalseMerges) {
   const std::string name = GetParam();
   const std::string dir = ScratchDir(name);
@@ -85,8 +86,9 @@ INSTANTIATE_TEST_SUITE_P(SharedLogs, CarmenLoops,
                          });
 
 // A tour through a real plan with both lasers and the camera, then the lasers alone.
-// Measured: office_a 42/51 recognised, 0/42 false, 0.84 nodes per place; lasers alone 45/51,
-// 0/51, 0.78.
+// Measured: office_a 45/51 recognised, 0/48 false, 0.81 nodes per place; lasers alone 45/51,
+// 0/50, 0.80 (before [localization] fingerprint_evidence_features: 42/51, 0/42, 0.84 and
+// 45/51, 0/51, 0.78).
 TEST(PlanLoops, OfficeTourWithBothSensorsAndWithTheLasersAlone) {
   const std::string dir = ScratchDir("office_a");
   const FloorplanRequest r = SharedPlanTour("office_a", dir);
@@ -97,6 +99,23 @@ TEST(PlanLoops, OfficeTourWithBothSensorsAndWithTheLasersAlone) {
   cfg.extract.use_camera = false;
   ExpectLoopsClosed(Map(cfg, r.output, r.truth), "office_a, lasers alone");
   mrpt::system::deleteFilesInDirectory(dir, true);
+}
+
+// Tours with other odometry noise, both sensors, where the camera's long fingerprints made new
+// nodes of revisits before they were tempered ([localization] fingerprint_evidence_features):
+// office_a seed 2 40/52 recognised then, 46/52 now (0/52 false, 0.80 nodes per place; the
+// lasers alone 48/52); lab_intel seed 4 32/45 then, 39/45 now (0/43, 0.84; lasers 40/45).
+TEST(PlanLoops, ToursWithOtherNoiseAndBothSensors) {
+  for (const auto& [plan, seed] : {std::pair<const char*, int>{"office_a", 2}, {"lab_intel", 4}}) {
+    const std::string dir = ScratchDir(std::string(plan) + "_seed" + std::to_string(seed));
+    FloorplanRequest r = SharedPlanTour(plan, dir);
+    r.seed = seed;
+    ASSERT_TRUE(mrpt::system::fileExists(r.floorplan)) << r.floorplan;
+    SimulateFloorplan(r, SimulatorConfig());
+    ExpectLoopsClosed(Map(TopoSlamConfig(), r.output, r.truth),
+                      std::string(plan) + " seed " + std::to_string(seed) + ", both sensors");
+    mrpt::system::deleteFilesInDirectory(dir, true);
+  }
 }
 
 // SENA (MRPT's real corridor loop, real odometry, no ground truth): the loop closes and the map

@@ -11,6 +11,7 @@
 #include "fp/pipeline/config.h"
 #include "fp/pipeline/topo_slam_run.h"
 #include "fp/simulation/simulation.h"
+#include "fp/slam/loop_closure_evaluation.h"
 #include "fp/slam/map_io.h"
 #include "fp/test/small_office.h"
 #include "fp/test/source_dir.h"
@@ -36,11 +37,18 @@ TEST(TopoSlamRegression, MapsTheSmallOfficeThenLocalizesAKidnappedRobotInIt) {
   in.rawlog = tour + ".rawlog";
   in.truth = tour + ".truth";
   const TopoSlamRunResult mapped = RunTopoSlam(cfg, in);
-  // Measured: 50 events, 32 nodes, 34 edges, 3 loop closures, accuracy 100 % (revisits 18/18),
-  // purity 100 %.
+  // Measured: 50 events, 13 nodes, 12 edges, 0 loop closures (the tour goes back along its own
+  // way, so its places form no cycle and a recognised revisit adds no edge), accuracy 100 %,
+  // purity 100 %; 21 of 24 true revisits recognised, no false merge, 0.81 nodes per place.
+  // (Before [localization] fingerprint_evidence_features: 15 nodes, 17 edges, 3 loop
+  // closures, 19 of 24.)
   const SlamEvaluation& m = *mapped.summary.evaluation;
   EXPECT_GE(mapped.summary.events, 40);
-  EXPECT_GE(mapped.summary.loop_closures, 1);
+  const LoopClosureEvaluation closing = EvaluateLoopClosures(mapped.trace);
+  EXPECT_GE(closing.true_revisits, 15);
+  EXPECT_GE(closing.recall.value_or(0.0), 0.8);
+  EXPECT_EQ(closing.false_merges, 0);
+  EXPECT_LE(closing.nodes_per_place.value_or(9.0), 1.0);
   EXPECT_LT(mapped.map.size(), static_cast<std::size_t>(mapped.summary.events));
   EXPECT_GE(m.revisit_events, 8);
   EXPECT_GE(m.revisit_accuracy, 0.85);

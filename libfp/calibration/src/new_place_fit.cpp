@@ -30,6 +30,7 @@ double LogAddExp(double a, double b) {
 // places mapped before it, summarised.
 struct Event {
   double features = 0.0;    // n
+  double tau = 1.0;         // the temperature of its likelihoods (τ, tempered as topo-slam does)
   int own = -1;             // its place's index among the references; -1: a new place
   double log_sum = 0.0;     // S = log Σ_p exp(l_p)
   double log_places = 0.0;  // log P
@@ -64,7 +65,8 @@ std::vector<std::size_t> EventsToScore(const std::vector<std::string>& place_of,
 std::vector<Event> Align(const std::vector<Fingerprint>& sequence,
                          const std::vector<std::string>& place_of,
                          const std::vector<std::size_t>& chosen,
-                         const UncertaintyModel& extracted_with, const MatchingParameters& m) {
+                         const UncertaintyModel& extracted_with, const MatchingParameters& m,
+                         double evidence_features) {
   // The references in time order, and each place's index among them.
   std::vector<std::size_t> references;
   std::map<std::string, int> index;
@@ -87,10 +89,12 @@ std::vector<Event> Align(const std::vector<Fingerprint>& sequence,
       const int own = index.at(place_of[i]);
       Event& e = events[k];
       e.features = static_cast<double>(query.size());
+      // topo-slam's event temperature (pomdp.h, fingerprint_evidence_features).
+      e.tau = evidence_features > 0.0 ? tau * std::max(1.0, e.features / evidence_features) : tau;
       e.own = references[static_cast<std::size_t>(own)] == i ? -1 : own;
       std::vector<double> ll;
       for (std::size_t r = 0; r < references.size() && references[r] < i; ++r) {
-        ll.push_back(-ga.Cost(reweighted[r], query) / tau);
+        ll.push_back(-ga.Cost(reweighted[r], query) / e.tau);
       }
       const double best = *std::max_element(ll.begin(), ll.end());
       double sum = 0.0;
@@ -107,9 +111,9 @@ std::vector<Event> Align(const std::vector<Fingerprint>& sequence,
   return events;
 }
 
-// What the likelihood and the posterior take besides d: τ, m and the prior π of a new place.
+// What the likelihood and the posterior take besides d and the event: m and the prior π of a
+// new place.
 struct Model {
-  double tau;
   double prior_count;                     // m
   double log_prior_new, log_prior_known;  // log π, log(1 − π)
 };
@@ -123,7 +127,7 @@ struct EventTerm {
 };
 
 EventTerm Term(const Event& e, double theta, const Model& m) {
-  const double f = -std::exp(theta) * e.features / m.tau;  // log of the fixed likelihood
+  const double f = -std::exp(theta) * e.features / e.tau;  // log of the fixed likelihood
   const double a = std::log(m.prior_count) + f;
   const double places = std::exp(e.log_places);
   const double log_new = LogAddExp(a, e.log_sum) - std::log(m.prior_count + places);
@@ -187,11 +191,10 @@ NewPlaceFit FitNewPlaceLikelihood(const std::vector<Fingerprint>& sequence,
                                   const NewPlaceOptions& options) {
   NewPlaceFit r;
   r.before = r.after = dissimilarity;
-  const double tau = parameters.costs.probability_temperature;
   const auto events_of = [&](std::size_t from, std::size_t to) {
     return Align(sequence, place_of,
                  EventsToScore(place_of, from, to, options.min_events_apart, options.max_events),
-                 extracted_with, parameters);
+                 extracted_with, parameters, options.evidence_features);
   };
   const std::vector<Event> fit = events_of(0, held_out_from);
   const std::vector<Event> held = events_of(held_out_from, sequence.size());
@@ -201,8 +204,7 @@ NewPlaceFit FitNewPlaceLikelihood(const std::vector<Fingerprint>& sequence,
   // π: the share of new places among the fitted events (for the held-out ones too). m = 0 would
   // leave d nothing to weigh.
   const double prior_new = (new_places + 0.5) / (static_cast<double>(fit.size()) + 1.0);
-  const Model m{tau, std::max(options.prior_count, 1e-9), std::log(prior_new),
-                std::log1p(-prior_new)};
+  const Model m{std::max(options.prior_count, 1e-9), std::log(prior_new), std::log1p(-prior_new)};
   double theta = std::log(dissimilarity);
   r.fit_before = r.fit_after = ScoreEvents(fit, theta, m);
   r.held_out_before = r.held_out_after = ScoreEvents(held, theta, m);
@@ -216,7 +218,7 @@ NewPlaceFit FitNewPlaceLikelihood(const std::vector<Fingerprint>& sequence,
   // per feature.
   double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
   for (const Event& e : fit) {
-    const double per_feature = -e.best * tau / std::max(e.features, 1.0);
+    const double per_feature = -e.best * e.tau / std::max(e.features, 1.0);
     if (per_feature > 0.0) lo = std::min(lo, per_feature), hi = std::max(hi, per_feature);
   }
   if (hi > 0.0) {

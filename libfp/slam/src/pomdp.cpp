@@ -17,6 +17,7 @@ const OptionTable<LocalizationOptions>& LocalizationOptions::Table() {
       RealKey("odometry_sigma", &O::odometry_sigma, Above(0)),
       RealKey("odometry_sigma_relative", &O::odometry_sigma_relative, AtLeast(0)),
       RealKey("place_type_agreement", &O::place_type_agreement, Interval('[', 0, 1, ']')),
+      RealKey("fingerprint_evidence_features", &O::fingerprint_evidence_features, AtLeast(0)),
       RealKey("new_place_weight", &O::new_place_weight, AtLeast(0)),
       RealKey("near_move_weight", &O::near_move_weight, AtLeast(0)),
       RealKey("drift_per_metre", &O::drift_per_metre, AtLeast(0)),

@@ -221,7 +221,7 @@ TopoSlam::Localization TopoSlam::Localize(const PlaceEvent& e,
   }
   std::vector<double> prior = std::move(prediction.nodes);  // room for one more: pomdp.h
   prior.push_back(prediction.new_place);
-  const double tau = options_.matching.probability_temperature;
+  const double tau = EventTemperature(e);
   Localization loc;
   loc.costs.assign(n, std::numeric_limits<double>::quiet_NaN());
   loc.rotations.assign(n, 0);
@@ -315,13 +315,19 @@ void TopoSlam::PoolUnlikelyNodes(const std::vector<char>& aligned) {
   pooled_ = pooled;
 }
 
+double TopoSlam::EventTemperature(const PlaceEvent& e) const {
+  const double tau = options_.matching.probability_temperature;
+  const double cap = options_.localization.fingerprint_evidence_features;
+  if (cap <= 0.0) return tau;
+  return tau * std::max(1.0, static_cast<double>(e.fingerprint.size()) / cap);
+}
+
 double TopoSlam::NewPlaceLogLikelihood(const PlaceEvent& e,
                                        const std::vector<double>& log_likelihood,
                                        const std::vector<std::size_t>& sample) const {
   const LocalizationOptions& lo = options_.localization;
   const double fixed = -options_.map_update.new_node_dissimilarity *
-                       static_cast<double>(e.fingerprint.size()) /
-                       options_.matching.probability_temperature;
+                       static_cast<double>(e.fingerprint.size()) / EventTemperature(e);
   if (lo.new_place_likelihood == NewPlaceLikelihood::kFixed || sample.empty()) return fixed;
   // log((m·exp(fixed) + Σ_s exp(ll_s)) / (m + |sample|)), m = new_place_prior_count, shifted by
   // the maximum so that it does not underflow.

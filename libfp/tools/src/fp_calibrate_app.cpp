@@ -184,6 +184,7 @@ class FpCalibrateApp : public App {
     }
     NewPlaceOptions o;
     o.prior_count = cfg.localization.new_place_prior_count;
+    o.evidence_features = cfg.localization.fingerprint_evidence_features;
     o.min_events_apart = apart_.getValue();
     const auto held_out_from = static_cast<std::size_t>(
         std::floor((1.0 - hold_out) * static_cast<double>(sequence.size())));

@@ -167,6 +167,9 @@ TEST(NewPlaceFit, ADissimilarityAboveEveryCostIsBroughtBetweenNewPlacesAndRevisi
   const std::size_t held_out_from = d.sequence.size() * 3 / 4;
   NewPlaceOptions o;
   o.min_events_apart = 1;
+  // τ as it is: with these places' 24 features tempered by half (the default cap of 12), the
+  // fit's d = 0.26 does not raise the held-out objective here and is not kept.
+  o.evidence_features = 0.0;
   // 5 per feature: far above what any two of these fingerprints cost, so the fixed likelihood
   // is nothing beside the map's: no event is taken for a new place.
   const NewPlaceFit r = FitNewPlaceLikelihood(d.sequence, d.places, held_out_from,
@@ -184,6 +187,37 @@ TEST(NewPlaceFit, ADissimilarityAboveEveryCostIsBroughtBetweenNewPlacesAndRevisi
   EXPECT_GT(r.fit_after.new_right, 0.9);
   EXPECT_GT(r.fit_after.new_right + r.fit_after.revisit_right,
             r.fit_before.new_right + r.fit_before.revisit_right + 0.25);
+}
+
+TEST(NewPlaceFit, TempersAnEventOfManyFeaturesAsTopoSlamDoes) {
+  // Every event has 24 features (revisits are copies): a cap of 6 features' worth is τ × 4.
+  std::mt19937 rng(5);
+  Drive d;
+  for (int p = 0; p < 12; ++p) {
+    d.sequence.push_back(MakePlace(rng, UncertaintyModel()));
+    d.places.push_back("p" + std::to_string(p));
+    if (p < 2) continue;
+    d.sequence.push_back(d.sequence[d.sequence.size() - 3]);
+    d.places.push_back(d.places[d.places.size() - 3]);
+  }
+  NewPlaceOptions capped;
+  capped.min_events_apart = 1;
+  capped.evidence_features = 6.0;
+  NewPlaceOptions uncapped = capped;
+  uncapped.evidence_features = 0.0;
+  MatchingParameters hot;
+  hot.costs.probability_temperature = 4.0;
+  const std::size_t held_out_from = d.sequence.size() * 3 / 4;
+  const NewPlaceFit a = FitNewPlaceLikelihood(
+      d.sequence, d.places, held_out_from, UncertaintyModel(), MatchingParameters(), 0.2, capped);
+  const NewPlaceFit b = FitNewPlaceLikelihood(d.sequence, d.places, held_out_from,
+                                              UncertaintyModel(), hot, 0.2, uncapped);
+  const NewPlaceFit c = FitNewPlaceLikelihood(
+      d.sequence, d.places, held_out_from, UncertaintyModel(), MatchingParameters(), 0.2, uncapped);
+  EXPECT_NEAR(a.fit_before.mean_log_probability, b.fit_before.mean_log_probability, 1e-12);
+  EXPECT_NEAR(a.after, b.after, 1e-9 * b.after);
+  // The premise: the temperature matters to the objective.
+  EXPECT_GT(std::abs(a.fit_before.mean_log_probability - c.fit_before.mean_log_probability), 1e-3);
 }
 
 TEST(NewPlaceFit, WithoutNewPlacesInTheFittedPartTheBaseIsKept) {

@@ -37,6 +37,35 @@ TEST(TopoSlam, EntropyGatingBlocksMapWritesAboveAlpha) {
   }
 }
 
+// The belief in node 0 after one event whose 28 features match node 0 better than node 1.
+double BeliefInTheBetterNode(double temperature, double evidence_features) {
+  TopoMap map;
+  for (const char* symbols : {"ccvvAAbccvvAAbccvvAAbccvvAAb", "cvcvAbAcvcvAbAcvcvAbAcvcvAbA"}) {
+    MapNode n;
+    n.fingerprint = PackedFingerprint(FingerprintFromSymbols(symbols, 0.8));
+    map.AddNode(n);
+  }
+  TopoSlamOptions o;
+  o.localization.new_place_weight = 0.0;  // only the two known nodes compete
+  o.matching.probability_temperature = temperature;
+  o.localization.fingerprint_evidence_features = evidence_features;
+  TopoSlam slam(o, map);
+  PlaceEvent e;
+  e.fingerprint = FingerprintFromSymbols("ccvvAAbccvvAAbccvvAAbccvvAAb", 0.8);
+  const EventOutcome out = slam.Process(e);
+  EXPECT_EQ(out.best_node, 0);
+  return out.best_belief;
+}
+
+TEST(TopoSlam, ALongFingerprintCountsAsMuchEvidenceAsItsCapOfFeatures) {
+  // 28 features, at most 7 features' worth: the likelihoods of a temperature 4 times as high.
+  EXPECT_NEAR(BeliefInTheBetterNode(1.0, 7.0), BeliefInTheBetterNode(4.0, 0.0), 1e-12);
+  // A cap of at least the fingerprint's length changes nothing.
+  EXPECT_EQ(BeliefInTheBetterNode(1.0, 28.0), BeliefInTheBetterNode(1.0, 0.0));
+  // The premise: the cap makes the belief less sure, not the same.
+  EXPECT_LT(BeliefInTheBetterNode(1.0, 7.0), BeliefInTheBetterNode(1.0, 0.0) - 0.01);
+}
+
 // A loop of places, each with its own random features; a revisit sees each place turned, with
 // features missed and bearings jittered.
 struct SyntheticWorld {
@@ -173,6 +202,10 @@ TEST(TopoSlam, ASparseLoopKidnappedWhileSureSearchesTheMapAndIsRightAgain) {
   TopoSlamOptions o;
   o.localization.new_place_sample = 8;
   o.localization.top_k = 4;
+  // Each likelihood at full strength, so that the nodes the motion model tracks after the
+  // kidnapping explain the next event clearly worse than an average place (tempered, the
+  // unmodelled moves alone carry it back here, without a search).
+  o.localization.fingerprint_evidence_features = 0.0;
   TopoSlam mapper(o);
   for (int i = 0; i < n; ++i) mapper.Process(Visit(w, i, rng, i));
   ASSERT_EQ(mapper.map().size(), static_cast<std::size_t>(n));

@@ -6,7 +6,8 @@
 //   L_new = (m · exp(−d · n / τ) + Σ_p exp(−c_p / τ)) / (m + P),
 // the average likelihood of the P places mapped so far, with m = new_place_prior_count places
 // at the fixed likelihood of a match of d = new_node_dissimilarity per feature (n the event's
-// features, c_p its cost against place p, τ the temperature). The map average alone cannot tell
+// features, c_p its cost against place p, τ the temperature, as topo-slam tempers it for an
+// event of n features: pomdp.h, fingerprint_evidence_features). The map average alone cannot tell
 // a new place from a known one — it is what a new place looks like on average — so d is what
 // the fit moves: the cost per feature above which a match says "not here".
 //
@@ -43,6 +44,9 @@ namespace fp {
 struct NewPlaceOptions {
   /// m: the prior count of places at the fixed likelihood ([localization] new_place_prior_count).
   double prior_count = 5.0;
+  /// The features' worth of evidence a fingerprint counts as at most: an event of n features
+  /// takes τ·max(1, n / this) ([localization] fingerprint_evidence_features; 0: τ).
+  double evidence_features = 12.0;
   /// An event at a known place counts as a revisit when that place's reference is at least this
   /// many events earlier.
   int min_events_apart = 10;

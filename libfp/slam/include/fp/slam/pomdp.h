@@ -63,6 +63,13 @@ struct LocalizationOptions : public TableOptions<LocalizationOptions> {
   double odometry_sigma = 0.5;           ///< metres
   double odometry_sigma_relative = 0.2;  ///< per metre of the candidate move
   double place_type_agreement = 0.8;
+  /// A fingerprint's log-likelihood −cost/τ counts at most this many features' worth: an
+  /// event's fingerprint of N features takes τ·max(1, N / this). An alignment's cost sums over
+  /// its features, so it, and its spread between a revisit and another place, grow with how
+  /// many features the sensors cut the same surroundings into (a camera's edges and patches
+  /// beside two lasers' corners), while the evidence of one look at a place does not. 0: off.
+  /// 12 is about what a single 180° laser sees (its fingerprints are left as they were).
+  double fingerprint_evidence_features = 12.0;
   /// Weight of "drove to a place not in the map" among a node's moves (0: never).
   double new_place_weight = 0.1;
   /// Weight of a move to a node no edge joins, where the two nodes' poses put it (a revisit).

@@ -155,6 +155,9 @@ class TopoSlam {
                   EventOutcome& out);
   void RememberSure(int node, int event, const Pose2D& odometry);
   int CreateNode(const PlaceEvent& event);
+  // The temperature of this event's fingerprint likelihoods (pomdp.h,
+  // fingerprint_evidence_features).
+  double EventTemperature(const PlaceEvent& event) const;
   // log P(observation | a place not in the map), from the fingerprint likelihoods of the
   // nodes in `sample` (pomdp.h, new_place_likelihood).
   double NewPlaceLogLikelihood(const PlaceEvent& event, const std::vector<double>& log_likelihood,
