@@ -10,7 +10,7 @@ namespace fp {
 std::string FormatTraceCsv(const std::vector<EventOutcome>& trace) {
   std::string out =
       "event,time,odom_x,odom_y,odom_phi,best_node,belief,entropy,cost,map_written,new_node,"
-      "loop_closure,truth_x,truth_y,truth_phi,truth_room\n";
+      "loop_closure,truth_x,truth_y,truth_phi,truth_room,new_place_belief\n";
   char line[512];
   for (const EventOutcome& o : trace) {
     std::snprintf(line, sizeof(line), "%d,%.6f,%.4f,%.4f,%.5f,%d,%.6g,%.6g,%.6g,%d,%d,%d", o.event,
@@ -19,11 +19,14 @@ std::string FormatTraceCsv(const std::vector<EventOutcome>& trace) {
                   o.loop_closure ? 1 : 0);
     out += line;
     if (o.truth) {
-      std::snprintf(line, sizeof(line), ",%.4f,%.4f,%.5f,%d\n", o.truth->pose.x, o.truth->pose.y,
+      std::snprintf(line, sizeof(line), ",%.4f,%.4f,%.5f,%d", o.truth->pose.x, o.truth->pose.y,
                     o.truth->pose.phi, o.truth->room);
     } else {
-      std::snprintf(line, sizeof(line), ",,,,\n");
+      std::snprintf(line, sizeof(line), ",,,,");
     }
+    out += line;
+    // Added after the truth columns (issue 13), so that the earlier columns keep their places.
+    std::snprintf(line, sizeof(line), ",%.6g\n", o.new_place_belief);
     out += line;
   }
   return out;

@@ -127,6 +127,7 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
   const bool was_sure =
       last_node_ >= 0 && out.event - last_node_event_ <= options_.localization.max_unsure_events;
   const Pose2D from_last = was_sure ? RelativePose(last_node_odometry_, e.odometry) : Pose2D{};
+  out.new_place_belief = loc.new_place;
   if (options_.mapping && loc.new_place > *std::max_element(loc.nodes.begin(), loc.nodes.end())) {
     // No node matches well enough for this drive: a new place.
     AddPlace(e, was_sure, from_last, out);
@@ -178,6 +179,7 @@ void TopoSlam::StartMap(const PlaceEvent& e, EventOutcome& out) {
   belief_ = {1.0};
   pooled_ = 0.0;
   out.best_belief = 1.0;
+  out.new_place_belief = 1.0;  // nothing is mapped yet
   out.map_written = out.new_node = true;
   RememberSure(out.best_node, out.event, e.odometry);
 }

@@ -30,12 +30,16 @@ TEST(SlamReport, TraceReportAndPictures) {
     trace[i].best_node = i;
     trace[i].best_belief = 0.9;
     trace[i].entropy = 0.2 * i;
+    trace[i].new_place_belief = 0.25 * i;
     trace[i].truth = TruthRecord{1.0 * i, {2.0 * i, 0, 0}, i, i};
   }
   trace[2].truth.reset();
   const std::string csv = FormatTraceCsv(trace);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
-  EXPECT_NE(csv.find(",,,,\n"), std::string::npos);  // the event without truth
+  // The column added last keeps the earlier ones in their places.
+  EXPECT_EQ(csv.find("truth_x,truth_y,truth_phi,truth_room,new_place_belief\n"), 98u) << csv;
+  EXPECT_NE(csv.find(",2.0000,0.0000,0.00000,1,0.25\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",,,,0.5\n"), std::string::npos) << csv;  // the event without truth
 
   SlamRunSummary s;
   s.events = 3;

@@ -258,12 +258,15 @@ TEST(TopoSlam, TheMapAverageNewPlaceLikelihoodRecognisesAPoorlyMatchingRevisit) 
   const EventOutcome average = PoorRevisit(NewPlaceLikelihood::kMapAverage, 0.0);
   EXPECT_FALSE(average.new_node);
   EXPECT_EQ(average.best_node, 0);
+  EXPECT_LT(average.new_place_belief, average.best_belief);
   // The premise: the revisit costs well above the fixed new place's 0.1 per feature (1 here),
   // by more than the log prior odds of node 0 against a new place (ln 2.75 from a uniform
   // belief over four nodes, staying weighing 1, new place and unmodelled move 0.1 each).
   EXPECT_GT(average.best_cost, 1.0 + 2.0);
   // Measured against a fixed dissimilarity, it is a new place.
-  EXPECT_TRUE(PoorRevisit(NewPlaceLikelihood::kFixed, 0.0).new_node);
+  const EventOutcome fixed = PoorRevisit(NewPlaceLikelihood::kFixed, 0.0);
+  EXPECT_TRUE(fixed.new_node);
+  EXPECT_GT(fixed.new_place_belief, 0.5);
   // Many prior places at the fixed likelihood outweigh the map's four nodes: as fixed.
   EXPECT_TRUE(PoorRevisit(NewPlaceLikelihood::kMapAverage, 1e6).new_node);
 }

@@ -82,8 +82,12 @@ struct EventOutcome {
   Pose2D odometry;
   int best_node = -1;        ///< argmax of the belief after the event (-1: empty map)
   double best_belief = 0.0;  ///< its probability
-  double entropy = 0.0;      ///< H(b) after the event, nats
-  double best_cost = 0.0;    ///< matching cost against the best node (0 for a new node)
+  /// The probability of "a place not in the map" after the event (the POMDP's extra state),
+  /// before best_belief is normalised over the nodes: with mapping, above every node's it makes
+  /// a new node; without, the robot believes itself off the map, whatever best_belief says.
+  double new_place_belief = 0.0;
+  double entropy = 0.0;    ///< H(b) after the event, nats
+  double best_cost = 0.0;  ///< matching cost against the best node (0 for a new node)
   bool map_written = false;
   bool new_node = false;
   bool loop_closure = false;
