@@ -25,6 +25,12 @@ add_test(NAME table1_offices_Freiburg52_scan
                  Freiburg52_scan ${CMAKE_CURRENT_BINARY_DIR}/table1_offices)
 set_tests_properties(table1_offices_Freiburg52_scan PROPERTIES LABELS regression
                      ENVIRONMENT "FP_BIN_DIR=${PROJECT_BINARY_DIR}/apps")
+# The same with the heading known to within 15° (fp-eval --heading-window), on another plan.
+add_test(NAME table1_offices_known_heading_lab_intel
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/table1_regression.py
+                 offices-known-heading lab_intel ${CMAKE_CURRENT_BINARY_DIR}/table1_offices)
+set_tests_properties(table1_offices_known_heading_lab_intel PROPERTIES LABELS regression
+                     ENVIRONMENT "FP_BIN_DIR=${PROJECT_BINARY_DIR}/apps")
 
 # The README's "Your own data" example, run as written (exit 77: its MRPT dataset is absent).
 add_test(NAME readme_own_data

@@ -16,6 +16,10 @@ regression (ctest label "regression"). Standard library only.
                                           --simulator-config apps/fp-simulate/realistic.ini;
                                           writes OUT_DIR/PLAN_offices.json and checks it against
                                           MEASURED_OFFICES
+  table1_regression.py offices-known-heading PLAN OUT_DIR  the same with the heading known to
+                                          within 15 degrees (--heading-window 15, as the paper
+                                          matched: "the orientation of the robot was
+                                          approximately the same"); MEASURED_KNOWN_HEADING
 
 The floors are the figures measured when this test was written, less a margin (5 points of
 success rate, 0.25 of mean rank), so that a change that makes matching clearly worse fails
@@ -55,13 +59,18 @@ MEASURED_OFFICES = {
     "Freiburg52_scan": {"min_energy": (77.14, 1.86), "global_alignment": (78.57, 1.79),
                         "global_alignment_uncertainty": (74.29, 1.80)},
 }
+# The same with --heading-window 15 (one plan).
+MEASURED_KNOWN_HEADING = {
+    "lab_intel": {"min_energy": (78.57, 1.76), "global_alignment": (82.86, 1.51),
+                  "global_alignment_uncertainty": (84.29, 1.63)},
+}
 SUCCESS_MARGIN = 5.0
 RANK_MARGIN = 0.25
 
 
-def run(plan, out_dir, offices=False):
+def run(plan, out_dir, offices=False, known_heading=False):
     os.makedirs(out_dir, exist_ok=True)
-    stem = plan + ("_offices" if offices else "")
+    stem = plan + ("_offices" if offices else "") + ("_known_heading" if known_heading else "")
     out = os.path.join(out_dir, stem + ".json")
     work = os.path.join(out_dir, stem)
     cmd = ["bash", os.path.join(ROOT, "scripts", "table1"),
@@ -73,10 +82,13 @@ def run(plan, out_dir, offices=False):
                 os.path.join(ROOT, "apps", "fp-simulate", "realistic.ini")]
     else:
         cmd += ["--room-kind", "any"]
+    if known_heading:
+        cmd += ["--heading-window", "15"]
     subprocess.run(cmd, check=True)
     with open(out) as f:
         report = json.load(f)
-    measured = MEASURED_OFFICES if offices else MEASURED
+    measured = (MEASURED_KNOWN_HEADING if known_heading
+                else MEASURED_OFFICES if offices else MEASURED)
     failures = []
     for m in MATCHERS:
         got = report["matchers"][m]
@@ -117,6 +129,9 @@ def main():
         failures = run(sys.argv[2], sys.argv[3])
     elif len(sys.argv) == 4 and sys.argv[1] == "offices" and sys.argv[2] in MEASURED_OFFICES:
         failures = run(sys.argv[2], sys.argv[3], offices=True)
+    elif (len(sys.argv) == 4 and sys.argv[1] == "offices-known-heading"
+          and sys.argv[2] in MEASURED_KNOWN_HEADING):
+        failures = run(sys.argv[2], sys.argv[3], offices=True, known_heading=True)
     elif len(sys.argv) == 3 and sys.argv[1] == "order":
         failures = order(sys.argv[2])
     else:

@@ -38,6 +38,7 @@ fp_unit_tests(matching
   matcher_test.cpp
   global_alignment_test.cpp
   min_energy_test.cpp
+  heading_window_test.cpp
   all_rotation_alignment_test.cpp
   map_matcher_test.cpp
   scan_alignment_test.cpp

@@ -13,6 +13,7 @@
 #include "fp/evaluation/fourier_signature.h"
 #include "fp/evaluation/place_descriptor.h"
 #include "fp/evaluation/sift_descriptors.h"
+#include "fp/matching/heading_window.h"
 #include "fp/model/fingerprint_io.h"
 
 namespace fp {
@@ -62,7 +63,28 @@ std::optional<double> FitTemperature(const std::vector<std::vector<double>>& cos
 }  // namespace
 
 Ranker MatcherRanker(const Matcher& matcher, const std::vector<Fingerprint>& references,
-                     const std::vector<Fingerprint>& queries) {
+                     const std::vector<Fingerprint>& queries,
+                     std::optional<double> heading_window) {
+  if (heading_window) {
+    for (const auto* set : {&references, &queries}) {
+      for (const Fingerprint& f : *set) {
+        if (!f.pose) {
+          throw Error("a known heading needs every fingerprint's pose; '" + f.id + "' (label '" +
+                      f.label + "') has none");
+        }
+      }
+    }
+    return [&matcher, &references, &queries, window = *heading_window](std::size_t q) {
+      QueryScores s;
+      for (const Fingerprint& r : references) {
+        const MatchResult m =
+            MatchWithinHeading(matcher, r, queries[q], queries[q].pose->phi - r.pose->phi, window);
+        s.costs.push_back(m.cost);
+        s.headings.push_back(m.heading);
+      }
+      return s;
+    };
+  }
   // RankReferences gives each reference's MatchResult, through the fast exact engine for global
   // alignment; the protocol wants them in reference order.
   return [&matcher, &references, &queries](std::size_t q) {

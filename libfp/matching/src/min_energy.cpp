@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+
+#include "fp/common/error.h"
 
 namespace fp {
 namespace {
@@ -114,6 +117,23 @@ MatchResult MinimumEnergy::Match(const Fingerprint& reference, const Fingerprint
   }
   best.heading = HeadingFromPath(reference, query, best.path);
   return best;
+}
+
+MatchResult MinimumEnergy::MatchAtRotation(const Fingerprint& reference, const Fingerprint& query,
+                                           int rotation) const {
+  const int n = static_cast<int>(query.size());
+  if (rotation < 0 || rotation >= std::max(n, 1)) {
+    throw Error("MinimumEnergy: rotation " + std::to_string(rotation) + " out of range for " +
+                std::to_string(n) + " query features");
+  }
+  std::vector<double> scratch;
+  Rotation rot = MatchRotation(reference, query, rotation, scratch);
+  MatchResult out;
+  out.cost = rot.energy;
+  out.rotation = rotation;
+  out.path = std::move(rot.path);
+  out.heading = HeadingFromPath(reference, query, out.path);
+  return out;
 }
 
 }  // namespace fp

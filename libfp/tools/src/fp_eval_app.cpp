@@ -1,7 +1,10 @@
 // fp-eval: the paper's Table 1 protocol (§6) on labelled fingerprints — right classifications
 // and mean rank per matcher, with recall@k, confusion matrices, heading errors and the fitted
 // cost → probability temperature, and the peer baselines in the same harness.
+#include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "fp/common/atomic_file.h"
 #include "fp/evaluation/place_recognition.h"
@@ -43,12 +46,28 @@ class FpEvalApp : public App {
                      false, "", "FILE.desc", cmd()),
         query_descriptors_("", "query-descriptors",
                            "Descriptors of --queries' fingerprints (default: --descriptors)", false,
-                           "", "FILE.desc", cmd()) {
+                           "", "FILE.desc", cmd()),
+        heading_window_("", "heading-window",
+                        "The robot's heading is known to within +-DEG (from the fingerprints' "
+                        "poses; the paper's Table 1): the matchers only take rotations whose "
+                        "heading lies within it (default: unknown, all rotations)",
+                        false, -1.0, "DEG", cmd()) {
     RetireLetter('d', "the descriptors are --descriptors (-d is topo-slam's output folder)");
   }
 
   void Run() override {
     if (!json_.getValue().empty()) CheckWritable(json_.getValue());  // before the evaluation
+    std::optional<double> heading_window;
+    if (heading_window_.isSet()) {
+      const double deg = heading_window_.getValue();
+      if (!(deg >= 0.0 && deg <= 180.0)) {
+        char text[64];
+        std::snprintf(text, sizeof(text), "%g", deg);
+        throw UsageError(std::string("--heading-window ") + text +
+                         ": must be between 0 and 180 degrees");
+      }
+      heading_window = deg * M_PI / 180.0;
+    }
     const Config cfg = LoadConfig(config_.getValue());
     const auto kinds = ParseMatcherList(matchers_.getValue(), "--matchers");
     const RecognitionSets sets = ReadRecognitionSets(protocol_.getValue(), input_.getValue(),
@@ -56,9 +75,9 @@ class FpEvalApp : public App {
     std::vector<RecognitionResult> results;
     for (MatcherKind kind : kinds) {
       const auto matcher = MakeMatcher(kind, cfg.matching);
-      results.push_back(
-          EvaluateRecognition(std::string(MatcherName(kind)), sets,
-                              MatcherRanker(*matcher, sets.references, sets.queries)));
+      results.push_back(EvaluateRecognition(
+          std::string(MatcherName(kind)), sets,
+          MatcherRanker(*matcher, sets.references, sets.queries, heading_window)));
     }
     // The peer baselines, in the same harness, reported apart from the matchers.
     std::vector<RecognitionResult> baselines;
@@ -84,6 +103,7 @@ class FpEvalApp : public App {
  private:
   TCLAP::ValueArg<std::string> input_, refs_, queries_, protocol_, matchers_, config_, json_,
       descriptors_, query_descriptors_;
+  TCLAP::ValueArg<double> heading_window_;
 };
 
 }  // namespace

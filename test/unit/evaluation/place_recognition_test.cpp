@@ -47,6 +47,28 @@ TEST(PlaceRecognition, PerfectRankerScoresAsThePaperCounts) {
   EXPECT_GT(*r.fitted_temperature, 0.0);
 }
 
+TEST(PlaceRecognition, AKnownHeadingTakesTheTurnThePosesSayAndNeedsThem) {
+  // "cvcvcv" (a feature every 60°) looks the same after every turn of two features; the query is
+  // it seen by a robot turned by 60°, as its pose says: it fits exactly at 60°, 180° and 300°.
+  const std::vector<Fingerprint> refs = {Labelled("cvcvcv", "a"), Labelled("AAbbGG", "b")};
+  std::vector<Fingerprint> queries = {Labelled("cvcvcv", "a", M_PI / 3)};
+  for (Feature& f : queries[0].features) f.bearing = WrapBearing(f.bearing - M_PI / 3);
+  std::stable_sort(queries[0].features.begin(), queries[0].features.end(),
+                   [](const Feature& x, const Feature& y) { return x.bearing < y.bearing; });
+  const GlobalAlignment ga(CostModel(), true);
+  const QueryScores told = MatcherRanker(ga, refs, queries, 10 * M_PI / 180)(0);
+  EXPECT_NEAR(told.costs[0], 0.0, 1e-9);
+  EXPECT_LT(AngularDistance(told.headings[0], M_PI / 3), 1e-6);
+  // Told a turn of 120° (a pose that says so): within 10° of it every rotation puts a 'c' on a
+  // 'v'.
+  queries[0].pose->phi = 2 * M_PI / 3;
+  const QueryScores misled = MatcherRanker(ga, refs, queries, 10 * M_PI / 180)(0);
+  EXPECT_GT(misled.costs[0], 0.1);
+  // Without a pose the known heading has nothing to come from.
+  queries[0].pose.reset();
+  EXPECT_THROW(MatcherRanker(ga, refs, queries, 0.1), Error);
+}
+
 TEST(PlaceRecognition, AQueryNothingScoresIsWrongAndPredictsNoLabel) {
   // A baseline whose sensor the second query lacks: every reference is at +inf from it.
   const std::vector<Fingerprint> refs = {Labelled("c", "a"), Labelled("v", "b")};

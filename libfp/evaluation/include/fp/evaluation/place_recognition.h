@@ -69,9 +69,14 @@ RecognitionResult EvaluateRecognition(const std::string& name,
                                       const std::vector<Fingerprint>& queries, const Ranker& ranker,
                                       const std::vector<int>& held_out = {});
 
-/// The ranker of a matcher (all rotations; heading from the match).
+/// The ranker of a matcher (all rotations; heading from the match). With `heading_window`
+/// (radians): the robot's heading is known to within it — the query's relative to a reference
+/// is query.pose.phi − reference.pose.phi — and only the rotations whose heading lies within it
+/// compete (heading_window.h; the paper's Table 1). Then every fingerprint needs a pose: a
+/// missing one is an fp::Error naming it.
 Ranker MatcherRanker(const Matcher& matcher, const std::vector<Fingerprint>& references,
-                     const std::vector<Fingerprint>& queries);
+                     const std::vector<Fingerprint>& queries,
+                     std::optional<double> heading_window = std::nullopt);
 
 /// The ranker of a peer baseline: the χ² distance between descriptors (place_descriptor.h),
 /// no heading. `references[r]` and `queries[q]` are the descriptors of the r-th reference and

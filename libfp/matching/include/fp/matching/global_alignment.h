@@ -28,7 +28,7 @@ class GlobalAlignment : public Matcher {
   /// best rotation (MapMatcher, RankReferences) get the path in O(m·n) instead of O(m·n²).
   /// Throws fp::Error for a rotation out of range (as CostAtRotation).
   MatchResult MatchAtRotation(const Fingerprint& reference, const Fingerprint& query,
-                              int rotation) const;
+                              int rotation) const override;
 
   /// Cost of aligning the reference with the query read from its feature `rotation`
   /// (0 <= rotation < query.size(), or 0 for an empty query).

@@ -58,6 +58,10 @@ class Matcher {
   virtual MatchResult Match(const Fingerprint& reference, const Fingerprint& query) const = 0;
   /// The cost of Match(reference, query) without the path (faster).
   virtual double Cost(const Fingerprint& reference, const Fingerprint& query) const = 0;
+  /// Match restricted to one rotation (0 <= rotation < query.size(), or 0 for an empty query):
+  /// that rotation's cost, path and heading. Throws fp::Error for a rotation out of range.
+  virtual MatchResult MatchAtRotation(const Fingerprint& reference, const Fingerprint& query,
+                                      int rotation) const = 0;
 };
 
 /// The matcher of a kind with the given costs.

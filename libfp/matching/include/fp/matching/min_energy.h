@@ -25,6 +25,8 @@ class MinimumEnergy : public Matcher {
   MatcherKind kind() const override { return MatcherKind::kMinimumEnergy; }
   MatchResult Match(const Fingerprint& reference, const Fingerprint& query) const override;
   double Cost(const Fingerprint& reference, const Fingerprint& query) const override;
+  MatchResult MatchAtRotation(const Fingerprint& reference, const Fingerprint& query,
+                              int rotation) const override;
 
  private:
   struct Rotation {

@@ -1,0 +1,20 @@
+// Matching when the robot's heading is known: the paper's Table 1 (§6) was measured with "the
+// orientation of the robot approximately the same" at every place, its strings matched at that
+// orientation rather than over all rotations ("this simplification could be omitted by ...
+// considering all rotations"). Over all rotations a room of another, similar shape often
+// aligns best at a turn the robot did not make; with a compass, or a heading known from the
+// poses, only the rotations whose heading lies near the known one may compete.
+#pragma once
+
+#include "fp/matching/matcher.h"
+#include "fp/model/fingerprint.h"
+
+namespace fp {
+
+/// The best of `matcher`'s rotations of `query` whose heading (MatchResult::heading) lies within
+/// `window` radians of `heading` (the query robot's heading relative to the reference robot's);
+/// cost +inf, with rotation 0 and no path, when none does. A window of π or more is Match.
+MatchResult MatchWithinHeading(const Matcher& matcher, const Fingerprint& reference,
+                               const Fingerprint& query, double heading, double window);
+
+}  // namespace fp

@@ -1,0 +1,84 @@
+#include "fp/matching/heading_window.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "fp/common/error.h"
+#include "fp/matching/global_alignment.h"
+#include "fp/matching/min_energy.h"
+#include "fp/model/fingerprint_builder.h"
+
+namespace fp {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// A place of 12 random features and the same place seen by a robot turned by `turn`.
+struct TurnedPair {
+  Fingerprint reference, query;
+};
+
+TurnedPair MakeTurnedPair(unsigned seed, double turn) {
+  std::mt19937 rng(seed);
+  const FingerprintBuilder builder{FingerprintBuilderOptions(), UncertaintyModel()};
+  std::uniform_real_distribution<double> bearing(0, 2 * M_PI);
+  const char kSymbols[] = "vABcb";
+  std::vector<Feature> fs;
+  for (int i = 0; i < 12; ++i) fs.push_back({kSymbols[rng() % 5], bearing(rng), 0.9, 1.0});
+  TurnedPair p;
+  p.reference = builder.Build(fs);
+  for (Feature& f : fs) f.bearing = WrapBearing(f.bearing - turn);
+  p.query = builder.Build(fs);
+  return p;
+}
+
+TEST(MatchWithinHeading, OnlyTheRotationsNearTheKnownHeadingCompete) {
+  const TurnedPair p = MakeTurnedPair(7, 90 * kDeg);
+  for (MatcherKind kind : AllMatcherKinds()) {
+    const auto matcher = MakeMatcher(kind, CostOptions());
+    const MatchResult free = matcher->Match(p.reference, p.query);
+    ASSERT_NEAR(free.cost, 0.0, 1e-9) << MatcherName(kind);
+    ASSERT_NEAR(AngularDistance(free.heading, 90 * kDeg), 0.0, 1e-9);
+    // Told the truth: the same match.
+    const MatchResult told =
+        MatchWithinHeading(*matcher, p.reference, p.query, 90 * kDeg, 20 * kDeg);
+    EXPECT_NEAR(told.cost, 0.0, 1e-9) << MatcherName(kind);
+    EXPECT_EQ(told.rotation, free.rotation);
+    // Told the robot did not turn: the best rotation that says so, at a cost.
+    const MatchResult wrong = MatchWithinHeading(*matcher, p.reference, p.query, 0.0, 20 * kDeg);
+    EXPECT_GT(wrong.cost, 0.5) << MatcherName(kind);
+    EXPECT_LE(AngularDistance(wrong.heading, 0.0), 20 * kDeg + 1e-12);
+    // A window of π or more is no knowledge.
+    const MatchResult any = MatchWithinHeading(*matcher, p.reference, p.query, 0.0, M_PI);
+    EXPECT_EQ(any.cost, free.cost);
+    EXPECT_EQ(any.rotation, free.rotation);
+  }
+}
+
+TEST(MatchWithinHeading, NoRotationInTheWindowCostsInfinity) {
+  const TurnedPair p = MakeTurnedPair(11, 90 * kDeg);
+  const GlobalAlignment ga(CostModel(), true);
+  // A window of 0 around a heading that no rotation's alignment gives exactly.
+  const MatchResult none = MatchWithinHeading(ga, p.reference, p.query, 45.678 * kDeg, 0.0);
+  EXPECT_EQ(none.cost, std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(none.path.empty());
+}
+
+TEST(MinimumEnergy, MatchAtTheBestRotationIsTheMatch) {
+  const TurnedPair p = MakeTurnedPair(3, 200 * kDeg);
+  Fingerprint query = p.query;
+  query.features.pop_back();  // not an exact turn: a cost above 0
+  const MinimumEnergy me{CostOptions()};
+  const MatchResult best = me.Match(p.reference, query);
+  const MatchResult at = me.MatchAtRotation(p.reference, query, best.rotation);
+  EXPECT_EQ(at.cost, best.cost);
+  EXPECT_EQ(at.path, best.path);
+  EXPECT_EQ(at.heading, best.heading);
+  EXPECT_THROW(me.MatchAtRotation(p.reference, query, static_cast<int>(query.size())), Error);
+}
+
+}  // namespace
+}  // namespace fp
