@@ -369,10 +369,16 @@ void WriteResult(JsonWriter& w, const RecognitionResult& r) {
 
 std::string FormatRecognitionJson(const std::vector<RecognitionResult>& matchers,
                                   const std::vector<RecognitionResult>& baselines,
-                                  const std::string& protocol) {
+                                  const std::string& protocol,
+                                  std::optional<double> heading_window_deg) {
   JsonWriter w;
   w.BeginObject();
   w.Key("protocol").String(protocol);
+  if (heading_window_deg) {
+    w.Key("heading_window_deg").Number(*heading_window_deg);
+  } else {
+    w.Key("heading_window_deg").Null();
+  }
   const RecognitionResult* any =
       !matchers.empty() ? &matchers[0] : (!baselines.empty() ? &baselines[0] : nullptr);
   w.Key("queries").Integer(any ? any->queries : 0);

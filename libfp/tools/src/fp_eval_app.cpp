@@ -57,7 +57,7 @@ class FpEvalApp : public App {
 
   void Run() override {
     if (!json_.getValue().empty()) CheckWritable(json_.getValue());  // before the evaluation
-    std::optional<double> heading_window;
+    std::optional<double> heading_window, heading_window_deg;
     if (heading_window_.isSet()) {
       const double deg = heading_window_.getValue();
       if (!(deg >= 0.0 && deg <= 180.0)) {
@@ -66,6 +66,7 @@ class FpEvalApp : public App {
         throw UsageError(std::string("--heading-window ") + text +
                          ": must be between 0 and 180 degrees");
       }
+      heading_window_deg = deg;
       heading_window = deg * M_PI / 180.0;
     }
     const Config cfg = LoadConfig(config_.getValue());
@@ -95,8 +96,8 @@ class FpEvalApp : public App {
               << sets.queries.size() << " queries\n"
               << FormatRecognitionTable(rows);
     if (!json_.getValue().empty()) {
-      WriteFileAtomically(json_.getValue(),
-                          FormatRecognitionJson(results, baselines, sets.protocol));
+      WriteFileAtomically(json_.getValue(), FormatRecognitionJson(results, baselines, sets.protocol,
+                                                                  heading_window_deg));
     }
   }
 

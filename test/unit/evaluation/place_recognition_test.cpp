@@ -187,6 +187,9 @@ TEST(PlaceRecognition, TheJsonReportNamesItsProtocol) {
   const std::string json = FormatRecognitionJson({r}, {}, kLeaveOneOut);
   EXPECT_NE(json.find("\"protocol\""), std::string::npos);
   EXPECT_NE(json.find("leave-one-out"), std::string::npos);
+  EXPECT_NE(json.find("\"heading_window_deg\": null"), std::string::npos) << json;
+  EXPECT_NE(FormatRecognitionJson({r}, {}, kFirstPerLabel, 15.0).find("\"heading_window_deg\": 15"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -108,11 +108,14 @@ inline constexpr const char* kLeaveOneOut = "leave-one-out";
 inline constexpr const char* kGivenSets = "given";
 
 /// The paper-like text table (one row per result) and the JSON report (schema in README);
-/// `protocol` (kFirstPerLabel, kLeaveOneOut or kGivenSets) is the report's "protocol" key.
+/// `protocol` (kFirstPerLabel, kLeaveOneOut or kGivenSets) is the report's "protocol" key, the
+/// matchers' known-heading window (degrees; MatcherRanker) its "heading_window_deg" (null: the
+/// heading unknown, all rotations).
 std::string FormatRecognitionTable(const std::vector<RecognitionResult>& results);
 std::string FormatRecognitionJson(const std::vector<RecognitionResult>& matchers,
                                   const std::vector<RecognitionResult>& baselines,
-                                  const std::string& protocol = kFirstPerLabel);
+                                  const std::string& protocol = kFirstPerLabel,
+                                  std::optional<double> heading_window_deg = std::nullopt);
 
 /// The references and queries of one evaluation, as fp-eval is told them.
 struct RecognitionSets {
