@@ -1,5 +1,5 @@
 // topo-slam end to end on the project's own small office (datasets/small_office): a simulated
-// tour with loops is mapped from scratch, then a second tour of the same building, in another
+// tour with revisits is mapped from scratch, then a second tour of the same building, in another
 // room order and with people walking by, is localized globally in that map from a uniform
 // belief (a kidnapped robot). Figures measured with seed 1 are in the comments; thresholds
 // leave room for noise but fail if mapping or localization gets clearly worse.
