@@ -289,6 +289,14 @@ def cases(shared):
         r"^fp-simulate: -m: .*-w, --mode", check=no_file("x.rawlog"))
     add("retired_descriptors_letter", "fp-eval", ["-i", DEMO_REFS, "-d", "x.desc"], 2,
         r"^fp-eval: -d: .*--descriptors")
+    add("heading_window_out_of_range", "fp-eval", ["-i", DEMO_REFS, "--heading-window", "200"], 2,
+        r"^fp-eval: --heading-window 200: must be between 0 and 180 degrees")
+    add("heading_window_without_poses", "fp-eval",
+        ["-i", "nopose.fp", "--heading-window", "15"], 1,
+        r"^fp-eval: nopose\.fp: fingerprint '.*' has no pose",
+        setup=lambda w: write(os.path.join(w, "nopose.fp"),
+                              "symbols=cvn u=0.9,0.9,0.9 bearing=0,2,4 value=1,1,1 label=a\n"
+                              "symbols=cvn u=0.9,0.9,0.9 bearing=0,2,4 value=1,1,1 label=a\n", "w"))
     add("old_matcher_name_works", "fp-match", M + ["--matcher", "min_energy"], 0, r"")
     add("integer_overflow_argument", "fp-match", M + ["-k", "99999999999"], 2, r"^fp-match: .*-k")
     add("negative_top", "fp-match", M + ["-k", "-3"], 2, r"^fp-match: .*-k")

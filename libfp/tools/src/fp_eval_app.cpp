@@ -5,8 +5,11 @@
 #include <cstdio>
 #include <iostream>
 #include <optional>
+#include <string>
+#include <utility>
 
 #include "fp/common/atomic_file.h"
+#include "fp/common/error.h"
 #include "fp/evaluation/place_recognition.h"
 #include "fp/pipeline/config.h"
 #include "fp/tools/apps.h"
@@ -73,6 +76,23 @@ class FpEvalApp : public App {
     const auto kinds = ParseMatcherList(matchers_.getValue(), "--matchers");
     const RecognitionSets sets = ReadRecognitionSets(protocol_.getValue(), input_.getValue(),
                                                      refs_.getValue(), queries_.getValue());
+    if (heading_window) {
+      // The known heading comes from the poses: one error naming the file of a fingerprint
+      // without one.
+      const bool refs_from_file = !refs_.getValue().empty() && refs_.getValue() != kFirstPerLabel;
+      const std::string& refs_file = refs_from_file ? refs_.getValue() : input_.getValue();
+      const std::string& queries_file =
+          queries_.getValue().empty() ? input_.getValue() : queries_.getValue();
+      for (const auto& [set, file] :
+           {std::pair{&sets.references, &refs_file}, std::pair{&sets.queries, &queries_file}}) {
+        for (const Fingerprint& f : *set) {
+          if (!f.pose) {
+            throw Error(*file + ": fingerprint '" + f.id +
+                        "' has no pose; --heading-window takes the heading from the poses");
+          }
+        }
+      }
+    }
     std::vector<RecognitionResult> results;
     for (MatcherKind kind : kinds) {
       const auto matcher = MakeMatcher(kind, cfg.matching);
