@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "fp/matching/global_alignment.h"
+#include "fp/matching/matcher.h"
 
 namespace fp {
 namespace {
@@ -90,7 +91,7 @@ std::vector<Event> Align(const std::vector<Fingerprint>& sequence,
       Event& e = events[k];
       e.features = static_cast<double>(query.size());
       // topo-slam's event temperature (pomdp.h, fingerprint_evidence_features).
-      e.tau = evidence_features > 0.0 ? tau * std::max(1.0, e.features / evidence_features) : tau;
+      e.tau = EvidenceTemperature(tau, query.size(), evidence_features);
       e.own = references[static_cast<std::size_t>(own)] == i ? -1 : own;
       std::vector<double> ll;
       for (std::size_t r = 0; r < references.size() && references[r] < i; ++r) {

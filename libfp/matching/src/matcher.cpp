@@ -74,6 +74,11 @@ double MatchLikelihood(double cost, double temperature) {
   return std::exp(-cost / temperature);
 }
 
+double EvidenceTemperature(double temperature, std::size_t features, double evidence_features) {
+  if (evidence_features <= 0.0) return temperature;
+  return temperature * std::max(1.0, static_cast<double>(features) / evidence_features);
+}
+
 std::vector<RankedReference> RankReferences(const Matcher& matcher,
                                             const std::vector<Fingerprint>& references,
                                             const Fingerprint& query, double temperature) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "fp/matching/matcher.h"
+
 namespace fp {
 namespace {
 
@@ -318,10 +320,8 @@ void TopoSlam::PoolUnlikelyNodes(const std::vector<char>& aligned) {
 }
 
 double TopoSlam::EventTemperature(const PlaceEvent& e) const {
-  const double tau = options_.matching.probability_temperature;
-  const double cap = options_.localization.fingerprint_evidence_features;
-  if (cap <= 0.0) return tau;
-  return tau * std::max(1.0, static_cast<double>(e.fingerprint.size()) / cap);
+  return EvidenceTemperature(options_.matching.probability_temperature, e.fingerprint.size(),
+                             options_.localization.fingerprint_evidence_features);
 }
 
 double TopoSlam::NewPlaceLogLikelihood(const PlaceEvent& e,

@@ -4,6 +4,7 @@
 // the heading it implies and the alignment path.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
@@ -72,6 +73,13 @@ std::unique_ptr<Matcher> MakeMatcher(MatcherKind kind, const CostOptions& option
 /// It is 1 at cost 0 and halves every τ·ln 2 of cost; normalised over the map it is the POMDP's
 /// observation model.
 double MatchLikelihood(double cost, double temperature);
+
+/// The temperature for a query of `features` features when a fingerprint counts as at most
+/// `evidence_features` features' worth of evidence: τ·max(1, features / evidence_features)
+/// (τ itself for evidence_features <= 0). topo-slam's per-event temperature
+/// ([localization] fingerprint_evidence_features, pomdp.h) and fp-calibrate's new-place fit,
+/// which models it, both take it from here.
+double EvidenceTemperature(double temperature, std::size_t features, double evidence_features);
 
 /// One reference's result in a ranking.
 struct RankedReference {
