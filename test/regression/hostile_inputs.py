@@ -297,6 +297,10 @@ def cases(shared):
         setup=lambda w: write(os.path.join(w, "nopose.fp"),
                               "symbols=cvn u=0.9,0.9,0.9 bearing=0,2,4 value=1,1,1 label=a\n"
                               "symbols=cvn u=0.9,0.9,0.9 bearing=0,2,4 value=1,1,1 label=a\n", "w"))
+    add("calibrate_heading_window_out_of_range", "fp-calibrate",
+        ["-i", rawlog, "-t", truth, "-o", "c.ini", "--heading-window", "-5"], 2,
+        r"^fp-calibrate: --heading-window -5: must be between 0 and 180 degrees",
+        check=no_file("c.ini"))
     add("old_matcher_name_works", "fp-match", M + ["--matcher", "min_energy"], 0, r"")
     add("integer_overflow_argument", "fp-match", M + ["-k", "99999999999"], 2, r"^fp-match: .*-k")
     add("negative_top", "fp-match", M + ["-k", "-3"], 2, r"^fp-match: .*-k")

@@ -123,6 +123,11 @@ std::string FormatCalibrationJson(const std::vector<TypeCalibration>& types,
   w.Key("same_place_radius").Number(input.same_place_radius);
   w.Key("fingerprints").Integer(static_cast<long long>(input.fingerprints));
   w.Key("held_out_fraction").Number(input.held_out_fraction);
+  if (input.heading_window_deg) {
+    w.Key("heading_window_deg").Number(*input.heading_window_deg);
+  } else {
+    w.Key("heading_window_deg").Null();
+  }
   w.Key("date").String(input.date);
   w.EndObject();
   double fit_before = 0, fit_after = 0, held_before = 0, held_after = 0;

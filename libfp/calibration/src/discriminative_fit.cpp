@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "fp/matching/global_alignment.h"
+#include "fp/matching/heading_window.h"
 
 namespace fp {
 namespace {
@@ -102,15 +103,19 @@ class Layout {
 };
 
 // The Table 1 protocol over a drive: references (the first fingerprint of each place) and
-// queries (each later fingerprint of a place), by position in the sequence.
+// queries (each later fingerprint of a place), by position in the sequence, and whether the
+// heading is known (radians; unset: all rotations).
 struct Protocol {
   std::vector<std::size_t> references;  // one per place
   std::vector<std::size_t> queries;
   std::vector<int> own;  // per query: the index of its place in references
+  std::optional<double> heading_window;
 };
 
-Protocol MakeProtocol(const std::vector<std::string>& place_of, std::size_t from, std::size_t to) {
+Protocol MakeProtocol(const std::vector<std::string>& place_of, std::size_t from, std::size_t to,
+                      std::optional<double> heading_window) {
   Protocol p;
+  p.heading_window = heading_window;
   std::map<std::string, int> place_index;
   for (std::size_t i = 0; i < place_of.size(); ++i) {
     if (place_of[i].empty() || place_index.count(place_of[i])) continue;
@@ -133,6 +138,7 @@ Protocol Thin(Protocol p, int n) {
   if (n <= 0 || static_cast<int>(p.queries.size()) <= n) return p;
   Protocol out;
   out.references = p.references;
+  out.heading_window = p.heading_window;
   for (int k = 0; k < n; ++k) {
     const std::size_t i =
         static_cast<std::size_t>(k) * p.queries.size() / static_cast<std::size_t>(n);
@@ -145,7 +151,9 @@ Protocol Thin(Protocol p, int n) {
 // The rotation of each (query, reference) pair, row by query: a solver step changes the costs
 // a little, and the best rotation of a pair rarely, so within one iteration the costs are taken
 // at the rotations found at its start — O(m·n) per pair instead of O(m·n²) (global_alignment.h).
+// kNoRotation: no rotation within the heading window (cost +inf).
 using Rotations = std::vector<int>;
+constexpr int kNoRotation = -1;
 
 // The score of `m` on `protocol`. With `fixed`, every pair's cost is taken at its rotation
 // there; otherwise at its best rotation, which `found` (when given) receives.
@@ -165,17 +173,29 @@ RecognitionScore Score(const std::vector<Fingerprint>& sequence, const Protocol&
     return it->second;
   };
   const double tau = m.costs.probability_temperature;
+  const double inf = std::numeric_limits<double>::infinity();
   if (found) found->assign(protocol.queries.size() * protocol.references.size(), 0);
   std::vector<double> cost(protocol.references.size());
+  int scored = 0;  // queries whose own place has a finite cost
   for (std::size_t q = 0; q < protocol.queries.size(); ++q) {
     const Fingerprint& query = get(protocol.queries[q]);
-    double best_other = std::numeric_limits<double>::infinity();
+    double best_other = inf;
     for (std::size_t r = 0; r < protocol.references.size(); ++r) {
       const Fingerprint& reference = get(protocol.references[r]);
       const std::size_t pair = q * protocol.references.size() + r;
+      // The heading is known when both have a pose; an empty query has no rotation to choose.
+      const bool windowed =
+          protocol.heading_window && !query.empty() && query.pose && reference.pose;
       if (fixed) {
-        cost[r] = query.empty() ? ga.Cost(reference, query)
-                                : ga.CostAtRotation(reference, query, (*fixed)[pair]);
+        const int k = (*fixed)[pair];
+        cost[r] = k == kNoRotation ? inf
+                  : query.empty()  ? ga.Cost(reference, query)
+                                   : ga.CostAtRotation(reference, query, k);
+      } else if (windowed) {
+        const MatchResult match = MatchWithinHeading(
+            ga, reference, query, query.pose->phi - reference.pose->phi, *protocol.heading_window);
+        cost[r] = match.cost;
+        if (found) (*found)[pair] = std::isfinite(match.cost) ? match.rotation : kNoRotation;
       } else if (found) {
         const MatchResult match = ga.Match(reference, query);
         cost[r] = match.cost;
@@ -185,16 +205,18 @@ RecognitionScore Score(const std::vector<Fingerprint>& sequence, const Protocol&
       }
       if (static_cast<int>(r) != protocol.own[q]) best_other = std::min(best_other, cost[r]);
     }
-    // log Σ exp(−c/τ), shifted by the smallest cost for range.
+    const double own = cost[static_cast<std::size_t>(protocol.own[q])];
+    if (!std::isfinite(own)) continue;  // wrong whatever the parameters: not in the mean
+    // log Σ exp(−c/τ), shifted by the smallest cost for range (own is finite, so is c_min).
     const double c_min = *std::min_element(cost.begin(), cost.end());
     double sum = 0.0;
     for (double c : cost) sum += std::exp(-(c - c_min) / tau);
-    const double own = cost[static_cast<std::size_t>(protocol.own[q])];
     s.mean_log_probability += -(own - c_min) / tau - std::log(sum);
     s.top1 += own <= best_other ? 1.0 : 0.0;
+    ++scored;
   }
   s.queries = static_cast<int>(protocol.queries.size());
-  s.mean_log_probability /= s.queries;
+  if (scored > 0) s.mean_log_probability /= scored;
   s.top1 /= s.queries;
   return s;
 }
@@ -360,8 +382,10 @@ Fingerprint RecomputedUncertainty(const Fingerprint& f, const UncertaintyModel& 
 RecognitionScore ScoreRecognition(const std::vector<Fingerprint>& sequence,
                                   const std::vector<std::string>& place_of, std::size_t from,
                                   std::size_t to, const UncertaintyModel& extracted_with,
-                                  const MatchingParameters& parameters) {
-  return Score(sequence, MakeProtocol(place_of, from, to), extracted_with, parameters);
+                                  const MatchingParameters& parameters,
+                                  std::optional<double> heading_window) {
+  return Score(sequence, MakeProtocol(place_of, from, to, heading_window), extracted_with,
+               parameters);
 }
 
 DiscriminativeResult FitDiscriminatively(const std::vector<Fingerprint>& sequence,
@@ -372,9 +396,11 @@ DiscriminativeResult FitDiscriminatively(const std::vector<Fingerprint>& sequenc
                                          const DiscriminativeOptions& options) {
   DiscriminativeResult r;
   r.before = r.after = base;
-  const Protocol fit = Thin(MakeProtocol(place_of, 0, held_out_from), options.max_queries);
+  const Protocol fit =
+      Thin(MakeProtocol(place_of, 0, held_out_from, options.heading_window), options.max_queries);
   const Protocol held =
-      Thin(MakeProtocol(place_of, held_out_from, sequence.size()), options.max_queries);
+      Thin(MakeProtocol(place_of, held_out_from, sequence.size(), options.heading_window),
+           options.max_queries);
   r.places = static_cast<int>(fit.references.size());
   r.fit_before = r.fit_after = Score(sequence, fit, extracted_with, base);
   r.held_out_before = r.held_out_after = Score(sequence, held, extracted_with, base);

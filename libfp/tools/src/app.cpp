@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <list>
 #include <optional>
@@ -75,6 +77,15 @@ bool App::Initialize(int argc, const char* const* argv) {
   const bool parsed = cmd_.parse(static_cast<int>(args.size()), args.data());
   if (output_->message) throw UsageError(*output_->message + " (see " + name_ + " --help)");
   return parsed;
+}
+
+double HeadingWindowRadians(const std::string& option, double degrees) {
+  if (!(degrees >= 0.0 && degrees <= 180.0)) {
+    char text[64];
+    std::snprintf(text, sizeof(text), "%g", degrees);
+    throw UsageError(option + " " + text + ": must be between 0 and 180 degrees");
+  }
+  return degrees * M_PI / 180.0;
 }
 
 bool ShowProgress() {

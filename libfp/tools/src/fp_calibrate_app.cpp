@@ -3,6 +3,7 @@
 // Ceres, and writes them into the base config (comments kept) that the other tools read.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <iostream>
 #include <optional>
@@ -73,7 +74,12 @@ class FpCalibrateApp : public App {
         hold_out_("", "hold-out",
                   "Share of the revisits (the last ones in time) kept out of the fit and scored "
                   "apart, in [0, 0.9]",
-                  false, 0.25, "F", cmd()) {}
+                  false, 0.25, "F", cmd()),
+        heading_window_("", "heading-window",
+                        "Recognition fit: the robot's heading will be known to within +-DEG "
+                        "(fp-eval --heading-window): the fit matches within it too, from the "
+                        "fingerprints' poses (default: all rotations)",
+                        false, -1.0, "DEG", cmd()) {}
 
   void Run() override {
     const std::string& in = input_.getValue();
@@ -90,6 +96,9 @@ class FpCalibrateApp : public App {
     const double hold_out = hold_out_.getValue();
     if (!(hold_out >= 0.0 && hold_out <= 0.9)) {
       throw Error("--hold-out: " + std::to_string(hold_out) + " is not in [0, 0.9]");
+    }
+    if (heading_window_.isSet()) {
+      heading_window_rad_ = HeadingWindowRadians("--heading-window", heading_window_.getValue());
     }
     const Config cfg = LoadConfig(config_.getValue());
     const ExperienceOptions eo = Association(is_fp);
@@ -164,6 +173,7 @@ class FpCalibrateApp : public App {
         std::floor((1.0 - hold_out) * static_cast<double>(sequence.size())));
     DiscriminativeOptions o;
     o.max_iterations = iterations_.getValue();
+    o.heading_window = heading_window_rad_;
     return FitDiscriminatively(sequence, places, held_out_from, cfg.uncertainty,
                                {cfg.uncertainty, cfg.matching}, o);
   }
@@ -208,6 +218,7 @@ class FpCalibrateApp : public App {
     }
     about.fingerprints = sequence.size();
     about.held_out_fraction = hold_out;
+    if (heading_window_.isSet()) about.heading_window_deg = heading_window_.getValue();
     about.date = IsoDateNow();
     return about;
   }
@@ -266,10 +277,19 @@ class FpCalibrateApp : public App {
     std::vector<std::string> header = {
         "fp-calibrate, " + about.date + ": fitted from experience " + about.experience +
             (about.truth.empty() ? "" : " with truth " + about.truth) + ", passes associated by " +
-            about.association,
+            about.association + KnownHeadingText(about),
         "base: " + (base.empty() ? "the defaults (apps/topo-slam/topo-slam.ini)" : base),
         "fitted: " + (fitted.empty() ? "nothing (every type kept its base)" : fitted)};
     return IniCommentBlock(header) + "\n" + ConfigWithSettings(base, settings);
+  }
+
+  // ", recognition matched within +-15 deg of the poses' heading", or "" over all rotations.
+  static std::string KnownHeadingText(const CalibrationInput& about) {
+    if (!about.heading_window_deg) return "";
+    char text[96];
+    std::snprintf(text, sizeof(text), ", recognition matched within +-%g deg of the poses' heading",
+                  *about.heading_window_deg);
+    return text;
   }
 
   // How passes through the same place are found: by label or by pose (--associate).
@@ -296,6 +316,8 @@ class FpCalibrateApp : public App {
   TCLAP::ValueArg<double> place_radius_;
   TCLAP::ValueArg<int> iterations_;
   TCLAP::ValueArg<double> hold_out_;
+  TCLAP::ValueArg<double> heading_window_;
+  std::optional<double> heading_window_rad_;  // radians, from --heading-window
 };
 
 }  // namespace

@@ -1,8 +1,6 @@
 // fp-eval: the paper's Table 1 protocol (§6) on labelled fingerprints — right classifications
 // and mean rank per matcher, with recall@k, confusion matrices, heading errors and the fitted
 // cost → probability temperature, and the peer baselines in the same harness.
-#include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -62,15 +60,8 @@ class FpEvalApp : public App {
     if (!json_.getValue().empty()) CheckWritable(json_.getValue());  // before the evaluation
     std::optional<double> heading_window, heading_window_deg;
     if (heading_window_.isSet()) {
-      const double deg = heading_window_.getValue();
-      if (!(deg >= 0.0 && deg <= 180.0)) {
-        char text[64];
-        std::snprintf(text, sizeof(text), "%g", deg);
-        throw UsageError(std::string("--heading-window ") + text +
-                         ": must be between 0 and 180 degrees");
-      }
-      heading_window_deg = deg;
-      heading_window = deg * M_PI / 180.0;
+      heading_window = HeadingWindowRadians("--heading-window", heading_window_.getValue());
+      heading_window_deg = heading_window_.getValue();
     }
     const Config cfg = LoadConfig(config_.getValue());
     const auto kinds = ParseMatcherList(matchers_.getValue(), "--matchers");

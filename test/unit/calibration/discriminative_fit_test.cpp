@@ -121,6 +121,36 @@ TEST(DiscriminativeFit, ScoreIsTheProbabilityOfTheOwnPlace) {
       s.mean_log_probability);
 }
 
+// With the heading known, the score matches as fp-eval --heading-window does: a place that
+// looks like the query turned half round no longer wins, and a query whose own place has no
+// rotation within the window is wrong, left out of the mean log-probability (not −∞).
+TEST(DiscriminativeFit, ScoreWithAKnownHeadingOnlyTakesRotationsWithinTheWindow) {
+  Fingerprint a = FingerprintFromSymbols("cvBnec");  // the query's place, one feature misread
+  Fingerprint b = FingerprintFromSymbols("neKcvB");  // the query exactly, turned by 180°
+  for (Fingerprint* f : {&a, &b}) f->pose = Pose2D{0, 0, 0};
+  Fingerprint q = FingerprintFromSymbols("cvBneK");
+  q.pose = Pose2D{0.2, 0, 0};
+  const std::vector<std::string> places = {"A", "B", "A"};
+  const MatchingParameters m;
+  const RecognitionScore all = ScoreRecognition({a, b, q}, places, 0, 3, UncertaintyModel(), m);
+  EXPECT_EQ(all.queries, 1);
+  EXPECT_EQ(all.top1, 0.0);  // B at a turn of 180° costs nothing
+  const double window = 15 * M_PI / 180;
+  const RecognitionScore known =
+      ScoreRecognition({a, b, q}, places, 0, 3, UncertaintyModel(), m, window);
+  EXPECT_EQ(known.top1, 1.0);
+  EXPECT_GT(known.mean_log_probability, all.mean_log_probability);
+  // Turned by 90° between the robots' poses, no rotation (every 60°) lies within 15° of it.
+  q.pose->phi = M_PI / 2;
+  Fingerprint unposed = a;  // no pose, no known heading: matched over all rotations, right
+  unposed.pose.reset();
+  const RecognitionScore none = ScoreRecognition({a, b, q, unposed}, {"A", "B", "A", "A"}, 0, 4,
+                                                 UncertaintyModel(), m, window);
+  EXPECT_EQ(none.queries, 2);
+  EXPECT_EQ(none.top1, 0.5);
+  EXPECT_TRUE(std::isfinite(none.mean_log_probability));
+}
+
 TEST(DiscriminativeFit, PlacesByPoseClusterWithinTheRadius) {
   std::vector<Fingerprint> seq(4);
   seq[0].pose = Pose2D{0, 0, 0};

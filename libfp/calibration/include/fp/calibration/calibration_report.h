@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct CalibrationInput {
   double same_place_radius = 0.0;
   std::size_t fingerprints = 0;
   double held_out_fraction = 0.0;
+  /// The recognition fit's known-heading window (degrees; fp-calibrate --heading-window),
+  /// unset over all rotations.
+  std::optional<double> heading_window_deg;
   std::string date;  ///< ISO 8601, UTC
 };
 

@@ -20,9 +20,17 @@
 // max u · σ(a) (so 0 < min < max <= 1), and the costs and τ as exponentials (> 0). Only the
 // ratio of the costs to τ matters to the probabilities, and the cross-modality cost (1 by
 // default) is kept as the unit.
+//
+// With a heading window (the robot will match knowing its heading, fp-eval --heading-window,
+// heading_window.h) the fit matches the same way: a pair of posed fingerprints only takes the
+// rotations whose heading lies within the window of their poses' difference, so the costs it
+// fits are those the matcher will compare. A query whose own place has no such rotation cannot
+// be recognised by any parameters: it counts as wrong in top-1 and is left out of the mean
+// log-probability (which would be −∞ whatever the fit did).
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -47,6 +55,9 @@ struct DiscriminativeOptions {
   double step = 0.05;
   /// Fewer values of a type than this → its bounds are not fitted.
   int min_values = 20;
+  /// The heading is known to within this many radians (from the poses): match within it, in
+  /// the fit as in the test. Unset: all rotations.
+  std::optional<double> heading_window;
 };
 
 /// The objective's figures for one set of parameters on one set of queries.
@@ -81,11 +92,13 @@ Fingerprint RecomputedUncertainty(const Fingerprint& f, const UncertaintyModel& 
                                   const UncertaintyModel& after);
 
 /// The Table 1 score of `parameters` on the queries of `sequence` (places `place_of`) from
-/// position `from` to `to` (references: the first fingerprint of each place anywhere).
+/// position `from` to `to` (references: the first fingerprint of each place anywhere), over all
+/// rotations or within `heading_window` radians of the poses' difference.
 RecognitionScore ScoreRecognition(const std::vector<Fingerprint>& sequence,
                                   const std::vector<std::string>& place_of, std::size_t from,
                                   std::size_t to, const UncertaintyModel& extracted_with,
-                                  const MatchingParameters& parameters);
+                                  const MatchingParameters& parameters,
+                                  std::optional<double> heading_window = std::nullopt);
 
 /// Fits from the queries before position `held_out_from` and stops early on those after it.
 /// `extracted_with` is the uncertainty model the fingerprints' u were computed with; the fit

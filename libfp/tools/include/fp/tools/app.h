@@ -64,6 +64,10 @@ class App {
   std::map<std::string, std::string> renamed_;  // --old -> --new
 };
 
+/// A known-heading window given in degrees (`option`, e.g. "--heading-window", names it in the
+/// error; heading_window.h): in radians, or a UsageError when it is not within [0, 180].
+double HeadingWindowRadians(const std::string& option, double degrees);
+
 /// Whether progress lines (rewritten in place with '\r') are shown: only when stderr is a
 /// terminal, since in a log file they would pile up into one long line.
 bool ShowProgress();
