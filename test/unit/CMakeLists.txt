@@ -62,6 +62,8 @@ fp_unit_tests(evaluation place_recognition_test.cpp appearance_histogram_test.cp
   bag_of_words_test.cpp)
 fp_unit_tests(calibration experience_test.cpp calibration_test.cpp calibration_report_test.cpp
   discriminative_fit_test.cpp)
+target_compile_definitions(fp_calibration_tests PRIVATE
+  FP_CALIBRATION_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/calibration/data")
 # Synthetic box worlds and the small_office demo world (issue 3).
 fp_unit_tests(simulation
   floorplan_world_test.cpp

@@ -26,10 +26,15 @@ T SmoothClamp01(const T& t, double k) {
   return (Softplus(T(k) * t) - Softplus(T(k) * (t - T(1)))) / T(k);
 }
 
+// Written for either sign so that exp never overflows: under autodiff a Jet of exp(−x) = inf
+// has the derivative inf/inf = NaN, on which Ceres' line search aborts the process (an
+// office_c tour of 518 frames did, its step reaching p ≈ −800).
 template <typename T>
 T Sigmoid(const T& x) {
   using std::exp;
-  return T(1) / (T(1) + exp(-x));
+  if (x >= T(0)) return T(1) / (T(1) + exp(-x));
+  const T e = exp(x);
+  return e / (T(1) + e);
 }
 
 // Negative log-likelihood of standardised samples; parameters: p0, p1 (the ramp, below) and,
@@ -48,7 +53,9 @@ struct NegativeLogLikelihood {
     // The ramp inside the data's range [lo, hi]: low = lo + (hi − lo) σ(p0), high = low +
     // (hi − low) σ(p1), so lo < low < high < hi.
     const T low = T(lo) + T(hi - lo) * Sigmoid(p[0]);
-    const T width = (T(hi) - low) * Sigmoid(p[1]);
+    T width = (T(hi) - low) * Sigmoid(p[1]);
+    // σ underflows to 0 far out; a ramp of no width would divide by zero below.
+    if (width < T(1e-12 * (hi - lo))) width = T(1e-12 * (hi - lo));
     T max_u = T(fixed_max), min_u = T(fixed_min);
     if constexpr (kParams == 4) {
       max_u = Sigmoid(p[3]);

@@ -268,11 +268,16 @@ class Objective : public ceres::FirstOrderFunction {
       run(0, 1);
     }
     *cost = values[0];
+    bool finite = std::isfinite(*cost);
     if (gradient) {
-      for (int i = 0; i < n; ++i)
+      for (int i = 0; i < n; ++i) {
         gradient[i] = (values[static_cast<std::size_t>(i + 1)] - *cost) / step_;
+        finite = finite && std::isfinite(gradient[i]);
+      }
     }
-    return std::isfinite(*cost);
+    // A NaN gradient reported as valid aborts Ceres' line search (calibration.cpp's Sigmoid);
+    // reported as invalid, the search steps back.
+    return finite;
   }
 
  private:

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFileMemory.h>
 
+#include <fstream>
 #include <random>
+#include <sstream>
+#include <string>
 
 namespace fp {
 namespace {
@@ -114,6 +117,37 @@ TEST(Calibration, FittedBoundsStayInsideTheRangeTheDataCovers) {
     EXPECT_LT(c.after.min_u, c.after.max_u);
     EXPECT_LE(c.after.max_u, 1.0);
     EXPECT_GT(c.log_likelihood_after, c.log_likelihood_before);
+  }
+}
+
+// An office_c tour's edges (data/office_c_tour_edges.txt: 892 samples, gradients 4-35; 63 %
+// seen again below 5, 91 % above) sent the ramp's parameters far out, where σ overflowed under
+// autodiff to a NaN gradient, on which Ceres' line search aborted the whole process. They must
+// be fitted, with bounds inside the data's range.
+TEST(Calibration, ExperienceThatOnceAbortedTheLineSearchIsFitted) {
+  std::ifstream in(FP_CALIBRATION_TEST_DATA "/office_c_tour_edges.txt");
+  ASSERT_TRUE(in) << "missing " FP_CALIBRATION_TEST_DATA "/office_c_tour_edges.txt";
+  std::vector<ReobservationSample> samples;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    double value = 0;
+    int reobserved = 0;
+    ASSERT_TRUE(fields >> value >> reobserved) << line;
+    samples.push_back({FeatureType::kVerticalEdge, value, reobserved != 0});
+  }
+  ASSERT_EQ(samples.size(), 892u);
+  for (bool min_max : {false, true}) {
+    CalibrationOptions o;
+    o.fit_min_max = min_max;
+    const TypeCalibration c =
+        CalibrateType(FeatureType::kVerticalEdge, samples, UncertaintyModel().edge, o);
+    ASSERT_TRUE(c.fitted) << c.message;
+    EXPECT_TRUE(c.after.IsValid()) << min_max;
+    EXPECT_GE(c.after.low_bound, c.value_min) << min_max;
+    EXPECT_LE(c.after.high_bound, c.value_max) << min_max;
+    EXPECT_GT(c.log_likelihood_after, c.log_likelihood_before) << min_max;
   }
 }
 
