@@ -31,6 +31,12 @@ add_test(NAME table1_offices_known_heading_lab_intel
                  offices-known-heading lab_intel ${CMAKE_CURRENT_BINARY_DIR}/table1_offices)
 set_tests_properties(table1_offices_known_heading_lab_intel PROPERTIES LABELS regression
                      ENVIRONMENT "FP_BIN_DIR=${PROJECT_BINARY_DIR}/apps")
+# The same calibrated first on a tour of the plan (scripts/table1 --calibrate, fp-calibrate).
+add_test(NAME table1_offices_calibrated_lab_intel
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/table1_regression.py
+                 offices-calibrated lab_intel ${CMAKE_CURRENT_BINARY_DIR}/table1_offices)
+set_tests_properties(table1_offices_calibrated_lab_intel PROPERTIES LABELS regression
+                     ENVIRONMENT "FP_BIN_DIR=${PROJECT_BINARY_DIR}/apps")
 
 # The README's "Your own data" example, run as written (exit 77: its MRPT dataset is absent).
 add_test(NAME readme_own_data

@@ -20,6 +20,11 @@ regression (ctest label "regression"). Standard library only.
                                           within 15 degrees (--heading-window 15, as the paper
                                           matched: "the orientation of the robot was
                                           approximately the same"); MEASURED_KNOWN_HEADING
+  table1_regression.py offices-calibrated PLAN OUT_DIR  the same, calibrated first on a tour of
+                                          the plan (--calibrate: fp-calibrate fits the
+                                          uncertainty bounds, costs and tau from experience,
+                                          matching within the same window);
+                                          MEASURED_CALIBRATED
 
 The floors are the figures measured when this test was written, less a margin (5 points of
 success rate, 0.25 of mean rank), so that a change that makes matching clearly worse fails
@@ -64,13 +69,19 @@ MEASURED_KNOWN_HEADING = {
     "lab_intel": {"min_energy": (78.57, 1.76), "global_alignment": (82.86, 1.51),
                   "global_alignment_uncertainty": (84.29, 1.63)},
 }
+# The same with --calibrate (one plan).
+MEASURED_CALIBRATED = {
+    "lab_intel": {"min_energy": (78.57, 1.76), "global_alignment": (81.43, 1.66),
+                  "global_alignment_uncertainty": (88.57, 1.64)},
+}
 SUCCESS_MARGIN = 5.0
 RANK_MARGIN = 0.25
 
 
-def run(plan, out_dir, offices=False, known_heading=False):
+def run(plan, out_dir, offices=False, known_heading=False, calibrated=False):
     os.makedirs(out_dir, exist_ok=True)
-    stem = plan + ("_offices" if offices else "") + ("_known_heading" if known_heading else "")
+    stem = (plan + ("_offices" if offices else "") + ("_known_heading" if known_heading else "")
+            + ("_calibrated" if calibrated else ""))
     out = os.path.join(out_dir, stem + ".json")
     work = os.path.join(out_dir, stem)
     cmd = ["bash", os.path.join(ROOT, "scripts", "table1"),
@@ -84,10 +95,13 @@ def run(plan, out_dir, offices=False, known_heading=False):
         cmd += ["--room-kind", "any"]
     if known_heading:
         cmd += ["--heading-window", "15"]
+    if calibrated:
+        cmd += ["--calibrate"]
     subprocess.run(cmd, check=True)
     with open(out) as f:
         report = json.load(f)
-    measured = (MEASURED_KNOWN_HEADING if known_heading
+    measured = (MEASURED_CALIBRATED if calibrated
+                else MEASURED_KNOWN_HEADING if known_heading
                 else MEASURED_OFFICES if offices else MEASURED)
     failures = []
     for m in MATCHERS:
@@ -132,6 +146,10 @@ def main():
     elif (len(sys.argv) == 4 and sys.argv[1] == "offices-known-heading"
           and sys.argv[2] in MEASURED_KNOWN_HEADING):
         failures = run(sys.argv[2], sys.argv[3], offices=True, known_heading=True)
+    elif (len(sys.argv) == 4 and sys.argv[1] == "offices-calibrated"
+          and sys.argv[2] in MEASURED_CALIBRATED):
+        failures = run(sys.argv[2], sys.argv[3], offices=True, known_heading=True,
+                       calibrated=True)
     elif len(sys.argv) == 3 and sys.argv[1] == "order":
         failures = order(sys.argv[2])
     else:
