@@ -175,7 +175,9 @@ class Objective : public ceres::FirstOrderFunction {
     double g = 0.0;
     *cost = -ScoreEvents(events_, p[0], model_, &g).mean_log_probability;
     if (gradient) gradient[0] = -g;
-    return std::isfinite(*cost);
+    // Far out (θ ≳ 700) the likelihood's derivative is 0 · ∞ = NaN; reported as valid, a NaN
+    // gradient aborts Ceres' line search, reported as invalid the search steps back.
+    return std::isfinite(*cost) && (!gradient || std::isfinite(gradient[0]));
   }
 
  private:
