@@ -33,14 +33,16 @@ struct Floor {
 // Measured at the defaults (README "fp-eval"; right %, mean rank), floored one query below
 // (success) and 0.3 above (mean rank), so that a platform's rounding cannot fail CI:
 //  first-per-label: min_energy 31.58 5.95, global_alignment 31.58 5.63, with uncertainty
-//    42.11 5.37, colour_histogram 31.58 12.74, fourier_signature 42.11 6.05, bag_of_words
-//    63.16 4.84;
-//  leave-one-out: 52.17 3.48, 47.83 3.48, 52.17 3.57, 60.87 4.30, 78.26 2.57, 73.91 2.48.
+//    42.11 5.37, with uncertainty fused with colour 47.37 4.68, colour_histogram 31.58 12.74,
+//    fourier_signature 42.11 6.05, bag_of_words 63.16 4.84;
+//  leave-one-out: 52.17 3.48, 47.83 3.48, 52.17 3.57, 60.87 3.30, 60.87 4.30, 78.26 2.57,
+//    73.91 2.48.
 const std::map<std::string, std::map<std::string, Floor>> kFloors = {
     {kFirstPerLabel,
      {{"min_energy", {0.25, 6.25}},
       {"global_alignment", {0.25, 5.95}},
       {"global_alignment_uncertainty", {0.36, 5.7}},
+      {"global_alignment_uncertainty_colour", {0.42, 4.98}},
       {"colour_histogram", {0.25, 13.05}},
       {"fourier_signature", {0.36, 6.35}},
       {"bag_of_words", {0.57, 5.15}}}},
@@ -48,6 +50,7 @@ const std::map<std::string, std::map<std::string, Floor>> kFloors = {
      {{"min_energy", {0.47, 3.8}},
       {"global_alignment", {0.43, 3.8}},
       {"global_alignment_uncertainty", {0.47, 3.9}},
+      {"global_alignment_uncertainty_colour", {0.56, 3.6}},
       {"colour_histogram", {0.56, 4.6}},
       {"fourier_signature", {0.73, 2.9}},
       {"bag_of_words", {0.69, 2.8}}}},
@@ -70,8 +73,14 @@ TEST(PlaceRecognitionOnPhotos, EveryRowKeepsItsFiguresUnderBothProtocols) {
     std::vector<RecognitionResult> rows;
     for (const MatcherKind kind : AllMatcherKinds()) {
       const auto matcher = MakeMatcher(kind, cfg.matching);
-      rows.push_back(EvaluateRecognition(std::string(MatcherName(kind)), sets,
-                                         MatcherRanker(*matcher, sets.references, sets.queries)));
+      const Ranker ranker = Memoised(MatcherRanker(*matcher, sets.references, sets.queries));
+      rows.push_back(EvaluateRecognition(std::string(MatcherName(kind)), sets, ranker));
+      if (kind == MatcherKind::kGlobalAlignmentWithUncertainty) {  // as fp-eval adds it
+        auto fused = EvaluateFusedWithColour(std::string(MatcherName(kind)) + "_colour", sets,
+                                             ranker, desc_file, desc_file, kDefaultColourWeight);
+        ASSERT_TRUE(fused.has_value()) << "the photos have colour descriptors";
+        rows.push_back(std::move(*fused));
+      }
     }
     for (auto& b : EvaluateBaselines(sets, desc_file, desc_file)) rows.push_back(std::move(b));
     std::printf("protocol %s\n%s", protocol.c_str(), FormatRecognitionTable(rows).c_str());

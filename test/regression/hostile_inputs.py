@@ -291,6 +291,8 @@ def cases(shared):
         r"^fp-eval: -d: .*--descriptors")
     add("heading_window_out_of_range", "fp-eval", ["-i", DEMO_REFS, "--heading-window", "200"], 2,
         r"^fp-eval: --heading-window 200: must be between 0 and 180 degrees")
+    add("colour_weight_out_of_range", "fp-eval", ["-i", DEMO_REFS, "--colour-weight", "1.5"], 2,
+        r"^fp-eval: --colour-weight 1\.5: must be between 0 and 1")
     add("heading_window_without_poses", "fp-eval",
         ["-i", "nopose.fp", "--heading-window", "15"], 1,
         r"^fp-eval: nopose\.fp: fingerprint '.*' has no pose",

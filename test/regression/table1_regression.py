@@ -26,6 +26,9 @@ regression (ctest label "regression"). Standard library only.
                                           matching within the same window);
                                           MEASURED_CALIBRATED
 
+The offices rows also keep global_alignment_uncertainty_colour (fp-eval's fused row,
+--colour-weight 0.3: docs/design.md "Fused with colour").
+
 The floors are the figures measured when this test was written, less a margin (5 points of
 success rate, 0.25 of mean rank), so that a change that makes matching clearly worse fails
 while seeds and noise do not. They are not targets: the paper's are 58.82 / 75 / 83.82 %.
@@ -62,17 +65,20 @@ MEASURED = {
 # fixed heading, empty world (docs/design.md "Table 1, offices protocol"). One plan only.
 MEASURED_OFFICES = {
     "Freiburg52_scan": {"min_energy": (77.14, 1.86), "global_alignment": (78.57, 1.79),
-                        "global_alignment_uncertainty": (74.29, 1.80)},
+                        "global_alignment_uncertainty": (74.29, 1.80),
+                        "global_alignment_uncertainty_colour": (87.14, 1.41)},
 }
 # The same with --heading-window 15 (one plan).
 MEASURED_KNOWN_HEADING = {
     "lab_intel": {"min_energy": (78.57, 1.76), "global_alignment": (82.86, 1.51),
-                  "global_alignment_uncertainty": (84.29, 1.63)},
+                  "global_alignment_uncertainty": (84.29, 1.63),
+                  "global_alignment_uncertainty_colour": (87.14, 1.56)},
 }
 # The same with --calibrate (one plan).
 MEASURED_CALIBRATED = {
     "lab_intel": {"min_energy": (78.57, 1.76), "global_alignment": (81.43, 1.66),
-                  "global_alignment_uncertainty": (88.57, 1.64)},
+                  "global_alignment_uncertainty": (88.57, 1.64),
+                  "global_alignment_uncertainty_colour": (90.00, 1.63)},
 }
 SUCCESS_MARGIN = 5.0
 RANK_MARGIN = 0.25
@@ -104,7 +110,7 @@ def run(plan, out_dir, offices=False, known_heading=False, calibrated=False):
                 else MEASURED_KNOWN_HEADING if known_heading
                 else MEASURED_OFFICES if offices else MEASURED)
     failures = []
-    for m in MATCHERS:
+    for m in measured[plan]:  # the three matchers, and the fused row where it was measured
         got = report["matchers"][m]
         success, rank = 100.0 * got["success_rate"], got["mean_rank"]
         floor_success, ceil_rank = measured[plan][m]

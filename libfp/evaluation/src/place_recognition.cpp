@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
+#include <memory>
 
 #include "fp/common/error.h"
 #include "fp/common/json_writer.h"
@@ -105,6 +107,55 @@ Ranker DescriptorRanker(const std::vector<std::vector<float>>& references,
     QueryScores s;
     for (const auto& r : references) s.costs.push_back(DescriptorDistance(r, queries[q]));
     return s;
+  };
+}
+
+Ranker Memoised(Ranker ranker) {
+  auto scores = std::make_shared<std::map<std::size_t, QueryScores>>();
+  return [ranker = std::move(ranker), scores](std::size_t q) {
+    auto it = scores->find(q);
+    if (it == scores->end()) it = scores->emplace(q, ranker(q)).first;
+    return it->second;
+  };
+}
+
+namespace {
+
+// The median of the finite costs but the held-out one; 0 when there are none.
+double MedianCost(const std::vector<double>& costs, int held) {
+  std::vector<double> finite;
+  for (std::size_t r = 0; r < costs.size(); ++r) {
+    if (static_cast<int>(r) != held && std::isfinite(costs[r])) finite.push_back(costs[r]);
+  }
+  if (finite.empty()) return 0.0;
+  const auto mid = finite.begin() + static_cast<std::ptrdiff_t>(finite.size() / 2);
+  std::nth_element(finite.begin(), mid, finite.end());
+  return *mid;
+}
+
+}  // namespace
+
+Ranker FusedRanker(Ranker order, Ranker appearance, double weight, std::vector<int> held_out) {
+  if (!(weight >= 0.0 && weight <= 1.0)) {
+    throw Error("fused ranker: weight " + std::to_string(weight) + " is not in [0, 1]");
+  }
+  return [order = std::move(order), appearance = std::move(appearance), weight,
+          held_out = std::move(held_out)](std::size_t q) {
+    QueryScores a = order(q);
+    const QueryScores b = appearance(q);
+    if (a.costs.size() != b.costs.size()) throw Error("fused ranker: ranker size mismatch");
+    const int held = held_out.empty() ? -1 : held_out[q];
+    // A median of 0 (every other cost 0, or none finite) leaves that term unscaled.
+    const double ma = MedianCost(a.costs, held), mb = MedianCost(b.costs, held);
+    const double sa = ma > 0.0 ? 1.0 / ma : 1.0, sb = mb > 0.0 ? 1.0 / mb : 1.0;
+    for (std::size_t r = 0; r < a.costs.size(); ++r) {
+      if (!std::isfinite(a.costs[r]) || !std::isfinite(b.costs[r])) {
+        a.costs[r] = std::numeric_limits<double>::infinity();
+        continue;
+      }
+      a.costs[r] = (1.0 - weight) * a.costs[r] * sa + weight * b.costs[r] * sb;
+    }
+    return a;
   };
 }
 
@@ -322,7 +373,12 @@ void SplitLeaveOneOut(const std::vector<Fingerprint>& all, std::vector<Fingerpri
 std::string FormatRecognitionTable(const std::vector<RecognitionResult>& results) {
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof(line), "%-30s %8s %10s %9s %9s %12s\n", "", "queries", "right %",
+  // The name column: 30 wide, or as wide as the longest name (the columns stay aligned).
+  int width = 30;
+  for (const RecognitionResult& r : results) {
+    width = std::max(width, static_cast<int>(std::min<std::size_t>(r.name.size(), 120)));
+  }
+  std::snprintf(line, sizeof(line), "%-*s %8s %10s %9s %9s %12s\n", width, "", "queries", "right %",
                 "mean rank", "recall@3", "heading err");
   out += line;
   for (const RecognitionResult& r : results) {
@@ -331,8 +387,9 @@ std::string FormatRecognitionTable(const std::vector<RecognitionResult>& results
     char heading[32] = "-";
     if (r.heading_samples > 0)
       std::snprintf(heading, sizeof(heading), "%.1f deg", r.heading_error_median_deg);
-    std::snprintf(line, sizeof(line), "%-30s %8d %9.2f%% %9.2f %8.1f%% %12s\n", r.name.c_str(),
-                  r.queries, 100.0 * r.success_rate, r.mean_rank, 100.0 * r3, heading);
+    std::snprintf(line, sizeof(line), "%-*s %8d %9.2f%% %9.2f %8.1f%% %12s\n", width,
+                  r.name.c_str(), r.queries, 100.0 * r.success_rate, r.mean_rank, 100.0 * r3,
+                  heading);
     out += line;
   }
   return out;
@@ -436,6 +493,23 @@ RecognitionSets ReadRecognitionSets(const std::string& protocol, const std::stri
   }
   if (sets.queries.empty()) throw Error("no queries to evaluate");
   return sets;
+}
+
+std::optional<RecognitionResult> EvaluateFusedWithColour(
+    const std::string& name, const RecognitionSets& sets, const Ranker& matcher,
+    const std::string& reference_descriptors, const std::string& query_descriptors, double weight) {
+  const auto ref_desc = ReadDescriptorFile(reference_descriptors);
+  const auto query_desc =
+      query_descriptors == reference_descriptors ? ref_desc : ReadDescriptorFile(query_descriptors);
+  const auto r =
+      DescriptorsOf(ref_desc, sets.references, reference_descriptors, DescriptorKind::kColour);
+  const auto q =
+      DescriptorsOf(query_desc, sets.queries, query_descriptors, DescriptorKind::kColour);
+  if (std::none_of(r.begin(), r.end(), [](const auto& v) { return !v.empty(); })) {
+    return std::nullopt;
+  }
+  return EvaluateRecognition(name, sets,
+                             FusedRanker(matcher, DescriptorRanker(r, q), weight, sets.held_out));
 }
 
 std::vector<RecognitionResult> EvaluateBaselines(const RecognitionSets& sets,

@@ -1,6 +1,7 @@
 // fp-eval: the paper's Table 1 protocol (§6) on labelled fingerprints — right classifications
 // and mean rank per matcher, with recall@k, confusion matrices, heading errors and the fitted
 // cost → probability temperature, and the peer baselines in the same harness.
+#include <cstdio>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -52,7 +53,13 @@ class FpEvalApp : public App {
                         "The robot's heading is known to within +-DEG (from the fingerprints' "
                         "poses; the paper's Table 1): the matchers only take rotations whose "
                         "heading lies within it (default: unknown, all rotations)",
-                        false, -1.0, "DEG", cmd()) {
+                        false, -1.0, "DEG", cmd()),
+        colour_weight_("", "colour-weight",
+                       "With --descriptors and a camera: also the row "
+                       "global_alignment_uncertainty_colour, that matcher's costs fused with the "
+                       "colour histogram's (each divided by its median over the references) at "
+                       "this weight of colour, in [0, 1]; 0: no such row",
+                       false, kDefaultColourWeight, "W", cmd()) {
     RetireLetter('d', "the descriptors are --descriptors (-d is topo-slam's output folder)");
   }
 
@@ -62,6 +69,12 @@ class FpEvalApp : public App {
     if (heading_window_.isSet()) {
       heading_window = HeadingWindowRadians("--heading-window", heading_window_.getValue());
       heading_window_deg = heading_window_.getValue();
+    }
+    const double colour_weight = colour_weight_.getValue();
+    if (!(colour_weight >= 0.0 && colour_weight <= 1.0)) {
+      char text[64];
+      std::snprintf(text, sizeof(text), "%g", colour_weight);
+      throw UsageError(std::string("--colour-weight ") + text + ": must be between 0 and 1");
     }
     const Config cfg = LoadConfig(config_.getValue());
     const auto kinds = ParseMatcherList(matchers_.getValue(), "--matchers");
@@ -84,20 +97,30 @@ class FpEvalApp : public App {
         }
       }
     }
+    const std::string& query_descriptors = query_descriptors_.getValue().empty()
+                                               ? descriptors_.getValue()
+                                               : query_descriptors_.getValue();
     std::vector<RecognitionResult> results;
     for (MatcherKind kind : kinds) {
       const auto matcher = MakeMatcher(kind, cfg.matching);
-      results.push_back(EvaluateRecognition(
-          std::string(MatcherName(kind)), sets,
-          MatcherRanker(*matcher, sets.references, sets.queries, heading_window)));
+      const Ranker ranker =
+          Memoised(MatcherRanker(*matcher, sets.references, sets.queries, heading_window));
+      results.push_back(EvaluateRecognition(std::string(MatcherName(kind)), sets, ranker));
+      // The fingerprint with an order-free appearance term (docs/design.md "Fused with
+      // colour"), on the scores just computed.
+      if (kind == MatcherKind::kGlobalAlignmentWithUncertainty && colour_weight > 0.0 &&
+          !descriptors_.getValue().empty()) {
+        if (auto fused = EvaluateFusedWithColour(std::string(MatcherName(kind)) + "_colour", sets,
+                                                 ranker, descriptors_.getValue(), query_descriptors,
+                                                 colour_weight)) {
+          results.push_back(std::move(*fused));
+        }
+      }
     }
     // The peer baselines, in the same harness, reported apart from the matchers.
     std::vector<RecognitionResult> baselines;
     if (!descriptors_.getValue().empty()) {
-      const std::string& query_file = query_descriptors_.getValue().empty()
-                                          ? descriptors_.getValue()
-                                          : query_descriptors_.getValue();
-      baselines = EvaluateBaselines(sets, descriptors_.getValue(), query_file);
+      baselines = EvaluateBaselines(sets, descriptors_.getValue(), query_descriptors);
     }
     std::vector<RecognitionResult> rows = results;
     rows.insert(rows.end(), baselines.begin(), baselines.end());
@@ -116,6 +139,7 @@ class FpEvalApp : public App {
   TCLAP::ValueArg<std::string> input_, refs_, queries_, protocol_, matchers_, config_, json_,
       descriptors_, query_descriptors_;
   TCLAP::ValueArg<double> heading_window_;
+  TCLAP::ValueArg<double> colour_weight_;
 };
 
 }  // namespace

@@ -25,6 +25,7 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -77,6 +78,21 @@ RecognitionResult EvaluateRecognition(const std::string& name,
 Ranker MatcherRanker(const Matcher& matcher, const std::vector<Fingerprint>& references,
                      const std::vector<Fingerprint>& queries,
                      std::optional<double> heading_window = std::nullopt);
+
+/// A ranker that scores each query once and gives the same scores when asked again (copies
+/// share them; one thread at a time): a matcher's row and the fused row below then align
+/// each pair once.
+Ranker Memoised(Ranker ranker);
+
+/// A matcher's costs fused with an order-free appearance term (docs/design.md "Fused with
+/// colour"): per query, each ranker's finite costs are divided by their median over the
+/// references (the upper one of an even count; the query's own entry `held_out[q]` left out,
+/// leave-one-out) and mixed as
+/// (1 − weight) · order + weight · appearance; a cost that is +inf in either stays +inf; the
+/// headings are `order`'s. The medians put the two on one scale without a fitted constant:
+/// the string alignment's costs grow with the number of features, the χ² of histograms does
+/// not. Throws fp::Error for a weight outside [0, 1].
+Ranker FusedRanker(Ranker order, Ranker appearance, double weight, std::vector<int> held_out = {});
 
 /// The ranker of a peer baseline: the χ² distance between descriptors (place_descriptor.h),
 /// no heading. `references[r]` and `queries[q]` are the descriptors of the r-th reference and
@@ -138,6 +154,18 @@ RecognitionSets ReadRecognitionSets(const std::string& protocol, const std::stri
 /// EvaluateRecognition on the sets (their held-out references excluded per query).
 RecognitionResult EvaluateRecognition(const std::string& name, const RecognitionSets& sets,
                                       const Ranker& ranker);
+
+/// fp-eval's weight of colour in the fused row (--colour-weight): chosen on Table 1, offices
+/// protocol, seed 2, among 0.1–0.7, and measured on seeds 1 and 3 and on the photos
+/// (docs/design.md "Fused with colour").
+inline constexpr double kDefaultColourWeight = 0.3;
+
+/// The row `name` of `matcher` fused (FusedRanker, `weight`) with the colour histogram of the
+/// descriptor files (as EvaluateBaselines reads them); nullopt when no reference has a colour
+/// descriptor (no camera).
+std::optional<RecognitionResult> EvaluateFusedWithColour(
+    const std::string& name, const RecognitionSets& sets, const Ranker& matcher,
+    const std::string& reference_descriptors, const std::string& query_descriptors, double weight);
 
 /// The peer baselines' rows (colour and range histograms, Fourier signature) for the sets, from the
 /// descriptor files of the references and of the queries (fp-extract --descriptors); a baseline
