@@ -70,15 +70,15 @@ MEASURED_OFFICES = {
 }
 # The same with --heading-window 15 (one plan).
 MEASURED_KNOWN_HEADING = {
-    "lab_intel": {"min_energy": (78.57, 1.76), "global_alignment": (82.86, 1.51),
-                  "global_alignment_uncertainty": (84.29, 1.63),
-                  "global_alignment_uncertainty_colour": (87.14, 1.56)},
+    "lab_intel": {"min_energy": (78.57, 1.41), "global_alignment": (80.00, 1.39),
+                  "global_alignment_uncertainty": (82.86, 1.34),
+                  "global_alignment_uncertainty_colour": (91.43, 1.14)},
 }
 # The same with --calibrate (one plan).
 MEASURED_CALIBRATED = {
-    "lab_intel": {"min_energy": (78.57, 1.76), "global_alignment": (81.43, 1.66),
-                  "global_alignment_uncertainty": (88.57, 1.64),
-                  "global_alignment_uncertainty_colour": (90.00, 1.63)},
+    "lab_intel": {"min_energy": (78.57, 1.41), "global_alignment": (85.71, 1.24),
+                  "global_alignment_uncertainty": (88.57, 1.23),
+                  "global_alignment_uncertainty_colour": (92.86, 1.11)},
 }
 SUCCESS_MARGIN = 5.0
 RANK_MARGIN = 0.25

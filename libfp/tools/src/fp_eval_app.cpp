@@ -52,7 +52,8 @@ class FpEvalApp : public App {
         heading_window_("", "heading-window",
                         "The robot's heading is known to within +-DEG (from the fingerprints' "
                         "poses; the paper's Table 1): the matchers only take rotations whose "
-                        "heading lies within it (default: unknown, all rotations)",
+                        "alignment's heading lies within it or that read the query from "
+                        "that heading on (default: unknown, all rotations)",
                         false, -1.0, "DEG", cmd()),
         colour_weight_("", "colour-weight",
                        "With --descriptors and a camera: also the row "

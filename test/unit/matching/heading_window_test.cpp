@@ -50,12 +50,41 @@ TEST(MatchWithinHeading, OnlyTheRotationsNearTheKnownHeadingCompete) {
     // Told the robot did not turn: the best rotation that says so, at a cost.
     const MatchResult wrong = MatchWithinHeading(*matcher, p.reference, p.query, 0.0, 20 * kDeg);
     EXPECT_GT(wrong.cost, 0.5) << MatcherName(kind);
-    EXPECT_LE(AngularDistance(wrong.heading, 0.0), 20 * kDeg + 1e-12);
+    const double read_from = p.reference.features.front().bearing -
+                             p.query.features[static_cast<std::size_t>(wrong.rotation)].bearing;
+    EXPECT_LE(std::min(AngularDistance(wrong.heading, 0.0), AngularDistance(read_from, 0.0)),
+              20 * kDeg + 1e-12);
     // A window of π or more is no knowledge.
     const MatchResult any = MatchWithinHeading(*matcher, p.reference, p.query, 0.0, M_PI);
     EXPECT_EQ(any.cost, free.cost);
     EXPECT_EQ(any.rotation, free.rotation);
   }
+}
+
+// The near features of an office seen from another spot of it: their bearings moved by more
+// than the window (parallax), so the alignment's heading says -22.5 deg, but the strings read
+// from the known heading on align feature for feature and must compete.
+TEST(MatchWithinHeading, TheRotationReadFromTheKnownHeadingCompetesDespiteParallax) {
+  const auto at = [](const char* symbols, std::vector<double> degrees) {
+    Fingerprint f;
+    for (std::size_t i = 0; symbols[i] != '\0'; ++i) {
+      f.features.push_back({symbols[i], degrees[i] * kDeg, 0.9, 1.0});
+    }
+    return f;
+  };
+  const Fingerprint reference = at("vABC", {0, 90, 180, 270});
+  const Fingerprint query = at("vABC", {0, 120, 210, 300});
+  for (MatcherKind kind : AllMatcherKinds()) {
+    const auto matcher = MakeMatcher(kind, CostOptions());
+    const MatchResult register_rotation = matcher->MatchAtRotation(reference, query, 0);
+    ASSERT_GT(AngularDistance(register_rotation.heading, 0.0), 10 * kDeg) << MatcherName(kind);
+    const MatchResult told = MatchWithinHeading(*matcher, reference, query, 0.0, 10 * kDeg);
+    EXPECT_EQ(told.rotation, 0) << MatcherName(kind);
+    EXPECT_EQ(told.cost, register_rotation.cost) << MatcherName(kind);
+  }
+  // Global alignment ignores bearings: that rotation aligns the four features at no cost.
+  const GlobalAlignment ga(CostModel(), true);
+  EXPECT_EQ(MatchWithinHeading(ga, reference, query, 0.0, 10 * kDeg).cost, 0.0);
 }
 
 TEST(MatchWithinHeading, NoRotationInTheWindowCostsInfinity) {

@@ -23,7 +23,7 @@
 //
 // With a heading window (the robot will match knowing its heading, fp-eval --heading-window,
 // heading_window.h) the fit matches the same way: a pair of posed fingerprints only takes the
-// rotations whose heading lies within the window of their poses' difference, so the costs it
+// rotations that agree with their poses' difference (MatchWithinHeading), so the costs it
 // fits are those the matcher will compare. A query whose own place has no such rotation cannot
 // be recognised by any parameters: it counts as wrong in top-1 and is left out of the mean
 // log-probability (which would be −∞ whatever the fit did).

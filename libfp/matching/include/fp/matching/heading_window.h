@@ -3,7 +3,7 @@
 // orientation rather than over all rotations ("this simplification could be omitted by ...
 // considering all rotations"). Over all rotations a room of another, similar shape often
 // aligns best at a turn the robot did not make; with a compass, or a heading known from the
-// poses, only the rotations whose heading lies near the known one may compete.
+// poses, only the rotations that agree with the known one may compete.
 #pragma once
 
 #include "fp/matching/matcher.h"
@@ -11,9 +11,13 @@
 
 namespace fp {
 
-/// The best of `matcher`'s rotations of `query` whose heading (MatchResult::heading) lies within
-/// `window` radians of `heading` (the query robot's heading relative to the reference robot's);
-/// cost +inf, with rotation 0 and no path, when none does. A window of π or more is Match.
+/// The best of `matcher`'s rotations of `query` that agree with `heading` (the query robot's
+/// heading relative to the reference robot's) within `window` radians: a rotation agrees when
+/// its alignment's heading (MatchResult::heading) lies within the window, or when it reads the
+/// query from a feature whose bearing puts it in register with the reference's first feature
+/// (bearing(reference[0]) − bearing(query[k]) within the window). The result's heading is its
+/// alignment's, which in the second case may lie outside the window. Cost +inf, with rotation 0
+/// and no path, when no rotation agrees. A window of π or more is Match.
 MatchResult MatchWithinHeading(const Matcher& matcher, const Fingerprint& reference,
                                const Fingerprint& query, double heading, double window);
 
