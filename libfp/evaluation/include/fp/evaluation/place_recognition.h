@@ -73,8 +73,8 @@ RecognitionResult EvaluateRecognition(const std::string& name,
 /// The ranker of a matcher (all rotations; heading from the match). With `heading_window`
 /// (radians): the robot's heading is known to within it — the query's relative to a reference
 /// is query.pose.phi − reference.pose.phi — and only the rotations that agree with it compete
-/// (MatchWithinHeading, heading_window.h; the paper's Table 1). Then every fingerprint needs a pose: a
-/// missing one is an fp::Error naming it.
+/// (MatchWithinHeading, heading_window.h; the paper's Table 1). Then every fingerprint needs a
+/// pose: a missing one is an fp::Error naming it.
 Ranker MatcherRanker(const Matcher& matcher, const std::vector<Fingerprint>& references,
                      const std::vector<Fingerprint>& queries,
                      std::optional<double> heading_window = std::nullopt);
