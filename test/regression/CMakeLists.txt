@@ -38,6 +38,12 @@ add_test(NAME table1_offices_calibrated_lab_intel
 set_tests_properties(table1_offices_calibrated_lab_intel PROPERTIES LABELS regression
                      ENVIRONMENT "FP_BIN_DIR=${PROJECT_BINARY_DIR}/apps")
 
+# --tour-seed without --calibrate: no tour to draw, exit 2 with one line saying so.
+add_test(NAME table1_tour_seed_needs_calibrate
+         COMMAND bash -c "bash '${PROJECT_SOURCE_DIR}/scripts/table1' --floorplan plan.png --json out.json --tour-seed 5 2>&1; echo \"exit $?\"")
+set_tests_properties(table1_tour_seed_needs_calibrate PROPERTIES LABELS regression
+                     PASS_REGULAR_EXPRESSION "^table1: --tour-seed is the seed of --calibrate's tour[^\n]*\nexit 2\n$")
+
 # The README's "Your own data" example, run as written (exit 77: its MRPT dataset is absent).
 add_test(NAME readme_own_data
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/readme_own_data.py
