@@ -108,12 +108,33 @@ void WriteNewPlace(JsonWriter& w, const NewPlaceFit& r) {
   w.EndObject();
 }
 
+void WriteMatcherChoice(JsonWriter& w, const std::vector<RecognitionCandidate>& candidates,
+                        std::size_t kept) {
+  w.Key("matcher").BeginObject();
+  w.Key("kept").String(candidates.at(kept).name);
+  w.Key("candidates").BeginArray();
+  for (const RecognitionCandidate& c : candidates) {
+    w.BeginObject();
+    w.Key("name").String(c.name);
+    w.Key("held_out").BeginObject();
+    w.Key("queries").Integer(c.held_out.queries);
+    w.Key("top1").Number(c.held_out.top1);
+    w.Key("mean_log_probability").Number(c.held_out.mean_log_probability);
+    w.EndObject();
+    w.EndObject();
+  }
+  w.EndArray();
+  w.EndObject();
+}
+
 }  // namespace
 
 std::string FormatCalibrationJson(const std::vector<TypeCalibration>& types,
                                   const CalibrationInput& input,
                                   const DiscriminativeResult* recognition,
-                                  const NewPlaceFit* new_place) {
+                                  const NewPlaceFit* new_place,
+                                  const std::vector<RecognitionCandidate>* candidates,
+                                  std::size_t kept) {
   JsonWriter w;
   w.BeginObject();
   w.Key("input").BeginObject();
@@ -154,6 +175,7 @@ std::string FormatCalibrationJson(const std::vector<TypeCalibration>& types,
   w.EndObject();
   if (recognition) WriteRecognition(w, *recognition);
   if (new_place) WriteNewPlace(w, *new_place);
+  if (candidates) WriteMatcherChoice(w, *candidates, kept);
   w.Key("types").BeginObject();
   for (const auto& t : types) {
     w.Key(TypeName(t.type)).BeginObject();
@@ -332,6 +354,21 @@ std::string FormatRecognitionText(const DiscriminativeResult& r) {
     std::snprintf(line, sizeof(line),
                   "  %s: low %.4g high %.4g min %.3f  ->  low %.4g high %.4g min %.3f\n", name,
                   b.low_bound, b.high_bound, b.min_u, a.low_bound, a.high_bound, a.min_u);
+    out += line;
+  }
+  return out;
+}
+
+std::string FormatMatcherChoiceText(const std::vector<RecognitionCandidate>& candidates,
+                                    std::size_t kept) {
+  std::string out = "matcher: the " + candidates.at(kept).name +
+                    " (a fit is kept only when it recognises more held-out queries):\n";
+  char line[160];
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const RecognitionScore& s = candidates[i].held_out;
+    std::snprintf(line, sizeof(line), "  %c %-16s %d queries, top-1 %.1f %%, mean log P %.3f\n",
+                  i == kept ? '*' : ' ', candidates[i].name.c_str(), s.queries, 100 * s.top1,
+                  s.mean_log_probability);
     out += line;
   }
   return out;

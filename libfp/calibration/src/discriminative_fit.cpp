@@ -393,6 +393,14 @@ RecognitionScore ScoreRecognition(const std::vector<Fingerprint>& sequence,
                parameters);
 }
 
+std::size_t MostRecognising(const std::vector<RecognitionCandidate>& candidates) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < candidates.size(); ++i) {
+    if (candidates[i].held_out.top1 > candidates[best].held_out.top1) best = i;
+  }
+  return best;
+}
+
 DiscriminativeResult FitDiscriminatively(const std::vector<Fingerprint>& sequence,
                                          const std::vector<std::string>& place_of,
                                          std::size_t held_out_from,

@@ -63,7 +63,8 @@ class FpCalibrateApp : public App {
         fit_("", "fit",
              "What to fit: 'likelihood' (u predicts re-observation), 'recognition' (bounds, "
              "costs and tau so that revisits are matched to their own place, then the "
-             "likelihood of a new place), or 'both' (recognition's keys win)",
+             "likelihood of a new place), or 'both' (recognition's keys win); the recognition "
+             "fit is written only when it recognises more held-out revisits than the base",
              false, "both", "likelihood|recognition|both", cmd()),
         place_radius_(
             "", "place-radius",
@@ -128,25 +129,50 @@ class FpCalibrateApp : public App {
     ScoreHeldOut(held_out, per_type);
     const CalibrationInput about = Describe(in, is_fp, sequence, eo, hold_out);
     std::optional<DiscriminativeResult> recognition;
-    if (fit_.getValue() != "likelihood") {
-      recognition = FitRecognition(sequence, eo, cfg, hold_out);
-      std::cerr << "fp-calibrate: recognition: " << recognition->message << "\n";
-    }
     std::optional<NewPlaceFit> new_place;
+    // What the matcher is given: the recognition fit only when it recognises more held-out
+    // queries than the base (MostRecognising); else the base, and then not the likelihood
+    // fit's bounds either, which recognised fewer places than the base where they were given
+    // to the matcher alone (docs/design.md "Keeping a fit only when it recognises more").
+    std::vector<RecognitionCandidate> candidates;
+    std::size_t kept = 0;
     if (fit_.getValue() != "likelihood") {
-      new_place = FitNewPlace(sequence, cfg, recognition->after, hold_out);
+      const RecognitionPlaces places = PlacesOf(sequence, eo, hold_out);
+      recognition = FitRecognition(sequence, places, cfg);
+      std::cerr << "fp-calibrate: recognition: " << recognition->message << "\n";
+      const auto held_out = [&](const MatchingParameters& m) {
+        return ScoreRecognition(sequence, places.of, places.held_out_from, sequence.size(),
+                                cfg.uncertainty, m, heading_window_rad_);
+      };
+      const MatchingParameters base{cfg.uncertainty, cfg.matching};
+      candidates.push_back({"base", base, held_out(base)});
+      if (recognition->fitted) {
+        candidates.push_back({"recognition fit", recognition->after, held_out(recognition->after)});
+      }
+      kept = MostRecognising(candidates);
+      std::cerr << "fp-calibrate: the matcher is given the " << candidates[kept].name << "\n";
+      new_place = FitNewPlace(sequence, cfg, candidates[kept].parameters, hold_out);
       std::cerr << "fp-calibrate: new place: " << new_place->message << "\n";
     }
+    // The likelihood fit's keys: with --fit likelihood, and with --fit both under the kept
+    // recognition fit's (the keys that fit does not move keep them).
+    const bool recognition_kept = !candidates.empty() && kept > 0;
+    const bool likelihood_keys =
+        candidates.empty() || (recognition_kept && fit_.getValue() == "both");
+    const DiscriminativeResult* recognition_keys = recognition_kept ? &*recognition : nullptr;
     WriteFileAtomically(output_.getValue(),
-                        CalibratedConfig(calibrated, per_type, recognition, new_place, about));
+                        CalibratedConfig(calibrated, likelihood_keys ? per_type : NoTypes(),
+                                         recognition_keys, new_place, about));
     std::cout << FormatCalibrationText(per_type);
     if (recognition) std::cout << FormatRecognitionText(*recognition);
+    if (!candidates.empty()) std::cout << FormatMatcherChoiceText(candidates, kept);
     if (new_place) std::cout << FormatNewPlaceText(*new_place);
     if (!json_.getValue().empty()) {
       WriteFileAtomically(
           json_.getValue(),
           FormatCalibrationJson(per_type, about, recognition ? &*recognition : nullptr,
-                                new_place ? &*new_place : nullptr));
+                                new_place ? &*new_place : nullptr,
+                                candidates.empty() ? nullptr : &candidates, kept));
     }
     if (!plot_.getValue().empty()) {
       WriteFileAtomically(plot_.getValue(), RenderCalibrationPng(per_type, samples));
@@ -154,32 +180,46 @@ class FpCalibrateApp : public App {
   }
 
  private:
-  // The discriminative fit (discriminative_fit.h): places are the fingerprints' labels (truth
-  // rooms, a .fp file's labels) or, associating by pose, clusters within --place-radius; the
-  // last --hold-out of the drive is kept out for early stopping.
-  DiscriminativeResult FitRecognition(const std::vector<Fingerprint>& sequence,
-                                      const ExperienceOptions& eo, const Config& cfg,
-                                      double hold_out) {
-    std::vector<std::string> places;
+  // The places of the recognition fit and of its held-out score: the fingerprints' labels
+  // (truth rooms, a .fp file's labels) or, associating by pose, clusters within
+  // --place-radius; the last --hold-out of the drive is held out.
+  struct RecognitionPlaces {
+    std::vector<std::string> of;
+    std::size_t held_out_from = 0;
+  };
+  RecognitionPlaces PlacesOf(const std::vector<Fingerprint>& sequence, const ExperienceOptions& eo,
+                             double hold_out) {
+    RecognitionPlaces p;
     bool labelled = false;
     for (const Fingerprint& f : sequence) labelled = labelled || !f.label.empty();
     if (labelled &&
         (truth_.isSet() || eo.association == ExperienceOptions::Association::kByLabel)) {
-      for (const Fingerprint& f : sequence) places.push_back(f.label);
+      for (const Fingerprint& f : sequence) p.of.push_back(f.label);
     } else {
-      places = PlacesByPose(sequence, place_radius_.getValue());
+      p.of = PlacesByPose(sequence, place_radius_.getValue());
     }
-    const auto held_out_from = static_cast<std::size_t>(
+    p.held_out_from = static_cast<std::size_t>(
         std::floor((1.0 - hold_out) * static_cast<double>(sequence.size())));
+    return p;
+  }
+
+  // The discriminative fit (discriminative_fit.h), stopped early on the held-out queries.
+  DiscriminativeResult FitRecognition(const std::vector<Fingerprint>& sequence,
+                                      const RecognitionPlaces& places, const Config& cfg) {
     DiscriminativeOptions o;
     o.max_iterations = iterations_.getValue();
     o.heading_window = heading_window_rad_;
-    return FitDiscriminatively(sequence, places, held_out_from, cfg.uncertainty,
+    return FitDiscriminatively(sequence, places.of, places.held_out_from, cfg.uncertainty,
                                {cfg.uncertainty, cfg.matching}, o);
   }
 
-  // The likelihood of a place not in the map (new_place_fit.h), under the matcher the
-  // recognition fit chose: places are clusters of poses within --place-radius (topo-slam's
+  static const std::vector<TypeCalibration>& NoTypes() {
+    static const std::vector<TypeCalibration> none;
+    return none;
+  }
+
+  // The likelihood of a place not in the map (new_place_fit.h), under the matcher kept (the
+  // recognition fit or the base): places are clusters of poses within --place-radius (topo-slam's
   // places, not rooms), else the labels when the fingerprints have no pose; a revisit is at
   // least --min-frames-apart after its place's first fingerprint.
   NewPlaceFit FitNewPlace(const std::vector<Fingerprint>& sequence, const Config& cfg,
@@ -227,7 +267,7 @@ class FpCalibrateApp : public App {
   // under a header that says what fitted them from what.
   std::string CalibratedConfig(const UncertaintyModel& calibrated,
                                const std::vector<TypeCalibration>& per_type,
-                               const std::optional<DiscriminativeResult>& recognition,
+                               const DiscriminativeResult* recognition,
                                const std::optional<NewPlaceFit>& new_place,
                                const CalibrationInput& about) {
     std::vector<std::string> keys;
@@ -243,7 +283,7 @@ class FpCalibrateApp : public App {
       }
     }
     settings = SectionSettings(calibrated, keys);
-    // The recognition fit is what the matcher uses: its keys win over the likelihood's.
+    // The recognition fit's keys win over the likelihood's.
     if (recognition && recognition->fitted) {
       std::vector<std::string> u_keys, cost_keys;
       for (const auto& [section, key] : recognition->fitted_keys) {

@@ -74,5 +74,31 @@ TEST(CalibrationReport, JsonHasTheNewPlaceFit) {
   }
 }
 
+// The matcher's choice: the kept candidate's name and every candidate's held-out figures, in
+// JSON and text.
+TEST(CalibrationReport, JsonAndTextSayWhichCandidateTheMatcherIsGiven) {
+  std::vector<RecognitionCandidate> c(2);
+  c[0].name = "base";
+  c[0].held_out.queries = 40;
+  c[0].held_out.top1 = 0.5;
+  c[1].name = "recognition fit";
+  c[1].held_out.queries = 40;
+  c[1].held_out.top1 = 0.625;
+  c[1].held_out.mean_log_probability = -1.25;
+  EXPECT_EQ(FormatCalibrationJson({}).find("\"matcher\""), std::string::npos);
+  const std::string json = FormatCalibrationJson({}, {}, nullptr, nullptr, &c, 1);
+  const std::size_t at = json.find("\"matcher\"");
+  ASSERT_NE(at, std::string::npos) << json;
+  const std::string block = json.substr(at);
+  for (const char* key : {"\"kept\": \"recognition fit\"", "\"name\": \"base\"", "\"top1\": 0.625",
+                          "\"mean_log_probability\": -1.25", "\"queries\": 40"}) {
+    EXPECT_NE(block.find(key), std::string::npos) << key << " in " << block;
+  }
+  const std::string text = FormatMatcherChoiceText(c, 1);
+  EXPECT_EQ(text.rfind("matcher: the recognition fit (", 0), 0u) << text;
+  EXPECT_NE(text.find("* recognition fit"), std::string::npos) << text;
+  EXPECT_NE(text.find("top-1 62.5 %"), std::string::npos) << text;
+}
+
 }  // namespace
 }  // namespace fp

@@ -104,6 +104,28 @@ TEST(DiscriminativeFit, RevisitsBecomeLikelierOwnPlacesAndBoundsStayInRange) {
   EXPECT_FALSE(r.fitted_keys.empty());
 }
 
+// fp-calibrate gives the matcher the recognition fit only when it recognises more held-out
+// queries than the base: a likelier own place alone does not displace the base.
+TEST(DiscriminativeFit, AFitIsKeptOnlyWhenItRecognisesMoreHeldOutQueries) {
+  const auto candidate = [](const char* name, double top1, double log_p) {
+    RecognitionCandidate c;
+    c.name = name;
+    c.held_out.queries = 40;
+    c.held_out.top1 = top1;
+    c.held_out.mean_log_probability = log_p;
+    return c;
+  };
+  // The fit's objective rose (−2.0 → −1.5), but it recognises fewer, or as many.
+  EXPECT_EQ(MostRecognising({candidate("base", 0.50, -2.0), candidate("fit", 0.40, -1.5)}), 0u);
+  EXPECT_EQ(MostRecognising({candidate("base", 0.50, -2.0), candidate("fit", 0.50, -1.5)}), 0u);
+  // One query more of 40 is enough.
+  EXPECT_EQ(MostRecognising({candidate("base", 0.50, -2.0), candidate("fit", 0.525, -2.5)}), 1u);
+  EXPECT_EQ(MostRecognising(
+                {candidate("a", 0.5, -2.0), candidate("b", 0.6, -2.0), candidate("c", 0.55, -1.0)}),
+            1u);
+  EXPECT_EQ(MostRecognising({candidate("base", 0.50, -2.0)}), 0u);
+}
+
 TEST(DiscriminativeFit, ScoreIsTheProbabilityOfTheOwnPlace) {
   // Two places, each revisited by an exact copy: each query costs 0 against its own place.
   Fingerprint a = FingerprintFromSymbols("cvcv"), b = FingerprintFromSymbols("nnBn");

@@ -113,8 +113,10 @@ TEST(Tools, FpCalibrateWithoutTruthAssociatesPassesByOdometryAndKeepsTheBaseConf
   const std::string out = test::TempPath("calibrated.ini");
   const std::string json = test::TempPath("calibration.json");
   testing::internal::CaptureStdout();
-  const Outcome o =
-      Launch(*MakeFpCalibrateApp(), {"-i", rawlog, "-c", base, "-o", out, "--json", json});
+  // --fit likelihood: the bounds are always written (the recognition fit's keys only when it
+  // recognises more held-out places, tested below).
+  const Outcome o = Launch(*MakeFpCalibrateApp(), {"-i", rawlog, "-c", base, "-o", out, "--json",
+                                                   json, "--fit", "likelihood"});
   testing::internal::GetCapturedStdout();
   ASSERT_EQ(o.status, kExitOk) << o.err;
   const std::string ini = ReadWholeFile(out);
@@ -126,24 +128,47 @@ TEST(Tools, FpCalibrateWithoutTruthAssociatesPassesByOdometryAndKeepsTheBaseConf
             std::string::npos)
       << ini;
   EXPECT_NE(ini.find("# base: " + base), std::string::npos) << ini;
-  // Every line of the base is kept but the fitted values; fitted keys the base lacked are
-  // added in their section (the recognition fit's [matching] keys, when it learnt anything).
+  // Every line of the base is kept but the fitted values.
   EXPECT_NE(ini.find("\n# my robot's settings: keep this comment\n[matching]\n; a hand-set "
-                     "cost\nocclusion_cost = "),
+                     "cost\nocclusion_cost = 0.55\n"),
             std::string::npos)
       << ini;
   EXPECT_NE(ini.find("\n[uncertainty]\nedge_low_bound = "), std::string::npos) << ini;
   EXPECT_EQ(ini.find("edge_low_bound = 20\n"), std::string::npos) << ini;
   EXPECT_NE(ini.find("edge_high_bound = "), std::string::npos) << ini;
   const Config calibrated = LoadConfig(out);
-  if (ini.find("[matching] occlusion_cost") == std::string::npos) {
-    EXPECT_EQ(calibrated.matching.occlusion_cost, 0.55);  // not fitted: the user's value
-  }
+  EXPECT_EQ(calibrated.matching.occlusion_cost, 0.55);  // not fitted: the user's value
   EXPECT_FALSE(calibrated.uncertainty.edge == UncertaintyModel().edge);
   const std::string report = ReadWholeFile(json);
   for (const char* key : {"\"association\": \"pose (odometry)\"", "\"held_out\": {",
                           "\"held_out_log_likelihood_after\"", "\"value_min\""}) {
     EXPECT_NE(report.find(key), std::string::npos) << key << "\n" << report;
+  }
+  EXPECT_EQ(report.find("\"matcher\""), std::string::npos) << report;  // no recognition fit
+
+  // The default (--fit both): the report says which parameters the matcher is given, and the
+  // INI holds exactly those: the recognition fit's keys (over the likelihood's), or, with the
+  // base kept, the user's lines unchanged.
+  testing::internal::CaptureStdout();
+  const Outcome both =
+      Launch(*MakeFpCalibrateApp(), {"-i", rawlog, "-c", base, "-o", out, "--json", json});
+  testing::internal::GetCapturedStdout();
+  ASSERT_EQ(both.status, kExitOk) << both.err;
+  const std::string both_ini = ReadWholeFile(out);
+  const std::string both_report = ReadWholeFile(json);
+  const bool recognition_kept =
+      both_report.find("\"kept\": \"recognition fit\"") != std::string::npos;
+  EXPECT_TRUE(recognition_kept || both_report.find("\"kept\": \"base\"") != std::string::npos)
+      << both_report;
+  if (recognition_kept) {
+    EXPECT_NE(both_ini.find("[matching] occlusion_cost"), std::string::npos) << both_ini;
+    EXPECT_NE(both_ini.find("probability_temperature = "), std::string::npos) << both_ini;
+  } else {
+    EXPECT_EQ(both_ini.find("[uncertainty] edge_low_bound"), std::string::npos) << both_ini;
+    EXPECT_EQ(both_ini.find("[matching] occlusion_cost"), std::string::npos) << both_ini;
+    EXPECT_NE(both_ini.find("occlusion_cost = 0.55\n[uncertainty]\nedge_low_bound = 20\n"),
+              std::string::npos)
+        << both_ini;
   }
 }
 

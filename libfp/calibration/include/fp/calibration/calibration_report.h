@@ -34,14 +34,21 @@ struct CalibrationInput {
 /// "held_out": {...}}; with `recognition`, also "recognition": the discriminative fit's
 /// figures before and after on the fitted and the held-out queries, and its parameters; with
 /// `new_place`, also "new_place": new_node_dissimilarity before/after and the new-place fit's
-/// figures on the fitted and held-out events (new_place_fit.h).
+/// figures on the fitted and held-out events (new_place_fit.h); with `candidates`, also
+/// "matcher": {"kept": the name of candidates[kept], "candidates": [{"name", "held_out":
+/// {"queries", "top1", "mean_log_probability"}}]} (MostRecognising).
 std::string FormatCalibrationJson(const std::vector<TypeCalibration>& types,
                                   const CalibrationInput& input = {},
                                   const DiscriminativeResult* recognition = nullptr,
-                                  const NewPlaceFit* new_place = nullptr);
+                                  const NewPlaceFit* new_place = nullptr,
+                                  const std::vector<RecognitionCandidate>* candidates = nullptr,
+                                  std::size_t kept = 0);
 
 /// The discriminative fit in a few lines of text.
 std::string FormatRecognitionText(const DiscriminativeResult& recognition);
+/// Which parameters the matcher is given and the held-out figures of each candidate.
+std::string FormatMatcherChoiceText(const std::vector<RecognitionCandidate>& candidates,
+                                    std::size_t kept);
 /// The new-place fit in a few lines of text.
 std::string FormatNewPlaceText(const NewPlaceFit& new_place);
 std::string FormatCalibrationText(const std::vector<TypeCalibration>& types);

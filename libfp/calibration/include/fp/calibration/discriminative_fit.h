@@ -13,7 +13,9 @@
 // is taken by finite differences with a step wide enough to span the kinks; Ceres' gradient
 // solver (L-BFGS) minimises. The last queries in time are kept out of the fit: after every
 // iteration the held-out objective is evaluated and the parameters of its best iteration are
-// kept (early stopping), so that the fit cannot win by learning the fitted queries alone.
+// kept (early stopping), so that the fit cannot win by learning the fitted queries alone;
+// fp-calibrate then gives the matcher that fit only if it recognises more held-out queries than
+// the start (MostRecognising).
 //
 // Parametrised inside their ranges by construction: each type's low/high inside the range of
 // the values the experience holds (lo < low < high < hi, as calibration.h), its min u =
@@ -99,6 +101,22 @@ RecognitionScore ScoreRecognition(const std::vector<Fingerprint>& sequence,
                                   std::size_t to, const UncertaintyModel& extracted_with,
                                   const MatchingParameters& parameters,
                                   std::optional<double> heading_window = std::nullopt);
+
+/// Parameters the matcher could be given (fp-calibrate's base, its recognition fit) and how
+/// they score on the held-out queries.
+struct RecognitionCandidate {
+  std::string name;
+  MatchingParameters parameters;
+  RecognitionScore held_out;
+};
+
+/// The index of the candidate the held-out queries support: the first of those that recognise
+/// most of them (top-1, the user's outcome). A later candidate must recognise more than an
+/// earlier one to be kept — a likelier own place (the fit's objective, only a smooth stand-in
+/// for top-1) is not enough: on the shared plans, fits that raised the held-out log-probability
+/// but recognised no more held-out queries lost up to 23 points of Table 1 (docs/design.md
+/// "Keeping a fit only when it recognises more"). Precondition: not empty.
+std::size_t MostRecognising(const std::vector<RecognitionCandidate>& candidates);
 
 /// Fits from the queries before position `held_out_from` and stops early on those after it.
 /// `extracted_with` is the uncertainty model the fingerprints' u were computed with; the fit
