@@ -25,6 +25,11 @@ regression (ctest label "regression"). Standard library only.
                                           uncertainty bounds, costs and tau from experience,
                                           matching within the same window);
                                           MEASURED_CALIBRATED
+  table1_regression.py offices-calibrated-seed3 PLAN OUT_DIR  the same with --seed 3, whose
+                                          lab_a_scan tour gives a fit that recognises fewer
+                                          held-out revisits: fp-calibrate keeps the base
+                                          (with the fit, 61.43 % with uncertainty);
+                                          MEASURED_CALIBRATED_SEED3
 
 The offices rows also keep global_alignment_uncertainty_colour (fp-eval's fused row,
 --colour-weight 0.3: docs/design.md "Fused with colour").
@@ -80,20 +85,26 @@ MEASURED_CALIBRATED = {
                   "global_alignment_uncertainty": (88.57, 1.23),
                   "global_alignment_uncertainty_colour": (92.86, 1.11)},
 }
+# The same with --seed 3 (one plan).
+MEASURED_CALIBRATED_SEED3 = {
+    "lab_a_scan": {"min_energy": (80.00, 1.29), "global_alignment": (84.29, 1.24),
+                   "global_alignment_uncertainty": (84.29, 1.20),
+                   "global_alignment_uncertainty_colour": (88.57, 1.21)},
+}
 SUCCESS_MARGIN = 5.0
 RANK_MARGIN = 0.25
 
 
-def run(plan, out_dir, offices=False, known_heading=False, calibrated=False):
+def run(plan, out_dir, offices=False, known_heading=False, calibrated=False, seed=1):
     os.makedirs(out_dir, exist_ok=True)
     stem = (plan + ("_offices" if offices else "") + ("_known_heading" if known_heading else "")
-            + ("_calibrated" if calibrated else ""))
+            + ("_calibrated" if calibrated else "") + ("_seed%d" % seed if seed != 1 else ""))
     out = os.path.join(out_dir, stem + ".json")
     work = os.path.join(out_dir, stem)
     cmd = ["bash", os.path.join(ROOT, "scripts", "table1"),
            "--floorplan", os.path.join(PLANS_DIR, plan + ".png"),
            "--rooms-image", os.path.join(PLANS_DIR, plan + "_gt_segmentation.png"),
-           "--seed", "1", "--sensors", "both", "--work", work, "--json", out]
+           "--seed", str(seed), "--sensors", "both", "--work", work, "--json", out]
     if offices:
         cmd += ["--room-kind", "offices", "--simulator-config",
                 os.path.join(ROOT, "apps", "fp-simulate", "realistic.ini")]
@@ -106,7 +117,8 @@ def run(plan, out_dir, offices=False, known_heading=False, calibrated=False):
     subprocess.run(cmd, check=True)
     with open(out) as f:
         report = json.load(f)
-    measured = (MEASURED_CALIBRATED if calibrated
+    measured = (MEASURED_CALIBRATED_SEED3 if calibrated and seed == 3
+                else MEASURED_CALIBRATED if calibrated
                 else MEASURED_KNOWN_HEADING if known_heading
                 else MEASURED_OFFICES if offices else MEASURED)
     failures = []
@@ -156,6 +168,10 @@ def main():
           and sys.argv[2] in MEASURED_CALIBRATED):
         failures = run(sys.argv[2], sys.argv[3], offices=True, known_heading=True,
                        calibrated=True)
+    elif (len(sys.argv) == 4 and sys.argv[1] == "offices-calibrated-seed3"
+          and sys.argv[2] in MEASURED_CALIBRATED_SEED3):
+        failures = run(sys.argv[2], sys.argv[3], offices=True, known_heading=True,
+                       calibrated=True, seed=3)
     elif len(sys.argv) == 3 and sys.argv[1] == "order":
         failures = order(sys.argv[2])
     else:
