@@ -140,11 +140,21 @@ class FpCalibrateApp : public App {
       const RecognitionPlaces places = PlacesOf(sequence, eo, hold_out);
       recognition = FitRecognition(sequence, places, cfg);
       std::cerr << "fp-calibrate: recognition: " << recognition->message << "\n";
-      const auto held_out = [&](const MatchingParameters& m) {
-        return ScoreRecognition(sequence, places.of, places.held_out_from, sequence.size(),
-                                cfg.uncertainty, m, heading_window_rad_);
-      };
       const MatchingParameters base{cfg.uncertainty, cfg.matching};
+      // Without held-out revisits (--hold-out 0, a short drive) the fitted ones judge, as they
+      // do the fit's early stopping.
+      std::size_t judged_from = places.held_out_from;
+      if (ScoreRecognition(sequence, places.of, judged_from, sequence.size(), cfg.uncertainty, base,
+                           heading_window_rad_)
+              .queries == 0) {
+        judged_from = 0;
+        std::cerr
+            << "fp-calibrate: no held-out revisit: the matcher is chosen on the fitted ones\n";
+      }
+      const auto held_out = [&](const MatchingParameters& m) {
+        return ScoreRecognition(sequence, places.of, judged_from, sequence.size(), cfg.uncertainty,
+                                m, heading_window_rad_);
+      };
       candidates.push_back({"base", base, held_out(base)});
       if (recognition->fitted) {
         candidates.push_back({"recognition fit", recognition->after, held_out(recognition->after)});

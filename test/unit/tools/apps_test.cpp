@@ -172,6 +172,23 @@ TEST(Tools, FpCalibrateWithoutTruthAssociatesPassesByOdometryAndKeepsTheBaseConf
   }
 }
 
+// With --hold-out 0 there is no held-out revisit: the matcher is chosen on the fitted ones
+// (each candidate scored on them), not on an empty set that would keep the base always.
+TEST(Tools, FpCalibrateWithoutHeldOutRevisitsChoosesTheMatcherOnTheFittedOnes) {
+  const std::string demo = test::SourceDir() + "/datasets/demo/";
+  const std::string out = test::TempPath("calibrated.ini");
+  const std::string json = test::TempPath("calibration.json");
+  testing::internal::CaptureStdout();
+  const Outcome o = Launch(*MakeFpCalibrateApp(), {"-i", demo + "queries.fp", "-o", out, "--json",
+                                                   json, "--hold-out", "0"});
+  testing::internal::GetCapturedStdout();
+  ASSERT_EQ(o.status, kExitOk) << o.err;
+  const std::string report = ReadWholeFile(json);
+  const std::size_t at = report.find("\"matcher\"");
+  ASSERT_NE(at, std::string::npos) << report;
+  EXPECT_EQ(report.find("\"queries\": 0,", at), std::string::npos) << report.substr(at);
+}
+
 // Without -c the base is the commented defaults: their comments are in the output.
 TEST(Tools, FpCalibrateWritesIntoTheCommentedDefaultsWithoutABase) {
   const std::string demo = test::SourceDir() + "/datasets/demo/";
