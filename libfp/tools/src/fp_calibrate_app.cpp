@@ -141,21 +141,20 @@ class FpCalibrateApp : public App {
       recognition = FitRecognition(sequence, places, cfg);
       std::cerr << "fp-calibrate: recognition: " << recognition->message << "\n";
       const MatchingParameters base{cfg.uncertainty, cfg.matching};
-      // Without held-out revisits (--hold-out 0, a short drive) the fitted ones judge, as they
-      // do the fit's early stopping.
       std::size_t judged_from = places.held_out_from;
-      if (ScoreRecognition(sequence, places.of, judged_from, sequence.size(), cfg.uncertainty, base,
-                           heading_window_rad_)
-              .queries == 0) {
-        judged_from = 0;
-        std::cerr
-            << "fp-calibrate: no held-out revisit: the matcher is chosen on the fitted ones\n";
-      }
       const auto held_out = [&](const MatchingParameters& m) {
         return ScoreRecognition(sequence, places.of, judged_from, sequence.size(), cfg.uncertainty,
                                 m, heading_window_rad_);
       };
       candidates.push_back({"base", base, held_out(base)});
+      // Without held-out revisits (--hold-out 0, a short drive) the fitted ones judge, as they
+      // do the fit's early stopping.
+      if (candidates[0].held_out.queries == 0) {
+        judged_from = 0;
+        candidates[0].held_out = held_out(base);
+        std::cerr
+            << "fp-calibrate: no held-out revisit: the matcher is chosen on the fitted ones\n";
+      }
       if (recognition->fitted) {
         candidates.push_back({"recognition fit", recognition->after, held_out(recognition->after)});
       }
@@ -170,8 +169,9 @@ class FpCalibrateApp : public App {
     const bool likelihood_keys =
         candidates.empty() || (recognition_kept && fit_.getValue() == "both");
     const DiscriminativeResult* recognition_keys = recognition_kept ? &*recognition : nullptr;
+    const std::vector<TypeCalibration> no_types;
     WriteFileAtomically(output_.getValue(),
-                        CalibratedConfig(calibrated, likelihood_keys ? per_type : NoTypes(),
+                        CalibratedConfig(calibrated, likelihood_keys ? per_type : no_types,
                                          recognition_keys, new_place, about));
     std::cout << FormatCalibrationText(per_type);
     if (recognition) std::cout << FormatRecognitionText(*recognition);
@@ -221,11 +221,6 @@ class FpCalibrateApp : public App {
     o.heading_window = heading_window_rad_;
     return FitDiscriminatively(sequence, places.of, places.held_out_from, cfg.uncertainty,
                                {cfg.uncertainty, cfg.matching}, o);
-  }
-
-  static const std::vector<TypeCalibration>& NoTypes() {
-    static const std::vector<TypeCalibration> none;
-    return none;
   }
 
   // The likelihood of a place not in the map (new_place_fit.h), under the matcher kept (the
