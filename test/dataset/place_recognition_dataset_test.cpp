@@ -3,12 +3,14 @@
 // fp-extract --images --descriptors writes them, scored as fp-eval scores them under both protocols
 // (first-per-label and leave-one-out). Every matcher and baseline row must keep its measured
 // figures (floors a little below them, README "fp-eval"); k-means is seeded, so the bag of words is
-// deterministic. Skipped when the photos are not installed.
+// deterministic. The same with each hall of one building a place of its own (revisits of one
+// room), and with apps/fp-extract/photos.ini. Skipped when the photos are not installed.
 #include <gtest/gtest.h>
 #include <mrpt/system/filesystem.h>
 
 #include <cstdio>
 #include <map>
+#include <set>
 
 #include "fp/common/atomic_file.h"
 #include "fp/evaluation/place_descriptor.h"
@@ -18,6 +20,7 @@
 #include "fp/model/fingerprint_io.h"
 #include "fp/pipeline/config.h"
 #include "fp/pipeline/extraction_run.h"
+#include "fp/test/source_dir.h"
 #include "fp/test/temp_paths.h"
 
 namespace fp {
@@ -56,15 +59,90 @@ const std::map<std::string, std::map<std::string, Floor>> kFloors = {
       {"bag_of_words", {0.69, 2.8}}}},
 };
 
-TEST(PlaceRecognitionOnPhotos, EveryRowKeepsItsFiguresUnderBothProtocols) {
-  if (!mrpt::system::fileExists(kPanoramas))
-    GTEST_SKIP() << kPanoramas << " not available (the shared real photos, docs/design.md)";
-  const Config cfg;
+// The shared photos' labels name a place per building where two are several halls of one
+// building (brown_photostudio, christmas_photo_studio: different rooms, docs/design.md): the
+// figures above count naming the building of another hall as right. A robot that takes another
+// room for a place it knows has made a false merge, so the figures a user of the map needs are
+// those of revisits of one room: the same photos with each of those halls a place of its own
+// (a distractor), and only ferndale_studio (one studio, 8 photos) and studio_small (6) as the
+// revisited rooms (docs/design.md "Same room, other rooms").
+// Measured at the defaults: first-per-label (36 references, 12 queries) min_energy 50.00 2.75,
+// global_alignment 41.67 2.42, with uncertainty 66.67 1.58, fused with colour 58.33 3.00,
+// colour_histogram 33.33 19.50, fourier_signature 66.67 4.75, bag_of_words 83.33 2.00;
+// leave-one-out (14 queries): 85.71 1.21, 71.43 1.36, 78.57 1.29, 71.43 2.43, 71.43 5.93,
+// 100.00 1.00, 100.00 1.00. Floored one query below and 0.3 above, as above.
+const std::map<std::string, std::map<std::string, Floor>> kSameRoomFloors = {
+    {kFirstPerLabel,
+     {{"min_energy", {0.41, 3.05}},
+      {"global_alignment", {0.33, 2.72}},
+      {"global_alignment_uncertainty", {0.58, 1.88}},
+      {"global_alignment_uncertainty_colour", {0.5, 3.3}},
+      {"colour_histogram", {0.25, 19.8}},
+      {"fourier_signature", {0.58, 5.05}},
+      {"bag_of_words", {0.75, 2.3}}}},
+    {kLeaveOneOut,
+     {{"min_energy", {0.78, 1.51}},
+      {"global_alignment", {0.64, 1.66}},
+      {"global_alignment_uncertainty", {0.71, 1.59}},
+      {"global_alignment_uncertainty_colour", {0.64, 2.73}},
+      {"colour_histogram", {0.64, 6.23}},
+      {"fourier_signature", {0.92, 1.3}},
+      {"bag_of_words", {0.92, 1.3}}}},
+};
+
+// The same, with apps/fp-extract/photos.ini (the edges' profile, occlusion 0.4), which changes
+// the rows of both alignments and the fused one (min energy has an occlusion energy of its own).
+// Measured (right %, mean rank), with the photos' labels: first-per-label min_energy 31.58 5.95,
+// global_alignment 31.58 8.74, with uncertainty 42.11 8.21, fused 26.32 6.58; leave-one-out
+// 52.17 3.48, 65.22 4.17, 60.87 4.35, 56.52 3.57; each hall a place: first-per-label 50.00
+// 2.75, 50.00 3.42, 66.67 2.75, 41.67 4.75; leave-one-out 85.71 1.21, 92.86 1.14, 85.71 1.29,
+// 71.43 2.71. The baselines' rows are those above (the profile does not touch the descriptors).
+std::map<std::string, std::map<std::string, Floor>> WithPhotosProfile(
+    std::map<std::string, std::map<std::string, Floor>> floors, bool per_room) {
+  auto& fpl = floors.at(kFirstPerLabel);
+  auto& loo = floors.at(kLeaveOneOut);
+  if (!per_room) {
+    fpl["global_alignment"] = {0.25, 9.04};
+    fpl["global_alignment_uncertainty"] = {0.36, 8.51};
+    fpl["global_alignment_uncertainty_colour"] = {0.21, 6.88};
+    loo["global_alignment"] = {0.60, 4.47};
+    loo["global_alignment_uncertainty"] = {0.56, 4.65};
+    loo["global_alignment_uncertainty_colour"] = {0.52, 3.87};
+  } else {
+    fpl["global_alignment"] = {0.41, 3.72};
+    fpl["global_alignment_uncertainty"] = {0.58, 3.05};
+    fpl["global_alignment_uncertainty_colour"] = {0.33, 5.05};
+    loo["global_alignment"] = {0.85, 1.44};
+    loo["global_alignment_uncertainty"] = {0.78, 1.59};
+    loo["global_alignment_uncertainty_colour"] = {0.64, 3.01};
+  }
+  return floors;
+}
+
+const std::set<std::string> kHallsOfOneBuilding = {"brown_photostudio", "christmas_photo_studio"};
+
+// Every row under both protocols, of the photos' fingerprints as fp-extract writes them with
+// `cfg` (with `per_room`, each photo of kHallsOfOneBuilding a place of its own), checked against
+// `floors`.
+void ExpectFloors(const Config& cfg, bool per_room,
+                  const std::map<std::string, std::map<std::string, Floor>>& floors) {
   ExtractionStats stats;
   std::vector<PlaceDescriptor> descriptors;
-  const auto fps = ExtractFromImageList(kPanoramas, cfg, stats, {}, &descriptors);
-  const std::string fp_file = test::TempPath("photos.fp");
-  const std::string desc_file = test::TempPath("photos.desc");
+  auto fps = ExtractFromImageList(kPanoramas, cfg, stats, {}, &descriptors);
+  int relabelled = 0;
+  for (Fingerprint& f : fps) {
+    if (per_room && kHallsOfOneBuilding.count(f.label) != 0) {
+      f.label += "#" + f.id;
+      ++relabelled;
+    }
+  }
+  if (per_room) {
+    ASSERT_EQ(relabelled, 9) << "the shared photos' halls (6 + 3) are each a place";
+  }
+  const std::string stem = std::string(cfg.camera.appearance ? "profile_" : "") +
+                           (per_room ? "photos_per_room" : "photos");
+  const std::string fp_file = test::TempPath(stem + ".fp");
+  const std::string desc_file = test::TempPath(stem + ".desc");
   WriteFingerprintFile(fp_file, fps);
   WriteFileAtomically(desc_file, FormatDescriptorFile(descriptors));
   WriteSiftFile(SiftFileFor(desc_file), descriptors);
@@ -83,15 +161,37 @@ TEST(PlaceRecognitionOnPhotos, EveryRowKeepsItsFiguresUnderBothProtocols) {
       }
     }
     for (auto& b : EvaluateBaselines(sets, desc_file, desc_file)) rows.push_back(std::move(b));
-    std::printf("protocol %s\n%s", protocol.c_str(), FormatRecognitionTable(rows).c_str());
-    const auto& floors = kFloors.at(protocol);
-    ASSERT_EQ(rows.size(), floors.size()) << protocol << ": a row is missing";
+    std::printf("%s, protocol %s\n%s", stem.c_str(), protocol.c_str(),
+                FormatRecognitionTable(rows).c_str());
+    const auto& protocol_floors = floors.at(protocol);
+    ASSERT_EQ(rows.size(), protocol_floors.size()) << protocol << ": a row is missing";
     for (const RecognitionResult& r : rows) {
-      const Floor& f = floors.at(r.name);
-      EXPECT_GE(r.success_rate, f.success_rate) << protocol << " " << r.name;
-      EXPECT_LE(r.mean_rank, f.mean_rank) << protocol << " " << r.name;
+      const Floor& f = protocol_floors.at(r.name);
+      EXPECT_GE(r.success_rate, f.success_rate) << stem << " " << protocol << " " << r.name;
+      EXPECT_LE(r.mean_rank, f.mean_rank) << stem << " " << protocol << " " << r.name;
     }
   }
+}
+
+TEST(PlaceRecognitionOnPhotos, EveryRowKeepsItsFiguresUnderBothProtocols) {
+  if (!mrpt::system::fileExists(kPanoramas))
+    GTEST_SKIP() << kPanoramas << " not available (the shared real photos, docs/design.md)";
+  ExpectFloors(Config(), false, kFloors);
+}
+
+TEST(PlaceRecognitionOnPhotos, RevisitsOfOneRoomKeepTheirFiguresWithEachHallAPlace) {
+  if (!mrpt::system::fileExists(kPanoramas))
+    GTEST_SKIP() << kPanoramas << " not available (the shared real photos, docs/design.md)";
+  ExpectFloors(Config(), true, kSameRoomFloors);
+}
+
+TEST(PlaceRecognitionOnPhotos, ThePhotosProfileKeepsItsFiguresWithBothLabellings) {
+  if (!mrpt::system::fileExists(kPanoramas))
+    GTEST_SKIP() << kPanoramas << " not available (the shared real photos, docs/design.md)";
+  const Config photos = LoadConfig(test::SourceDir() + "/apps/fp-extract/photos.ini");
+  ASSERT_TRUE(photos.camera.appearance) << "photos.ini gives the edges their profile";
+  ExpectFloors(photos, false, WithPhotosProfile(kFloors, false));
+  ExpectFloors(photos, true, WithPhotosProfile(kSameRoomFloors, true));
 }
 
 }  // namespace

@@ -43,6 +43,18 @@ TEST(Config, SampleConfigsHoldTheDefaultsAndTopoSlamsListsEveryKey) {
   }
 }
 
+// apps/fp-extract/photos.ini, the profile for real photos, changes exactly the two keys its
+// comments give reasons for (docs/design.md "Features and fingerprints"); the rest stay defaults.
+TEST(Config, ThePhotosProfileChangesOnlyTheEdgesProfileAndTheOcclusionCost) {
+  Config photos = LoadConfig(test::SourceDir() + "/apps/fp-extract/photos.ini");
+  EXPECT_TRUE(photos.camera.appearance);
+  EXPECT_DOUBLE_EQ(photos.matching.occlusion_cost, 0.4);
+  const Config defaults;
+  photos.camera.appearance = defaults.camera.appearance;
+  photos.matching.occlusion_cost = defaults.matching.occlusion_cost;
+  EXPECT_EQ(FormatConfig(photos), FormatConfig(defaults));
+}
+
 TEST(Config, UnknownKeysAndSectionsAreErrorsNamingTheFile) {
   const std::string path = test::TempPath("typo.ini");
   for (const char* content : {"[matching]\nocclusion_cots = 0.5\n", "[matchign]\nx = 1\n"}) {
