@@ -121,14 +121,36 @@ std::map<std::string, std::map<std::string, Floor>> WithPhotosProfile(
 
 const std::set<std::string> kHallsOfOneBuilding = {"brown_photostudio", "christmas_photo_studio"};
 
-// Every row under both protocols, of the photos' fingerprints as fp-extract writes them with
-// `cfg` (with `per_room`, each photo of kHallsOfOneBuilding a place of its own), checked against
-// `floors`.
-void ExpectFloors(const Config& cfg, bool per_room,
-                  const std::map<std::string, std::map<std::string, Floor>>& floors) {
-  ExtractionStats stats;
+// The photos' fingerprints and descriptors as fp-extract writes them with a config: the defaults
+// ("defaults") or apps/fp-extract/photos.ini ("photos.ini"). Extracted once per config for all
+// the tests (decoding 48 photos and their SIFT takes seconds).
+struct ExtractedPhotos {
+  Config cfg;
+  std::vector<Fingerprint> fingerprints;
   std::vector<PlaceDescriptor> descriptors;
-  auto fps = ExtractFromImageList(kPanoramas, cfg, stats, {}, &descriptors);
+};
+const ExtractedPhotos& PhotosExtractedWith(const std::string& profile) {
+  static std::map<std::string, ExtractedPhotos> cache;
+  auto it = cache.find(profile);
+  if (it == cache.end()) {
+    ExtractedPhotos photos;
+    if (profile != "defaults")
+      photos.cfg = LoadConfig(test::SourceDir() + "/apps/fp-extract/" + profile);
+    ExtractionStats stats;
+    photos.fingerprints =
+        ExtractFromImageList(kPanoramas, photos.cfg, stats, {}, &photos.descriptors);
+    it = cache.emplace(profile, std::move(photos)).first;
+  }
+  return it->second;
+}
+
+// Every row under both protocols, of the photos extracted with `profile` (with `per_room`, each
+// photo of kHallsOfOneBuilding a place of its own), checked against `floors`.
+void ExpectFloors(const std::string& profile, bool per_room,
+                  const std::map<std::string, std::map<std::string, Floor>>& floors) {
+  const ExtractedPhotos& photos = PhotosExtractedWith(profile);
+  const Config& cfg = photos.cfg;
+  auto fps = photos.fingerprints;
   int relabelled = 0;
   for (Fingerprint& f : fps) {
     if (per_room && kHallsOfOneBuilding.count(f.label) != 0) {
@@ -139,13 +161,12 @@ void ExpectFloors(const Config& cfg, bool per_room,
   if (per_room) {
     ASSERT_EQ(relabelled, 9) << "the shared photos' halls (6 + 3) are each a place";
   }
-  const std::string stem = std::string(cfg.camera.appearance ? "profile_" : "") +
-                           (per_room ? "photos_per_room" : "photos");
+  const std::string stem = profile + (per_room ? "_per_room" : "");
   const std::string fp_file = test::TempPath(stem + ".fp");
   const std::string desc_file = test::TempPath(stem + ".desc");
   WriteFingerprintFile(fp_file, fps);
-  WriteFileAtomically(desc_file, FormatDescriptorFile(descriptors));
-  WriteSiftFile(SiftFileFor(desc_file), descriptors);
+  WriteFileAtomically(desc_file, FormatDescriptorFile(photos.descriptors));
+  WriteSiftFile(SiftFileFor(desc_file), photos.descriptors);
   for (const std::string protocol : {kFirstPerLabel, kLeaveOneOut}) {
     const RecognitionSets sets = ReadRecognitionSets(protocol, fp_file, "", "");
     std::vector<RecognitionResult> rows;
@@ -176,22 +197,22 @@ void ExpectFloors(const Config& cfg, bool per_room,
 TEST(PlaceRecognitionOnPhotos, EveryRowKeepsItsFiguresUnderBothProtocols) {
   if (!mrpt::system::fileExists(kPanoramas))
     GTEST_SKIP() << kPanoramas << " not available (the shared real photos, docs/design.md)";
-  ExpectFloors(Config(), false, kFloors);
+  ExpectFloors("defaults", false, kFloors);
 }
 
 TEST(PlaceRecognitionOnPhotos, RevisitsOfOneRoomKeepTheirFiguresWithEachHallAPlace) {
   if (!mrpt::system::fileExists(kPanoramas))
     GTEST_SKIP() << kPanoramas << " not available (the shared real photos, docs/design.md)";
-  ExpectFloors(Config(), true, kSameRoomFloors);
+  ExpectFloors("defaults", true, kSameRoomFloors);
 }
 
 TEST(PlaceRecognitionOnPhotos, ThePhotosProfileKeepsItsFiguresWithBothLabellings) {
   if (!mrpt::system::fileExists(kPanoramas))
     GTEST_SKIP() << kPanoramas << " not available (the shared real photos, docs/design.md)";
-  const Config photos = LoadConfig(test::SourceDir() + "/apps/fp-extract/photos.ini");
-  ASSERT_TRUE(photos.camera.appearance) << "photos.ini gives the edges their profile";
-  ExpectFloors(photos, false, WithPhotosProfile(kFloors, false));
-  ExpectFloors(photos, true, WithPhotosProfile(kSameRoomFloors, true));
+  ASSERT_TRUE(PhotosExtractedWith("photos.ini").cfg.camera.appearance)
+      << "photos.ini gives the edges their profile";
+  ExpectFloors("photos.ini", false, WithPhotosProfile(kFloors, false));
+  ExpectFloors("photos.ini", true, WithPhotosProfile(kSameRoomFloors, true));
 }
 
 }  // namespace
