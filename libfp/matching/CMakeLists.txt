@@ -9,7 +9,8 @@
 # still runs on CPUs without them. The exact re-scoring must reproduce the reference's double
 # arithmetic bit for bit: no FMA contraction there.
 fp_layer(matching
-  SOURCES cost_model.cpp matcher.cpp global_alignment.cpp min_energy.cpp heading_window.cpp
+  SOURCES cost_model.cpp matcher.cpp ring_matcher.cpp global_alignment.cpp min_energy.cpp
+          heading_window.cpp
           match_report.cpp
           all_rotation_alignment.cpp map_matcher.cpp scan_alignment.cpp
           fast/rotation_screen_portable.cpp fast/rotation_screen_avx2.cpp

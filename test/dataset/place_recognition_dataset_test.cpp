@@ -90,31 +90,36 @@ const std::map<std::string, std::map<std::string, Floor>> kSameRoomFloors = {
       {"bag_of_words", {0.92, 1.3}}}},
 };
 
-// The same, with apps/fp-extract/photos.ini (the edges' profile, occlusion 0.4), which changes
-// the rows of both alignments and the fused one (min energy has an occlusion energy of its own).
-// Measured (right %, mean rank), with the photos' labels: first-per-label min_energy 31.58 5.95,
-// global_alignment 31.58 8.74, with uncertainty 42.11 8.21, fused 26.32 6.58; leave-one-out
-// 52.17 3.48, 65.22 4.17, 60.87 4.35, 56.52 3.57; each hall a place: first-per-label 50.00
-// 2.75, 50.00 3.42, 66.67 2.75, 41.67 4.75; leave-one-out 85.71 1.21, 92.86 1.14, 85.71 1.29,
-// 71.43 2.71. The baselines' rows are those above (the profile does not touch the descriptors).
+// The same, with apps/fp-extract/photos.ini (the edges' profile, occlusion 0.4, the lower band
+// as ring 1), which changes the rows of the three matchers and the fused one (min energy through
+// the lower band: each ring is matched apart, ring_matcher.h).
+// Measured (right %, mean rank), with the photos' labels: first-per-label min_energy 36.84 6.63,
+// global_alignment 31.58 8.63, with uncertainty 52.63 7.89, fused 36.84 6.11; leave-one-out
+// 47.83 2.74, 65.22 3.26, 69.57 3.04, 60.87 2.91; each hall a place: first-per-label 50.00
+// 2.00, 50.00 2.08, 83.33 1.50, 58.33 4.08; leave-one-out 71.43 1.36, 92.86 1.07, 92.86 1.14,
+// 78.57 2.71. The baselines' rows are those above (the profile does not touch the descriptors).
 std::map<std::string, std::map<std::string, Floor>> WithPhotosProfile(
     std::map<std::string, std::map<std::string, Floor>> floors, bool per_room) {
   auto& fpl = floors.at(kFirstPerLabel);
   auto& loo = floors.at(kLeaveOneOut);
   if (!per_room) {
-    fpl["global_alignment"] = {0.25, 9.04};
-    fpl["global_alignment_uncertainty"] = {0.36, 8.51};
-    fpl["global_alignment_uncertainty_colour"] = {0.21, 6.88};
-    loo["global_alignment"] = {0.60, 4.47};
-    loo["global_alignment_uncertainty"] = {0.56, 4.65};
-    loo["global_alignment_uncertainty_colour"] = {0.52, 3.87};
+    fpl["min_energy"] = {0.31, 6.93};
+    fpl["global_alignment"] = {0.26, 8.93};
+    fpl["global_alignment_uncertainty"] = {0.47, 8.19};
+    fpl["global_alignment_uncertainty_colour"] = {0.31, 6.41};
+    loo["min_energy"] = {0.43, 3.04};
+    loo["global_alignment"] = {0.60, 3.56};
+    loo["global_alignment_uncertainty"] = {0.65, 3.34};
+    loo["global_alignment_uncertainty_colour"] = {0.56, 3.21};
   } else {
-    fpl["global_alignment"] = {0.41, 3.72};
-    fpl["global_alignment_uncertainty"] = {0.58, 3.05};
-    fpl["global_alignment_uncertainty_colour"] = {0.33, 5.05};
-    loo["global_alignment"] = {0.85, 1.44};
-    loo["global_alignment_uncertainty"] = {0.78, 1.59};
-    loo["global_alignment_uncertainty_colour"] = {0.64, 3.01};
+    fpl["min_energy"] = {0.41, 2.30};
+    fpl["global_alignment"] = {0.41, 2.38};
+    fpl["global_alignment_uncertainty"] = {0.75, 1.80};
+    fpl["global_alignment_uncertainty_colour"] = {0.5, 4.38};
+    loo["min_energy"] = {0.64, 1.66};
+    loo["global_alignment"] = {0.85, 1.37};
+    loo["global_alignment_uncertainty"] = {0.85, 1.44};
+    loo["global_alignment_uncertainty_colour"] = {0.71, 3.01};
   }
   return floors;
 }

@@ -36,6 +36,7 @@ fp_unit_tests(sensors
 fp_unit_tests(matching
   cost_model_test.cpp
   matcher_test.cpp
+  ring_matcher_test.cpp
   global_alignment_test.cpp
   min_energy_test.cpp
   heading_window_test.cpp

@@ -22,6 +22,14 @@ GlobalAlignment::GlobalAlignment(const CostModel& costs, bool with_uncertainty)
 
 GlobalAlignment::PairTable GlobalAlignment::Tabulate(const Fingerprint& r,
                                                      const Fingerprint& q) const {
+  // One string each: a fingerprint of two rings would be aligned as if its rings were one.
+  for (const Fingerprint* f : {&r, &q}) {
+    if (HasRings(*f)) {
+      throw Error("fingerprint '" + f->id +
+                  "' has features in ring 1 (the camera's lower band, [camera] lower_band): "
+                  "fp-match and fp-eval match it ring by ring; this tool does not yet");
+    }
+  }
   PairTable t;
   t.m = static_cast<int>(r.size());
   t.n = static_cast<int>(q.size());

@@ -11,6 +11,7 @@
 #include "fp/matching/all_rotation_alignment.h"
 #include "fp/matching/global_alignment.h"
 #include "fp/matching/min_energy.h"
+#include "fp/matching/ring_matcher.h"
 
 namespace fp {
 
@@ -58,7 +59,8 @@ std::vector<MatcherKind> ParseMatcherList(const std::string& list, const std::st
   return kinds;
 }
 
-std::unique_ptr<Matcher> MakeMatcher(MatcherKind kind, const CostOptions& options) {
+namespace {
+std::unique_ptr<Matcher> MakeRingMatcher(MatcherKind kind, const CostOptions& options) {
   switch (kind) {
     case MatcherKind::kMinimumEnergy:
       return std::make_unique<MinimumEnergy>(options);
@@ -68,6 +70,11 @@ std::unique_ptr<Matcher> MakeMatcher(MatcherKind kind, const CostOptions& option
       break;
   }
   return std::make_unique<GlobalAlignment>(CostModel(options), true);
+}
+}  // namespace
+
+std::unique_ptr<Matcher> MakeMatcher(MatcherKind kind, const CostOptions& options) {
+  return std::make_unique<RingMatcher>(MakeRingMatcher(kind, options), options.lower_ring_weight);
 }
 
 double MatchLikelihood(double cost, double temperature) {
@@ -87,7 +94,16 @@ std::vector<RankedReference> RankReferences(const Matcher& matcher,
   // Global alignment: the all-rotation engine finds each reference's exact cost and best
   // rotation (the reference's bits), and the reference implementation then traces only that
   // rotation's path, O(m·n) instead of O(m·n²). Same MatchResult as matcher.Match.
-  const auto* global = dynamic_cast<const GlobalAlignment*>(&matcher);
+  // A RingMatcher on fingerprints of one ring is its inner matcher (ring_matcher.h), which may
+  // be a global alignment.
+  const Matcher* one_ring = &matcher;
+  if (const auto* rings = dynamic_cast<const RingMatcher*>(&matcher);
+      rings != nullptr && !HasRings(query) &&
+      std::none_of(references.begin(), references.end(),
+                   [](const Fingerprint& r) { return HasRings(r); })) {
+    one_ring = &rings->inner();
+  }
+  const auto* global = dynamic_cast<const GlobalAlignment*>(one_ring);
   std::optional<AllRotationAlignment> engine;
   std::optional<PreparedQuery> prepared_query;
   if (global != nullptr) {

@@ -1,5 +1,6 @@
 #include "fp/model/fingerprint.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "fp/common/error.h"
@@ -11,6 +12,11 @@ std::string Fingerprint::symbols() const {
   s.reserve(features.size());
   for (const auto& f : features) s.push_back(f.symbol);
   return s;
+}
+
+bool HasRings(const Fingerprint& f) {
+  return std::any_of(f.features.begin(), f.features.end(),
+                     [](const Feature& x) { return x.ring != 0; });
 }
 
 Fingerprint FingerprintFromSymbols(const std::string& symbols, double u) {

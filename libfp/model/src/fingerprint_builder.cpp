@@ -1,6 +1,7 @@
 #include "fp/model/fingerprint_builder.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "fp/common/error.h"
@@ -73,8 +74,8 @@ std::vector<std::pair<double, double>> ObservedParts(
   return merged;
 }
 
-// The input features, checked (alphabet, no 'f' or 'n', finite bearing, u in [0, 1]), their
-// bearings wrapped into [0, 2π), sorted by bearing.
+// The input features, checked (alphabet, no 'f' or 'n', a ring, finite bearing, u in [0, 1]),
+// their bearings wrapped into [0, 2π), sorted by bearing.
 std::vector<Feature> CheckedAndSorted(const std::vector<Feature>& input) {
   std::vector<Feature> fs;
   fs.reserve(input.size());
@@ -84,6 +85,10 @@ std::vector<Feature> CheckedAndSorted(const std::vector<Feature>& input) {
     }
     if (f.symbol == 'f' || f.symbol == 'n') {
       throw Error("fingerprint builder: input features may not be 'f' or 'n' (it makes those)");
+    }
+    if (f.ring >= kRingCount) {
+      throw Error("fingerprint builder: feature '" + std::string(1, f.symbol) + "' in ring " +
+                  std::to_string(f.ring) + ", not in [0, " + std::to_string(kRingCount - 1) + "]");
     }
     if (!std::isfinite(f.bearing) || !(f.u >= 0.0 && f.u <= 1.0)) {
       throw Error(std::string("fingerprint builder: feature '") + f.symbol +
@@ -154,30 +159,48 @@ void AppendEmptySpace(double from, double gap, const std::vector<FingerprintBuil
   }
 }
 
-}  // namespace
-
-Fingerprint FingerprintBuilder::Build(const std::vector<Feature>& input,
-                                      const std::vector<Arc>& observed) const {
-  const std::vector<Feature> fs = CheckedAndSorted(input);
+// One ring's features (checked, sorted) → that ring's circular list, steps 1 and 2.
+std::vector<Feature> BuildRing(const std::vector<Feature>& fs,
+                               const std::vector<FingerprintBuilder::Arc>& observed,
+                               const FingerprintBuilderOptions& options,
+                               const UncertaintyModel& model) {
   // 1. Corner + edge → 'f'.
   const std::vector<Feature> merged =
-      FuseCornersAndEdges(fs, options_.fusion_tolerance_deg * kDegToRad);
+      FuseCornersAndEdges(fs, options.fusion_tolerance_deg * kDegToRad);
 
   // 2. Empty space: one 'n' per step of angular gap, including the gap across 0°.
-  Fingerprint out;
-  if (merged.empty()) return out;
-  const double step = options_.empty_space_step_deg * kDegToRad;
   std::vector<Feature> all;
+  if (merged.empty()) return all;
+  const double step = options.empty_space_step_deg * kDegToRad;
   all.reserve(merged.size() * 2);
   for (std::size_t i = 0; i < merged.size(); ++i) {
     all.push_back(merged[i]);
     const double from = merged[i].bearing;
     const double to =
         (i + 1 < merged.size()) ? merged[i + 1].bearing : merged[0].bearing + 2 * M_PI;
-    AppendEmptySpace(from, to - from, observed, step, model_, all);
+    AppendEmptySpace(from, to - from, observed, step, model, all);
   }
   SortByBearing(all);
-  out.features = std::move(all);
+  return all;
+}
+
+}  // namespace
+
+Fingerprint FingerprintBuilder::Build(const std::vector<Feature>& input,
+                                      const std::vector<Arc>& observed) const {
+  const std::vector<Feature> fs = CheckedAndSorted(input);
+  // Each ring is a circular list of its own: its gaps are between its own features, and a
+  // corner only fuses with an edge of its ring (the lasers are in ring 0).
+  std::array<std::vector<Feature>, kRingCount> by_ring;
+  for (const Feature& f : fs) by_ring[f.ring].push_back(f);
+  Fingerprint out;
+  for (int r = 0; r < kRingCount; ++r) {
+    for (Feature f : BuildRing(by_ring[r], observed, options_, model_)) {
+      f.ring = static_cast<std::uint8_t>(r);
+      out.features.push_back(std::move(f));
+    }
+  }
+  SortByBearing(out.features);
   return out;
 }
 

@@ -185,6 +185,15 @@ std::string FormatFingerprint(const Fingerprint& f) {
     out += " appearance=";
     AppendAppearances(out, f.features);
   }
+  // Optional (added later still), on the same rule: only when a feature is in a ring other
+  // than 0.
+  if (HasRings(f)) {
+    out += " ring=";
+    for (std::size_t i = 0; i < f.features.size(); ++i) {
+      if (i) out.push_back(',');
+      out += std::to_string(f.features[i].ring);
+    }
+  }
   return out;
 }
 
@@ -204,8 +213,8 @@ Fingerprint ParseFingerprint(std::string_view line, const std::string& file,
       p.Fail("expected key=value, found '" + std::string(token) + "'");
     }
     const std::string key(token.substr(0, eq));
-    static const char* kKeys[] = {"id", "label",   "pose",  "symbols",
-                                  "u",  "bearing", "value", "appearance"};
+    static const char* kKeys[] = {"id",      "label", "pose",       "symbols", "u",
+                                  "bearing", "value", "appearance", "ring"};
     bool known = false;
     for (const char* k : kKeys) known = known || key == k;
     if (!known) p.Fail("unknown field '" + key + "'");
@@ -246,6 +255,9 @@ Fingerprint ParseFingerprint(std::string_view line, const std::string& file,
                                ? p.Appearances(fields["appearance"])
                                : std::vector<Appearance>(symbols.size());
   check_count("appearance", appearances.size());
+  const auto rings = fields.count("ring") ? p.List("ring", fields["ring"])
+                                          : std::vector<double>(symbols.size(), 0.0);
+  check_count("ring", rings.size());
 
   f.features.reserve(symbols.size());
   for (std::size_t k = 0; k < symbols.size(); ++k) {
@@ -255,8 +267,12 @@ Fingerprint ParseFingerprint(std::string_view line, const std::string& file,
     }
     if (us[k] < 0.0 || us[k] > 1.0) p.Fail("uncertainty outside [0, 1]" + pos);
     if (bearings[k] < 0.0 || bearings[k] >= 2.0 * M_PI) p.Fail("bearing outside [0, 2π)" + pos);
+    if (!(rings[k] >= 0 && rings[k] < kRingCount && rings[k] == std::floor(rings[k]))) {
+      p.Fail("ring must be an integer in [0, " + std::to_string(kRingCount - 1) + "]" + pos);
+    }
     if (k > 0 && bearings[k] < bearings[k - 1]) p.Fail("bearings not in increasing order" + pos);
     f.features.push_back(Feature{symbols[k], bearings[k], us[k], values[k], appearances[k]});
+    f.features.back().ring = static_cast<std::uint8_t>(rings[k]);
   }
   return f;
 }

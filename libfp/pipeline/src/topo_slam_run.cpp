@@ -29,8 +29,19 @@ class StageTimer {
 
 }  // namespace
 
+void CheckTopoSlamConfig(const Config& cfg) {
+  if (cfg.camera.lower_band) {
+    // A map's nodes hold one ring (packed_fingerprint.h); matching and updating a node ring by
+    // ring is not built yet.
+    throw Error(
+        "[camera] lower_band = true: topo-slam does not support the camera's lower band yet "
+        "(fp-extract, fp-match and fp-eval do); set it to false for topo-slam");
+  }
+}
+
 TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
                               const std::function<void(double, int)>& progress) {
+  CheckTopoSlamConfig(cfg);
   double t_read = 0, t_odometry = 0, t_slam = 0;
   const auto start = Clock::now();
   std::optional<TruthTrack> truth;

@@ -83,6 +83,9 @@ const OptionTable<VisionOptions>& VisionOptions::Table() {
       IntegerKey("hue_max", &O::hue_max, AtLeast(0), "0 = no limit"),
       BoolKey("appearance", &O::appearance),
       IntegerKey("appearance_cells", &O::appearance_cells, Interval('[', 1, kMaxAppearance, ']')),
+      BoolKey("lower_band", &O::lower_band),
+      RealKey("lower_band_low_deg", &O::lower_band_low_deg, band),
+      RealKey("lower_band_high_deg", &O::lower_band_high_deg, band),
   }};
   return table;
 }
@@ -90,6 +93,10 @@ const OptionTable<VisionOptions>& VisionOptions::Table() {
 void VisionOptions::Validate() const {
   Table().Validate(*this);
   Table().RequireBelow(*this, "band_low_deg", "band_high_deg");
+  if (lower_band) {
+    Table().RequireBelow(*this, "lower_band_low_deg", "lower_band_high_deg");
+    Table().RequireAtMost(*this, "lower_band_high_deg", "band_low_deg");
+  }
   if (work_width != 0 && work_width < 64) Table().Reject(*this, "work_width", "must be 0 or >= 64");
   Table().RequireBelow(*this, "hue_min_value", "hue_max_value");
 }
@@ -121,6 +128,13 @@ VisionFeatureExtractor::VisionFeatureExtractor(VisionOptions options, Uncertaint
     : options_(options), model_(model) {
   options_.Validate();
   model_.Validate();
+  if (options_.lower_band) {
+    VisionOptions lower = options_;
+    lower.band_low_deg = options_.lower_band_low_deg;
+    lower.band_high_deg = options_.lower_band_high_deg;
+    lower.lower_band = false;
+    lower_ = std::make_shared<const VisionFeatureExtractor>(lower, model_);
+  }
 }
 
 cv::Mat VisionFeatureExtractor::Band(const Panorama& pano) const {
@@ -146,6 +160,12 @@ std::vector<Feature> VisionFeatureExtractor::Extract(const Panorama& panorama) c
   if (options_.hue_patches) {
     auto hues = ExtractHues(panorama);
     all.insert(all.end(), hues.begin(), hues.end());
+  }
+  if (lower_) {
+    for (Feature f : lower_->Extract(panorama)) {
+      f.ring = 1;
+      all.push_back(std::move(f));
+    }
   }
   std::stable_sort(all.begin(), all.end(),
                    [](const Feature& a, const Feature& b) { return a.bearing < b.bearing; });

@@ -273,8 +273,14 @@ TopoMap ParseMap(const std::string& content, const std::string& name) {
     if (expect_fingerprint) {
       if (keyword != "fingerprint")
         throw ParseError(name, number, "expected the node's 'fingerprint' line");
-      map.node(static_cast<int>(map.size()) - 1).fingerprint = PackedFingerprint(ParseFingerprint(
-          std::string_view(line).substr(line.find(keyword) + keyword.size()), name, number));
+      const Fingerprint fp = ParseFingerprint(
+          std::string_view(line).substr(line.find(keyword) + keyword.size()), name, number);
+      if (HasRings(fp)) {
+        throw ParseError(name, number,
+                         "the node's fingerprint has a ring 1 (the camera's lower "
+                         "band): a map's nodes hold one ring");
+      }
+      map.node(static_cast<int>(map.size()) - 1).fingerprint = PackedFingerprint(fp);
       expect_fingerprint = false;
       continue;
     }

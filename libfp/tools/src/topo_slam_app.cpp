@@ -58,6 +58,7 @@ class TopoSlamApp : public App {
 
   void Run() override {
     const Config cfg = LoadConfig(config_.getValue());
+    CheckTopoSlamConfig(cfg);  // before any output is made
     TopoSlamInputs in;
     in.rawlog = input_.getValue();
     in.truth = truth_.getValue();

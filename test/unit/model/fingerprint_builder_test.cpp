@@ -92,6 +92,34 @@ TEST(FingerprintBuilder, FusesClosestPairOnlyAndAcrossZero) {
   EXPECT_NE(s.find('v'), std::string::npos);
 }
 
+// A feature in ring 1 (the camera's lower band).
+Feature Lower(char symbol, double bearing) {
+  Feature f{symbol, bearing, 0.7, 10};
+  f.ring = 1;
+  return f;
+}
+
+TEST(FingerprintBuilder, EachRingHasItsOwnEmptySpaceAndFusion) {
+  const FingerprintBuilder builder{FingerprintBuilderOptions(), UncertaintyModel()};
+  // Ring 0: a corner at 0° and an edge at 100°; ring 1: an edge 1° from the corner, which must
+  // not fuse with it, and a hue patch at 200°.
+  const Fingerprint fp = builder.Build({{'c', 0.0, 0.6, 2},
+                                        {'v', 100 * kDeg, 0.8, 30},
+                                        Lower('v', 1 * kDeg),
+                                        Lower('C', 200 * kDeg)});
+  std::string ring0, ring1;
+  for (const Feature& f : fp.features) (f.ring == 0 ? ring0 : ring1).push_back(f.symbol);
+  // Ring 0's gaps: 100° → 5 n, 260° → 13 n; ring 1's: 199° → 9 n, 161° → 8 n.
+  EXPECT_EQ(ring0, "c" + std::string(5, 'n') + "v" + std::string(13, 'n'));
+  EXPECT_EQ(ring1, "v" + std::string(9, 'n') + "C" + std::string(8, 'n'));
+  for (std::size_t k = 1; k < fp.size(); ++k) {
+    EXPECT_LE(fp.features[k - 1].bearing, fp.features[k].bearing);
+  }
+  Feature out_of_range{'v', 0.0, 1, 0};
+  out_of_range.ring = kRingCount;
+  EXPECT_THROW(builder.Build({out_of_range}), Error);
+}
+
 TEST(FingerprintBuilder, RejectsBadInput) {
   const FingerprintBuilder builder{FingerprintBuilderOptions(), UncertaintyModel()};
   EXPECT_THROW(builder.Build({{'n', 0.0, 1, 0}}), Error);

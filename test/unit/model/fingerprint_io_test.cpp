@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -93,6 +94,44 @@ TEST(FingerprintIo, MalformedAppearancesAreNamed) {
       ADD_FAILURE() << tail << " was accepted";
     } catch (const Error& e) {
       EXPECT_NE(std::string(e.what()).find("f.fp:4"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(FingerprintIo, RingsReadBackExactlyAndOnlyTheLowerRingWritesTheField) {
+  std::mt19937 rng(12);
+  int with_field = 0;
+  for (int t = 0; t < 300; ++t) {
+    Fingerprint f = RandomFingerprint(rng);
+    for (Feature& x : f.features) x.ring = static_cast<std::uint8_t>(rng() % 3 == 0);
+    const std::string line = FormatFingerprint(f);
+    const bool any_lower = std::any_of(f.features.begin(), f.features.end(),
+                                       [](const Feature& x) { return x.ring == 1; });
+    EXPECT_EQ(line.find(" ring=") != std::string::npos, any_lower) << line;
+    with_field += any_lower;
+    EXPECT_EQ(ParseFingerprint(line), f) << line;
+  }
+  EXPECT_GT(with_field, 200);
+  const Fingerprint g = ParseFingerprint("symbols=vAn u=1,1,1 bearing=0,1,2 ring=0,1,0");
+  EXPECT_EQ(g.features[0].ring, 0);
+  EXPECT_EQ(g.features[1].ring, 1);
+  EXPECT_EQ(g.features[2].ring, 0);
+}
+
+TEST(FingerprintIo, MalformedRingsAreNamed) {
+  const std::string base = "symbols=vv u=1,1 bearing=0,1 ring=";
+  for (const auto& [tail, reason] : std::vector<std::pair<std::string, std::string>>{
+           {"1", "'ring' has 1 numbers for 2 symbols"},
+           {"0,2", "ring must be an integer in [0, 1] (feature 2)"},
+           {"-1,0", "ring must be an integer in [0, 1] (feature 1)"},
+           {"0,0.5", "ring must be an integer in [0, 1] (feature 2)"},
+           {"0,x", "'ring': 'x' is not a number"}}) {
+    try {
+      ParseFingerprint(base + tail, "f.fp", 7);
+      ADD_FAILURE() << tail << " was accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("f.fp:7"), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
     }
   }

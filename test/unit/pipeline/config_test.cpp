@@ -43,14 +43,17 @@ TEST(Config, SampleConfigsHoldTheDefaultsAndTopoSlamsListsEveryKey) {
   }
 }
 
-// apps/fp-extract/photos.ini, the profile for real photos, changes exactly the two keys its
-// comments give reasons for (docs/design.md "Features and fingerprints"); the rest stay defaults.
-TEST(Config, ThePhotosProfileChangesOnlyTheEdgesProfileAndTheOcclusionCost) {
+// apps/fp-extract/photos.ini, the profile for real photos, changes exactly the three keys its
+// comments give reasons for (docs/design.md "Features and fingerprints"); the rest stay defaults
+// (the lower band's elevations it names are the defaults').
+TEST(Config, ThePhotosProfileChangesOnlyTheEdgesProfileTheLowerBandAndTheOcclusionCost) {
   Config photos = LoadConfig(test::SourceDir() + "/apps/fp-extract/photos.ini");
   EXPECT_TRUE(photos.camera.appearance);
+  EXPECT_TRUE(photos.camera.lower_band);
   EXPECT_DOUBLE_EQ(photos.matching.occlusion_cost, 0.4);
   const Config defaults;
   photos.camera.appearance = defaults.camera.appearance;
+  photos.camera.lower_band = defaults.camera.lower_band;
   photos.matching.occlusion_cost = defaults.matching.occlusion_cost;
   EXPECT_EQ(FormatConfig(photos), FormatConfig(defaults));
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "fp/common/error.h"
 #include "fp/sensors/panorama.h"
 #include "fp/test/synthetic_panoramas.h"
 
@@ -102,6 +103,53 @@ TEST(VisionFeatures, UniformImageHasNoFeatures) {
   const cv::Mat grey(512, 1024, CV_8UC3, cv::Scalar(128, 128, 128));
   const VisionFeatureExtractor ex{VisionOptions(), UncertaintyModel()};
   EXPECT_TRUE(ex.Extract(MakePanorama(grey, PanoramaOptions(), "grey")).empty());
+}
+
+// An equirectangular 1024 × 512 grey image with a dark block over the wall band's elevations
+// (−15°…+25°) at columns 300–339 and another over the lower band's (−45°…−20°) at 600–699.
+cv::Mat WallAndLowerBlocks() {
+  cv::Mat image(512, 1024, CV_8UC3, cv::Scalar(150, 150, 150));
+  const auto row = [](double elevation_deg) {
+    return static_cast<int>(std::lround(256 - elevation_deg / 180.0 * 512));
+  };
+  image(cv::Rect(300, row(25), 40, row(-15) - row(25))).setTo(cv::Scalar(40, 40, 40));
+  image(cv::Rect(600, row(-20), 100, row(-45) - row(-20))).setTo(cv::Scalar(40, 40, 40));
+  return image;
+}
+
+TEST(VisionFeatures, TheLowerBandsFeaturesAreRingOne) {
+  const Panorama pano = MakePanorama(WallAndLowerBlocks(), PanoramaOptions(), "blocks");
+  const auto bearing = [&](double column) { return pano.geometry.ColumnToBearing(column, 1024); };
+  const auto near_any = [&](const Feature& f, std::vector<double> columns) {
+    bool near = false;
+    for (double c : columns) near |= AngularDistance(f.bearing, bearing(c)) < 1.5 * kDeg;
+    return near;
+  };
+  VisionOptions on;
+  on.lower_band = true;
+  int wall = 0, lower = 0;
+  for (const Feature& f : VisionFeatureExtractor(on, UncertaintyModel()).Extract(pano)) {
+    ASSERT_EQ(f.symbol, 'v');
+    if (f.ring == 0) {
+      ++wall;
+      EXPECT_TRUE(near_any(f, {299.5, 339.5})) << f.bearing / kDeg;
+    } else {
+      ++lower;
+      EXPECT_EQ(f.ring, 1);
+      EXPECT_TRUE(near_any(f, {599.5, 699.5})) << f.bearing / kDeg;
+    }
+  }
+  EXPECT_EQ(wall, 2);
+  EXPECT_EQ(lower, 2);
+  // Off (the default): the wall band's edges only.
+  for (const Feature& f :
+       VisionFeatureExtractor(VisionOptions(), UncertaintyModel()).Extract(pano)) {
+    EXPECT_EQ(f.ring, 0);
+    EXPECT_TRUE(near_any(f, {299.5, 339.5})) << f.bearing / kDeg;
+  }
+  // The lower band must lie below the wall band.
+  on.lower_band_high_deg = -10.0;
+  EXPECT_THROW(VisionFeatureExtractor(on, UncertaintyModel()), Error);
 }
 
 }  // namespace

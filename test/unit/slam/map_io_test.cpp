@@ -96,6 +96,10 @@ TEST(MapIo, CorruptOrTruncatedFilesFailClearlyAndLeaveTheFileIntact) {
       "fp-topomap 1\nnode id=0 type=room doors=none visits=1 pose=0,0,0\n"
       "fingerprint symbols=c u=0.9 bearing=0.5 value=2\nscan points=1,x\n",
       "not a finite number");
+  ExpectMapError(
+      "fp-topomap 1\nnode id=0 type=room doors=none visits=1 pose=0,0,0\n"
+      "fingerprint symbols=cv u=0.9,0.9 bearing=0.5,1 ring=0,1\n",
+      "has a ring 1 (the camera's lower band): a map's nodes hold one ring");
 
   // A failed read changes nothing on disk; a failed write leaves the old file as it was.
   const std::string path = test::TempPath("topo_map_intact.map");

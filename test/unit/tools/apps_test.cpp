@@ -28,6 +28,16 @@ TEST(Tools, TopoSlamHelpCreatesNothing) {
   EXPECT_FALSE(mrpt::system::directoryExists(dir));
 }
 
+TEST(Tools, TopoSlamRefusesTheLowerBandBeforeMakingAnything) {
+  const std::string dir = test::TempPath("lower_band_out");
+  const Outcome o = Launch(*MakeTopoSlamApp(), {"-i", "missing.rawlog", "-d", dir, "-c",
+                                                test::SourceDir() + "/apps/fp-extract/photos.ini"});
+  EXPECT_EQ(o.status, kExitFailure);
+  EXPECT_NE(o.err.find("lower_band = true: topo-slam does not support"), std::string::npos)
+      << o.err;
+  EXPECT_FALSE(mrpt::system::directoryExists(dir));
+}
+
 TEST(Tools, FpMatchRanksTheDemoFingerprints) {
   const std::string json = test::TempPath("match.json");
   const std::string demo = test::SourceDir() + "/datasets/demo/";

@@ -41,6 +41,10 @@ struct CostOptions : public TableOptions<CostOptions> {
   /// The appearance distance (feature.h) at which two features of one symbol count as
   /// different; camera edges' profiles have unit length, so their distance is in [0, 2].
   double appearance_scale = 1.5;
+  /// Ring 1's cost (the camera's lower band, feature.h) counts this much beside ring 0's in a
+  /// pair's cost (ring_matcher.h). 0.5: measured on the real 360° photos (docs/design.md "The
+  /// lower band"). No effect on fingerprints without a ring 1.
+  double lower_ring_weight = 0.5;
   /// τ of the likelihood exp(-cost / τ) (see MatchLikelihood in matcher.h). 1 rather than 2:
   /// with τ = 2 the POMDP did not recognise a revisit (cost ≈ 1) over the motion model's
   /// choice of a neighbour (cost ≈ 6) in the synthetic loop of topo_slam_test. To be fitted

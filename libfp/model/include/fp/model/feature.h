@@ -78,6 +78,9 @@ double AngularDistance(double a, double b);
 /// Stable name of a type, as used in configs and reports ("edge", "hue", "corner", ...).
 std::string_view TypeName(FeatureType type);
 
+/// Rings a fingerprint can have (Feature::ring).
+inline constexpr int kRingCount = 2;
+
 /// Most components an appearance descriptor has (an edge's profile down the wall band).
 inline constexpr int kMaxAppearance = 12;
 
@@ -133,6 +136,11 @@ struct Feature {
         appearance(std::move(appearance_)) {}
 
   char symbol = 'n';
+  /// Which ring of the fingerprint the feature is in: 0 for the lasers' and the camera's wall
+  /// band (every feature unless said otherwise), 1 for the camera's lower band
+  /// (vision_features.h). A ring is a circular string of its own: the matchers align a ring
+  /// only with the same ring (ring_matcher.h). Next to `symbol`, where it costs no space.
+  std::uint8_t ring = 0;
   /// Bearing in the robot frame, radians in [0, 2π), counter-clockwise from the robot's front.
   double bearing = 0.0;
   /// Uncertainty u in [0, 1] (paper §3): probability that the feature is re-observed.
@@ -147,8 +155,8 @@ struct Feature {
   Modality modality() const { return ModalityOf(symbol); }
 
   friend bool operator==(const Feature& a, const Feature& b) {
-    return a.symbol == b.symbol && a.bearing == b.bearing && a.u == b.u && a.value == b.value &&
-           a.appearance == b.appearance;
+    return a.symbol == b.symbol && a.ring == b.ring && a.bearing == b.bearing && a.u == b.u &&
+           a.value == b.value && a.appearance == b.appearance;
   }
   friend bool operator!=(const Feature& a, const Feature& b) { return !(a == b); }
 };

@@ -33,6 +33,10 @@ struct Fingerprint {
   }
 };
 
+/// True when a feature of `f` is in a ring other than 0 (Feature::ring: the camera's lower
+/// band); such a fingerprint is several circular strings (fp/matching/ring_matcher.h).
+bool HasRings(const Fingerprint& f);
+
 /// A fingerprint whose features are the `symbols` at evenly spaced bearings, all with
 /// uncertainty `u` and value 0. Handy for tests and for the paper's string examples.
 Fingerprint FingerprintFromSymbols(const std::string& symbols, double u = 1.0);

@@ -9,6 +9,9 @@
 //     Only the part of a gap that the sensors looked at counts: 'n' says "nothing there", and
 //     behind a single front laser nothing was seen, not seen empty. By default (no field of
 //     view given) the whole circle was observed.
+// A fingerprint may have two rings (Feature::ring: 1 for the camera's lower band): each ring is
+// built apart by the two steps above (its own gaps and `n`, a corner fuses only within ring 0)
+// and the rings' features are then merged in bearing order, each keeping its ring.
 #pragma once
 
 #include <cmath>

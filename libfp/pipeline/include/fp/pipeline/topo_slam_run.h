@@ -28,6 +28,10 @@ struct TopoSlamRunResult {
   SlamRunSummary summary;
 };
 
+/// Throws fp::Error for a config topo-slam cannot run with: the camera's lower band
+/// ([camera] lower_band; a map's nodes hold one ring). RunTopoSlam checks it first too.
+void CheckTopoSlamConfig(const Config& config);
+
 /// Runs the whole job. `progress` (may be empty) gets the fraction of the rawlog read and the
 /// number of events so far. Throws fp::Error naming the file on bad input (missing or corrupt
 /// rawlog, a truth file with fewer lines than the rawlog has frames).

@@ -87,6 +87,13 @@ struct VisionOptions : public TableOptions<VisionOptions> {
   /// fingerprints").
   bool appearance = false;
   int appearance_cells = 12;
+  /// A second band below the wall band (lower_band_low_deg to lower_band_high_deg, at most
+  /// band_low_deg): its edges and hue patches, by the same rules and with the same symbols,
+  /// are the fingerprint's ring 1 (feature.h), matched apart from the wall band's ring 0.
+  /// Off by default (vision_features.h says what it sees and why).
+  bool lower_band = false;
+  double lower_band_low_deg = -45.0;
+  double lower_band_high_deg = -20.0;
 
   /// Throws fp::Error naming the key of an invalid value.
   void Validate() const;

@@ -28,10 +28,17 @@
 //    alignment's appearance term (cost_model.h) compares. Hue patches carry none (their mean
 //    Lab colour was tried and lowered recognition on real photos, docs/design.md "Features
 //    and fingerprints").
+//  - Lower band (lower_band, off by default; on in apps/fp-extract/photos.ini): the same edges
+//    and hue patches, by the same rules, from a second band below the walls (lower_band_low_deg
+//    to lower_band_high_deg, −45° to −20°: furniture, the floor's edge and its colours). They are
+//    ring 1 of the fingerprint (feature.h), matched apart from the wall band's ring 0
+//    (ring_matcher.h): merged into the wall band's string they lowered recognition on real
+//    photos, as a ring of their own they raised it (docs/design.md "The lower band").
 // NaiveVisionOptions() switches all of this off (whole image, fixed threshold, no gating) for
 // comparison.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "fp/model/feature.h"
@@ -61,6 +68,8 @@ class VisionFeatureExtractor {
 
   VisionOptions options_;
   UncertaintyModel model_;
+  /// The lower band's extractor (options_.lower_band), shared by copies of this one.
+  std::shared_ptr<const VisionFeatureExtractor> lower_;
 };
 
 }  // namespace fp

@@ -1,0 +1,47 @@
+// Matching fingerprints of more than one ring (feature.h: the camera's lower band is ring 1,
+// vision_features.h). Each ring is a circular string of its own; it is matched with the same
+// ring of the other fingerprint by the matcher of the kind asked for, over all of that ring's
+// rotations, and the costs add, ring 1's weighted by CostOptions::lower_ring_weight.
+//
+// Why apart and not one string: the two bands' features at nearly one bearing come in either
+// order, and the order is what the alignment relies on. On the real 360° photos the one string
+// lowered the right share under both protocols where the rings matched apart raised it
+// (docs/design.md "The lower band"). The rings are not forced to one common rotation: each
+// finds its own, which also lets a ring with few features lose little.
+//
+// A pair in which neither fingerprint has a feature outside ring 0 (every fingerprint of the
+// lasers, of the default camera and of files from before rings) is matched by the inner
+// matcher unchanged, bit for bit.
+#pragma once
+
+#include <memory>
+
+#include "fp/matching/matcher.h"
+
+namespace fp {
+
+class RingMatcher : public Matcher {
+ public:
+  /// `inner` matches one ring; `lower_ring_weight` (>= 0) multiplies ring 1's cost.
+  RingMatcher(std::unique_ptr<Matcher> inner, double lower_ring_weight);
+
+  MatcherKind kind() const override { return inner_->kind(); }
+  /// Cost: Σ over rings of weight · the ring's cost. Heading: ring 0's alignment (ring 1's when
+  /// either fingerprint has nothing in ring 0). Path: every ring's path, in ring order, its
+  /// indices into the fingerprints as given. Rotation: ring 0's, as an index into `query`.
+  MatchResult Match(const Fingerprint& reference, const Fingerprint& query) const override;
+  double Cost(const Fingerprint& reference, const Fingerprint& query) const override;
+  /// The ring of query feature `rotation` is read from that feature; the other ring takes its
+  /// best rotation (the rings have no common rotation, see above).
+  MatchResult MatchAtRotation(const Fingerprint& reference, const Fingerprint& query,
+                              int rotation) const override;
+
+  /// The matcher of one ring (what a pair without rings is matched by).
+  const Matcher& inner() const { return *inner_; }
+
+ private:
+  std::unique_ptr<Matcher> inner_;
+  double lower_ring_weight_;
+};
+
+}  // namespace fp

@@ -1,0 +1,124 @@
+#include "fp/matching/ring_matcher.h"
+
+#include <algorithm>
+#include <array>
+#include <string>
+
+#include "fp/common/error.h"
+
+namespace fp {
+namespace {
+
+// One ring of a fingerprint as a fingerprint of its own (its id, for the inner matcher's
+// messages), with where each of its features is in the whole one.
+struct RingPart {
+  Fingerprint fingerprint;
+  std::vector<int> index;
+};
+
+std::array<RingPart, kRingCount> SplitRings(const Fingerprint& f) {
+  std::array<RingPart, kRingCount> parts;
+  for (RingPart& part : parts) part.fingerprint.id = f.id;
+  for (std::size_t i = 0; i < f.features.size(); ++i) {
+    RingPart& part = parts[f.features[i].ring];
+    // Ring 0 in the part: it is one string, which the inner matcher checks.
+    part.fingerprint.features.push_back(f.features[i]);
+    part.fingerprint.features.back().ring = 0;
+    part.index.push_back(static_cast<int>(i));
+  }
+  return parts;
+}
+
+// The ring whose alignment gives the heading and the rotation: ring 0 unless one side has
+// nothing there.
+int LeadingRing(const std::array<RingPart, kRingCount>& reference,
+                const std::array<RingPart, kRingCount>& query) {
+  for (int r = 0; r < kRingCount; ++r) {
+    if (!reference[r].fingerprint.empty() && !query[r].fingerprint.empty()) return r;
+  }
+  return 0;
+}
+
+// Adds one ring's match to the whole one: its weighted cost, and its path with its indices
+// turned into the whole fingerprints'.
+void AddRing(const MatchResult& ring_match, double weight, const RingPart& reference,
+             const RingPart& query, MatchResult& out) {
+  out.cost += weight * ring_match.cost;
+  for (const AlignedPair& p : ring_match.path) {
+    out.path.push_back({p.reference < 0 ? -1 : reference.index[p.reference],
+                        p.query < 0 ? -1 : query.index[p.query]});
+  }
+}
+
+}  // namespace
+
+RingMatcher::RingMatcher(std::unique_ptr<Matcher> inner, double lower_ring_weight)
+    : inner_(std::move(inner)), lower_ring_weight_(lower_ring_weight) {
+  if (!inner_) throw Error("RingMatcher: no matcher to match a ring with");
+  if (!(lower_ring_weight >= 0.0)) throw Error("RingMatcher: lower_ring_weight must be >= 0");
+}
+
+MatchResult RingMatcher::Match(const Fingerprint& reference, const Fingerprint& query) const {
+  if (!HasRings(reference) && !HasRings(query)) return inner_->Match(reference, query);
+  const auto ref = SplitRings(reference);
+  const auto qry = SplitRings(query);
+  const int lead = LeadingRing(ref, qry);
+  MatchResult out;
+  for (int r = 0; r < kRingCount; ++r) {
+    const MatchResult m = inner_->Match(ref[r].fingerprint, qry[r].fingerprint);
+    AddRing(m, r == 0 ? 1.0 : lower_ring_weight_, ref[r], qry[r], out);
+    if (r == lead) {
+      out.heading = m.heading;
+      out.rotation = qry[r].index.empty() ? 0 : qry[r].index[m.rotation];
+    }
+  }
+  return out;
+}
+
+double RingMatcher::Cost(const Fingerprint& reference, const Fingerprint& query) const {
+  if (!HasRings(reference) && !HasRings(query)) return inner_->Cost(reference, query);
+  const auto ref = SplitRings(reference);
+  const auto qry = SplitRings(query);
+  double cost = 0.0;
+  for (int r = 0; r < kRingCount; ++r) {
+    cost +=
+        (r == 0 ? 1.0 : lower_ring_weight_) * inner_->Cost(ref[r].fingerprint, qry[r].fingerprint);
+  }
+  return cost;
+}
+
+MatchResult RingMatcher::MatchAtRotation(const Fingerprint& reference, const Fingerprint& query,
+                                         int rotation) const {
+  if (!HasRings(reference) && !HasRings(query)) {
+    return inner_->MatchAtRotation(reference, query, rotation);
+  }
+  const int n = static_cast<int>(query.size());
+  if (rotation < 0 || (n > 0 && rotation >= n) || (n == 0 && rotation != 0)) {
+    throw Error("MatchAtRotation: rotation " + std::to_string(rotation) + " out of range for " +
+                std::to_string(n) + " features");
+  }
+  const auto ref = SplitRings(reference);
+  const auto qry = SplitRings(query);
+  // The ring read from the query's feature `rotation`, and that feature's place in its ring.
+  int fixed_ring = 0, fixed_rotation = 0;
+  if (n > 0) {
+    fixed_ring = query.features[rotation].ring;
+    const auto& idx = qry[fixed_ring].index;
+    fixed_rotation = static_cast<int>(std::find(idx.begin(), idx.end(), rotation) - idx.begin());
+  }
+  MatchResult out;
+  for (int r = 0; r < kRingCount; ++r) {
+    const MatchResult m =
+        r == fixed_ring
+            ? inner_->MatchAtRotation(ref[r].fingerprint, qry[r].fingerprint, fixed_rotation)
+            : inner_->Match(ref[r].fingerprint, qry[r].fingerprint);
+    AddRing(m, r == 0 ? 1.0 : lower_ring_weight_, ref[r], qry[r], out);
+    if (r == fixed_ring) {
+      out.heading = m.heading;
+      out.rotation = n > 0 ? rotation : 0;
+    }
+  }
+  return out;
+}
+
+}  // namespace fp

@@ -1,0 +1,156 @@
+#include "fp/matching/ring_matcher.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "fp/common/error.h"
+#include "fp/matching/global_alignment.h"
+#include "fp/model/packed_fingerprint.h"
+#include "fp/test/random_fingerprints.h"
+
+namespace fp {
+namespace {
+
+// Puts every feature of `f` into ring 1 with probability `lower`, bearings unchanged.
+Fingerprint WithRings(std::mt19937& rng, Fingerprint f, double lower) {
+  std::bernoulli_distribution in_lower(lower);
+  for (Feature& x : f.features) x.ring = static_cast<std::uint8_t>(in_lower(rng));
+  return f;
+}
+
+// The features of ring `ring`, as a fingerprint of ring 0.
+Fingerprint Ring(const Fingerprint& f, int ring) {
+  Fingerprint out;
+  for (Feature x : f.features) {
+    if (x.ring != ring) continue;
+    x.ring = 0;
+    out.features.push_back(x);
+  }
+  return out;
+}
+
+test::RandomFingerprintSpec Spec() {
+  test::RandomFingerprintSpec spec;
+  spec.min_length = 0;
+  spec.max_length = 14;
+  return spec;
+}
+
+TEST(RingMatcher, WithoutRingsItIsTheInnerMatcherExactly) {
+  std::mt19937 rng(5);
+  for (MatcherKind k : AllMatcherKinds()) {
+    const auto ringed = MakeMatcher(k, CostOptions());
+    ASSERT_NE(dynamic_cast<const RingMatcher*>(ringed.get()), nullptr);
+    const Matcher& inner = dynamic_cast<const RingMatcher&>(*ringed).inner();
+    EXPECT_EQ(dynamic_cast<const RingMatcher*>(&inner), nullptr);
+    for (int t = 0; t < 40; ++t) {
+      const Fingerprint a = test::RandomFingerprint(rng, Spec());
+      const Fingerprint b = test::RandomFingerprint(rng, Spec());
+      const MatchResult want = inner.Match(a, b), got = ringed->Match(a, b);
+      EXPECT_EQ(got.cost, want.cost);
+      EXPECT_EQ(got.rotation, want.rotation);
+      EXPECT_EQ(got.heading, want.heading);
+      EXPECT_EQ(got.path, want.path);
+      EXPECT_EQ(ringed->Cost(a, b), inner.Cost(a, b));
+    }
+  }
+}
+
+TEST(RingMatcher, CostIsRingZeroPlusTheWeightedLowerRing) {
+  std::mt19937 rng(6);
+  for (MatcherKind k : AllMatcherKinds()) {
+    for (double weight : {0.0, 0.5, 2.0}) {
+      CostOptions o;
+      o.lower_ring_weight = weight;
+      const auto ringed = MakeMatcher(k, o);
+      const Matcher& inner = dynamic_cast<const RingMatcher&>(*ringed).inner();
+      for (int t = 0; t < 30; ++t) {
+        const Fingerprint a = WithRings(rng, test::RandomFingerprint(rng, Spec()), 0.4);
+        const Fingerprint b = WithRings(rng, test::RandomFingerprint(rng, Spec()), 0.4);
+        const MatchResult ring0 = inner.Match(Ring(a, 0), Ring(b, 0));
+        const double want = ring0.cost + weight * inner.Cost(Ring(a, 1), Ring(b, 1));
+        const MatchResult got = ringed->Match(a, b);
+        EXPECT_NEAR(got.cost, want, 1e-9) << MatcherName(k);
+        EXPECT_NEAR(ringed->Cost(a, b), want, 1e-9) << MatcherName(k);
+        // The path pairs features of one ring, and covers every feature of both once.
+        std::vector<int> seen_a(a.size()), seen_b(b.size());
+        for (const AlignedPair& p : got.path) {
+          if (p.reference >= 0) ++seen_a[p.reference];
+          if (p.query >= 0) ++seen_b[p.query];
+          if (p.reference >= 0 && p.query >= 0) {
+            EXPECT_EQ(a.features[p.reference].ring, b.features[p.query].ring);
+          }
+        }
+        for (int s : seen_a) EXPECT_EQ(s, 1);
+        for (int s : seen_b) EXPECT_EQ(s, 1);
+        if (!Ring(a, 0).empty() && !Ring(b, 0).empty()) {
+          EXPECT_EQ(got.heading, ring0.heading);
+          EXPECT_EQ(b.features[got.rotation].ring, 0);
+        }
+      }
+    }
+  }
+}
+
+TEST(RingMatcher, AtARotationTheRingOfThatFeatureIsReadFromIt) {
+  std::mt19937 rng(7);
+  const auto ringed = MakeMatcher(MatcherKind::kGlobalAlignmentWithUncertainty, CostOptions());
+  const Matcher& inner = dynamic_cast<const RingMatcher&>(*ringed).inner();
+  for (int t = 0; t < 20; ++t) {
+    const Fingerprint a = WithRings(rng, test::RandomFingerprintOfLength(rng, 10, Spec()), 0.5);
+    const Fingerprint b = WithRings(rng, test::RandomFingerprintOfLength(rng, 9, Spec()), 0.5);
+    double best = 1e300;
+    for (int k = 0; k < static_cast<int>(b.size()); ++k) {
+      const MatchResult m = ringed->MatchAtRotation(a, b, k);
+      const int ring = b.features[k].ring;
+      int within = 0;
+      for (int i = 0; i < k; ++i) within += b.features[i].ring == ring;
+      const double fixed = inner.MatchAtRotation(Ring(a, ring), Ring(b, ring), within).cost;
+      const double other = inner.Cost(Ring(a, 1 - ring), Ring(b, 1 - ring));
+      EXPECT_NEAR(m.cost, ring == 0 ? fixed + 0.5 * other : other + 0.5 * fixed, 1e-9);
+      EXPECT_EQ(m.rotation, k);
+      best = std::min(best, m.cost);
+    }
+    // Some rotation of ring 0 is its best one, with ring 1 at its best too.
+    EXPECT_NEAR(best, ringed->Cost(a, b), 1e-9);
+  }
+  const Fingerprint a = WithRings(rng, test::RandomFingerprintOfLength(rng, 5, Spec()), 0.5);
+  EXPECT_THROW(ringed->MatchAtRotation(a, a, 5), Error);
+  EXPECT_THROW(ringed->MatchAtRotation(a, a, -1), Error);
+}
+
+TEST(RingMatcher, RankingRingedFingerprintsEqualsMatchingEach) {
+  std::mt19937 rng(8);
+  const auto ringed = MakeMatcher(MatcherKind::kGlobalAlignmentWithUncertainty, CostOptions());
+  std::vector<Fingerprint> refs;
+  for (int i = 0; i < 6; ++i) {
+    refs.push_back(WithRings(rng, test::RandomFingerprint(rng, Spec()), 0.3));
+  }
+  const Fingerprint query = WithRings(rng, test::RandomFingerprintOfLength(rng, 12, Spec()), 0.3);
+  for (const RankedReference& r : RankReferences(*ringed, refs, query, 1.0)) {
+    EXPECT_EQ(r.match.cost, ringed->Match(refs[r.index], query).cost);
+  }
+}
+
+TEST(RingMatcher, WhatMatchesOneStringRefusesRings) {
+  Fingerprint f = FingerprintFromSymbols("cvAn");
+  f.id = "p7";
+  f.features[1].ring = 1;
+  const GlobalAlignment ga(CostModel(CostOptions()), true);
+  try {
+    ga.Cost(f, FingerprintFromSymbols("cv"));
+    ADD_FAILURE() << "a ringed fingerprint was aligned as one string";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'p7' has features in ring 1"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(PackedFingerprint{f}, Error);
+  EXPECT_TRUE(HasRings(f));
+  EXPECT_FALSE(HasRings(FingerprintFromSymbols("cvAn")));
+}
+
+}  // namespace
+}  // namespace fp
