@@ -9,7 +9,8 @@
 // (AllRotationAlignment) with uncertainty on and the widest kernel the CPU has, `fp_avx2` the
 // same capped at AVX2 (the figure for CPUs without AVX-512), `fp_plain` without uncertainty,
 // `fp_reference` the reference GlobalAlignment with uncertainty on (the ground truth the engine
-// equals bit for bit), `min_energy` the baseline, `parasail` the peer. Counters:
+// equals bit for bit), `fp_rings` the same pairs as two rings (a third of the features in ring
+// 1) through MakeMatcher's RingMatcher, `min_energy` the baseline, `parasail` the peer. Counters:
 // pairs_per_second and cell_updates_per_second (m·n cells per rotation, n rotations, the
 // nominal work of all-rotation matching whatever the method), and for the engine
 // rescored_per_pair (rotations re-run exactly in double after the int16 screening).
@@ -26,6 +27,7 @@
 #include "fp/matching/all_rotation_alignment.h"
 #include "fp/matching/global_alignment.h"
 #include "fp/matching/min_energy.h"
+#include "fp/matching/ring_matcher.h"
 #include "fp/test/random_fingerprints.h"
 
 #ifdef FP_HAVE_PARASAIL
@@ -117,12 +119,42 @@ void BM_FpReference(benchmark::State& state) {
 void BM_MinEnergy(benchmark::State& state) {
   RunMatcher(state, fp::MinimumEnergy(fp::CostOptions()));
 }
+// The same pairs with every third feature in ring 1 (the camera's lower band), matched ring by
+// ring by MakeMatcher's RingMatcher (ring_matcher.h: each ring through the all-rotation engine):
+// the figure to set against fp (one string of the same length) in the same run.
+void BM_FpRings(benchmark::State& state) {
+  const int length = static_cast<int>(state.range(0));
+  static std::vector<std::pair<int, PairSet>> cache;
+  const PairSet* ringed = nullptr;
+  for (auto& [len, set] : cache) {
+    if (len == length) ringed = &set;
+  }
+  if (ringed == nullptr) {
+    PairSet s = Pairs(length);
+    for (auto* side : {&s.a, &s.b}) {
+      for (fp::Fingerprint& f : *side) {
+        for (std::size_t k = 2; k < f.features.size(); k += 3) f.features[k].ring = 1;
+      }
+    }
+    cache.emplace_back(length, std::move(s));
+    ringed = &cache.back().second;
+  }
+  const auto matcher =
+      fp::MakeMatcher(fp::MatcherKind::kGlobalAlignmentWithUncertainty, fp::CostOptions());
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(matcher->Cost(ringed->a[i], ringed->b[i]));
+    i = (i + 1) % kPairs;
+  }
+  SetCounters(state, length);
+}
 
 BENCHMARK(BM_Fp)->Name("pairs/fp")->Arg(20)->Arg(50)->Arg(80);
 BENCHMARK(BM_FpAvx2)->Name("pairs/fp_avx2")->Arg(20)->Arg(50)->Arg(80);
 BENCHMARK(BM_FpPlain)->Name("pairs/fp_plain")->Arg(20)->Arg(50)->Arg(80);
 BENCHMARK(BM_FpReference)->Name("pairs/fp_reference")->Arg(20)->Arg(50)->Arg(80);
 BENCHMARK(BM_MinEnergy)->Name("pairs/min_energy")->Arg(20)->Arg(50)->Arg(80);
+BENCHMARK(BM_FpRings)->Name("pairs/fp_rings")->Arg(20)->Arg(50)->Arg(80);
 
 #ifdef FP_HAVE_PARASAIL
 // Costs are multiples of 0.1, so 10·cost is an exact integer; parasail maximises a score, so

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "fp/common/error.h"
+#include "fp/matching/global_alignment.h"
 
 namespace fp {
 namespace {
@@ -56,6 +57,18 @@ RingMatcher::RingMatcher(std::unique_ptr<Matcher> inner, double lower_ring_weigh
     : inner_(std::move(inner)), lower_ring_weight_(lower_ring_weight) {
   if (!inner_) throw Error("RingMatcher: no matcher to match a ring with");
   if (!(lower_ring_weight >= 0.0)) throw Error("RingMatcher: lower_ring_weight must be >= 0");
+  if (const auto* global = dynamic_cast<const GlobalAlignment*>(inner_.get())) {
+    engine_.emplace(global->costs(), AllRotationOptions{global->with_uncertainty()});
+  }
+}
+
+MatchResult RingMatcher::MatchRing(const Fingerprint& reference, const Fingerprint& query) const {
+  if (!engine_) return inner_->Match(reference, query);
+  return inner_->MatchAtRotation(reference, query, engine_->Best(reference, query).rotation);
+}
+
+double RingMatcher::CostOfRing(const Fingerprint& reference, const Fingerprint& query) const {
+  return engine_ ? engine_->Cost(reference, query) : inner_->Cost(reference, query);
 }
 
 MatchResult RingMatcher::Match(const Fingerprint& reference, const Fingerprint& query) const {
@@ -65,7 +78,7 @@ MatchResult RingMatcher::Match(const Fingerprint& reference, const Fingerprint& 
   const int lead = LeadingRing(ref, qry);
   MatchResult out;
   for (int r = 0; r < kRingCount; ++r) {
-    const MatchResult m = inner_->Match(ref[r].fingerprint, qry[r].fingerprint);
+    const MatchResult m = MatchRing(ref[r].fingerprint, qry[r].fingerprint);
     AddRing(m, r == 0 ? 1.0 : lower_ring_weight_, ref[r], qry[r], out);
     if (r == lead) {
       out.heading = m.heading;
@@ -82,7 +95,7 @@ double RingMatcher::Cost(const Fingerprint& reference, const Fingerprint& query)
   double cost = 0.0;
   for (int r = 0; r < kRingCount; ++r) {
     cost +=
-        (r == 0 ? 1.0 : lower_ring_weight_) * inner_->Cost(ref[r].fingerprint, qry[r].fingerprint);
+        (r == 0 ? 1.0 : lower_ring_weight_) * CostOfRing(ref[r].fingerprint, qry[r].fingerprint);
   }
   return cost;
 }
@@ -111,7 +124,7 @@ MatchResult RingMatcher::MatchAtRotation(const Fingerprint& reference, const Fin
     const MatchResult m =
         r == fixed_ring
             ? inner_->MatchAtRotation(ref[r].fingerprint, qry[r].fingerprint, fixed_rotation)
-            : inner_->Match(ref[r].fingerprint, qry[r].fingerprint);
+            : MatchRing(ref[r].fingerprint, qry[r].fingerprint);
     AddRing(m, r == 0 ? 1.0 : lower_ring_weight_, ref[r], qry[r], out);
     if (r == fixed_ring) {
       out.heading = m.heading;

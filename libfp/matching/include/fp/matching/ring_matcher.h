@@ -11,11 +11,15 @@
 //
 // A pair in which neither fingerprint has a feature outside ring 0 (every fingerprint of the
 // lasers, of the default camera and of files from before rings) is matched by the inner
-// matcher unchanged, bit for bit.
+// matcher unchanged, bit for bit. When the inner matcher is a global alignment each ring's
+// cost comes from the exact all-rotation engine (all_rotation_alignment.h, equal to it bit for
+// bit) and only the best rotation's path is traced, as RankReferences does for one ring.
 #pragma once
 
 #include <memory>
+#include <optional>
 
+#include "fp/matching/all_rotation_alignment.h"
 #include "fp/matching/matcher.h"
 
 namespace fp {
@@ -40,8 +44,14 @@ class RingMatcher : public Matcher {
   const Matcher& inner() const { return *inner_; }
 
  private:
+  /// One ring's match / cost by the inner matcher (through engine_ when it has one).
+  MatchResult MatchRing(const Fingerprint& reference, const Fingerprint& query) const;
+  double CostOfRing(const Fingerprint& reference, const Fingerprint& query) const;
+
   std::unique_ptr<Matcher> inner_;
   double lower_ring_weight_;
+  /// The all-rotation engine of a global-alignment inner matcher; none for minimum energy.
+  std::optional<AllRotationAlignment> engine_;
 };
 
 }  // namespace fp
