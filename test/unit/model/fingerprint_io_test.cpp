@@ -81,14 +81,12 @@ TEST(FingerprintIo, WithoutAppearancesTheLineIsAsBefore) {
   EXPECT_TRUE(g.features[2].appearance.empty());
 }
 
-TEST(FingerprintIo, MalformedAppearancesAreNamed) {
-  const std::string base = "symbols=vv u=1,1 bearing=0,1 value=0,0 appearance=";
-  for (const auto& [tail, reason] : std::vector<std::pair<std::string, std::string>>{
-           {"1:2", "'appearance' has 1 numbers for 2 symbols"},
-           {"1:2,3,4", "'appearance' has 3 numbers for 2 symbols"},
-           {"1:2:3:4:5:6:7:8:9:10:11:12:13,", "more than 12 numbers"},
-           {"1:x,2", "'appearance': 'x' is not a number"},
-           {"1::2,3", "'appearance': '' is not a number"}}) {
+// Each `base + tail` fails to parse as line 4 of f.fp, and the message names the place and
+// the reason.
+void ExpectEachTailFails(
+    const std::string& base,
+    const std::vector<std::pair<std::string, std::string>>& tails_and_reasons) {
+  for (const auto& [tail, reason] : tails_and_reasons) {
     try {
       ParseFingerprint(base + tail, "f.fp", 4);
       ADD_FAILURE() << tail << " was accepted";
@@ -97,6 +95,15 @@ TEST(FingerprintIo, MalformedAppearancesAreNamed) {
       EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
     }
   }
+}
+
+TEST(FingerprintIo, MalformedAppearancesAreNamed) {
+  ExpectEachTailFails("symbols=vv u=1,1 bearing=0,1 value=0,0 appearance=",
+                      {{"1:2", "'appearance' has 1 numbers for 2 symbols"},
+                       {"1:2,3,4", "'appearance' has 3 numbers for 2 symbols"},
+                       {"1:2:3:4:5:6:7:8:9:10:11:12:13,", "more than 12 numbers"},
+                       {"1:x,2", "'appearance': 'x' is not a number"},
+                       {"1::2,3", "'appearance': '' is not a number"}});
 }
 
 TEST(FingerprintIo, RingsReadBackExactlyAndOnlyTheLowerRingWritesTheField) {
@@ -120,21 +127,12 @@ TEST(FingerprintIo, RingsReadBackExactlyAndOnlyTheLowerRingWritesTheField) {
 }
 
 TEST(FingerprintIo, MalformedRingsAreNamed) {
-  const std::string base = "symbols=vv u=1,1 bearing=0,1 ring=";
-  for (const auto& [tail, reason] : std::vector<std::pair<std::string, std::string>>{
-           {"1", "'ring' has 1 numbers for 2 symbols"},
-           {"0,2", "ring must be an integer in [0, 1] (feature 2)"},
-           {"-1,0", "ring must be an integer in [0, 1] (feature 1)"},
-           {"0,0.5", "ring must be an integer in [0, 1] (feature 2)"},
-           {"0,x", "'ring': 'x' is not a number"}}) {
-    try {
-      ParseFingerprint(base + tail, "f.fp", 7);
-      ADD_FAILURE() << tail << " was accepted";
-    } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find("f.fp:7"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
-    }
-  }
+  ExpectEachTailFails("symbols=vv u=1,1 bearing=0,1 ring=",
+                      {{"1", "'ring' has 1 numbers for 2 symbols"},
+                       {"0,2", "ring must be an integer in [0, 1] (feature 2)"},
+                       {"-1,0", "ring must be an integer in [0, 1] (feature 1)"},
+                       {"0,0.5", "ring must be an integer in [0, 1] (feature 2)"},
+                       {"0,x", "'ring': 'x' is not a number"}});
 }
 
 TEST(FingerprintIo, ReadsFileWithCommentsAndBlankLines) {
