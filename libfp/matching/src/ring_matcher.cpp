@@ -21,6 +21,12 @@ std::array<RingPart, kRingCount> SplitRings(const Fingerprint& f) {
   std::array<RingPart, kRingCount> parts;
   for (RingPart& part : parts) part.fingerprint.id = f.id;
   for (std::size_t i = 0; i < f.features.size(); ++i) {
+    // The codec and the builder check rings; a fingerprint made in code may not have been.
+    if (f.features[i].ring >= kRingCount) {
+      throw Error("fingerprint '" + f.id + "': feature " + std::to_string(i + 1) + " in ring " +
+                  std::to_string(f.features[i].ring) + ", not in [0, " +
+                  std::to_string(kRingCount - 1) + "]");
+    }
     RingPart& part = parts[f.features[i].ring];
     // Ring 0 in the part: it is one string, which the inner matcher checks.
     part.fingerprint.features.push_back(f.features[i]);

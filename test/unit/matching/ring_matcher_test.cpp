@@ -148,6 +148,11 @@ TEST(RingMatcher, WhatMatchesOneStringRefusesRings) {
         << e.what();
   }
   EXPECT_THROW(PackedFingerprint{f}, Error);
+  Fingerprint out_of_range = f;
+  out_of_range.features[2].ring = kRingCount;
+  const auto ringed = MakeMatcher(MatcherKind::kGlobalAlignmentWithUncertainty, CostOptions());
+  EXPECT_THROW(ringed->Cost(out_of_range, f), Error);
+  EXPECT_THROW(ringed->Match(f, out_of_range), Error);
   EXPECT_TRUE(HasRings(f));
   EXPECT_FALSE(HasRings(FingerprintFromSymbols("cvAn")));
 }
