@@ -60,7 +60,8 @@ std::vector<MatcherKind> ParseMatcherList(const std::string& list, const std::st
 }
 
 namespace {
-std::unique_ptr<Matcher> MakeRingMatcher(MatcherKind kind, const CostOptions& options) {
+// The matcher of one ring (one circular string): what RingMatcher matches each ring with.
+std::unique_ptr<Matcher> MakeOneRingMatcher(MatcherKind kind, const CostOptions& options) {
   switch (kind) {
     case MatcherKind::kMinimumEnergy:
       return std::make_unique<MinimumEnergy>(options);
@@ -74,7 +75,8 @@ std::unique_ptr<Matcher> MakeRingMatcher(MatcherKind kind, const CostOptions& op
 }  // namespace
 
 std::unique_ptr<Matcher> MakeMatcher(MatcherKind kind, const CostOptions& options) {
-  return std::make_unique<RingMatcher>(MakeRingMatcher(kind, options), options.lower_ring_weight);
+  return std::make_unique<RingMatcher>(MakeOneRingMatcher(kind, options),
+                                       options.lower_ring_weight);
 }
 
 double MatchLikelihood(double cost, double temperature) {
