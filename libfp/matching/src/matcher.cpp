@@ -75,8 +75,10 @@ std::unique_ptr<Matcher> MakeOneRingMatcher(MatcherKind kind, const CostOptions&
 }  // namespace
 
 std::unique_ptr<Matcher> MakeMatcher(MatcherKind kind, const CostOptions& options) {
-  return std::make_unique<RingMatcher>(MakeOneRingMatcher(kind, options),
-                                       options.lower_ring_weight);
+  CostOptions ringed = options;
+  ringed.occlusion_cost = options.ringed_occlusion_cost;
+  return std::make_unique<RingMatcher>(MakeOneRingMatcher(kind, options), options.lower_ring_weight,
+                                       MakeOneRingMatcher(kind, ringed));
 }
 
 double MatchLikelihood(double cost, double temperature) {

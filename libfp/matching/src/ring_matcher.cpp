@@ -59,22 +59,28 @@ void AddRing(const MatchResult& ring_match, double weight, const RingPart& refer
 
 }  // namespace
 
-RingMatcher::RingMatcher(std::unique_ptr<Matcher> inner, double lower_ring_weight)
-    : inner_(std::move(inner)), lower_ring_weight_(lower_ring_weight) {
+RingMatcher::RingMatcher(std::unique_ptr<Matcher> inner, double lower_ring_weight,
+                         std::unique_ptr<Matcher> ringed_matcher)
+    : inner_(std::move(inner)),
+      lower_ring_weight_(lower_ring_weight),
+      ringed_(std::move(ringed_matcher)) {
   if (!inner_) throw Error("RingMatcher: no matcher to match a ring with");
   if (!(lower_ring_weight >= 0.0)) throw Error("RingMatcher: lower_ring_weight must be >= 0");
-  if (const auto* global = dynamic_cast<const GlobalAlignment*>(inner_.get())) {
+  if (ringed_ && ringed_->kind() != inner_->kind()) {
+    throw Error("RingMatcher: the ringed matcher is not of the inner matcher's kind");
+  }
+  if (const auto* global = dynamic_cast<const GlobalAlignment*>(&ringed())) {
     engine_.emplace(global->costs(), AllRotationOptions{global->with_uncertainty()});
   }
 }
 
 MatchResult RingMatcher::MatchRing(const Fingerprint& reference, const Fingerprint& query) const {
-  if (!engine_) return inner_->Match(reference, query);
-  return inner_->MatchAtRotation(reference, query, engine_->Best(reference, query).rotation);
+  if (!engine_) return ringed().Match(reference, query);
+  return ringed().MatchAtRotation(reference, query, engine_->Best(reference, query).rotation);
 }
 
 double RingMatcher::CostOfRing(const Fingerprint& reference, const Fingerprint& query) const {
-  return engine_ ? engine_->Cost(reference, query) : inner_->Cost(reference, query);
+  return engine_ ? engine_->Cost(reference, query) : ringed().Cost(reference, query);
 }
 
 MatchResult RingMatcher::Match(const Fingerprint& reference, const Fingerprint& query) const {
@@ -129,7 +135,7 @@ MatchResult RingMatcher::MatchAtRotation(const Fingerprint& reference, const Fin
   for (int r = 0; r < kRingCount; ++r) {
     const MatchResult m =
         r == fixed_ring
-            ? inner_->MatchAtRotation(ref[r].fingerprint, qry[r].fingerprint, fixed_rotation)
+            ? ringed().MatchAtRotation(ref[r].fingerprint, qry[r].fingerprint, fixed_rotation)
             : MatchRing(ref[r].fingerprint, qry[r].fingerprint);
     AddRing(m, r == 0 ? 1.0 : lower_ring_weight_, ref[r], qry[r], out);
     if (r == fixed_ring) {

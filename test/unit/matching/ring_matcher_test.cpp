@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -66,10 +67,12 @@ TEST(RingMatcher, CostIsRingZeroPlusTheWeightedLowerRing) {
       CostOptions o;
       o.lower_ring_weight = weight;
       const auto ringed = MakeMatcher(k, o);
-      const Matcher& inner = dynamic_cast<const RingMatcher&>(*ringed).inner();
+      const auto& rings = dynamic_cast<const RingMatcher&>(*ringed);
       for (int t = 0; t < 30; ++t) {
         const Fingerprint a = WithRings(rng, test::RandomFingerprint(rng, Spec()), 0.4);
         const Fingerprint b = WithRings(rng, test::RandomFingerprint(rng, Spec()), 0.4);
+        // A pair that drew no ring 1 is matched as one string (the test above).
+        const Matcher& inner = HasRings(a) || HasRings(b) ? rings.ringed() : rings.inner();
         const MatchResult ring0 = inner.Match(Ring(a, 0), Ring(b, 0));
         const double want = ring0.cost + weight * inner.Cost(Ring(a, 1), Ring(b, 1));
         const MatchResult got = ringed->Match(a, b);
@@ -98,7 +101,7 @@ TEST(RingMatcher, CostIsRingZeroPlusTheWeightedLowerRing) {
 TEST(RingMatcher, AtARotationTheRingOfThatFeatureIsReadFromIt) {
   std::mt19937 rng(7);
   const auto ringed = MakeMatcher(MatcherKind::kGlobalAlignmentWithUncertainty, CostOptions());
-  const Matcher& inner = dynamic_cast<const RingMatcher&>(*ringed).inner();
+  const Matcher& inner = dynamic_cast<const RingMatcher&>(*ringed).ringed();
   for (int t = 0; t < 20; ++t) {
     const Fingerprint a = WithRings(rng, test::RandomFingerprintOfLength(rng, 10, Spec()), 0.5);
     const Fingerprint b = WithRings(rng, test::RandomFingerprintOfLength(rng, 9, Spec()), 0.5);
@@ -133,6 +136,34 @@ TEST(RingMatcher, RankingRingedFingerprintsEqualsMatchingEach) {
   for (const RankedReference& r : RankReferences(*ringed, refs, query, 1.0)) {
     EXPECT_EQ(r.match.cost, ringed->Match(refs[r.index], query).cost);
   }
+}
+
+// A pair with a ring 1 (the photos' profile) skips features at ringed_occlusion_cost, a pair
+// without one at occlusion_cost (cost_model.h says why).
+TEST(RingMatcher, ARingedPairSkipsAtTheRingedOcclusionCost) {
+  CostOptions o;
+  o.occlusion_cost = 0.6;
+  o.ringed_occlusion_cost = 0.2;
+  CostOptions low = o;
+  low.occlusion_cost = o.ringed_occlusion_cost;
+  const GlobalAlignment at_occlusion(CostModel(o), true), at_ringed(CostModel(low), true);
+  const auto matcher = MakeMatcher(MatcherKind::kGlobalAlignmentWithUncertainty, o);
+  // The query misses the reference's 'v' (a skip) in ring 0.
+  Fingerprint ref = FingerprintFromSymbols("cvcAB"), qry = FingerprintFromSymbols("ccAB");
+  EXPECT_EQ(matcher->Cost(ref, qry), at_occlusion.Cost(ref, qry));
+  ref.features[3].ring = ref.features[4].ring = 1;
+  qry.features[2].ring = qry.features[3].ring = 1;
+  const double want = at_ringed.Cost(Ring(ref, 0), Ring(qry, 0)) +
+                      o.lower_ring_weight * at_ringed.Cost(Ring(ref, 1), Ring(qry, 1));
+  EXPECT_NEAR(matcher->Cost(ref, qry), want, 1e-12);
+  EXPECT_NEAR(matcher->Match(ref, qry).cost, want, 1e-12);
+  // The two matchers of a RingMatcher are of one kind.
+  EXPECT_THROW(RingMatcher(std::make_unique<GlobalAlignment>(CostModel(o), true), 0.5,
+                           std::make_unique<GlobalAlignment>(CostModel(low), false)),
+               Error);
+  // And that skip is what makes the difference.
+  EXPECT_LT(at_ringed.Cost(Ring(ref, 0), Ring(qry, 0)),
+            at_occlusion.Cost(Ring(ref, 0), Ring(qry, 0)));
 }
 
 TEST(RingMatcher, WhatMatchesOneStringRefusesRings) {

@@ -45,6 +45,13 @@ struct CostOptions : public TableOptions<CostOptions> {
   /// pair's cost (ring_matcher.h). 0.5: measured on the real 360° photos (docs/design.md "The
   /// lower band"). No effect on fingerprints without a ring 1.
   double lower_ring_weight = 0.5;
+  /// occlusion_cost for a pair in which either fingerprint has a ring 1 (both its rings). Only
+  /// the photos' profile makes a ring 1 (topo-slam refuses it), and on real photos a feature
+  /// is seen again far less often than on a robot's sensors (28–40 % of the edges within 2°
+  /// between two photos of one room), so skipping one must cost less: 0.4 measured on them
+  /// (0.3 to 0.4 give the same right shares, 0.45 and up lose revisits; docs/design.md "The
+  /// lower band"). No effect on fingerprints without a ring 1.
+  double ringed_occlusion_cost = 0.4;
   /// τ of the likelihood exp(-cost / τ) (see MatchLikelihood in matcher.h). 1 rather than 2:
   /// with τ = 2 the POMDP did not recognise a revisit (cost ≈ 1) over the motion model's
   /// choice of a neighbour (cost ≈ 6) in the synthetic loop of topo_slam_test. To be fitted

@@ -11,9 +11,11 @@
 //
 // A pair in which neither fingerprint has a feature outside ring 0 (every fingerprint of the
 // lasers, of the default camera and of files from before rings) is matched by the inner
-// matcher unchanged, bit for bit. When the inner matcher is a global alignment each ring's
-// cost comes from the exact all-rotation engine (all_rotation_alignment.h, equal to it bit for
-// bit) and only the best rotation's path is traced, as RankReferences does for one ring.
+// matcher unchanged, bit for bit; a pair with a ring 1 by the ringed matcher, which MakeMatcher
+// gives the lower occlusion cost of photos (CostOptions::ringed_occlusion_cost). When the inner
+// matcher is a global alignment each ring's cost comes from the exact all-rotation engine
+// (all_rotation_alignment.h, equal to it bit for bit) and only the best rotation's path is traced,
+// as RankReferences does for one ring.
 #pragma once
 
 #include <memory>
@@ -26,8 +28,11 @@ namespace fp {
 
 class RingMatcher : public Matcher {
  public:
-  /// `inner` matches one ring; `lower_ring_weight` (>= 0) multiplies ring 1's cost.
-  RingMatcher(std::unique_ptr<Matcher> inner, double lower_ring_weight);
+  /// `inner` matches a pair without a ring 1; `ringed_matcher` each ring of a pair with one
+  /// (`inner` when null; MakeMatcher gives it CostOptions::ringed_occlusion_cost). Both must
+  /// be of one kind. `lower_ring_weight` (>= 0) multiplies ring 1's cost.
+  RingMatcher(std::unique_ptr<Matcher> inner, double lower_ring_weight,
+              std::unique_ptr<Matcher> ringed_matcher = nullptr);
 
   MatcherKind kind() const override { return inner_->kind(); }
   /// Cost: Σ over rings of weight · the ring's cost. Heading: ring 0's alignment (ring 1's when
@@ -40,17 +45,20 @@ class RingMatcher : public Matcher {
   MatchResult MatchAtRotation(const Fingerprint& reference, const Fingerprint& query,
                               int rotation) const override;
 
-  /// The matcher of one ring (what a pair without rings is matched by).
+  /// The matcher of a pair without rings.
   const Matcher& inner() const { return *inner_; }
+  /// The matcher of each ring of a pair with a ring 1.
+  const Matcher& ringed() const { return ringed_ ? *ringed_ : *inner_; }
 
  private:
-  /// One ring's match / cost by the inner matcher (through engine_ when it has one).
+  /// One ring's match / cost by the ringed matcher (through engine_ when it has one).
   MatchResult MatchRing(const Fingerprint& reference, const Fingerprint& query) const;
   double CostOfRing(const Fingerprint& reference, const Fingerprint& query) const;
 
   std::unique_ptr<Matcher> inner_;
   double lower_ring_weight_;
-  /// The all-rotation engine of a global-alignment inner matcher; none for minimum energy.
+  std::unique_ptr<Matcher> ringed_;
+  /// The all-rotation engine of a global-alignment ringed() matcher; none for minimum energy.
   std::optional<AllRotationAlignment> engine_;
 };
 
