@@ -10,3 +10,10 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${fp_default_ini}
 file(READ ${fp_default_ini} FP_DEFAULT_CONFIG_TEXT)
 configure_file(src/default_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_config.cpp @ONLY)
 target_sources(fp_pipeline PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/default_config.cpp)
+# The profile for real 360° photos, apps/fp-extract/photos.ini, compiled in the same way
+# (PhotosProfile in config.h): what fp-extract --images starts from.
+set(fp_photos_ini ${PROJECT_SOURCE_DIR}/apps/fp-extract/photos.ini)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${fp_photos_ini})
+file(READ ${fp_photos_ini} FP_PHOTOS_PROFILE_TEXT)
+configure_file(src/photos_profile.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/photos_profile.cpp @ONLY)
+target_sources(fp_pipeline PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/photos_profile.cpp)

@@ -4,7 +4,8 @@
 // (first-per-label and leave-one-out). Every matcher and baseline row must keep its measured
 // figures (floors a little below them, README "fp-eval"); k-means is seeded, so the bag of words is
 // deterministic. The same with each hall of one building a place of its own (revisits of one
-// room), and with apps/fp-extract/photos.ini. Skipped when the photos are not installed.
+// room), and with the photos' profile (apps/fp-extract/photos.ini, what fp-extract --images
+// starts from). Skipped when the photos are not installed.
 #include <gtest/gtest.h>
 #include <mrpt/system/filesystem.h>
 
@@ -33,8 +34,8 @@ struct Floor {
   double mean_rank;     ///< at most
 };
 
-// Measured at the defaults (README "fp-eval"; right %, mean rank), floored one query below
-// (success) and 0.3 above (mean rank), so that a platform's rounding cannot fail CI:
+// Measured at the robot camera's defaults (README "fp-eval"; right %, mean rank), floored one query
+// below (success) and 0.3 above (mean rank), so that a platform's rounding cannot fail CI:
 //  first-per-label: min_energy 31.58 5.95, global_alignment 31.58 5.63, with uncertainty
 //    42.11 5.37, with uncertainty fused with colour 47.37 4.68, colour_histogram 31.58 12.74,
 //    fourier_signature 42.11 6.05, bag_of_words 63.16 4.84;
@@ -90,13 +91,14 @@ const std::map<std::string, std::map<std::string, Floor>> kSameRoomFloors = {
       {"bag_of_words", {0.92, 1.3}}}},
 };
 
-// The same, with apps/fp-extract/photos.ini (the edges' profile, occlusion 0.4, the lower band
-// as ring 1), which changes the rows of the three matchers and the fused one (min energy through
-// the lower band: each ring is matched apart, ring_matcher.h).
+// The same with the photos' profile (apps/fp-extract/photos.ini, what fp-extract --images starts
+// from: the edges' profile and the lower band as ring 1, whose pairs skip features at [matching]
+// ringed_occlusion_cost), which changes the rows of the three matchers and the fused one (min
+// energy through the lower band: each ring is matched apart, ring_matcher.h).
 // Measured (right %, mean rank), with the photos' labels: first-per-label min_energy 36.84 6.63,
-// global_alignment 31.58 8.63, with uncertainty 52.63 7.89, fused 36.84 6.11; leave-one-out
-// 47.83 2.74, 65.22 3.26, 69.57 3.04, 60.87 2.91; each hall a place: first-per-label 50.00
-// 2.00, 50.00 2.08, 83.33 1.50, 58.33 4.08; leave-one-out 71.43 1.36, 92.86 1.07, 92.86 1.14,
+// global_alignment 31.58 8.47, with uncertainty 52.63 7.79, fused 36.84 6.00; leave-one-out
+// 47.83 2.74, 65.22 3.26, 73.91 2.96, 60.87 2.91; each hall a place: first-per-label 50.00
+// 2.00, 50.00 1.83, 83.33 1.33, 58.33 3.92; leave-one-out 71.43 1.36, 92.86 1.07, 100.00 1.00,
 // 78.57 2.71. The baselines' rows are those above (the profile does not touch the descriptors).
 std::map<std::string, std::map<std::string, Floor>> WithPhotosProfile(
     std::map<std::string, std::map<std::string, Floor>> floors, bool per_room) {
@@ -104,21 +106,21 @@ std::map<std::string, std::map<std::string, Floor>> WithPhotosProfile(
   auto& loo = floors.at(kLeaveOneOut);
   if (!per_room) {
     fpl["min_energy"] = {0.31, 6.93};
-    fpl["global_alignment"] = {0.26, 8.93};
-    fpl["global_alignment_uncertainty"] = {0.47, 8.19};
-    fpl["global_alignment_uncertainty_colour"] = {0.31, 6.41};
+    fpl["global_alignment"] = {0.26, 8.77};
+    fpl["global_alignment_uncertainty"] = {0.47, 8.09};
+    fpl["global_alignment_uncertainty_colour"] = {0.31, 6.30};
     loo["min_energy"] = {0.43, 3.04};
     loo["global_alignment"] = {0.60, 3.56};
-    loo["global_alignment_uncertainty"] = {0.65, 3.34};
+    loo["global_alignment_uncertainty"] = {0.69, 3.26};
     loo["global_alignment_uncertainty_colour"] = {0.56, 3.21};
   } else {
     fpl["min_energy"] = {0.41, 2.30};
-    fpl["global_alignment"] = {0.41, 2.38};
-    fpl["global_alignment_uncertainty"] = {0.75, 1.80};
-    fpl["global_alignment_uncertainty_colour"] = {0.5, 4.38};
+    fpl["global_alignment"] = {0.41, 2.13};
+    fpl["global_alignment_uncertainty"] = {0.75, 1.63};
+    fpl["global_alignment_uncertainty_colour"] = {0.5, 4.22};
     loo["min_energy"] = {0.64, 1.66};
     loo["global_alignment"] = {0.85, 1.37};
-    loo["global_alignment_uncertainty"] = {0.85, 1.44};
+    loo["global_alignment_uncertainty"] = {0.92, 1.30};
     loo["global_alignment_uncertainty_colour"] = {0.71, 3.01};
   }
   return floors;
@@ -126,9 +128,11 @@ std::map<std::string, std::map<std::string, Floor>> WithPhotosProfile(
 
 const std::set<std::string> kHallsOfOneBuilding = {"brown_photostudio", "christmas_photo_studio"};
 
-// The photos' fingerprints and descriptors as fp-extract writes them with a config: the defaults
-// ("defaults") or apps/fp-extract/photos.ini ("photos.ini"). Extracted once per config for all
-// the tests (decoding 48 photos and their SIFT takes seconds).
+// The photos' fingerprints and descriptors as fp-extract writes them with a config: the library's
+// defaults, those of the robot's camera ("defaults": fp-extract --images -c
+// apps/fp-extract/fp-extract.ini), or the photos' profile ("photos": fp-extract --images, as
+// PhotosProfile in config.h). Extracted once per config for all the tests (decoding 48 photos
+// and their SIFT takes seconds).
 struct ExtractedPhotos {
   Config cfg;
   std::vector<Fingerprint> fingerprints;
@@ -139,8 +143,7 @@ const ExtractedPhotos& PhotosExtractedWith(const std::string& profile) {
   auto it = cache.find(profile);
   if (it == cache.end()) {
     ExtractedPhotos photos;
-    if (profile != "defaults")
-      photos.cfg = LoadConfig(test::SourceDir() + "/apps/fp-extract/" + profile);
+    if (profile == "photos") photos.cfg = PhotosProfile();
     ExtractionStats stats;
     photos.fingerprints =
         ExtractFromImageList(kPanoramas, photos.cfg, stats, {}, &photos.descriptors);
@@ -214,10 +217,10 @@ TEST(PlaceRecognitionOnPhotos, RevisitsOfOneRoomKeepTheirFiguresWithEachHallAPla
 TEST(PlaceRecognitionOnPhotos, ThePhotosProfileKeepsItsFiguresWithBothLabellings) {
   if (!mrpt::system::fileExists(kPanoramas))
     GTEST_SKIP() << kPanoramas << " not available (the shared real photos, docs/design.md)";
-  ASSERT_TRUE(PhotosExtractedWith("photos.ini").cfg.camera.appearance)
-      << "photos.ini gives the edges their profile";
-  ExpectFloors("photos.ini", false, WithPhotosProfile(kFloors, false));
-  ExpectFloors("photos.ini", true, WithPhotosProfile(kSameRoomFloors, true));
+  ASSERT_TRUE(PhotosExtractedWith("photos").cfg.camera.lower_band)
+      << "the photos' profile has the lower band";
+  ExpectFloors("photos", false, WithPhotosProfile(kFloors, false));
+  ExpectFloors("photos", true, WithPhotosProfile(kSameRoomFloors, true));
 }
 
 }  // namespace

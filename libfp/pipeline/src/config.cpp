@@ -9,11 +9,27 @@
 namespace fp {
 
 Config LoadConfig(const std::string& path) {
-  Config c;
+  return LoadConfigOver(path, Config());
+}
+
+Config LoadConfigOver(const std::string& path, const Config& base) {
+  Config c = base;
   if (path.empty()) return c;
   ReadConfigFile(path, FormatConfig(Config()),
                  [&c](const mrpt::config::CConfigFileBase& ini) { LoadSections(ini, c); });
   return c;
+}
+
+const Config& PhotosProfile() {
+  static const Config profile = [] {
+    mrpt::config::CConfigFileMemory ini(PhotosProfileText());
+    Config c;
+    // The file is ours and tested (config_test), so an error here is a build's, not a user's.
+    CheckKnownKeys(ini, FormatConfig(Config()), "apps/fp-extract/photos.ini (compiled in)");
+    LoadSections(ini, c);
+    return c;
+  }();
+  return profile;
 }
 
 std::string FormatConfig(const Config& c) {

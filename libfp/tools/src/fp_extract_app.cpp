@@ -55,7 +55,7 @@ class FpExtractApp : public App {
                false, "", "IN.truth", cmd()),
         config_("c", "config",
                 "INI config ([extract] [rawlog] [laser] [panorama] [camera] [fingerprint] "
-                "[uncertainty])",
+                "[uncertainty]); with --images over apps/fp-extract/photos.ini, compiled in",
                 false, "", "CONFIG.ini", cmd()),
         output_("o", "output", "Output fingerprint file", true, "", "OUT.fp", cmd()),
         descriptors_("", "descriptors",
@@ -71,7 +71,10 @@ class FpExtractApp : public App {
     // Every output checked before the extraction, which may take long.
     CheckWritable(output_.getValue());
     if (!descriptors_.getValue().empty()) CheckWritable(descriptors_.getValue());
-    const Config cfg = LoadConfig(config_.getValue());
+    // Photos start from the profile for real photos, not from the robot camera's defaults
+    // (config.h PhotosProfile; -c's keys override it).
+    const Config cfg =
+        LoadConfigOver(config_.getValue(), images_.isSet() ? PhotosProfile() : Config());
     ExtractionStats stats;
     std::vector<Fingerprint> fps;
     std::vector<PlaceDescriptor> descs;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "fp/common/atomic_file.h"
 #include "fp/common/error.h"
 #include "fp/test/source_dir.h"
 #include "fp/test/temp_paths.h"
@@ -43,19 +44,45 @@ TEST(Config, SampleConfigsHoldTheDefaultsAndTopoSlamsListsEveryKey) {
   }
 }
 
-// apps/fp-extract/photos.ini, the profile for real photos, changes exactly the three keys its
+// apps/fp-extract/photos.ini, the profile for real photos, changes exactly the two keys its
 // comments give reasons for (docs/design.md "Features and fingerprints"); the rest stay defaults
-// (the lower band's elevations it names are the defaults').
-TEST(Config, ThePhotosProfileChangesOnlyTheEdgesProfileTheLowerBandAndTheOcclusionCost) {
+// (the lower band's elevations it names are the defaults'). Its skip cost is [matching]
+// ringed_occlusion_cost's default, which needs no key.
+TEST(Config, ThePhotosProfileChangesOnlyTheEdgesProfileAndTheLowerBand) {
   Config photos = LoadConfig(test::SourceDir() + "/apps/fp-extract/photos.ini");
   EXPECT_TRUE(photos.camera.appearance);
   EXPECT_TRUE(photos.camera.lower_band);
-  EXPECT_DOUBLE_EQ(photos.matching.occlusion_cost, 0.4);
   const Config defaults;
   photos.camera.appearance = defaults.camera.appearance;
   photos.camera.lower_band = defaults.camera.lower_band;
-  photos.matching.occlusion_cost = defaults.matching.occlusion_cost;
   EXPECT_EQ(FormatConfig(photos), FormatConfig(defaults));
+}
+
+// fp-extract --images starts from the compiled-in profile: the file as it is in the sources.
+TEST(Config, TheCompiledInPhotosProfileIsPhotosIni) {
+  EXPECT_EQ(PhotosProfileText(), ReadWholeFile(test::SourceDir() + "/apps/fp-extract/photos.ini"));
+  EXPECT_EQ(FormatConfig(PhotosProfile()),
+            FormatConfig(LoadConfig(test::SourceDir() + "/apps/fp-extract/photos.ini")));
+}
+
+// Over a base, a file's keys replace the base's and every other key keeps the base's value
+// (so `fp-extract --images -c MY.ini` changes only what MY.ini names).
+TEST(Config, AFileOverABaseChangesOnlyTheKeysItNames) {
+  const std::string path = test::TempPath("over_base.ini");
+  {
+    std::ofstream out(path);
+    out << "[camera]\nlower_band = false\n[matching]\nocclusion_cost = 0.5\n";
+  }
+  Config base;
+  base.camera.appearance = true;
+  base.camera.lower_band = true;
+  base.matching.hue_step_cost = 0.2;
+  const Config c = LoadConfigOver(path, base);
+  EXPECT_TRUE(c.camera.appearance);
+  EXPECT_FALSE(c.camera.lower_band);
+  EXPECT_DOUBLE_EQ(c.matching.occlusion_cost, 0.5);
+  EXPECT_DOUBLE_EQ(c.matching.hue_step_cost, 0.2);
+  EXPECT_EQ(FormatConfig(LoadConfigOver("", base)), FormatConfig(base));
 }
 
 TEST(Config, UnknownKeysAndSectionsAreErrorsNamingTheFile) {

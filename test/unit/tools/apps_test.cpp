@@ -5,9 +5,15 @@
 #include <gtest/gtest.h>
 #include <mrpt/system/filesystem.h>
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <fstream>
 #include <string>
+#include <vector>
 
 #include "fp/common/atomic_file.h"
+#include "fp/model/fingerprint_io.h"
 #include "fp/pipeline/config.h"
 #include "fp/test/launch_app.h"
 #include "fp/test/source_dir.h"
@@ -36,6 +42,41 @@ TEST(Tools, TopoSlamRefusesTheLowerBandBeforeMakingAnything) {
   EXPECT_NE(o.err.find("lower_band = true: topo-slam does not support"), std::string::npos)
       << o.err;
   EXPECT_FALSE(mrpt::system::directoryExists(dir));
+}
+
+// fp-extract --images starts from apps/fp-extract/photos.ini (PhotosProfile in config.h): the
+// same file with or without it, and a -c key changes only itself (here: no lower band, the
+// edges' profile kept).
+TEST(Tools, FpExtractImagesStartsFromThePhotosProfile) {
+  const std::string dir = test::TempPath("photos_profile");
+  mrpt::system::createDirectory(dir);
+  // A dark post from floor to ceiling and a dark block below the walls only.
+  cv::Mat photo(512, 1024, CV_8UC3, cv::Scalar(170, 170, 170));
+  photo(cv::Rect(300, 0, 40, 512)).setTo(cv::Scalar(40, 40, 40));
+  photo(cv::Rect(600, 300, 100, 212)).setTo(cv::Scalar(40, 40, 40));
+  ASSERT_TRUE(cv::imwrite(dir + "/a.png", photo));
+  std::ofstream(dir + "/list.csv") << "a.png,room\n";
+  std::ofstream(dir + "/no_lower.ini") << "[camera]\nlower_band = false\n";
+  const auto extract = [&](const std::string& out, std::vector<std::string> config) {
+    std::vector<std::string> args{"--images", dir + "/list.csv", "-o", dir + "/" + out};
+    args.insert(args.end(), config.begin(), config.end());
+    const Outcome o = Launch(*MakeFpExtractApp(), args);
+    EXPECT_EQ(o.status, kExitOk) << o.err;
+    return ReadWholeFile(dir + "/" + out);
+  };
+  const std::string profile = extract("default.fp", {});
+  EXPECT_EQ(profile,
+            extract("photos.fp", {"-c", test::SourceDir() + "/apps/fp-extract/photos.ini"}));
+  const auto with_profile = ReadFingerprintFile(dir + "/default.fp");
+  ASSERT_EQ(with_profile.size(), 1u);
+  EXPECT_TRUE(HasRings(with_profile[0]));
+  extract("no_lower.fp", {"-c", dir + "/no_lower.ini"});
+  const auto without_lower = ReadFingerprintFile(dir + "/no_lower.fp");
+  ASSERT_EQ(without_lower.size(), 1u);
+  EXPECT_FALSE(HasRings(without_lower[0]));
+  bool profiled = false;
+  for (const Feature& f : without_lower[0].features) profiled |= !f.appearance.empty();
+  EXPECT_TRUE(profiled) << "the edges keep the profile's appearance";
 }
 
 TEST(Tools, FpMatchRanksTheDemoFingerprints) {

@@ -71,6 +71,18 @@ struct Config {
 /// otherwise be silently ignored) or an invalid value (naming the key).
 Config LoadConfig(const std::string& path);
 
+/// The same over `base` instead of the defaults: the file's keys replace base's, every other
+/// key keeps base's value.
+Config LoadConfigOver(const std::string& path, const Config& base);
+
+/// What fp-extract --images starts from: the defaults with apps/fp-extract/photos.ini (the
+/// profile for real 360° photos, compiled in) applied. Why photos differ from the robot's
+/// camera: docs/design.md "Features and fingerprints" and "The lower band".
+const Config& PhotosProfile();
+
+/// The text of apps/fp-extract/photos.ini, compiled in (as PhotosProfile() reads it).
+const std::string& PhotosProfileText();
+
 /// The configuration as INI text (every key, as loaded), e.g. to record what a run used.
 std::string FormatConfig(const Config& config);
 
