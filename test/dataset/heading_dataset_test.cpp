@@ -2,7 +2,8 @@
 // angle is the same place seen with the robot turned by that angle, so global alignment with
 // uncertainty of the rolled photo's fingerprint against the photo's own must give that angle
 // back as its heading. Over every shared real photo (docs/design.md "Data and evaluation")
-// and several angles, the median error must stay below 3°. Skipped when the photos are absent.
+// and several angles, the median error must stay below 3°, with the robot camera's defaults and
+// with the photos' profile (what fp-extract --images uses). Skipped when the photos are absent.
 #include <gtest/gtest.h>
 #include <mrpt/system/filesystem.h>
 
@@ -33,9 +34,8 @@ cv::Mat RollColumns(const cv::Mat& image, int shift) {
   return rolled;
 }
 
-TEST(RealPhotoHeadings, RolledPhotosGiveTheirTurnBack) {
-  if (!mrpt::system::fileExists(kPanoramas)) GTEST_SKIP() << kPanoramas << " not available";
-  const Config cfg;
+// Every shared photo rolled by four angles, fingerprinted with `cfg`: the median heading error.
+void ExpectTurnsBack(const Config& cfg, const char* name) {
   const PlaceExtractor extractor(cfg.Extraction());
   const auto matcher = MakeMatcher(MatcherKind::kGlobalAlignmentWithUncertainty, cfg.matching);
   std::vector<double> errors_deg;
@@ -62,11 +62,23 @@ TEST(RealPhotoHeadings, RolledPhotosGiveTheirTurnBack) {
     return std::count_if(errors_deg.begin(), errors_deg.end(), [&](double x) { return x < deg; });
   };
   std::printf(
-      "headings of %zu rolled photos: median error %.2f°, %ld within 3°, %ld within 10°, "
+      "%s: headings of %zu rolled photos: median error %.2f°, %ld within 3°, %ld within 10°, "
       "largest %.1f°\n",
-      errors_deg.size(), median, static_cast<long>(within(3.0)), static_cast<long>(within(10.0)),
-      errors_deg.back());
-  EXPECT_LT(median, 3.0);
+      name, errors_deg.size(), median, static_cast<long>(within(3.0)),
+      static_cast<long>(within(10.0)), errors_deg.back());
+  EXPECT_LT(median, 3.0) << name;
+}
+
+TEST(RealPhotoHeadings, RolledPhotosGiveTheirTurnBack) {
+  if (!mrpt::system::fileExists(kPanoramas)) GTEST_SKIP() << kPanoramas << " not available";
+  ExpectTurnsBack(Config(), "robot camera's defaults");
+}
+
+// What fp-extract --images gives: two rings, the heading from ring 0's alignment.
+TEST(RealPhotoHeadings, RolledPhotosGiveTheirTurnBackWithThePhotosProfile) {
+  if (!mrpt::system::fileExists(kPanoramas)) GTEST_SKIP() << kPanoramas << " not available";
+  ASSERT_TRUE(PhotosProfile().camera.lower_band);
+  ExpectTurnsBack(PhotosProfile(), "photos' profile");
 }
 
 }  // namespace
