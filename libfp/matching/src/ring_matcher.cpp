@@ -64,9 +64,9 @@ RingMatcher::RingMatcher(std::unique_ptr<Matcher> inner, double lower_ring_weigh
     : inner_(std::move(inner)),
       lower_ring_weight_(lower_ring_weight),
       ringed_(std::move(ringed_matcher)) {
-  if (!inner_) throw Error("RingMatcher: no matcher to match a ring with");
+  if (!inner_ || !ringed_) throw Error("RingMatcher: no matcher to match a ring with");
   if (!(lower_ring_weight >= 0.0)) throw Error("RingMatcher: lower_ring_weight must be >= 0");
-  if (ringed_ && ringed_->kind() != inner_->kind()) {
+  if (ringed_->kind() != inner_->kind()) {
     throw Error("RingMatcher: the ringed matcher is not of the inner matcher's kind");
   }
   if (const auto* global = dynamic_cast<const GlobalAlignment*>(&ringed())) {

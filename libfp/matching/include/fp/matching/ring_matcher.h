@@ -29,10 +29,10 @@ namespace fp {
 class RingMatcher : public Matcher {
  public:
   /// `inner` matches a pair without a ring 1; `ringed_matcher` each ring of a pair with one
-  /// (`inner` when null; MakeMatcher gives it CostOptions::ringed_occlusion_cost). Both must
-  /// be of one kind. `lower_ring_weight` (>= 0) multiplies ring 1's cost.
+  /// (MakeMatcher gives it CostOptions::ringed_occlusion_cost). Both must be of one kind.
+  /// `lower_ring_weight` (>= 0) multiplies ring 1's cost.
   RingMatcher(std::unique_ptr<Matcher> inner, double lower_ring_weight,
-              std::unique_ptr<Matcher> ringed_matcher = nullptr);
+              std::unique_ptr<Matcher> ringed_matcher);
 
   MatcherKind kind() const override { return inner_->kind(); }
   /// Cost: Σ over rings of weight · the ring's cost. Heading: ring 0's alignment (ring 1's when
@@ -48,7 +48,7 @@ class RingMatcher : public Matcher {
   /// The matcher of a pair without rings.
   const Matcher& inner() const { return *inner_; }
   /// The matcher of each ring of a pair with a ring 1.
-  const Matcher& ringed() const { return ringed_ ? *ringed_ : *inner_; }
+  const Matcher& ringed() const { return *ringed_; }
 
  private:
   /// One ring's match / cost by the ringed matcher (through engine_ when it has one).
