@@ -2,18 +2,16 @@
 fp_layer(pipeline
   SOURCES config.cpp extraction_run.cpp topo_slam_run.cpp
   DEPS fp_events fp_slam fp_evaluation)
-# The commented defaults, apps/topo-slam/topo-slam.ini, compiled in (DefaultConfigText in
-# config.h): the base that fp-calibrate writes its fit into when no -c is given, so that an
-# installed tool needs no source tree. Re-generated when the sample changes.
+# Two INI files compiled in, so that an installed tool needs no source tree; re-generated when
+# either changes. The commented defaults, apps/topo-slam/topo-slam.ini (DefaultConfigText in
+# config.h): the base that fp-calibrate writes its fit into when no -c is given. The profile for
+# real 360° photos, apps/fp-extract/photos.ini (PhotosProfile): what fp-extract --images starts
+# from.
 set(fp_default_ini ${PROJECT_SOURCE_DIR}/apps/topo-slam/topo-slam.ini)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${fp_default_ini})
-file(READ ${fp_default_ini} FP_DEFAULT_CONFIG_TEXT)
-configure_file(src/default_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_config.cpp @ONLY)
-target_sources(fp_pipeline PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/default_config.cpp)
-# The profile for real 360° photos, apps/fp-extract/photos.ini, compiled in the same way
-# (PhotosProfile in config.h): what fp-extract --images starts from.
 set(fp_photos_ini ${PROJECT_SOURCE_DIR}/apps/fp-extract/photos.ini)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${fp_photos_ini})
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${fp_default_ini} ${fp_photos_ini})
+file(READ ${fp_default_ini} FP_DEFAULT_CONFIG_TEXT)
 file(READ ${fp_photos_ini} FP_PHOTOS_PROFILE_TEXT)
-configure_file(src/photos_profile.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/photos_profile.cpp @ONLY)
-target_sources(fp_pipeline PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/photos_profile.cpp)
+configure_file(src/compiled_in_configs.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/compiled_in_configs.cpp
+               @ONLY)
+target_sources(fp_pipeline PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/compiled_in_configs.cpp)
