@@ -10,13 +10,16 @@
 // same capped at AVX2 (the figure for CPUs without AVX-512), `fp_plain` without uncertainty,
 // `fp_reference` the reference GlobalAlignment with uncertainty on (the ground truth the engine
 // equals bit for bit), `fp_rings` the same pairs as two rings (a third of the features in ring
-// 1) through MakeMatcher's RingMatcher, `min_energy` the baseline, `parasail` the peer. Counters:
-// pairs_per_second and cell_updates_per_second (m·n cells per rotation, n rotations, the
+// 1) through MakeMatcher's RingMatcher, `fp_layers` five band layers of those two rings (the
+// photos' profile, five times the features), `min_energy` the baseline, `parasail` the peer.
+// Counters: pairs_per_second and cell_updates_per_second (m·n cells per rotation, n rotations, the
 // nominal work of all-rotation matching whatever the method), and for the engine
 // rescored_per_pair (rotations re-run exactly in double after the int16 screening).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
@@ -119,34 +122,70 @@ void BM_FpReference(benchmark::State& state) {
 void BM_MinEnergy(benchmark::State& state) {
   RunMatcher(state, fp::MinimumEnergy(fp::CostOptions()));
 }
-// The same pairs with every third feature in ring 1 (the camera's lower band), matched ring by
-// ring by MakeMatcher's RingMatcher (ring_matcher.h: each ring through the all-rotation engine):
-// the figure to set against fp (one string of the same length) in the same run.
-void BM_FpRings(benchmark::State& state) {
+// MakeMatcher's matcher (a RingMatcher) over `pairs`, which `make` builds from Pairs(length)
+// once per length.
+template <typename Make>
+void RunRingMatcher(benchmark::State& state, std::vector<std::pair<int, PairSet>>& cache,
+                    Make make) {
   const int length = static_cast<int>(state.range(0));
-  static std::vector<std::pair<int, PairSet>> cache;
-  const PairSet* ringed = nullptr;
+  const PairSet* pairs = nullptr;
   for (auto& [len, set] : cache) {
-    if (len == length) ringed = &set;
+    if (len == length) pairs = &set;
   }
-  if (ringed == nullptr) {
-    PairSet s = Pairs(length);
-    for (auto* side : {&s.a, &s.b}) {
-      for (fp::Fingerprint& f : *side) {
-        for (std::size_t k = 2; k < f.features.size(); k += 3) f.features[k].ring = 1;
-      }
-    }
-    cache.emplace_back(length, std::move(s));
-    ringed = &cache.back().second;
+  if (pairs == nullptr) {
+    cache.emplace_back(length, make(Pairs(length)));
+    pairs = &cache.back().second;
   }
   const auto matcher =
       fp::MakeMatcher(fp::MatcherKind::kGlobalAlignmentWithUncertainty, fp::CostOptions());
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(matcher->Cost(ringed->a[i], ringed->b[i]));
+    benchmark::DoNotOptimize(matcher->Cost(pairs->a[i], pairs->b[i]));
     i = (i + 1) % kPairs;
   }
   SetCounters(state, length);
+}
+
+// The same pairs with every third feature in ring 1 (the camera's lower band), matched ring by
+// ring by MakeMatcher's RingMatcher (ring_matcher.h: each ring through the all-rotation engine):
+// the figure to set against fp (one string of the same length) in the same run.
+void BM_FpRings(benchmark::State& state) {
+  static std::vector<std::pair<int, PairSet>> cache;
+  RunRingMatcher(state, cache, [](PairSet s) {
+    for (auto* side : {&s.a, &s.b}) {
+      for (fp::Fingerprint& f : *side) {
+        for (std::size_t k = 2; k < f.features.size(); k += 3) f.features[k].ring = 1;
+      }
+    }
+    return s;
+  });
+}
+
+// Five band layers of those ringed pairs (apps/fp-extract/photos.ini's camera: rings 0 to 9,
+// each layer the same two rings again), against fp_rings in the same run: what a pair of
+// photos costs with the layers.
+void BM_FpLayers(benchmark::State& state) {
+  constexpr int kLayers = 5;
+  static std::vector<std::pair<int, PairSet>> cache;
+  RunRingMatcher(state, cache, [](PairSet s) {
+    for (auto* side : {&s.a, &s.b}) {
+      for (fp::Fingerprint& f : *side) {
+        std::vector<fp::Feature> all;
+        for (int layer = 0; layer < kLayers; ++layer) {
+          for (std::size_t k = 0; k < f.features.size(); ++k) {
+            fp::Feature x = f.features[k];
+            x.ring = static_cast<std::uint8_t>(fp::BandRing(layer, k % 3 == 2));
+            all.push_back(x);
+          }
+        }
+        std::stable_sort(all.begin(), all.end(), [](const fp::Feature& x, const fp::Feature& y) {
+          return x.bearing < y.bearing;
+        });
+        f.features = std::move(all);
+      }
+    }
+    return s;
+  });
 }
 
 BENCHMARK(BM_Fp)->Name("pairs/fp")->Arg(20)->Arg(50)->Arg(80);
@@ -155,6 +194,7 @@ BENCHMARK(BM_FpPlain)->Name("pairs/fp_plain")->Arg(20)->Arg(50)->Arg(80);
 BENCHMARK(BM_FpReference)->Name("pairs/fp_reference")->Arg(20)->Arg(50)->Arg(80);
 BENCHMARK(BM_MinEnergy)->Name("pairs/min_energy")->Arg(20)->Arg(50)->Arg(80);
 BENCHMARK(BM_FpRings)->Name("pairs/fp_rings")->Arg(20)->Arg(50)->Arg(80);
+BENCHMARK(BM_FpLayers)->Name("pairs/fp_layers")->Arg(20)->Arg(50)->Arg(80);
 
 #ifdef FP_HAVE_PARASAIL
 // Costs are multiples of 0.1, so 10·cost is an exact integer; parasail maximises a score, so

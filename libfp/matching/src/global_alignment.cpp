@@ -26,7 +26,8 @@ GlobalAlignment::PairTable GlobalAlignment::Tabulate(const Fingerprint& r,
   for (const Fingerprint* f : {&r, &q}) {
     if (HasRings(*f)) {
       throw Error("fingerprint '" + f->id +
-                  "' has features in ring 1 (the camera's lower band, [camera] lower_band): "
+                  "' has features outside ring 0 (the camera's lower band or band layers, "
+                  "[camera] lower_band, band_layers): "
                   "fp-match and fp-eval match it ring by ring; this tool does not yet");
     }
   }

@@ -1,8 +1,8 @@
 #include "fp/matching/ring_matcher.h"
 
 #include <algorithm>
-#include <array>
 #include <string>
+#include <vector>
 
 #include "fp/common/error.h"
 #include "fp/matching/global_alignment.h"
@@ -17,16 +17,27 @@ struct RingPart {
   std::vector<int> index;
 };
 
-std::array<RingPart, kRingCount> SplitRings(const Fingerprint& f) {
-  std::array<RingPart, kRingCount> parts;
+// The rings a pair uses: one more than the highest ring of either fingerprint.
+int RingsUsed(const Fingerprint& reference, const Fingerprint& query) {
+  int used = 1;
+  for (const Fingerprint* f : {&reference, &query}) {
+    for (std::size_t i = 0; i < f->features.size(); ++i) {
+      // The codec and the builder check rings; a fingerprint made in code may not have been.
+      if (f->features[i].ring >= kRingCount) {
+        throw Error("fingerprint '" + f->id + "': feature " + std::to_string(i + 1) + " in ring " +
+                    std::to_string(f->features[i].ring) + ", not in [0, " +
+                    std::to_string(kRingCount - 1) + "]");
+      }
+      used = std::max(used, f->features[i].ring + 1);
+    }
+  }
+  return used;
+}
+
+std::vector<RingPart> SplitRings(const Fingerprint& f, int rings) {
+  std::vector<RingPart> parts(static_cast<std::size_t>(rings));
   for (RingPart& part : parts) part.fingerprint.id = f.id;
   for (std::size_t i = 0; i < f.features.size(); ++i) {
-    // The codec and the builder check rings; a fingerprint made in code may not have been.
-    if (f.features[i].ring >= kRingCount) {
-      throw Error("fingerprint '" + f.id + "': feature " + std::to_string(i + 1) + " in ring " +
-                  std::to_string(f.features[i].ring) + ", not in [0, " +
-                  std::to_string(kRingCount - 1) + "]");
-    }
     RingPart& part = parts[f.features[i].ring];
     // Ring 0 in the part: it is one string, which the inner matcher checks.
     part.fingerprint.features.push_back(f.features[i]);
@@ -38,12 +49,28 @@ std::array<RingPart, kRingCount> SplitRings(const Fingerprint& f) {
 
 // The ring whose alignment gives the heading and the rotation: ring 0 unless one side has
 // nothing there.
-int LeadingRing(const std::array<RingPart, kRingCount>& reference,
-                const std::array<RingPart, kRingCount>& query) {
-  for (int r = 0; r < kRingCount; ++r) {
-    if (!reference[r].fingerprint.empty() && !query[r].fingerprint.empty()) return r;
+int LeadingRing(const std::vector<RingPart>& reference, const std::vector<RingPart>& query) {
+  for (std::size_t r = 0; r < reference.size(); ++r) {
+    if (!reference[r].fingerprint.empty() && !query[r].fingerprint.empty()) {
+      return static_cast<int>(r);
+    }
   }
   return 0;
+}
+
+// Per ring: whether it is matched by the ringed matcher. A band layer's two rings are, when
+// either fingerprint has a feature in the layer's lower band; otherwise its wall ring is
+// matched by the inner matcher, as the layer alone would be (a fingerprint without a ring 1).
+std::vector<bool> RingedRings(const std::vector<RingPart>& reference,
+                              const std::vector<RingPart>& query) {
+  std::vector<bool> ringed(reference.size(), false);
+  for (std::size_t r = 0; r < reference.size(); ++r) {
+    const std::size_t lower =
+        static_cast<std::size_t>(BandRing(RingLayer(static_cast<int>(r)), true));
+    ringed[r] = lower < reference.size() &&
+                (!reference[lower].fingerprint.empty() || !query[lower].fingerprint.empty());
+  }
+  return ringed;
 }
 
 // Adds one ring's match to the whole one: its weighted cost, and its path with its indices
@@ -74,24 +101,30 @@ RingMatcher::RingMatcher(std::unique_ptr<Matcher> inner, double lower_ring_weigh
   }
 }
 
-MatchResult RingMatcher::MatchRing(const Fingerprint& reference, const Fingerprint& query) const {
+MatchResult RingMatcher::MatchRing(const Fingerprint& reference, const Fingerprint& query,
+                                   bool ringed_ring) const {
+  if (!ringed_ring) return inner_->Match(reference, query);
   if (!engine_) return ringed().Match(reference, query);
   return ringed().MatchAtRotation(reference, query, engine_->Best(reference, query).rotation);
 }
 
-double RingMatcher::CostOfRing(const Fingerprint& reference, const Fingerprint& query) const {
+double RingMatcher::CostOfRing(const Fingerprint& reference, const Fingerprint& query,
+                               bool ringed_ring) const {
+  if (!ringed_ring) return inner_->Cost(reference, query);
   return engine_ ? engine_->Cost(reference, query) : ringed().Cost(reference, query);
 }
 
 MatchResult RingMatcher::Match(const Fingerprint& reference, const Fingerprint& query) const {
   if (!HasRings(reference) && !HasRings(query)) return inner_->Match(reference, query);
-  const auto ref = SplitRings(reference);
-  const auto qry = SplitRings(query);
+  const int rings = RingsUsed(reference, query);
+  const auto ref = SplitRings(reference, rings);
+  const auto qry = SplitRings(query, rings);
   const int lead = LeadingRing(ref, qry);
+  const std::vector<bool> ringed_rings = RingedRings(ref, qry);
   MatchResult out;
-  for (int r = 0; r < kRingCount; ++r) {
-    const MatchResult m = MatchRing(ref[r].fingerprint, qry[r].fingerprint);
-    AddRing(m, r == 0 ? 1.0 : lower_ring_weight_, ref[r], qry[r], out);
+  for (int r = 0; r < rings; ++r) {
+    const MatchResult m = MatchRing(ref[r].fingerprint, qry[r].fingerprint, ringed_rings[r]);
+    AddRing(m, RingWeight(r), ref[r], qry[r], out);
     if (r == lead) {
       out.heading = m.heading;
       out.rotation = qry[r].index.empty() ? 0 : qry[r].index[m.rotation];
@@ -102,12 +135,13 @@ MatchResult RingMatcher::Match(const Fingerprint& reference, const Fingerprint& 
 
 double RingMatcher::Cost(const Fingerprint& reference, const Fingerprint& query) const {
   if (!HasRings(reference) && !HasRings(query)) return inner_->Cost(reference, query);
-  const auto ref = SplitRings(reference);
-  const auto qry = SplitRings(query);
+  const int rings = RingsUsed(reference, query);
+  const auto ref = SplitRings(reference, rings);
+  const auto qry = SplitRings(query, rings);
+  const std::vector<bool> ringed_rings = RingedRings(ref, qry);
   double cost = 0.0;
-  for (int r = 0; r < kRingCount; ++r) {
-    cost +=
-        (r == 0 ? 1.0 : lower_ring_weight_) * CostOfRing(ref[r].fingerprint, qry[r].fingerprint);
+  for (int r = 0; r < rings; ++r) {
+    cost += RingWeight(r) * CostOfRing(ref[r].fingerprint, qry[r].fingerprint, ringed_rings[r]);
   }
   return cost;
 }
@@ -122,8 +156,9 @@ MatchResult RingMatcher::MatchAtRotation(const Fingerprint& reference, const Fin
     throw Error("MatchAtRotation: rotation " + std::to_string(rotation) + " out of range for " +
                 std::to_string(n) + " features");
   }
-  const auto ref = SplitRings(reference);
-  const auto qry = SplitRings(query);
+  const int rings = RingsUsed(reference, query);
+  const auto ref = SplitRings(reference, rings);
+  const auto qry = SplitRings(query, rings);
   // The ring read from the query's feature `rotation`, and that feature's place in its ring.
   int fixed_ring = 0, fixed_rotation = 0;
   if (n > 0) {
@@ -131,13 +166,15 @@ MatchResult RingMatcher::MatchAtRotation(const Fingerprint& reference, const Fin
     const auto& idx = qry[fixed_ring].index;
     fixed_rotation = static_cast<int>(std::find(idx.begin(), idx.end(), rotation) - idx.begin());
   }
+  const std::vector<bool> ringed_rings = RingedRings(ref, qry);
   MatchResult out;
-  for (int r = 0; r < kRingCount; ++r) {
+  for (int r = 0; r < rings; ++r) {
+    const Matcher& of_ring = ringed_rings[r] ? ringed() : *inner_;
     const MatchResult m =
         r == fixed_ring
-            ? ringed().MatchAtRotation(ref[r].fingerprint, qry[r].fingerprint, fixed_rotation)
-            : MatchRing(ref[r].fingerprint, qry[r].fingerprint);
-    AddRing(m, r == 0 ? 1.0 : lower_ring_weight_, ref[r], qry[r], out);
+            ? of_ring.MatchAtRotation(ref[r].fingerprint, qry[r].fingerprint, fixed_rotation)
+            : MatchRing(ref[r].fingerprint, qry[r].fingerprint, ringed_rings[r]);
+    AddRing(m, RingWeight(r), ref[r], qry[r], out);
     if (r == fixed_ring) {
       out.heading = m.heading;
       out.rotation = n > 0 ? rotation : 0;

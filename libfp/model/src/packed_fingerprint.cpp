@@ -60,10 +60,11 @@ PackedFingerprint::PackedFingerprint() : PackedFingerprint(Fingerprint()) {}
 
 PackedFingerprint::PackedFingerprint(const Fingerprint& f) {
   // The packed form keeps no ring (a map's nodes are of one ring: topo-slam rejects the
-  // camera's lower band); packing one would silently make its rings one string.
+  // camera's lower band and band layers); packing one would silently make its rings one string.
   if (HasRings(f)) {
     throw Error("fingerprint '" + f.id +
-                "' has features in ring 1 (the camera's lower band): a map's nodes hold one ring");
+                "' has features outside ring 0 (the camera's lower band or band layers): a "
+                "map's nodes hold one ring");
   }
   const std::size_t n = f.features.size();
   const bool any_appearance = std::any_of(f.features.begin(), f.features.end(),

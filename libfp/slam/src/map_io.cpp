@@ -277,8 +277,8 @@ TopoMap ParseMap(const std::string& content, const std::string& name) {
           std::string_view(line).substr(line.find(keyword) + keyword.size()), name, number);
       if (HasRings(fp)) {
         throw ParseError(name, number,
-                         "the node's fingerprint has a ring 1 (the camera's lower "
-                         "band): a map's nodes hold one ring");
+                         "the node's fingerprint has a ring other than 0 (the camera's "
+                         "lower band or band layers): a map's nodes hold one ring");
       }
       map.node(static_cast<int>(map.size()) - 1).fingerprint = PackedFingerprint(fp);
       expect_fingerprint = false;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <memory>
 #include <random>
 #include <string>
@@ -166,6 +167,52 @@ TEST(RingMatcher, ARingedPairSkipsAtTheRingedOcclusionCost) {
             at_occlusion.Cost(Ring(ref, 0), Ring(qry, 0)));
 }
 
+// Band layers (vision_features.h): a pair of fingerprints of several layers costs the sum of
+// what each layer's two rings cost alone, as a fingerprint of rings 0 and 1 (so a layer in whose
+// lower band neither has a feature is matched at occlusion_cost, like a pair without ring 1).
+TEST(RingMatcher, ALayeredPairCostsTheSumOfItsLayersAlone) {
+  std::mt19937 rng(9);
+  std::uniform_int_distribution<int> layer_of(0, 2);
+  std::bernoulli_distribution lower(0.4), no_lower(0.3);
+  const auto layered = [&](Fingerprint f) {
+    std::array<bool, 3> lower_allowed{!no_lower(rng), !no_lower(rng), !no_lower(rng)};
+    for (Feature& x : f.features) {
+      const int layer = layer_of(rng);
+      x.ring = static_cast<std::uint8_t>(BandRing(layer, lower_allowed[layer] && lower(rng)));
+    }
+    return f;
+  };
+  const auto layer = [](const Fingerprint& f, int k) {
+    Fingerprint out;
+    for (Feature x : f.features) {
+      if (RingLayer(x.ring) != k) continue;
+      x.ring = static_cast<std::uint8_t>(IsLowerBandRing(x.ring) ? 1 : 0);
+      out.features.push_back(x);
+    }
+    return out;
+  };
+  CostOptions o;
+  o.occlusion_cost = 0.6;
+  o.ringed_occlusion_cost = 0.3;
+  int unringed_layers = 0;
+  for (MatcherKind k : AllMatcherKinds()) {
+    const auto matcher = MakeMatcher(k, o);
+    for (int t = 0; t < 30; ++t) {
+      const Fingerprint a = layered(test::RandomFingerprint(rng, Spec()));
+      const Fingerprint b = layered(test::RandomFingerprint(rng, Spec()));
+      double want = 0.0;
+      for (int l = 0; l < 3; ++l) {
+        const Fingerprint la = layer(a, l), lb = layer(b, l);
+        unringed_layers += !HasRings(la) && !HasRings(lb) && !la.empty();
+        want += matcher->Cost(la, lb);
+      }
+      EXPECT_NEAR(matcher->Cost(a, b), want, 1e-9);
+      EXPECT_NEAR(matcher->Match(a, b).cost, want, 1e-9);
+    }
+  }
+  EXPECT_GT(unringed_layers, 10) << "too few layers without a lower band drawn";
+}
+
 TEST(RingMatcher, WhatMatchesOneStringRefusesRings) {
   Fingerprint f = FingerprintFromSymbols("cvAn");
   f.id = "p7";
@@ -175,7 +222,7 @@ TEST(RingMatcher, WhatMatchesOneStringRefusesRings) {
     ga.Cost(f, FingerprintFromSymbols("cv"));
     ADD_FAILURE() << "a ringed fingerprint was aligned as one string";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("'p7' has features in ring 1"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("'p7' has features outside ring 0"), std::string::npos)
         << e.what();
   }
   EXPECT_THROW(PackedFingerprint{f}, Error);

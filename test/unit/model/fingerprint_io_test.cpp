@@ -106,32 +106,36 @@ TEST(FingerprintIo, MalformedAppearancesAreNamed) {
                        {"1::2,3", "'appearance': '' is not a number"}});
 }
 
-TEST(FingerprintIo, RingsReadBackExactlyAndOnlyTheLowerRingWritesTheField) {
+TEST(FingerprintIo, RingsReadBackExactlyAndOnlyRingsOtherThanZeroWriteTheField) {
   std::mt19937 rng(12);
   int with_field = 0;
   for (int t = 0; t < 300; ++t) {
     Fingerprint f = RandomFingerprint(rng);
-    for (Feature& x : f.features) x.ring = static_cast<std::uint8_t>(rng() % 3 == 0);
+    // Ring 0 mostly, else any ring (a lower band, band layers: feature.h).
+    for (Feature& x : f.features) {
+      x.ring = static_cast<std::uint8_t>(rng() % 3 == 0 ? 1 + rng() % (kRingCount - 1) : 0);
+    }
     const std::string line = FormatFingerprint(f);
     const bool any_lower = std::any_of(f.features.begin(), f.features.end(),
-                                       [](const Feature& x) { return x.ring == 1; });
+                                       [](const Feature& x) { return x.ring != 0; });
     EXPECT_EQ(line.find(" ring=") != std::string::npos, any_lower) << line;
     with_field += any_lower;
     EXPECT_EQ(ParseFingerprint(line), f) << line;
   }
   EXPECT_GT(with_field, 200);
-  const Fingerprint g = ParseFingerprint("symbols=vAn u=1,1,1 bearing=0,1,2 ring=0,1,0");
+  const Fingerprint g = ParseFingerprint("symbols=vAn u=1,1,1 bearing=0,1,2 ring=0,1,17");
   EXPECT_EQ(g.features[0].ring, 0);
   EXPECT_EQ(g.features[1].ring, 1);
-  EXPECT_EQ(g.features[2].ring, 0);
+  EXPECT_EQ(g.features[2].ring, 17);
 }
 
 TEST(FingerprintIo, MalformedRingsAreNamed) {
+  static_assert(kRingCount == 18, "the messages below name the last ring, 17");
   ExpectEachTailFails("symbols=vv u=1,1 bearing=0,1 ring=",
                       {{"1", "'ring' has 1 numbers for 2 symbols"},
-                       {"0,2", "ring must be an integer in [0, 1] (feature 2)"},
-                       {"-1,0", "ring must be an integer in [0, 1] (feature 1)"},
-                       {"0,0.5", "ring must be an integer in [0, 1] (feature 2)"},
+                       {"0,18", "ring must be an integer in [0, 17] (feature 2)"},
+                       {"-1,0", "ring must be an integer in [0, 17] (feature 1)"},
+                       {"0,0.5", "ring must be an integer in [0, 17] (feature 2)"},
                        {"0,x", "'ring': 'x' is not a number"}});
 }
 

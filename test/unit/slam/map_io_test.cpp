@@ -99,7 +99,8 @@ TEST(MapIo, CorruptOrTruncatedFilesFailClearlyAndLeaveTheFileIntact) {
   ExpectMapError(
       "fp-topomap 1\nnode id=0 type=room doors=none visits=1 pose=0,0,0\n"
       "fingerprint symbols=cv u=0.9,0.9 bearing=0.5,1 ring=0,1\n",
-      "has a ring 1 (the camera's lower band): a map's nodes hold one ring");
+      "has a ring other than 0 (the camera's lower band or band layers): a map's nodes hold one "
+      "ring");
 
   // A failed read changes nothing on disk; a failed write leaves the old file as it was.
   const std::string path = test::TempPath("topo_map_intact.map");

@@ -78,8 +78,27 @@ double AngularDistance(double a, double b);
 /// Stable name of a type, as used in configs and reports ("edge", "hue", "corner", ...).
 std::string_view TypeName(FeatureType type);
 
-/// Rings a fingerprint can have (Feature::ring).
-inline constexpr int kRingCount = 2;
+/// Most band layers a camera fingerprint can have ([camera] band_layers, vision_features.h):
+/// the wall band and its lower band seen again with both moved up or down.
+inline constexpr int kMaxBandLayers = 9;
+
+/// Rings a fingerprint can have (Feature::ring): a wall ring and a lower ring per band layer.
+/// Ring r is band layer r / 2, its wall band when r is even, its lower band when r is odd; so
+/// ring 0 is the lasers' and the wall band's, ring 1 the lower band's, as before layers.
+inline constexpr int kRingCount = 2 * kMaxBandLayers;
+
+/// The band layer of ring `ring` (0 = the configured bands).
+inline constexpr int RingLayer(int ring) {
+  return ring / 2;
+}
+/// True for the rings of a lower band (odd rings).
+inline constexpr bool IsLowerBandRing(int ring) {
+  return ring % 2 == 1;
+}
+/// The ring of band layer `layer`'s wall band (lower = false) or lower band (lower = true).
+inline constexpr int BandRing(int layer, bool lower) {
+  return 2 * layer + (lower ? 1 : 0);
+}
 
 /// Most components an appearance descriptor has (an edge's profile down the wall band).
 inline constexpr int kMaxAppearance = 12;
@@ -137,9 +156,10 @@ struct Feature {
 
   char symbol = 'n';
   /// Which ring of the fingerprint the feature is in: 0 for the lasers' and the camera's wall
-  /// band (every feature unless said otherwise), 1 for the camera's lower band
-  /// (vision_features.h). A ring is a circular string of its own: the matchers align a ring
-  /// only with the same ring (ring_matcher.h). Next to `symbol`, where it costs no space.
+  /// band (every feature unless said otherwise), 1 for the camera's lower band, 2 and up for
+  /// the camera's further band layers (kRingCount above; vision_features.h). A ring is a circular
+  /// string of its own: the matchers align a ring only with the same ring (ring_matcher.h). Next to
+  /// `symbol`, where it costs no space.
   std::uint8_t ring = 0;
   /// Bearing in the robot frame, radians in [0, 2π), counter-clockwise from the robot's front.
   double bearing = 0.0;

@@ -34,7 +34,8 @@ struct Fingerprint {
 };
 
 /// True when a feature of `f` is in a ring other than 0 (Feature::ring: the camera's lower
-/// band); such a fingerprint is several circular strings (fp/matching/ring_matcher.h).
+/// band, its further band layers); such a fingerprint is several circular strings
+/// (fp/matching/ring_matcher.h).
 bool HasRings(const Fingerprint& f);
 
 /// A fingerprint whose features are the `symbols` at evenly spaced bearings, all with
