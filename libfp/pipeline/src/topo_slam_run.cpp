@@ -37,6 +37,12 @@ void CheckTopoSlamConfig(const Config& cfg) {
         "[camera] lower_band = true: topo-slam does not support the camera's lower band yet "
         "(fp-extract, fp-match and fp-eval do); set it to false for topo-slam");
   }
+  if (cfg.camera.band_layers != 1) {
+    // The same: each layer is two more rings.
+    throw Error("[camera] band_layers = " + std::to_string(cfg.camera.band_layers) +
+                ": topo-slam does not support the camera's band layers yet (fp-extract, "
+                "fp-match and fp-eval do); set it to 1 for topo-slam");
+  }
 }
 
 TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,

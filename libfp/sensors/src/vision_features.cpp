@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <opencv2/imgproc.hpp>
 
 #include "fp/common/error.h"
@@ -86,6 +87,8 @@ const OptionTable<VisionOptions>& VisionOptions::Table() {
       BoolKey("lower_band", &O::lower_band),
       RealKey("lower_band_low_deg", &O::lower_band_low_deg, band),
       RealKey("lower_band_high_deg", &O::lower_band_high_deg, band),
+      IntegerKey("band_layers", &O::band_layers, Interval('[', 1, kMaxBandLayers, ']')),
+      RealKey("band_layer_step_deg", &O::band_layer_step_deg, Above(0)),
   }};
   return table;
 }
@@ -96,6 +99,20 @@ void VisionOptions::Validate() const {
   if (lower_band) {
     Table().RequireBelow(*this, "lower_band_low_deg", "lower_band_high_deg");
     Table().RequireAtMost(*this, "lower_band_high_deg", "band_low_deg");
+  }
+  if (band_layers > 1) {
+    // The outermost layers' bands must stay inside the image's (-90°, 90°).
+    const double up = (band_layers / 2) * band_layer_step_deg;
+    const double down = ((band_layers - 1) / 2) * band_layer_step_deg;
+    const double top = band_high_deg + up;
+    const double bottom = (lower_band ? lower_band_low_deg : band_low_deg) - down;
+    if (!(top < 90.0) || !(bottom > -90.0)) {
+      char range[64];
+      std::snprintf(range, sizeof range, "%g...%g deg", bottom, top);
+      Table().Reject(*this, "band_layers",
+                     "with band_layer_step_deg=" + Table().Text(*this, "band_layer_step_deg") +
+                         " moves the bands to " + range + ", outside (-90, 90)");
+    }
   }
   if (work_width != 0 && work_width < 64) Table().Reject(*this, "work_width", "must be 0 or >= 64");
   Table().RequireBelow(*this, "hue_min_value", "hue_max_value");
@@ -133,8 +150,24 @@ VisionFeatureExtractor::VisionFeatureExtractor(VisionOptions options, Uncertaint
     lower.band_low_deg = options_.lower_band_low_deg;
     lower.band_high_deg = options_.lower_band_high_deg;
     lower.lower_band = false;
+    lower.band_layers = 1;
     lower_ = std::make_shared<const VisionFeatureExtractor>(lower, model_);
   }
+  for (int k = 1; k < options_.band_layers; ++k) {
+    const double shift = BandLayerOffsetDeg(k, options_.band_layer_step_deg);
+    VisionOptions layer = options_;
+    layer.band_layers = 1;
+    layer.band_low_deg += shift;
+    layer.band_high_deg += shift;
+    layer.lower_band_low_deg += shift;
+    layer.lower_band_high_deg += shift;
+    layers_.push_back(std::make_shared<const VisionFeatureExtractor>(layer, model_));
+  }
+}
+
+double BandLayerOffsetDeg(int layer, double step_deg) {
+  if (layer <= 0) return 0.0;
+  return layer % 2 == 1 ? ((layer + 1) / 2) * step_deg : -(layer / 2) * step_deg;
 }
 
 cv::Mat VisionFeatureExtractor::Band(const Panorama& pano) const {
@@ -164,6 +197,13 @@ std::vector<Feature> VisionFeatureExtractor::Extract(const Panorama& panorama) c
   if (lower_) {
     for (Feature f : lower_->Extract(panorama)) {
       f.ring = 1;
+      all.push_back(std::move(f));
+    }
+  }
+  for (std::size_t k = 0; k < layers_.size(); ++k) {
+    const int layer = static_cast<int>(k) + 1;
+    for (Feature f : layers_[k]->Extract(panorama)) {
+      f.ring = static_cast<std::uint8_t>(BandRing(layer, f.ring == 1));
       all.push_back(std::move(f));
     }
   }

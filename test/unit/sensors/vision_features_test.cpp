@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <string>
 #include <vector>
 
 #include "fp/common/error.h"
@@ -150,6 +152,70 @@ TEST(VisionFeatures, TheLowerBandsFeaturesAreRingOne) {
   // The lower band must lie below the wall band.
   on.lower_band_high_deg = -10.0;
   EXPECT_THROW(VisionFeatureExtractor(on, UncertaintyModel()), Error);
+}
+
+// Dark and light blocks at many elevations and bearings, so that every band finds features.
+cv::Mat BlocksAtManyElevations() {
+  cv::Mat image(512, 1024, CV_8UC3, cv::Scalar(150, 150, 150));
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> x(0, 1000), y(60, 450), size(8, 60), grey(20, 240);
+  for (int k = 0; k < 60; ++k) {
+    const cv::Rect r(x(rng), y(rng), size(rng), size(rng));
+    const int g = grey(rng);
+    image(r & cv::Rect(0, 0, 1024, 512)).setTo(cv::Scalar(g, g * 0.8, g * 0.6));
+  }
+  return image;
+}
+
+// Rings 2k and 2k + 1 of a camera of band layers are what one layer gives with both bands moved
+// by BandLayerOffsetDeg(k): 0, +step, -step, +2 step, -2 step.
+TEST(VisionFeatures, EachBandLayerIsTheBandsMovedByItsOffset) {
+  EXPECT_EQ(BandLayerOffsetDeg(0, 3.0), 0.0);
+  EXPECT_EQ(BandLayerOffsetDeg(1, 3.0), 3.0);
+  EXPECT_EQ(BandLayerOffsetDeg(2, 3.0), -3.0);
+  EXPECT_EQ(BandLayerOffsetDeg(3, 3.0), 6.0);
+  EXPECT_EQ(BandLayerOffsetDeg(4, 3.0), -6.0);
+  const Panorama pano = MakePanorama(BlocksAtManyElevations(), PanoramaOptions(), "blocks");
+  VisionOptions one;
+  one.appearance = true;
+  one.lower_band = true;
+  VisionOptions layered = one;
+  layered.band_layers = 5;
+  layered.band_layer_step_deg = 3.0;
+  const std::vector<Feature> all =
+      VisionFeatureExtractor(layered, UncertaintyModel()).Extract(pano);
+  for (int layer = 0; layer < 5; ++layer) {
+    VisionOptions moved = one;
+    const double shift = BandLayerOffsetDeg(layer, 3.0);
+    moved.band_low_deg += shift;
+    moved.band_high_deg += shift;
+    moved.lower_band_low_deg += shift;
+    moved.lower_band_high_deg += shift;
+    std::vector<Feature> want = VisionFeatureExtractor(moved, UncertaintyModel()).Extract(pano);
+    for (Feature& f : want) f.ring = static_cast<std::uint8_t>(BandRing(layer, f.ring == 1));
+    std::vector<Feature> got;
+    for (const Feature& f : all) {
+      if (RingLayer(f.ring) == layer) got.push_back(f);
+    }
+    EXPECT_EQ(got, want) << "layer " << layer;
+    int wall = 0, lower = 0;
+    for (const Feature& f : got) (IsLowerBandRing(f.ring) ? lower : wall) += 1;
+    EXPECT_GE(wall, 3) << "layer " << layer;
+    EXPECT_GE(lower, 3) << "layer " << layer;
+  }
+  // The outermost layer must stay inside the image: +4 steps of 20° takes 25° past 90°.
+  layered.band_layers = 9;
+  layered.band_layer_step_deg = 20.0;
+  try {
+    VisionFeatureExtractor(layered, UncertaintyModel());
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("band_layers"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("outside (-90, 90)"), std::string::npos) << e.what();
+  }
+  layered.band_layers = kMaxBandLayers + 1;
+  layered.band_layer_step_deg = 1.0;
+  EXPECT_THROW(VisionFeatureExtractor(layered, UncertaintyModel()), Error);
 }
 
 }  // namespace

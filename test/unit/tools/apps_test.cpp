@@ -44,9 +44,19 @@ TEST(Tools, TopoSlamRefusesTheLowerBandBeforeMakingAnything) {
   EXPECT_FALSE(mrpt::system::directoryExists(dir));
 }
 
+TEST(Tools, TopoSlamRefusesBandLayersBeforeMakingAnything) {
+  const std::string dir = test::TempPath("band_layers_out");
+  const std::string ini = test::TempPath("band_layers.ini");
+  std::ofstream(ini) << "[camera]\nband_layers = 3\n";
+  const Outcome o = Launch(*MakeTopoSlamApp(), {"-i", "missing.rawlog", "-d", dir, "-c", ini});
+  EXPECT_EQ(o.status, kExitFailure);
+  EXPECT_NE(o.err.find("band_layers = 3: topo-slam does not support"), std::string::npos) << o.err;
+  EXPECT_FALSE(mrpt::system::directoryExists(dir));
+}
+
 // fp-extract --images starts from apps/fp-extract/photos.ini (PhotosProfile in config.h): the
-// same file with or without it, and a -c key changes only itself (here: no lower band, the
-// edges' profile kept).
+// same file with or without it, and a -c key changes only itself (here: no lower band and one
+// band layer, the edges' profile kept).
 TEST(Tools, FpExtractImagesStartsFromThePhotosProfile) {
   const std::string dir = test::TempPath("photos_profile");
   mrpt::system::createDirectory(dir);
@@ -56,7 +66,7 @@ TEST(Tools, FpExtractImagesStartsFromThePhotosProfile) {
   photo(cv::Rect(600, 300, 100, 212)).setTo(cv::Scalar(40, 40, 40));
   ASSERT_TRUE(cv::imwrite(dir + "/a.png", photo));
   std::ofstream(dir + "/list.csv") << "a.png,room\n";
-  std::ofstream(dir + "/no_lower.ini") << "[camera]\nlower_band = false\n";
+  std::ofstream(dir + "/no_lower.ini") << "[camera]\nlower_band = false\nband_layers = 1\n";
   const auto extract = [&](const std::string& out, std::vector<std::string> config) {
     std::vector<std::string> args{"--images", dir + "/list.csv", "-o", dir + "/" + out};
     args.insert(args.end(), config.begin(), config.end());

@@ -28,8 +28,9 @@ struct TopoSlamRunResult {
   SlamRunSummary summary;
 };
 
-/// Throws fp::Error for a config topo-slam cannot run with: the camera's lower band
-/// ([camera] lower_band; a map's nodes hold one ring). RunTopoSlam checks it first too.
+/// Throws fp::Error for a config topo-slam cannot run with: the camera's lower band or band
+/// layers ([camera] lower_band, band_layers; a map's nodes hold one ring). RunTopoSlam checks
+/// it first too.
 void CheckTopoSlamConfig(const Config& config);
 
 /// Runs the whole job. `progress` (may be empty) gets the fraction of the rawlog read and the

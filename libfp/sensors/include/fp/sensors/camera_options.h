@@ -94,6 +94,16 @@ struct VisionOptions : public TableOptions<VisionOptions> {
   bool lower_band = false;
   double lower_band_low_deg = -45.0;
   double lower_band_high_deg = -20.0;
+  /// Band layers (1 to kMaxBandLayers, feature.h): the wall band and the lower band are also
+  /// read with both moved by ±band_layer_step_deg, ±2·band_layer_step_deg, ... (layer k > 0 is
+  /// moved up by ⌈k/2⌉ steps when k is odd, down by k/2 when even), each layer's two bands
+  /// rings 2k and 2k+1 of the fingerprint, matched apart and added (ring_matcher.h). 1 (the
+  /// default): the bands as given. Why: at one band which features are found depends on that
+  /// band (moving it by 1° changes the right share on real photos by up to 25 points), and a
+  /// room's walls seen from another spot stand at other elevations; several layers average
+  /// that out (docs/design.md "Band layers").
+  int band_layers = 1;
+  double band_layer_step_deg = 2.0;
 
   /// Throws fp::Error naming the key of an invalid value.
   void Validate() const;

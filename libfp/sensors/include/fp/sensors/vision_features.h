@@ -34,6 +34,11 @@
 //    ring 1 of the fingerprint (feature.h), matched apart from the wall band's ring 0
 //    (ring_matcher.h): merged into the wall band's string they lowered recognition on real
 //    photos, as a ring of their own they raised it (docs/design.md "The lower band").
+//  - Band layers (band_layers, 1 by default; 5 in apps/fp-extract/photos.ini): both bands read
+//    again moved up and down by band_layer_step_deg steps, each layer's features rings 2k
+//    (wall) and 2k+1 (lower) of the fingerprint (feature.h). Which edges a band finds depends
+//    on where its edges lie; the layers' costs added are steadier under a change of camera or
+//    room than any one band (docs/design.md "Band layers").
 // NaiveVisionOptions() switches all of this off (whole image, fixed threshold, no gating) for
 // comparison.
 #pragma once
@@ -70,6 +75,12 @@ class VisionFeatureExtractor {
   UncertaintyModel model_;
   /// The lower band's extractor (options_.lower_band), shared by copies of this one.
   std::shared_ptr<const VisionFeatureExtractor> lower_;
+  /// The extractors of band layers 1, 2, ... (options_.band_layers), each of one layer.
+  std::vector<std::shared_ptr<const VisionFeatureExtractor>> layers_;
 };
+
+/// How far band layer `layer` moves the bands, in degrees (camera_options.h band_layers): 0 for
+/// layer 0, then +step, -step, +2·step, -2·step, ...
+double BandLayerOffsetDeg(int layer, double step_deg);
 
 }  // namespace fp
