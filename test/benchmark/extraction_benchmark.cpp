@@ -57,24 +57,27 @@ void BM_CameraPanorama1024(benchmark::State& state) {
 BENCHMARK(BM_CameraPanorama1024)->Unit(benchmark::kMillisecond);
 
 // The camera features without appearances (Arg(0): the default, the extractor as before), with
-// them (Arg(1): [camera] appearance = true, each edge's profile down the band) and with the
-// lower band too (Arg(2): apps/fp-extract/photos.ini's camera, two bands), in the same run.
-// The budget is 20 ms per 1024×512 photo on one core.
+// them (Arg(1): [camera] appearance = true, each edge's profile down the band), with the lower
+// band too (Arg(2): two bands) and with band layers too (Arg(3): apps/fp-extract/photos.ini's
+// camera, PhotosProfile(): five layers of two bands), in the same run. The budget is 20 ms per
+// 1024×512 photo on one core.
 void BM_CameraAppearance1024(benchmark::State& state) {
   fp::Config cfg;
   cfg.camera.appearance = state.range(0) != 0;
-  cfg.camera.lower_band = state.range(0) == 2;
+  cfg.camera.lower_band = state.range(0) >= 2;
+  if (state.range(0) == 3) cfg.camera = fp::PhotosProfile().camera;
   const fp::PlaceExtractor extractor(cfg.Extraction());
   const cv::Mat image = Panorama1024();
   for (auto _ : state) {
     benchmark::DoNotOptimize(
         extractor.CameraFeatures(fp::MakePanorama(image, cfg.panorama, "bench")));
   }
-  state.SetLabel(cfg.camera.lower_band   ? "with appearances and the lower band"
-                 : cfg.camera.appearance ? "with appearances"
-                                         : "default");
+  state.SetLabel(cfg.camera.band_layers > 1 ? "the photos' profile: band layers of two bands"
+                 : cfg.camera.lower_band    ? "with appearances and the lower band"
+                 : cfg.camera.appearance    ? "with appearances"
+                                            : "default");
 }
-BENCHMARK(BM_CameraAppearance1024)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CameraAppearance1024)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

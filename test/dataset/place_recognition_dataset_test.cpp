@@ -92,36 +92,37 @@ const std::map<std::string, std::map<std::string, Floor>> kSameRoomFloors = {
 };
 
 // The same with the photos' profile (apps/fp-extract/photos.ini, what fp-extract --images starts
-// from: the edges' profile and the lower band as ring 1, whose pairs skip features at [matching]
-// ringed_occlusion_cost), which changes the rows of the three matchers and the fused one (min
-// energy through the lower band: each ring is matched apart, ring_matcher.h).
-// Measured (right %, mean rank), with the photos' labels: first-per-label min_energy 36.84 6.63,
-// global_alignment 31.58 8.47, with uncertainty 52.63 7.79, fused 36.84 6.00; leave-one-out
-// 47.83 2.74, 65.22 3.26, 73.91 2.96, 60.87 2.91; each hall a place: first-per-label 50.00
-// 2.00, 50.00 1.83, 83.33 1.33, 58.33 3.92; leave-one-out 71.43 1.36, 92.86 1.07, 100.00 1.00,
-// 78.57 2.71. The baselines' rows are those above (the profile does not touch the descriptors).
+// from: the edges' profile, the lower band as ring 1 and five band layers, whose pairs skip
+// features at [matching] ringed_occlusion_cost), which changes the rows of the three matchers
+// and the fused one (min energy through the rings: each ring is matched apart,
+// ring_matcher.h). Measured (right %, mean rank), with the photos' labels: first-per-label
+// min_energy 42.11 6.42, global_alignment 52.63 8.79, with uncertainty 52.63 7.68, fused 36.84
+// 5.84; leave-one-out 56.52 2.61, 69.57 3.22, 73.91 2.78, 65.22 2.61; each hall a place:
+// first-per-label 66.67 1.75, 83.33 1.58, 83.33 1.33, 58.33 4.08; leave-one-out 85.71 1.14,
+// 92.86 1.07, 100.00 1.00, 78.57 2.86. The baselines' rows are those above (the profile does
+// not touch the descriptors).
 std::map<std::string, std::map<std::string, Floor>> WithPhotosProfile(
     std::map<std::string, std::map<std::string, Floor>> floors, bool per_room) {
   auto& fpl = floors.at(kFirstPerLabel);
   auto& loo = floors.at(kLeaveOneOut);
   if (!per_room) {
-    fpl["min_energy"] = {0.31, 6.93};
-    fpl["global_alignment"] = {0.26, 8.77};
-    fpl["global_alignment_uncertainty"] = {0.47, 8.09};
-    fpl["global_alignment_uncertainty_colour"] = {0.31, 6.30};
-    loo["min_energy"] = {0.43, 3.04};
-    loo["global_alignment"] = {0.60, 3.56};
-    loo["global_alignment_uncertainty"] = {0.69, 3.26};
-    loo["global_alignment_uncertainty_colour"] = {0.56, 3.21};
+    fpl["min_energy"] = {0.36, 6.72};
+    fpl["global_alignment"] = {0.47, 9.09};
+    fpl["global_alignment_uncertainty"] = {0.47, 7.98};
+    fpl["global_alignment_uncertainty_colour"] = {0.31, 6.14};
+    loo["min_energy"] = {0.52, 2.91};
+    loo["global_alignment"] = {0.65, 3.52};
+    loo["global_alignment_uncertainty"] = {0.69, 3.08};
+    loo["global_alignment_uncertainty_colour"] = {0.60, 2.91};
   } else {
-    fpl["min_energy"] = {0.41, 2.30};
-    fpl["global_alignment"] = {0.41, 2.13};
+    fpl["min_energy"] = {0.58, 2.05};
+    fpl["global_alignment"] = {0.75, 1.88};
     fpl["global_alignment_uncertainty"] = {0.75, 1.63};
-    fpl["global_alignment_uncertainty_colour"] = {0.5, 4.22};
-    loo["min_energy"] = {0.64, 1.66};
+    fpl["global_alignment_uncertainty_colour"] = {0.5, 4.38};
+    loo["min_energy"] = {0.78, 1.44};
     loo["global_alignment"] = {0.85, 1.37};
     loo["global_alignment_uncertainty"] = {0.92, 1.30};
-    loo["global_alignment_uncertainty_colour"] = {0.71, 3.01};
+    loo["global_alignment_uncertainty_colour"] = {0.71, 3.16};
   }
   return floors;
 }
@@ -219,6 +220,8 @@ TEST(PlaceRecognitionOnPhotos, ThePhotosProfileKeepsItsFiguresWithBothLabellings
     GTEST_SKIP() << kPanoramas << " not available (the shared real photos, docs/design.md)";
   ASSERT_TRUE(PhotosExtractedWith("photos").cfg.camera.lower_band)
       << "the photos' profile has the lower band";
+  ASSERT_EQ(PhotosExtractedWith("photos").cfg.camera.band_layers, 5)
+      << "the photos' profile has five band layers";
   ExpectFloors("photos", false, WithPhotosProfile(kFloors, false));
   ExpectFloors("photos", true, WithPhotosProfile(kSameRoomFloors, true));
 }

@@ -44,17 +44,19 @@ TEST(Config, SampleConfigsHoldTheDefaultsAndTopoSlamsListsEveryKey) {
   }
 }
 
-// apps/fp-extract/photos.ini, the profile for real photos, changes exactly the two keys its
-// comments give reasons for (docs/design.md "Features and fingerprints"); the rest stay defaults
-// (the lower band's elevations it names are the defaults'). Its skip cost is [matching]
-// ringed_occlusion_cost's default, which needs no key.
-TEST(Config, ThePhotosProfileChangesOnlyTheEdgesProfileAndTheLowerBand) {
+// apps/fp-extract/photos.ini, the profile for real photos, changes exactly the three keys its
+// comments give reasons for (docs/design.md "Features and fingerprints", "Band layers"); the
+// rest stay defaults (the lower band's elevations and the layers' step it names are the
+// defaults'). Its skip cost is [matching] ringed_occlusion_cost's default, which needs no key.
+TEST(Config, ThePhotosProfileChangesOnlyTheEdgesProfileTheLowerBandAndTheLayers) {
   Config photos = LoadConfig(test::SourceDir() + "/apps/fp-extract/photos.ini");
   EXPECT_TRUE(photos.camera.appearance);
   EXPECT_TRUE(photos.camera.lower_band);
+  EXPECT_EQ(photos.camera.band_layers, 5);
   const Config defaults;
   photos.camera.appearance = defaults.camera.appearance;
   photos.camera.lower_band = defaults.camera.lower_band;
+  photos.camera.band_layers = defaults.camera.band_layers;
   EXPECT_EQ(FormatConfig(photos), FormatConfig(defaults));
 }
 

@@ -99,7 +99,7 @@ struct VisionOptions : public TableOptions<VisionOptions> {
   /// moved up by ⌈k/2⌉ steps when k is odd, down by k/2 when even), each layer's two bands
   /// rings 2k and 2k+1 of the fingerprint, matched apart and added (ring_matcher.h). 1 (the
   /// default): the bands as given. Why: at one band which features are found depends on that
-  /// band (moving it by 1° changes the right share on real photos by up to 25 points), and a
+  /// band (moving it by 1° changes the right share on real photos by up to 26 points), and a
   /// room's walls seen from another spot stand at other elevations; several layers average
   /// that out (docs/design.md "Band layers").
   int band_layers = 1;
