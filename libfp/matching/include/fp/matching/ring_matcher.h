@@ -33,9 +33,10 @@ namespace fp {
 
 class RingMatcher : public Matcher {
  public:
-  /// `inner` matches a pair with nothing outside ring 0; `ringed_matcher` each ring of any
-  /// other pair (MakeMatcher gives it CostOptions::ringed_occlusion_cost). Both must be of one
-  /// kind. `lower_ring_weight` (>= 0) multiplies the cost of each lower band's ring.
+  /// `inner` matches a pair with nothing outside ring 0, and the wall ring of a band layer in
+  /// whose lower band neither has a feature; `ringed_matcher` the rings of every other layer
+  /// (MakeMatcher gives it CostOptions::ringed_occlusion_cost). Both must be of one kind.
+  /// `lower_ring_weight` (>= 0) multiplies the cost of each lower band's ring.
   RingMatcher(std::unique_ptr<Matcher> inner, double lower_ring_weight,
               std::unique_ptr<Matcher> ringed_matcher);
 
@@ -46,14 +47,14 @@ class RingMatcher : public Matcher {
   /// `query`.
   MatchResult Match(const Fingerprint& reference, const Fingerprint& query) const override;
   double Cost(const Fingerprint& reference, const Fingerprint& query) const override;
-  /// The ring of query feature `rotation` is read from that feature; the other ring takes its
-  /// best rotation (the rings have no common rotation, see above).
+  /// The ring of query feature `rotation` is read from that feature; the other rings take
+  /// their best rotations (the rings have no common rotation, see above).
   MatchResult MatchAtRotation(const Fingerprint& reference, const Fingerprint& query,
                               int rotation) const override;
 
   /// The matcher of a pair without rings.
   const Matcher& inner() const { return *inner_; }
-  /// The matcher of each ring of a pair with rings.
+  /// The matcher of the rings of a band layer with a lower-band feature.
   const Matcher& ringed() const { return *ringed_; }
 
  private:
