@@ -25,6 +25,13 @@ cv::Mat SiftDescriptors(const Panorama& panorama, const SiftOptions& options) {
   if (bottom - top < 16) throw Error("SIFT: the elevation range is not in the image");
   cv::Mat grey;
   cv::cvtColor(panorama.image.rowRange(top, bottom), grey, cv::COLOR_BGR2GRAY);
+  if (options.work_width > 0 && grey.cols > options.work_width) {
+    const double scale = static_cast<double>(options.work_width) / grey.cols;
+    const int rows = std::max(16, static_cast<int>(std::lround(grey.rows * scale)));
+    cv::Mat small;
+    cv::resize(grey, small, cv::Size(options.work_width, rows), 0, 0, cv::INTER_AREA);
+    grey = small;
+  }
   const cv::Ptr<cv::SIFT> sift = cv::SIFT::create(options.max_features, 3, 0.04, 10, 1.6, CV_8U);
   std::vector<cv::KeyPoint> keypoints;
   cv::Mat descriptors;

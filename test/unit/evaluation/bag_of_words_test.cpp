@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <opencv2/imgproc.hpp>
 
 #include "fp/common/error.h"
 #include "fp/evaluation/place_descriptor.h"
@@ -108,6 +109,26 @@ TEST(SiftDescriptors, ArePanoramaFeaturesAndRoundTripThroughTheSidecar) {
   EXPECT_EQ(cv::norm(back.at("7"), sift, cv::NORM_L1), 0.0);
   EXPECT_EQ(SiftFileFor("out/p.desc"), "out/p.desc.sift.yml.gz");
   EXPECT_THROW(ReadSiftFile(test::TempPath("missing.sift.yml.gz")), Error);
+}
+
+// A photo taken at a higher resolution gives the bag of words the same descriptors: SIFT runs
+// on the image shrunk to work_width, and an area shrink of a 2× pixel-doubled image is the
+// image itself.
+TEST(SiftDescriptors, AreThoseOfTheWorkWidthWhateverTheResolution) {
+  const cv::Mat image = test::BandAndPatchesPanorama();
+  cv::Mat doubled;
+  cv::resize(image, doubled, cv::Size(2 * image.cols, 2 * image.rows), 0, 0, cv::INTER_NEAREST);
+  SiftOptions options;
+  options.work_width = image.cols;
+  const cv::Mat at_width = SiftDescriptors(MakePanorama(image, PanoramaOptions(), "test"), options);
+  const cv::Mat from_doubled =
+      SiftDescriptors(MakePanorama(doubled, PanoramaOptions(), "test"), options);
+  ASSERT_GT(at_width.rows, 0);
+  ASSERT_EQ(from_doubled.rows, at_width.rows);
+  EXPECT_EQ(cv::norm(from_doubled, at_width, cv::NORM_L1), 0.0);
+  options.work_width = 0;  // as it comes: the doubled image's own, other keypoints
+  const cv::Mat full = SiftDescriptors(MakePanorama(doubled, PanoramaOptions(), "test"), options);
+  EXPECT_TRUE(full.rows != at_width.rows || cv::norm(full, at_width, cv::NORM_L1) > 0.0);
 }
 
 }  // namespace
