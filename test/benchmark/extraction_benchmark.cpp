@@ -5,6 +5,7 @@
 #include <mrpt/system/filesystem.h>
 
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "fp/model/fingerprint_builder.h"
 #include "fp/pipeline/config.h"
@@ -78,6 +79,27 @@ void BM_CameraAppearance1024(benchmark::State& state) {
                                             : "default");
 }
 BENCHMARK(BM_CameraAppearance1024)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
+
+// The photos' profile (PhotosProfile(): five layers of two bands) on the photo enlarged to
+// Arg(0) columns: real 360° cameras give 4096 to 8192, and the extractor works at
+// `[camera] work_width` (512) whatever the size, so the time above 1024 is the shrink's.
+void BM_CameraPhotosProfileByWidth(benchmark::State& state) {
+  fp::Config cfg;
+  cfg.camera = fp::PhotosProfile().camera;
+  const fp::PlaceExtractor extractor(cfg.Extraction());
+  const int width = static_cast<int>(state.range(0));
+  cv::Mat image;
+  cv::resize(Panorama1024(), image, cv::Size(width, width / 2), 0, 0, cv::INTER_CUBIC);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        extractor.CameraFeatures(fp::MakePanorama(image, cfg.panorama, "bench")));
+  }
+}
+BENCHMARK(BM_CameraPhotosProfileByWidth)
+    ->Arg(1024)
+    ->Arg(2048)
+    ->Arg(4096)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -95,10 +95,11 @@ const std::map<std::string, std::map<std::string, Floor>> kSameRoomFloors = {
 // from: the edges' profile, the lower band as ring 1 and five band layers, whose pairs skip
 // features at [matching] ringed_occlusion_cost), which changes the rows of the three matchers
 // and the fused one (min energy through the rings: each ring is matched apart,
-// ring_matcher.h). Measured (right %, mean rank), with the photos' labels: first-per-label
-// min_energy 42.11 6.42, global_alignment 52.63 8.79, with uncertainty 52.63 7.68, fused 36.84
-// 5.84; leave-one-out 56.52 2.61, 69.57 3.22, 73.91 2.78, 65.22 2.61; each hall a place:
-// first-per-label 66.67 1.75, 83.33 1.58, 83.33 1.33, 58.33 4.08; leave-one-out 85.71 1.14,
+// ring_matcher.h). Measured (right %, mean rank; 2026-12-25, every band read from the photo
+// shrunk once, vision_features.h), with the photos' labels: first-per-label min_energy 42.11
+// 6.58, global_alignment 47.37 8.53, with uncertainty 57.89 7.74, fused 31.58 5.95;
+// leave-one-out 56.52 2.39, 65.22 3.09, 73.91 2.61, 69.57 2.57; each hall a place:
+// first-per-label 66.67 1.83, 75.00 1.67, 91.67 1.25, 50.00 4.25; leave-one-out 85.71 1.14,
 // 92.86 1.07, 100.00 1.00, 78.57 2.86. The baselines' rows are those above (the profile does
 // not touch the descriptors).
 std::map<std::string, std::map<std::string, Floor>> WithPhotosProfile(
@@ -106,19 +107,19 @@ std::map<std::string, std::map<std::string, Floor>> WithPhotosProfile(
   auto& fpl = floors.at(kFirstPerLabel);
   auto& loo = floors.at(kLeaveOneOut);
   if (!per_room) {
-    fpl["min_energy"] = {0.36, 6.72};
-    fpl["global_alignment"] = {0.47, 9.09};
-    fpl["global_alignment_uncertainty"] = {0.47, 7.98};
-    fpl["global_alignment_uncertainty_colour"] = {0.31, 6.14};
-    loo["min_energy"] = {0.52, 2.91};
-    loo["global_alignment"] = {0.65, 3.52};
-    loo["global_alignment_uncertainty"] = {0.69, 3.08};
-    loo["global_alignment_uncertainty_colour"] = {0.60, 2.91};
+    fpl["min_energy"] = {0.36, 6.88};
+    fpl["global_alignment"] = {0.42, 8.83};
+    fpl["global_alignment_uncertainty"] = {0.52, 8.04};
+    fpl["global_alignment_uncertainty_colour"] = {0.26, 6.25};
+    loo["min_energy"] = {0.52, 2.69};
+    loo["global_alignment"] = {0.60, 3.39};
+    loo["global_alignment_uncertainty"] = {0.69, 2.91};
+    loo["global_alignment_uncertainty_colour"] = {0.65, 2.87};
   } else {
-    fpl["min_energy"] = {0.58, 2.05};
-    fpl["global_alignment"] = {0.75, 1.88};
-    fpl["global_alignment_uncertainty"] = {0.75, 1.63};
-    fpl["global_alignment_uncertainty_colour"] = {0.5, 4.38};
+    fpl["min_energy"] = {0.58, 2.13};
+    fpl["global_alignment"] = {0.66, 1.97};
+    fpl["global_alignment_uncertainty"] = {0.83, 1.55};
+    fpl["global_alignment_uncertainty_colour"] = {0.41, 4.55};
     loo["min_energy"] = {0.78, 1.44};
     loo["global_alignment"] = {0.85, 1.37};
     loo["global_alignment_uncertainty"] = {0.92, 1.30};

@@ -4,6 +4,7 @@
 #include <mrpt/obs/CObservationImage.h>
 #include <mrpt/system/filesystem.h>
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -53,6 +54,23 @@ void PanoramaOptions::Validate() const {
 double Panorama::ElevationToRow(double elevation) const {
   return tangent_rows ? horizon_row - rows_per_radian * std::tan(elevation)
                       : horizon_row - rows_per_radian * elevation;
+}
+
+Panorama ShrinkPanorama(const Panorama& panorama, int width) {
+  if (width <= 0 || panorama.image.cols <= width) return panorama;
+  const int rows =
+      std::max(1, static_cast<int>(std::lround(panorama.image.rows * static_cast<double>(width) /
+                                               panorama.image.cols)));
+  // Row r of the image spans [r, r + 1): an elevation's fractional row scales by the ratio
+  // of the row counts, as the pixels' edges do.
+  const double row_scale = static_cast<double>(rows) / panorama.image.rows;
+  Panorama out;
+  cv::resize(panorama.image, out.image, cv::Size(width, rows), 0, 0, cv::INTER_AREA);
+  out.geometry = panorama.geometry;
+  out.horizon_row = panorama.horizon_row * row_scale;
+  out.rows_per_radian = panorama.rows_per_radian * row_scale;
+  out.tangent_rows = panorama.tangent_rows;
+  return out;
 }
 
 Panorama MakePanorama(const cv::Mat& input, const PanoramaOptions& options,

@@ -27,6 +27,35 @@ TEST(Panorama, EquirectangularMustBeTwoToOne) {
   EXPECT_THROW(LoadImageFile("/nonexistent/x.jpg"), Error);
 }
 
+// Shrinking keeps what each row looks at: a horizontal line at +20° of elevation is at the
+// row of +20° in the shrunk image too, equirectangular or cylindrical.
+TEST(Panorama, ShrunkItKeepsEveryElevationsRow) {
+  for (const PanoramaProjection projection :
+       {PanoramaProjection::kEquirectangular, PanoramaProjection::kCylindrical}) {
+    PanoramaOptions options;
+    options.projection = projection;
+    cv::Mat image(600, 1200, CV_8UC3, cv::Scalar(40, 40, 40));
+    const Panorama big = MakePanorama(image, options, "big");
+    const int line = static_cast<int>(std::lround(big.ElevationToRow(20.0 * kDeg)));
+    image.rowRange(line - 3, line + 3).setTo(cv::Scalar(220, 220, 220));
+    const Panorama small = ShrinkPanorama(MakePanorama(image, options, "big"), 300);
+    ASSERT_EQ(small.image.cols, 300);
+    ASSERT_EQ(small.image.rows, 150);
+    EXPECT_NEAR(small.ElevationToRow(20.0 * kDeg), big.ElevationToRow(20.0 * kDeg) / 4.0, 1e-9);
+    cv::Mat grey;
+    cv::cvtColor(small.image, grey, cv::COLOR_BGR2GRAY);
+    cv::Point brightest;
+    cv::minMaxLoc(grey.col(100), nullptr, nullptr, nullptr, &brightest);
+    EXPECT_NEAR(brightest.y + 0.5, small.ElevationToRow(20.0 * kDeg), 1.0);
+  }
+  // Not wider than the width, or no width: the panorama as it is, never enlarged.
+  const Panorama p =
+      MakePanorama(cv::Mat(100, 200, CV_8UC3, cv::Scalar(1, 2, 3)), PanoramaOptions(), "p");
+  EXPECT_EQ(ShrinkPanorama(p, 200).image.data, p.image.data);
+  EXPECT_EQ(ShrinkPanorama(p, 0).image.data, p.image.data);
+  EXPECT_EQ(ShrinkPanorama(p, 400).image.cols, 200);
+}
+
 TEST(Panorama, OmniUnwrapPutsAMarkAtItsBearing) {
   // A red dot at 90° counter-clockwise from image-up (the image's left) on the mirror ring.
   cv::Mat omni(500, 500, CV_8UC3, cv::Scalar(120, 120, 120));

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <random>
 #include <string>
 #include <vector>
@@ -165,6 +166,26 @@ cv::Mat BlocksAtManyElevations() {
     image(r & cv::Rect(0, 0, 1024, 512)).setTo(cv::Scalar(g, g * 0.8, g * 0.6));
   }
   return image;
+}
+
+// The extractor works at work_width whatever the photo's size: a photo with each pixel doubled
+// (an area shrink by 2 gives the photo back exactly) has the photo's features, with the
+// photos' kind of camera (appearances, the lower band, band layers: every band from the one
+// shrunk image).
+TEST(VisionFeatures, APhotoWiderThanTheWorkWidthHasTheFeaturesOfItsShrinkToIt) {
+  const cv::Mat image = BlocksAtManyElevations();
+  cv::Mat doubled;
+  cv::resize(image, doubled, cv::Size(2 * image.cols, 2 * image.rows), 0, 0, cv::INTER_NEAREST);
+  VisionOptions options;
+  options.appearance = true;
+  options.lower_band = true;
+  options.band_layers = 5;
+  options.work_width = image.cols;
+  const VisionFeatureExtractor extractor(options, UncertaintyModel());
+  const std::vector<Feature> want =
+      extractor.Extract(MakePanorama(image, PanoramaOptions(), "photo"));
+  ASSERT_GE(want.size(), 20u);
+  EXPECT_EQ(extractor.Extract(MakePanorama(doubled, PanoramaOptions(), "doubled")), want);
 }
 
 // Rings 2k and 2k + 1 of a camera of band layers are what one layer gives with both bands moved

@@ -45,6 +45,11 @@ struct Panorama {
 Panorama MakePanorama(const cv::Mat& image, const PanoramaOptions& options,
                       const std::string& source);
 
+/// The panorama shrunk to `width` columns (cv::INTER_AREA, rows in proportion), its rows'
+/// geometry scaled with it so that every elevation keeps its place; the panorama itself when
+/// it is not wider than `width` (never enlarged) or `width` is 0.
+Panorama ShrinkPanorama(const Panorama& panorama, int width);
+
 /// Loads an image file (JPEG, PNG, ...) as 8-bit BGR; throws fp::Error naming the file when it
 /// is missing or not an image.
 cv::Mat LoadImageFile(const std::string& path);

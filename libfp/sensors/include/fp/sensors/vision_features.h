@@ -58,7 +58,9 @@ class VisionFeatureExtractor {
   /// Throws fp::Error (from Validate) on invalid options.
   VisionFeatureExtractor(VisionOptions options, UncertaintyModel model);
 
-  /// Edges and hue patches of a panorama, bearings per its geometry, sorted by bearing.
+  /// Edges and hue patches of a panorama, bearings per its geometry, sorted by bearing. With
+  /// several bands (lower_band, band_layers) a panorama wider than work_width is shrunk to it
+  /// once (ShrinkPanorama) and every band read from that; one band shrinks its own rows.
   std::vector<Feature> Extract(const Panorama& panorama) const;
   /// Only the vertical edges.
   std::vector<Feature> ExtractEdges(const Panorama& panorama) const;
