@@ -1,6 +1,6 @@
 # libfp: the fingerprint library, one static library per layer. The folders follow the data:
-#   common → model → sensors, matching → events → slam, evaluation, calibration → pipeline
-# → tools, with simulation beside them (fp-simulate and the tests). A layer includes headers of the
+#   common → model → sensors, matching → events → slam, evaluation, calibration → report →
+# pipeline → tools, with simulation beside them (fp-simulate and the tests). A layer includes headers of the
 # layers it links and of no other (scripts/check-layers, ctest "lint"); each folder's README
 # says what it owns. `fp` is every layer at once, for the tools and the tests.
 
@@ -27,10 +27,12 @@ add_subdirectory(events)
 add_subdirectory(slam)
 add_subdirectory(evaluation)
 add_subdirectory(calibration)
+add_subdirectory(report)
 add_subdirectory(simulation)
 add_subdirectory(pipeline)
 add_subdirectory(tools)
 
 add_library(fp INTERFACE)
 target_link_libraries(fp INTERFACE fp_common fp_model fp_sensors fp_matching fp_events fp_slam
-                                   fp_evaluation fp_calibration fp_simulation fp_pipeline fp_tools)
+                                   fp_evaluation fp_calibration fp_report fp_simulation fp_pipeline
+                                   fp_tools)

@@ -1,5 +1,6 @@
-# Which frames are places: the distance / place type / dissimilarity rule and the source
-# that turns a rawlog into a stream of place fingerprints.
+# Place events: what the robot has at a place (PlaceEvent) and the rules that decide which frames
+# are places (the distance / place type / dissimilarity trigger of topo-slam, the frame and
+# distance rules of fp-extract). Below the SLAM core, above matching (the dissimilarity test).
 fp_layer(events
-  SOURCES place_events.cpp place_event_source.cpp
-  DEPS fp_sensors fp_matching)
+  SOURCES place_event_trigger.cpp place_event_detector.cpp
+  DEPS fp_matching)

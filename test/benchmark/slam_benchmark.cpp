@@ -149,7 +149,7 @@ void BM_Tracking(benchmark::State& state) {
     const fp::EventOutcome out = slam.Process(e);
     cpu_ms += ThreadCpuMs() - start;
     benchmark::DoNotOptimize(out);
-    if (!(out.entropy < options.localization.entropy_threshold)) ++unsure;
+    if (!(out.entropy < options.localization.gate.entropy_threshold)) ++unsure;
     ++node;
   }
   const double events = static_cast<double>(state.iterations());
@@ -224,7 +224,7 @@ void BM_PredictComparable(benchmark::State& state) {
   d.dy = to.y - from.y;
   d.start_x = from.x;
   d.start_y = from.y;
-  const fp::LocalizationOptions options;
+  const fp::MotionModelOptions options;
   fp::NodeGrid grid;  // as topo-slam keeps one
   grid.Reset(s.map, 0);
   double cpu_ms = 0.0, reached = 0.0;

@@ -23,7 +23,7 @@ namespace {
 TopoSlamRunResult Run(NodeAlignment alignment, const std::string& rawlog,
                       const std::string& truth) {
   Config cfg = LoadConfig(test::SourceDir() + "/apps/topo-slam/topo-slam.ini");
-  cfg.localization.align_nodes = alignment;
+  cfg.localization.search.align_nodes = alignment;
   TopoSlamInputs in;
   in.rawlog = rawlog;
   in.truth = truth;

@@ -10,8 +10,8 @@
 
 #include "fp/pipeline/config.h"
 #include "fp/pipeline/topo_slam_run.h"
+#include "fp/report/loop_closure_evaluation.h"
 #include "fp/simulation/simulation.h"
-#include "fp/slam/loop_closure_evaluation.h"
 #include "fp/slam/map_io.h"
 #include "fp/test/small_office.h"
 #include "fp/test/source_dir.h"

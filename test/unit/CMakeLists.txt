@@ -51,20 +51,18 @@ fp_unit_tests(slam
   pomdp_test.cpp
   fingerprint_update_test.cpp
   topo_slam_test.cpp
-  slam_report_test.cpp
-  slam_evaluation_test.cpp
-  loop_closure_evaluation_test.cpp
   topo_slam_scans_test.cpp
-  map_scene_test.cpp
   map_graph_test.cpp
 )
+fp_unit_tests(events place_event_trigger_test.cpp place_event_detector_test.cpp)
 fp_unit_tests(evaluation place_recognition_test.cpp appearance_histogram_test.cpp
   fourier_signature_test.cpp place_descriptor_test.cpp visual_vocabulary_test.cpp
   bag_of_words_test.cpp)
-fp_unit_tests(calibration experience_test.cpp calibration_test.cpp calibration_report_test.cpp
-  discriminative_fit_test.cpp)
+fp_unit_tests(calibration experience_test.cpp calibration_test.cpp discriminative_fit_test.cpp)
 target_compile_definitions(fp_calibration_tests PRIVATE
   FP_CALIBRATION_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/calibration/data")
+fp_unit_tests(report slam_report_test.cpp slam_evaluation_test.cpp loop_closure_evaluation_test.cpp
+  map_scene_test.cpp calibration_report_test.cpp)
 # Synthetic box worlds and the small_office demo world (issue 3).
 fp_unit_tests(simulation
   floorplan_world_test.cpp
@@ -84,7 +82,7 @@ target_link_libraries(fp_common_tests PRIVATE ZLIB::ZLIB)  # gzip_bytes_test inf
 fp_unit_tests(pipeline config_test.cpp extraction_run_test.cpp)
 fp_unit_tests(tools app_test.cpp apps_test.cpp option_letters_test.cpp)
 if(FP_SANITIZE)
-  # As libfp/slam/CMakeLists.txt: MRPT's opengl objects are allocated misaligned by MRPT itself.
-  set_source_files_properties(slam/map_scene_test.cpp PROPERTIES COMPILE_OPTIONS
+  # As libfp/report/CMakeLists.txt: MRPT's opengl objects are allocated misaligned by MRPT itself.
+  set_source_files_properties(report/map_scene_test.cpp PROPERTIES COMPILE_OPTIONS
                               -fno-sanitize=alignment)
 endif()

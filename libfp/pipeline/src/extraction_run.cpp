@@ -5,7 +5,7 @@
 
 #include "fp/common/error.h"
 #include "fp/common/truth_track.h"
-#include "fp/events/place_event_source.h"
+#include "fp/pipeline/place_event_source.h"
 #include "fp/sensors/image_list.h"
 #include "fp/sensors/place_extractor.h"
 #include "fp/sensors/rawlog_io.h"

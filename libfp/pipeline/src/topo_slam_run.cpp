@@ -5,7 +5,7 @@
 
 #include "fp/common/error.h"
 #include "fp/common/truth_track.h"
-#include "fp/events/place_event_source.h"
+#include "fp/pipeline/place_event_source.h"
 #include "fp/sensors/rawlog_io.h"
 #include "fp/sensors/scan_odometry.h"
 
@@ -56,7 +56,7 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
   TopoSlamOptions so;
   so.mapping = in.mapping;
   so.localization = cfg.localization;
-  so.map_update = cfg.mapping;
+  so.map_update = cfg.map_update;
   so.matching = cfg.matching;
   TopoSlam slam(so, in.initial);
   PlaceEventSource places(cfg.PlaceEvents(), PlaceMode::kEvents);
@@ -115,7 +115,7 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
   for (const auto& o : result.trace) s.map_writes += o.map_written ? 1 : 0;
   s.accuracy_radius = in.accuracy_radius;
   s.evaluation = EvaluateSlam(result.map, result.trace, in.accuracy_radius,
-                              cfg.localization.entropy_threshold);
+                              cfg.localization.gate.entropy_threshold);
   s.timings = {{"read", t_read},
                {"odometry", t_odometry},
                {"topology", places.topology_seconds()},

@@ -5,8 +5,6 @@
 #include <mrpt/config/CConfigFileBase.h>
 #include <mrpt/obs/CObservationImage.h>
 
-#include <cmath>
-
 #include "fp/common/error.h"
 
 namespace fp {
@@ -73,18 +71,6 @@ Fingerprint PlaceExtractor::Build(const SensorFrame& frame, const std::string& s
 
 Fingerprint PlaceExtractor::FromPanorama(const Panorama& panorama) const {
   return builder_.Build(CameraFeatures(panorama));
-}
-
-bool PlaceEventDetector::IsPlace(const std::optional<Pose2D>& odometry) {
-  if (options_.place_mode == PlaceMode::kEveryFrame) return true;
-  if (!odometry) return true;
-  if (first_ || !last_ ||
-      std::hypot(odometry->x - last_->x, odometry->y - last_->y) >= options_.place_distance_m) {
-    first_ = false;
-    last_ = odometry;
-    return true;
-  }
-  return false;
 }
 
 }  // namespace fp

@@ -10,46 +10,6 @@
 
 namespace fp {
 
-const OptionTable<LocalizationOptions>& LocalizationOptions::Table() {
-  using O = LocalizationOptions;
-  static const OptionTable<O> table{{
-      RealKey("unmodelled_move_weight", &O::unmodelled_move_weight, AtLeast(0)),
-      RealKey("odometry_sigma", &O::odometry_sigma, Above(0)),
-      RealKey("odometry_sigma_relative", &O::odometry_sigma_relative, AtLeast(0)),
-      RealKey("place_type_agreement", &O::place_type_agreement, Interval('[', 0, 1, ']')),
-      RealKey("fingerprint_evidence_features", &O::fingerprint_evidence_features, AtLeast(0)),
-      RealKey("new_place_weight", &O::new_place_weight, AtLeast(0)),
-      RealKey("near_move_weight", &O::near_move_weight, AtLeast(0)),
-      RealKey("drift_per_metre", &O::drift_per_metre, AtLeast(0)),
-      RealKey("near_move_max_sigma", &O::near_move_max_sigma, Above(0)),
-      EnumerationKey("new_place_likelihood", &O::new_place_likelihood,
-                     {{"map_average", NewPlaceLikelihood::kMapAverage},
-                      {"fixed", NewPlaceLikelihood::kFixed}}),
-      RealKey("new_place_prior_count", &O::new_place_prior_count, AtLeast(0)),
-      IntegerKey("new_place_sample", &O::new_place_sample, AtLeast(1)),
-      EnumerationKey("align_nodes", &O::align_nodes,
-                     {{"all", NodeAlignment::kAll}, {"plausible", NodeAlignment::kPlausible}}),
-      IntegerKey("top_k", &O::top_k, AtLeast(0)),
-      RealKey("lost_pooled_mass", &O::lost_pooled_mass, Interval('[', 0, 1, ']')),
-      RealKey("belief_floor", &O::belief_floor, Interval('[', 0, 1, ')')),
-      IntegerKey("scan_candidates", &O::scan_candidates, AtLeast(0)),
-      IntegerKey("scan_candidates_near", &O::scan_candidates_near, AtLeast(0)),
-      RealKey("scan_weight", &O::scan_weight, AtLeast(0)),
-      RealKey("scan_overlap_neutral", &O::scan_overlap_neutral, Interval('[', 0, 1, ']')),
-      RealKey("scan_place_radius", &O::scan_place_radius, Above(0)),
-      BoolKey("share_map_scan_fits", &O::share_map_scan_fits),
-      RealKey("reframe_overlap", &O::reframe_overlap, AtLeast(0)),
-      RealKey("first_anchor_overlap", &O::first_anchor_overlap, Interval('[', 0, 1, ']')),
-      RealKey("entropy_threshold", &O::entropy_threshold, AtLeast(0)),
-      IntegerKey("max_unsure_events", &O::max_unsure_events, AtLeast(0)),
-  }};
-  return table;
-}
-
-void LocalizationOptions::Validate() const {
-  Table().Validate(*this);
-}
-
 double Entropy(const std::vector<double>& belief) {
   double h = 0.0;
   // Runs of equal probabilities (the nodes a sparse loop did not align, topo_slam.h) share one
@@ -71,7 +31,7 @@ std::vector<double> UniformBelief(std::size_t n) {
 
 BeliefPrediction PredictBelief(const TopoMap& map, const std::vector<double>& belief,
                                const Drive& drive, int first_same_frame_node,
-                               const LocalizationOptions& o, double pooled, const NodeGrid* grid) {
+                               const MotionModelOptions& o, double pooled, const NodeGrid* grid) {
   const std::size_t n = map.size();
   if (belief.size() != n) throw Error("PredictBelief: belief size differs from the map's");
   const int first_near = std::max(first_same_frame_node, 0);
@@ -197,7 +157,7 @@ BeliefPrediction PredictBelief(const TopoMap& map, const std::vector<double>& be
   return out;
 }
 
-double PlaceTypeLogLikelihood(PlaceType observed, PlaceType node, const LocalizationOptions& o) {
+double PlaceTypeLogLikelihood(PlaceType observed, PlaceType node, const ObservationOptions& o) {
   // "unknown" on either side tells nothing.
   if (observed == PlaceType::kUnknown || node == PlaceType::kUnknown) return 0.0;
   // A disagreement spreads what agreement leaves over the other known types.

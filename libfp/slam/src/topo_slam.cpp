@@ -9,17 +9,6 @@
 namespace fp {
 namespace {
 
-// Headings ICP starts from against a node of another session (topo_slam.h).
-constexpr int kGlobalHeadings = 8;
-// The largest heading correction a scan alignment may make against the odometry (radians).
-constexpr double kMaxHeadingCorrection = 0.5;
-// The scan evidence's floor (a share of points, pomdp.h): no overlap, or the fit far from the
-// node; an unbounded distance penalty would make a checked node worse than an unchecked one.
-constexpr double kWorstScanEvidence = -1.0;
-// How far (in drift sigmas, pomdp.h) a scan fit may move the robot from where the odometry
-// puts it.
-constexpr double kPlausibleDriftSigmas = 5.0;
-
 // The nodes whose likelihoods the new-place likelihood averages: all of a map of at most
 // `size` nodes, else `size` evenly spaced through it.
 std::vector<std::size_t> NewPlaceSample(std::size_t nodes, int size) {
@@ -31,14 +20,6 @@ std::vector<std::size_t> NewPlaceSample(std::size_t nodes, int size) {
     for (std::size_t j = 0; j < k; ++j) sample.push_back(j * nodes / k);
   }
   return sample;
-}
-
-// A scan fit's evidence that the robot is at a node (pomdp.h, scan_candidates): the fit's
-// overlap, less a Gaussian term in the distance from the node where it puts the robot.
-double ScanEvidence(double overlap, double distance, const LocalizationOptions& lo) {
-  const double z = distance / lo.scan_place_radius;
-  return std::max(kWorstScanEvidence,
-                  overlap - lo.scan_overlap_neutral - 0.5 * z * z / lo.scan_weight);
 }
 
 // The map holds the nodes' fingerprints: the matcher keeps only what costs need.
@@ -54,23 +35,24 @@ TopoSlam::TopoSlam(TopoSlamOptions options, TopoMap initial)
     : options_(std::move(options)),
       matcher_(CostModel(options_.matching), /*with_uncertainty=*/true),
       nodes_by_fingerprint_({}, CostModel(options_.matching), FingerprintlessMatcher()),
+      scans_(options_.localization.scan_check, options_.localization.motion),
       map_(std::move(initial)),
       belief_(UniformBelief(map_.size())),
       first_session_node_(static_cast<int>(map_.size())),
-      anchored_(map_.empty()) {
+      frame_(options_.localization.anchoring, /*anchored=*/map_.empty(), first_session_node_) {
   std::size_t features = 0;
   for (const MapNode& node : map_.nodes()) features += node.fingerprint.size();
   nodes_by_fingerprint_.Reserve(map_.size(), features);
-  node_scans_.reserve(map_.size());
+  scans_.Reserve(map_.size());
   for (const MapNode& node : map_.nodes()) {
-    node_scans_.push_back(std::make_unique<PreparedScan>(node.scan));
+    scans_.AddNode(node.scan);
     nodes_by_fingerprint_.Add(node.fingerprint.Unpack());
   }
-  near_grid_.Reset(map_, FirstComparableNode());
+  near_grid_.Reset(map_, frame_.FirstComparableNode());
   options_.localization.Validate();
   options_.map_update.Validate();
   options_.matching.Validate();
-  if (!map_.empty() && options_.localization.align_nodes == NodeAlignment::kPlausible) {
+  if (!map_.empty() && options_.localization.search.align_nodes == NodeAlignment::kPlausible) {
     // Anywhere on the map: all of the uniform belief is pooled (nothing to track yet).
     belief_.assign(map_.size(), 0.0);
     pooled_ = 1.0;
@@ -89,10 +71,10 @@ int TopoSlam::CreateNode(const PlaceEvent& e) {
   fingerprint.id = "node_" + std::to_string(map_.size());
   node.fingerprint = PackedFingerprint(fingerprint);
   node.place = e.place;
-  node.pose = MapPose(e.odometry);
+  node.pose = frame_.MapPose(e.odometry);
   node.scan = e.surroundings.empty() ? e.scan : e.surroundings;
   node.driven_m = driven_;
-  node_scans_.push_back(std::make_unique<PreparedScan>(node.scan));
+  scans_.AddNode(node.scan);
   nodes_by_fingerprint_.Add(fingerprint);
   if (e.truth) {
     node.truth_poses.push_back(e.truth->pose);
@@ -120,14 +102,15 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
   // one unsure between nodes that explained that event well (little of the belief pooled).
   // Otherwise (global localization, a kidnapping) it may be anywhere: the whole map's top_k.
   const bool sure_just_before = last_node_ >= 0 && last_node_event_ == out.event - 1;
-  const bool lost = !sure_just_before && pooled_ >= options_.localization.lost_pooled_mass;
+  const LocalizationOptions& lo = options_.localization;
+  const bool lost = !sure_just_before && pooled_ >= lo.search.lost_pooled_mass;
   const Localization loc = Localize(e, last_world, lost);
-  if (lost && options_.localization.align_nodes == NodeAlignment::kPlausible) ++map_searches_;
+  if (lost && lo.search.align_nodes == NodeAlignment::kPlausible) ++map_searches_;
   fingerprint_alignments_ += static_cast<std::uint64_t>(
       std::count(loc.aligned.begin(), loc.aligned.end(), static_cast<char>(1)));
-  Reframe(e, loc);
+  frame_.Reframe(map_, loc.alignments, e.odometry);
   const bool was_sure =
-      last_node_ >= 0 && out.event - last_node_event_ <= options_.localization.max_unsure_events;
+      last_node_ >= 0 && out.event - last_node_event_ <= lo.gate.max_unsure_events;
   const Pose2D from_last = was_sure ? RelativePose(last_node_odometry_, e.odometry) : Pose2D{};
   out.new_place_belief = loc.new_place;
   if (options_.mapping && loc.new_place > *std::max_element(loc.nodes.begin(), loc.nodes.end())) {
@@ -155,23 +138,15 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
                             .Cost(static_cast<std::size_t>(best),
                                   nodes_by_fingerprint_.PrepareQuery(e.fingerprint))
                             .cost;
-  if (options_.localization.align_nodes == NodeAlignment::kPlausible) {
-    PoolUnlikelyNodes(loc.aligned);
-  }
+  if (lo.search.align_nodes == NodeAlignment::kPlausible) PoolUnlikelyNodes(loc.aligned);
   // Sure of a node: the belief's entropy is low and its mass is on that node, not on "a place
   // not in the map" (which, with mapping off, the robot may be sure of too).
-  const bool sure = loc.entropy < options_.localization.entropy_threshold &&
+  const bool sure = loc.entropy < lo.gate.entropy_threshold &&
                     loc.nodes[static_cast<std::size_t>(best)] > loc.new_place;
   if (options_.mapping && sure) UpdateNode(best, e, was_sure, from_last, out);
   if (sure) {
     RememberSure(best, out.event, e.odometry);
-    const auto v = loc.alignments.find(static_cast<std::size_t>(best));
-    if (v != loc.alignments.end()) {
-      const ScanAlignment& at_best = v->second.alignment;
-      const bool trusted =
-          anchored_ || at_best.overlap >= options_.localization.first_anchor_overlap;
-      if (v->second.evidence > 0.0 && trusted) Anchor(best, at_best, e.odometry);
-    }
+    AnchorOnNode(best, loc, e.odometry);
   }
   return out;
 }
@@ -198,7 +173,7 @@ TopoSlam::Localization TopoSlam::Localize(const PlaceEvent& e,
   if (last_world) {
     // The displacement in the map's frame (the odometry's turned by the anchor).
     const double ox = e.odometry.x - last_world->x, oy = e.odometry.y - last_world->y;
-    const double c = std::cos(map_from_odometry_.phi), s = std::sin(map_from_odometry_.phi);
+    const double c = std::cos(frame_.heading()), s = std::sin(frame_.heading());
     d.has_displacement = true;
     d.dx = c * ox - s * oy;
     d.dy = s * ox + c * oy;
@@ -206,7 +181,7 @@ TopoSlam::Localization TopoSlam::Localize(const PlaceEvent& e,
   if (last_world) {
     // The drive began where the previous event's odometry puts the robot in the map's frame
     // (the odometry as re-anchored on the scans since).
-    const Pose2D from = MapPose(*last_world);
+    const Pose2D from = frame_.MapPose(*last_world);
     d.has_start = true;
     d.start_x = from.x;
     d.start_y = from.y;
@@ -218,10 +193,11 @@ TopoSlam::Localization TopoSlam::Localize(const PlaceEvent& e,
     // belief it is, as in the dense loop; no node is reached by it (O(nodes + edges), no
     // alignment).
     prediction = PredictBelief(map_, std::vector<double>(n, pooled_ / static_cast<double>(n)), d,
-                               FirstComparableNode(), lo, 0.0, &near_grid_);
+                               frame_.FirstComparableNode(), lo.motion, 0.0, &near_grid_);
     prediction.reached.clear();
   } else {
-    prediction = PredictBelief(map_, belief_, d, FirstComparableNode(), lo, pooled_, &near_grid_);
+    prediction = PredictBelief(map_, belief_, d, frame_.FirstComparableNode(), lo.motion, pooled_,
+                               &near_grid_);
   }
   std::vector<double> prior = std::move(prediction.nodes);  // room for one more: pomdp.h
   prior.push_back(prediction.new_place);
@@ -231,21 +207,23 @@ TopoSlam::Localization TopoSlam::Localize(const PlaceEvent& e,
   loc.rotations.assign(n, 0);
   loc.aligned.assign(n, 0);
   const MapQuery query = nodes_by_fingerprint_.PrepareQuery(e.fingerprint);
-  const std::vector<std::size_t> sample = NewPlaceSample(n, lo.new_place_sample);
-  if (lo.align_nodes == NodeAlignment::kAll) {
+  const std::vector<std::size_t> sample = NewPlaceSample(n, lo.observation.new_place_sample);
+  if (lo.search.align_nodes == NodeAlignment::kAll) {
     for (std::size_t s = 0; s < n; ++s) AlignNode(s, query, loc);
   } else {
     // The nodes the belief's moves bring at least belief_floor to (a revisit's near moves reach
     // every node of the session, most with next to nothing).
     for (const int s : prediction.reached) {
       const auto i = static_cast<std::size_t>(s);
-      if (prior[i] - prediction.background >= lo.belief_floor) AlignNode(i, query, loc);
+      if (prior[i] - prediction.background >= lo.search.belief_floor) AlignNode(i, query, loc);
     }
     for (const std::size_t s : sample) AlignNode(s, query, loc);
-    if (!e.scan.empty() && lo.scan_candidates > 0 && lo.scan_weight > 0.0) {
-      // The scan check's nearest nodes (VerifyByScans) are weighed with their own likelihood.
+    if (!e.scan.empty() && lo.scan_check.enabled()) {
+      // The scan check's nearest nodes (ScanVerifier::Verify) are weighed with their own
+      // likelihood.
       for (const std::size_t s :
-           NearestNodes(MapPose(e.odometry), static_cast<std::size_t>(lo.scan_candidates_near))) {
+           scans_.NearestNodes(map_, frame_.FirstComparableNode(), frame_.MapPose(e.odometry),
+                               static_cast<std::size_t>(lo.scan_check.scan_candidates_near))) {
         AlignNode(s, query, loc);
       }
     }
@@ -255,14 +233,15 @@ TopoSlam::Localization TopoSlam::Localize(const PlaceEvent& e,
   for (std::size_t s = 0; s < n; ++s) {
     if (!loc.aligned[s]) continue;
     log_likelihood[s] =
-        -loc.costs[s] / tau + PlaceTypeLogLikelihood(e.place.type, map_.nodes()[s].place.type, lo);
+        -loc.costs[s] / tau +
+        PlaceTypeLogLikelihood(e.place.type, map_.nodes()[s].place.type, lo.observation);
   }
   log_likelihood[n] = NewPlaceLogLikelihood(e, log_likelihood, sample);
   // A node not aligned is taken to look like an average place, as a place not in the map does.
   for (std::size_t s = 0; s < n; ++s) {
     if (!loc.aligned[s]) log_likelihood[s] = log_likelihood[n];
   }
-  loc.alignments = VerifyByScans(e, prior, loc.aligned, log_likelihood);
+  loc.alignments = scans_.Verify(ScanQuery(e), prior, loc.aligned, log_likelihood);
   loc.nodes = UpdateBelief(prior, log_likelihood);
   loc.entropy = Entropy(loc.nodes);
   loc.new_place = loc.nodes[n];
@@ -279,7 +258,7 @@ void TopoSlam::AlignNode(std::size_t s, const MapQuery& query, Localization& loc
 }
 
 void TopoSlam::AlignLowestCosts(const MapQuery& query, Localization& loc) const {
-  const auto k = static_cast<std::size_t>(options_.localization.top_k);
+  const auto k = static_cast<std::size_t>(options_.localization.search.top_k);
   // The nodes aligned already start the top-k (a low k-th cost from the start prunes more).
   std::vector<MapMatch> known;
   for (std::size_t s = 0; s < loc.aligned.size(); ++s) {
@@ -291,25 +270,10 @@ void TopoSlam::AlignLowestCosts(const MapQuery& query, Localization& loc) const 
   }
 }
 
-std::vector<std::size_t> TopoSlam::NearestNodes(const Pose2D& robot, std::size_t count) const {
-  std::vector<std::pair<double, std::size_t>> by_distance;
-  for (std::size_t s = static_cast<std::size_t>(FirstComparableNode()); s < map_.size(); ++s) {
-    if (node_scans_[s]->empty()) continue;
-    const Pose2D& p = map_.nodes()[s].pose;
-    by_distance.emplace_back(-std::hypot(p.x - robot.x, p.y - robot.y), s);
-  }
-  count = std::min(count, by_distance.size());
-  std::partial_sort(by_distance.begin(), by_distance.begin() + static_cast<std::ptrdiff_t>(count),
-                    by_distance.end(), std::greater<>());
-  std::vector<std::size_t> nearest;
-  for (std::size_t i = 0; i < count; ++i) nearest.push_back(by_distance[i].second);
-  return nearest;
-}
-
 void TopoSlam::PoolUnlikelyNodes(const std::vector<char>& aligned) {
   // A local sum: adding into the member would store and reload it at every node (a chain of
   // dependent memory round trips, most of a tracking event's own cost at 100,000 nodes).
-  const double floor = options_.localization.belief_floor;
+  const double floor = options_.localization.search.belief_floor;
   double pooled = pooled_;
   for (std::size_t s = 0; s < belief_.size(); ++s) {
     if (aligned[s] && belief_[s] >= floor) continue;
@@ -321,13 +285,13 @@ void TopoSlam::PoolUnlikelyNodes(const std::vector<char>& aligned) {
 
 double TopoSlam::EventTemperature(const PlaceEvent& e) const {
   return EvidenceTemperature(options_.matching.probability_temperature, e.fingerprint.size(),
-                             options_.localization.fingerprint_evidence_features);
+                             options_.localization.observation.fingerprint_evidence_features);
 }
 
 double TopoSlam::NewPlaceLogLikelihood(const PlaceEvent& e,
                                        const std::vector<double>& log_likelihood,
                                        const std::vector<std::size_t>& sample) const {
-  const LocalizationOptions& lo = options_.localization;
+  const ObservationOptions& lo = options_.localization.observation;
   const double fixed = -options_.map_update.new_node_dissimilarity *
                        static_cast<double>(e.fingerprint.size()) / EventTemperature(e);
   if (lo.new_place_likelihood == NewPlaceLikelihood::kFixed || sample.empty()) return fixed;
@@ -340,139 +304,15 @@ double TopoSlam::NewPlaceLogLikelihood(const PlaceEvent& e,
   return top + std::log(sum / (lo.new_place_prior_count + static_cast<double>(sample.size())));
 }
 
-std::optional<ScanAlignment> TopoSlam::AlignWithinDrift(std::size_t s, const PreparedScan& query,
-                                                        const Pose2D& guess) const {
-  const LocalizationOptions& lo = options_.localization;
-  const double drift =
-      lo.odometry_sigma + lo.drift_per_metre * std::abs(driven_ - map_.nodes()[s].driven_m);
-  // ICP reaches about its first correspondence distance; where the odometry may have drifted
-  // farther than a place is wide, it also starts a drift sigma away on either axis.
-  std::vector<Pose2D> seeds{guess};
-  if (drift > lo.scan_place_radius) {
-    for (const auto& [dx, dy] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}}) {
-      seeds.push_back({guess.x + dx * drift, guess.y + dy * drift, guess.phi});
-    }
-  }
-  std::optional<ScanAlignment> best;
-  for (const Pose2D& seed : seeds) {
-    const ScanAlignment a = scans_.Align(*node_scans_[s], query, seed);
-    // ICP may slide far from its start (along a corridor, or into a turned fit of sparse
-    // points); a fit the odometry cannot have drifted to is not this place.
-    const bool plausible =
-        std::hypot(a.pose.x - guess.x, a.pose.y - guess.y) <= kPlausibleDriftSigmas * drift &&
-        std::abs(std::remainder(a.pose.phi - guess.phi, 2.0 * M_PI)) <= kMaxHeadingCorrection;
-    if (plausible && (!best || a.overlap > best->overlap)) best = a;
-  }
-  return best;
-}
-
-TopoSlam::Verifications TopoSlam::VerifyByScans(const PlaceEvent& e,
-                                                const std::vector<double>& prior,
-                                                const std::vector<char>& aligned,
-                                                std::vector<double>& log_likelihood) const {
-  const LocalizationOptions& lo = options_.localization;
-  const std::size_t n = map_.size();
-  Verifications verified;
-  if (e.scan.empty() || lo.scan_candidates == 0 || lo.scan_weight == 0.0) return verified;
-  // The candidates: the nodes nearest where the odometry puts the robot (poses comparable with
-  // it; the belief may lag a node behind along a corridor), and of the nodes aligned, those most
-  // probable from the drive alone and those most probable from the drive and the fingerprint.
-  std::vector<std::pair<double, std::size_t>> by_drive, by_both;
-  std::vector<std::size_t> eligible;  // the nodes whose belief the scans may speak for
-  for (std::size_t s = 0; s < n; ++s) {
-    if (node_scans_[s]->empty() || !aligned[s] || prior[s] <= 0.0) continue;
-    eligible.push_back(s);
-    by_drive.emplace_back(std::log(prior[s]), s);
-    by_both.emplace_back(std::log(prior[s]) + log_likelihood[s], s);
-  }
-  std::vector<std::size_t> candidates =
-      NearestNodes(MapPose(e.odometry), static_cast<std::size_t>(lo.scan_candidates_near));
-  const auto take_best = [&](std::vector<std::pair<double, std::size_t>>& ranked, std::size_t k) {
-    k = std::min(k, ranked.size());
-    std::partial_sort(ranked.begin(), ranked.begin() + static_cast<std::ptrdiff_t>(k), ranked.end(),
-                      std::greater<>());
-    for (std::size_t i = 0; i < k; ++i) {
-      if (std::find(candidates.begin(), candidates.end(), ranked[i].second) == candidates.end()) {
-        candidates.push_back(ranked[i].second);
-      }
-    }
-  };
-  const auto k = static_cast<std::size_t>(lo.scan_candidates);
-  take_best(by_drive, (k + 1) / 2);
-  take_best(by_both, k - (k + 1) / 2);
-  // A node not verified (or whose fit the odometry rules out) counts as the worst a scan can
-  // say, "not here", so that a node is never favoured for having escaped the check; one
-  // without a scan (no lasers) is left out.
-  std::vector<double> evidence(n, 0.0);
-  for (std::size_t s = 0; s < n; ++s) {
-    if (!node_scans_[s]->empty()) evidence[s] = kWorstScanEvidence;
-  }
-  const PreparedScan query(e.scan);
-  for (const std::size_t s : candidates) {
-    const MapNode& node = map_.nodes()[s];
-    // ICP from where the odometry puts the robot in the node's frame (nodes of this session):
-    // it converges to the nearest fit, and in a corridor, where every spot along it fits, only
-    // the odometry tells them apart.
-    const bool same_frame = static_cast<int>(s) >= FirstComparableNode();
-    ScanAlignment a;
-    bool plausible = true;
-    if (same_frame) {
-      const std::optional<ScanAlignment> fit =
-          AlignWithinDrift(s, query, RelativePose(node.pose, MapPose(e.odometry)));
-      plausible = fit.has_value();
-      if (fit) a = *fit;
-    } else {
-      // A node of another session: no odometry relates the frames, so ICP starts at the node's
-      // spot from every heading (its reach in rotation is a few tens of degrees).
-      for (int k = 0; k < kGlobalHeadings; ++k) {
-        const ScanAlignment b = scans_.Align(*node_scans_[s], query,
-                                             Pose2D{0.0, 0.0, 2.0 * M_PI * k / kGlobalHeadings});
-        if (k == 0 || b.overlap > a.overlap) a = b;
-      }
-    }
-    if (!plausible) continue;  // as if not verified
-    // Scans that align say where the robot is; it is at the node's place only when that is
-    // near the node (two places an event apart align too).
-    evidence[s] = ScanEvidence(a.overlap, std::hypot(a.pose.x, a.pose.y), lo);
-    verified[s] = Verification{a, evidence[s]};
-  }
-  if (lo.share_map_scan_fits) ShareScanFits(eligible, verified, evidence);
-  for (std::size_t s = 0; s < n; ++s) {
-    log_likelihood[s] += lo.scan_weight * evidence[s];
-  }
-  return verified;
-}
-
-void TopoSlam::ShareScanFits(const std::vector<std::size_t>& eligible, Verifications& verified,
-                             std::vector<double>& evidence) const {
-  const LocalizationOptions& lo = options_.localization;
-  // A fit against a node of the loaded map says where the robot stands in that map's frame; the
-  // place there is the map's node nearest that spot, which need not be the node fitted: from
-  // between two nodes the robot often shares more of the farther one's 180° view (a corridor
-  // seen along its length) than of the nearer one's. Only the loaded map's nodes: this
-  // session's nearest nodes are checked from the odometry's guess already (scan_candidates_near),
-  // and sharing there merged events into nodes 3–7 m away on a long-range simulated log
-  // (README, "topo-slam on real logs and plans").
-  const auto loaded = [&](std::size_t s) { return static_cast<int>(s) < first_session_node_; };
-  // The nodes' own fits, copied: verified[] takes shared ones below, and every own fit is
-  // shared whatever the order.
-  std::vector<std::pair<std::size_t, ScanAlignment>> fits;
-  for (const auto& [s, v] : verified) {
-    if (loaded(s)) fits.emplace_back(s, v.alignment);
-  }
-  for (const auto& [s, fit] : fits) {
-    const Pose2D robot = ComposePose(map_.nodes()[s].pose, fit.pose);
-    for (const std::size_t t : eligible) {
-      if (t == s || !loaded(t)) continue;
-      const Pose2D& p = map_.nodes()[t].pose;
-      const double e = ScanEvidence(fit.overlap, std::hypot(robot.x - p.x, robot.y - p.y), lo);
-      if (e <= evidence[t]) continue;
-      evidence[t] = e;
-      ScanAlignment at_t = fit;
-      at_t.pose = RelativePose(p, robot);
-      verified[t] = Verification{at_t, e};
-    }
-  }
+ScanCheckQuery TopoSlam::ScanQuery(const PlaceEvent& e) const {
+  ScanCheckQuery q;
+  q.scan = &e.scan;
+  q.map = &map_;
+  q.robot = frame_.MapPose(e.odometry);
+  q.first_comparable_node = frame_.FirstComparableNode();
+  q.first_session_node = first_session_node_;
+  q.driven = driven_;
+  return q;
 }
 
 void TopoSlam::AddPlace(const PlaceEvent& e, bool was_sure, const Pose2D& from_last,
@@ -512,43 +352,15 @@ void TopoSlam::UpdateNode(int best, const PlaceEvent& e, bool was_sure, const Po
   out.map_written = true;
 }
 
-void TopoSlam::Anchor(int node_id, const ScanAlignment& at_node, const Pose2D& odometry) {
-  const MapNode& node = map_.node(node_id);
-  // The robot stands at node ⊕ alignment in the map's frame: the anchor maps this odometry
-  // reading there.
-  const Pose2D robot = ComposePose(node.pose, at_node.pose);
-  const Pose2D anchor = ComposePose(robot, RelativePose(odometry, Pose2D{}));
-  if (!anchored_) {
-    // The first anchor onto a map of another session: this session's nodes, made in the
-    // odometry's frame, move into the map's.
-    for (std::size_t s = static_cast<std::size_t>(first_session_node_); s < map_.size(); ++s) {
-      MapNode& mine = map_.node(static_cast<int>(s));
-      mine.pose = ComposePose(anchor, RelativePose(map_from_odometry_, mine.pose));
-    }
-    anchored_ = true;
-    near_grid_.Reset(map_, FirstComparableNode());  // every node now, at its moved pose
-  }
-  map_from_odometry_ = anchor;
+void TopoSlam::AnchorOnNode(int node, const Localization& loc, const Pose2D& odometry) {
+  const auto v = loc.alignments.find(static_cast<std::size_t>(node));
+  if (v == loc.alignments.end()) return;
+  const bool was_anchored = frame_.anchored();
+  if (!frame_.Anchor(map_, node, v->second, odometry)) return;
+  // The first anchor moved this session's nodes: the grid holds every node now, at its pose.
+  if (!was_anchored) near_grid_.Reset(map_, frame_.FirstComparableNode());
   // The drift from here on is counted from this node's making (pomdp.h, drift_per_metre).
-  driven_ = node.driven_m;
-}
-
-void TopoSlam::Reframe(const PlaceEvent& e, const Localization& loc) {
-  // The best fit among the nodes checked whose poses are comparable with the odometry's.
-  const Verification* fit = nullptr;
-  int fit_node = -1;
-  for (auto v = loc.alignments.lower_bound(static_cast<std::size_t>(FirstComparableNode()));
-       v != loc.alignments.end(); ++v) {
-    if (!fit || v->second.alignment.overlap > fit->alignment.overlap) {
-      fit = &v->second;
-      fit_node = static_cast<int>(v->first);
-    }
-  }
-  if (!fit || fit->alignment.overlap < options_.localization.reframe_overlap) return;
-  // The robot stands at node ⊕ alignment; unlike Anchor, the drift's count is left alone: the
-  // robot need not be at that node's place (only see its walls).
-  const Pose2D robot = ComposePose(map_.node(fit_node).pose, fit->alignment.pose);
-  map_from_odometry_ = ComposePose(robot, RelativePose(e.odometry, Pose2D{}));
+  driven_ = map_.node(node).driven_m;
 }
 
 void TopoSlam::RememberSure(int node, int event, const Pose2D& odometry) {

@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "fp/calibration/calibration_report.h"
 #include "fp/calibration/discriminative_fit.h"
 #include "fp/calibration/experience.h"
 #include "fp/calibration/new_place_fit.h"
@@ -18,6 +17,7 @@
 #include "fp/model/fingerprint_io.h"
 #include "fp/pipeline/config.h"
 #include "fp/pipeline/extraction_run.h"
+#include "fp/report/calibration_report.h"
 #include "fp/tools/apps.h"
 
 namespace fp {
@@ -238,13 +238,13 @@ class FpCalibrateApp : public App {
       for (const Fingerprint& f : sequence) places.push_back(f.label);
     }
     NewPlaceOptions o;
-    o.prior_count = cfg.localization.new_place_prior_count;
-    o.evidence_features = cfg.localization.fingerprint_evidence_features;
+    o.prior_count = cfg.localization.observation.new_place_prior_count;
+    o.evidence_features = cfg.localization.observation.fingerprint_evidence_features;
     o.min_events_apart = apart_.getValue();
     const auto held_out_from = static_cast<std::size_t>(
         std::floor((1.0 - hold_out) * static_cast<double>(sequence.size())));
     return FitNewPlaceLikelihood(sequence, places, held_out_from, cfg.uncertainty, matcher,
-                                 cfg.mapping.new_node_dissimilarity, o);
+                                 cfg.map_update.new_node_dissimilarity, o);
   }
 
   // What the fit was made from (the report's "input", the INI's header).

@@ -15,10 +15,11 @@
 #include "fp/common/atomic_file.h"
 #include "fp/pipeline/config.h"
 #include "fp/pipeline/topo_slam_run.h"
+#include "fp/report/map_scene.h"
+#include "fp/report/slam_plots.h"
+#include "fp/report/slam_report.h"
 #include "fp/slam/map_graph.h"
 #include "fp/slam/map_io.h"
-#include "fp/slam/map_scene.h"
-#include "fp/slam/slam_report.h"
 #include "fp/tools/apps.h"
 
 namespace fp {
@@ -113,7 +114,7 @@ class TopoSlamApp : public App {
     pending(dir + "/map.3Dscene").Write(MapSceneFile(r.map, r.trace));
     pending(dir + "/map.graph").Write(MapGraphText(r.map));
     pending(dir + "/entropy.png")
-        .Write(RenderEntropyPng(r.trace, cfg.localization.entropy_threshold));
+        .Write(RenderEntropyPng(r.trace, cfg.localization.gate.entropy_threshold));
     std::vector<PendingFile*> all;
     for (const auto& f : files) all.push_back(f.get());
     PendingFile::CommitAll(all);

@@ -16,7 +16,7 @@
 #include "fp/common/error.h"
 #include "fp/common/ini_value.h"
 #include "fp/common/option_table.h"
-#include "fp/events/place_events.h"
+#include "fp/events/place_event_trigger.h"
 #include "fp/matching/cost_model.h"
 #include "fp/model/fingerprint_builder.h"
 #include "fp/model/uncertainty.h"
@@ -250,26 +250,27 @@ bool JoinsAfterUnsureEvents(int unsure, int max_unsure_events) {
     map.AddNode(n);
   }
   TopoSlamOptions o;
-  o.localization.new_place_weight = 0.0;
-  o.localization.unmodelled_move_weight = 10.0;  // a spread prior: an ambiguous sight is unsure
-  o.localization.max_unsure_events = max_unsure_events;
+  o.localization.motion.new_place_weight = 0.0;
+  o.localization.motion.unmodelled_move_weight =
+      10.0;  // a spread prior: an ambiguous sight is unsure
+  o.localization.gate.max_unsure_events = max_unsure_events;
   TopoSlam slam(o, map);
   PlaceEvent e;
   e.fingerprint = map.node(0).fingerprint.Unpack();
-  EXPECT_LT(slam.Process(e).entropy, o.localization.entropy_threshold);
+  EXPECT_LT(slam.Process(e).entropy, o.localization.gate.entropy_threshold);
   e.fingerprint = FingerprintFromSymbols("");  // as far from both nodes
   for (int i = 0; i < unsure; ++i) {
-    EXPECT_GE(slam.Process(e).entropy, o.localization.entropy_threshold);
+    EXPECT_GE(slam.Process(e).entropy, o.localization.gate.entropy_threshold);
   }
   e.fingerprint = map.node(1).fingerprint.Unpack();
   const EventOutcome last = slam.Process(e);
   EXPECT_EQ(last.best_node, 1);
-  EXPECT_LT(last.entropy, o.localization.entropy_threshold);
+  EXPECT_LT(last.entropy, o.localization.gate.entropy_threshold);
   return last.loop_closure;
 }
 
 TEST(LocalizationOptions, MaxUnsureEventsBoundsHowLongAgoTheLastSureNodeMayBe) {
-  EXPECT_EQ(LocalizationOptions().max_unsure_events, 3);
+  EXPECT_EQ(LocalizationOptions().gate.max_unsure_events, 3);
   EXPECT_TRUE(JoinsAfterUnsureEvents(2, 3));   // node 0 was 3 events before
   EXPECT_FALSE(JoinsAfterUnsureEvents(3, 3));  // 4 events before
   EXPECT_TRUE(JoinsAfterUnsureEvents(3, 4));

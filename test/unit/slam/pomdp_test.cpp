@@ -18,7 +18,7 @@ using test::ThreeNodeLine;
 
 TEST(Pomdp, OneStepOnAHandMadeMapEqualsTheHandComputedBelief) {
   const TopoMap map = ThreeNodeLine();
-  LocalizationOptions o;
+  MotionModelOptions o;
   o.unmodelled_move_weight = 0.1;
   o.odometry_sigma = 0.5;
   o.odometry_sigma_relative = 0.0;
@@ -58,7 +58,7 @@ TEST(Pomdp, OneStepOnAHandMadeMapEqualsTheHandComputedBelief) {
 // background.
 TEST(Pomdp, PooledMassIsSpreadOverEveryNodeAndTheReachedNodesAreListed) {
   const TopoMap map = ThreeNodeLine();
-  LocalizationOptions o;
+  MotionModelOptions o;
   o.odometry_sigma_relative = 0.0;
   Drive drive;
   drive.distance = 2.0;
@@ -96,7 +96,7 @@ TEST(Pomdp, UpdateAndEntropyOverRunsOfEqualValuesEqualTheirDefinitions) {
 TEST(Pomdp, TheDrivesDirectionTellsTheEdgesApart) {
   TopoMap map = ThreeNodeLine();  // nodes on a line, 2 m apart
   for (int i = 0; i < 3; ++i) map.node(i).pose = {2.0 * i, 0.0, 0.0};
-  LocalizationOptions o;
+  MotionModelOptions o;
   o.odometry_sigma_relative = 0.0;
   Drive ahead;
   ahead.distance = 2.0;
@@ -114,7 +114,7 @@ TEST(Pomdp, TheDrivesDirectionTellsTheEdgesApart) {
 TEST(Pomdp, ADriveStartsWhereTheRobotStoodNotAtTheNodesPose) {
   TopoMap map = ThreeNodeLine();  // nodes on a line, 2 m apart
   for (int i = 0; i < 3; ++i) map.node(i).pose = {2.0 * i, 0.0, 0.0};
-  LocalizationOptions o;
+  MotionModelOptions o;
   o.odometry_sigma_relative = 0.0;
   // The robot, believed at node 0, stood 1.2 m past it and drove 0.8 m on in +x.
   Drive d;
@@ -132,7 +132,7 @@ TEST(Pomdp, ADriveStartsWhereTheRobotStoodNotAtTheNodesPose) {
 
 TEST(Pomdp, UnexplainedDriveGoesToANewPlaceOrSpreadsTheBelief) {
   const TopoMap map = ThreeNodeLine();
-  LocalizationOptions o;
+  MotionModelOptions o;
   o.odometry_sigma_relative = 0.0;
   o.odometry_sigma = 0.01;
   Drive far;
@@ -175,7 +175,7 @@ Drive BackToTheStart() {
 
 TEST(Pomdp, ANearMoveTakesTheDriveToANodeNoEdgeJoins) {
   const TopoMap map = OpenSquare();
-  const LocalizationOptions o;
+  const MotionModelOptions o;
   const BeliefPrediction p = PredictBelief(map, {0, 0, 0, 1}, BackToTheStart(), 0, o);
   double mass = 0.0;
   for (double q : p.nodes) mass += q;
@@ -192,14 +192,14 @@ TEST(Pomdp, ANodeMadeLongerAgoGetsLessOfTheNearMove) {
   TopoMap long_ago = OpenSquare();
   // The same offset, but 60 m driven since node 0 instead of 6: its pose has drifted more.
   long_ago.node(3).driven_m = 60.0;
-  const LocalizationOptions o;
+  const MotionModelOptions o;
   const BeliefPrediction near = PredictBelief(recent, {0, 0, 0, 1}, BackToTheStart(), 0, o);
   const BeliefPrediction far = PredictBelief(long_ago, {0, 0, 0, 1}, BackToTheStart(), 0, o);
   EXPECT_LT(far.nodes[0], 0.8 * near.nodes[0]);
   // What it loses goes to the other moves: a new place is now more likely.
   EXPECT_GT(far.new_place, near.new_place);
   // Without drift σ is an edge's, from the offset alone: more even than the recent map gives.
-  LocalizationOptions no_drift;
+  MotionModelOptions no_drift;
   no_drift.drift_per_metre = 0.0;
   const BeliefPrediction exact =
       PredictBelief(long_ago, {0, 0, 0, 1}, BackToTheStart(), 0, no_drift);
@@ -208,7 +208,7 @@ TEST(Pomdp, ANodeMadeLongerAgoGetsLessOfTheNearMove) {
 
 TEST(Pomdp, WithoutNearMovesAnUnjoinedNodeGetsOnlyTheUniformShare) {
   const TopoMap map = OpenSquare();
-  LocalizationOptions o;
+  MotionModelOptions o;
   o.near_move_weight = 0.0;
   const BeliefPrediction p = PredictBelief(map, {0, 0, 0, 1}, BackToTheStart(), 0, o);
   // From node 3: stay (2 m off, σ = 0.5) or the edge to node 2 (expected (2, 0), σ = 0.9), else
@@ -232,10 +232,10 @@ TEST(Pomdp, ANearMoveVaguerThanTheMaximumIsLeftOut) {
   TopoMap long_ago = OpenSquare();
   // 1000 m driven since node 0: σ = 0.5 + 0.2 · 2 + 0.015 · 994 > 15 m, above the default 10.
   long_ago.node(3).driven_m = 1000.0;
-  const LocalizationOptions o;
+  const MotionModelOptions o;
   const BeliefPrediction left_out = PredictBelief(long_ago, {0, 0, 0, 1}, BackToTheStart(), 0, o);
   EXPECT_DOUBLE_EQ(left_out.nodes[0], left_out.nodes[1]);  // the uniform share alone
-  LocalizationOptions vaguer = o;
+  MotionModelOptions vaguer = o;
   vaguer.near_move_max_sigma = 20.0;
   const BeliefPrediction kept = PredictBelief(long_ago, {0, 0, 0, 1}, BackToTheStart(), 0, vaguer);
   EXPECT_GT(kept.nodes[0], left_out.nodes[0]);  // the near move's weight, small as it is
@@ -277,7 +277,7 @@ TEST(Pomdp, ANodeGridGivesTheSamePredictionBitForBit) {
         d.has_start = trial % 2 == 0;
         d.start_x = spot(rng);
         d.start_y = spot(rng);
-        LocalizationOptions o;
+        MotionModelOptions o;
         if (trial == 5) o.near_move_max_sigma = 1e9;  // the grid's whole-map fallback
         const BeliefPrediction linear = PredictBelief(map, belief, d, first, o, 0.01);
         const BeliefPrediction gridded = PredictBelief(map, belief, d, first, o, 0.01, &grid);

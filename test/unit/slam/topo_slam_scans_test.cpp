@@ -6,8 +6,8 @@
 #include <cmath>
 #include <vector>
 
-#include "fp/slam/loop_closure_evaluation.h"
-#include "fp/slam/slam_evaluation.h"
+#include "fp/report/loop_closure_evaluation.h"
+#include "fp/report/slam_evaluation.h"
 #include "fp/slam/topo_slam.h"
 #include "fp/test/synthetic_scans.h"
 
@@ -149,10 +149,10 @@ TEST(TopoSlamScans, ANewNodeIsPlacedWhereTheWallsSayNotWhereTheDriftSays) {
     return run.map.size() == 2 ? run.map.nodes()[1].pose.x : 0.0;
   };
   TopoSlamOptions off;
-  off.localization.reframe_overlap = 2.0;      // never
-  EXPECT_NEAR(second_node_x(off), 5.0, 1e-9);  // the drift's word
+  off.localization.anchoring.reframe_overlap = 2.0;  // never
+  EXPECT_NEAR(second_node_x(off), 5.0, 1e-9);        // the drift's word
   TopoSlamOptions on;
-  on.localization.reframe_overlap = 0.7;
+  on.localization.anchoring.reframe_overlap = 0.7;
   EXPECT_NEAR(second_node_x(on), 4.0, 0.15);  // the walls'
 }
 
@@ -171,7 +171,7 @@ TEST(TopoSlamScans, LocalizesGloballyOnTheMapFromAnotherOdometryFrame) {
   // a node's position is the mean of its two visits, so an event between two nodes is up to
   // 2.25 m from the right one: 2.5 m is "at the right node".
   const auto ev =
-      EvaluateSlam(robot.map(), trace, 2.5, localization.localization.entropy_threshold);
+      EvaluateSlam(robot.map(), trace, 2.5, localization.localization.gate.entropy_threshold);
   ASSERT_TRUE(ev.has_value());
   for (const EventOutcome& o : trace) EXPECT_FALSE(o.map_written);
   const MappedGroundEvaluation& g = ev->mapped_ground;
@@ -194,7 +194,7 @@ TEST(TopoSlamScans, OnALoadedMapTheNodeNearestWhereAFitPutsTheRobotGetsItsEviden
   const auto believed = [&](bool share) {
     TopoSlamOptions options;
     options.mapping = false;
-    options.localization.share_map_scan_fits = share;
+    options.localization.scan_check.share_map_scan_fits = share;
     TopoSlam robot(options, mapped.map);
     // Another session: its odometry's frame is not the map's.
     return robot.Process(EventAt({10.0, 2.5, M_PI}, Pose2D{-3.0, 7.0, 1.0}, 10.0)).best_node;

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "fp/model/fingerprint_builder.h"
-#include "fp/slam/slam_evaluation.h"
+#include "fp/report/slam_evaluation.h"
 
 namespace fp {
 namespace {
@@ -21,8 +21,8 @@ TEST(TopoSlam, EntropyGatingBlocksMapWritesAboveAlpha) {
       map.AddNode(n);
     }
     TopoSlamOptions o;
-    o.localization.entropy_threshold = alpha;
-    o.localization.new_place_weight = 0.0;  // only the two known nodes compete
+    o.localization.gate.entropy_threshold = alpha;
+    o.localization.motion.new_place_weight = 0.0;  // only the two known nodes compete
     TopoSlam slam(o, map);
     PlaceEvent e;
     e.fingerprint = FingerprintFromSymbols("ccvvAAb", 0.8);  // both nodes match equally
@@ -46,9 +46,9 @@ double BeliefInTheBetterNode(double temperature, double evidence_features) {
     map.AddNode(n);
   }
   TopoSlamOptions o;
-  o.localization.new_place_weight = 0.0;  // only the two known nodes compete
+  o.localization.motion.new_place_weight = 0.0;  // only the two known nodes compete
   o.matching.probability_temperature = temperature;
-  o.localization.fingerprint_evidence_features = evidence_features;
+  o.localization.observation.fingerprint_evidence_features = evidence_features;
   TopoSlam slam(o, map);
   PlaceEvent e;
   e.fingerprint = FingerprintFromSymbols("ccvvAAbccvvAAbccvvAAbccvvAAb", 0.8);
@@ -119,7 +119,7 @@ TEST(TopoSlam, BuildsALoopThenLocalizesGloballyWithinAFewEvents) {
   }
   EXPECT_EQ(mapper.map().size(), static_cast<std::size_t>(n));
   EXPECT_GE(mapper.loop_closures(), 1);
-  const auto ev = EvaluateSlam(mapper.map(), trace, 2.0, o.localization.entropy_threshold);
+  const auto ev = EvaluateSlam(mapper.map(), trace, 2.0, o.localization.gate.entropy_threshold);
   ASSERT_TRUE(ev.has_value());
   EXPECT_DOUBLE_EQ(ev->node_purity, 1.0);
   EXPECT_GE(ev->accuracy, 0.95);
@@ -132,7 +132,7 @@ TEST(TopoSlam, BuildsALoopThenLocalizesGloballyWithinAFewEvents) {
   for (int k = 0; k < 8; ++k) run.push_back(localizer.Process(Visit(w, (5 + k) % n, rng, 100 + k)));
   EXPECT_EQ(localizer.map().size(), mapper.map().size());
   for (const auto& r : run) EXPECT_FALSE(r.map_written);
-  const auto lev = EvaluateSlam(localizer.map(), run, 2.0, o.localization.entropy_threshold);
+  const auto lev = EvaluateSlam(localizer.map(), run, 2.0, o.localization.gate.entropy_threshold);
   ASSERT_TRUE(lev.has_value());
   ASSERT_TRUE(lev->events_to_converge.has_value());
   EXPECT_LE(*lev->events_to_converge, 3);
@@ -154,11 +154,11 @@ TEST(TopoSlam, ThePlausibleLoopDecidesAsTheDenseLoopAligningFewerNodes) {
   std::vector<PlaceEvent> kidnapped;
   for (int k = 0; k < 10; ++k) kidnapped.push_back(Visit(w, (17 + k) % n, rng, 200 + k));
   TopoSlamOptions dense_options, sparse_options;
-  dense_options.localization.align_nodes = NodeAlignment::kAll;
-  sparse_options.localization.align_nodes = NodeAlignment::kPlausible;
+  dense_options.localization.search.align_nodes = NodeAlignment::kAll;
+  sparse_options.localization.search.align_nodes = NodeAlignment::kPlausible;
   for (TopoSlamOptions* o : {&dense_options, &sparse_options}) {
-    o->localization.new_place_sample = 8;
-    o->localization.top_k = 4;
+    o->localization.observation.new_place_sample = 8;
+    o->localization.search.top_k = 4;
   }
   TopoSlam dense(dense_options), sparse(sparse_options);
   for (std::size_t i = 0; i < tour.size(); ++i) {
@@ -200,12 +200,12 @@ TEST(TopoSlam, ASparseLoopKidnappedWhileSureSearchesTheMapAndIsRightAgain) {
   const int n = 40;
   const SyntheticWorld w = MakeLoop(rng, n);
   TopoSlamOptions o;
-  o.localization.new_place_sample = 8;
-  o.localization.top_k = 4;
+  o.localization.observation.new_place_sample = 8;
+  o.localization.search.top_k = 4;
   // Each likelihood at full strength, so that the nodes the motion model tracks after the
   // kidnapping explain the next event clearly worse than an average place (tempered, the
   // unmodelled moves alone carry it back here, without a search).
-  o.localization.fingerprint_evidence_features = 0.0;
+  o.localization.observation.fingerprint_evidence_features = 0.0;
   TopoSlam mapper(o);
   for (int i = 0; i < n; ++i) mapper.Process(Visit(w, i, rng, i));
   ASSERT_EQ(mapper.map().size(), static_cast<std::size_t>(n));
@@ -242,8 +242,8 @@ TopoMap FourPlaces() {
 
 EventOutcome PoorRevisit(NewPlaceLikelihood likelihood, double prior_count) {
   TopoSlamOptions o;
-  o.localization.new_place_likelihood = likelihood;
-  o.localization.new_place_prior_count = prior_count;
+  o.localization.observation.new_place_likelihood = likelihood;
+  o.localization.observation.new_place_prior_count = prior_count;
   // A new place as likely as a match of 0.1 per feature: every cost of this map is far above.
   o.map_update.new_node_dissimilarity = 0.1;
   TopoSlam slam(o, FourPlaces());

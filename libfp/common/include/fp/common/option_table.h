@@ -94,30 +94,59 @@ OptionField<O> BoolKey(std::string name, bool O::*member) {
   return option_detail::Field(OptionKey{std::move(name), OptionKind::kBool, {}, {}, {}}, member);
 }
 
+/// A boolean key at `(o.*part).*member`, as the real one above.
+template <class O, class Part>
+OptionField<O> BoolKey(std::string name, Part O::*part, bool Part::*member) {
+  return option_detail::Field<O, bool>(
+      OptionKey{std::move(name), OptionKind::kBool, {}, {}, {}},
+      [ part, member ](auto& o) -> auto& { return (o.*part).*member; });
+}
+
 template <class O>
 OptionField<O> StringKey(std::string name, std::string O::*member) {
   return option_detail::Field(OptionKey{std::move(name), OptionKind::kString, {}, {}, {}}, member);
 }
 
+namespace option_detail {
+
+/// An enumeration field whose value is `access(o)`, an E& (const E& for a const O).
+template <class O, class E, class Access>
+OptionField<O> EnumerationField(std::string name, Access access,
+                                std::vector<std::pair<std::string, E>> values) {
+  OptionKey key{std::move(name), OptionKind::kEnumeration, {}, {}, {}};
+  for (const auto& nv : values) key.names.push_back(nv.first);
+  const auto get = [access, values](const O& o) {
+    for (const auto& [n, v] : values) {
+      if (access(o) == v) return OptionValue(n);
+    }
+    // Not one of the names: its number, which CheckOptionValue reports.
+    return OptionValue(std::to_string(static_cast<long long>(access(o))));
+  };
+  const auto set = [access, values](O& o, const OptionValue& value) {
+    for (const auto& [n, v] : values) {
+      if (n == std::get<std::string>(value)) access(o) = v;
+    }
+  };
+  return {std::move(key), get, set};
+}
+
+}  // namespace option_detail
+
 /// An enumeration key at `member`: the INI holds one of the names, each standing for its value.
 template <class O, class E>
 OptionField<O> EnumerationKey(std::string name, E O::*member,
                               std::vector<std::pair<std::string, E>> values) {
-  OptionKey key{std::move(name), OptionKind::kEnumeration, {}, {}, {}};
-  for (const auto& nv : values) key.names.push_back(nv.first);
-  const auto get = [member, values](const O& o) {
-    for (const auto& [n, v] : values) {
-      if (o.*member == v) return OptionValue(n);
-    }
-    // Not one of the names: its number, which CheckOptionValue reports.
-    return OptionValue(std::to_string(static_cast<long long>(o.*member)));
-  };
-  const auto set = [member, values](O& o, const OptionValue& value) {
-    for (const auto& [n, v] : values) {
-      if (n == std::get<std::string>(value)) o.*member = v;
-    }
-  };
-  return {std::move(key), get, set};
+  return option_detail::EnumerationField<O, E>(
+      std::move(name), [member](auto& o) -> auto& { return o.*member; }, std::move(values));
+}
+
+/// An enumeration key at `(o.*part).*member`, as the real one above.
+template <class O, class Part, class E>
+OptionField<O> EnumerationKey(std::string name, Part O::*part, E Part::*member,
+                              std::vector<std::pair<std::string, E>> values) {
+  return option_detail::EnumerationField<O, E>(
+      std::move(name), [ part, member ](auto& o) -> auto& { return (o.*part).*member; },
+      std::move(values));
 }
 
 /// The keys of the options struct O, whose section is O::kSection.

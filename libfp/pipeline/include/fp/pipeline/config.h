@@ -11,18 +11,18 @@
 #include "fp/matching/cost_model.h"
 #include "fp/model/fingerprint_builder.h"
 #include "fp/model/uncertainty.h"
-// Extraction (issue 4): sensors → features.
+// Extraction: sensors → features.
 #include "fp/sensors/camera_options.h"
 #include "fp/sensors/extract_options.h"
 #include "fp/sensors/laser_features.h"
 #include "fp/sensors/rawlog_io.h"
 #include "fp/sensors/scan_odometry.h"
 // Localization and mapping (topo-slam).
-#include "fp/events/place_event_source.h"
-#include "fp/events/place_events.h"
+#include "fp/events/place_event_trigger.h"
+#include "fp/pipeline/place_event_source.h"
 #include "fp/sensors/place_topology.h"
 #include "fp/slam/fingerprint_update.h"
-#include "fp/slam/pomdp.h"
+#include "fp/slam/localization_options.h"
 
 namespace fp {
 
@@ -41,7 +41,7 @@ struct Config {
   PlaceEventOptions events;           ///< [events]
   ScanOdometryOptions scan_odometry;  ///< [scan_odometry]
   LocalizationOptions localization;   ///< [localization]
-  MapUpdateOptions mapping;           ///< [mapping]
+  MapUpdateOptions map_update;        ///< [mapping]
 
   /// The parts that the components take (each takes only its own options).
   PlaceExtractorOptions Extraction() const;
@@ -62,7 +62,7 @@ struct Config {
     visit(c.events);
     visit(c.scan_odometry);
     visit(c.localization);
-    visit(c.mapping);
+    visit(c.map_update);
   }
 };
 

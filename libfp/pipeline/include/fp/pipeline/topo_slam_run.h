@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "fp/pipeline/config.h"
-#include "fp/slam/slam_report.h"
+#include "fp/report/slam_report.h"
 #include "fp/slam/topo_map.h"
 #include "fp/slam/topo_slam.h"
 

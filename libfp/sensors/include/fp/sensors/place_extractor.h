@@ -1,10 +1,8 @@
 // From a sensory frame to a fingerprint (paper §2.2): the laser's and the camera's features of
 // one place, fused by fp::FingerprintBuilder ('f' where a corner and an edge coincide, 'n' in
-// the gaps). Also the distance rule for which frames are places (PlaceEventDetector; every
-// place rule of the tools is in place_event_source.h).
+// the gaps). Which frames are places is the events layer's (fp/events/).
 #pragma once
 
-#include <optional>
 #include <string>
 
 #include "fp/model/fingerprint.h"
@@ -62,19 +60,6 @@ class PlaceExtractor {
   LaserFeatureExtractor laser_;
   VisionFeatureExtractor vision_;
   FingerprintBuilder builder_;
-};
-
-/// Decides which frames are places, per ExtractOptions (stateful: feed frames in order).
-class PlaceEventDetector {
- public:
-  explicit PlaceEventDetector(const ExtractOptions& options) : options_(options) {}
-  /// True when the frame with this odometry (if any) is a place.
-  bool IsPlace(const std::optional<Pose2D>& odometry);
-
- private:
-  ExtractOptions options_;
-  std::optional<Pose2D> last_;
-  bool first_ = true;
 };
 
 }  // namespace fp

@@ -27,7 +27,6 @@
 
 #include <vector>
 
-#include "fp/common/option_table.h"
 #include "fp/model/place.h"
 #include "fp/slam/node_grid.h"
 #include "fp/slam/topo_map.h"
@@ -46,30 +45,12 @@ enum class NewPlaceLikelihood {
   kFixed,
 };
 
-/// Which nodes' fingerprints an event aligns with its own (topo_slam.h, "At scale").
-enum class NodeAlignment {
-  /// Every node, every event: the dense loop, the reference (O(nodes) alignments per event).
-  kAll,
-  /// The nodes the motion model reaches, the new-place sample, the nodes nearest the robot
-  /// and, when the robot was not sure at the previous event, the top_k of lowest cost; the
-  /// other nodes' mass is pooled (belief_floor).
-  kPlausible,
-};
-
-/// INI section [localization].
-struct LocalizationOptions : public TableOptions<LocalizationOptions> {
-  static constexpr const char* kSection = "localization";
+/// The motion model T: how the drive between two place events moves the belief (above). Keys of
+/// INI section [localization] (localization_options.h).
+struct MotionModelOptions {
   double unmodelled_move_weight = 0.1;
   double odometry_sigma = 0.5;           ///< metres
   double odometry_sigma_relative = 0.2;  ///< per metre of the candidate move
-  double place_type_agreement = 0.8;
-  /// A fingerprint's log-likelihood −cost/τ counts at most this many features' worth: an
-  /// event's fingerprint of N features takes τ·max(1, N / this). An alignment's cost sums over
-  /// its features, so it, and its spread between a revisit and another place, grow with how
-  /// many features the sensors cut the same surroundings into (a camera's edges and patches
-  /// beside two lasers' corners), while the evidence of one look at a place does not. 0: off.
-  /// 12 is about what a single 180° laser sees (its fingerprints are left as they were).
-  double fingerprint_evidence_features = 12.0;
   /// Weight of "drove to a place not in the map" among a node's moves (0: never).
   double new_place_weight = 0.1;
   /// Weight of a move to a node no edge joins, where the two nodes' poses put it (a revisit).
@@ -78,59 +59,26 @@ struct LocalizationOptions : public TableOptions<LocalizationOptions> {
   double drift_per_metre = 0.015;
   /// A near move whose σ exceeds this (metres) is left out: a pose that vague says no more
   /// than the unmodelled move does, and without the bound every tracked node's near moves
-  /// would reach every node of a large map (README, "slam/predict_comparable").
+  /// would reach every node of a large map.
   double near_move_max_sigma = 10.0;
+};
+
+/// The observation model O: the fingerprint and place type likelihoods, and what the
+/// observation of a place not in the map is as likely as. Keys of INI section [localization].
+struct ObservationOptions {
+  double place_type_agreement = 0.8;
+  /// A fingerprint's log-likelihood −cost/τ counts at most this many features' worth: an
+  /// event's fingerprint of N features takes τ·max(1, N / this). An alignment's cost sums over
+  /// its features, so it, and its spread between a revisit and another place, grow with how
+  /// many features the sensors cut the same surroundings into (a camera's edges and patches
+  /// beside two lasers' corners), while the evidence of one look at a place does not. 0: off.
+  /// 12 is about what a single 180° laser sees, so that its fingerprints keep τ itself.
+  double fingerprint_evidence_features = 12.0;
   NewPlaceLikelihood new_place_likelihood = NewPlaceLikelihood::kMapAverage;
   double new_place_prior_count = 5.0;
   /// The map average is taken over at most this many nodes, evenly spaced through the map (all
   /// of a smaller map): a sample of places, whose cost does not grow with the map.
   int new_place_sample = 64;
-  NodeAlignment align_nodes = NodeAlignment::kPlausible;
-  /// With align_nodes = plausible: the nodes of lowest fingerprint cost aligned exactly when the
-  /// robot may be lost: it was not sure at the previous event and at least lost_pooled_mass of
-  /// its belief was pooled then (the nodes it tracks explained that event little better than an
-  /// average place does: global localization, a kidnapping).
-  int top_k = 16;
-  double lost_pooled_mass = 0.01;
-  /// With align_nodes = plausible: a node whose belief falls below this is pooled — its mass
-  /// kept, spread over every node at the next prediction, as an unmodelled move is.
-  double belief_floor = 1e-6;
-  /// Scan verification (topo_slam.h): `scan_candidates` nodes (half the most probable from the
-  /// drive, half from the drive and the fingerprint) and `scan_candidates_near` more have their
-  /// surroundings aligned with the event's scan; log-likelihood += scan_weight · max(−1,
-  /// overlap − scan_overlap_neutral − d²/(2 r² scan_weight)), d the aligned distance from the
-  /// node, r = scan_place_radius; a node not checked, or whose fit the odometry rules out,
-  /// counts as −1 ("not here"). 0 candidates: off.
-  int scan_candidates = 8;
-  /// The nodes nearest the robot's position in the map's frame (poses comparable with the
-  /// odometry's: this session's, or a map's once anchored on it).
-  int scan_candidates_near = 2;
-  double scan_weight = 15.0;
-  double scan_overlap_neutral = 0.5;
-  double scan_place_radius = 0.75;  ///< metres
-  /// On a map of another session (--map-in): a fit against one of its nodes also speaks for
-  /// its other nodes, as if fitted there, with their distance from where it puts the robot:
-  /// the node nearest the robot gets the evidence of the view the robot shares best, wherever
-  /// that view was taken.
-  bool share_map_scan_fits = true;
-  /// A scan fit this good (overlap) against a node whose pose is comparable with the odometry's
-  /// re-anchors the odometry's frame where the fit puts the robot, sure of a place or not: a new
-  /// node is then placed where the map's walls say, not where the drift says (topo_slam.h).
-  /// 1 = only exact fits; values above 1 turn it off.
-  double reframe_overlap = 0.95;
-  /// On a map of another session, the first anchor's fit must be this good (overlap): its
-  /// heading comes from a search over all headings, and a wrong first anchor is never undone.
-  double first_anchor_overlap = 0.85;
-  /// Entropy threshold α (nats): the map is written only while H(b) < α.
-  double entropy_threshold = 0.5;
-  /// The drive from the last node the robot was sure of is recorded (an edge) when it is sure
-  /// again, if that was at most this many place events ago: so a loop closes even when the first
-  /// sight of the known place was not yet sure enough.
-  int max_unsure_events = 3;
-
-  void Validate() const;
-  /// Its INI keys, which TableOptions loads strictly and saves exactly.
-  static const OptionTable<LocalizationOptions>& Table();
 };
 
 /// H(p) = −Σ p log p (nats), with 0 log 0 = 0.
@@ -176,12 +124,12 @@ struct BeliefPrediction {
 /// their reach (near_move_max_sigma) instead of all; the result is the same, bit for bit.
 BeliefPrediction PredictBelief(const TopoMap& map, const std::vector<double>& belief,
                                const Drive& drive, int first_same_frame_node,
-                               const LocalizationOptions& options, double pooled = 0.0,
+                               const MotionModelOptions& options, double pooled = 0.0,
                                const NodeGrid* grid = nullptr);
 
 /// log P(observed type | node type) for one node.
 double PlaceTypeLogLikelihood(PlaceType observed, PlaceType node,
-                              const LocalizationOptions& options);
+                              const ObservationOptions& options);
 
 /// b'(s') ∝ exp(log_likelihood[s']) · prior[s'], normalised. If every product is 0 (the
 /// prior excludes every node the observation allows), the normalised likelihood alone.

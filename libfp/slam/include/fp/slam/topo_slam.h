@@ -1,13 +1,11 @@
-// The topological SLAM loop of paper §5 on place events: at each new place the robot has a
-// fingerprint, a place description, its laser scan and the odometry driven since the last
-// place; one POMDP step (pomdp.h) updates the belief over the map's nodes and over one more
-// state, "a place not in the map". That state's prior is the share of the drive that the
+// The topological SLAM loop of paper §5 on place events (events/place_event.h): at each new place
+// the robot has a fingerprint, a place description, its laser scan and the odometry driven since
+// the last place; one POMDP step (pomdp.h) updates the belief over the map's nodes and over one
+// more state, "a place not in the map". That state's prior is the share of the drive that the
 // map's moves do not explain; its likelihood is the mean of the nodes' fingerprint likelihoods
-// (or a match of dissimilarity `new_node_dissimilarity`: pomdp.h, new_place_likelihood). The
-// fingerprint of one 180° laser tells few places apart, so the most probable nodes are also
-// checked by aligning the event's scan with the scans the node was made from (its surroundings,
-// scan_alignment.h): the ICP fit and how near the node it puts the robot weigh in the
-// likelihood. A place is new when no node matches well enough for the drive. Then:
+// (or a match of dissimilarity `new_node_dissimilarity`: pomdp.h, new_place_likelihood). The most
+// probable nodes are also checked by their scans (scan_verification.h). A place is new when no
+// node matches well enough for the drive. Then:
 //   - "new place" is the most probable state: a new node (when mapping), joined by an edge to
 //     the previous node when the robot was sure of that one (at most max_unsure_events
 //     events ago); the robot is now at it;
@@ -15,17 +13,17 @@
 //     updated (fingerprint_update.h) and the drive from the previous node is recorded; a new
 //     edge between two known nodes closes a loop;
 //   - otherwise no map write: the robot keeps localizing.
-// Sure means H(b) < α with the mass on the node, not on "a place not in the map". Whenever a
-// checked node's scan fits the event's almost exactly, the odometry's frame is re-anchored where
-// the fit puts the robot (Reframe), so that new nodes are placed where the walls are.
-// At scale (align_nodes = plausible, pomdp.h): an event aligns its fingerprint exactly only with
-// the nodes the motion model reaches from the belief, an even sample of the map (which the
-// new-place likelihood averages), the nodes nearest the robot and, when the robot may be lost
-// (not sure at the previous event, with lost_pooled_mass of its belief pooled), the top_k of
-// lowest cost (MapMatcher::TopK, map_matcher.h). Every other node is taken to look like an
-// average place (the new-place likelihood) and its posterior mass is
-// pooled with that of nodes below belief_floor: kept, and spread over every node at the next
-// prediction, as an unmodelled move is. The dense loop (align_nodes = all) is the reference.
+// Sure means H(b) < α with the mass on the node, not on "a place not in the map". The odometry's
+// frame is re-anchored on the scans (odometry_frame.h), so that new nodes are placed where the
+// walls are.
+// At scale (align_nodes = plausible, localization_options.h): an event aligns its fingerprint
+// exactly only with the nodes the motion model reaches from the belief, an even sample of the map
+// (which the new-place likelihood averages), the nodes nearest the robot and, when the robot may
+// be lost (not sure at the previous event, with lost_pooled_mass of its belief pooled), the top_k
+// of lowest cost (MapMatcher::TopK, map_matcher.h). Every other node is taken to look like an
+// average place (the new-place likelihood) and its posterior mass is pooled with that of nodes
+// below belief_floor: kept, and spread over every node at the next prediction, as an unmodelled
+// move is. The dense loop (align_nodes = all) is the reference.
 // With an initial map and mapping off this is global localization from a uniform belief;
 // nodes of an initial map were made in another odometry frame, so their poses are not compared
 // with this session's drives (only the driven distance is), and their scans, when the map file
@@ -40,33 +38,19 @@
 #include <vector>
 
 #include "fp/common/truth_io.h"
-#include "fp/matching/all_rotation_alignment.h"
+#include "fp/events/place_event.h"
 #include "fp/matching/cost_model.h"
 #include "fp/matching/global_alignment.h"
 #include "fp/matching/map_matcher.h"
-#include "fp/matching/scan_alignment.h"
 #include "fp/slam/fingerprint_update.h"
+#include "fp/slam/localization_options.h"
 #include "fp/slam/node_grid.h"
+#include "fp/slam/odometry_frame.h"
 #include "fp/slam/pomdp.h"
+#include "fp/slam/scan_verification.h"
 #include "fp/slam/topo_map.h"
 
 namespace fp {
-
-/// What the robot has at one place.
-struct PlaceEvent {
-  double timestamp = 0.0;
-  /// Odometry-integrated pose at the event (odometry frame).
-  Pose2D odometry;
-  Fingerprint fingerprint;
-  PlaceDescription place;
-  /// The merged laser scan at the event (robot frame); empty without lasers.
-  PlaceScan scan;
-  /// The scans of the last few metres driven, in the same frame (scan_odometry.h): what a new
-  /// node keeps to verify later visits; empty: the scan.
-  PlaceScan surroundings;
-  /// Ground truth, for evaluation only (never used by the loop's decisions).
-  std::optional<TruthRecord> truth;
-};
 
 struct TopoSlamOptions {
   bool mapping = true;  ///< false: localization only, the map is never written
@@ -117,15 +101,6 @@ class TopoSlam {
   std::uint64_t map_searches() const { return map_searches_; }
 
  private:
-  /// A node's scan checked against an event's: where it puts the robot and its evidence
-  /// (the log-likelihood term / scan_weight; > 0: the robot is at the node).
-  struct Verification {
-    ScanAlignment alignment;
-    double evidence = 0.0;
-  };
-  /// The nodes whose scans an event checked, in node order (a few of the map's: a dense
-  /// per-node array would be most of a tracking event's cost at 100,000 nodes).
-  using Verifications = std::map<std::size_t, Verification>;
   /// The POMDP step of one event: the posterior over the nodes and over "a place not in the
   /// map", its entropy (over both), each node's matching cost and scan verification.
   struct Localization {
@@ -135,7 +110,7 @@ class TopoSlam {
     std::vector<double> costs;   ///< of the nodes aligned (NaN elsewhere)
     std::vector<int> rotations;  ///< their best rotations
     std::vector<char> aligned;   ///< whether each node's fingerprint was aligned exactly
-    Verifications alignments;
+    ScanVerifications alignments;
   };
   /// `search_all`: also align the top_k nodes of lowest cost (align_nodes = plausible): the
   /// robot may be lost.
@@ -145,8 +120,6 @@ class TopoSlam {
   void AlignNode(std::size_t s, const MapQuery& query, Localization& loc) const;
   // Aligns the top_k nodes of lowest cost (MapMatcher::TopK: nodes skipped by lower bounds).
   void AlignLowestCosts(const MapQuery& query, Localization& loc) const;
-  // The nodes with scans whose poses are comparable with the odometry's, nearest `robot`.
-  std::vector<std::size_t> NearestNodes(const Pose2D& robot, std::size_t count) const;
   // After an event, align_nodes = plausible: the mass of the nodes not aligned or below
   // belief_floor moves to the pool.
   void PoolUnlikelyNodes(const std::vector<char>& aligned);
@@ -166,40 +139,18 @@ class TopoSlam {
   // nodes in `sample` (pomdp.h, new_place_likelihood).
   double NewPlaceLogLikelihood(const PlaceEvent& event, const std::vector<double>& log_likelihood,
                                const std::vector<std::size_t>& sample) const;
-  // Adds to `log_likelihood` the scan verification of the most probable aligned nodes (pomdp.h).
-  Verifications VerifyByScans(const PlaceEvent& event, const std::vector<double>& prior,
-                              const std::vector<char>& aligned,
-                              std::vector<double>& log_likelihood) const;
-  // Each scan fit against a node of the loaded map also speaks for the map's `eligible` nodes
-  // near where it puts the robot, with the evidence of its overlap at their distance, where
-  // that is better (share_map_scan_fits).
-  void ShareScanFits(const std::vector<std::size_t>& eligible, Verifications& verified,
-                     std::vector<double>& evidence) const;
-  // ICP of the event's scan against node `s` (of a comparable pose) from the odometry's guess
-  // (and, where the drift may exceed a place, from around it): the best fit the drift allows.
-  std::optional<ScanAlignment> AlignWithinDrift(std::size_t s, const PreparedScan& query,
-                                                const Pose2D& guess) const;
-  // The robot is sure it is at `node`, where the scans put it: the odometry's frame is
-  // re-anchored there, so the drift since is forgotten (and, the first time on a map of another
-  // session, the map's poses become comparable with the odometry's).
-  void Anchor(int node, const ScanAlignment& at_node, const Pose2D& odometry);
-  // Where one of the checked nodes' scans fits the event's almost exactly
-  // (reframe_overlap), the odometry's frame is re-anchored there, whatever the belief: the
-  // metric part of the map then stays consistent even through places that become new nodes.
-  void Reframe(const PlaceEvent& event, const Localization& loc);
-  // An odometry reading in the map's frame.
-  Pose2D MapPose(const Pose2D& odometry) const { return ComposePose(map_from_odometry_, odometry); }
-  // Nodes from here on have poses comparable with MapPose: all once anchored, else this
-  // session's.
-  int FirstComparableNode() const { return anchored_ ? 0 : first_session_node_; }
+  // The scan check's view of this event (scan_verification.h).
+  ScanCheckQuery ScanQuery(const PlaceEvent& event) const;
+  // The robot is sure it is at `node`: where the node's scan fit puts it, the odometry's frame
+  // is re-anchored (odometry_frame.h) and the drift is counted from the node's making.
+  void AnchorOnNode(int node, const Localization& loc, const Pose2D& odometry);
 
   TopoSlamOptions options_;
   GlobalAlignment matcher_;  ///< paths for the map update
   /// The nodes' fingerprints, prepared for exact costs and the top-k (the same costs, fast;
   /// the fingerprints themselves are the map's, not copied).
   MapMatcher nodes_by_fingerprint_;
-  ScanAligner scans_;  ///< ICP of an event's scan against a node's
-  std::vector<std::unique_ptr<PreparedScan>> node_scans_;  ///< per node, ready to align
+  ScanVerifier scans_;  ///< the nodes' scans, checked against an event's
   /// The nodes from FirstComparableNode() on, by cell: the prediction's near moves (pomdp.h).
   NodeGrid near_grid_;
   double driven_ = 0.0;  ///< metres driven between this session's events
@@ -213,11 +164,9 @@ class TopoSlam {
   std::optional<Pose2D> last_odometry_;
   int last_node_ = -1;          ///< node of the previous event when the robot was sure of it
   int first_session_node_ = 0;  ///< nodes from here on were made in this session
-  /// map pose = map_from_odometry_ ⊕ odometry; identity until the first anchor.
-  Pose2D map_from_odometry_;
-  bool anchored_ = true;       ///< false on a map of another session until the robot is sure on it
-  int last_node_event_ = -1;   ///< the event at which the robot was last sure (of last_node_)
-  Pose2D last_node_odometry_;  ///< and its odometry then
+  OdometryFrame frame_;         ///< where the odometry lies in the map's frame
+  int last_node_event_ = -1;    ///< the event at which the robot was last sure (of last_node_)
+  Pose2D last_node_odometry_;   ///< and its odometry then
 };
 
 }  // namespace fp

@@ -1,4 +1,4 @@
-#include "fp/slam/slam_evaluation.h"
+#include "fp/report/slam_evaluation.h"
 
 #include <gtest/gtest.h>
 

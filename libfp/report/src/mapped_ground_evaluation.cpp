@@ -1,8 +1,8 @@
-#include "fp/slam/mapped_ground_evaluation.h"
+#include "fp/report/mapped_ground_evaluation.h"
 
 #include <cmath>
 
-#include "fp/slam/slam_evaluation.h"
+#include "fp/report/node_truth.h"
 
 namespace fp {
 namespace {

@@ -1,4 +1,4 @@
-#include "fp/slam/map_drawing.h"
+#include "fp/report/map_drawing.h"
 
 namespace fp {
 

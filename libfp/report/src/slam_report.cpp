@@ -1,4 +1,4 @@
-#include "fp/slam/slam_report.h"
+#include "fp/report/slam_report.h"
 
 #include <cstdio>
 #include <type_traits>

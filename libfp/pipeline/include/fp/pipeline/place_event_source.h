@@ -3,7 +3,8 @@
 // the ones another sees. The rule is [extract] place_mode (extract_options.h):
 //   - "frame": every sensory frame;
 //   - "distance": the first frame, then every place_distance_m metres of odometry;
-//   - "events": topo-slam's place events ([events], place_events.h): a travel distance, or a
+//   - "events": topo-slam's place events ([events], events/place_event_trigger.h): a travel
+//   distance, or a
 //     change of the place type the lasers see, or (optionally) a dissimilar fingerprint.
 // topo-slam always uses "events". The place description (place type, doors; place_topology.h)
 // is computed for every frame in "events" mode (the rule needs it) and, in the others, for the
@@ -15,7 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "fp/events/place_events.h"
+#include "fp/events/place_event_detector.h"
+#include "fp/events/place_event_trigger.h"
 #include "fp/matching/cost_model.h"
 #include "fp/model/fingerprint.h"
 #include "fp/model/place.h"

@@ -1,4 +1,4 @@
-#include "fp/slam/map_scene.h"
+#include "fp/report/map_scene.h"
 
 #include <mrpt/io/CMemoryStream.h>
 #include <mrpt/opengl/CAxis.h>
@@ -19,8 +19,8 @@
 
 #include "fp/common/atomic_file.h"
 #include "fp/common/gzip_bytes.h"
-#include "fp/slam/map_drawing.h"
-#include "fp/slam/slam_evaluation.h"
+#include "fp/report/map_drawing.h"
+#include "fp/report/node_truth.h"
 
 namespace fp {
 namespace {

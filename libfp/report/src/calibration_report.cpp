@@ -1,4 +1,4 @@
-#include "fp/calibration/calibration_report.h"
+#include "fp/report/calibration_report.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,9 +9,9 @@
 #include <opencv2/imgproc.hpp>
 #include <tuple>
 
-#include "fp/common/chart.h"
 #include "fp/common/error.h"
 #include "fp/common/json_writer.h"
+#include "fp/report/chart.h"
 
 namespace fp {
 namespace {

@@ -1,4 +1,5 @@
-#include "fp/slam/slam_report.h"
+#include "fp/report/slam_report.h"
+#include "fp/report/slam_plots.h"
 
 #include <gtest/gtest.h>
 

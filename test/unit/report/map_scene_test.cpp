@@ -1,4 +1,4 @@
-#include "fp/slam/map_scene.h"
+#include "fp/report/map_scene.h"
 
 #include <gtest/gtest.h>
 

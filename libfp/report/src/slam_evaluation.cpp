@@ -1,8 +1,10 @@
-#include "fp/slam/slam_evaluation.h"
+#include "fp/report/slam_evaluation.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
+
+#include "fp/report/node_truth.h"
 
 namespace fp {
 namespace {
@@ -75,18 +77,6 @@ void EvaluatePurity(const TopoMap& map, double radius, SlamEvaluation& ev) {
 }
 
 }  // namespace
-
-std::optional<Pose2D> NodeTruthPosition(const MapNode& node) {
-  if (node.truth_poses.empty()) return std::nullopt;
-  Pose2D mean;
-  for (const Pose2D& p : node.truth_poses) {
-    mean.x += p.x;
-    mean.y += p.y;
-  }
-  mean.x /= static_cast<double>(node.truth_poses.size());
-  mean.y /= static_cast<double>(node.truth_poses.size());
-  return mean;
-}
 
 std::optional<SlamEvaluation> EvaluateSlam(const TopoMap& map,
                                            const std::vector<EventOutcome>& trace, double radius,

@@ -1,4 +1,4 @@
-#include "fp/calibration/calibration_report.h"
+#include "fp/report/calibration_report.h"
 
 #include <gtest/gtest.h>
 

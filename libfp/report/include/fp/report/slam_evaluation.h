@@ -21,8 +21,8 @@
 #include <optional>
 #include <vector>
 
-#include "fp/slam/loop_closure_evaluation.h"
-#include "fp/slam/mapped_ground_evaluation.h"
+#include "fp/report/loop_closure_evaluation.h"
+#include "fp/report/mapped_ground_evaluation.h"
 #include "fp/slam/topo_map.h"
 #include "fp/slam/topo_slam.h"
 
@@ -51,8 +51,5 @@ std::optional<SlamEvaluation> EvaluateSlam(const TopoMap& map,
                                            const std::vector<EventOutcome>& trace, double radius,
                                            double entropy_threshold,
                                            const LoopClosureOptions& loop_closure = {});
-
-/// Mean true position of a node's merged places; std::nullopt when it has none.
-std::optional<Pose2D> NodeTruthPosition(const MapNode& node);
 
 }  // namespace fp

@@ -1,43 +1,16 @@
-// What topo-slam writes for people and scripts: the per-event trace (CSV), the report (JSON and
-// text) and the two pictures (map.png, entropy.png). Schemas in README "topo-slam".
+// The pictures of a topo-slam run: map.png (the map beside the true trajectory) and entropy.png
+// (the belief's entropy and the best node's probability over the events), as PNG bytes.
 #pragma once
 
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
-#include "fp/slam/slam_evaluation.h"
 #include "fp/slam/topo_map.h"
 #include "fp/slam/topo_slam.h"
 
 namespace fp {
-
-/// Seconds spent per stage, in the order the stages ran.
-using StageTimings = std::vector<std::pair<std::string, double>>;
-
-struct SlamRunSummary {
-  std::string input;
-  int events = 0;
-  int loop_closures = 0;
-  int map_writes = 0;
-  int frames = 0;              ///< sensory frames read
-  int frames_with_scans = 0;   ///< of them, with a 2D laser scan
-  int frames_with_images = 0;  ///< with a camera image
-  std::optional<SlamEvaluation> evaluation;
-  double accuracy_radius = 2.0;
-  StageTimings timings;
-};
-
-/// trace.csv: a header line, then one line per event (README "trace.csv").
-std::string FormatTraceCsv(const std::vector<EventOutcome>& trace);
-
-/// report.json.
-std::string FormatSlamReportJson(const TopoMap& map, const SlamRunSummary& summary);
-
-/// report.txt (the same for people).
-std::string FormatSlamReportText(const TopoMap& map, const SlamRunSummary& summary);
 
 /// A floor plan to draw under the truth panel of map.png: its dark pixels are walls; pixel
 /// (col, row) covers [col, col + 1) × [rows − 1 − row, rows − row) · `resolution` metres (the

@@ -1,4 +1,4 @@
-// The two pictures of slam_report.h, drawn with OpenCV on the charts of fp/common/chart.h.
+// The two pictures of slam_plots.h, drawn with OpenCV on the charts of fp/report/chart.h.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,10 +13,11 @@
 #include <utility>
 #include <vector>
 
-#include "fp/common/chart.h"
 #include "fp/common/error.h"
-#include "fp/slam/map_drawing.h"
-#include "fp/slam/slam_report.h"
+#include "fp/report/chart.h"
+#include "fp/report/map_drawing.h"
+#include "fp/report/node_truth.h"
+#include "fp/report/slam_plots.h"
 
 namespace fp {
 namespace {

@@ -1,4 +1,4 @@
-#include "fp/events/place_events.h"
+#include "fp/events/place_event_trigger.h"
 
 #include <cmath>
 

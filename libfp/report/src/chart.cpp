@@ -1,4 +1,4 @@
-#include "fp/common/chart.h"
+#include "fp/report/chart.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "fp/slam/loop_closure_evaluation.h"
+#include "fp/report/loop_closure_evaluation.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "fp/events/place_event_source.h"
+#include "fp/pipeline/place_event_source.h"
 
 #include <chrono>
 #include <vector>
@@ -15,11 +15,6 @@ double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-ExtractOptions WithMode(ExtractOptions options, std::optional<PlaceMode> mode) {
-  if (mode) options.place_mode = *mode;
-  return options;
-}
-
 }  // namespace
 
 PlaceEventSource::PlaceEventSource(const PlaceEventSourceOptions& options,
@@ -27,7 +22,7 @@ PlaceEventSource::PlaceEventSource(const PlaceEventSourceOptions& options,
     : options_(options),
       mode_(mode.value_or(options.extraction.extract.place_mode)),
       extractor_(options.extraction),
-      detector_(WithMode(options.extraction.extract, mode)),
+      detector_(mode_ == PlaceMode::kEveryFrame, options.extraction.extract.place_distance_m),
       trigger_(options.events, options.matching) {}
 
 PlaceDescription PlaceEventSource::Describe(const SensorFrame& frame) {
