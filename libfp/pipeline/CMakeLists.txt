@@ -1,7 +1,8 @@
 # The tools' configuration (one INI, a section per component) and their runs.
 fp_layer(pipeline
   SOURCES config.cpp place_event_source.cpp extraction_run.cpp topo_slam_run.cpp
-  DEPS fp_sensors fp_events fp_slam fp_evaluation fp_report)
+          calibration_run.cpp
+  DEPS fp_sensors fp_events fp_slam fp_evaluation fp_calibration fp_report)
 # Two INI files compiled in, so that an installed tool needs no source tree; re-generated when
 # either changes. The commented defaults, apps/topo-slam/topo-slam.ini (DefaultConfigText in
 # config.h): the base that fp-calibrate writes its fit into when no -c is given. The profile for

@@ -13,7 +13,7 @@
 
 #include "fp/common/error.h"
 #include "fp/evaluation/appearance_histogram.h"
-#include "fp/evaluation/place_recognition.h"
+#include "fp/evaluation/recognition_protocol.h"
 #include "fp/matching/matcher.h"
 #include "fp/pipeline/config.h"
 #include "fp/pipeline/extraction_run.h"

@@ -14,8 +14,12 @@
 #include <set>
 
 #include "fp/common/atomic_file.h"
+#include "fp/evaluation/baseline_rows.h"
 #include "fp/evaluation/place_descriptor.h"
-#include "fp/evaluation/place_recognition.h"
+#include "fp/evaluation/rankers.h"
+#include "fp/evaluation/recognition_protocol.h"
+#include "fp/evaluation/recognition_report.h"
+#include "fp/evaluation/recognition_sets.h"
 #include "fp/evaluation/sift_descriptors.h"
 #include "fp/matching/matcher.h"
 #include "fp/model/fingerprint_io.h"

@@ -7,6 +7,7 @@ add_library(fp_test_support STATIC
   src/box_worlds.cpp
   src/extracted_like_fingerprints.cpp
   src/hand_made_maps.cpp
+  src/labelled_fingerprints.cpp
   src/launch_app.cpp
   src/noisy_copies.cpp
   src/random_fingerprints.cpp

@@ -55,7 +55,8 @@ fp_unit_tests(slam
   map_graph_test.cpp
 )
 fp_unit_tests(events place_event_trigger_test.cpp place_event_detector_test.cpp)
-fp_unit_tests(evaluation place_recognition_test.cpp appearance_histogram_test.cpp
+fp_unit_tests(evaluation recognition_protocol_test.cpp rankers_test.cpp recognition_sets_test.cpp
+  recognition_report_test.cpp appearance_histogram_test.cpp
   fourier_signature_test.cpp place_descriptor_test.cpp visual_vocabulary_test.cpp
   bag_of_words_test.cpp)
 fp_unit_tests(calibration experience_test.cpp calibration_test.cpp discriminative_fit_test.cpp)
@@ -63,7 +64,7 @@ target_compile_definitions(fp_calibration_tests PRIVATE
   FP_CALIBRATION_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/calibration/data")
 fp_unit_tests(report slam_report_test.cpp slam_evaluation_test.cpp loop_closure_evaluation_test.cpp
   map_scene_test.cpp calibration_report_test.cpp)
-# Synthetic box worlds and the small_office demo world (issue 3).
+# Synthetic box worlds and the small_office demo world.
 fp_unit_tests(simulation
   floorplan_world_test.cpp
   laser_simulator_test.cpp

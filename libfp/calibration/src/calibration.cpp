@@ -27,8 +27,8 @@ T SmoothClamp01(const T& t, double k) {
 }
 
 // Written for either sign so that exp never overflows: under autodiff a Jet of exp(−x) = inf
-// has the derivative inf/inf = NaN, on which Ceres' line search aborts the process (an
-// office_c tour of 518 frames did, its step reaching p ≈ −800).
+// has the derivative inf/inf = NaN, on which Ceres' line search aborts the process
+// (docs/results.md "Calibration").
 template <typename T>
 T Sigmoid(const T& x) {
   using std::exp;

@@ -13,6 +13,8 @@
 #include <map>
 #include <thread>
 
+#include "fp/calibration/experience.h"
+#include "fp/evaluation/recognition_protocol.h"
 #include "fp/matching/global_alignment.h"
 #include "fp/matching/heading_window.h"
 
@@ -35,9 +37,9 @@ struct TypeRange {
 };
 
 // The costs the fit moves (each as its logarithm), τ among them; the cross-modality cost is the
-// unit. Every parameter costs a full evaluation per gradient, so only those that paid are here:
-// on the office_a tour the appearance cost's gradient was zero, and adding the virtual-partial,
-// segment-end and hue-step costs changed Table 1 on the other plans by −0.3 points (mean).
+// unit. Every parameter costs a full evaluation per gradient, so only those that pay are here; the
+// appearance, virtual-partial, segment-end and hue-step costs do not raise Table 1
+// (docs/results.md "Calibration").
 struct FittedCost {
   const char* key;
   double CostOptions::*member;
@@ -102,9 +104,10 @@ class Layout {
   std::vector<TypeRange> types_;
 };
 
-// The Table 1 protocol over a drive: references (the first fingerprint of each place) and
-// queries (each later fingerprint of a place), by position in the sequence, and whether the
-// heading is known (radians; unset: all rotations).
+// The Table 1 protocol over a drive (SplitFirstPerLabel, recognition_protocol.h): references
+// (the first fingerprint of each place) and queries (each later fingerprint of a place, here
+// those at positions from `from` to `to`), by position in the sequence, and whether the heading
+// is known (radians; unset: all rotations).
 struct Protocol {
   std::vector<std::size_t> references;  // one per place
   std::vector<std::size_t> queries;
@@ -114,20 +117,14 @@ struct Protocol {
 
 Protocol MakeProtocol(const std::vector<std::string>& place_of, std::size_t from, std::size_t to,
                       std::optional<double> heading_window) {
+  const FirstPerLabelSplit split = SplitFirstPerLabel(place_of);
   Protocol p;
   p.heading_window = heading_window;
-  std::map<std::string, int> place_index;
-  for (std::size_t i = 0; i < place_of.size(); ++i) {
-    if (place_of[i].empty() || place_index.count(place_of[i])) continue;
-    place_index[place_of[i]] = static_cast<int>(p.references.size());
-    p.references.push_back(i);
-  }
-  for (std::size_t i = from; i < std::min(to, place_of.size()); ++i) {
-    if (place_of[i].empty()) continue;
-    const int own = place_index[place_of[i]];
-    if (p.references[static_cast<std::size_t>(own)] == i) continue;
-    p.queries.push_back(i);
-    p.own.push_back(own);
+  p.references = split.references;
+  for (std::size_t k = 0; k < split.queries.size(); ++k) {
+    if (split.queries[k] < from || split.queries[k] >= to) continue;
+    p.queries.push_back(split.queries[k]);
+    p.own.push_back(split.own[k]);
   }
   return p;
 }
@@ -179,7 +176,6 @@ RecognitionScore Score(const std::vector<Fingerprint>& sequence, const Protocol&
   int scored = 0;  // queries whose own place has a finite cost
   for (std::size_t q = 0; q < protocol.queries.size(); ++q) {
     const Fingerprint& query = get(protocol.queries[q]);
-    double best_other = inf;
     for (std::size_t r = 0; r < protocol.references.size(); ++r) {
       const Fingerprint& reference = get(protocol.references[r]);
       const std::size_t pair = q * protocol.references.size() + r;
@@ -203,16 +199,12 @@ RecognitionScore Score(const std::vector<Fingerprint>& sequence, const Protocol&
       } else {
         cost[r] = ga.Cost(reference, query);
       }
-      if (static_cast<int>(r) != protocol.own[q]) best_other = std::min(best_other, cost[r]);
     }
     const double own = cost[static_cast<std::size_t>(protocol.own[q])];
     if (!std::isfinite(own)) continue;  // wrong whatever the parameters: not in the mean
-    // log Σ exp(−c/τ), shifted by the smallest cost for range (own is finite, so is c_min).
-    const double c_min = *std::min_element(cost.begin(), cost.end());
-    double sum = 0.0;
-    for (double c : cost) sum += std::exp(-(c - c_min) / tau);
-    s.mean_log_probability += -(own - c_min) / tau - std::log(sum);
-    s.top1 += own <= best_other ? 1.0 : 0.0;
+    s.mean_log_probability +=
+        OwnLogProbability(cost, static_cast<std::size_t>(protocol.own[q]), tau);
+    s.top1 += RankedFirst(cost, static_cast<std::size_t>(protocol.own[q])) ? 1.0 : 0.0;
     ++scored;
   }
   s.queries = static_cast<int>(protocol.queries.size());
@@ -338,51 +330,6 @@ class EarlyStopping : public ceres::IterationCallback {
 };
 
 }  // namespace
-
-std::vector<std::string> PlacesByPose(const std::vector<Fingerprint>& sequence, double radius) {
-  std::vector<std::string> out(sequence.size());
-  std::vector<std::size_t> firsts;
-  for (std::size_t i = 0; i < sequence.size(); ++i) {
-    const auto& a = sequence[i].pose;
-    if (!a) continue;
-    double best = radius;
-    int place = -1;
-    for (std::size_t k = 0; k < firsts.size(); ++k) {
-      const auto& b = *sequence[firsts[k]].pose;
-      const double d = std::hypot(a->x - b.x, a->y - b.y);
-      if (d <= best) best = d, place = static_cast<int>(k);
-    }
-    if (place < 0) {
-      place = static_cast<int>(firsts.size());
-      firsts.push_back(i);
-    }
-    out[i] = "place_" + std::to_string(place);
-  }
-  return out;
-}
-
-Fingerprint RecomputedUncertainty(const Fingerprint& f, const UncertaintyModel& before,
-                                  const UncertaintyModel& after) {
-  Fingerprint out = f;
-  for (Feature& x : out.features) {
-    switch (x.type()) {
-      case FeatureType::kVerticalEdge:
-      case FeatureType::kHue:
-      case FeatureType::kCorner:
-      case FeatureType::kSegmentEnd:
-        x.u = after.ForFeature(x.symbol, x.value);
-        break;
-      case FeatureType::kVirtual:
-        x.u = std::clamp(
-            x.u + 0.5 * (after.ForFeature('c', x.value) - before.ForFeature('c', x.value)), 0.0,
-            1.0);
-        break;
-      default:
-        break;
-    }
-  }
-  return out;
-}
 
 RecognitionScore ScoreRecognition(const std::vector<Fingerprint>& sequence,
                                   const std::vector<std::string>& place_of, std::size_t from,

@@ -86,4 +86,49 @@ void HoldOut(const std::vector<ReobservationSample>& samples, double fraction,
   for (const auto& s : samples) (s.revisit >= first_held ? held_out : fit).push_back(s);
 }
 
+std::vector<std::string> PlacesByPose(const std::vector<Fingerprint>& sequence, double radius) {
+  std::vector<std::string> out(sequence.size());
+  std::vector<std::size_t> firsts;
+  for (std::size_t i = 0; i < sequence.size(); ++i) {
+    const auto& a = sequence[i].pose;
+    if (!a) continue;
+    double best = radius;
+    int place = -1;
+    for (std::size_t k = 0; k < firsts.size(); ++k) {
+      const auto& b = *sequence[firsts[k]].pose;
+      const double d = std::hypot(a->x - b.x, a->y - b.y);
+      if (d <= best) best = d, place = static_cast<int>(k);
+    }
+    if (place < 0) {
+      place = static_cast<int>(firsts.size());
+      firsts.push_back(i);
+    }
+    out[i] = "place_" + std::to_string(place);
+  }
+  return out;
+}
+
+Fingerprint RecomputedUncertainty(const Fingerprint& f, const UncertaintyModel& before,
+                                  const UncertaintyModel& after) {
+  Fingerprint out = f;
+  for (Feature& x : out.features) {
+    switch (x.type()) {
+      case FeatureType::kVerticalEdge:
+      case FeatureType::kHue:
+      case FeatureType::kCorner:
+      case FeatureType::kSegmentEnd:
+        x.u = after.ForFeature(x.symbol, x.value);
+        break;
+      case FeatureType::kVirtual:
+        x.u = std::clamp(
+            x.u + 0.5 * (after.ForFeature('c', x.value) - before.ForFeature('c', x.value)), 0.0,
+            1.0);
+        break;
+      default:
+        break;
+    }
+  }
+  return out;
+}
+
 }  // namespace fp

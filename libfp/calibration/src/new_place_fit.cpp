@@ -11,6 +11,7 @@
 #include <map>
 #include <thread>
 
+#include "fp/calibration/experience.h"
 #include "fp/matching/global_alignment.h"
 #include "fp/matching/matcher.h"
 

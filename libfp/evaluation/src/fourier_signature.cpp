@@ -85,9 +85,9 @@ double FourierSignatureDistance(const std::vector<float>& a, const std::vector<f
   if (a.size() != b.size()) throw Error("Fourier signature sizes differ");
   const int bands = BandCount(a, stored_coefficients);
   const int used = UsedCoefficients(stored_coefficients, coefficients);
-  // The paper's dissimilarity: the DC term (the band's mean grey) included and nothing
-  // normalised. Dividing by the DC term to cancel exposure was tried and did worse on real
-  // photos (README "fp-eval").
+  // The paper's dissimilarity: the DC term (the band's mean grey) included and nothing normalised.
+  // Dividing by the DC term would cancel exposure, but it ranks real photos worse
+  // (README "fp-eval").
   double sum = 0.0;
   for (int band = 0; band < bands; ++band) {
     for (int k = 0; k < used; ++k) {

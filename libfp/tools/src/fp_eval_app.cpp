@@ -9,7 +9,11 @@
 
 #include "fp/common/atomic_file.h"
 #include "fp/common/error.h"
-#include "fp/evaluation/place_recognition.h"
+#include "fp/evaluation/baseline_rows.h"
+#include "fp/evaluation/rankers.h"
+#include "fp/evaluation/recognition_protocol.h"
+#include "fp/evaluation/recognition_report.h"
+#include "fp/evaluation/recognition_sets.h"
 #include "fp/pipeline/config.h"
 #include "fp/tools/apps.h"
 

@@ -3,6 +3,7 @@
 // to their own place, keeps the held-out part no worse and every bound in its range. The
 // new-place fit (fp/calibration/new_place_fit.h) on a drive that meets new places throughout.
 #include "fp/calibration/discriminative_fit.h"
+#include "fp/calibration/experience.h"
 #include "fp/calibration/new_place_fit.h"
 
 #include <gtest/gtest.h>

@@ -8,7 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "fp/common/error.h"
-#include "fp/evaluation/place_recognition.h"
+#include "fp/evaluation/rankers.h"
 #include "fp/model/feature.h"
 #include "fp/sensors/panorama.h"
 

@@ -8,7 +8,7 @@
 // solves (4, 16, 64) so that the final fit is that of the hinged model; likelihoods reported
 // are of the exact, hinged model. Constraints by construction: the ramp lies inside the range
 // of values the experience covers, [lo, hi] (a bound outside it is not supported by any sample,
-// and the likelihood alone drove corner low bounds to −15 m and edge low bounds to −109):
+// and the likelihood alone drives low bounds far out of it: docs/results.md "Calibration"):
 // low = lo + (hi − lo) σ(p0), high = low + (hi − low) σ(p1), so lo < low < high < hi; when
 // min/max are fitted, max = σ(b), min = max · σ(a), so 0 <= min < max <= 1. Values are
 // standardised (mean 0, standard deviation 1) for the solver and mapped back.

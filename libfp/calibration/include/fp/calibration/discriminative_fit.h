@@ -81,18 +81,6 @@ struct DiscriminativeResult {
   std::vector<std::pair<std::string, std::string>> fitted_keys;
 };
 
-/// The place of each fingerprint of a drive from its pose: the first fingerprint starts a
-/// place; each later one joins the place whose first fingerprint lies within `radius` (the
-/// nearest), or starts a new one. "" for a fingerprint without a pose.
-std::vector<std::string> PlacesByPose(const std::vector<Fingerprint>& sequence, double radius);
-
-/// The fingerprints' u recomputed from their extraction values under `model` (what extraction
-/// with that model would have given): edges, hues, corners and segment ends through
-/// ForFeature; a virtual feature 'f' moves by half its corner's change (its edge's value is
-/// not kept); beacons and empty space keep theirs.
-Fingerprint RecomputedUncertainty(const Fingerprint& f, const UncertaintyModel& before,
-                                  const UncertaintyModel& after);
-
 /// The Table 1 score of `parameters` on the queries of `sequence` (places `place_of`) from
 /// position `from` to `to` (references: the first fingerprint of each place anywhere), over all
 /// rotations or within `heading_window` radians of the poses' difference.
@@ -112,10 +100,10 @@ struct RecognitionCandidate {
 
 /// The index of the candidate the held-out queries support: the first of those that recognise
 /// most of them (top-1, the user's outcome). A later candidate must recognise more than an
-/// earlier one to be kept — a likelier own place (the fit's objective, only a smooth stand-in
-/// for top-1) is not enough: on the shared plans, fits that raised the held-out log-probability
-/// but recognised no more held-out queries lost up to 23 points of Table 1 (docs/design.md
-/// "Keeping a fit only when it recognises more"). Precondition: not empty.
+/// earlier one to be kept — a likelier own place (the fit's objective, only a smooth stand-in for
+/// top-1) is not enough: a fit that raises the held-out log-probability but recognises no more
+/// held-out queries can lose much of Table 1 (docs/results.md "Calibration";
+/// docs/design.md "Keeping a fit only when it recognises more"). Precondition: not empty.
 std::size_t MostRecognising(const std::vector<RecognitionCandidate>& candidates);
 
 /// Fits from the queries before position `held_out_from` and stops early on those after it.

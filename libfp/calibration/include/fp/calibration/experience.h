@@ -10,13 +10,19 @@
 // (so that a pass is not "re-observed" by the very next frame of the same drive-by). The poses
 // are the truth's when a truth file gave them, else the odometry's: a fingerprint without a
 // pose (a rawlog's first frame, before any odometry) is no pass of any place.
+//
+// What the discriminative fit (discriminative_fit.h) learns from is experience too: the place of
+// each fingerprint of a drive (PlacesByPose, or the truth's rooms) and the fingerprints' u as
+// another uncertainty model would have extracted them (RecomputedUncertainty).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "fp/calibration/calibration.h"
 #include "fp/matching/cost_model.h"
 #include "fp/model/fingerprint.h"
+#include "fp/model/uncertainty.h"
 
 namespace fp {
 
@@ -39,5 +45,17 @@ std::vector<ReobservationSample> CollectExperience(const std::vector<Fingerprint
 /// random split would score the fit on copies of its own data. Fraction 0: nothing held out.
 void HoldOut(const std::vector<ReobservationSample>& samples, double fraction,
              std::vector<ReobservationSample>& fit, std::vector<ReobservationSample>& held_out);
+
+/// The place of each fingerprint of a drive from its pose: the first fingerprint starts a
+/// place; each later one joins the place whose first fingerprint lies within `radius` (the
+/// nearest), or starts a new one. "" for a fingerprint without a pose.
+std::vector<std::string> PlacesByPose(const std::vector<Fingerprint>& sequence, double radius);
+
+/// The fingerprints' u recomputed from their extraction values under `model` (what extraction
+/// with that model would have given): edges, hues, corners and segment ends through
+/// ForFeature; a virtual feature 'f' moves by half its corner's change (its edge's value is
+/// not kept); beacons and empty space keep theirs.
+Fingerprint RecomputedUncertainty(const Fingerprint& f, const UncertaintyModel& before,
+                                  const UncertaintyModel& after);
 
 }  // namespace fp

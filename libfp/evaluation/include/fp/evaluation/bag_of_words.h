@@ -10,7 +10,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "fp/evaluation/place_recognition.h"
+#include "fp/evaluation/recognition_protocol.h"
 #include "fp/evaluation/visual_vocabulary.h"
 
 namespace fp {

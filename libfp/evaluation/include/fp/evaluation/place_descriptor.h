@@ -10,9 +10,8 @@
 //  - sift: the SIFT descriptors of the panorama for the bag-of-words baseline (bag_of_words.h),
 //    not in the .desc file but in its sidecar (sift_descriptors.h).
 // Descriptor files (.desc): one line per place, `id=… label=… colour=v,v,… range=v,v,…
-// [fourier=v,v,…]` (any list may be empty; `fourier` was added later and is written only when
-// there is a camera image: files without it still read), ids as in the fingerprint file they go
-// with.
+// [fourier=v,v,…]` (any list may be empty; `fourier` is optional, written only when there is a
+// camera image: files without it read), ids as in the fingerprint file they go with.
 #pragma once
 
 #include <opencv2/core.hpp>

@@ -22,13 +22,10 @@ struct SiftOptions {
   double low_deg = -90.0;   ///< elevation range searched (degrees, up > 0), clipped to the image
   double high_deg = 90.0;
   /// Width the image is shrunk to before SIFT (INTER_AREA; never enlarged; 0: as it comes).
-  /// SIFT's time and memory grow with the pixels (its first octave doubles the image): the 48
-  /// shared photos upscaled to 4096×2048 took 202 s and 2 GB in `fp-extract --descriptors`,
-  /// 9.9 s and 270 MB shrunk. And the strongest `max_features` keypoints of a larger image are
-  /// finer-scale ones, other words for the same room: on those upscaled photos the bag of
-  /// words gave 36.84 % first-per-label at full size, 52.63 % shrunk (63.16 % on the photos
-  /// as shared). 1024 is the shared photos' own width, so their figures are unchanged; the
-  /// fingerprint's extractor shrinks too (`[camera] work_width`).
+  /// SIFT's time and memory grow with the pixels (its first octave doubles the image), and the
+  /// strongest `max_features` keypoints of a larger image are finer-scale ones, other words for the
+  /// same room (docs/results.md "Bag of words"). 1024 is the real 360° photos' own width, so they
+  /// are not shrunk; the fingerprint's extractor shrinks too (`[camera] work_width`).
   int work_width = 1024;
 };
 

@@ -1,0 +1,24 @@
+// fp-eval's output: the paper-like text table and the JSON report of the protocol's results
+// (recognition_protocol.h; schema in README "fp-eval").
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fp/evaluation/recognition_protocol.h"
+#include "fp/evaluation/recognition_sets.h"
+
+namespace fp {
+
+/// The paper-like text table (one row per result) and the JSON report (schema in README);
+/// `protocol` (kFirstPerLabel, kLeaveOneOut or kGivenSets) is the report's "protocol" key, the
+/// matchers' known-heading window (degrees; MatcherRanker) its "heading_window_deg" (null: the
+/// heading unknown, all rotations).
+std::string FormatRecognitionTable(const std::vector<RecognitionResult>& results);
+std::string FormatRecognitionJson(const std::vector<RecognitionResult>& matchers,
+                                  const std::vector<RecognitionResult>& baselines,
+                                  const std::string& protocol = kFirstPerLabel,
+                                  std::optional<double> heading_window_deg = std::nullopt);
+
+}  // namespace fp
