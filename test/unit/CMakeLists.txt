@@ -76,6 +76,7 @@ fp_unit_tests(simulation
   simulation_test.cpp
   room_kind_test.cpp
   realistic_appearance_test.cpp
+  wall_palette_test.cpp
 )
 find_package(ZLIB REQUIRED)
 target_link_libraries(fp_simulation_tests PRIVATE ZLIB::ZLIB)  # carmen_log_test writes gzip

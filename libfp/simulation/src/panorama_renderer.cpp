@@ -139,7 +139,8 @@ RgbImage RenderPanorama(const FloorplanWorld& world, const Pose2D& robot, const 
     }
   }
   // Optics, then the sensor: blur (columns wrap around: the image is a full turn), then noise,
-  // drawn column by column as always so that the noise of an unblurred image is unchanged.
+  // drawn column by column with or without blur (the blur draws nothing), so that an image's
+  // noise does not depend on blur_sigma.
   if (o.blur_sigma > 0.0) {
     const cv::Mat view(o.height, o.width, CV_8UC3, img.rgb.data());
     const int pad = std::min(o.width, static_cast<int>(std::ceil(3.0 * o.blur_sigma)) + 1);

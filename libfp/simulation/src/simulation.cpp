@@ -31,8 +31,8 @@ std::mt19937 Stream(std::uint32_t seed, std::uint32_t purpose, std::uint32_t ind
   std::seed_seq seq{seed, purpose, index};
   return std::mt19937(seq);
 }
-// kRoomsStream draws the offices (room_kind = offices); a stream of its own, so that
-// room_kind = any gives the same bytes as before it existed.
+// kRoomsStream draws the offices (room_kind = offices); a stream of its own, so that drawing
+// the offices shifts no other stream's numbers.
 enum : std::uint32_t { kPlacesStream = 1, kFrameStream = 2, kOdometryStream = 3, kRoomsStream = 4 };
 
 std::vector<std::string> Header(const std::string& what, std::uint32_t seed) {

@@ -1,38 +1,24 @@
-// Realistic colours drawn from measured statistics (see the header).
 #include "fp/simulation/wall_palette.h"
 
 #include <algorithm>
 #include <cstddef>
+#include <map>
+#include <sstream>
+#include <vector>
 
+#include "fp/common/error.h"
+#include "fp/common/strict_number.h"
 #include "fp/simulation/colour.h"
 
 namespace fp {
 
 namespace {
 
-// Measured by `scripts/camera-realism --palette` on the 48 photos of
-// ../shared/datasets/panoramas (603888 wall-band pixels sampled):
-//   saturation deciles  0.000 0.024 0.039 0.059 0.090 0.125 0.169 0.224 0.306 0.506 1.000
-//   value deciles       0.000 0.255 0.384 0.475 0.533 0.588 0.651 0.722 0.784 0.847 1.000
-//   paint hue, 30° bins from 0 (0.05 < S < 0.4, V > 0.2)
-//                       0.273 0.347 0.045 0.014 0.013 0.013 0.084 0.148 0.027 0.009 0.006 0.020
-//   saturated share 0.101; their hue, 30° bins
-//                       0.104 0.105 0.046 0.000 0.001 0.006 0.127 0.069 0.137 0.239 0.100 0.066
-//   std of log(median value) over photos (exposure) 0.353
-constexpr std::array<double, 11> kSaturationDeciles = {0.000, 0.024, 0.039, 0.059, 0.090, 0.125,
-                                                       0.169, 0.224, 0.306, 0.506, 1.000};
-constexpr std::array<double, 11> kValueDeciles = {0.000, 0.255, 0.384, 0.475, 0.533, 0.588,
-                                                  0.651, 0.722, 0.784, 0.847, 1.000};
-constexpr std::array<double, 12> kPaintHue = {0.273, 0.347, 0.045, 0.014, 0.013, 0.013,
-                                              0.084, 0.148, 0.027, 0.009, 0.006, 0.020};
-constexpr std::array<double, 12> kSaturatedHue = {0.104, 0.105, 0.046, 0.000, 0.001, 0.006,
-                                                  0.127, 0.069, 0.137, 0.239, 0.100, 0.066};
-
 // Paint is the band below the saturated tail (the top 10 % are posters, pictures, equipment):
 // saturation quantiles up to 0.88 (S <= 0.47), and from 0.25 (S >= 0.05): a building has few
 // paints (realistic_appearance.cpp), and the photos' near-grey pixels are mostly ceilings, floors
 // and lamps' glare at the band's edges, not paint. Paint value takes the upper 30 % of the
-// measured values: the photos' values include the distance shading and the exposure that the
+// photos' values: the photos' values include the distance shading and the exposure that the
 // renderer applies on top of the paint (× 1/(1 + d/shading_distance), ≈ 0.8 at 2.5 m). Both
 // ranges chosen so that the rendered wall band's medians come out near the photos'
 // (docs/design.md "Camera realism").
@@ -59,19 +45,68 @@ double Uniform(std::mt19937& rng, double low, double high) {
   return std::uniform_real_distribution<double>(low, high)(rng);
 }
 
+// The values of `key` into `out`: exactly N numbers in [0, 1].
+template <std::size_t N>
+void ReadValues(const std::map<std::string, std::vector<std::string>>& lines,
+                const std::string& key, std::array<double, N>& out) {
+  const auto it = lines.find(key);
+  if (it == lines.end()) throw Error("wall palette statistics: no '" + key + "' line");
+  if (it->second.size() != N) {
+    throw Error("wall palette statistics: '" + key + "' has " + std::to_string(it->second.size()) +
+                " values, not " + std::to_string(N));
+  }
+  for (std::size_t k = 0; k < N; ++k) {
+    double v = 0.0;
+    if (ParseStrictNumber(it->second[k], v) != NumberStatus::kOk || v < 0.0 || v > 1.0) {
+      throw Error("wall palette statistics: '" + key + "' value '" + it->second[k] +
+                  "' is not a number in [0, 1]");
+    }
+    out[k] = v;
+  }
+}
+
 }  // namespace
 
+WallPaletteStatistics ParseWallPaletteStatistics(const std::string& text) {
+  std::map<std::string, std::vector<std::string>> lines;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream words(line);
+    std::string key, word;
+    words >> key;
+    if (key.empty()) continue;
+    std::vector<std::string>& values = lines[key];
+    while (words >> word) values.push_back(word);
+  }
+  WallPaletteStatistics s;
+  ReadValues(lines, "saturation_deciles", s.saturation_deciles);
+  ReadValues(lines, "value_deciles", s.value_deciles);
+  ReadValues(lines, "paint_hue", s.paint_hue);
+  ReadValues(lines, "saturated_hue", s.saturated_hue);
+  return s;
+}
+
+const WallPaletteStatistics& RealWallPalette() {
+  static const WallPaletteStatistics statistics =
+      ParseWallPaletteStatistics(WallPaletteStatisticsText());
+  return statistics;
+}
+
 PaletteRgb DrawPaint(std::mt19937& rng) {
-  const double h = DrawHue(kPaintHue, rng);
+  const WallPaletteStatistics& p = RealWallPalette();
+  const double h = DrawHue(p.paint_hue, rng);
   const double s =
-      Quantile(kSaturationDeciles, Uniform(rng, kPaintSaturationBottom, kPaintSaturationTop));
-  const double v = Quantile(kValueDeciles, Uniform(rng, kPaintValueBottom, 1.0));
+      Quantile(p.saturation_deciles, Uniform(rng, kPaintSaturationBottom, kPaintSaturationTop));
+  const double v = Quantile(p.value_deciles, Uniform(rng, kPaintValueBottom, 1.0));
   return HsvToRgb(h, s, v);
 }
 
 PaletteRgb DrawPoster(std::mt19937& rng) {
-  const double h = DrawHue(kSaturatedHue, rng);
-  const double s = Quantile(kSaturationDeciles, Uniform(rng, 0.9, 1.0));  // S > 0.5
+  const WallPaletteStatistics& p = RealWallPalette();
+  const double h = DrawHue(p.saturated_hue, rng);
+  const double s = Quantile(p.saturation_deciles, Uniform(rng, 0.9, 1.0));  // S > 0.5
   const double v = Uniform(rng, 0.35, 0.9);
   return HsvToRgb(h, s, v);
 }

@@ -96,8 +96,8 @@ std::vector<int> LabelComponents(int width, int height, const std::vector<std::u
                                  int& count);
 
 /// The largest floor plan read (pixels; 5000x5000): the world keeps about 40 bytes a pixel (the
-/// plan, its rooms, clearance and wall maps), so this fits in 1 GB; the shared plans have at
-/// most 1.7 million.
+/// plan, its rooms, clearance and wall maps), so this fits in 1 GB; the real floor plans have
+/// at most 1.7 million.
 inline constexpr std::int64_t kMaxPlanPixels = 25'000'000;
 
 class FloorplanWorld {

@@ -21,7 +21,7 @@ class CObservation2DRangeScan;
 namespace fp {
 
 /// The most rays a simulated 180° scan may have (0.018° apart; real scanners have a few hundred
-/// to ~1100): each frame holds two scans, and two billion rays were 12 GB.
+/// to ~1100): each frame holds two scans, and two billion rays would take 12 GB.
 inline constexpr int kMaxRays = 10000;
 
 /// Laser parameters; INI section [simulated_laser] (fp-extract's [laser] is another thing).

@@ -34,7 +34,7 @@ struct RoomShape {
 };
 
 /// An office: area in [min_area, max_area], elongation <= max_elongation, doors in
-/// [1, max_doors]. The defaults separate the shared plans' offices from their corridors
+/// [1, max_doors]. The defaults separate the real floor plans' offices from their corridors
 /// (elongation >= 6, 5 doors or more) and halls (> 40 m²): see docs/design.md "Offices".
 struct OfficeRule {
   double min_area = 6.0;        ///< m²: smaller are cupboards, lifts, toilets
