@@ -17,6 +17,18 @@ add_test(NAME layering_self_test
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layers --self-test)
 set_tests_properties(layering layering_self_test PROPERTIES LABELS lint)
 
+# The SLAM core (slam and the layers below it) links neither OpenCV nor mrpt::opengl: by its
+# declarations, its includes and the undefined symbols of its libraries; the report layer's
+# library is the control that must be caught (scripts/check-core-links).
+add_test(NAME core_links
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-core-links
+                 --root ${PROJECT_SOURCE_DIR}
+                 --archives $<TARGET_FILE:fp_common> $<TARGET_FILE:fp_model>
+                            $<TARGET_FILE:fp_matching> $<TARGET_FILE:fp_events>
+                            $<TARGET_FILE:fp_slam>
+                 --control $<TARGET_FILE:fp_report>)
+set_tests_properties(core_links PROPERTIES LABELS lint)
+
 # Nothing tracked cites the out-of-tree design brief or the ../shared folder beside the checkout
 # (scripts/check-citations: the design notes are docs/design.md; naming the data path
 # ../shared/datasets stays allowed), and the check itself catches each kind of citation.
