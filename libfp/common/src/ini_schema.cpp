@@ -15,7 +15,7 @@ namespace fp {
 namespace {
 
 // MRPT's CConfigFile reads anything: binary bytes, or keys before the first [section] (which it
-// files under the section "" that no loader asks for), so a PNG or a .fp given as -c was a
+// files under the section "" that no loader asks for), so a PNG or a .fp given as -c would be a
 // config of defaults. The file must look like an INI before MRPT parses it.
 void CheckIniText(const std::string& text, const std::string& path) {
   for (std::size_t i = 0; i < text.size(); ++i) {

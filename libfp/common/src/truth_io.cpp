@@ -27,8 +27,8 @@ std::vector<TruthRecord> ReadTruthFile(const std::string& path, TruthFormat* for
     std::istringstream ss(line);
     std::vector<std::string> fields;
     for (std::string f; ss >> f;) fields.push_back(f);
-    // A line of other blanks (\v, \f: content to the line reader) has no field; it was read
-    // past the end of `fields` (found by the truth-file fuzz harness).
+    // A line of other blanks (\v, \f: content to the line reader) has no field: skipped, not
+    // read past the end of `fields` (the truth-file fuzz harness tries such lines).
     if (fields.empty()) continue;
     if (fields.front().front() == '%') continue;  // MRPT's comment lines
     if (fields_per_line == 0) {

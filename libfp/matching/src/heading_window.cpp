@@ -25,7 +25,7 @@ MatchResult MatchWithinHeading(const Matcher& matcher, const Fingerprint& refere
     // enough: two spots a few metres apart in one office see the near features at bearings
     // that differ by tens of degrees more than the turn, the alignment pairs what it can and
     // the fitted heading falls outside the window at every rotation, so the office's own
-    // reference was ruled out (5 of 70 queries of office_c, offices protocol; docs/design.md
+    // reference would be ruled out (docs/results.md "Heading from a match"; docs/design.md
     // "Table 1, offices protocol").
     const bool read_from_heading =
         !reference.empty() && !query.empty() &&

@@ -144,9 +144,9 @@ bool Ranged(char symbol) {
 
 // The parallax fit of HeadingFromPath: at least this many pairs (three unknowns, and a margin
 // against a wrong pair), ranges floored (a corner at the robot's feet would weigh without
-// bound), a fixed number of Gauss–Newton steps (more did not lower the error on the offices
-// protocol, and on changed rooms raised it: 6.5 deg after 6 steps, 7.6 after 12, before the
-// run-off check below) with Huber weights of this threshold (about a vertical edge's spread);
+// bound), a fixed number of Gauss–Newton steps (more lower the error no further, and in a
+// changed room let wrong pairs pull the fit away: docs/results.md "Heading from a match") with
+// Huber weights of this threshold (about a vertical edge's spread);
 // a fit that puts the robots more than this many mean ranges apart has run off (the circular
 // mean is kept).
 constexpr std::size_t kMinParallaxPairs = 6;
@@ -190,8 +190,8 @@ double HeadingFromPath(const Fingerprint& reference, const Fingerprint& query,
   // scale of t), and (heading, t) minimise the reference bearings' residuals, Gauss–Newton from
   // (mean, 0) with Huber weights against wrong pairs (a changed room). Empty-space features are
   // left out: their bearings split a gap evenly and do not move with the robot as a point
-  // does. Measured on the offices protocol (README, "Heading from a match"): the median heading
-  // error of global alignment with uncertainty 5.16 -> 3.05 deg with random headings.
+  // does. What it gains on the offices protocol: docs/results.md "Heading from a match" (README,
+  // "Heading from a match").
   double range_sum = 0.0;
   int ranged = 0;
   for (const auto& [a, b] : pairs) {

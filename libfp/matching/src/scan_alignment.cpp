@@ -15,8 +15,8 @@ struct PreparedScan::Points {
 
 PreparedScan::PreparedScan(const PlaceScan& scan) {
   empty_ = scan.empty();
-  // No point map for an empty scan: an MRPT point map weighs ~0.7 KB even empty, and a map's
-  // nodes without lasers would each carry one (issue 19's memory per node).
+  // No point map for an empty scan: an MRPT point map weighs ~0.7 KB even empty, and a map's nodes
+  // without lasers would each carry one.
   if (empty_) return;
   points_ = std::make_unique<Points>();
   points_->map.reserve(scan.size());

@@ -177,16 +177,15 @@ std::string FormatFingerprint(const Fingerprint& f) {
   AppendList(out, f.features, &Feature::bearing);
   out += " value=";
   AppendList(out, f.features, &Feature::value);
-  // Optional (added after v1): written only when a feature has an appearance, so files of
-  // fingerprints without any stay exactly as before.
+  // Optional: written only when a feature has an appearance, so that a fingerprint without any is
+  // written with the other fields alone.
   const bool any_appearance = std::any_of(f.features.begin(), f.features.end(),
                                           [](const Feature& x) { return !x.appearance.empty(); });
   if (any_appearance) {
     out += " appearance=";
     AppendAppearances(out, f.features);
   }
-  // Optional (added later still), on the same rule: only when a feature is in a ring other
-  // than 0.
+  // Optional, on the same rule: only when a feature is in a ring other than 0.
   if (HasRings(f)) {
     out += " ring=";
     for (std::size_t i = 0; i < f.features.size(); ++i) {

@@ -32,7 +32,7 @@ class StageTimer {
 void CheckTopoSlamConfig(const Config& cfg) {
   if (cfg.camera.lower_band) {
     // A map's nodes hold one ring (packed_fingerprint.h); matching and updating a node ring by
-    // ring is not built yet.
+    // ring is not built.
     throw Error(
         "[camera] lower_band = true: topo-slam does not support the camera's lower band yet "
         "(fp-extract, fp-match and fp-eval do); set it to false for topo-slam");

@@ -25,7 +25,7 @@ std::string FormatTraceCsv(const std::vector<EventOutcome>& trace) {
       std::snprintf(line, sizeof(line), ",,,,");
     }
     out += line;
-    // Added after the truth columns (issue 13), so that the earlier columns keep their places.
+    // Last, after the truth columns, so that every other column keeps its place.
     std::snprintf(line, sizeof(line), ",%.6g\n", o.new_place_belief);
     out += line;
   }
@@ -55,7 +55,7 @@ void WriteLocalization(JsonWriter& w, const SlamEvaluation& e, double radius) {
   w.Key("radius_m").Number(radius);
   NumberOrNull(w.Key("events_to_converge"), e.events_to_converge);
   // The same figure as revisit_accuracy (slam_evaluation.h), under the name that says what it
-  // is now that "revisit" also names the true revisits of "loop_closure".
+  // is, since "revisit" also names the true revisits of "loop_closure".
   w.Key("known_node_accuracy").Number(e.revisit_accuracy);
   w.Key("known_node_events").Integer(e.revisit_events);
   NumberOrNull(w.Key("events_to_converge_on_known_node"), e.events_to_converge_on_known_node);

@@ -49,7 +49,7 @@ size_t GzipInputStream::Read(void* buffer, size_t count) {
     // Pieces smaller than the stream's buffer (gzbuffer above): zlib copies them into it. A
     // piece as large as the buffer is deflated from the caller's memory, and when the file's
     // write fails zlib keeps pointing at it: the close after the error (the destructor, during
-    // unwinding, once a panorama's pixels are freed) deflated freed memory (a SIGSEGV, a
+    // unwinding, once a panorama's pixels are freed) would deflate freed memory (a SIGSEGV, a
     // heap-use-after-free under ASan).
     const unsigned chunk = static_cast<unsigned>(std::min<size_t>(count - done, kPieceBytes));
     const int n = gzread(f, static_cast<char*>(buffer) + done, chunk);
@@ -101,7 +101,7 @@ size_t GzipOutputStream::Write(const void* buffer, size_t count) {
     // Pieces smaller than the stream's buffer (gzbuffer above): zlib copies them into it. A
     // piece as large as the buffer is deflated from the caller's memory, and when the file's
     // write fails zlib keeps pointing at it: the close after the error (the destructor, during
-    // unwinding, once a panorama's pixels are freed) deflated freed memory (a SIGSEGV, a
+    // unwinding, once a panorama's pixels are freed) would deflate freed memory (a SIGSEGV, a
     // heap-use-after-free under ASan).
     const unsigned chunk = static_cast<unsigned>(std::min<size_t>(count - done, kPieceBytes));
     const int n = gzwrite(f, static_cast<const char*>(buffer) + done, chunk);

@@ -45,8 +45,8 @@ ScanOdometry::ScanOdometry(const ScanOdometryOptions& options, const LaserOption
   o.maxIterations = static_cast<unsigned>(options_.max_iterations);
   o.thresholdDist = options_.max_correspondence_m;
   o.skip_cov_calculation = true;
-  // Every point takes part: consecutive scans are small, and decimation doubled the drift of
-  // the replayed intel log.
+  // Every point takes part: consecutive scans are small, and decimating them makes the refined
+  // odometry drift more (docs/results.md "Scan odometry").
   o.corresponding_points_decimation = 1;
 }
 

@@ -188,14 +188,12 @@ cv::Mat VisionFeatureExtractor::Band(const Panorama& pano) const {
 }
 
 std::vector<Feature> VisionFeatureExtractor::Extract(const Panorama& panorama) const {
-  // With several bands (the lower band, band layers), the panorama is shrunk once for all of
-  // them: each would otherwise shrink its own crop of the full image, 20 crops with photos.ini,
-  // most at a ratio of rows that is not the columns' (a slower resize). Its extraction took 4.69
-  // ms for a 1024×512 photo and 35.7 ms for a 4096×2048 one, 2.06 and 7.28 ms so
-  // (BM_CameraPhotosProfileByWidth, one run). A band's rows then differ from its own crop's by
-  // at most a row of the shrunk image, so one band keeps its own shrink: the robot camera's
-  // fingerprints, and the maps made of them, stay what they were. The shrunk panorama is
-  // work_width wide, so this recursion is one level deep.
+  // With several bands (the lower band, band layers), the panorama is shrunk once for all of them:
+  // each would otherwise shrink its own crop of the full image, 20 crops with photos.ini, most at a
+  // ratio of rows that is not the columns' (a slower resize; docs/results.md "Camera features"). A
+  // band's rows then differ from its own crop's by at most a row of the shrunk image, so one band
+  // keeps its own shrink: the robot camera's fingerprints, and the maps made of them, are those of
+  // its own crop. The shrunk panorama is work_width wide, so this recursion is one level deep.
   const bool several_bands = lower_ != nullptr || !layers_.empty();
   if (several_bands && options_.work_width > 0 && panorama.image.cols > options_.work_width) {
     return Extract(ShrinkPanorama(panorama, options_.work_width));

@@ -21,7 +21,7 @@ std::string MapGraphText(const TopoMap& map) {
                      mrpt::poses::CPose2D(e.odometry.x, e.odometry.y, e.odometry.phi));
   }
   // In memory, then through our checked writer: saveToTextFile's stream leaves a failed write
-  // unreported (a transient EIO committed a short graph with exit status 0).
+  // unreported (a transient EIO would commit a short graph with exit status 0).
   std::ostringstream text;
   graph.writeAsText(text);
   return text.str();

@@ -192,7 +192,7 @@ void ParseTruth(const Fields& f, MapNode& n) {
     if (end == std::string::npos) break;
     start = end + 1;
   }
-  // Rooms are integers (-1: none); a real such as 1e300 cast to int was undefined behaviour.
+  // Rooms are integers (-1: none); a real such as 1e300 cast to int would be undefined behaviour.
   const std::string& rooms = f.Get("rooms");
   for (std::size_t start = 0; start <= rooms.size();) {
     const auto end = rooms.find(',', start);
@@ -220,7 +220,7 @@ MapNode ParseNode(const Fields& f, const TopoMap& map) {
   n.place.doors = *doors;
   n.visits = f.Integer("visits", 1);
   n.pose = f.PoseValue("pose", f.Get("pose"));
-  if (f.Has("driven")) n.driven_m = f.Double("driven");  // added later: older maps lack it
+  if (f.Has("driven")) n.driven_m = f.Double("driven");  // optional: maps without it read
   if (f.Has("truth")) ParseTruth(f, n);
   return n;
 }

@@ -72,8 +72,8 @@ BoundProfile MakeBoundProfile(const Fingerprint& f, bool with_uncertainty) {
   BoundProfile p;
   p.size = static_cast<int>(f.size());
   // One vector of (symbol, u), sorted once, holds every symbol's block of increasing u in symbol
-  // order: a vector per symbol cost a dozen allocations per node when a 100k-node map was
-  // prepared. NaN u (a fingerprint the bounds are not used for: MapMatcher's screenable) sorts
+  // order: a vector per symbol would cost a dozen allocations per node in preparing a 100k-node
+  // map. NaN u (a fingerprint the bounds are not used for: MapMatcher's screenable) sorts
   // last, so that the order stays a strict weak one.
   const auto u_less = [](double a, double b) { return a < b || (!std::isnan(a) && std::isnan(b)); };
   std::vector<std::pair<int, double>> by_symbol;

@@ -30,7 +30,7 @@ struct Ops {
   static V Min(V a, V b) { return _mm256_min_epu16(a, b); }
   // 16 entries per step: QuantiseRow's operations on four doubles at a time, truncated to
   // int32 and packed to uint16 (exact: the values are already clamped to [0, 65535]). The
-  // compiler's own vectorisation of that loop emulated the unsigned conversion with blends.
+  // compiler's own vectorisation of that loop emulates the unsigned conversion with blends.
   static int QuantiseHead(const double* half, const double* term, double ua, double gr, double inv,
                           int n, std::uint16_t* out) {
     const __m256d vua = _mm256_set1_pd(ua), vgr = _mm256_set1_pd(gr), vinv = _mm256_set1_pd(inv);

@@ -64,7 +64,7 @@ inline void StripColumn(const std::uint16_t* const (&c)[R], int j, std::uint16_t
 // Rows i .. i+R-1 (0-based) of one vector group whose first rotation is k0. H holds the DP row
 // above the strip on entry and the strip's last row on exit. Two columns per iteration, the
 // roles of the two value arrays swapped between them, so that no register is copied to carry
-// a column's values into the next (register copies were a third of the loop's instructions).
+// a column's values into the next (register copies would be a third of the loop's instructions).
 template <int R>
 inline void Strip(const fp::detail::ScreenInput& in, int i, int k0, std::uint16_t* H) {
   using V = typename Ops::V;

@@ -16,11 +16,12 @@
 // bound cannot be certified (huge lengths, one rotation) take the exact DP on every rotation.
 // With a limit (BestWithin), the screening also stops once every rotation is provably above it.
 //
-// Trade-off against GlobalAlignment: 10–50× faster on 20–80 features and identical costs and
-// rotations, but no alignment path (use GlobalAlignment::MatchAtRotation for that) and a
-// per-query preparation that pays off only when one query meets many references (MapMatcher).
-// Fingerprints whose features carry appearances (cost_model.h) have per-feature costs: such a
-// pair skips the screening and runs the exact DP on every rotation (still the reference's bits).
+// Trade-off against GlobalAlignment: much faster (docs/results.md "Matching costs") with
+// identical costs and rotations, but no alignment path (use GlobalAlignment::MatchAtRotation for
+// that) and a per-query preparation that pays off only when one query meets many references
+// (MapMatcher). Fingerprints whose features carry appearances (cost_model.h) have per-feature
+// costs: such a pair skips the screening and runs the exact DP on every rotation (still the
+// reference's bits).
 #pragma once
 
 #include <cstdint>
@@ -56,8 +57,8 @@ struct PreparedReference {
   std::vector<std::uint8_t> symbol;  ///< SymbolIndex per feature
   std::vector<double> u;             ///< uncertainty, or 1 when uncertainty is off
   /// The skip cost of feature i, as the reference computes it, is occlusion·u[i]: formed where
-  /// it is used rather than stored, since a stored copy cost 8 bytes per feature of every map
-  /// node (issue 19's bytes per node) and the product is the same bits either way.
+  /// it is used rather than stored, since a stored copy would cost 8 bytes per feature of every
+  /// map node and the product is the same bits either way.
   double occlusion = 0.0;
   double gap_sum = 0.0;  ///< sum of the skip costs (double, in feature order)
   double max_u = 0.0;    ///< largest u (0 for an empty reference)

@@ -41,23 +41,23 @@ struct CostOptions : public TableOptions<CostOptions> {
   /// The appearance distance (feature.h) at which two features of one symbol count as
   /// different; camera edges' profiles have unit length, so their distance is in [0, 2].
   double appearance_scale = 1.5;
-  /// Ring 1's cost (the camera's lower band, feature.h; and that of each further band
-  /// layer's lower band, rings 3, 5, ...) counts this much beside ring 0's in a pair's cost
-  /// (ring_matcher.h). 0.5: measured on the real 360° photos (docs/design.md "The lower
-  /// band"). No effect on fingerprints without a lower band.
+  /// Ring 1's cost (the camera's lower band, feature.h; and that of each further band layer's lower
+  /// band, rings 3, 5, ...) counts this much beside ring 0's in a pair's cost (ring_matcher.h).
+  /// 0.5: the lower band adds to the wall band but tells rooms apart less well on its own, so it
+  /// counts for less (docs/results.md "Matching costs"; docs/design.md "The lower band"). No effect
+  /// on fingerprints without a lower band.
   double lower_ring_weight = 0.5;
-  /// occlusion_cost for the rings of a band layer in whose lower band either fingerprint has
-  /// a feature (ring_matcher.h). Only the photos' profile makes one (topo-slam refuses it),
-  /// and on real photos a feature is seen again far less often than on a robot's sensors
-  /// (28–40 % of the edges within 2° between two photos of one room), so skipping one must
-  /// cost less: 0.4 measured on them (0.3 to 0.4 give the same right shares, 0.45 and up lose
-  /// revisits; docs/design.md "The lower band"). No effect on fingerprints without a lower
-  /// band.
+  /// occlusion_cost for the rings of a band layer in whose lower band either fingerprint has a
+  /// feature (ring_matcher.h). Only the photos' profile makes one (topo-slam refuses it), and
+  /// between two real photos of one room a feature is seen again far less often than on a robot's
+  /// sensors (lighting and parallax make edges appear and vanish), so skipping one must cost less:
+  /// 0.4, against occlusion_cost's 0.6 (docs/results.md "Matching costs";
+  /// docs/design.md "The lower band"). No effect on fingerprints without a lower band.
   double ringed_occlusion_cost = 0.4;
-  /// τ of the likelihood exp(-cost / τ) (see MatchLikelihood in matcher.h). 1 rather than 2:
-  /// with τ = 2 the POMDP did not recognise a revisit (cost ≈ 1) over the motion model's
-  /// choice of a neighbour (cost ≈ 6) in the synthetic loop of topo_slam_test. To be fitted
-  /// from labelled data.
+  /// τ of the likelihood exp(-cost / τ) (see MatchLikelihood in matcher.h). 1 rather than 2: the
+  /// likelihood of a revisit (cost ≈ 1) against a neighbour (cost ≈ 6) must outweigh the motion
+  /// model's preference for the neighbour, and τ = 2 flattens it too much
+  /// (docs/results.md "Localization"). To be fitted from labelled data.
   double probability_temperature = 1.0;
   /// Minimum energy baseline: energy of an occluded feature, of a symbol mismatch, and the
   /// weight of the angular displacement term (energy per π radians of displacement).

@@ -7,13 +7,12 @@
 // five times those of one (only their order matters to the rankings).
 //
 // Why apart and not one string: the two bands' features at nearly one bearing come in either
-// order, and the order is what the alignment relies on. On the real 360° photos the one string
-// lowered the right share under both protocols where the rings matched apart raised it
-// (docs/design.md "The lower band"). The rings are not forced to one common rotation: each
-// finds its own, which also lets a ring with few features lose little.
+// order, and the order is what the alignment relies on (docs/design.md "The lower band";
+// docs/results.md "Camera features"). The rings are not forced to one common rotation: each finds
+// its own, which also lets a ring with few features lose little.
 //
 // A pair in which neither fingerprint has a feature outside ring 0 (every fingerprint of the
-// lasers, of the default camera and of files from before rings) is matched by the inner
+// lasers, of the default camera and of files without rings) is matched by the inner
 // matcher unchanged, bit for bit; the rings of a band layer in whose lower band either
 // fingerprint has a feature by the ringed matcher, which MakeMatcher gives the lower occlusion
 // cost of photos (CostOptions::ringed_occlusion_cost), the wall ring of another layer by the

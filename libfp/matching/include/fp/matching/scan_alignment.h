@@ -1,10 +1,9 @@
 // Aligning the laser scans of two places by ICP (mrpt::slam::CICP), to check a hypothesis
 // "the robot is back at this node": where a fingerprint from one 180° laser matches many
-// look-alike places, the scan's geometry tells them apart better (on the replayed intel log,
-// the area under the ROC of same place within 1.5 m against places more than 3 m apart is 0.64
-// for the fingerprint cost and 0.73 for the aligned overlap alone). The result is where the
-// query robot stands in the reference place's frame and the share of its points that then lie
-// near a reference point: the observation topo-slam weighs (pomdp.h).
+// look-alike places, the scan's geometry tells them apart better
+// (docs/results.md "Scan verification"). The result is where the query robot stands in the
+// reference place's frame and the share of its points that then lie near a reference point: the
+// observation topo-slam weighs (pomdp.h).
 #pragma once
 
 #include <memory>

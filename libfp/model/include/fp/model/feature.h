@@ -84,7 +84,7 @@ inline constexpr int kMaxBandLayers = 9;
 
 /// Rings a fingerprint can have (Feature::ring): a wall ring and a lower ring per band layer.
 /// Ring r is band layer r / 2, its wall band when r is even, its lower band when r is odd; so
-/// ring 0 is the lasers' and the wall band's, ring 1 the lower band's, as before layers.
+/// ring 0 is the lasers' and the wall band's, ring 1 the lower band's, with or without layers.
 inline constexpr int kRingCount = 2 * kMaxBandLayers;
 
 /// The band layer of ring `ring` (0 = the configured bands).
@@ -145,8 +145,8 @@ std::optional<double> AppearanceDistance(const Appearance& a, const Appearance& 
 /// One feature. A plain value type; a Fingerprint keeps them in angular order.
 struct Feature {
   Feature() = default;
-  // A constructor rather than aggregate initialisation, so that the many Feature{symbol,
-  // bearing, u, value} written before appearances existed stay complete initialisations.
+  // A constructor rather than aggregate initialisation, so that a Feature{symbol, bearing, u,
+  // value} without an appearance is a complete initialisation.
   Feature(char symbol_, double bearing_, double u_, double value_, Appearance appearance_ = {})
       : symbol(symbol_),
         bearing(bearing_),

@@ -24,7 +24,7 @@
 namespace fp {
 
 /// The smallest empty-space step (degrees): a smaller one fills a gap with more 'n' features than
-/// any sensor resolves (1e-6 made 360 million) and no matcher could align them.
+/// any sensor resolves (1e-6 would make 360 million) and no matcher could align them.
 inline constexpr double kMinEmptySpaceStepDeg = 1.0;
 
 /// INI section [fingerprint].

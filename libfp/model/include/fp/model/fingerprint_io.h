@@ -22,10 +22,10 @@
 
 namespace fp {
 
-/// The most features a fingerprint read from a file may have: matching is cubic in the length
-/// (all rotations of a global alignment), so 400,000 features never finished and 4096 took
-/// minutes; two fingerprints of 1024 take seconds with every matcher. The extraction gives a few
-/// dozen, at most ~400 with the finest empty-space step.
+/// The most features a fingerprint read from a file may have: matching is cubic in the length (all
+/// rotations of a global alignment), and this is the length at which a pair still takes seconds
+/// with every matcher (docs/results.md "Matching costs"). The extraction gives a few dozen, at most
+/// ~400 with the finest empty-space step.
 inline constexpr std::size_t kMaxFingerprintFeatures = 1024;
 
 /// One line (no trailing newline) for `fingerprint`.

@@ -1,11 +1,11 @@
-// A fingerprint kept in one compact block of bytes: how a map holds its nodes' fingerprints.
-// A map reads a node's features only when it updates or writes that node (matching reads the
-// matcher's own layout, map_matcher.h), yet as objects they took 40 bytes a feature plus the
-// Fingerprint's 120 in place: at 100,000 nodes most of a node's memory (issue 19). Packed, a
-// feature takes 25 bytes (its symbol and its three doubles, bit for bit) and an appearance its
-// floats; Unpack gives back the same Fingerprint (operator== holds), id, label and pose
-// included. Trade-off: reading a node's fingerprint costs an unpacking (about a microsecond
-// for 30 features), so it is for data read rarely, not for the fingerprints of every event.
+// A fingerprint kept in one compact block of bytes: how a map holds its nodes' fingerprints. A map
+// reads a node's features only when it updates or writes that node (matching reads the matcher's
+// own layout, map_matcher.h), yet as objects they take 40 bytes a feature plus the Fingerprint's
+// 120 in place: at 100,000 nodes most of a node's memory (docs/results.md "Memory per node").
+// Packed, a feature takes 25 bytes (its symbol and its three doubles, bit for bit) and an
+// appearance its floats; Unpack gives back the same Fingerprint (operator== holds), id, label and
+// pose included. Trade-off: reading a node's fingerprint costs an unpacking, so it is for data read
+// rarely, not for the fingerprints of every event.
 #pragma once
 
 #include <cstddef>

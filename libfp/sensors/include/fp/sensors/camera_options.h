@@ -70,9 +70,9 @@ struct VisionOptions : public TableOptions<VisionOptions> {
   /// ubiquitous tint does not.
   double hue_relative_saturation = 1.5;
   /// ... but never more than this (1 = no cap): in a room of coloured walls the median is
-  /// high, and a saturation above the cap is colour whatever the room. Off by default: 0.5
-  /// lifts the camera-only Table 1 on the simulator's brightly painted office_b from 47 % to
-  /// 77 % but drops the real photos (fp-eval on ../shared/datasets/panoramas) from 42 % to 26 %.
+  /// high, and a saturation above the cap is colour whatever the room. Off by default: a cap helps
+  /// brightly painted rooms but costs the real 360° photos much of their recognition
+  /// (docs/results.md "Camera features").
   double hue_saturation_cap = 1.0;
   double hue_min_value = 0.12;
   double hue_max_value = 0.97;
@@ -82,9 +82,8 @@ struct VisionOptions : public TableOptions<VisionOptions> {
   int hue_max = 10;
   /// Appearance of each edge (feature.h; matched per cost_model.h): its signed gradient down
   /// the band in appearance_cells runs of rows, scaled to unit length (vision_features.h).
-  /// Off by default: on the real photos it raised the right share on average but lowered the
-  /// mean rank and first-per-label at the default band (docs/design.md "Features and
-  /// fingerprints").
+  /// Off by default: on the real photos it helps on average over bands but not at the default band
+  /// (docs/results.md "Camera features"; docs/design.md "Features and fingerprints").
   bool appearance = false;
   int appearance_cells = 12;
   /// A second band below the wall band (lower_band_low_deg to lower_band_high_deg, at most
@@ -98,10 +97,10 @@ struct VisionOptions : public TableOptions<VisionOptions> {
   /// read with both moved by ±band_layer_step_deg, ±2·band_layer_step_deg, ... (layer k > 0 is
   /// moved up by ⌈k/2⌉ steps when k is odd, down by k/2 when even), each layer's two bands
   /// rings 2k and 2k+1 of the fingerprint, matched apart and added (ring_matcher.h). 1 (the
-  /// default): the bands as given. Why: at one band which features are found depends on that
-  /// band (moving it by 1° changes the right share on real photos by up to 26 points), and a
-  /// room's walls seen from another spot stand at other elevations; several layers average
-  /// that out (docs/design.md "Band layers").
+  /// default): the bands as given. Why: at one band which features are found depends on that band
+  /// (moving it by 1° changes the right share on real photos a lot:
+  /// docs/results.md "Camera features"), and a room's walls seen from another spot stand at other
+  /// elevations; several layers average that out (docs/design.md "Band layers").
   int band_layers = 1;
   double band_layer_step_deg = 2.0;
 

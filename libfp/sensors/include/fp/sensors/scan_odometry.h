@@ -1,25 +1,23 @@
 // Odometry refined by laser scan matching. Wheel odometry drifts with the distance driven
-// (a few metres after a few tens of metres on the replayed CARMEN logs), and a topological map
-// that compares where nodes were made needs a drive estimate that stays close over a loop. Each
-// frame's merged scan is aligned with the previous frame's by ICP (mrpt::slam::CICP), seeded
-// with the wheel odometry's increment; the aligned increment is accumulated instead of the
-// wheel's. A frame without a scan, or whose alignment matches too few points (goodness below
-// `min_goodness`: a sensor blinded, or a scene that changed), keeps the wheel increment, so the
-// estimate never stops. The scans of the last few metres, placed by these poses, are a
-// frame's surroundings (Surroundings()). A frame without wheel odometry has no known motion: the
-// pose stays and its scan is not aligned (such a log may be a set of unrelated places, a
-// places-mode rawlog), as the wheel odometry alone would leave it. The estimate starts at the first
-// wheel pose, in the wheel odometry's frame.
+// (docs/results.md "Scan odometry"), and a topological map that compares where nodes were made
+// needs a drive estimate that stays close over a loop. Each frame's merged scan is aligned with the
+// previous frame's by ICP (mrpt::slam::CICP), seeded with the wheel odometry's increment; the
+// aligned increment is accumulated instead of the wheel's. A frame without a scan, or whose
+// alignment matches too few points (goodness below `min_goodness`: a sensor blinded, or a scene
+// that changed), keeps the wheel increment, so the estimate never stops. The scans of the last few
+// metres, placed by these poses, are a frame's surroundings (Surroundings()). A frame without wheel
+// odometry has no known motion: the pose stays and its scan is not aligned (such a log may be a set
+// of unrelated places, a places-mode rawlog), as the wheel odometry alone would leave it. The
+// estimate starts at the first wheel pose, in the wheel odometry's frame.
 //
-// Each scan is aligned with a keyframe, the last scan kept, rather than with the previous
-// frame's: a new keyframe is taken once the robot is `keyframe_distance_m` or
-// `keyframe_angle_deg` away from the last one. Why: between two frames a few centimetres apart
-// (a robot logging at 10–40 Hz), each point's nearest neighbour in the other scan is mostly the
-// one of the same ray, so point-to-point ICP is drawn towards no motion, and the shortfall adds
-// up frame after frame (MRPT's simul.rawlog, 6 cm a frame: aligned frame to frame, a drive 14 %
-// shorter than the truth's while the wheels' was 2 % longer). Against a keyframe the motion is
-// large against the points' spacing, and its error does not grow with the frames between two
-// keyframes. Frames farther apart than that (the CARMEN replays) are each a keyframe.
+// Each scan is aligned with a keyframe, the last scan kept, rather than with the previous frame's:
+// a new keyframe is taken once the robot is `keyframe_distance_m` or `keyframe_angle_deg` away from
+// the last one. Why: between two frames a few centimetres apart (a robot logging at 10–40 Hz), each
+// point's nearest neighbour in the other scan is mostly the one of the same ray, so point-to-point
+// ICP is drawn towards no motion, and the shortfall adds up frame after frame
+// (docs/results.md "Scan odometry"). Against a keyframe the motion is large against the points'
+// spacing, and its error does not grow with the frames between two keyframes. Frames farther apart
+// than that (the CARMEN replays) are each a keyframe.
 #pragma once
 
 #include <deque>

@@ -25,15 +25,16 @@
 //  - Appearance (appearance, off by default): each edge carries its signed gradient down the
 //    band in appearance_cells equal runs of rows (over its column and the two beside it),
 //    scaled to unit length: where along its height the edge is strong and its sign, which the
-//    alignment's appearance term (cost_model.h) compares. Hue patches carry none (their mean
-//    Lab colour was tried and lowered recognition on real photos, docs/design.md "Features
-//    and fingerprints").
+//    alignment's appearance term (cost_model.h) compares. Hue patches carry none (a mean Lab colour
+//    makes real photos recognised worse: docs/results.md "Camera features";
+//    docs/design.md "Features and fingerprints").
 //  - Lower band (lower_band, off by default; on in apps/fp-extract/photos.ini): the same edges
 //    and hue patches, by the same rules, from a second band below the walls (lower_band_low_deg
 //    to lower_band_high_deg, −45° to −20°: furniture, the floor's edge and its colours). They are
 //    ring 1 of the fingerprint (feature.h), matched apart from the wall band's ring 0
-//    (ring_matcher.h): merged into the wall band's string they lowered recognition on real
-//    photos, as a ring of their own they raised it (docs/design.md "The lower band").
+//    (ring_matcher.h): two bands' features at nearly one bearing come in either order, and one
+//    string would make the alignment rely on that order (docs/design.md "The lower band";
+//    docs/results.md "Camera features").
 //  - Band layers (band_layers, 1 by default; 5 in apps/fp-extract/photos.ini): both bands read
 //    again moved up and down by band_layer_step_deg steps, each layer's features rings 2k
 //    (wall) and 2k+1 (lower) of the fingerprint (feature.h). Which edges a band finds depends

@@ -25,8 +25,9 @@ struct MapUpdateOptions : public TableOptions<MapUpdateOptions> {
   /// "A place not in the map" is as likely as a match of this cost per feature of the event,
   /// exp(−d·n/τ) (topo_slam.cpp NewPlaceLogLikelihood; pomdp.h NewPlaceLikelihood): alone with
   /// `fixed`, as new_place_prior_count places of the map average with `map_average`. In the
-  /// costs' unit, so fp-calibrate fits it with them (new_place_fit.h). On synthetic
-  /// fingerprints of 12 random features, revisits score 0.02–0.15 and other places 0.26–0.34.
+  /// costs' unit, so fp-calibrate fits it with them (new_place_fit.h). 0.2 lies between what a
+  /// revisit and another place cost per feature on synthetic fingerprints
+  /// (docs/results.md "Localization").
   double new_node_dissimilarity = 0.2;
 
   void Validate() const;

@@ -62,7 +62,7 @@ class PackedBoundProfiles {
  public:
   /// Room for `references` more references of `features` features in all, so that a map
   /// prepared node by node holds no spare capacity (a vector grown by doubling can hold
-  /// almost as much again unused: about 0.36 KB a node at 100,000 nodes).
+  /// almost as much again unused: docs/results.md "Memory per node").
   void Reserve(std::size_t references, std::size_t features);
   /// Appends one reference's profile; its index is size() before the call.
   void Add(const BoundProfile& profile);

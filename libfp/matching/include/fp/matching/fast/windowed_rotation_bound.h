@@ -1,6 +1,7 @@
-// A lower bound of the all-rotation global alignment cost (paper §4.1) that keeps the order of
-// the features, at about 1/3 of the exact screening's cost and with no per-pair cost table:
-// the MapMatcher's second filter, after the order-free bounds of alignment_bounds.h.
+// A lower bound of the all-rotation global alignment cost (paper §4.1) that keeps the order of the
+// features, at a fraction of the exact screening's cost (docs/results.md "Matching costs") and with
+// no per-pair cost table: the MapMatcher's second filter, after the order-free bounds of
+// alignment_bounds.h.
 //
 // It relaxes the exact problem twice, each time to a minimum over more paths or lower costs:
 // (1) Rotation windows: in the gap-shifted DP (rotation_screen_kernel.h) skips are free and a
@@ -50,10 +51,9 @@ class WindowedRotationBound {
   WindowedRotationBound(const CostModel& costs, bool with_uncertainty, bool avx2,
                         int max_reference_size, double u_min, double u_max, bool avx512 = false);
 
-  /// Per reference feature: its (symbol, u band) row, symbol·kBands + band < 133. A byte each
-  /// (a map keeps them for every node: issue 19's bytes per node). The bands' inner edges are
-  /// fixed, so a reference's rows stay valid when the bound is rebuilt for a wider u range or
-  /// larger references.
+  /// Per reference feature: its (symbol, u band) row, symbol·kBands + band < 133. A byte each (a
+  /// map keeps them for every node). The bands' inner edges are fixed, so a reference's rows stay
+  /// valid when the bound is rebuilt for a wider u range or larger references.
   std::vector<std::uint8_t> RowIndex(const PreparedReference& reference) const;
   /// The query's rows (O(22·6·n)).
   WindowedQuery Prepare(const PreparedQuery& query) const;
