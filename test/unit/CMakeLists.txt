@@ -23,6 +23,7 @@ fp_unit_tests(model
 )
 fp_unit_tests(sensors
   rawlog_io_test.cpp
+  converted_log_faults_test.cpp
   laser_features_test.cpp
   panorama_geometry_test.cpp
   panorama_test.cpp

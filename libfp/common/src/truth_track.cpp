@@ -27,14 +27,20 @@ TruthTrack::TruthTrack(const std::string& path) : path_(path) {
   }
 }
 
-TruthRecord TruthTrack::At(std::size_t index, double timestamp, const std::string& rawlog) const {
+TruthRecord TruthTrack::At(std::size_t index, double timestamp, const std::string& rawlog,
+                           bool times_lost) const {
+  if (times_lost && format_ == TruthFormat::kTrajectory) {
+    throw Error(path_ + ": a trajectory is matched to frames by time, but the frames of " + rawlog +
+                " are stamped alike (carmen2rawlog loses a CARMEN log's times): give a truth "
+                "with one line per frame (ours, README \"Ground-truth files\")");
+  }
   if (format_ == TruthFormat::kPerFrame) {
     if (index >= records_.size()) {
       throw Error(path_ + ": " + std::to_string(records_.size()) + " lines, but " + rawlog +
                   " has a frame " + std::to_string(index + 1));
     }
     const TruthRecord& r = records_[index];
-    if (std::abs(r.timestamp - timestamp) > kTruthTimestampToleranceS) {
+    if (!times_lost && std::abs(r.timestamp - timestamp) > kTruthTimestampToleranceS) {
       throw Error(path_ + ": line for frame " + std::to_string(index + 1) + " is stamped " +
                   Seconds(r.timestamp) + " but that frame of " + rawlog + " is stamped " +
                   Seconds(timestamp) + " (a truth file of another or a cut rawlog?)");

@@ -52,7 +52,7 @@ std::vector<Fingerprint> ExtractFromRawlog(const std::string& path, const std::s
     stats.extract_seconds = places.extract_seconds() + places.topology_seconds();
     if (!is_place) continue;
     if (truth) {
-      const TruthRecord t = truth->At(frame.index, frame.timestamp, path);
+      const TruthRecord t = truth->At(frame.index, frame.timestamp, path, reader.times_lost());
       f.label = t.room >= 0 ? "room_" + std::to_string(t.room) : "";
       f.pose = t.pose;
     } else if (refined) {

@@ -83,6 +83,8 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
       StageTimer t(t_odometry);
       integrated = odometry.Update(frame);
     }
+    // Wheels that never move know no distance: the scans' drive spaces the events then.
+    if (odometry.wheels_still()) frame.odometry = integrated;
     if (!places.Consider(frame, in.rawlog, fingerprint, &place)) continue;
 
     PlaceEvent e;
@@ -92,7 +94,9 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
     e.place = place;
     for (const LaserPoint& p : odometry.last_scan()) e.scan.push_back({p.x, p.y});
     e.surroundings = odometry.Surroundings();
-    if (truth) e.truth = truth->At(frame.index, frame.timestamp, in.rawlog);
+    if (truth) {
+      e.truth = truth->At(frame.index, frame.timestamp, in.rawlog, reader.times_lost());
+    }
     {
       StageTimer t(t_slam);
       result.trace.push_back(slam.Process(e));
@@ -101,6 +105,12 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
   }
 
   reader.CheckSelectedLabelsSeen();
+  result.warnings = reader.warnings();
+  if (odometry.wheels_still()) {
+    result.warnings.push_back(in.rawlog +
+                              ": the wheel odometry never moves while the scans do: the drive "
+                              "is the scan matching's alone ([scan_odometry])");
+  }
   SlamRunSummary& s = result.summary;
   if (s.frames_with_scans == 0 && s.frames_with_images == 0) {
     // Nothing describes a place: an empty map with exit 0 would look like a run.

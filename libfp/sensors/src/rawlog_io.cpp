@@ -69,7 +69,7 @@ Pose2D ToPose(const mrpt::poses::CPose2D& p) {
 }  // namespace
 
 RawlogReader::RawlogReader(const std::string& path, RawlogOptions options)
-    : path_(path), options_(options) {
+    : path_(path), options_(options), faults_(path) {
   options_.Validate();
   lasers_wanted_ = LabelList(options_.laser_labels, "laser_labels");
   cameras_wanted_ = LabelList(options_.camera_labels, "camera_labels");
@@ -150,7 +150,7 @@ void RawlogReader::AddObservation(SensorFrame& frame,
     frame.timestamp = mrpt::Clock::toDouble(obs->timestamp);
   }
   if (auto scan = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(obs)) {
-    frame.scans.push_back(scan);
+    frame.scans.push_back(faults_.Repair(scan));
   } else if (auto image = std::dynamic_pointer_cast<mrpt::obs::CObservationImage>(obs)) {
     frame.images.push_back(image);
   } else if (auto odo = std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(obs)) {
@@ -211,7 +211,13 @@ bool RawlogReader::Next(SensorFrame& frame) {
           if (s->sensorLabel == scan->sensorLabel) same_sensor_again = true;
         }
       }
-      if (std::abs(t - frame.timestamp) > options_.frame_window_s || same_sensor_again) {
+      // A second odometry reading after the frame's scans or images is the pose of the next
+      // frame's (rawlog_io.h): the last one before a scan is its pose.
+      const bool next_pose = frame.odometry && (!frame.scans.empty() || !frame.images.empty()) &&
+                             dynamic_cast<const mrpt::obs::CObservationOdometry*>(obs.get());
+      if (std::abs(t - frame.timestamp) > options_.frame_window_s || same_sensor_again ||
+          next_pose) {
+        if (t == frame.timestamp) faults_.FramesStampedAlike();
         pending_ = obs;
         return close_frame();
       }

@@ -10,6 +10,20 @@
 #include <mrpt/slam/CICP.h>
 
 namespace fp {
+namespace {
+
+// How far (m) the scans must have moved the robot from where it started, the wheels still, to
+// tell wheels that know no motion from a robot standing still (whose alignments only jitter).
+constexpr double kStillWheelsDistanceM = 1.0;
+// Without wheels, the seeds of a scan's alignment: its guess and standing still, each turned by
+// up to kStillWheelsTurns steps of kStillWheelsTurnRad either way (ICP turns a scan by little
+// more than one step on its own).
+constexpr int kStillWheelsTurns = 4;
+constexpr double kStillWheelsTurnRad = 15.0 * M_PI / 180.0;
+// A fit matching this share of the points needs no other seed.
+constexpr double kStillWheelsGoodFit = 0.9;
+
+}  // namespace
 
 const OptionTable<ScanOdometryOptions>& ScanOdometryOptions::Table() {
   using O = ScanOdometryOptions;
@@ -64,8 +78,12 @@ Pose2D ScanOdometry::Update(const SensorFrame& frame) {
   Pose2D step;
   if (last_wheel_) {
     step = RelativePose(*last_wheel_, *frame.odometry);
+    if (!(*last_wheel_ == *frame.odometry)) wheels_moved_ = true;
+    // Wheels that have never moved know no motion: the last alignment's is the better guess.
+    if (!wheels_moved_ && options_.enabled) step = last_motion_;
   } else {
     pose_ = *frame.odometry;  // the estimate starts at the first wheel reading
+    start_ = pose_;
   }
   last_wheel_ = frame.odometry;
   // Disabled, the pose is the wheel reading itself (composing its steps would round).
@@ -82,8 +100,26 @@ Pose2D ScanOdometry::Update(const SensorFrame& frame) {
       // keyframe is the frame before: frame to frame exactly as without keyframes).
       const Pose2D guess = was_keyframe ? step : RelativePose(icp_->keyframe_pose, next);
       mrpt::slam::CICP::TReturnInfo info;
-      const auto pdf = icp_->icp.Align(&icp_->keyframe, &current,
-                                       mrpt::poses::CPose2D(guess.x, guess.y, guess.phi), info);
+      auto pdf = icp_->icp.Align(&icp_->keyframe, &current,
+                                 mrpt::poses::CPose2D(guess.x, guess.y, guess.phi), info);
+      if (!wheels_moved_ && info.goodness < kStillWheelsGoodFit) {
+        // No wheels to seed it: ICP finds only a motion near its guess, so unless that fits
+        // well the turns around the last motion and around standing still are tried too, and
+        // the best fit kept.
+        for (const Pose2D& around : {guess, Pose2D{}}) {
+          for (int k = -kStillWheelsTurns; k <= kStillWheelsTurns; ++k) {
+            if (k == 0 && around == guess) continue;
+            const Pose2D seed{around.x, around.y, around.phi + k * kStillWheelsTurnRad};
+            mrpt::slam::CICP::TReturnInfo other;
+            auto fit = icp_->icp.Align(&icp_->keyframe, &current,
+                                       mrpt::poses::CPose2D(seed.x, seed.y, seed.phi), other);
+            if (other.goodness > info.goodness) {
+              info = other;
+              pdf = fit;
+            }
+          }
+        }
+      }
       trusted = info.goodness >= options_.min_goodness;
       if (trusted) {
         const mrpt::poses::CPose2D m = pdf->getMeanVal();
@@ -106,6 +142,13 @@ Pose2D ScanOdometry::Update(const SensorFrame& frame) {
   }
   pose_ = next;
   driven_ += std::hypot(moved.x, moved.y);
+  if (!wheels_moved_) {
+    last_motion_ = moved;
+    const Pose2D from_start = RelativePose(start_, pose_);
+    if (std::hypot(from_start.x, from_start.y) >= kStillWheelsDistanceM) wheels_still_ = true;
+  } else {
+    wheels_still_ = false;
+  }
   if (!scan_.empty()) past_.push_back({pose_, driven_, scan_});
   while (!past_.empty() && driven_ - past_.front().driven > options_.surroundings_m) {
     past_.pop_front();

@@ -89,6 +89,7 @@ class TopoSlamApp : public App {
     const TopoSlamRunResult r = RunTopoSlam(cfg, in, ProgressLine(progress));
     if (progress) std::cerr << "\n";
     // One sensor missing is a run, but not what the paper's robot sees: say so where it shows.
+    for (const std::string& w : r.warnings) std::cerr << "topo-slam: warning: " << w << "\n";
     const SlamRunSummary& seen = r.summary;
     if (seen.frames_with_images == 0) {
       std::cerr << "topo-slam: warning: " << in.rawlog

@@ -50,6 +50,31 @@ TEST(TruthTrack, OursIsOneLinePerFrameCheckedByTimestamp) {
             path + ": 2 lines, but x.rawlog has a frame 3");
 }
 
+// A rawlog whose frames are all stamped alike (carmen2rawlog's): ours is matched line by line,
+// the stamps unchecked; a trajectory, which only time could match, is an error naming both.
+TEST(TruthTrack, FramesStampedAlikeTakeOursLineByLineAndRefuseATrajectory) {
+  const std::string ours = WriteTemp(
+      "# ground truth v1: timestamp x y phi room place\n"
+      "21.019900 1 2 0.5 -1 -1\n"
+      "21.980200 4 5 -0.5 -1 -1\n");
+  const TruthTrack per_frame(ours);
+  EXPECT_DOUBLE_EQ(per_frame.At(1, 1798184714.741625, "c.rawlog", true).pose.x, 4.0);
+  EXPECT_NE(ErrorOf([&] { per_frame.At(1, 1798184714.741625, "c.rawlog"); }), "");
+  EXPECT_NE(ErrorOf([&] { per_frame.At(2, 1798184714.741625, "c.rawlog", true); }), "");
+  const std::string gt = test::TempPath("c.gt.txt");
+  std::ofstream(gt) << "% Timestamp x y phi\n   1798184714.741625  7.470 -18.966 3.1101\n";
+  const TruthTrack trajectory(gt);
+  const std::string refused =
+      ErrorOf([&] { trajectory.At(0, 1798184714.741625, "c.rawlog", true); });
+  EXPECT_EQ(refused.rfind(gt + ": a trajectory is matched to frames by time, but the frames of "
+                               "c.rawlog are stamped alike",
+                          0),
+            0u)
+      << refused;
+  mrpt::system::deleteFile(gt);
+  mrpt::system::deleteFile(ours);
+}
+
 TEST(TruthTrack, MrptTrajectoriesAreInterpolatedAtTheFrameTimestamps) {
   // As carmen2rawlog writes its .gt.txt: '%' comments, 'timestamp x y phi', any order.
   const std::string path = WriteTemp(

@@ -63,6 +63,65 @@ TEST(RawlogReader, ObservationsOnlyLogsAreGroupedByTimeAndSensor) {
   EXPECT_DOUBLE_EQ(frames[2].odometry->phi, 0.5);
 }
 
+// MRPT's carmen2rawlog: each laser message as its odometry then its scan, every observation
+// stamped alike (converted_log_faults.h). Each scan must get the pose written before it, not the
+// next one's (which a frame open until the next scan of the same sensor took before).
+TEST(RawlogReader, ConvertedCarmenLogsPairEachScanWithThePoseBeforeIt) {
+  const std::string path = test::TempPath("carmen2rawlog.rawlog");
+  const double stamp = 1798184714.741625;
+  {
+    mrpt::io::CFileGZOutputStream out(path);
+    auto arch = mrpt::serialization::archiveFrom(out);
+    for (int k = 0; k < 3; ++k) {
+      auto odo = mrpt::obs::CObservationOdometry::Create();
+      odo->sensorLabel = "ODOMETRY";
+      odo->timestamp = mrpt::Clock::fromDouble(stamp);
+      odo->odometry = mrpt::poses::CPose2D(1.0 * k, 0.0, 0.0);
+      arch << *odo << *TimedScan("FLASER", stamp);
+    }
+  }
+  RawlogReader reader(path);
+  std::vector<SensorFrame> frames;
+  for (SensorFrame f; reader.Next(f);) frames.push_back(f);
+  mrpt::system::deleteFile(path);
+  ASSERT_EQ(frames.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(frames[k].scans.size(), 1u) << k;
+    ASSERT_TRUE(frames[k].odometry) << k;
+    EXPECT_DOUBLE_EQ(frames[k].odometry->x, 1.0 * k) << k;
+  }
+  EXPECT_TRUE(reader.times_lost());
+  ASSERT_FALSE(reader.warnings().empty());
+  EXPECT_NE(reader.warnings().back().find("stamped alike"), std::string::npos);
+}
+
+// Odometry written between scans at its own times stays with the frame it falls in, and a log
+// whose times tell its frames apart loses none.
+TEST(RawlogReader, OdometryAfterAScanAtItsOwnTimeStartsTheNextFrame) {
+  const std::string path = test::TempPath("odometry_between.rawlog");
+  {
+    mrpt::io::CFileGZOutputStream out(path);
+    auto arch = mrpt::serialization::archiveFrom(out);
+    for (int k = 0; k < 3; ++k) {
+      auto odo = mrpt::obs::CObservationOdometry::Create();
+      odo->timestamp = mrpt::Clock::fromDouble(10.0 + k);
+      odo->odometry = mrpt::poses::CPose2D(1.0 * k, 0.0, 0.0);
+      arch << *odo << *TimedScan("front", 10.01 + k);
+    }
+  }
+  RawlogReader reader(path);
+  std::vector<SensorFrame> frames;
+  for (SensorFrame f; reader.Next(f);) frames.push_back(f);
+  mrpt::system::deleteFile(path);
+  ASSERT_EQ(frames.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    ASSERT_TRUE(frames[k].odometry) << k;
+    EXPECT_DOUBLE_EQ(frames[k].odometry->x, 1.0 * k) << k;
+  }
+  EXPECT_FALSE(reader.times_lost());
+  EXPECT_TRUE(reader.warnings().empty());
+}
+
 TEST(RawlogReader, SensorsAreSelectedByLabelAndAnAbsentLabelIsAnError) {
   const std::string path = test::TempPath("labels.rawlog");
   {

@@ -93,6 +93,29 @@ TEST(ScanOdometry, EndsMuchCloserToTheTruthThanBiasedWheels) {
   EXPECT_EQ(odometry.untrusted_frames(), 0);
 }
 
+// Wheels that never move (odometry fields all zeros): the drive is the scans' alone, each
+// aligned from the motion the last alignment found, and wheels_still() says so once the scans
+// have moved the robot 1 m. Wheels that move are never "still".
+TEST(ScanOdometry, WheelsThatNeverMoveLeaveTheDriveToTheScans) {
+  const std::vector<Pose2D> truth = TruePath();
+  ScanOdometry still{ScanOdometryOptions(), LaserOptions()};
+  ScanOdometry moving{ScanOdometryOptions(), LaserOptions()};
+  Pose2D refined;
+  bool still_early = false;
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    refined = still.Update(Frame(k, truth[k], truth.front()));
+    if (k == 5) still_early = still.wheels_still();  // 0.5 m from the start
+    moving.Update(Frame(k, truth[k], truth[k]));
+    EXPECT_FALSE(moving.wheels_still()) << k;
+  }
+  EXPECT_FALSE(still_early);
+  EXPECT_TRUE(still.wheels_still());
+  // Without wheels the path is found again from the scans: it ends near the truth, not at the
+  // start (where the wheels say the robot still is, 3.8 m off).
+  EXPECT_LT(Distance(refined, truth.back()), 0.3);
+  EXPECT_NEAR(std::remainder(refined.phi - truth.back().phi, 2 * M_PI), 0.0, 0.1);
+}
+
 // Disabled, the poses are the wheel readings themselves: the scans (which would pull the pose
 // towards the truth) change nothing, and re-composing each wheel step was off by an ulp on 10 of
 // these 55 frames (and would add up over a long log).

@@ -2,11 +2,12 @@
 // (truth_io.h), checked against the rawlog as it is read:
 //  - ours (one line per frame): frame i's truth is line i, and its timestamp must be the
 //    frame's (within 1 ms) — a truth file of another rawlog, or of a cut one, is an error, not
-//    a silently shifted truth;
+//    a silently shifted truth; unless the rawlog's own times are lost (its frames stamped
+//    alike, as carmen2rawlog writes them: rawlog_io.h), when line i is frame i's truth unchecked;
 //  - MRPT's trajectories: the pose at the frame's timestamp, the record stamped within 1 ms of
 //    it or else interpolated between the two records around it (x, y linearly, phi along the
 //    shorter arc) when they lie at most kMaxTruthGapS apart; room and place -1. A frame outside
-//    the trajectory, or in a longer gap, is an error.
+//    the trajectory, or in a longer gap, is an error, and so is a rawlog whose times are lost.
 #pragma once
 
 #include <cstddef>
@@ -28,8 +29,10 @@ class TruthTrack {
   explicit TruthTrack(const std::string& path);
 
   /// The truth of frame `index` (0-based, rawlog order) stamped `timestamp`. Throws fp::Error
-  /// naming the truth file and `rawlog` when the file has none for it.
-  TruthRecord At(std::size_t index, double timestamp, const std::string& rawlog) const;
+  /// naming the truth file and `rawlog` when the file has none for it. `times_lost`: the
+  /// rawlog's frames are stamped alike, so that their stamps say nothing (see above).
+  TruthRecord At(std::size_t index, double timestamp, const std::string& rawlog,
+                 bool times_lost = false) const;
 
   TruthFormat format() const { return format_; }
   const std::vector<TruthRecord>& records() const { return records_; }

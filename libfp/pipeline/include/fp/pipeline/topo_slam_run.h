@@ -26,6 +26,9 @@ struct TopoSlamRunResult {
   TopoMap map;
   std::vector<EventOutcome> trace;
   SlamRunSummary summary;
+  /// What was found wrong with the rawlog and undone or worked round (rawlog_io.h), one line
+  /// each, for the tool to print as warnings.
+  std::vector<std::string> warnings;
 };
 
 /// Throws fp::Error for a config topo-slam cannot run with: the camera's lower band or band

@@ -5,7 +5,11 @@
 //    carries the odometry increment, accumulated into the frame's odometry pose;
 //  - observations-only: consecutive observations whose timestamps lie within
 //    `frame_window_s` of the frame's first observation form one frame (a second scan from the
-//    same sensor label starts a new frame); CObservationOdometry sets the odometry pose.
+//    same sensor label starts a new frame); CObservationOdometry sets the odometry pose. An
+//    odometry reading that comes after the frame's scans or images, when the frame has had one
+//    already, starts the next frame: each is the pose of the scans that follow it (where the
+//    times cannot tell, as in carmen2rawlog's rawlogs, the order does).
+// The faults of carmen2rawlog's rawlogs are undone as they are read (converted_log_faults.h).
 // Externally stored images are looked up in "<folder>/<rawlog name>_Images" (docs/design.md "MRPT
 // pitfalls": CRawlog::detectImagesDirectory() gets that path wrong).
 #pragma once
@@ -21,6 +25,7 @@
 
 #include "fp/common/option_table.h"
 #include "fp/model/fingerprint.h"
+#include "fp/sensors/converted_log_faults.h"
 
 namespace mrpt::serialization {
 class CSerializable;
@@ -95,6 +100,11 @@ class RawlogReader {
   /// when a label of laser_labels or camera_labels never appeared (a typo would otherwise
   /// read as a robot without that sensor).
   void CheckSelectedLabelsSeen() const;
+  /// What was found wrong with the rawlog so far and undone or worked round, one line each
+  /// (converted_log_faults.h), for the tools to print as warnings.
+  const std::vector<std::string>& warnings() const { return faults_.warnings(); }
+  /// True when the rawlog's times do not tell its frames apart (converted_log_faults.h).
+  bool times_lost() const { return faults_.times_lost(); }
 
  private:
   /// Reads one object; nullptr at a clean end of file.
@@ -113,6 +123,7 @@ class RawlogReader {
   std::set<std::string> lasers_seen_, cameras_seen_;
   /// Observations-only logs: the observation read ahead that starts the next frame.
   std::shared_ptr<mrpt::obs::CObservation> pending_;
+  ConvertedLogFaults faults_;
 };
 
 /// Reads every frame of a rawlog (convenience for tests and small logs).

@@ -10,6 +10,13 @@
 // of unrelated places, a places-mode rawlog), as the wheel odometry alone would leave it. The
 // estimate starts at the first wheel pose, in the wheel odometry's frame.
 //
+// Wheel odometry that never moves (a log whose odometry fields are all alike: zeros, or a
+// converter that filled them so) is no odometry: while the wheels have not moved, each scan is
+// aligned from the motion the last alignment found (a robot keeps going as it went), and the
+// aligned pose is the drive. Once the scans have moved the robot 1 m from where it started with
+// the wheels still, wheels_still() says so: the caller then takes the place events' distances
+// from this estimate too (topo_slam_run.cpp), and warns.
+//
 // Each scan is aligned with a keyframe, the last scan kept, rather than with the previous frame's:
 // a new keyframe is taken once the robot is `keyframe_distance_m` or `keyframe_angle_deg` away from
 // the last one. Why: between two frames a few centimetres apart (a robot logging at 10–40 Hz), each
@@ -76,6 +83,9 @@ class ScanOdometry {
   PlaceScan Surroundings() const;
   /// Frames whose alignment was not trusted (the wheel increment was kept).
   int untrusted_frames() const { return untrusted_; }
+  /// True when the scans have moved the robot 1 m from where it started while the wheel
+  /// odometry stayed exactly where it was (see above).
+  bool wheels_still() const { return wheels_still_; }
 
  private:
   struct Icp;  // MRPT's ICP and the previous scan's point map, out of this header
@@ -93,6 +103,10 @@ class ScanOdometry {
   std::optional<Pose2D> last_wheel_;
   Pose2D pose_;
   int untrusted_ = 0;
+  bool wheels_moved_ = false;  ///< the wheel odometry has changed once
+  bool wheels_still_ = false;
+  Pose2D last_motion_;  ///< the last frame's aligned motion, while the wheels have not moved
+  Pose2D start_;        ///< the first wheel reading
 };
 
 }  // namespace fp

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fp/common/option_table.h"
+#include "fp/sensors/converted_log_faults.h"
 #include "fp/simulation/floorplan_world.h"
 #include "fp/simulation/laser_simulator.h"
 #include "fp/simulation/odometry_model.h"
@@ -28,7 +29,8 @@ namespace fp {
 /// CARMEN replay parameters; INI section [carmen].
 struct CarmenOptions : public TableOptions<CarmenOptions> {
   static constexpr const char* kSection = "carmen";
-  double max_range = 40.0;  ///< max_range: readings >= this (or <= 0) are invalid (m)
+  /// max_range: readings >= this (or <= 0) are invalid (m)
+  double max_range = kCarmenMaxRangeM;
 
   /// Throws fp::Error naming the first invalid key.
   void Validate() const;
