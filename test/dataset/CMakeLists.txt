@@ -3,6 +3,7 @@
 # first lines of a real log; carmen_extraction_test: extraction on the whole replays;
 # loop_closure_dataset_test: topo-slam's loop closing and global localization on them;
 # carmen_converted_dataset_test: the same logs through MRPT's carmen2rawlog instead;
+# one_laser_place_type_dataset_test: the place type from one 180° laser;
 # place_recognition_dataset_test: fp-eval's rows, matchers and peer baselines, under both
 # protocols on the photos; office_rooms_dataset_test: the offices of the plans' ground-truth
 # segmentations; sparse_loop_dataset_test: topo-slam's sparse loop against the dense one).
@@ -13,6 +14,7 @@ add_executable(fp_dataset_tests
   carmen_replay_test.cpp
   carmen_extraction_test.cpp
   carmen_converted_dataset_test.cpp
+  one_laser_place_type_dataset_test.cpp
   loop_closure_dataset_test.cpp
   place_recognition_dataset_test.cpp
   office_rooms_dataset_test.cpp

@@ -33,7 +33,10 @@ PlaceDescription PlaceEventSource::Describe(const SensorFrame& frame) {
     merged_ = MergeScans(frame.scans, options_.extraction.laser);
     for (const LaserPoint& p : merged_) points.push_back({p.x, p.y});
   }
-  PlaceDescription place = DescribePlace(points, options_.topology);
+  // The view the lasers had: a single 180° laser leaves half the circle unknown.
+  const LaserView view = extractor_.LaserViewOf(frame);
+  part_view_ = !CoversCircle(view, options_.topology);
+  PlaceDescription place = DescribePlace(points, options_.topology, view);
   topology_seconds_ += SecondsSince(start);
   return place;
 }
@@ -56,12 +59,16 @@ bool PlaceEventSource::Consider(const SensorFrame& frame, const std::string& sou
     return true;
   }
   const PlaceDescription described = Describe(frame);
+  // A type told from a part view changes with the heading (a corridor seen along, then across
+  // a door, then unknown at its end): such changes start no event, as "unknown" starts none
+  // (and the POMDP does not weigh it either: place_event.h).
+  const PlaceType trigger_type = part_view_ ? PlaceType::kUnknown : described.type;
   bool needs_fingerprint = false;
-  const bool event = trigger_.Decide(frame.odometry, described.type, &needs_fingerprint);
+  const bool event = trigger_.Decide(frame.odometry, trigger_type, &needs_fingerprint);
   if (!event && !needs_fingerprint) return false;
   fingerprint = Extract(frame, source, true);
   if (!event && !trigger_.IsDissimilar(fingerprint)) return false;
-  trigger_.Accept(frame.odometry, described.type, fingerprint);
+  trigger_.Accept(frame.odometry, trigger_type, fingerprint);
   if (place) *place = described;
   return true;
 }

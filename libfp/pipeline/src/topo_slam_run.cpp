@@ -92,6 +92,7 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
     e.odometry = integrated;
     e.fingerprint = std::move(fingerprint);
     e.place = place;
+    e.type_from_part_view = places.part_view();
     for (const LaserPoint& p : odometry.last_scan()) e.scan.push_back({p.x, p.y});
     e.surroundings = odometry.Surroundings();
     if (truth) {

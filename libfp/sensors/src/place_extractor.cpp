@@ -30,15 +30,21 @@ std::vector<FingerprintBuilder::Arc> PlaceExtractor::ObservedArcs(const SensorFr
   // A panorama sees all around; a laser sees its aperture around its heading (the offset of
   // its origin from the robot's is neglected: a few degrees at the ends of the field of view).
   if (options_.extract.use_camera && !frame.images.empty()) return {{0.0, 2.0 * M_PI}};
-  std::vector<FingerprintBuilder::Arc> arcs;
-  if (!options_.extract.use_laser) return arcs;
+  return LaserViewOf(frame).arcs;
+}
+
+LaserView PlaceExtractor::LaserViewOf(const SensorFrame& frame) const {
+  LaserView view;
+  if (!options_.extract.use_laser) return view;
   for (const auto& scan : frame.scans) {
     const double aperture = options_.laser.aperture_override_deg > 0.0
                                 ? options_.laser.aperture_override_deg * M_PI / 180.0
                                 : static_cast<double>(scan->aperture);
-    arcs.push_back({WrapBearing(scan->sensorPose.yaw() - 0.5 * aperture), aperture});
+    view.arcs.push_back({WrapBearing(scan->sensorPose.yaw() - 0.5 * aperture), aperture});
+    view.x += scan->sensorPose.x() / static_cast<double>(frame.scans.size());
+    view.y += scan->sensorPose.y() / static_cast<double>(frame.scans.size());
   }
-  return arcs;
+  return view;
 }
 
 Fingerprint PlaceExtractor::FromFrame(const SensorFrame& frame, const std::string& source) const {

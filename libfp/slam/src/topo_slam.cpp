@@ -234,7 +234,8 @@ TopoSlam::Localization TopoSlam::Localize(const PlaceEvent& e,
     if (!loc.aligned[s]) continue;
     log_likelihood[s] =
         -loc.costs[s] / tau +
-        PlaceTypeLogLikelihood(e.place.type, map_.nodes()[s].place.type, lo.observation);
+        PlaceTypeLogLikelihood(e.type_from_part_view ? PlaceType::kUnknown : e.place.type,
+                               map_.nodes()[s].place.type, lo.observation);
   }
   log_likelihood[n] = NewPlaceLogLikelihood(e, log_likelihood, sample);
   // A node not aligned is taken to look like an average place, as a place not in the map does.

@@ -76,6 +76,59 @@ TEST(PlaceTopology, RoomWithAnOpenDoorInFrontAndAPartlyOpenOneOnTheLeft) {
   EXPECT_TRUE(left_partly) << FormatDoors(d.doors);
 }
 
+// The points of Scan(walls) that a 180° laser at the robot's origin, looking ahead, sees.
+std::vector<ScanPoint> FrontHalf(const std::vector<ScanPoint>& all) {
+  std::vector<ScanPoint> front;
+  for (const ScanPoint& p : all) {
+    if (p.x >= -1e-9) front.push_back(p);
+  }
+  return front;
+}
+
+// One 180° laser looking ahead: its field of view, the circle's front half.
+LaserView FrontLaser() {
+  LaserView v;
+  v.arcs = {{WrapBearing(-M_PI / 2), M_PI}};
+  return v;
+}
+
+// With one 180° laser the back half is not seen: read as no return, it would make every place an
+// open room. What the front half tells is told; the rest is "unknown".
+TEST(PlaceTopology, AHalfViewTellsACorridorAndARoomAndOtherwiseSaysUnknown) {
+  const PlaceTopologyOptions o;
+  // Along a corridor 2 m wide: its walls on both sides, open ahead.
+  const std::vector<Wall> corridor = {{-20, 1, 20, 1}, {-20, -1, 20, -1}};
+  EXPECT_EQ(DescribePlace(FrontHalf(Scan(corridor)), o, FrontLaser()).type, PlaceType::kCorridor);
+  // Across it (turned a quarter): a wall ahead, the corridor open to both sides.
+  const std::vector<Wall> across = {{1, -20, 1, 20}, {-1, -20, -1, 20}};
+  EXPECT_EQ(DescribePlace(FrontHalf(Scan(across)), o, FrontLaser()).type, PlaceType::kCorridor);
+  // A 12 m x 10 m hall, the robot in its middle: open space ahead.
+  const std::vector<Wall> hall = {{6, -5, 6, 5}, {-6, -5, -6, 5}, {-6, -5, 6, -5}, {-6, 5, 6, 5}};
+  EXPECT_EQ(DescribePlace(FrontHalf(Scan(hall)), o, FrontLaser()).type, PlaceType::kRoom);
+  // At an L (a wall ahead, open to the left): an L if behind is where the robot came from, a T
+  // if the corridor goes on behind it. Not told.
+  const std::vector<Wall> l = {{-20, -1, 1, -1}, {1, -1, 1, 20}, {-20, 1, -1, 1}, {-1, 1, -1, 20}};
+  EXPECT_EQ(DescribePlace(FrontHalf(Scan(l)), o, FrontLaser()).type, PlaceType::kUnknown);
+  // The whole circle seen is the 360° rule, whatever the view says.
+  EXPECT_EQ(DescribePlace(Scan(l), o, LaserView()).type, PlaceType::kLIntersection);
+  LaserView both = FrontLaser();
+  both.arcs.push_back({M_PI / 2, M_PI});  // a rear laser
+  EXPECT_EQ(DescribePlace(Scan(l), o, both).type, PlaceType::kLIntersection);
+  // The same corridor read as seen all around: the unseen half is open space, a room.
+  EXPECT_EQ(DescribePlace(FrontHalf(Scan(corridor)), o).type, PlaceType::kRoom);
+}
+
+// A laser ahead of the robot's origin sees the walls beside it at less than ±90° from the origin:
+// the view is taken from the laser.
+TEST(PlaceTopology, AHalfViewIsTakenFromTheLaser) {
+  const std::vector<Wall> corridor = {{-20, 1, 20, 1}, {-20, -1, 20, -1}};
+  std::vector<ScanPoint> seen;
+  for (const ScanPoint& p : FrontHalf(Scan(corridor))) seen.push_back({p.x + 0.8, p.y});
+  LaserView laser = FrontLaser();
+  laser.x = 0.8;
+  EXPECT_EQ(DescribePlace(seen, PlaceTopologyOptions(), laser).type, PlaceType::kCorridor);
+}
+
 TEST(PlaceTopology, TooFewPointsIsUnknown) {
   EXPECT_EQ(DescribePlace({{1, 0}, {0, 1}}, PlaceTopologyOptions()).type, PlaceType::kUnknown);
 }

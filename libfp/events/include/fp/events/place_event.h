@@ -20,6 +20,10 @@ struct PlaceEvent {
   Pose2D odometry;
   Fingerprint fingerprint;
   PlaceDescription place;
+  /// The place type was told from a part view (one 180° laser: place_topology.h): it changes
+  /// with the robot's heading at one place, so the POMDP does not weigh it (it is the map's,
+  /// for the pictures and the report).
+  bool type_from_part_view = false;
   /// The merged laser scan at the event (robot frame); empty without lasers.
   PlaceScan scan;
   /// The scans of the last few metres driven, in the same frame (sensors/scan_odometry.h): what

@@ -4,8 +4,8 @@
 //   - "frame": every sensory frame;
 //   - "distance": the first frame, then every place_distance_m metres of odometry;
 //   - "events": topo-slam's place events ([events], events/place_event_trigger.h): a travel
-//   distance, or a
-//     change of the place type the lasers see, or (optionally) a dissimilar fingerprint.
+//     distance, or a change of the place type the lasers see (told from a view all around: a
+//     part view's type changes with the heading), or (optionally) a dissimilar fingerprint.
 // topo-slam always uses "events". The place description (place type, doors; place_topology.h)
 // is computed for every frame in "events" mode (the rule needs it) and, in the others, for the
 // places of a caller that asks for it; the fingerprint only for the places, unless the
@@ -49,6 +49,9 @@ class PlaceEventSource {
                 PlaceDescription* place = nullptr);
 
   PlaceMode mode() const { return mode_; }
+  /// The last frame considered was seen by lasers that do not cover the circle: its place type
+  /// was told from a part view (place_topology.h).
+  bool part_view() const { return part_view_; }
   /// Seconds spent describing places (place type) and extracting fingerprints.
   double topology_seconds() const { return topology_seconds_; }
   double extract_seconds() const { return extract_seconds_; }
@@ -64,6 +67,7 @@ class PlaceEventSource {
   PlaceEventDetector detector_;  // frame and distance modes
   PlaceEventTrigger trigger_;    // events mode
   std::vector<LaserPoint> merged_;
+  bool part_view_ = false;  // the last frame's lasers did not see all around
   double topology_seconds_ = 0.0;
   double extract_seconds_ = 0.0;
 };

@@ -11,6 +11,7 @@
 #include "fp/sensors/extract_options.h"
 #include "fp/sensors/laser_features.h"
 #include "fp/sensors/panorama.h"
+#include "fp/sensors/place_topology.h"
 #include "fp/sensors/rawlog_io.h"
 #include "fp/sensors/vision_features.h"
 
@@ -45,6 +46,9 @@ class PlaceExtractor {
   /// What the frame's sensors looked at: all around with a camera image, else the lasers'
   /// apertures around their headings (empty space 'n' is only inserted there).
   std::vector<FingerprintBuilder::Arc> ObservedArcs(const SensorFrame& frame) const;
+  /// The lasers' apertures around their headings alone, and where they look from (what the
+  /// place type is told from).
+  LaserView LaserViewOf(const SensorFrame& frame) const;
   /// Laser features only / camera features only (for tests and benchmarks).
   std::vector<Feature> LaserFeatures(const SensorFrame& frame) const;
   std::vector<Feature> CameraFeatures(const Panorama& panorama) const;

@@ -11,6 +11,17 @@
 //    `junction_max_wall_range`, a room; else by the number of passages: 2 nearly opposite
 //    (within `corridor_straightness_deg` of 180°) a corridor, 2 otherwise an L intersection,
 //    3 a T, 4 or more a +; 0 or 1 passages a room (an enclosed place or a dead end).
+//  - a part view (the lasers' fields of view, `view`, cover less than the circle, as one 180°
+//    laser does): what lies outside them is not known, so no bin there counts as a passage or
+//    a wall, and a passage that reaches the edge of the view may go on beyond it. The profile
+//    is then taken around where the lasers look from (a laser 0.8 m ahead of the robot's origin
+//    sees the walls beside it at ±65° from the origin, and no ray of it ever falls between ±65°
+//    and ±90°, which from the origin would read as open). Then: open
+//    space within the view (the same three room tests on the bins seen) is a room; two
+//    passages nearly opposite, or one passage alone within `corridor_straightness_deg` of the
+//    view's middle with a wall at both edges of the view (two walls along the robot's sides),
+//    a corridor; anything else "unknown" — an L, T or + and an enclosed room differ in what the
+//    robot does not see. Less than a quarter of the circle seen: unknown.
 //  - doors: runs of bins that jump farther than their neighbours by `door_jump` (an opening in
 //    a wall); the opening's chord, at the nearer jamb's range, of width in
 //    [door_min_width, door_max_width] is an open door, in [partly_open_min_width,
@@ -23,6 +34,7 @@
 #include <vector>
 
 #include "fp/common/option_table.h"
+#include "fp/model/fingerprint_builder.h"
 #include "fp/model/place.h"
 #include "fp/model/place_scan.h"
 
@@ -53,9 +65,20 @@ struct PlaceTopologyOptions : public TableOptions<PlaceTopologyOptions> {
 std::vector<double> RangeProfile(const std::vector<ScanPoint>& points,
                                  const PlaceTopologyOptions& options);
 
-/// Place type and doors from the robot-frame points of a 360° view (see the file comment).
+/// What the lasers of a frame cover: the bearings of their fields of view (robot frame) and
+/// where they look from.
+struct LaserView {
+  std::vector<FingerprintBuilder::Arc> arcs;  ///< empty: all around
+  double x = 0.0, y = 0.0;                    ///< the mean of the lasers' origins (robot frame)
+};
+
+/// True when `view` covers every bin of the profile (an empty view does).
+bool CoversCircle(const LaserView& view, const PlaceTopologyOptions& options);
+
+/// Place type and doors from the robot-frame points of the lasers' view (see the file comment).
 /// Fewer than 8 points → an unknown type and no doors.
 PlaceDescription DescribePlace(const std::vector<ScanPoint>& points,
-                               const PlaceTopologyOptions& options);
+                               const PlaceTopologyOptions& options,
+                               const LaserView& view = LaserView());
 
 }  // namespace fp
