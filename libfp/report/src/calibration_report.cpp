@@ -258,10 +258,10 @@ std::string RenderCalibrationPng(const std::vector<TypeCalibration>& types,
   // One chart per type: u(value) before and after the fit over the data — the histogram of the
   // samples' values (grey bars, scaled to the tallest) and each bin's re-observed share (green
   // dots, larger with more samples).
-  const int pw = 460, ph = 380, left = 60, right = 20, top = 50, bottom = 80;
+  const int pw = 520, ph = 440, left = 64, right = 20, top = 50, bottom = 130;
   cv::Mat img(ph, pw * static_cast<int>(std::max<std::size_t>(types.size(), 1)), CV_8UC3,
               cv::Scalar(255, 255, 255));
-  const cv::Scalar histogram_colour(225, 225, 225), observed_colour(0, 140, 0);
+  const cv::Scalar histogram_colour(200, 200, 200), observed_colour(0, 140, 0);
   const cv::Scalar before_colour(160, 160, 160), after_colour(200, 60, 0);
   for (std::size_t k = 0; k < types.size(); ++k) {
     const TypeCalibration& t = types[k];
@@ -313,14 +313,12 @@ std::string RenderCalibrationPng(const std::vector<TypeCalibration>& types,
     char title[128];
     std::snprintf(title, sizeof(title), "%s: %d samples%s", std::string(TypeName(t.type)).c_str(),
                   t.samples, t.fitted ? "" : " - not fitted");
-    cv::putText(img, title, {x0 + left, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1,
-                cv::LINE_8);
-    DrawLegend(img, {x0 + 10, ph - 28},
+    DrawTitle(img, title, {x0 + left, 24});
+    DrawLegend(img, cv::Rect(x0 + 10, ph - bottom + 52, pw - 20, bottom - 56),
                {{"u before", before_colour, LegendEntry::Mark::kLine},
                 {"u fitted", after_colour, LegendEntry::Mark::kLine},
-                {"re-observed share", observed_colour, LegendEntry::Mark::kDot}});
-    DrawLegend(img, {x0 + 10, ph - 8},
-               {{"samples per bin (tallest = 1)", histogram_colour, LegendEntry::Mark::kLine}});
+                {"re-observed share", observed_colour, LegendEntry::Mark::kDot},
+                {"samples per bin (tallest = 1)", histogram_colour, LegendEntry::Mark::kBox}});
   }
   std::vector<uchar> buf;
   if (!cv::imencode(".png", img, buf)) throw Error("cannot encode PNG");

@@ -9,8 +9,30 @@ namespace fp {
 namespace {
 
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
-constexpr double kTickFontScale = 0.4;
 const cv::Scalar kInk(0, 0, 0);
+
+int TextWidth(const std::string& text, double scale) {
+  int base = 0;
+  return cv::getTextSize(text, kFont, scale, 1, &base).width;
+}
+
+// An entry's width in a legend: its mark, a gap, its label and the gap to the next.
+int EntryWidth(const LegendEntry& e) {
+  return 26 + TextWidth(e.label, kTextScale) + 20;
+}
+
+// The row of each entry when wrapped to `width`.
+std::vector<int> LegendLayout(const std::vector<LegendEntry>& entries, int width) {
+  std::vector<int> row;
+  int r = 0, x = 0;
+  for (const LegendEntry& e : entries) {
+    const int w = EntryWidth(e);
+    if (x > 0 && x + w - 20 > width) ++r, x = 0;
+    row.push_back(r);
+    x += w;
+  }
+  return row;
+}
 
 }  // namespace
 
@@ -41,26 +63,47 @@ std::string TickLabel(double value, double step) {
   return buf;
 }
 
-int DrawLegend(cv::Mat& img, cv::Point origin, const std::vector<LegendEntry>& entries) {
-  int x = origin.x;
-  for (const LegendEntry& e : entries) {
-    const cv::Point mid{x + 9, origin.y - 4};
+int LegendRows(const std::vector<LegendEntry>& entries, int width) {
+  const std::vector<int> row = LegendLayout(entries, width);
+  return row.empty() ? 0 : row.back() + 1;
+}
+
+int DrawLegend(cv::Mat& img, cv::Rect area, const std::vector<LegendEntry>& entries) {
+  const std::vector<int> row = LegendLayout(entries, area.width);
+  int x = area.x, current = 0;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const LegendEntry& e = entries[i];
+    if (row[i] != current) current = row[i], x = area.x;
+    const int baseline = area.y + 16 + current * kTextRow;
+    const cv::Point mid{x + 10, baseline - 5};
     switch (e.mark) {
       case LegendEntry::Mark::kLine:
-        cv::line(img, {x, mid.y}, {x + 18, mid.y}, e.colour, 2, cv::LINE_AA);
+        cv::line(img, {x, mid.y}, {x + 20, mid.y}, e.colour, 3, cv::LINE_AA);
         break;
       case LegendEntry::Mark::kDot:
-        cv::circle(img, mid, 5, e.colour, cv::FILLED, cv::LINE_AA);
+        cv::circle(img, mid, 6, e.colour, cv::FILLED, cv::LINE_AA);
         break;
       case LegendEntry::Mark::kRing:
-        cv::circle(img, mid, 6, e.colour, 2, cv::LINE_AA);
+        cv::circle(img, mid, 7, e.colour, 2, cv::LINE_AA);
+        break;
+      case LegendEntry::Mark::kBox:
+        cv::rectangle(img, {x + 2, mid.y - 7}, {x + 18, mid.y + 7}, e.colour, cv::FILLED);
+        cv::rectangle(img, {x + 2, mid.y - 7}, {x + 18, mid.y + 7}, kInk, 1);
         break;
     }
-    cv::putText(img, e.label, {x + 24, origin.y}, kFont, 0.45, kInk, 1, cv::LINE_8);
-    int base = 0;
-    x += 24 + cv::getTextSize(e.label, kFont, 0.45, 1, &base).width + 18;
+    DrawText(img, e.label, {x + 26, baseline});
+    x += EntryWidth(e);
   }
-  return x;
+  return entries.empty() ? 0 : row.back() + 1;
+}
+
+void DrawTitle(cv::Mat& img, const std::string& text, cv::Point origin) {
+  cv::putText(img, text, origin, kFont, 0.65, kInk, 2, cv::LINE_AA);
+}
+
+void DrawText(cv::Mat& img, const std::string& text, cv::Point origin, const cv::Scalar& colour,
+              double scale) {
+  cv::putText(img, text, origin, kFont, scale, colour, 1, cv::LINE_AA);
 }
 
 Chart::Chart(cv::Mat& img, cv::Rect area, double x_lo, double x_hi, double y_lo, double y_hi)
@@ -91,27 +134,23 @@ void Chart::DrawAxes(const std::string& x_name, const std::string& y_name, int t
       if (v < lo - 1e-9 * step || v > hi + 1e-9 * step) continue;
       const std::string text = TickLabel(v, step);
       int base = 0;
-      const cv::Size size = cv::getTextSize(text, kFont, kTickFontScale, 1, &base);
+      const cv::Size size = cv::getTextSize(text, kFont, kTickTextScale, 1, &base);
       if (horizontal) {
         const cv::Point p = At(v, y_lo_);
         cv::line(img_, p, {p.x, p.y - 5}, kInk, 1);
-        cv::putText(img_, text, {p.x - size.width / 2, p.y + size.height + 5}, kFont,
-                    kTickFontScale, kInk, 1, cv::LINE_8);
+        DrawText(img_, text, {p.x - size.width / 2, p.y + size.height + 6}, kInk, kTickTextScale);
       } else {
         const cv::Point p = At(x_lo_, v);
         cv::line(img_, p, {p.x + 5, p.y}, kInk, 1);
-        cv::putText(img_, text, {p.x - size.width - 4, p.y + size.height / 2}, kFont,
-                    kTickFontScale, kInk, 1, cv::LINE_8);
+        DrawText(img_, text, {p.x - size.width - 5, p.y + size.height / 2}, kInk, kTickTextScale);
       }
     }
   };
   draw(true);
   draw(false);
-  int base = 0;
-  const cv::Size xs = cv::getTextSize(x_name, kFont, 0.45, 1, &base);
-  cv::putText(img_, x_name, {area_.x + area_.width - xs.width, area_.y + area_.height + 32}, kFont,
-              0.45, kInk, 1, cv::LINE_8);
-  cv::putText(img_, y_name, {area_.x + 4, area_.y - 6}, kFont, 0.45, kInk, 1, cv::LINE_8);
+  DrawText(img_, x_name,
+           {area_.x + area_.width - TextWidth(x_name, kTextScale), area_.y + area_.height + 40});
+  DrawText(img_, y_name, {area_.x + 4, area_.y - 8});
 }
 
 void Chart::Polyline(const std::vector<cv::Point2d>& points, const cv::Scalar& colour,
@@ -125,10 +164,8 @@ void Chart::Polyline(const std::vector<cv::Point2d>& points, const cv::Scalar& c
 void Chart::HorizontalLine(double y, const cv::Scalar& colour, const std::string& label) const {
   const cv::Point a = At(x_lo_, y), b = At(x_hi_, y);
   cv::line(img_, a, b, colour, 1, cv::LINE_8);
-  int base = 0;
-  const cv::Size size = cv::getTextSize(label, kFont, kTickFontScale, 1, &base);
-  cv::putText(img_, label, {b.x - size.width - 4, b.y - 4}, kFont, kTickFontScale, colour, 1,
-              cv::LINE_8);
+  DrawText(img_, label, {b.x - TextWidth(label, kTickTextScale) - 4, b.y - 5}, colour,
+           kTickTextScale);
 }
 
 }  // namespace fp

@@ -111,11 +111,11 @@ class TopoSlamApp : public App {
     pending(dir + "/report.json").Write(FormatSlamReportJson(r.map, r.summary));
     const std::string text = FormatSlamReportText(r.map, r.summary);
     pending(dir + "/report.txt").Write(text);
-    pending(dir + "/map.png").Write(RenderMapPng(r.map, r.trace, plan));
+    pending(dir + "/map.png").Write(RenderMapPng(r.map, r.trace, plan, in.rawlog));
     pending(dir + "/map.3Dscene").Write(MapSceneFile(r.map, r.trace));
     pending(dir + "/map.graph").Write(MapGraphText(r.map));
     pending(dir + "/entropy.png")
-        .Write(RenderEntropyPng(r.trace, cfg.localization.gate.entropy_threshold));
+        .Write(RenderEntropyPng(r.trace, cfg.localization.gate.entropy_threshold, in.rawlog));
     std::vector<PendingFile*> all;
     for (const auto& f : files) all.push_back(f.get());
     PendingFile::CommitAll(all);

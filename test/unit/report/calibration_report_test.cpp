@@ -41,13 +41,13 @@ TEST(CalibrationReport, PlotShowsHistogramSharesBothCurvesAndAxes) {
   const std::string png = RenderCalibrationPng({t}, samples);
   const cv::Mat img = cv::imdecode(std::vector<uchar>(png.begin(), png.end()), cv::IMREAD_COLOR);
   ASSERT_FALSE(img.empty());
-  EXPECT_GT(PixelsOf(img, {225, 225, 225}, 0), 5000);  // histogram bars
+  EXPECT_GT(PixelsOf(img, {200, 200, 200}, 0), 5000);  // histogram bars
   EXPECT_GT(PixelsOf(img, {0, 140, 0}, 0), 40);        // re-observed shares
   EXPECT_GT(PixelsOf(img, {160, 160, 160}, 20), 300);  // u before
   EXPECT_GT(PixelsOf(img, {200, 60, 0}, 20), 300);     // u fitted
-  // Tick labels left of the chart (x < 60) and under it.
-  EXPECT_GT(PixelsOf(img(cv::Rect(0, 50, 58, 250)), {0, 0, 0}, 60), 30);
-  EXPECT_GT(PixelsOf(img(cv::Rect(60, 302, 380, 16)), {0, 0, 0}, 60), 30);
+  // Tick labels left of the chart (x < 64) and under it.
+  EXPECT_GT(PixelsOf(img(cv::Rect(0, 50, 62, 250)), {0, 0, 0}, 60), 30);
+  EXPECT_GT(PixelsOf(img(cv::Rect(64, 312, 400, 20)), {0, 0, 0}, 60), 30);
 }
 
 // The new-place fit's block: d before and after, and the scores of both parts.

@@ -1,4 +1,5 @@
 #include "fp/report/slam_report.h"
+#include "fp/report/chart.h"
 #include "fp/report/slam_plots.h"
 
 #include <gtest/gtest.h>
@@ -130,10 +131,18 @@ int PixelsOf(const cv::Mat& img, const cv::Vec3b& bgr, int tolerance = 0, int sk
   return n;
 }
 
-// Pixels of exactly the loop-closure colour (map_drawing.h) in the map's panels (the legend, in
-// the bottom 40 rows, shows it too).
-int LoopClosurePixels(const std::string& png) {
-  return PixelsOf(Decode(png), cv::Vec3b(40, 40, 40), 0, 40);
+// Pixels of exactly the loop-closure colour (map_drawing.h) inside the map's panels (the
+// legend shows it too, and the antialiased black text has pixels of every grey).
+int LoopClosurePixels(const TopoMap& map, const std::vector<EventOutcome>& trace) {
+  MapPictureInfo info;
+  const cv::Mat img = Decode(RenderMapPng(map, trace, std::nullopt, "", &info));
+  int n = PixelsOf(img(info.map_panel), cv::Vec3b(40, 40, 40));
+  if (!info.truth_panel.empty()) n += PixelsOf(img(info.truth_panel), cv::Vec3b(40, 40, 40));
+  return n;
+}
+
+bool Has(const std::vector<std::string>& labels, const std::string& label) {
+  return std::find(labels.begin(), labels.end(), label) != labels.end();
 }
 
 // The pictures are not blank: every element the legend names is drawn, in its colour (BGR,
@@ -160,25 +169,83 @@ TEST(SlamReport, PicturesShowTheirNodesTrajectoryAxesAndMarks) {
     trace[i].truth = TruthRecord{1.0 * i, {3.0 * std::min(i, 3), 1.0, 0}, -1, -1};
   }
   trace[5].loop_closure = true;
-  const cv::Mat map_png = Decode(RenderMapPng(map, trace));
-  EXPECT_GT(PixelsOf(map_png, {0, 0, 200}, 0, 40), 60);        // room nodes, both panels
-  EXPECT_GT(PixelsOf(map_png, {200, 120, 0}, 0, 40), 60);      // corridor nodes
-  EXPECT_GT(PixelsOf(map_png, {160, 160, 160}, 30, 40), 300);  // edges
-  EXPECT_GT(PixelsOf(map_png, {190, 190, 190}, 20, 40), 200);  // the true trajectory
-  // Tick labels: black text left of the left chart (x < 60) and below it (rows 540..570).
-  EXPECT_GT(PixelsOf(map_png(cv::Rect(0, 40, 58, 500)), {0, 0, 0}, 60), 30);
-  EXPECT_GT(PixelsOf(map_png(cv::Rect(60, 542, 500, 20)), {0, 0, 0}, 60), 30);
-  // The legend row names the types in their colours.
-  EXPECT_GT(PixelsOf(map_png(cv::Rect(0, map_png.rows - 40, map_png.cols, 40)), {0, 0, 200}), 20);
+  MapPictureInfo info;
+  const cv::Mat map_png = Decode(RenderMapPng(map, trace, std::nullopt, "runs/tour.rawlog", &info));
+  const cv::Mat panels = map_png(cv::Rect(0, 0, map_png.cols, info.legend_area.y));
+  EXPECT_GT(PixelsOf(panels, {0, 0, 200}), 60);           // room nodes, both panels
+  EXPECT_GT(PixelsOf(panels, {200, 120, 0}), 60);         // corridor nodes
+  EXPECT_GT(PixelsOf(panels, {160, 160, 160}, 30), 300);  // edges
+  EXPECT_GT(PixelsOf(panels, {190, 190, 190}, 20), 200);  // the true trajectory
+  // Tick labels: black text left of the left chart and below it.
+  const cv::Rect& chart = info.map_panel;
+  EXPECT_GT(PixelsOf(map_png(cv::Rect(0, chart.y, chart.x - 2, chart.height)), {0, 0, 0}, 60), 30);
+  EXPECT_GT(PixelsOf(map_png(cv::Rect(chart.x, chart.y + chart.height + 2, chart.width, 20)),
+                     {0, 0, 0}, 60),
+            30);
+  // The legend names the types in their colours, inside the picture.
+  EXPECT_EQ(info.legend_area & cv::Rect(0, 0, map_png.cols, map_png.rows), info.legend_area);
+  EXPECT_GT(PixelsOf(map_png(info.legend_area), {0, 0, 200}), 20);
+  // The map is drawn in the truth's frame: its poses are the truth's shifted by 1 m.
+  EXPECT_TRUE(info.fitted_to_truth);
+  EXPECT_NEAR(info.fit_rms_m, 0.0, 1e-9);
 
-  const cv::Mat entropy = Decode(RenderEntropyPng(trace, 0.25));
-  const int legend = 30;
-  EXPECT_GT(PixelsOf(entropy, {200, 0, 0}, 40, legend), 100);      // H(b)
-  EXPECT_GT(PixelsOf(entropy, {0, 0, 200}, 0, legend), 400);       // α across the chart
-  EXPECT_GT(PixelsOf(entropy, {0, 150, 0}, 40, legend), 100);      // the best node's belief
-  EXPECT_GT(PixelsOf(entropy, {0, 140, 255}, 0, legend), 4 * 15);  // 4 new-node dots
-  EXPECT_GT(PixelsOf(entropy, {40, 40, 40}, 0, legend), 300);      // the loop closure, both charts
-  EXPECT_GT(PixelsOf(entropy(cv::Rect(0, 40, 68, 190)), {0, 0, 0}, 60), 30);  // H ticks
+  const std::vector<std::string> expected = {"corridor", "room", "edge", "loop closure",
+                                             "true trajectory"};
+  EXPECT_EQ(info.legend, expected);
+  // Every node's id is drawn beside it (the nodes are far apart), in the ids' grey.
+  ASSERT_EQ(info.node_labels.size(), 4u);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(info.node_labels[i].first, i);
+    EXPECT_GT(PixelsOf(map_png(info.node_labels[i].second), {70, 70, 70}, 40), 3) << i;
+  }
+
+  EntropyPictureInfo e;
+  const cv::Mat entropy = Decode(RenderEntropyPng(trace, 0.25, "runs/tour.rawlog", &e));
+  EXPECT_GT(PixelsOf(entropy(e.entropy_chart), {200, 0, 0}, 40), 100);    // H(b)
+  EXPECT_GT(PixelsOf(entropy(e.entropy_chart), {0, 0, 200}), 400);        // α across the chart
+  EXPECT_GT(PixelsOf(entropy(e.belief_chart), {0, 150, 0}, 40), 100);     // the best node's belief
+  EXPECT_GE(PixelsOf(entropy(e.new_node_strip), {0, 140, 255}), 4 * 12);  // 4 new-node ticks
+  EXPECT_GT(PixelsOf(entropy(e.loop_closure_strip), {40, 40, 40}), 20);   // the loop closure
+  const cv::Rect& h = e.entropy_chart;
+  EXPECT_GT(PixelsOf(entropy(cv::Rect(0, h.y, h.x - 2, h.height)), {0, 0, 0}, 60), 30);  // ticks
+  EXPECT_TRUE(Has(e.legend, "new node"));
+  EXPECT_TRUE(Has(e.legend, "loop closure"));
+  EXPECT_EQ(e.legend_area & cv::Rect(0, 0, entropy.cols, entropy.rows), e.legend_area);
+}
+
+// The legend lists only what is drawn: no loop closure in a run with none, no type no node has;
+// a legend wider than the picture wraps onto rows inside it.
+TEST(SlamReport, LegendsListOnlyWhatIsDrawnAndAreNotCutOff) {
+  TopoMap map;
+  for (int i = 0; i < 2; ++i) {
+    MapNode n;
+    n.pose = {2.0 * i, 0.0, 0};
+    n.place.type = i ? PlaceType::kUnknown : PlaceType::kTIntersection;
+    map.AddNode(n);
+  }
+  std::vector<EventOutcome> trace(2);
+  for (int i = 0; i < 2; ++i) trace[i].best_node = i, trace[i].new_node = true;
+  MapPictureInfo info;
+  const cv::Mat img = Decode(RenderMapPng(map, trace, std::nullopt, "", &info));
+  const std::vector<std::string> expected = {"T", "type unknown"};
+  EXPECT_EQ(info.legend, expected);  // no edge, no loop closure, no truth
+  EXPECT_FALSE(info.fitted_to_truth);
+  EXPECT_TRUE(info.truth_panel.empty());
+  EntropyPictureInfo e;
+  RenderEntropyPng(trace, 0.25, "", &e);
+  EXPECT_TRUE(Has(e.legend, "new node"));
+  EXPECT_FALSE(Has(e.legend, "loop closure"));
+
+  const std::vector<LegendEntry> entries(8, {"a long legend entry", {0, 0, 200}});
+  const int rows = LegendRows(entries, 600);
+  EXPECT_GT(rows, 1);
+  cv::Mat canvas(rows * kTextRow + 4, 600, CV_8UC3, cv::Scalar(255, 255, 255));
+  EXPECT_EQ(DrawLegend(canvas, cv::Rect(0, 0, 600, rows * kTextRow), entries), rows);
+  // Every row has its marks; the last column of pixels is left white (nothing cut at the edge).
+  for (int r = 0; r < rows; ++r) {
+    EXPECT_GT(PixelsOf(canvas(cv::Rect(0, r * kTextRow, 30, kTextRow)), {0, 0, 200}, 30), 10) << r;
+  }
+  EXPECT_EQ(PixelsOf(canvas(cv::Rect(599, 0, 1, canvas.rows)), {255, 255, 255}), canvas.rows);
 }
 
 // Under the truth the floor plan's walls lie where the truth frame puts them: a 1 m square of
@@ -196,13 +263,15 @@ TEST(SlamReport, FloorPlanUnderTheTruthIsInTheTruthFrame) {
   // (of 100) are y 5..6 m.
   FloorPlanUnderlay plan{cv::Mat(100, 100, CV_8UC1, cv::Scalar(255)), 0.1};
   plan.image(cv::Rect(40, 40, 10, 10)).setTo(0);
-  const cv::Mat img = Decode(RenderMapPng(map, trace, plan));
+  MapPictureInfo info;
+  const cv::Mat img = Decode(RenderMapPng(map, trace, plan, "", &info));
   cv::Point2d walls(0, 0), node(0, 0);
   int nw = 0, nn = 0;
-  for (int r = 0; r < img.rows - 40; ++r) {
-    for (int c = img.cols / 2; c < img.cols; ++c) {
+  const cv::Rect& truth = info.truth_panel;
+  for (int r = truth.y; r < truth.y + truth.height; ++r) {
+    for (int c = truth.x; c < truth.x + truth.width; ++c) {
       const cv::Vec3b& p = img.at<cv::Vec3b>(r, c);
-      if (p == cv::Vec3b(215, 205, 195)) walls += cv::Point2d(c, r), ++nw;
+      if (p == cv::Vec3b(150, 140, 130)) walls += cv::Point2d(c, r), ++nw;
       if (p == cv::Vec3b(120, 120, 120)) node += cv::Point2d(c, r), ++nn;  // unknown type
     }
   }
@@ -233,14 +302,14 @@ TEST(SlamReport, MapMarksLoopClosures) {
     trace[i].map_written = true;
     trace[i].truth = TruthRecord{1.0 * i, map.node(i % 3).pose, -1, -1};
   }
-  const int without = LoopClosurePixels(RenderMapPng(map, trace));
+  const int without = LoopClosurePixels(map, trace);
   trace[3].loop_closure = true;
-  const int rings = LoopClosurePixels(RenderMapPng(map, trace));  // the edge not in the map
+  const int rings = LoopClosurePixels(map, trace);  // the edge not in the map
   map.AddTraversal(2, 0, {});
-  const int with_edge = LoopClosurePixels(RenderMapPng(map, trace));
+  const int with_edge = LoopClosurePixels(map, trace);
   EXPECT_EQ(without, 0);
   EXPECT_GT(rings, 50);
-  EXPECT_GT(with_edge, rings + 1000);  // 2 px wide, 540 px long in each panel
+  EXPECT_GT(with_edge, rings + 1000);  // 2 px wide, hundreds of px long in each panel
 }
 
 }  // namespace

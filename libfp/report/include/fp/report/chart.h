@@ -16,16 +16,32 @@ std::vector<double> NiceTicks(double lo, double hi, int target);
 /// A tick label: the value with no more decimals than the step between ticks needs.
 std::string TickLabel(double value, double step);
 
-/// One entry of a legend: a short line or a filled dot of `colour` (BGR), then `label`.
+/// The text of the pictures: its font scale and thickness (legible at 100 % on a screen and in
+/// a report), and the line height a row of it takes (pixels).
+inline constexpr double kTextScale = 0.55;
+inline constexpr double kTickTextScale = 0.5;
+inline constexpr int kTextRow = 22;
+
+/// One entry of a legend: a short line, a filled dot, a ring or a filled box of `colour` (BGR),
+/// then `label`.
 struct LegendEntry {
-  enum class Mark { kLine, kDot, kRing };
+  enum class Mark { kLine, kDot, kRing, kBox };
   std::string label;
   cv::Scalar colour;
   Mark mark = Mark::kLine;
 };
 
-/// Draws `entries` in a row from `origin` (the baseline of the text); returns the x after it.
-int DrawLegend(cv::Mat& img, cv::Point origin, const std::vector<LegendEntry>& entries);
+/// The rows `entries` take when wrapped to `width` pixels (at least 1 for any entry).
+int LegendRows(const std::vector<LegendEntry>& entries, int width);
+/// Draws `entries` from the top left of `area`, wrapped onto as many rows of kTextRow as its
+/// width needs (an entry is never cut: one wider than the area gets a row of its own); returns
+/// the rows drawn.
+int DrawLegend(cv::Mat& img, cv::Rect area, const std::vector<LegendEntry>& entries);
+/// A title (bold, a little larger than the text) with its baseline at `origin`.
+void DrawTitle(cv::Mat& img, const std::string& text, cv::Point origin);
+/// Text at `origin` (its baseline) in the pictures' font, `scale` kTextScale unless given.
+void DrawText(cv::Mat& img, const std::string& text, cv::Point origin,
+              const cv::Scalar& colour = cv::Scalar(0, 0, 0), double scale = kTextScale);
 
 class Chart {
  public:
