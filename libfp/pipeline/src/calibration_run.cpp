@@ -6,6 +6,8 @@
 #include <ctime>
 #include <sstream>
 
+#include <mrpt/config/CConfigFileMemory.h>
+
 #include "fp/calibration/discriminative_fit.h"
 #include "fp/calibration/experience.h"
 #include "fp/calibration/new_place_fit.h"
@@ -124,13 +126,13 @@ std::string KnownHeadingText(const CalibrationInput& about) {
   return text;
 }
 
-// The base config (base_config, else the commented defaults) with only the fitted keys
-// replaced, under a header that says what fitted them from what.
-std::string CalibratedConfig(const CalibrationRunOptions& o, const UncertaintyModel& calibrated,
-                             const std::vector<TypeCalibration>& per_type,
-                             const DiscriminativeResult* recognition,
-                             const std::optional<NewPlaceFit>& new_place,
-                             const CalibrationInput& about) {
+// The keys the calibrated config replaces, with their values: the likelihood fit's bounds of
+// the fitted types, then the recognition fit's keys over them, then the new-place fit's.
+std::vector<IniSetting> FittedSettings(const CalibrationRunOptions& o,
+                                       const UncertaintyModel& calibrated,
+                                       const std::vector<TypeCalibration>& per_type,
+                                       const DiscriminativeResult* recognition,
+                                       const std::optional<NewPlaceFit>& new_place) {
   std::vector<std::string> keys;
   for (const TypeCalibration& t : per_type) {
     if (!t.fitted) continue;
@@ -169,6 +171,27 @@ std::string CalibratedConfig(const CalibrationRunOptions& o, const UncertaintyMo
     const std::vector<IniSetting> more = SectionSettings(map_update, {"new_node_dissimilarity"});
     settings.insert(settings.end(), more.begin(), more.end());
   }
+  return settings;
+}
+
+// The uncertainty model of the calibrated config: the base's with the settings of its section.
+UncertaintyModel WrittenModel(const UncertaintyModel& base,
+                              const std::vector<IniSetting>& settings) {
+  std::string text = std::string("[") + UncertaintyModel::kSection + "]\n";
+  for (const IniSetting& k : settings) {
+    if (k.section == UncertaintyModel::kSection) text += k.key + " = " + k.value + "\n";
+  }
+  mrpt::config::CConfigFileMemory ini(text);
+  UncertaintyModel written = base;
+  written.loadFromConfigFile(ini, UncertaintyModel::kSection);
+  return written;
+}
+
+// The base config (base_config, else the commented defaults) with only the fitted keys
+// replaced, under a header that says what fitted them from what.
+std::string CalibratedConfig(const CalibrationRunOptions& o,
+                             const std::vector<IniSetting>& settings,
+                             const CalibrationInput& about) {
   std::string fitted;
   for (const IniSetting& k : settings) {
     fitted += (fitted.empty() ? "" : ", ") + ("[" + k.section + "] " + k.key);
@@ -276,8 +299,11 @@ CalibrationRunResult RunCalibration(const CalibrationRunOptions& o,
   const bool likelihood_keys = candidates.empty() || (recognition_kept && o.fit == "both");
   const DiscriminativeResult* recognition_keys = recognition_kept ? &*recognition : nullptr;
   const std::vector<TypeCalibration> no_types;
-  result.config = CalibratedConfig(o, calibrated, likelihood_keys ? result.per_type : no_types,
-                                   recognition_keys, new_place, about);
+  const std::vector<IniSetting> settings = FittedSettings(
+      o, calibrated, likelihood_keys ? result.per_type : no_types, recognition_keys, new_place);
+  result.config = CalibratedConfig(o, settings, about);
+  result.fits.written = WrittenModel(cfg.uncertainty, settings);
+  if (recognition && recognition->fitted) result.fits.recognition = recognition->after.uncertainty;
   result.text = FormatCalibrationText(result.per_type);
   if (recognition) result.text += FormatRecognitionText(*recognition);
   if (!candidates.empty()) result.text += FormatMatcherChoiceText(candidates, kept);

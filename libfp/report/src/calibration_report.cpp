@@ -253,16 +253,30 @@ const char* ValueName(FeatureType type) {
 
 }  // namespace
 
+std::vector<PlottedFit> PlottedFits(const TypeCalibration& t, const CalibrationPlotFits& fits) {
+  std::vector<PlottedFit> curves{{"base", t.before, false}};
+  if (t.fitted) curves.push_back({"likelihood fit", t.after, false});
+  if (fits.recognition) {
+    const UncertaintyBounds* r = fits.recognition->BoundsFor(t.type);
+    if (r && !(*r == t.before)) curves.push_back({"recognition fit", *r, false});
+  }
+  const UncertaintyBounds* written = fits.written ? fits.written->BoundsFor(t.type) : nullptr;
+  for (PlottedFit& c : curves) c.written = written && *written == c.bounds;
+  return curves;
+}
+
 std::string RenderCalibrationPng(const std::vector<TypeCalibration>& types,
-                                 const std::vector<ReobservationSample>& samples) {
-  // One chart per type: u(value) before and after the fit over the data — the histogram of the
-  // samples' values (grey bars, scaled to the tallest) and each bin's re-observed share (green
-  // dots, larger with more samples).
+                                 const std::vector<ReobservationSample>& samples,
+                                 const CalibrationPlotFits& fits) {
+  // One chart per type: u(value) of the base and of each fit over the data — the histogram of
+  // the samples' values (grey bars, scaled to the tallest) and each bin's re-observed share
+  // (green dots, larger with more samples).
   const int pw = 520, ph = 440, left = 64, right = 20, top = 50, bottom = 130;
   cv::Mat img(ph, pw * static_cast<int>(std::max<std::size_t>(types.size(), 1)), CV_8UC3,
               cv::Scalar(255, 255, 255));
   const cv::Scalar histogram_colour(200, 200, 200), observed_colour(0, 140, 0);
-  const cv::Scalar before_colour(160, 160, 160), after_colour(200, 60, 0);
+  const cv::Scalar base_colour(150, 150, 150), likelihood_colour(200, 60, 0);
+  const cv::Scalar recognition_colour(0, 120, 230);
   for (std::size_t k = 0; k < types.size(); ++k) {
     const TypeCalibration& t = types[k];
     const int x0 = static_cast<int>(k) * pw;
@@ -270,9 +284,17 @@ std::string RenderCalibrationPng(const std::vector<TypeCalibration>& types,
     for (const auto& s : samples) {
       if (BoundsType(s.type) == t.type) mine.push_back(&s);
     }
+    const std::vector<PlottedFit> curves = PlottedFits(t, fits);
+    const auto colour_of = [&](const PlottedFit& c) {
+      return c.name == "base"             ? base_colour
+             : c.name == "likelihood fit" ? likelihood_colour
+                                          : recognition_colour;
+    };
     // The data's range (the fitted bounds may lie far outside it); the bounds without data.
-    double lo = std::min(t.before.low_bound, t.after.low_bound);
-    double hi = std::max(t.before.high_bound, t.after.high_bound);
+    double lo = t.before.low_bound, hi = t.before.high_bound;
+    for (const PlottedFit& c : curves) {
+      lo = std::min(lo, c.bounds.low_bound), hi = std::max(hi, c.bounds.high_bound);
+    }
     if (!mine.empty()) {
       lo = hi = mine.front()->value;
       for (const auto* s : mine) lo = std::min(lo, s->value), hi = std::max(hi, s->value);
@@ -301,29 +323,54 @@ std::string RenderCalibrationPng(const std::vector<TypeCalibration>& types,
       cv::circle(img, chart.At(v, static_cast<double>(hit[b]) / n[b]), r, observed_colour,
                  cv::FILLED, cv::LINE_AA);
     }
-    for (int pass = 0; pass < 2; ++pass) {
-      const UncertaintyBounds& bnd = pass == 0 ? t.before : t.after;
+    std::vector<LegendEntry> legend;
+    for (const PlottedFit& c : curves) {
       std::vector<cv::Point2d> curve;
       for (int i = 0; i <= 100; ++i) {
         const double v = lo + span * i / 100.0;
-        curve.emplace_back(v, bnd.Evaluate(v));
+        curve.emplace_back(v, c.bounds.Evaluate(v));
       }
-      chart.Polyline(curve, pass == 0 ? before_colour : after_colour, 2);
+      chart.Polyline(curve, colour_of(c), c.written ? 3 : 2);
+      legend.push_back(
+          {c.name + (c.written ? " (written)" : ""), colour_of(c), LegendEntry::Mark::kLine});
     }
     char title[128];
     std::snprintf(title, sizeof(title), "%s: %d samples%s", std::string(TypeName(t.type)).c_str(),
-                  t.samples, t.fitted ? "" : " - not fitted");
+                  t.samples, t.fitted ? "" : " - likelihood not fitted");
     DrawTitle(img, title, {x0 + left, 24});
-    DrawLegend(img, cv::Rect(x0 + 10, ph - bottom + 52, pw - 20, bottom - 56),
-               {{"u before", before_colour, LegendEntry::Mark::kLine},
-                {"u fitted", after_colour, LegendEntry::Mark::kLine},
-                {"re-observed share", observed_colour, LegendEntry::Mark::kDot},
-                {"samples per bin (tallest = 1)", histogram_colour, LegendEntry::Mark::kBox}});
+    legend.push_back({"re-observed share", observed_colour, LegendEntry::Mark::kDot});
+    legend.push_back({"samples per bin (tallest = 1)", histogram_colour, LegendEntry::Mark::kBox});
+    DrawLegend(img, cv::Rect(x0 + 10, ph - bottom + 52, pw - 20, bottom - 56), legend);
   }
   std::vector<uchar> buf;
   if (!cv::imencode(".png", img, buf)) throw Error("cannot encode PNG");
   return std::string(buf.begin(), buf.end());
 }
+
+namespace {
+
+// One line on why τ moved, when it moved by more than half its value either way: what it is,
+// what the fit maximises, and what in this experience pulled it that way.
+std::string TauWhy(const DiscriminativeResult& r) {
+  const double before = r.before.costs.probability_temperature;
+  const double after = r.after.costs.probability_temperature;
+  if (!(before > 0) || !(after > 0) || (after / before < 1.5 && before / after < 1.5)) return "";
+  const char* pull = after < before
+                         ? "being surer of the first place pays more than the queries ranked "
+                           "wrong cost: tau fell"
+                         : "the queries ranked wrong cost more, sure, than the others gain: "
+                           "tau rose";
+  char line[512];
+  std::snprintf(line, sizeof(line),
+                "  why tau moved: P(place) is proportional to exp(-cost / tau), and the fit takes "
+                "the tau of the highest mean log P(own place); the own place ranks first in "
+                "%.1f %% of the fitted queries, so %s (tau alone never changes which ranks "
+                "first)\n",
+                100 * r.fit_after.top1, pull);
+  return line;
+}
+
+}  // namespace
 
 std::string FormatRecognitionText(const DiscriminativeResult& r) {
   std::string out = "recognition (discriminative fit): " + r.message + "\n";
@@ -345,6 +392,7 @@ std::string FormatRecognitionText(const DiscriminativeResult& r) {
                 r.before.costs.appearance_cost, r.after.costs.appearance_cost,
                 r.before.costs.probability_temperature, r.after.costs.probability_temperature);
   out += line;
+  out += TauWhy(r);
   for (const auto& [name, b, a] :
        {std::tuple{"edge", r.before.uncertainty.edge, r.after.uncertainty.edge},
         std::tuple{"hue", r.before.uncertainty.hue, r.after.uncertainty.hue},

@@ -89,7 +89,7 @@ class FpCalibrateApp : public App {
     std::cout << r.text;
     if (!json_.getValue().empty()) WriteFileAtomically(json_.getValue(), r.json);
     if (!plot_.getValue().empty()) {
-      WriteFileAtomically(plot_.getValue(), RenderCalibrationPng(r.per_type, r.samples));
+      WriteFileAtomically(plot_.getValue(), RenderCalibrationPng(r.per_type, r.samples, r.fits));
     }
   }
 

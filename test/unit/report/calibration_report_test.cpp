@@ -43,11 +43,64 @@ TEST(CalibrationReport, PlotShowsHistogramSharesBothCurvesAndAxes) {
   ASSERT_FALSE(img.empty());
   EXPECT_GT(PixelsOf(img, {200, 200, 200}, 0), 5000);  // histogram bars
   EXPECT_GT(PixelsOf(img, {0, 140, 0}, 0), 40);        // re-observed shares
-  EXPECT_GT(PixelsOf(img, {160, 160, 160}, 20), 300);  // u before
-  EXPECT_GT(PixelsOf(img, {200, 60, 0}, 20), 300);     // u fitted
+  EXPECT_GT(PixelsOf(img, {150, 150, 150}, 20), 300);  // the base
+  EXPECT_GT(PixelsOf(img, {200, 60, 0}, 20), 300);     // the likelihood fit
+  EXPECT_EQ(PixelsOf(img, {0, 120, 230}, 20), 0);      // no recognition fit given
   // Tick labels left of the chart (x < 64) and under it.
   EXPECT_GT(PixelsOf(img(cv::Rect(0, 50, 62, 250)), {0, 0, 0}, 60), 30);
   EXPECT_GT(PixelsOf(img(cv::Rect(64, 312, 400, 20)), {0, 0, 0}, 60), 30);
+}
+
+// The plot draws the fit the config holds: with a recognition fit kept over the likelihood fit,
+// both are drawn and the recognition fit is the one marked written; a recognition fit that left
+// the type's bounds as they were is not drawn; the base marked when nothing was kept.
+TEST(CalibrationReport, PlotDrawsAndMarksTheFitTheConfigHolds) {
+  TypeCalibration t;
+  t.type = FeatureType::kVerticalEdge;
+  t.fitted = true;
+  t.before = {20.0, 60.0, 0.6, 0.99};
+  t.after = {4.02, 20.24, 0.6, 0.99};
+  CalibrationPlotFits kept;
+  kept.recognition = UncertaintyModel();
+  kept.recognition->edge = {51.47, 77.83, 0.6, 0.99};
+  kept.written = kept.recognition;
+  std::vector<PlottedFit> curves = PlottedFits(t, kept);
+  ASSERT_EQ(curves.size(), 3u);
+  EXPECT_EQ(curves[1].name, "likelihood fit");
+  EXPECT_FALSE(curves[1].written);
+  EXPECT_EQ(curves[2].name, "recognition fit");
+  EXPECT_TRUE(curves[2].written);
+  EXPECT_DOUBLE_EQ(curves[2].bounds.low_bound, 51.47);
+  const std::string png = RenderCalibrationPng({t}, {}, kept);
+  const cv::Mat img = cv::imdecode(std::vector<uchar>(png.begin(), png.end()), cv::IMREAD_COLOR);
+  EXPECT_GT(PixelsOf(img, {0, 120, 230}, 20), 300);  // the recognition fit's curve
+
+  CalibrationPlotFits none;
+  none.recognition = UncertaintyModel();  // the base's bounds: not moved
+  none.recognition->edge = t.before;
+  none.written = UncertaintyModel();
+  none.written->edge = t.before;
+  curves = PlottedFits(t, none);
+  ASSERT_EQ(curves.size(), 2u);
+  EXPECT_TRUE(curves[0].written);
+  EXPECT_FALSE(curves[1].written);
+}
+
+// Why τ moved, in one line, when it moved; nothing when it stayed.
+TEST(CalibrationReport, RecognitionTextSaysWhyTauMoved) {
+  DiscriminativeResult r;
+  r.fitted = true;
+  r.before.costs.probability_temperature = 1.0;
+  r.after.costs.probability_temperature = 0.004;
+  r.fit_after.top1 = 0.93;
+  const std::string text = FormatRecognitionText(r);
+  const std::size_t at = text.find("why tau moved");
+  ASSERT_NE(at, std::string::npos) << text;
+  const std::string line = text.substr(at, text.find('\n', at) - at);
+  EXPECT_NE(line.find("93.0 %"), std::string::npos) << line;
+  EXPECT_NE(line.find("tau fell"), std::string::npos) << line;
+  r.after.costs.probability_temperature = 1.2;
+  EXPECT_EQ(FormatRecognitionText(r).find("why tau moved"), std::string::npos);
 }
 
 // The new-place fit's block: d before and after, and the scores of both parts.

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "fp/calibration/calibration.h"
+#include "fp/report/calibration_report.h"
 
 namespace fp {
 
@@ -42,6 +43,8 @@ struct CalibrationRunResult {
   /// every re-observation sample.
   std::vector<TypeCalibration> per_type;
   std::vector<ReobservationSample> samples;
+  /// For the plot too: the recognition fit's bounds and those the config holds.
+  CalibrationPlotFits fits;
 };
 
 /// Throws fp::Error naming the option for a value that is out of range or unknown, before any

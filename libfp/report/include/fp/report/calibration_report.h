@@ -53,9 +53,29 @@ std::string FormatMatcherChoiceText(const std::vector<RecognitionCandidate>& can
 std::string FormatNewPlaceText(const NewPlaceFit& new_place);
 std::string FormatCalibrationText(const std::vector<TypeCalibration>& types);
 
+/// Beside each type's likelihood fit (TypeCalibration), what fp-calibrate's plot draws: the
+/// recognition fit's bounds, when it fitted, and the bounds the calibrated config holds.
+struct CalibrationPlotFits {
+  std::optional<UncertaintyModel> recognition;
+  std::optional<UncertaintyModel> written;
+};
+
+/// One curve of a type's panel: the base's ("base"), the likelihood fit's ("likelihood fit", where
+/// it fitted) or the recognition fit's ("recognition fit", where it moved the type's bounds);
+/// `written` when the calibrated config holds its bounds.
+struct PlottedFit {
+  std::string name;
+  UncertaintyBounds bounds;
+  bool written = false;
+};
+std::vector<PlottedFit> PlottedFits(const TypeCalibration& type, const CalibrationPlotFits& fits);
+
 /// One panel per type: the samples binned by value (observed re-observation rate, dot size
-/// by count), the curve before (grey) and after (blue) the fit. `samples` holds every type's.
+/// by count), the base's curve (grey), the likelihood fit's (blue) and, with `fits`, the
+/// recognition fit's (orange); the legend marks the one the config holds "(written)".
+/// `samples` holds every type's.
 std::string RenderCalibrationPng(const std::vector<TypeCalibration>& types,
-                                 const std::vector<ReobservationSample>& samples);
+                                 const std::vector<ReobservationSample>& samples,
+                                 const CalibrationPlotFits& fits = {});
 
 }  // namespace fp
