@@ -6,11 +6,13 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <cstring>
 #include <exception>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -42,13 +44,29 @@ bool IsWrittenThrough(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
 }
 
-// A symlink's final target (the regular file to replace); other paths as they are.
+// A symlink's final target (the file to replace, or to create when the link dangles); other
+// paths as they are. Each link is read in turn, a relative one against its own folder, so that a
+// dangling link names the file it points at; a loop (a link to itself) is an error, as the
+// kernel's own limit of links followed makes it.
 std::string Resolve(const std::string& path) {
-  struct stat st {};
-  if (::lstat(path.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return path;
-  std::error_code ec;
-  const auto target = std::filesystem::weakly_canonical(path, ec);
-  return ec ? path : target.string();
+  constexpr int kMaxLinks = 40;  // the kernel's limit (ELOOP) for one path
+  std::string at = path;
+  for (int followed = 0;; ++followed) {
+    struct stat st {};
+    if (::lstat(at.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return at;
+    if (followed == kMaxLinks) {
+      throw Error(path + ": cannot write: too many levels of symbolic links (a link loop)");
+    }
+    std::vector<char> buf(static_cast<std::size_t>(std::max<off_t>(st.st_size, PATH_MAX)) + 1);
+    const ssize_t n = ::readlink(at.c_str(), buf.data(), buf.size());
+    if (n < 0 || static_cast<std::size_t>(n) == buf.size()) {
+      throw Error(path + ": cannot write: cannot read the symlink (" + Reason() + ")");
+    }
+    std::string target(buf.data(), static_cast<std::size_t>(n));
+    if (target.empty()) throw Error(path + ": cannot write: empty symlink");
+    if (target[0] != '/') target = FolderOf(at) + "/" + target;
+    at = target;
+  }
 }
 
 void CheckFolder(const std::string& shown, const std::string& folder) {
@@ -109,7 +127,88 @@ void RemoveStaleTemps(const std::string& target) {
   ::closedir(dir);
 }
 
+// The temp files of this process's PendingFiles, for a signal handler to remove: fixed slots
+// (a handler may not allocate), each free, being filled or holding a path.
+constexpr int kTempSlots = 64;
+enum : int { kSlotFree = 0, kSlotFilling = 1, kSlotHeld = 2 };
+std::atomic<int> g_slot_state[kTempSlots];
+char g_slot_path[kTempSlots][PATH_MAX + 1];
+
+// The slot now holding `path`, or -1 (no slot free, or a path too long: that temp is then left
+// for the next run to remove, as after a kill -9).
+int HoldTemp(const std::string& path) {
+  if (path.size() > PATH_MAX) return -1;
+  for (int i = 0; i < kTempSlots; ++i) {
+    int expected = kSlotFree;
+    if (!g_slot_state[i].compare_exchange_strong(expected, kSlotFilling)) continue;
+    std::memcpy(g_slot_path[i], path.c_str(), path.size() + 1);
+    g_slot_state[i].store(kSlotHeld);
+    return i;
+  }
+  return -1;
+}
+
+void ReleaseTemp(int slot) {
+  if (slot >= 0) g_slot_state[slot].store(kSlotFree);
+}
+
+// Removes the temps held, then ends the process by the same signal, as it would have ended
+// without the handler (the shell sees the same status). Only async-signal-safe calls.
+extern "C" void RemoveTempsAndDie(int sig) {
+  for (int i = 0; i < kTempSlots; ++i) {
+    if (g_slot_state[i].load() == kSlotHeld) ::unlink(g_slot_path[i]);
+  }
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+
 }  // namespace
+
+void RemoveTempFilesOnSignals() {
+  // A signal the parent ignores (nohup's SIGHUP, a background job's SIGINT) stays ignored.
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE}) {
+    struct sigaction old {};
+    if (::sigaction(sig, nullptr, &old) != 0 || old.sa_handler != SIG_DFL) continue;
+    struct sigaction act {};
+    act.sa_handler = RemoveTempsAndDie;
+    sigemptyset(&act.sa_mask);
+    ::sigaction(sig, &act, nullptr);
+  }
+  // Past the file-size limit a write then fails with EFBIG, reported as any failed write,
+  // instead of SIGXFSZ killing the process with its temp files left behind.
+  ::signal(SIGXFSZ, SIG_IGN);
+}
+
+FileIdentity IdentifyFile(const std::string& path) {
+  FileIdentity id;
+  std::string target = path;
+  try {
+    target = Resolve(path);
+  } catch (const Error&) {
+    // A link loop names no file; compared by its spelling (never written: PendingFile refuses it).
+  }
+  struct stat st {};
+  if (::stat(target.c_str(), &st) == 0) {
+    id.written_through = !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
+    id.device = st.st_dev;
+    id.inode = st.st_ino;
+    return id;
+  }
+  std::string trimmed = target;
+  while (trimmed.size() > 1 && trimmed.back() == '/') trimmed.pop_back();
+  if (::stat(FolderOf(trimmed).c_str(), &st) == 0) {
+    id.device = st.st_dev;
+    id.inode = st.st_ino;
+    id.name = BaseOf(trimmed);
+    return id;
+  }
+  // Neither it nor its folder exists (a folder the run makes): its absolute spelling.
+  char cwd[PATH_MAX + 1];
+  id.name = trimmed[0] == '/' || ::getcwd(cwd, sizeof cwd) == nullptr
+                ? trimmed
+                : std::string(cwd) + "/" + trimmed;
+  return id;
+}
 
 void CheckWritable(const std::string& path) {
   const std::string target = IsWrittenThrough(path) ? path : Resolve(path);
@@ -155,12 +254,19 @@ PendingFile::PendingFile(const std::string& path) : path_(path), through_(IsWrit
   // The pid keeps two processes writing the same target from sharing a temp file, and tells a
   // later run whether the temp file's writer is gone.
   write_path_ = target_ + ".tmp." + std::to_string(::getpid());
-  const int fd = OpenForWriting(path_, write_path_, O_CREAT | O_TRUNC);
-  ::close(fd);
+  slot_ = HoldTemp(write_path_);
+  try {
+    const int fd = OpenForWriting(path_, write_path_, O_CREAT | O_TRUNC);
+    ::close(fd);
+  } catch (...) {
+    ReleaseTemp(slot_);
+    throw;
+  }
 }
 
 PendingFile::~PendingFile() {
   if (!done_ && !through_) ::unlink(write_path_.c_str());
+  ReleaseTemp(slot_);
 }
 
 void PendingFile::Write(const std::string& content) {
@@ -208,6 +314,8 @@ void PendingFile::Rename() {
     throw Error(path_ + ": cannot replace the file (" + Reason() + ")");
   }
   done_ = true;
+  ReleaseTemp(slot_);
+  slot_ = -1;
   // The rename itself reaches the disk with the folder's entry.
   const int dir = ::open(FolderOf(target_).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dir >= 0) {

@@ -2,15 +2,37 @@
 // written to a temporary file beside it, flushed to disk (fsync) and renamed over the target
 // only once complete; anything else the user names — a device (/dev/null, /dev/full), a FIFO,
 // /dev/stdout — is written through, because renaming a file over it would replace the device
-// node or the symlink instead of writing to it. A symlink is followed: its target is replaced.
-// Temp files are "TARGET.tmp.PID"; one whose process is gone (killed) is removed the next time
-// the same target is written, so a kill -9 leaves no temp file behind for good.
+// node or the symlink instead of writing to it. A symlink is followed: its target is replaced
+// (made, when the link dangles; a link loop is an error). Temp files are "TARGET.tmp.PID"; one
+// whose process is gone (killed) is removed the next time the same target is written, so a kill -9
+// leaves no temp file behind for good.
 #pragma once
 
 #include <string>
 #include <vector>
 
 namespace fp {
+
+/// Makes a signal that ends the process (SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE; those the
+/// parent ignores stay ignored) first remove the temp files of its uncommitted PendingFiles,
+/// then end it by that signal as before; and ignores SIGXFSZ, so that a write past the
+/// file-size limit (ulimit -f) fails with EFBIG and is reported as any failed write. The tools
+/// call it before anything else.
+void RemoveTempFilesOnSignals();
+
+/// Which file a path names, to tell when two paths are one file whatever their spelling (hard
+/// links, symlinks, "./a" and "a"): the device and inode of what it names (a symlink followed
+/// to its final target), or, for a file not there yet, those of its folder and its name.
+struct FileIdentity {
+  unsigned long long device = 0;
+  unsigned long long inode = 0;
+  std::string name;              ///< a file not there yet: its name in that folder
+  bool written_through = false;  ///< a device, FIFO or socket (PendingFile writes through it)
+  bool operator==(const FileIdentity& o) const {
+    return device == o.device && inode == o.inode && name == o.name;
+  }
+};
+FileIdentity IdentifyFile(const std::string& path);
 
 /// Throws fp::Error "PATH: cannot write ...: REASON" unless `path` can be written: its folder
 /// exists and is writable, and it is not a directory (a FIFO must have a reader). For checking
@@ -53,6 +75,7 @@ class PendingFile {
   std::string write_path_;  // temp, or target_ when written through
   bool through_ = false;
   bool done_ = false;
+  int slot_ = -1;  // where a signal handler finds the temp file (RemoveTempFilesOnSignals)
 };
 
 /// Writes `content` to `path` atomically (PendingFile). Throws fp::Error naming the path when
