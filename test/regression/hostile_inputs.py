@@ -124,11 +124,14 @@ def map_text(node_line=None, edge_line=None, nodes=2):
 
 class Case:
     def __init__(self, name, tool, args, rc, message, setup=None, check=None, stdin=None,
-                 limit_file_size=None, kill_after=None, timeout=TIMEOUT_S, max_rss_mb=None):
+                 limit_file_size=None, kill_after=None, timeout=TIMEOUT_S, max_rss_mb=None,
+                 xfsz_default=False):
         self.name, self.tool, self.args, self.rc, self.message = name, tool, args, rc, message
         self.setup, self.check, self.stdin = setup, check, stdin
         self.limit_file_size, self.timeout = limit_file_size, timeout
         self.max_rss_mb = max_rss_mb  # the tool's peak resident memory must stay below this
+        # With the file-size limit, SIGXFSZ left at its default (a shell's), not ignored.
+        self.xfsz_default = xfsz_default
 
 
 class Finished:
@@ -138,13 +141,13 @@ class Finished:
         self.max_rss_kb = max_rss_kb
 
 
-def run_tool(build, tool, args, work, limit_file_size=None, timeout=TIMEOUT_S):
+def run_tool(build, tool, args, work, limit_file_size=None, timeout=TIMEOUT_S, xfsz_default=False):
     exe = os.path.join(build, "apps", tool, tool)
 
     def limits():
         # An injected write error: past this size write() fails with EFBIG (SIGXFSZ ignored).
         if limit_file_size is not None:
-            signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+            signal.signal(signal.SIGXFSZ, signal.SIG_DFL if xfsz_default else signal.SIG_IGN)
             resource.setrlimit(resource.RLIMIT_FSIZE, (limit_file_size, limit_file_size))
         # 2 GB of address space on top of what the libraries map: the caps must hold below it.
         resource.setrlimit(resource.RLIMIT_AS, (6 << 30, 6 << 30))
@@ -201,7 +204,8 @@ def run_case(build, case, work):
     if case.setup:
         case.setup(work)
     try:
-        r = run_tool(build, case.tool, case.args, work, case.limit_file_size, case.timeout)
+        r = run_tool(build, case.tool, case.args, work, case.limit_file_size, case.timeout,
+                     case.xfsz_default)
     except subprocess.TimeoutExpired:
         return "hangs (no exit within %d s)" % case.timeout
     lines = [l for l in r.stderr.decode("utf-8", "replace").splitlines() if l.strip()]
@@ -257,7 +261,7 @@ def all_of(*checks):
 # ---- the cases ---------------------------------------------------------------------------------
 
 def cases(shared):
-    rawlog, truth = shared["rawlog"], shared["truth"]
+    rawlog, truth, tour_fp = shared["rawlog"], shared["truth"], shared["fp"]
     M = ["-r", DEMO_REFS, "-q", DEMO_QUERIES]  # fp-match on the demo fingerprints
     out = []
 
@@ -557,6 +561,141 @@ def cases(shared):
         r"wrote \d+ sensory frames",
         check=lambda w, _r: None if os.path.exists(os.path.join(w, "x.truth")) and
         os.path.getsize(os.path.join(w, "x.truth")) > 0 else "--truth (the old name of --truth-out) wrote no truth")
+
+    # A file-size limit with SIGXFSZ at its default, as in a shell: a failed write (exit 1, one
+    # line), never a death by the signal with temp files left.
+    add("file_size_limit_signal_topo_slam", "topo-slam", ["-i", rawlog, "-d", "D", "--quiet"], 1,
+        r"^topo-slam: D/\S+: write failed \(File too large\)", limit_file_size=5000,
+        xfsz_default=True, check=lambda w, r: no_temp(os.path.join(w, "D"), r))
+    add("file_size_limit_signal_calibrate", "fp-calibrate",
+        ["-i", rawlog, "-t", truth, "-o", "c.ini", "--json", "c.json", "--fit", "likelihood"], 1,
+        r"^fp-calibrate: c\.(ini|json): write failed \(File too large\)", limit_file_size=5000,
+        xfsz_default=True, check=all_of(no_temp, no_file("c.ini", "c.json")))
+    # The plot fails last (past the limit): the config and the JSON are not replaced either.
+    add("calibrate_outputs_committed_together", "fp-calibrate",
+        ["-i", rawlog, "-t", truth, "-o", "c.ini", "--json", "c.json", "--plot", "p.png", "--fit",
+         "likelihood"], 1, r"^fp-calibrate: p\.png: write failed \(File too large\)",
+        limit_file_size=20000,
+        setup=lambda w: [write(os.path.join(w, n), "old", "w") for n in ("c.ini", "c.json")],
+        check=all_of(no_temp, lambda w, _r: None if all(
+            open(os.path.join(w, n)).read() == "old" for n in ("c.ini", "c.json"))
+            else "c.ini or c.json was replaced although the plot failed"))
+
+    # An output that is also an input, or two outputs that are one file: refused before any work
+    # (exit 2, both options named), by identity (a symlink, "./"), the input kept byte for byte.
+    def keep(name, source):
+        def setup(w):
+            shutil.copyfile(source, os.path.join(w, name))
+        return setup
+
+    def unchanged(name, source):
+        def check(w, _r):
+            with open(os.path.join(w, name), "rb") as a, open(source, "rb") as b:
+                return None if a.read() == b.read() else "%s was changed" % name
+        return check
+    add("same_file_extract_output_is_input", "fp-extract", ["-i", "X.rawlog", "-o", "X.rawlog"], 2,
+        r"^fp-extract: --output X\.rawlog and --input X\.rawlog are one file",
+        setup=keep("X.rawlog", rawlog), check=unchanged("X.rawlog", rawlog))
+    add("same_file_match_json_is_references", "fp-match",
+        ["--json", "R.fp", "-r", "R.fp", "-q", DEMO_QUERIES], 2,
+        r"^fp-match: --json R\.fp and --references R\.fp are one file",
+        setup=keep("R.fp", DEMO_REFS), check=unchanged("R.fp", DEMO_REFS))
+    add("same_file_eval_json_is_input", "fp-eval", ["-i", "E.fp", "--json", "./E.fp"], 2,
+        r"^fp-eval: --json \./E\.fp and --input E\.fp are one file",
+        setup=keep("E.fp", tour_fp), check=unchanged("E.fp", tour_fp))
+    add("same_file_calibrate_output_is_input", "fp-calibrate", ["-i", "X.fp", "-o", "X.fp"], 2,
+        r"^fp-calibrate: --output X\.fp and --input X\.fp are one file",
+        setup=keep("X.fp", tour_fp), check=unchanged("X.fp", tour_fp))
+
+    def linked(name, source, link):
+        def setup(w):
+            shutil.copyfile(source, os.path.join(w, name))
+            os.symlink(name, os.path.join(w, link))
+        return setup
+    add("same_file_map_out_is_input_by_symlink", "topo-slam",
+        ["-i", "X.rawlog", "-d", "D", "--map-out", "m.map"], 2,
+        r"^topo-slam: --map-out m\.map and --input X\.rawlog are one file",
+        setup=linked("X.rawlog", rawlog, "m.map"), check=all_of(unchanged("X.rawlog", rawlog),
+                                                                 no_file("D")))
+    add("same_file_map_out_is_truth", "topo-slam",
+        ["-i", rawlog, "-t", "T.truth", "-d", "D", "--map-out", "T.truth"], 2,
+        r"^topo-slam: --map-out T\.truth and --truth T\.truth are one file",
+        setup=keep("T.truth", truth), check=unchanged("T.truth", truth))
+
+    def trace_in_dir(w):
+        os.mkdir(os.path.join(w, "D"))
+        shutil.copyfile(truth, os.path.join(w, "D", "trace.csv"))
+    add("same_file_truth_in_out_dir", "topo-slam", ["-i", rawlog, "-t", "D/trace.csv", "-d", "D"],
+        2, r"^topo-slam: --out-dir D/trace\.csv and --truth D/trace\.csv are one file",
+        setup=trace_in_dir, check=lambda w, r: unchanged("D/trace.csv", truth)(w, r))
+    add("same_file_extract_descriptors_is_output", "fp-extract",
+        ["-i", rawlog, "-o", "X", "--descriptors", "X"], 2,
+        r"^fp-extract: --descriptors X and --output X are one file", check=no_file("X"))
+    add("same_file_calibrate_json_is_output", "fp-calibrate",
+        ["-i", tour_fp, "-o", "X", "--json", "X"], 2,
+        r"^fp-calibrate: --json X and --output X are one file", check=no_file("X"))
+    add("same_file_calibrate_plot_is_json", "fp-calibrate",
+        ["-i", tour_fp, "-o", "c.ini", "--json", "P", "--plot", "P"], 2,
+        r"^fp-calibrate: --plot P and --json P are one file", check=no_file("P", "c.ini"))
+    # The rawlog and its truth named alike over an existing rawlog: refused, the old file kept.
+    add("same_file_simulate_truth_is_output", "fp-simulate",
+        ["-f", PLAN, "--rooms-image", ROOMS, "-w", "path", "-o", "y.rawlog", "--truth-out",
+         "y.rawlog"], 2,
+        r"^fp-simulate: --truth-out y\.rawlog and --output y\.rawlog are one file",
+        setup=keep("y.rawlog", rawlog), check=all_of(unchanged("y.rawlog", rawlog), no_temp))
+    # The one update in place that is allowed: --map-out on --map-in continues that map.
+    add("same_file_map_in_map_out_allowed", "topo-slam",
+        ["-i", rawlog, "-d", "D", "--map-in", "m.map", "--map-out", "m.map", "--quiet"], 0,
+        r"", setup=lambda w: write(os.path.join(w, "m.map"), map_text(), "w"))
+
+    # A symlink output whose target is missing is made through the link; a link loop is an error.
+    def dangling(w):
+        os.symlink("target.json", os.path.join(w, "link.json"))
+
+    def dangling_check(w, _r):
+        if not os.path.islink(os.path.join(w, "link.json")):
+            return "the symlink was replaced by a regular file"
+        if not os.path.isfile(os.path.join(w, "target.json")):
+            return "the symlink's target was not made"
+        return None
+    add("json_through_dangling_symlink", "fp-match", M + ["--json", "link.json"], 0, r"",
+        setup=dangling, check=dangling_check)
+    add("json_to_symlink_loop", "fp-match", M + ["--json", "self.json"], 1,
+        r"^fp-match: self\.json: cannot write: too many levels of symbolic links",
+        setup=lambda w: os.symlink("self.json", os.path.join(w, "self.json")),
+        check=lambda w, _r: None if os.path.islink(os.path.join(w, "self.json"))
+        else "the symlink loop was replaced by a regular file")
+
+    # Every option's value checked before any work: a malformed command line is exit 2.
+    add("radius_negative", "topo-slam", ["-i", rawlog, "-d", "D", "--radius", "-1"], 2,
+        r"^topo-slam: --radius -1: must be > 0", check=no_file("D"))
+    add("floorplan_resolution_zero", "topo-slam",
+        ["-i", rawlog, "-d", "D", "-f", PLAN, "--floorplan-resolution", "0"], 2,
+        r"^topo-slam: --floorplan-resolution 0: must be > 0", check=no_file("D"))
+    add("calibrate_iterations_negative", "fp-calibrate",
+        ["-i", rawlog, "-t", truth, "-o", "c.ini", "--iterations", "-1"], 2,
+        r"^fp-calibrate: --iterations -1: must be >= 1", check=no_file("c.ini"))
+    add("calibrate_radius_negative", "fp-calibrate",
+        ["-i", rawlog, "-t", truth, "-o", "c.ini", "--radius", "-1"], 2,
+        r"^fp-calibrate: --radius -1: must be > 0",
+        check=all_of(no_file("c.ini"), lambda w, r: None if len(r.stderr.splitlines()) <= 1
+                     else "worked before failing: %r" % r.stderr[:200]))
+    add("extract_output_empty", "fp-extract", ["-i", rawlog, "-o", ""], 2,
+        r"^fp-extract: --output: an empty path",
+        check=lambda w, r: None if len(r.stderr.splitlines()) <= 1
+        else "worked before failing: %r" % r.stderr[:200])
+
+    # A required option left out is named.
+    add("missing_out_dir", "topo-slam", ["-i", rawlog], 2,
+        r"^topo-slam: missing required option --out-dir \(-d\)")
+    add("missing_input_or_images", "fp-extract", ["-o", "x.fp"], 2,
+        r"^fp-extract: missing required option --input \(-i\) or --images")
+    add("missing_queries", "fp-match", ["-r", DEMO_REFS], 2,
+        r"^fp-match: missing required option --queries \(-q\)")
+    add("missing_output_calibrate", "fp-calibrate", ["-i", DEMO_REFS], 2,
+        r"^fp-calibrate: missing required option --output \(-o\)")
+    add("missing_output_simulate", "fp-simulate", ["-f", PLAN], 2,
+        r"^fp-simulate: missing required option --output \(-o\)")
     return out
 
 
@@ -594,6 +733,34 @@ def kill_loop(build, tool, args, output, work, kills=6):
     return "temp files left after the next run: %s" % left if left else None
 
 
+def signal_loop(build, tool, args, work, signals=(signal.SIGINT, signal.SIGTERM)):
+    """SIGINT and SIGTERM while the tool writes its outputs: it dies by that signal (as before),
+    its temp files removed and no output made."""
+    exe = os.path.join(build, "apps", tool, tool)
+    for sig in signals:
+        p = subprocess.Popen([exe] + args, cwd=work, stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL, restore_signals=True,
+                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+        deadline = time.time() + TIMEOUT_S
+        while time.time() < deadline and p.poll() is None and not any(
+                ".tmp." in n for n in os.listdir(work)):
+            time.sleep(0.01)
+        if p.poll() is not None:
+            return "%s ended before it wrote a temp file" % tool
+        time.sleep(0.2)  # well inside the run: the temp files grow
+        p.send_signal(sig)
+        p.wait()
+        if p.returncode != -sig:
+            return "after %s the exit status is %d, not death by the signal" % (
+                signal.Signals(sig).name, p.returncode)
+        left = [n for n in os.listdir(work) if ".tmp" in n]
+        if left:
+            return "temp files left after %s: %s" % (signal.Signals(sig).name, left)
+        if os.listdir(work):
+            return "outputs made after %s: %s" % (signal.Signals(sig).name, os.listdir(work))
+    return None
+
+
 def make_shared(build, work):
     rawlog = os.path.join(work, "so.rawlog")
     truth = os.path.join(work, "so.truth")
@@ -601,7 +768,13 @@ def make_shared(build, work):
                                         "1", "-o", rawlog, "--truth-out", truth], work)
     if r.returncode != 0:
         sys.exit("hostile_inputs: cannot simulate the shared rawlog: %s" % r.stderr.decode()[-400:])
-    return {"rawlog": rawlog, "truth": truth}
+    # The tour's fingerprints, labelled by room: experience with revisits for fp-calibrate.
+    fps = os.path.join(work, "so.fp")
+    r = run_tool(build, "fp-extract", ["-i", rawlog, "--truth", truth, "-o", fps], work)
+    if r.returncode != 0:
+        sys.exit("hostile_inputs: cannot extract the shared fingerprints: %s" %
+                 r.stderr.decode()[-400:])
+    return {"rawlog": rawlog, "truth": truth, "fp": fps}
 
 
 def finish(top, failures):
@@ -622,8 +795,8 @@ def finish(top, failures):
 
 def main():
     if sys.argv[1:] == ["--list"]:
-        print("\n".join(["kill_topo_slam_map", "kill_fp_extract"] +
-                        [c.name for c in cases({"rawlog": "R", "truth": "T"})]))
+        print("\n".join(["signal_fp_simulate", "kill_topo_slam_map", "kill_fp_extract"] +
+                        [c.name for c in cases({"rawlog": "R", "truth": "T", "fp": "F"})]))
         return 0
     build = os.path.abspath(sys.argv[1])
     wanted = set(sys.argv[2:])
@@ -633,6 +806,19 @@ def main():
     loops = [("kill_topo_slam_map", "topo-slam",
               ["-i", shared["rawlog"], "-d", "D", "--map-out", "m.map", "--quiet"], "m.map"),
              ("kill_fp_extract", "fp-extract", ["-i", shared["rawlog"], "-o", "x.fp"], "x.fp")]
+    signals = [("signal_fp_simulate", "fp-simulate",
+                ["-f", PLAN, "--rooms-image", ROOMS, "-w", "path", "-o", "x.rawlog",
+                 "--truth-out", "x.truth"])]
+    for name, tool, args in signals:
+        if wanted and name not in wanted:
+            continue
+        work = os.path.join(top, name)
+        os.mkdir(work)
+        t0 = time.time()
+        why = signal_loop(build, tool, args, work)
+        print("%s %-32s %5.1fs %s" % ("ok  " if why is None else "FAIL", name, time.time() - t0,
+                                       why or ""), flush=True)
+        failures += why is not None
     for name, tool, args, output in loops:
         if wanted and name not in wanted:
             continue

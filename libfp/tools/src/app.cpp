@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "fp/common/atomic_file.h"
 #include "fp/common/error_text.h"
 
 namespace fp {
@@ -18,11 +19,42 @@ class App::Output : public TCLAP::StdOutput {
  public:
   // TCLAP calls this inside CmdLine::parse, which then returns false, as it does after --help:
   // the message is kept so that Initialize can tell the two apart.
-  void failure(TCLAP::CmdLineInterface&, TCLAP::ArgException& e) override {
+  void failure(TCLAP::CmdLineInterface& c, TCLAP::ArgException& e) override {
     // argId() is " " when the error names no argument, else "Argument: -k (--top)".
     message = e.argId() == " " ? e.error() : e.argId() + ": " + e.error();
+    // TCLAP's own text for a required option left out names none: name the first one missing.
+    if (e.error() == "One or more required arguments missing!") {
+      const std::string missing = FirstMissing(c);
+      if (!missing.empty()) message = "missing required option " + missing;
+    }
   }
   std::optional<std::string> message;
+
+ private:
+  // "--out-dir (-d)" (or "--map-in" for an option without a letter).
+  static std::string Spelling(const TCLAP::Arg& a) {
+    return "--" + a.getName() + (a.getFlag().empty() ? "" : " (-" + a.getFlag() + ")");
+  }
+  // The first required option not given, in declaration order ("--input (-i) or --images" for
+  // options of which one is required); empty when none is missing.
+  static std::string FirstMissing(TCLAP::CmdLineInterface& c) {
+    TCLAP::XorHandler& xors = c.getXorHandler();
+    const std::list<TCLAP::Arg*>& args = c.getArgList();  // the last declared first
+    for (auto it = args.rbegin(); it != args.rend(); ++it) {
+      const TCLAP::Arg* a = *it;
+      if (!a->isRequired() || a->isSet()) continue;
+      if (!xors.contains(a)) return Spelling(*a);
+      for (const std::vector<TCLAP::Arg*>& group : xors.getXorList()) {
+        if (std::find(group.begin(), group.end(), a) == group.end()) continue;
+        std::string names;
+        for (std::size_t i = 0; i < group.size(); ++i) {
+          names += (i == 0 ? "" : " or ") + Spelling(*group[i]);
+        }
+        return names;
+      }
+    }
+    return "";
+  }
 };
 
 App::App(std::string name, const std::string& description)
@@ -79,6 +111,49 @@ bool App::Initialize(int argc, const char* const* argv) {
   return parsed;
 }
 
+namespace {
+
+std::string Number(double value) {
+  char text[64];
+  std::snprintf(text, sizeof(text), "%g", value);
+  return text;
+}
+
+}  // namespace
+
+void RefuseSameFiles(const std::vector<FileOption>& inputs,
+                     const std::vector<FileOption>& outputs) {
+  std::vector<std::pair<const FileOption*, FileIdentity>> seen;
+  for (const FileOption& in : inputs) {
+    if (!in.path.empty()) seen.emplace_back(&in, IdentifyFile(in.path));
+  }
+  const std::size_t input_count = seen.size();
+  for (const FileOption& out : outputs) {
+    if (out.path.empty()) continue;
+    const FileIdentity id = IdentifyFile(out.path);
+    if (id.written_through) continue;
+    for (std::size_t k = 0; k < seen.size(); ++k) {
+      if (!(seen[k].second == id)) continue;
+      const FileOption& other = *seen[k].first;
+      const bool is_input = k < input_count;
+      if (is_input && !out.updates.empty() && out.updates == other.option) continue;
+      throw UsageError(out.option + " " + out.path + " and " + other.option + " " + other.path +
+                       " are one file: " +
+                       (is_input ? "an output never replaces an input of the same run"
+                                 : "two outputs of one run cannot share a file"));
+    }
+    seen.emplace_back(&out, id);
+  }
+}
+
+void RequireOption(bool ok, const std::string& option, double value, const std::string& what) {
+  if (!ok) throw UsageError(option + " " + Number(value) + ": must be " + what);
+}
+
+void RequirePath(const std::string& option, const std::string& path) {
+  if (path.empty()) throw UsageError(option + ": an empty path");
+}
+
 double HeadingWindowRadians(const std::string& option, double degrees) {
   if (!(degrees >= 0.0 && degrees <= 180.0)) {
     char text[64];
@@ -107,6 +182,7 @@ int RunApp(App& app, int argc, const char* const* argv, std::ostream& err) {
 }
 
 int RunApp(App& app, int argc, const char* const* argv) {
+  RemoveTempFilesOnSignals();
   return RunApp(app, argc, argv, std::cerr);
 }
 

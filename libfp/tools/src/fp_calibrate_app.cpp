@@ -2,7 +2,9 @@
 // fits the uncertainty bounds of paper §3 from experience and the bounds, alignment costs and τ
 // discriminatively, with Ceres, into the base config (comments kept) that the other tools read.
 #include <iostream>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "fp/common/atomic_file.h"
 #include "fp/pipeline/calibration_run.h"
@@ -62,6 +64,35 @@ class FpCalibrateApp : public App {
                         false, -1.0, "DEG", cmd()) {}
 
   void Run() override {
+    // The command line first, before any file is read or made.
+    RequirePath("--output", output_.getValue());
+    if (json_.isSet()) RequirePath("--json", json_.getValue());
+    if (plot_.isSet()) RequirePath("--plot", plot_.getValue());
+    RequireOption(radius_.getValue() > 0, "--radius", radius_.getValue(), "> 0 (m)");
+    RequireOption(place_radius_.getValue() > 0, "--place-radius", place_radius_.getValue(),
+                  "> 0 (m)");
+    RequireOption(apart_.getValue() >= 0, "--min-frames-apart", apart_.getValue(), ">= 0");
+    RequireOption(iterations_.getValue() >= 1, "--iterations", iterations_.getValue(), ">= 1");
+    RequireOption(hold_out_.getValue() >= 0.0 && hold_out_.getValue() <= 0.9, "--hold-out",
+                  hold_out_.getValue(), "in [0, 0.9]");
+    const std::string& fit = fit_.getValue();
+    if (fit != "likelihood" && fit != "recognition" && fit != "both") {
+      throw UsageError("--fit '" + fit + "': use likelihood, recognition or both");
+    }
+    const std::string& associate = associate_.getValue();
+    if (associate_.isSet() && associate != "label" && associate != "pose") {
+      throw UsageError("--associate '" + associate + "': use label or pose");
+    }
+    if (heading_window_.isSet()) {
+      HeadingWindowRadians("--heading-window", heading_window_.getValue());  // in range
+    }
+    // The calibrated config may replace its base (-c): that is read whole before the fit.
+    RefuseSameFiles({{"--input", input_.getValue(), ""},
+                     {"--truth", truth_.getValue(), ""},
+                     {"--config", config_.getValue(), ""}},
+                    {{"--output", output_.getValue(), "--config"},
+                     {"--json", json_.getValue(), ""},
+                     {"--plot", plot_.getValue(), ""}});
     // Every output checked before the experience is read and fitted.
     for (const std::string& out : {output_.getValue(), json_.getValue(), plot_.getValue()}) {
       if (!out.empty()) CheckWritable(out);
@@ -85,12 +116,22 @@ class FpCalibrateApp : public App {
     }
     const CalibrationRunResult r = RunCalibration(
         o, [](const std::string& line) { std::cerr << "fp-calibrate: " << line << "\n"; });
-    WriteFileAtomically(output_.getValue(), r.config);
-    std::cout << r.text;
-    if (!json_.getValue().empty()) WriteFileAtomically(json_.getValue(), r.json);
+    // The outputs are committed together: all written and flushed first, so that a failure
+    // (a full disk, the plot) commits none of them.
+    std::vector<std::unique_ptr<PendingFile>> files;
+    const auto pending = [&files](const std::string& path) -> PendingFile& {
+      files.push_back(std::make_unique<PendingFile>(path));
+      return *files.back();
+    };
+    pending(output_.getValue()).Write(r.config);
+    if (!json_.getValue().empty()) pending(json_.getValue()).Write(r.json);
     if (!plot_.getValue().empty()) {
-      WriteFileAtomically(plot_.getValue(), RenderCalibrationPng(r.per_type, r.samples));
+      pending(plot_.getValue()).Write(RenderCalibrationPng(r.per_type, r.samples));
     }
+    std::vector<PendingFile*> all;
+    for (const auto& f : files) all.push_back(f.get());
+    PendingFile::CommitAll(all);
+    std::cout << r.text;
   }
 
  private:

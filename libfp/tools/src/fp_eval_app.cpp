@@ -69,6 +69,15 @@ class FpEvalApp : public App {
   }
 
   void Run() override {
+    if (json_.isSet()) RequirePath("--json", json_.getValue());
+    RefuseSameFiles(
+        {{"--input", input_.getValue(), ""},
+         {"--references", refs_.getValue() == kFirstPerLabel ? "" : refs_.getValue(), ""},
+         {"--queries", queries_.getValue(), ""},
+         {"--config", config_.getValue(), ""},
+         {"--descriptors", descriptors_.getValue(), ""},
+         {"--query-descriptors", query_descriptors_.getValue(), ""}},
+        {{"--json", json_.getValue(), ""}});
     if (!json_.getValue().empty()) CheckWritable(json_.getValue());  // before the evaluation
     std::optional<double> heading_window, heading_window_deg;
     if (heading_window_.isSet()) {

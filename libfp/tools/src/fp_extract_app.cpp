@@ -68,6 +68,17 @@ class FpExtractApp : public App {
 
   void Run() override {
     const auto t0 = Clock::now();
+    RequirePath("--output", output_.getValue());
+    if (descriptors_.isSet()) RequirePath("--descriptors", descriptors_.getValue());
+    const std::string sift =
+        descriptors_.getValue().empty() ? "" : SiftFileFor(descriptors_.getValue());
+    RefuseSameFiles({{"--input", input_.getValue(), ""},
+                     {"--images", images_.getValue(), ""},
+                     {"--truth", truth_.getValue(), ""},
+                     {"--config", config_.getValue(), ""}},
+                    {{"--output", output_.getValue(), ""},
+                     {"--descriptors", descriptors_.getValue(), ""},
+                     {"--descriptors (its SIFT file)", sift, ""}});
     // Every output checked before the extraction, which may take long.
     CheckWritable(output_.getValue());
     if (!descriptors_.getValue().empty()) CheckWritable(descriptors_.getValue());

@@ -33,6 +33,11 @@ class FpMatchApp : public App {
     if (top_.getValue() < 0) {
       throw UsageError("-k " + std::to_string(top_.getValue()) + ": must be >= 0 (0 = all)");
     }
+    if (json_.isSet()) RequirePath("--json", json_.getValue());
+    RefuseSameFiles({{"--references", refs_.getValue(), ""},
+                     {"--queries", queries_.getValue(), ""},
+                     {"--config", config_.getValue(), ""}},
+                    {{"--json", json_.getValue(), ""}});
     if (!json_.getValue().empty()) CheckWritable(json_.getValue());
     const Config cfg = LoadConfig(config_.getValue());
     const auto kinds = ParseMatcherList(matcher_.getValue(), "--matchers");

@@ -80,6 +80,16 @@ class FpSimulateApp : public App {
                        ": must be in [0, 4294967295]");
     }
     in_range(people_, 0, kMaxPeople);
+    RequirePath("--output", output_.getValue());
+    if (truth_.isSet()) RequirePath("--truth-out", truth_.getValue());
+    RefuseSameFiles({{"--floorplan", floorplan_.getValue(), ""},
+                     {"--rooms-image", rooms_image_.getValue(), ""},
+                     {"--changed-floorplan", changed_.getValue(), ""},
+                     {"--wall-colours", wall_colours_.getValue(), ""},
+                     {"--carmen", carmen_.getValue(), ""},
+                     {"--photos", photos_.getValue(), ""},
+                     {"--config", config_.getValue(), ""}},
+                    {{"--output", output_.getValue(), ""}, {"--truth-out", truth_.getValue(), ""}});
     // Both outputs checked before the simulation, which may take long.
     CheckWritable(output_.getValue());
     if (!truth_.getValue().empty()) CheckWritable(truth_.getValue());

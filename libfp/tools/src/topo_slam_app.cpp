@@ -25,6 +25,10 @@
 namespace fp {
 namespace {
 
+// What the run writes into --out-dir (Run's outputs).
+constexpr const char* kOutputFiles[] = {"trace.csv",   "report.json", "report.txt", "map.png",
+                                        "map.3Dscene", "map.graph",   "entropy.png"};
+
 class TopoSlamApp : public App {
  public:
   TopoSlamApp()
@@ -58,6 +62,22 @@ class TopoSlamApp : public App {
   }
 
   void Run() override {
+    // The command line first, before any file is read or made.
+    const std::string dir = out_dir_.getValue();
+    RequirePath("--out-dir", dir);
+    RequirePath("--input", input_.getValue());
+    if (map_out_.isSet()) RequirePath("--map-out", map_out_.getValue());
+    RequireOption(radius_.getValue() > 0, "--radius", radius_.getValue(), "> 0 (m)");
+    RequireOption(floorplan_resolution_.getValue() > 0, "--floorplan-resolution",
+                  floorplan_resolution_.getValue(), "> 0 (m per pixel)");
+    std::vector<FileOption> outputs = {{"--map-out", map_out_.getValue(), "--map-in"}};
+    for (const char* name : kOutputFiles) outputs.push_back({"--out-dir", dir + "/" + name, ""});
+    RefuseSameFiles({{"--input", input_.getValue(), ""},
+                     {"--truth", truth_.getValue(), ""},
+                     {"--config", config_.getValue(), ""},
+                     {"--map-in", map_in_.getValue(), ""},
+                     {"--floorplan", floorplan_.getValue(), ""}},
+                    outputs);
     const Config cfg = LoadConfig(config_.getValue());
     CheckTopoSlamConfig(cfg);  // before any output is made
     TopoSlamInputs in;
@@ -66,19 +86,14 @@ class TopoSlamApp : public App {
     in.accuracy_radius = radius_.getValue();
     if (!map_in_.getValue().empty()) in.initial = ReadMapFile(map_in_.getValue());
     in.mapping = map_in_.getValue().empty() || !map_out_.getValue().empty();
-    if (!(in.accuracy_radius > 0)) throw Error("--radius: must be > 0");
     std::optional<FloorPlanUnderlay> plan;
     if (!floorplan_.getValue().empty()) {
-      if (!(floorplan_resolution_.getValue() > 0)) {
-        throw Error("--floorplan-resolution: must be > 0");
-      }
       plan = FloorPlanUnderlay{cv::imread(floorplan_.getValue(), cv::IMREAD_GRAYSCALE),
                                floorplan_resolution_.getValue()};
       if (plan->image.empty()) {
         throw Error(floorplan_.getValue() + ": cannot read the floor plan image");
       }
     }
-    const std::string dir = out_dir_.getValue();
     // Every output checked before the run, which may take long.
     CheckWritableFolder(dir);
     if (!mrpt::system::directoryExists(dir) && !mrpt::system::createDirectory(dir)) {

@@ -64,6 +64,28 @@ class App {
   std::map<std::string, std::string> renamed_;  // --old -> --new
 };
 
+/// An option that names a file, as given: {"--json", "report.json"}. An output may name the
+/// file of the input option `updates` (topo-slam's --map-out on its --map-in: that input is read
+/// whole before the run, and the output is its new version).
+struct FileOption {
+  std::string option;
+  std::string path;
+  std::string updates;
+};
+
+/// Throws UsageError "OPTION PATH and OTHER PATH2 are one file (...)" when an output is also an
+/// input or two outputs are one file, told by identity (IdentifyFile: device and inode,
+/// symlinks followed), not by spelling; empty paths and outputs written through (a device, a
+/// FIFO) are not compared. Called before any work, so nothing is read or written then.
+void RefuseSameFiles(const std::vector<FileOption>& inputs, const std::vector<FileOption>& outputs);
+
+/// Throws UsageError "OPTION VALUE: must be WHAT" unless `ok` (VALUE as given to printf's %g):
+/// a number on the command line out of its range, found before any work.
+void RequireOption(bool ok, const std::string& option, double value, const std::string& what);
+
+/// Throws UsageError "OPTION: an empty path" for an empty path given to `option`.
+void RequirePath(const std::string& option, const std::string& path);
+
 /// A known-heading window given in degrees (`option`, e.g. "--heading-window", names it in the
 /// error; heading_window.h): in radians, or a UsageError when it is not within [0, 180].
 double HeadingWindowRadians(const std::string& option, double degrees);
@@ -75,6 +97,9 @@ bool ShowProgress();
 /// Initialize, then Run: kExitOk, kExitUsage for a UsageError, kExitFailure for any other
 /// exception, with one line "NAME: reason" on `err`.
 int RunApp(App& app, int argc, const char* const* argv, std::ostream& err);
+/// The same on std::cerr, for a tool's main: first RemoveTempFilesOnSignals (atomic_file.h),
+/// so that a signal that ends the tool leaves no temp file, and a write past the file-size
+/// limit is a failed write (exit 1), not a death by SIGXFSZ.
 int RunApp(App& app, int argc, const char* const* argv);
 
 }  // namespace fp
