@@ -34,6 +34,10 @@ DEMO_QUERIES = os.path.join(ROOT, "datasets", "demo", "queries.fp")
 PLAN = os.path.join(ROOT, "datasets", "small_office", "small_office.png")
 ROOMS = os.path.join(ROOT, "datasets", "small_office", "small_office_gt_segmentation.png")
 TIMEOUT_S = 60
+# Real data beside the checkout (README "Real data"): cases that need it are left out without it.
+SHARED = os.path.join(ROOT, "..", "shared", "datasets")
+PANORAMAS = os.path.join(SHARED, "panoramas")
+CARMEN_INTEL = os.path.join(SHARED, "carmen", "intel-corrected.log.gz")
 
 
 # ---- inputs the script writes ---------------------------------------------------------------
@@ -571,6 +575,19 @@ def cases(shared):
         ["-i", rawlog, "-t", truth, "-o", "c.ini", "--json", "c.json", "--fit", "likelihood"], 1,
         r"^fp-calibrate: c\.(ini|json): write failed \(File too large\)", limit_file_size=5000,
         xfsz_default=True, check=all_of(no_temp, no_file("c.ini", "c.json")))
+    # fp-extract's fingerprints, descriptors and SIFT file are committed together: the SIFT file
+    # past the limit (OpenCV's writer left its errors unchecked) commits none of them.
+    def photo_list(w):
+        photos = sorted(n for n in os.listdir(PANORAMAS) if n.endswith(".jpg"))[:4]
+        write(os.path.join(w, "L.csv"),
+              "".join("%s,p%d\n" % (os.path.join(PANORAMAS, n), i) for i, n in enumerate(photos)),
+              "w")
+    if os.path.isdir(PANORAMAS):
+        add("extract_outputs_committed_together", "fp-extract",
+            ["--images", "L.csv", "-o", "o.fp", "--descriptors", "o.desc"], 1,
+            r"^fp-extract: o\.desc\.sift\.yml\.gz: write failed \(File too large\)",
+            limit_file_size=200000, setup=photo_list,
+            check=all_of(no_temp, no_file("o.fp", "o.desc", "o.desc.sift.yml.gz")))
     # The plot fails last (past the limit): the config and the JSON are not replaced either.
     add("calibrate_outputs_committed_together", "fp-calibrate",
         ["-i", rawlog, "-t", truth, "-o", "c.ini", "--json", "c.json", "--plot", "p.png", "--fit",

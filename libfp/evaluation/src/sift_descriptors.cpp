@@ -6,7 +6,9 @@
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "fp/common/atomic_file.h"
 #include "fp/common/error.h"
+#include "fp/common/gzip_bytes.h"
 #include "fp/evaluation/place_descriptor.h"
 #include "fp/sensors/panorama.h"
 
@@ -44,13 +46,12 @@ std::string SiftFileFor(const std::string& desc_path) {
   return desc_path + ".sift.yml.gz";
 }
 
-void WriteSiftFile(const std::string& path, const std::vector<PlaceDescriptor>& descriptors) {
-  // FileStorage picks the format and compression from the name, so the temporary file keeps
-  // the ending; renamed over `path` once complete.
-  const std::string tmp = path + ".tmp.yml.gz";
+std::string FormatSiftFile(const std::vector<PlaceDescriptor>& descriptors) {
+  std::string yaml;
   try {
-    cv::FileStorage fs(tmp, cv::FileStorage::WRITE | cv::FileStorage::BASE64);
-    if (!fs.isOpened()) throw Error(path + ": cannot write the SIFT file");
+    // FileStorage in memory writes no gzip: the bytes are compressed here, as its ".yml.gz" does.
+    cv::FileStorage fs(".yml",
+                       cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::BASE64);
     fs << "format"
        << "fp-sift v1";
     fs << "places"
@@ -61,15 +62,15 @@ void WriteSiftFile(const std::string& path, const std::vector<PlaceDescriptor>& 
          << "id" << d.id << "sift" << d.sift << "}";
     }
     fs << "]";
-    fs.release();
+    yaml = fs.releaseAndGetString();
   } catch (const cv::Exception& e) {
-    std::remove(tmp.c_str());
-    throw Error(path + ": cannot write the SIFT file (" + e.what() + ")");
+    throw Error(std::string("SIFT file: cannot format the descriptors (") + e.what() + ")");
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw Error(path + ": cannot write the SIFT file");
-  }
+  return GzipBytes(yaml, 6);
+}
+
+void WriteSiftFile(const std::string& path, const std::vector<PlaceDescriptor>& descriptors) {
+  WriteFileAtomically(path, FormatSiftFile(descriptors));
 }
 
 std::map<std::string, cv::Mat> ReadSiftFile(const std::string& path) {

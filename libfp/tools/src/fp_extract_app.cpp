@@ -6,6 +6,8 @@
 #include <chrono>
 #include <iomanip>
 #include <iostream>
+#include <optional>
+#include <vector>
 
 #include "fp/common/atomic_file.h"
 #include "fp/evaluation/sift_descriptors.h"
@@ -100,13 +102,24 @@ class FpExtractApp : public App {
         fps = ExtractFromImageList(images_.getValue(), cfg, stats, report, want);
       }
     }
-    WriteFingerprintFile(output_.getValue(), fps);
+    // The outputs are committed together: all written and flushed first, so that a failure
+    // (a full disk) commits none of them.
+    PendingFile fp_file(output_.getValue());
+    fp_file.Write(FormatFingerprintFile(fps));
+    std::vector<PendingFile*> all = {&fp_file};
+    std::optional<PendingFile> desc_file, sift_file;
     if (want) {
-      WriteFileAtomically(descriptors_.getValue(), FormatDescriptorFile(descs));
+      desc_file.emplace(descriptors_.getValue());
+      desc_file->Write(FormatDescriptorFile(descs));
+      all.push_back(&*desc_file);
       // The bag-of-words baseline's SIFT descriptors, too many for the text file: beside it.
-      if (std::any_of(descs.begin(), descs.end(), [](const auto& d) { return !d.sift.empty(); }))
-        WriteSiftFile(SiftFileFor(descriptors_.getValue()), descs);
+      if (std::any_of(descs.begin(), descs.end(), [](const auto& d) { return !d.sift.empty(); })) {
+        sift_file.emplace(sift);
+        sift_file->Write(FormatSiftFile(descs));
+        all.push_back(&*sift_file);
+      }
     }
+    PendingFile::CommitAll(all);
     Summarize(stats, fps.size(), std::chrono::duration<double>(Clock::now() - t0).count());
   }
 

@@ -37,8 +37,13 @@ cv::Mat SiftDescriptors(const Panorama& panorama, const SiftOptions& options = {
 /// The sidecar file of a .desc file: `desc_path` + ".sift.yml.gz".
 std::string SiftFileFor(const std::string& desc_path);
 
-/// Writes the `sift` matrices of the descriptors (places without any are left out) to `path`,
-/// atomically (temp file + rename). Throws fp::Error naming the path when the write fails.
+/// The bytes of a sidecar file (gzip-compressed YAML) of the `sift` matrices of the
+/// descriptors (places without any are left out), made in memory so that a caller writes them
+/// with the checked writers of atomic_file.h (OpenCV's own file writer reports no failed write).
+std::string FormatSiftFile(const std::vector<PlaceDescriptor>& descriptors);
+
+/// Writes FormatSiftFile to `path` atomically (temp file + rename). Throws fp::Error naming the
+/// path when the write fails.
 void WriteSiftFile(const std::string& path, const std::vector<PlaceDescriptor>& descriptors);
 
 /// Reads a sidecar file: place id → descriptors. Throws fp::Error naming the file when it
