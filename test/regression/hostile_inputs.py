@@ -266,6 +266,7 @@ def all_of(*checks):
 
 def cases(shared):
     rawlog, truth, tour_fp = shared["rawlog"], shared["truth"], shared["fp"]
+    intel_log, intel_rawlog = shared.get("intel_log"), shared.get("intel_rawlog")
     M = ["-r", DEMO_REFS, "-q", DEMO_QUERIES]  # fp-match on the demo fingerprints
     out = []
 
@@ -588,6 +589,54 @@ def cases(shared):
             r"^fp-extract: o\.desc\.sift\.yml\.gz: write failed \(File too large\)",
             limit_file_size=200000, setup=photo_list,
             check=all_of(no_temp, no_file("o.fp", "o.desc", "o.desc.sift.yml.gz")))
+    # Laser ranges that cannot be true (1e25, NaN) in a scan whose maxRange is 1e30: made
+    # invalid as read and counted in the report; MRPT's ICP crashed on them (SIGSEGV in
+    # CPointsMap::determineMatching2D) in topo-slam's scan verification and fp-calibrate's scan
+    # odometry. The bytes patched are the 10th scan's rays 89 and 100 and its maxRange.
+    def patched_ranges(w):
+        data = bytearray(gzip.decompress(open(intel_rawlog, "rb").read()))
+        at = data.find(struct.pack("<3f", 3.18, 3.31, 3.46))
+        max_range = data.rfind(struct.pack("<f", 40.0), at - 200, at)
+        assert at > 0 and max_range > 0
+        data[max_range:max_range + 4] = struct.pack("<f", 1e30)
+        data[at + 4 * 89:at + 4 * 90] = struct.pack("<f", 1e25)
+        data[at + 4 * 100:at + 4 * 101] = struct.pack("<f", float("nan"))
+        write(os.path.join(w, "huge.rawlog"), gzip.compress(bytes(data), compresslevel=1))
+
+    def ranges_dropped(n):
+        def check(w, _r):
+            import json
+            got = json.load(open(os.path.join(w, "D", "report.json"))).get("ranges_dropped")
+            return None if got == n else "report.json ranges_dropped is %r, not %d" % (got, n)
+        return check
+    if intel_rawlog:
+        add("rawlog_range_huge_topo_slam", "topo-slam", ["-i", "huge.rawlog", "-d", "D", "--quiet"],
+            0, r"", setup=patched_ranges, check=ranges_dropped(2))
+        add("rawlog_range_huge_calibrate", "fp-calibrate", ["-i", "huge.rawlog", "-o", "c.ini",
+                                                            "--fit", "likelihood"], 0, r"",
+            setup=patched_ranges)
+        # fp-simulate wrote such ranges into the rawlog from a CARMEN log: its max_range is capped.
+        add("carmen_max_range_absurd", "fp-simulate", ["--carmen", intel_log, "-o", "x.rawlog",
+                                                       "-c", "c.ini"], 1,
+            r"c\.ini: \[carmen\] max_range=1e\+30: must be in \(0, 1000\]",
+            setup=config("[carmen]\nmax_range = 1e30\n"), check=no_file("x.rawlog"))
+    # Rawlogs without a 2D laser scan or a camera image: fp-extract refuses them as topo-slam
+    # does (it wrote "0 fingerprints" with exit 0).
+    mrpt_datasets = "/usr/share/mrpt/datasets"
+    for name in ("tests_rgbd.rawlog", "test_velodyne_VLP16.rawlog", "RO-SLAM_demo.rawlog"):
+        path = os.path.join(mrpt_datasets, name)
+        if os.path.isfile(path):
+            add("no_sensor_extract_" + name.split(".")[0], "fp-extract", ["-i", path, "-o", "x.fp"],
+                1, re.escape(path) + r": none of its \d+ frames has a 2D laser scan",
+                check=no_file("x.fp"))
+    add("no_sensor_extract_empty_gzip", "fp-extract", ["-i", "e.rawlog", "-o", "x.fp"], 1,
+        r"^fp-extract: e\.rawlog: none of its 0 frames",
+        setup=lambda w: write(os.path.join(w, "e.rawlog"), gzip.compress(b"")),
+        check=no_file("x.fp"))
+    add("no_sensor_calibrate_empty_gzip", "fp-calibrate", ["-i", "e.rawlog", "-o", "c.ini"], 1,
+        r"^fp-calibrate: e\.rawlog: none of its 0 frames",
+        setup=lambda w: write(os.path.join(w, "e.rawlog"), gzip.compress(b"")),
+        check=no_file("c.ini"))
     # The plot fails last (past the limit): the config and the JSON are not replaced either.
     add("calibrate_outputs_committed_together", "fp-calibrate",
         ["-i", rawlog, "-t", truth, "-o", "c.ini", "--json", "c.json", "--plot", "p.png", "--fit",
@@ -791,7 +840,18 @@ def make_shared(build, work):
     if r.returncode != 0:
         sys.exit("hostile_inputs: cannot extract the shared fingerprints: %s" %
                  r.stderr.decode()[-400:])
-    return {"rawlog": rawlog, "truth": truth, "fp": fps}
+    shared = {"rawlog": rawlog, "truth": truth, "fp": fps}
+    # The first 150 lines of the Intel lab's CARMEN log (PARAM and FLASER), replayed.
+    if os.path.isfile(CARMEN_INTEL):
+        with gzip.open(CARMEN_INTEL, "rt") as f:
+            lines = [l for l in f if l.startswith(("PARAM", "FLASER"))][:150]
+        shared["intel_log"] = write(os.path.join(work, "intel150.log"), "".join(lines), "w")
+        shared["intel_rawlog"] = os.path.join(work, "intel150.rawlog")
+        r = run_tool(build, "fp-simulate", ["--carmen", shared["intel_log"], "-o",
+                                            shared["intel_rawlog"]], work)
+        if r.returncode != 0:
+            sys.exit("hostile_inputs: cannot replay the Intel log: %s" % r.stderr.decode()[-400:])
+    return shared
 
 
 def finish(top, failures):

@@ -162,6 +162,10 @@ void CheckOptionValue(const OptionKey& key, const std::string& section, const Op
     case OptionKind::kReal:
       number = std::get<double>(value);
       if (!std::isfinite(number)) throw fail("must be finite");
+      // A subnormal (4.9e-324) is no setting anyone means, and dividing by it overflows.
+      if (number != 0.0 && std::fpclassify(number) == FP_SUBNORMAL) {
+        throw fail("must be 0 or a normal number (not subnormal)");
+      }
       break;
     case OptionKind::kInteger:
       number = std::get<int>(value);

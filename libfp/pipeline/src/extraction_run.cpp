@@ -72,6 +72,8 @@ std::vector<Fingerprint> ExtractFromRawlog(const std::string& path, const std::s
     if (progress) progress(reader.Progress(), out.size());
   }
   reader.CheckSelectedLabelsSeen();
+  reader.CheckSensorsSeen();
+  stats.ranges_dropped = reader.ranges_dropped();
   stats.format = reader.format() == RawlogFormat::kObservationsOnly ? "observations-only"
                                                                     : "actions/sensory-frames";
   return out;

@@ -101,13 +101,9 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
   }
 
   reader.CheckSelectedLabelsSeen();
+  reader.CheckSensorsSeen();
   SlamRunSummary& s = result.summary;
-  if (s.frames_with_scans == 0 && s.frames_with_images == 0) {
-    // Nothing describes a place: an empty map with exit 0 would look like a run.
-    throw Error(in.rawlog + ": none of its " + std::to_string(s.frames) +
-                " frames has a 2D laser scan (CObservation2DRangeScan) or a camera image "
-                "(CObservationImage): nothing to describe places with");
-  }
+  s.ranges_dropped = static_cast<long long>(reader.ranges_dropped());
   result.map = slam.map();
   s.input = in.rawlog;
   s.events = static_cast<int>(result.trace.size());

@@ -102,6 +102,7 @@ std::string FormatSlamReportJson(const TopoMap& map, const SlamRunSummary& s) {
   w.Key("frames").Integer(s.frames);
   w.Key("frames_with_scans").Integer(s.frames_with_scans);
   w.Key("frames_with_images").Integer(s.frames_with_images);
+  w.Key("ranges_dropped").Integer(s.ranges_dropped);
   if (s.evaluation) {
     WriteLocalization(w, *s.evaluation, s.accuracy_radius);
     w.Key("node_purity").Number(s.evaluation->node_purity);
@@ -214,11 +215,11 @@ std::string LoopClosureText(const LoopClosureEvaluation& l) {
 std::string FormatSlamReportText(const TopoMap& map, const SlamRunSummary& s) {
   std::string out;
   char line[256];
+  // The input apart: a long path would not fit the line buffer.
+  out += "topo-slam on " + s.input + "\n";
   std::snprintf(line, sizeof(line),
-                "topo-slam on %s\n  events %d, map writes %d\n  map: %zu nodes, %zu edges, %d "
-                "loop closures\n",
-                s.input.c_str(), s.events, s.map_writes, map.size(), map.edges().size(),
-                s.loop_closures);
+                "  events %d, map writes %d\n  map: %zu nodes, %zu edges, %d loop closures\n",
+                s.events, s.map_writes, map.size(), map.edges().size(), s.loop_closures);
   out += line;
   std::snprintf(line, sizeof(line), "  sensors: %d frames, %d with laser scans, %d with images%s\n",
                 s.frames, s.frames_with_scans, s.frames_with_images,
@@ -226,6 +227,12 @@ std::string FormatSlamReportText(const TopoMap& map, const SlamRunSummary& s) {
                 : s.frames_with_scans == 0 ? " (no laser: fingerprints from the camera alone)"
                                            : "");
   out += line;
+  if (s.ranges_dropped > 0) {
+    std::snprintf(line, sizeof(line),
+                  "  laser ranges dropped as read: %lld (not finite, negative or too far)\n",
+                  s.ranges_dropped);
+    out += line;
+  }
   if (s.evaluation) {
     const SlamEvaluation& e = *s.evaluation;
     out += LocalizationText(e, s.accuracy_radius);

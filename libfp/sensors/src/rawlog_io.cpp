@@ -66,6 +66,21 @@ Pose2D ToPose(const mrpt::poses::CPose2D& p) {
   return Pose2D{p.x(), p.y(), p.phi()};
 }
 
+// Makes the ranges that cannot be true invalid (rawlog_io.h kMaxLaserRange); returns how many.
+std::size_t DropAbsurdRanges(mrpt::obs::CObservation2DRangeScan& scan) {
+  if (!(scan.maxRange > 0.0f && scan.maxRange <= kMaxLaserRange)) scan.maxRange = kMaxLaserRange;
+  std::size_t dropped = 0;
+  for (std::size_t i = 0; i < scan.getScanSize(); ++i) {
+    const float r = scan.getScanRange(i);
+    if (r >= 0.0f && r <= kMaxLaserRange) continue;
+    // An invalid ray keeps a finite range too, as simulated and replayed scans do.
+    scan.setScanRange(i, scan.maxRange);
+    if (scan.getScanRangeValidity(i)) ++dropped;
+    scan.setScanRangeValidity(i, false);
+  }
+  return dropped;
+}
+
 }  // namespace
 
 RawlogReader::RawlogReader(const std::string& path, RawlogOptions options)
@@ -150,6 +165,7 @@ void RawlogReader::AddObservation(SensorFrame& frame,
     frame.timestamp = mrpt::Clock::toDouble(obs->timestamp);
   }
   if (auto scan = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(obs)) {
+    ranges_dropped_ += DropAbsurdRanges(*scan);
     frame.scans.push_back(scan);
   } else if (auto image = std::dynamic_pointer_cast<mrpt::obs::CObservationImage>(obs)) {
     frame.images.push_back(image);
@@ -165,6 +181,8 @@ bool RawlogReader::Next(SensorFrame& frame) {
   bool have_observation = false;
   const auto close_frame = [&]() {
     ++next_index_;
+    frames_with_scans_ += frame.scans.empty() ? 0 : 1;
+    frames_with_images_ += frame.images.empty() ? 0 : 1;
     if (!frame.odometry) frame.odometry = odometry_;
     return true;
   };
@@ -237,6 +255,13 @@ void RawlogReader::CheckSelectedLabelsSeen() const {
   };
   check(lasers_wanted_, lasers_seen_, "laser_labels", "2D laser scan");
   check(cameras_wanted_, cameras_seen_, "camera_labels", "camera image");
+}
+
+void RawlogReader::CheckSensorsSeen() const {
+  if (frames_with_scans_ > 0 || frames_with_images_ > 0) return;
+  throw Error(path_ + ": none of its " + std::to_string(next_index_) +
+              " frames has a 2D laser scan (CObservation2DRangeScan) or a camera image "
+              "(CObservationImage): nothing to describe places with");
 }
 
 std::vector<SensorFrame> ReadRawlog(const std::string& path, const RawlogOptions& options) {

@@ -11,12 +11,14 @@
 
 #include "fp/common/error.h"
 #include "fp/common/ini_schema.h"
+#include "fp/sensors/rawlog_io.h"
 
 namespace fp {
 
 const OptionTable<CarmenOptions>& CarmenOptions::Table() {
   static const OptionTable<CarmenOptions> table{{
-      RealKey("max_range", &CarmenOptions::max_range, Above(0)),
+      RealKey("max_range", &CarmenOptions::max_range, Interval('(', 0, kMaxLaserRange, ']'),
+              "rawlog_io.h kMaxLaserRange: no laser reaches farther"),
   }};
   return table;
 }

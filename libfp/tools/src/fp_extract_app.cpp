@@ -133,6 +133,10 @@ class FpExtractApp : public App {
               << stats.extract_seconds << " s extraction ("
               << (fingerprints == 0 ? 0.0 : 1000.0 * stats.extract_seconds / fingerprints)
               << " ms per fingerprint)\n";
+    if (stats.ranges_dropped > 0) {
+      std::cerr << "fp-extract: warning: " << stats.ranges_dropped
+                << " laser ranges dropped as read (not finite, negative or too far)\n";
+    }
   }
 
   TCLAP::ValueArg<std::string> input_, images_, truth_, config_, output_, descriptors_;

@@ -65,8 +65,8 @@ OptionValue ParseOptionValue(const OptionKey& key, const std::string& section,
 /// double), an integer in decimal, a bool "true" or "false", a string or a name as it is.
 std::string FormatOptionValue(const OptionKey& key, const OptionValue& value);
 
-/// Throws fp::Error "[section] key=value: must be ..." when a real is not finite, a number is out
-/// of the key's range, or an enumeration's value is none of its names.
+/// Throws fp::Error "[section] key=value: must be ..." when a real is not finite or subnormal, a
+/// number is out of the key's range, or an enumeration's value is none of its names.
 void CheckOptionValue(const OptionKey& key, const std::string& section, const OptionValue& value);
 
 /// "[section] key=value: reason".

@@ -14,11 +14,12 @@
 namespace fp {
 
 struct ExtractionStats {
-  std::size_t inputs = 0;      ///< frames (rawlog) or images (CSV) read
-  std::size_t empty = 0;       ///< fingerprints without any feature (written unless skip_empty)
-  std::size_t features = 0;    ///< features in all fingerprints written
-  double extract_seconds = 0;  ///< time spent in feature extraction and fusion only
-  std::string format;          ///< "actions/sensory-frames", "observations-only" or "images"
+  std::size_t inputs = 0;          ///< frames (rawlog) or images (CSV) read
+  std::size_t empty = 0;           ///< fingerprints without any feature (written unless skip_empty)
+  std::size_t features = 0;        ///< features in all fingerprints written
+  double extract_seconds = 0;      ///< time spent in feature extraction and fusion only
+  std::string format;              ///< "actions/sensory-frames", "observations-only" or "images"
+  std::size_t ranges_dropped = 0;  ///< laser ranges made invalid (RawlogReader::ranges_dropped)
 };
 
 /// Where a rawlog's fingerprint poses come from without a truth file: the wheel odometry as

@@ -21,9 +21,10 @@ struct SlamRunSummary {
   int events = 0;
   int loop_closures = 0;
   int map_writes = 0;
-  int frames = 0;              ///< sensory frames read
-  int frames_with_scans = 0;   ///< of them, with a 2D laser scan
-  int frames_with_images = 0;  ///< with a camera image
+  int frames = 0;                ///< sensory frames read
+  int frames_with_scans = 0;     ///< of them, with a 2D laser scan
+  int frames_with_images = 0;    ///< with a camera image
+  long long ranges_dropped = 0;  ///< laser ranges made invalid as read (not finite, too far)
   std::optional<SlamEvaluation> evaluation;
   double accuracy_radius = 2.0;
   StageTimings timings;

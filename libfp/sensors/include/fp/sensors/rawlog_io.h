@@ -36,6 +36,12 @@ class GzipInputStream;
 /// largest valid object expected, an 8192x8192 colour image, takes 192 MiB.
 inline constexpr std::size_t kMaxRawlogAllocation = std::size_t{256} << 20;
 
+/// The farthest laser range believed (m): a range beyond it, or not finite, is made invalid as
+/// it is read (a corrupt or hostile log; MRPT's ICP crashes on ranges near 1e25, whose squares
+/// overflow a float), and a scan's maxRange beyond it is lowered to it. 2D laser scanners reach
+/// a few hundred metres at most.
+inline constexpr float kMaxLaserRange = 1000.0f;
+
 /// INI section [rawlog].
 struct RawlogOptions : public TableOptions<RawlogOptions> {
   static constexpr const char* kSection = "rawlog";
@@ -95,6 +101,17 @@ class RawlogReader {
   /// when a label of laser_labels or camera_labels never appeared (a typo would otherwise
   /// read as a robot without that sensor).
   void CheckSelectedLabelsSeen() const;
+  /// After the whole log: throws fp::Error naming the rawlog when none of its frames had a 2D
+  /// laser scan or a camera image (an empty log, or one of other sensors only: nothing
+  /// describes a place, and an empty result would look like a run).
+  void CheckSensorsSeen() const;
+  /// Frames returned so far, and of them those with a scan / with an image.
+  std::size_t frames() const { return next_index_; }
+  std::size_t frames_with_scans() const { return frames_with_scans_; }
+  std::size_t frames_with_images() const { return frames_with_images_; }
+  /// Laser ranges read so far that were marked valid but were not finite, negative or beyond
+  /// kMaxLaserRange, made invalid.
+  std::size_t ranges_dropped() const { return ranges_dropped_; }
 
  private:
   /// Reads one object; nullptr at a clean end of file.
@@ -107,6 +124,7 @@ class RawlogReader {
   std::uint64_t file_size_ = 0;
   std::size_t entry_ = 0;
   std::size_t next_index_ = 0;
+  std::size_t frames_with_scans_ = 0, frames_with_images_ = 0, ranges_dropped_ = 0;
   RawlogFormat format_ = RawlogFormat::kUnknown;
   std::optional<Pose2D> odometry_;
   std::set<std::string> lasers_wanted_, cameras_wanted_;  ///< empty: all
