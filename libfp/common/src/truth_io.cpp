@@ -11,6 +11,7 @@
 #include "fp/common/error.h"
 #include "fp/common/input_file.h"
 #include "fp/common/line_reader.h"
+#include "fp/common/text_format.h"
 
 namespace fp {
 
@@ -69,11 +70,9 @@ std::string FormatTruth(const std::vector<TruthRecord>& records,
                         const std::vector<std::string>& comment) {
   std::string out = "# ground truth v1: timestamp x y phi room place\n";
   for (const auto& c : comment) out += "# " + c + "\n";
-  char buf[160];
   for (const auto& r : records) {
-    std::snprintf(buf, sizeof(buf), "%.6f %.4f %.4f %.5f %d %d\n", r.timestamp, r.pose.x, r.pose.y,
-                  r.pose.phi, r.room, r.place);
-    out += buf;
+    out += Printf("%.6f %.4f %.4f %.5f %d %d\n", r.timestamp, r.pose.x, r.pose.y, r.pose.phi,
+                  r.room, r.place);
   }
   return out;
 }

@@ -4,6 +4,7 @@
 #include <type_traits>
 
 #include "fp/common/json_writer.h"
+#include "fp/common/text_format.h"
 
 namespace fp {
 
@@ -11,23 +12,19 @@ std::string FormatTraceCsv(const std::vector<EventOutcome>& trace) {
   std::string out =
       "event,time,odom_x,odom_y,odom_phi,best_node,belief,entropy,cost,map_written,new_node,"
       "loop_closure,truth_x,truth_y,truth_phi,truth_room,new_place_belief\n";
-  char line[512];
   for (const EventOutcome& o : trace) {
-    std::snprintf(line, sizeof(line), "%d,%.6f,%.4f,%.4f,%.5f,%d,%.6g,%.6g,%.6g,%d,%d,%d", o.event,
-                  o.timestamp, o.odometry.x, o.odometry.y, o.odometry.phi, o.best_node,
-                  o.best_belief, o.entropy, o.best_cost, o.map_written ? 1 : 0, o.new_node ? 1 : 0,
-                  o.loop_closure ? 1 : 0);
-    out += line;
+    // Printf, not a fixed buffer: %f of a huge pose has hundreds of digits.
+    out += Printf("%d,%.6f,%.4f,%.4f,%.5f,%d,%.6g,%.6g,%.6g,%d,%d,%d", o.event, o.timestamp,
+                  o.odometry.x, o.odometry.y, o.odometry.phi, o.best_node, o.best_belief, o.entropy,
+                  o.best_cost, o.map_written ? 1 : 0, o.new_node ? 1 : 0, o.loop_closure ? 1 : 0);
     if (o.truth) {
-      std::snprintf(line, sizeof(line), ",%.4f,%.4f,%.5f,%d", o.truth->pose.x, o.truth->pose.y,
-                    o.truth->pose.phi, o.truth->room);
+      out += Printf(",%.4f,%.4f,%.5f,%d", o.truth->pose.x, o.truth->pose.y, o.truth->pose.phi,
+                    o.truth->room);
     } else {
-      std::snprintf(line, sizeof(line), ",,,,");
+      out += ",,,,";
     }
-    out += line;
     // Last, after the truth columns, so that every other column keeps its place.
-    std::snprintf(line, sizeof(line), ",%.6g\n", o.new_place_belief);
-    out += line;
+    out += Printf(",%.6g\n", o.new_place_belief);
   }
   return out;
 }

@@ -11,6 +11,7 @@
 #include "fp/common/error.h"
 #include "fp/common/line_reader.h"
 #include "fp/common/strict_number.h"
+#include "fp/common/text_format.h"
 #include "fp/model/fingerprint_io.h"
 
 namespace fp {
@@ -107,10 +108,8 @@ namespace {
 // grid of centimetres).
 std::string FormatScanLine(const PlaceScan& scan) {
   std::string out = "scan points=";
-  char buf[64];
   for (std::size_t i = 0; i < scan.size(); ++i) {
-    std::snprintf(buf, sizeof(buf), "%s%.3f,%.3f", i ? ";" : "", scan[i].x, scan[i].y);
-    out += buf;
+    out += Printf("%s%.3f,%.3f", i ? ";" : "", scan[i].x, scan[i].y);
   }
   return out + "\n";
 }
@@ -234,6 +233,12 @@ void AddEdgeLine(const Fields& f, TopoMap& map) {
   e.distance = f.Double("distance");
   e.traversals = f.Integer("traversals", 1);
   if (e.distance < 0) f.Fail("distance must be >= 0");
+  // The map keeps one edge per pair of nodes (its traversals counted): a second is a file
+  // that says two things of one edge.
+  if (map.FindEdge(e.from, e.to)) {
+    f.Fail("a second edge between nodes " + std::to_string(e.from) + " and " +
+           std::to_string(e.to) + " (one edge per pair of nodes)");
+  }
   try {
     map.AddEdge(e);
   } catch (const Error& err) {

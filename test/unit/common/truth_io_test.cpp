@@ -36,5 +36,21 @@ TEST(TruthIo, NumbersThatDoNotFitAreErrors) {
   std::remove(path.c_str());
 }
 
+// A pose far out is written whole: a fixed buffer cut its line, which merged with the next.
+TEST(TruthIo, AHugePoseIsWrittenOnItsOwnLine) {
+  TruthRecord far;
+  far.timestamp = 1700000000.0;
+  far.pose = {1e300, -1e300, 0.5};
+  TruthRecord next = far;
+  next.timestamp += 1.0;
+  next.pose = {1.0, 2.0, 0.0};
+  const std::string path = TempFile(FormatTruth({far, next}, {}));
+  const auto records = ReadTruthFile(path);
+  std::remove(path.c_str());
+  ASSERT_EQ(records.size(), 2u);
+  EXPECT_DOUBLE_EQ(records[0].pose.x, 1e300);
+  EXPECT_DOUBLE_EQ(records[1].pose.y, 2.0);
+}
+
 }  // namespace
 }  // namespace fp

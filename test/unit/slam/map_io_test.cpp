@@ -115,5 +115,27 @@ TEST(MapIo, CorruptOrTruncatedFilesFailClearlyAndLeaveTheFileIntact) {
   std::remove(truncated.c_str());
 }
 
+// A scan point far out is written whole (no fixed buffer cuts its hundreds of digits), and the
+// file reads back.
+TEST(MapIo, AHugeScanPointIsWrittenWhole) {
+  TopoMap map = SampleMap();
+  map.node(0).scan = {{1e300, -2.5}, {0.5, -1e300}};
+  const TopoMap back = ParseMap(FormatMap(map), "huge.map");
+  ASSERT_EQ(back.node(0).scan.size(), 2u);
+  EXPECT_DOUBLE_EQ(back.node(0).scan[0].x, 1e300);
+  EXPECT_DOUBLE_EQ(back.node(0).scan[1].y, -1e300);
+}
+
+// One edge per pair of nodes: a second one (either way round) is an error, not kept.
+TEST(MapIo, ASecondEdgeBetweenTwoNodesIsAnError) {
+  const std::string good = FormatMap(SampleMap());
+  const std::string edges = "edge from=1 to=0 odometry=1,0,0 distance=1 traversals=1\n";
+  std::string twice = good;
+  twice.insert(twice.rfind("end"), edges);
+  const auto at = twice.rfind("edges=");
+  twice.replace(at, std::string::npos, "edges=3\n");
+  ExpectMapError(twice, "a second edge between nodes 1 and 0");
+}
+
 }  // namespace
 }  // namespace fp
