@@ -8,6 +8,7 @@
 #include <mrpt/obs/CObservationOdometry.h>
 #include <mrpt/obs/CSensoryFrame.h>
 #include <mrpt/poses/CPose2D.h>
+#include <mrpt/poses/CPose3D.h>
 #include <mrpt/serialization/CArchive.h>
 #include <mrpt/system/filesystem.h>
 
@@ -17,6 +18,7 @@
 #include "fp/common/error.h"
 #include "fp/common/error_text.h"
 #include "fp/common/input_file.h"
+#include "fp/common/text_format.h"
 #include "fp/sensors/gzip_stream.h"
 
 namespace fp {
@@ -165,6 +167,17 @@ void RawlogReader::AddObservation(SensorFrame& frame,
     frame.timestamp = mrpt::Clock::toDouble(obs->timestamp);
   }
   if (auto scan = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(obs)) {
+    const mrpt::poses::CPose3D& at = scan->sensorPose;
+    const bool on_robot = std::abs(at.x()) <= kMaxSensorOffset &&
+                          std::abs(at.y()) <= kMaxSensorOffset &&
+                          std::abs(at.z()) <= kMaxSensorOffset && std::isfinite(at.yaw()) &&
+                          std::isfinite(at.pitch()) && std::isfinite(at.roll());
+    if (!on_robot) {
+      throw Error(path_ + ": rawlog entry " + std::to_string(entry_ - 1) + ": 2D scan '" +
+                  scan->sensorLabel + "' has its sensor at " +
+                  Printf("(%g, %g, %g)", at.x(), at.y(), at.z()) +
+                  " on the robot: more than 100 m off or not finite (corrupt data?)");
+    }
     ranges_dropped_ += DropAbsurdRanges(*scan);
     frame.scans.push_back(scan);
   } else if (auto image = std::dynamic_pointer_cast<mrpt::obs::CObservationImage>(obs)) {

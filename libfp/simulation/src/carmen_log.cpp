@@ -11,10 +11,13 @@
 
 #include "fp/common/error.h"
 #include "fp/common/input_file.h"
+#include "fp/sensors/rawlog_io.h"
 
 namespace fp {
 
 namespace {
+
+constexpr double kMaxCarmenTimestamp = 1e10;
 
 std::string ReadMaybeGz(const std::string& path) {
   RequireRegularFile(path, "CARMEN log");
@@ -47,12 +50,24 @@ class LineFields {
     char* end = nullptr;
     errno = 0;
     const double v = std::strtod(t.c_str(), &end);
-    if (end == t.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
+    // The whole token: strtod stops at a NUL inside it ("1.5\0x" is not 1.5).
+    if (end == t.c_str() || end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(v)) {
       throw ParseError(name_, line_,
                        tokens_[0] + ": field " + std::to_string(i + 1) + " (" + what + ") '" + t +
                            "' is not a number");
     }
     return v;
+  }
+  // A timestamp (s, since 1970 or since the log's start) within what a rawlog's clock holds:
+  // mrpt::Clock counts 100 ns ticks in 64 bits from 1601, so a negative time wraps round and
+  // 1e300 overflows. 1e10 s is three centuries, beyond any log.
+  double Timestamp(std::size_t i) const {
+    const double t = Number(i, "timestamp");
+    if (!(t >= 0.0 && t <= kMaxCarmenTimestamp)) {
+      throw ParseError(name_, line_,
+                       tokens_[0] + ": timestamp '" + tokens_[i] + "' is not in [0, 1e10] s");
+    }
+    return t;
   }
   int Count(std::size_t i, const char* what) const {
     const double v = Number(i, what);
@@ -88,6 +103,11 @@ std::vector<CarmenScan> ParseCarmenLog(const std::string& text, const std::strin
     if (tokens[0] == "PARAM") {
       if (tokens.size() >= 3 && tokens[1] == "robot_frontlaser_offset") {
         front_offset = f.Number(2, "robot_frontlaser_offset");
+        if (!(std::abs(front_offset) <= kMaxSensorOffset)) {
+          throw ParseError(name, number,
+                           "PARAM robot_frontlaser_offset '" + tokens[2] +
+                               "': the laser is not on the robot (more than 100 m off)");
+        }
       }
       continue;
     }
@@ -100,7 +120,7 @@ std::vector<CarmenScan> ParseCarmenLog(const std::string& text, const std::strin
       for (int i = 0; i < n; ++i) s.ranges[i] = static_cast<float>(f.Number(2 + i, "range"));
       std::size_t k = 2 + static_cast<std::size_t>(n);
       s.pose = {f.Number(k, "x"), f.Number(k + 1, "y"), f.Number(k + 2, "theta")};
-      s.timestamp = f.Number(k + 6, "timestamp");
+      s.timestamp = f.Timestamp(k + 6);
       s.laser = {front_offset, 0.0, 0.0};
       scans.push_back(std::move(s));
     } else if (tokens[0] == "ROBOTLASER1") {
@@ -119,13 +139,17 @@ std::vector<CarmenScan> ParseCarmenLog(const std::string& text, const std::strin
       const Pose2D laser_map{f.Number(k, "laser_x"), f.Number(k + 1, "laser_y"),
                              f.Number(k + 2, "laser_theta")};
       s.pose = {f.Number(k + 3, "x"), f.Number(k + 4, "y"), f.Number(k + 5, "theta")};
-      s.timestamp = f.Number(k + 11, "timestamp");
+      s.timestamp = f.Timestamp(k + 11);
       // The laser on the robot: its map pose relative to the robot's.
       const double dx = laser_map.x - s.pose.x, dy = laser_map.y - s.pose.y;
       const double c = std::cos(s.pose.phi), sn = std::sin(s.pose.phi);
       s.laser = {
           c * dx + sn * dy, -sn * dx + c * dy,
           std::atan2(std::sin(laser_map.phi - s.pose.phi), std::cos(laser_map.phi - s.pose.phi))};
+      if (!(std::hypot(s.laser.x, s.laser.y) <= kMaxSensorOffset)) {
+        throw ParseError(name, number,
+                         "ROBOTLASER1: the laser pose is more than 100 m from the robot's");
+      }
       scans.push_back(std::move(s));
     }
   }

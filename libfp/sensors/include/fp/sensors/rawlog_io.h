@@ -42,6 +42,11 @@ inline constexpr std::size_t kMaxRawlogAllocation = std::size_t{256} << 20;
 /// a few hundred metres at most.
 inline constexpr float kMaxLaserRange = 1000.0f;
 
+/// The farthest a scan's sensor may sit from the robot's origin (m): a sensorPose farther, or
+/// not finite, is corrupt data (a laser offset of 1e300 puts every point there, and MRPT's ICP
+/// crashes on them), refused as it is read.
+inline constexpr double kMaxSensorOffset = 100.0;
+
 /// INI section [rawlog].
 struct RawlogOptions : public TableOptions<RawlogOptions> {
   static constexpr const char* kSection = "rawlog";
@@ -85,8 +90,9 @@ class RawlogReader {
   RawlogReader& operator=(const RawlogReader&) = delete;
 
   /// The next frame into `frame`; false at the end of the log. Throws fp::Error
-  /// "PATH: rawlog entry N: reason" on a truncated or corrupt file or an object that is not
-  /// rawlog content. Frames without any scan or image are still returned (callers skip them).
+  /// "PATH: rawlog entry N: reason" on a truncated or corrupt file, an object that is not
+  /// rawlog content or a scan whose sensor pose is not on the robot (kMaxSensorOffset). Frames
+  /// without any scan or image are still returned (callers skip them).
   bool Next(SensorFrame& frame);
 
   /// The format, known after the first Next() (kUnknown before, and for an empty log).
