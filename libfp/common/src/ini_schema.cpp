@@ -5,6 +5,8 @@
 #include <mrpt/system/filesystem.h>
 
 #include <algorithm>
+#include <cctype>
+#include <map>
 #include <vector>
 
 #include "fp/common/atomic_file.h"
@@ -26,6 +28,15 @@ void CheckIniText(const std::string& text, const std::string& path) {
   }
   bool in_section = false;
   std::size_t number = 0, start = 0;
+  // MRPT keeps the last of a key given twice (and merges a section given twice) without a word:
+  // a file that says two things is refused, naming both lines. Names compare as MRPT reads
+  // them, without regard to case.
+  const auto lower = [](std::string s) {
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+  };
+  std::map<std::string, std::size_t> section_lines, key_lines;
+  std::string section;
   while (start < text.size()) {
     std::size_t end = text.find('\n', start);
     if (end == std::string::npos) end = text.size();
@@ -41,6 +52,16 @@ void CheckIniText(const std::string& text, const std::string& path) {
         throw ParseError(path, number, "not an INI file: malformed section header '" + line + "'");
       }
       in_section = true;
+      section = line.substr(1, line.size() - 2);
+      const auto a = section.find_first_not_of(" \t"), b = section.find_last_not_of(" \t");
+      section = a == std::string::npos ? "" : section.substr(a, b - a + 1);
+      const auto [first, fresh] = section_lines.emplace(lower(section), number);
+      if (!fresh) {
+        throw ParseError(path, number,
+                         "section [" + section + "] given again (first on line " +
+                             std::to_string(first->second) + "): one [" + section + "] per file");
+      }
+      key_lines.clear();
       continue;
     }
     if (line.find('=') == std::string::npos) {
@@ -52,6 +73,14 @@ void CheckIniText(const std::string& text, const std::string& path) {
       throw ParseError(
           path, number,
           "not an INI file: key before the first [section] ('" + line.substr(0, 60) + "')");
+    }
+    std::string key = line.substr(0, line.find('='));
+    key = key.substr(0, key.find_last_not_of(" \t") + 1);
+    const auto [first, fresh] = key_lines.emplace(lower(key), number);
+    if (!fresh) {
+      throw ParseError(path, number,
+                       "[" + section + "] " + key + " given again (first on line " +
+                           std::to_string(first->second) + "): which value is meant?");
     }
   }
 }

@@ -24,7 +24,24 @@ TruthTrack::TruthTrack(const std::string& path) : path_(path) {
     std::stable_sort(
         records_.begin(), records_.end(),
         [](const TruthRecord& a, const TruthRecord& b) { return a.timestamp < b.timestamp; });
+    // Two poses at one timestamp: which one the robot had is not known.
+    for (std::size_t i = 1; i < records_.size(); ++i) {
+      const TruthRecord& a = records_[i - 1];
+      const TruthRecord& b = records_[i];
+      if (a.timestamp == b.timestamp &&
+          (a.pose.x != b.pose.x || a.pose.y != b.pose.y || a.pose.phi != b.pose.phi)) {
+        throw Error(path + ": two different poses at timestamp " + Seconds(a.timestamp) +
+                    " (a trajectory has one pose per time)");
+      }
+    }
   }
+}
+
+void TruthTrack::CheckFrames(std::size_t frames, const std::string& rawlog) const {
+  if (format_ != TruthFormat::kPerFrame || records_.size() == frames) return;
+  throw Error(path_ + ": " + std::to_string(records_.size()) + " lines, but " + rawlog + " has " +
+              std::to_string(frames) +
+              " frames (one line per frame: a truth file of another or a cut rawlog?)");
 }
 
 TruthRecord TruthTrack::At(std::size_t index, double timestamp, const std::string& rawlog) const {

@@ -11,6 +11,7 @@
 #include "fp/common/error.h"
 #include "fp/common/input_file.h"
 #include "fp/common/line_reader.h"
+#include "fp/common/strict_number.h"
 
 namespace fp {
 namespace {
@@ -89,6 +90,8 @@ class LineParser {
           std::from_chars(s.data() + i + 1, s.data() + i + 3, v, 16).ptr != s.data() + i + 3) {
         Fail("bad %XX escape in '" + std::string(key) + "'");
       }
+      // A NUL would end the text wherever it is printed as a C string (fp-match's table).
+      if (v == 0) Fail("'" + std::string(key) + "' holds a NUL byte (%00)");
       out.push_back(static_cast<char>(v));
       i += 2;
     }
@@ -103,6 +106,25 @@ class LineParser {
     }
     if (!std::isfinite(x)) Fail("'" + std::string(key) + "': non-finite number");
     return x;
+  }
+
+  // A comma list of integers, each read whole as an integer ("1.0" and "1e0" are not).
+  std::vector<double> Integers(std::string_view key, std::string_view text) const {
+    std::vector<double> out;
+    std::size_t start = 0;
+    while (!text.empty()) {
+      const std::size_t comma = text.find(',', start);
+      const std::string_view item = text.substr(
+          start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+      int v = 0;
+      if (ParseStrictNumber(item, v) != NumberStatus::kOk) {
+        Fail("'" + std::string(key) + "': '" + std::string(item) + "' is not an integer");
+      }
+      out.push_back(v);
+      if (comma == std::string_view::npos) break;
+      start = comma + 1;
+    }
+    return out;
   }
 
   std::vector<double> List(std::string_view key, std::string_view text) const {
@@ -254,7 +276,7 @@ Fingerprint ParseFingerprint(std::string_view line, const std::string& file,
                                ? p.Appearances(fields["appearance"])
                                : std::vector<Appearance>(symbols.size());
   check_count("appearance", appearances.size());
-  const auto rings = fields.count("ring") ? p.List("ring", fields["ring"])
+  const auto rings = fields.count("ring") ? p.Integers("ring", fields["ring"])
                                           : std::vector<double>(symbols.size(), 0.0);
   check_count("ring", rings.size());
 

@@ -73,6 +73,7 @@ std::vector<Fingerprint> ExtractFromRawlog(const std::string& path, const std::s
   }
   reader.CheckSelectedLabelsSeen();
   reader.CheckSensorsSeen();
+  if (truth) truth->CheckFrames(reader.frames(), path);
   stats.ranges_dropped = reader.ranges_dropped();
   stats.format = reader.format() == RawlogFormat::kObservationsOnly ? "observations-only"
                                                                     : "actions/sensory-frames";

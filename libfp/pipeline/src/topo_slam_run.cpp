@@ -102,6 +102,7 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
 
   reader.CheckSelectedLabelsSeen();
   reader.CheckSensorsSeen();
+  if (truth) truth->CheckFrames(reader.frames(), in.rawlog);
   SlamRunSummary& s = result.summary;
   s.ranges_dropped = static_cast<long long>(reader.ranges_dropped());
   result.map = slam.map();

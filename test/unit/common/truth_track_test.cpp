@@ -99,5 +99,28 @@ TEST(TruthTrack, MalformedFilesAreErrorsNamingTheLine) {
   EXPECT_EQ(ErrorOf([&] { TruthTrack t(empty); }), empty + ": truth file without any record");
 }
 
+// A truth of ours with more lines than the rawlog has frames (a rawlog cut at its end, or a
+// line to spare) is an error once the rawlog is read; as many lines as frames is not.
+TEST(TruthTrack, MoreLinesThanFramesIsAnError) {
+  const std::string path = WriteTemp(
+      "10.000000 1 2 0.5 3 0\n"
+      "10.500000 4 5 -0.5 -1 -1\n");
+  const TruthTrack truth(path);
+  truth.At(0, 10.0, "run.rawlog");
+  EXPECT_NO_THROW(truth.CheckFrames(2, "run.rawlog"));
+  const std::string why = ErrorOf([&] { truth.CheckFrames(1, "run.rawlog"); });
+  EXPECT_NE(why.find("2 lines, but run.rawlog has 1 frames"), std::string::npos) << why;
+}
+
+// Two poses at one timestamp in a trajectory: which the robot had is not known.
+TEST(TruthTrack, TwoPosesAtOneTimestampIsAnError) {
+  const std::string path = WriteTemp("10.0 1 2 0.5\n11.0 2 2 0.5\n10.0 1 3 0.5\n");
+  const std::string why = ErrorOf([&] { TruthTrack truth(path); });
+  EXPECT_NE(why.find("two different poses at timestamp 10.000000"), std::string::npos) << why;
+  // The same pose twice says one thing.
+  const std::string same = WriteTemp("10.0 1 2 0.5\n11.0 2 2 0.5\n10.0 1 2 0.5\n");
+  EXPECT_NO_THROW(TruthTrack truth(same));
+}
+
 }  // namespace
 }  // namespace fp

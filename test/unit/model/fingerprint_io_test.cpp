@@ -135,8 +135,10 @@ TEST(FingerprintIo, MalformedRingsAreNamed) {
                       {{"1", "'ring' has 1 numbers for 2 symbols"},
                        {"0,18", "ring must be an integer in [0, 17] (feature 2)"},
                        {"-1,0", "ring must be an integer in [0, 17] (feature 1)"},
-                       {"0,0.5", "ring must be an integer in [0, 17] (feature 2)"},
-                       {"0,x", "'ring': 'x' is not a number"}});
+                       {"0,0.5", "'ring': '0.5' is not an integer"},
+                       {"1.0,0", "'ring': '1.0' is not an integer"},
+                       {"0,1e0", "'ring': '1e0' is not an integer"},
+                       {"0,x", "'ring': 'x' is not an integer"}});
 }
 
 TEST(FingerprintIo, ReadsFileWithCommentsAndBlankLines) {

@@ -15,7 +15,8 @@ class ContentLineReader {
   /// `name` names the stream in errors (usually its file).
   ContentLineReader(std::istream& in, std::string name) : in_(in), name_(std::move(name)) {}
   /// The next content line into `line`; false at the end of the stream. Throws fp::Error
-  /// "NAME: read error after line N" when the stream fails other than by ending.
+  /// "NAME: read error after line N" when the stream fails other than by ending, and
+  /// "NAME:LINE: a NUL byte ..." for a line that holds one (no text format does).
   bool Next(std::string& line);
   /// 1-based number of the line Next returned last (0 before the first).
   std::size_t number() const { return number_; }

@@ -2,11 +2,11 @@
 // (truth_io.h), checked against the rawlog as it is read:
 //  - ours (one line per frame): frame i's truth is line i, and its timestamp must be the
 //    frame's (within 1 ms) — a truth file of another rawlog, or of a cut one, is an error, not
-//    a silently shifted truth;
+//    a silently shifted truth, and so is a file with more lines than the rawlog has frames;
 //  - MRPT's trajectories: the pose at the frame's timestamp, the record stamped within 1 ms of
 //    it or else interpolated between the two records around it (x, y linearly, phi along the
 //    shorter arc) when they lie at most kMaxTruthGapS apart; room and place -1. A frame outside
-//    the trajectory, or in a longer gap, is an error.
+//    the trajectory, or in a longer gap, is an error, and so are two poses at one timestamp.
 #pragma once
 
 #include <cstddef>
@@ -30,6 +30,10 @@ class TruthTrack {
   /// The truth of frame `index` (0-based, rawlog order) stamped `timestamp`. Throws fp::Error
   /// naming the truth file and `rawlog` when the file has none for it.
   TruthRecord At(std::size_t index, double timestamp, const std::string& rawlog) const;
+  /// After the whole rawlog, `frames` frames: throws fp::Error naming both files when a truth of
+  /// ours has another number of lines (frames are checked one by one as they come, so a rawlog
+  /// cut at its end, or a truth with lines to spare, would otherwise pass).
+  void CheckFrames(std::size_t frames, const std::string& rawlog) const;
 
   TruthFormat format() const { return format_; }
   const std::vector<TruthRecord>& records() const { return records_; }
