@@ -22,7 +22,10 @@ const OptionTable<CostOptions>& CostOptions::Table() {
       RealKey("appearance_scale", &O::appearance_scale, Above(0)),
       RealKey("lower_ring_weight", &O::lower_ring_weight, AtLeast(0)),
       RealKey("ringed_occlusion_cost", &O::ringed_occlusion_cost, AtLeast(0)),
-      RealKey("probability_temperature", &O::probability_temperature, Above(0)),
+      // Far below 1e-3 the belief is one node's whatever the costs (and a subnormal τ overflows
+      // −cost/τ to −inf: a NaN belief); far above 1e3 it is the prior's whatever they are.
+      RealKey("probability_temperature", &O::probability_temperature, Interval('[', 1e-3, 1e3, ']'),
+              "the belief means nothing beyond"),
       RealKey("min_energy_occlusion", &O::min_energy_occlusion, AtLeast(0)),
       RealKey("min_energy_mismatch", &O::min_energy_mismatch, AtLeast(0)),
       RealKey("min_energy_displacement_weight", &O::min_energy_displacement_weight, AtLeast(0)),

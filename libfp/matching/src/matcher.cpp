@@ -125,9 +125,18 @@ std::vector<RankedReference> RankReferences(const Matcher& matcher,
       ranked[i].match = matcher.Match(references[i], query);
     }
     ranked[i].likelihood = MatchLikelihood(ranked[i].match.cost, temperature);
-    total += ranked[i].likelihood;
   }
-  for (auto& r : ranked) r.probability = total > 0.0 ? r.likelihood / total : 0.0;
+  // Normalised in log space, from the best reference's cost: every likelihood may underflow to
+  // 0 (costs of 5 at τ = 0.001), which would leave no probability but 0 in the row.
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& r : ranked) best = std::min(best, r.match.cost);
+  for (auto& r : ranked) {
+    r.probability = r.match.cost < std::numeric_limits<double>::infinity()
+                        ? std::exp(-(r.match.cost - best) / temperature)
+                        : 0.0;
+    total += r.probability;
+  }
+  for (auto& r : ranked) r.probability = total > 0.0 ? r.probability / total : 0.0;
   std::stable_sort(ranked.begin(), ranked.end(),
                    [](const RankedReference& a, const RankedReference& b) {
                      return a.match.cost < b.match.cost;

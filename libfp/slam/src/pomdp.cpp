@@ -191,6 +191,10 @@ std::vector<double> UpdateBelief(const std::vector<double>& prior,
     total = 0.0;
     for (double p : out) total += p;
   }
+  // A NaN in the belief is an error, never a figure in the trace (a likelihood not finite).
+  if (!(total > 0.0 && total < std::numeric_limits<double>::infinity())) {
+    throw Error("belief update: the likelihoods are not finite numbers");
+  }
   for (double& p : out) p /= total;
   return out;
 }

@@ -125,6 +125,24 @@ TEST(Matcher, RankingPutsTheSamePlaceFirstAndNormalises) {
   }
 }
 
+// A low temperature: every likelihood underflows to 0, yet the probabilities, normalised in log
+// space, still sum to 1 and rank as the costs do.
+TEST(Matcher, ProbabilitiesAtALowTemperatureAreNotAllZero) {
+  const std::vector<Fingerprint> refs = {FingerprintFromSymbols("cccbnnvv"),
+                                         FingerprintFromSymbols("AAGGnnbv"),
+                                         FingerprintFromSymbols("cAcAnnff")};
+  const Fingerprint query = FingerprintFromSymbols("AGGnnbcv");
+  const auto m = MakeMatcher(MatcherKind::kGlobalAlignmentWithUncertainty, CostOptions());
+  const auto ranked = RankReferences(*m, refs, query, 0.001);
+  ASSERT_EQ(ranked.size(), 3u);
+  ASSERT_GT(ranked[0].match.cost, 1.0);  // exp(-cost / 0.001) is 0 in double
+  EXPECT_EQ(ranked[0].likelihood, 0.0);
+  double total = 0.0;
+  for (const auto& r : ranked) total += r.probability;
+  EXPECT_NEAR(total, 1.0, 1e-12);
+  EXPECT_GT(ranked[0].probability, 0.5);
+}
+
 TEST(Matcher, EmptyFingerprints) {
   const Fingerprint empty;
   const Fingerprint three = FingerprintFromSymbols("cbv");

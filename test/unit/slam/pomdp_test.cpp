@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -322,6 +323,17 @@ TEST(NodeGrid, WithinHoldsEveryNodeInTheDiscAndNodesComeInOrder) {
   }
   EXPECT_THROW(grid.Add(map, 5), Error);  // not the next node
   EXPECT_THROW(NodeGrid(0.0), Error);
+}
+
+// Likelihoods that are not numbers (a temperature that overflowed -cost/τ) give no belief: an
+// error, never NaN in the trace.
+TEST(Pomdp, UpdateBeliefRefusesLikelihoodsThatAreNotFinite) {
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(UpdateBelief({0.5, 0.5}, {-inf, -inf}), Error);
+  EXPECT_THROW(UpdateBelief({0.5, 0.5}, {0.0, std::nan("")}), Error);
+  EXPECT_THROW(UpdateBelief({0.5, 0.5}, {inf, 0.0}), Error);
+  const std::vector<double> post = UpdateBelief({0.5, 0.5}, {-inf, 0.0});
+  EXPECT_DOUBLE_EQ(post[1], 1.0);
 }
 
 }  // namespace

@@ -86,7 +86,7 @@ struct RankedReference {
   std::size_t index = 0;  ///< index into the reference list
   MatchResult match;
   double likelihood = 0.0;   ///< MatchLikelihood(cost)
-  double probability = 0.0;  ///< likelihood normalised over all references
+  double probability = 0.0;  ///< likelihood normalised over all references (in log space)
 };
 
 /// Matches `query` against every reference; sorted by increasing cost (ties: lower index).

@@ -132,7 +132,8 @@ double PlaceTypeLogLikelihood(PlaceType observed, PlaceType node,
                               const ObservationOptions& options);
 
 /// b'(s') ∝ exp(log_likelihood[s']) · prior[s'], normalised. If every product is 0 (the
-/// prior excludes every node the observation allows), the normalised likelihood alone.
+/// prior excludes every node the observation allows), the normalised likelihood alone. Throws
+/// fp::Error when the likelihoods are not finite numbers (no belief can be made of them).
 std::vector<double> UpdateBelief(const std::vector<double>& prior,
                                  const std::vector<double>& log_likelihood);
 
