@@ -1,6 +1,7 @@
 #include "fp/sensors/image_file.h"
 
 #include <jpeglib.h>
+#include <png.h>
 
 #include <csetjmp>
 #include <cstdio>
@@ -100,6 +101,24 @@ void CheckPixels(const std::string& path, const std::string& what, std::int64_t 
   }
 }
 
+// Whether the PNG decodes whole: libpng's simplified API keeps its errors and warnings in the
+// image's message instead of printing "libpng error: ..." to stderr as OpenCV's decoder lets it.
+// Decoded to grey into a scratch buffer and thrown away: OpenCV then decodes it as before.
+bool PngDecodes(const std::string& bytes, std::string& message) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_memory(&image, bytes.data(), bytes.size())) {
+    message = image.message;
+    return false;
+  }
+  image.format = PNG_FORMAT_GRAY;
+  std::vector<unsigned char> grey(PNG_IMAGE_SIZE(image));
+  const bool ok = png_image_finish_read(&image, nullptr, grey.data(), 0, nullptr) != 0;
+  if (!ok) message = image.message;
+  png_image_free(&image);
+  return ok;
+}
+
 std::uint32_t BigEndian32(const std::string& s, std::size_t at) {
   std::uint32_t v = 0;
   for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(s[at + i]);
@@ -107,6 +126,28 @@ std::uint32_t BigEndian32(const std::string& s, std::size_t at) {
 }
 
 }  // namespace
+
+void CheckImageFilePixels(const std::string& path, const std::string& what,
+                          std::int64_t max_pixels) {
+  RequireRegularFile(path, what);
+  const std::string bytes = ReadWholeFile(path);
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  char message[JMSG_LENGTH_MAX] = "";
+  if (bytes.size() >= 3 && data[0] == 0xFF && data[1] == 0xD8 && data[2] == 0xFF) {
+    JpegSize size;
+    if (!ReadJpegSize(data, bytes.size(), size, message)) {
+      throw Error(path + ": corrupt or truncated JPEG (" + message + ")");
+    }
+    CheckPixels(path, what, size.width, size.height, max_pixels);
+    return;
+  }
+  static const char kPng[] = "\x89PNG\r\n\x1a\n";
+  if (bytes.size() >= 24 && bytes.compare(0, 8, kPng, 8) == 0) {
+    CheckPixels(path, what, BigEndian32(bytes, 16), BigEndian32(bytes, 20), max_pixels);
+    std::string why;
+    if (!PngDecodes(bytes, why)) throw Error(path + ": corrupt or truncated PNG (" + why + ")");
+  }
+}
 
 cv::Mat ReadImageFile(const std::string& path, const std::string& what, std::int64_t max_pixels,
                       bool unchanged) {
@@ -130,6 +171,8 @@ cv::Mat ReadImageFile(const std::string& path, const std::string& what, std::int
   static const char kPng[] = "\x89PNG\r\n\x1a\n";
   if (bytes.size() >= 24 && bytes.compare(0, 8, kPng, 8) == 0) {
     CheckPixels(path, what, BigEndian32(bytes, 16), BigEndian32(bytes, 20), max_pixels);
+    std::string why;
+    if (!PngDecodes(bytes, why)) throw Error(path + ": corrupt or truncated PNG (" + why + ")");
   }
   const std::vector<unsigned char> buffer(bytes.begin(), bytes.end());
   cv::Mat img = cv::imdecode(buffer, unchanged ? cv::IMREAD_UNCHANGED : cv::IMREAD_COLOR);

@@ -157,8 +157,17 @@ cv::Mat LoadImageFile(const std::string& path) {
 Panorama PanoramaFromObservation(const mrpt::obs::CObservationImage& observation,
                                  const PanoramaOptions& options, const std::string& source) {
   cv::Mat m;
+  const mrpt::img::CImage& img = observation.image;
+  // An image in its own file is decoded whole by MRPT (cv::imread): its size is checked first,
+  // under the cap of every image read (image_file.h).
+  if (img.isExternallyStored()) {
+    try {
+      CheckImageFilePixels(img.getExternalStorageFileAbsolutePath(), "externally stored image");
+    } catch (const Error& e) {
+      throw Error(source + ": " + e.what());
+    }
+  }
   try {
-    const mrpt::img::CImage& img = observation.image;
     img.asCvMat(m, mrpt::img::SHALLOW_COPY);
   } catch (const std::exception& e) {
     throw Error(source + ": cannot load the camera image: " + e.what());

@@ -8,7 +8,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <vector>
 
@@ -18,6 +18,8 @@
 #include "fp/report/map_scene.h"
 #include "fp/report/slam_plots.h"
 #include "fp/report/slam_report.h"
+#include "fp/sensors/image_file.h"
+#include "fp/simulation/floorplan_world.h"
 #include "fp/slam/map_graph.h"
 #include "fp/slam/map_io.h"
 #include "fp/tools/apps.h"
@@ -88,11 +90,11 @@ class TopoSlamApp : public App {
     in.mapping = map_in_.getValue().empty() || !map_out_.getValue().empty();
     std::optional<FloorPlanUnderlay> plan;
     if (!floorplan_.getValue().empty()) {
-      plan = FloorPlanUnderlay{cv::imread(floorplan_.getValue(), cv::IMREAD_GRAYSCALE),
-                               floorplan_resolution_.getValue()};
-      if (plan->image.empty()) {
-        throw Error(floorplan_.getValue() + ": cannot read the floor plan image");
-      }
+      // Read as fp-simulate reads plans: strictly, under the same pixel cap (image_file.h).
+      cv::Mat grey;
+      cv::cvtColor(ReadImageFile(floorplan_.getValue(), "floor plan", kMaxPlanPixels), grey,
+                   cv::COLOR_BGR2GRAY);
+      plan = FloorPlanUnderlay{grey, floorplan_resolution_.getValue()};
     }
     // Every output checked before the run, which may take long.
     CheckWritableFolder(dir);
