@@ -267,6 +267,7 @@ def all_of(*checks):
 def cases(shared):
     rawlog, truth, tour_fp = shared["rawlog"], shared["truth"], shared["fp"]
     intel_log, intel_rawlog = shared.get("intel_log"), shared.get("intel_rawlog")
+    tour_desc = shared["desc"]
     M = ["-r", DEMO_REFS, "-q", DEMO_QUERIES]  # fp-match on the demo fingerprints
     out = []
 
@@ -637,6 +638,221 @@ def cases(shared):
         r"^fp-calibrate: e\.rawlog: none of its 0 frames",
         setup=lambda w: write(os.path.join(w, "e.rawlog"), gzip.compress(b"")),
         check=no_file("c.ini"))
+    # Numbers printed without fixed buffers: a FLASER pose of 1e300 (scan 20's x) gave a truth
+    # line of 300 digits cut at 160 bytes, merged with the next (7 fields).
+    def far_pose(w):
+        lines, n = [], 0
+        for line in open(intel_log):
+            f = line.split()
+            if f[0] == "FLASER":
+                n += 1
+                if n == 20:
+                    f[2 + int(f[1])] = "1e300"
+            lines.append(" ".join(f) + "\n")
+        write(os.path.join(w, "far.log"), "".join(lines), "w")
+
+    def truth_lines(frames):
+        def check(w, _r):
+            rows = [l.split() for l in open(os.path.join(w, "t.truth")) if not l.startswith("#")]
+            if len(rows) != frames or any(len(r) != 6 for r in rows):
+                return "truth has %d lines (%s fields), not %d of 6" % (
+                    len(rows), sorted(set(len(r) for r in rows)), frames)
+            return None
+        return check
+    # Timestamps out of what a rawlog's clock holds: refused at reading (they wrapped to
+    # 1844674407365.955 or became 0).
+    def stamped(t):
+        def setup(w):
+            lines, n = [], 0
+            for line in open(intel_log):
+                f = line.split()
+                if f[0] == "FLASER":
+                    n += 1
+                    if n == 3:
+                        f[2 + int(f[1]) + 6] = t
+                lines.append(" ".join(f) + "\n")
+            write(os.path.join(w, "t.log"), "".join(lines), "w")
+        return setup
+    # A laser 1e300 m off the robot put every point there: MRPT's ICP crashed (SIGSEGV).
+    def far_laser(w):
+        text = open(intel_log).read()
+        write(os.path.join(w, "off.log"), re.sub(r"(?m)^PARAM robot_frontlaser_offset \S+",
+                                                 "PARAM robot_frontlaser_offset 1e300", text), "w")
+    if intel_log:
+        add("carmen_pose_huge_truth_lines", "fp-simulate",
+            ["--carmen", "far.log", "-o", "x.rawlog", "--truth-out", "t.truth"], 0, r"",
+            setup=far_pose, check=truth_lines(148))
+        add("carmen_timestamp_negative", "fp-simulate",
+            ["--carmen", "t.log", "-o", "x.rawlog", "--truth-out", "t.truth"], 1,
+            r"^fp-simulate: t\.log:\d+: FLASER: timestamp '-5' is not in \[0, 1e10\] s",
+            setup=stamped("-5"), check=no_file("x.rawlog", "t.truth"))
+        add("carmen_timestamp_huge", "fp-simulate",
+            ["--carmen", "t.log", "-o", "x.rawlog", "--truth-out", "t.truth"], 1,
+            r"^fp-simulate: t\.log:\d+: FLASER: timestamp '1e300' is not in \[0, 1e10\] s",
+            setup=stamped("1e300"), check=no_file("x.rawlog", "t.truth"))
+        add("carmen_laser_offset_huge", "fp-simulate", ["--carmen", "off.log", "-o", "x.rawlog"],
+            1, r"^fp-simulate: off\.log:1: PARAM robot_frontlaser_offset '1e300': the laser is "
+            r"not on the robot", setup=far_laser, check=no_file("x.rawlog"))
+
+        def patched_offset(w):
+            data = bytearray(gzip.decompress(open(intel_rawlog, "rb").read()))
+            # The first scan's sensorPose: the class name, a version byte, then x as a double.
+            name = b"mrpt::poses::CPose3D"
+            at = data.find(name)
+            assert at > 0
+            x = at + len(name) + 1
+            data[x:x + 8] = struct.pack("<d", 1e300)
+            write(os.path.join(w, "off.rawlog"), gzip.compress(bytes(data), compresslevel=1))
+        add("rawlog_sensor_offset_huge", "topo-slam", ["-i", "off.rawlog", "-d", "D"], 1,
+            r"^topo-slam: off\.rawlog: rawlog entry \d+: 2D scan 'LASER_FRONT' has its sensor "
+            r"at \(1e\+300, 0, 0\)", setup=patched_offset)
+
+    # A subnormal temperature made the belief NaN in 49 of 50 trace lines (and the report said
+    # 100 % recognised); a low one made every probability fp-match prints 0.
+    add("temperature_subnormal", "topo-slam", ["-i", rawlog, "-d", "D", "-c", "c.ini"], 1,
+        r"c\.ini: \[matching\] probability_temperature=5e-324: must be 0 or a normal number",
+        setup=config("[matching]\nprobability_temperature = 4.9e-324\n"), check=no_file("D"))
+    add("temperature_too_low", "fp-match", M + ["-c", "c.ini"], 1,
+        r"c\.ini: \[matching\] probability_temperature=1e-05: must be in \[0\.001, 1000\]",
+        setup=config("[matching]\nprobability_temperature = 1e-5\n"))
+
+    def some_probability(w, r):
+        rows = re.findall(rb"  p ([0-9.]+)  ", r.stdout)
+        return None if rows and any(float(p) > 0 for p in rows) else "every probability is 0"
+    add("temperature_low_probabilities", "fp-match", M + ["-c", "c.ini"], 0, r"",
+        setup=config("[matching]\nprobability_temperature = 0.001\n"), check=some_probability)
+
+    # A truth of ours with a line to spare, or of a rawlog cut at its start: refused (frames
+    # were checked one by one, so extra lines passed).
+    add("truth_extra_line", "topo-slam", ["-i", rawlog, "-t", "t.truth", "-d", "D"], 1,
+        r"t\.truth: 85 lines, but .*so\.rawlog has 84 frames",
+        setup=lambda w: write(os.path.join(w, "t.truth"), open(truth).read() +
+                              open(truth).read().splitlines()[-1] + "\n", "w"))
+    if shutil.which("rawlog-edit"):
+        def cut_start(w):
+            subprocess.run(["rawlog-edit", "--cut", "--from-index", "0", "--to-index", "1", "-i",
+                            rawlog, "-o", os.path.join(w, "cut.rawlog"), "-w"],
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+        add("truth_of_rawlog_cut_at_start", "fp-extract",
+            ["-i", "cut.rawlog", "--truth", truth, "-o", "x.fp"], 1,
+            r"so\.truth: 84 lines, but cut\.rawlog has \d+ frames", setup=cut_start,
+            check=no_file("x.fp"))
+
+    # Strictness: an integer that is a real, a NUL byte, a key or section given twice, two
+    # poses at one timestamp, an edge given twice.
+    add("fp_ring_real", "fp-match", ["-r", "r.fp", "-q", DEMO_QUERIES], 1,
+        r"r\.fp:1: 'ring': '1\.0' is not an integer",
+        setup=lambda w: write(os.path.join(w, "r.fp"),
+                              "symbols=cv u=0.9,0.9 bearing=0.1,1 ring=0,1.0\n", "w"))
+    add("fp_ring_exponent", "fp-match", ["-r", "r.fp", "-q", DEMO_QUERIES], 1,
+        r"r\.fp:1: 'ring': '1e0' is not an integer",
+        setup=lambda w: write(os.path.join(w, "r.fp"),
+                              "symbols=cv u=0.9,0.9 bearing=0.1,1 ring=1e0,0\n", "w"))
+    add("fp_label_nul", "fp-match", ["-r", "r.fp", "-q", DEMO_QUERIES], 1,
+        r"r\.fp:1: a NUL byte in the line",
+        setup=lambda w: write(os.path.join(w, "r.fp"),
+                              b"label=of\x00fice symbols=c u=0.9 bearing=0.1\n"))
+    add("fp_label_nul_escaped", "fp-match", ["-r", "r.fp", "-q", DEMO_QUERIES], 1,
+        r"r\.fp:1: 'label' holds a NUL byte",
+        setup=lambda w: write(os.path.join(w, "r.fp"),
+                              "label=of%00fice symbols=c u=0.9 bearing=0.1\n", "w"))
+    add("config_key_twice", "fp-match", M + ["-c", "c.ini"], 1,
+        r"c\.ini:3: \[matching\] probability_temperature given again \(first on line 2\)",
+        setup=config("[matching]\nprobability_temperature = 2\nprobability_temperature = 3\n"))
+    add("config_section_twice", "fp-match", M + ["-c", "c.ini"], 1,
+        r"c\.ini:3: section \[matching\] given again \(first on line 1\)",
+        setup=config("[matching]\nprobability_temperature = 2\n[matching]\n"
+                     "occlusion_cost = 1\n"))
+
+    def trajectory(w):
+        rows = [l.split() for l in open(truth) if not l.startswith("#")]
+        out = ["%s %s %s %s\n" % tuple(r[:4]) for r in rows]
+        t, x, y, phi = rows[10][:4]
+        out.insert(11, "%s %s %f %s\n" % (t, x, float(y) + 2.0, phi))
+        write(os.path.join(w, "t.txt"), "".join(out), "w")
+    add("trajectory_two_poses_one_time", "topo-slam", ["-i", rawlog, "-t", "t.txt", "-d", "D"], 1,
+        r"t\.txt: two different poses at timestamp", setup=trajectory)
+    map_case("map_edge_twice",
+             map_text(edge_line="edge from=0 to=1 odometry=1,0,0 distance=1 traversals=1\n"
+                                "edge from=1 to=0 odometry=1,0,0 distance=1 traversals=1"
+                      ).replace("edges=1", "edges=2"),
+             r"m\.map:\d+: a second edge between nodes 1 and 0")
+
+    # An externally stored image of 45000x22500 pixels: refused from its header under the one
+    # cap of every image read (it ran 20 s at 3 GB).
+    if shutil.which("rawlog-edit"):
+        def huge_external(w):
+            shutil.copyfile(rawlog, os.path.join(w, "in.rawlog"))
+            subprocess.run(["rawlog-edit", "--externalize", "-i", os.path.join(w, "in.rawlog"),
+                            "-o", os.path.join(w, "ext.rawlog"), "-w"],
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+            images = os.path.join(w, "ext_Images")
+            first = sorted(os.listdir(images))[0]
+            big_png(os.path.join(images, first), 45000, 22500)
+        add("external_image_huge", "topo-slam", ["-i", "ext.rawlog", "-d", "D", "--quiet"], 1,
+            r"ext\.rawlog: frame 0 image 0: .*img_CAMERA_PANO_\S+\.png: externally stored image "
+            r"is too large: 45000x22500 pixels", setup=huge_external, max_rss_mb=1024)
+
+    # A PNG with a valid header and a 10-byte IDAT: one line, the tool's, not libpng's first.
+    def short_png(w, name):
+        def chunk(kind, data):
+            return struct.pack(">I", len(data)) + kind + data + struct.pack(
+                ">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+        write(os.path.join(w, name), b"\x89PNG\r\n\x1a\n" +
+              chunk(b"IHDR", struct.pack(">IIBBBBB", 64, 64, 8, 0, 0, 0, 0)) +
+              chunk(b"IDAT", zlib.compress(b"\x00" * 65)[:10]) + chunk(b"IEND", b""))
+
+    def only_line(w, r):
+        lines = [l for l in r.stderr.decode("utf-8", "replace").splitlines() if l.strip()]
+        return None if len(lines) == 1 else "stderr has %d lines: %r" % (len(lines), lines[:3])
+    add("png_short_idat_photo", "fp-extract", ["--images", "list.csv", "-o", "x.fp"], 1,
+        r"^fp-extract: list\.csv:1: p\.png: corrupt or truncated PNG",
+        setup=lambda w: (short_png(w, "p.png"),
+                         write(os.path.join(w, "list.csv"), "p.png,office\n", "w")),
+        check=only_line)
+    add("png_short_idat_plan", "fp-simulate", ["-f", "p.png", "-o", "x.rawlog", "-w", "path"], 1,
+        r"^fp-simulate: p\.png: corrupt or truncated PNG", setup=lambda w: short_png(w, "p.png"),
+        check=all_of(only_line, no_file("x.rawlog")))
+    add("png_short_idat_underlay", "topo-slam", ["-i", rawlog, "-d", "D", "-f", "p.png"], 1,
+        r"^topo-slam: p\.png: corrupt or truncated PNG", setup=lambda w: short_png(w, "p.png"),
+        check=all_of(only_line, no_file("D")))
+
+    # A long value echoed keeps the problem said after it (messages were cut at 600 bytes).
+    deep = "/".join(["d" * 200] * 3) + "/x.rawlog"
+    add("long_path_keeps_problem", "topo-slam", ["-i", deep, "-d", "D"], 1,
+        r"^topo-slam: dd+\.\.\.d+/x\.rawlog: rawlog file not found$")
+    add("long_label_keeps_problem", "topo-slam", ["-i", rawlog, "-d", "D", "-c", "c.ini"], 1,
+        r"\[rawlog\] laser_labels names 'ZZ+\.\.\.Z+', but the rawlog has no 2D laser scan "
+        r"labelled so",
+        setup=config("[rawlog]\nlaser_labels = " + "Z" * 1000000 + "\n"))
+
+    # Errors name their file: a descriptor of the wrong size, no pose to associate by, a NUL in
+    # a CARMEN range.
+    def short_colour(w):
+        lines = open(tour_desc).read().splitlines(True)
+        i = next(k for k, l in enumerate(lines) if l.startswith("id="))
+        lines[i] = re.sub(r"colour=([^ ]*?),[^ ,]+ ", r"colour=\1 ", lines[i], count=1)
+        write(os.path.join(w, "d.desc"), "".join(lines), "w")
+    add("descriptor_short_colour", "fp-eval", ["-i", tour_fp, "--descriptors", "d.desc"], 1,
+        r"^fp-eval: d\.desc: the colour descriptor of fingerprint '\d+' has \d+ values",
+        setup=short_colour)
+    add("calibrate_pose_without_poses", "fp-calibrate",
+        ["-i", "n.fp", "-o", "c.ini", "--associate", "pose"], 1,
+        r"^fp-calibrate: n\.fp: experience by pose: no fingerprint has a pose",
+        setup=lambda w: write(os.path.join(w, "n.fp"),
+                              "symbols=cv u=0.9,0.9 bearing=0.1,1 label=a\n" * 3, "w"),
+        check=no_file("c.ini"))
+    add("carmen_range_nul", "fp-simulate", ["--carmen", "n.log", "-o", "x.rawlog"], 1,
+        r"^fp-simulate: n\.log:1: FLASER: field 3 \(range\) '\\x00\\x00' is not a number$",
+        setup=lambda w: write(os.path.join(w, "n.log"),
+                              b"FLASER 2 \x00\x00 1 0 0 0 0 0 0 1 host 1\n"),
+        check=no_file("x.rawlog"))
+    add("carmen_range_nul_inside", "fp-simulate", ["--carmen", "n.log", "-o", "x.rawlog"], 1,
+        r"^fp-simulate: n\.log:1: FLASER: field 3 \(range\) '1\.5\\x00x' is not a number$",
+        setup=lambda w: write(os.path.join(w, "n.log"),
+                              b"FLASER 2 1.5\x00x 1 0 0 0 0 0 0 1 host 1\n"),
+        check=no_file("x.rawlog"))
+
     # The plot fails last (past the limit): the config and the JSON are not replaced either.
     add("calibrate_outputs_committed_together", "fp-calibrate",
         ["-i", rawlog, "-t", truth, "-o", "c.ini", "--json", "c.json", "--plot", "p.png", "--fit",
@@ -836,11 +1052,12 @@ def make_shared(build, work):
         sys.exit("hostile_inputs: cannot simulate the shared rawlog: %s" % r.stderr.decode()[-400:])
     # The tour's fingerprints, labelled by room: experience with revisits for fp-calibrate.
     fps = os.path.join(work, "so.fp")
-    r = run_tool(build, "fp-extract", ["-i", rawlog, "--truth", truth, "-o", fps], work)
+    r = run_tool(build, "fp-extract", ["-i", rawlog, "--truth", truth, "-o", fps, "--descriptors",
+                                       os.path.join(work, "so.desc")], work)
     if r.returncode != 0:
         sys.exit("hostile_inputs: cannot extract the shared fingerprints: %s" %
                  r.stderr.decode()[-400:])
-    shared = {"rawlog": rawlog, "truth": truth, "fp": fps}
+    shared = {"rawlog": rawlog, "truth": truth, "fp": fps, "desc": os.path.join(work, "so.desc")}
     # The first 150 lines of the Intel lab's CARMEN log (PARAM and FLASER), replayed.
     if os.path.isfile(CARMEN_INTEL):
         with gzip.open(CARMEN_INTEL, "rt") as f:
@@ -873,7 +1090,9 @@ def finish(top, failures):
 def main():
     if sys.argv[1:] == ["--list"]:
         print("\n".join(["signal_fp_simulate", "kill_topo_slam_map", "kill_fp_extract"] +
-                        [c.name for c in cases({"rawlog": "R", "truth": "T", "fp": "F"})]))
+                        [c.name for c in cases({"rawlog": "R", "truth": "T", "fp": "F",
+                                                "desc": "D", "intel_log": "L",
+                                                "intel_rawlog": "I"})]))
         return 0
     build = os.path.abspath(sys.argv[1])
     wanted = set(sys.argv[2:])

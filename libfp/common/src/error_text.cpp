@@ -1,5 +1,6 @@
 #include "fp/common/error_text.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace fp {
@@ -20,6 +21,49 @@ std::size_t Utf8Length(std::string_view s, std::size_t i) {
   return n;
 }
 
+// `n` bytes from the start (or, `from_end`, the end) of `s`, moved off the middle of a UTF-8
+// sequence so that no character is cut.
+std::string_view Part(std::string_view s, std::size_t n, bool from_end) {
+  if (n >= s.size()) return s;
+  const auto continuation = [&](std::size_t i) {
+    return i < s.size() && (static_cast<unsigned char>(s[i]) >> 6) == 0x2;
+  };
+  if (from_end) {
+    std::size_t at = s.size() - n;
+    while (continuation(at)) ++at;
+    return s.substr(at);
+  }
+  while (n > 0 && continuation(n)) --n;
+  return s.substr(0, n);
+}
+
+// Each word (a run without blanks: a path, a quoted value) longer than `word_max` keeps its
+// start and its end; then, if the whole is still longer than `max_chars`, its start and end.
+// The message's own words, around what it quotes, survive: a long value echoed no longer
+// pushes the problem out of the line.
+std::string Shorten(const std::string& text, std::size_t max_chars) {
+  const std::size_t word_max = std::max<std::size_t>(24, max_chars / 3);
+  std::string out;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const std::size_t end = std::min(text.find(' ', i), text.size());
+    const std::string_view word = std::string_view(text).substr(i, end - i);
+    if (word.size() > word_max) {
+      out.append(Part(word, word_max * 2 / 3, false));
+      out += "...";
+      out.append(Part(word, word_max / 3, true));
+    } else {
+      out.append(word);
+    }
+    if (end < text.size()) out.push_back(' ');
+    i = end + 1;
+  }
+  if (out.size() <= max_chars) return out;
+  const std::string_view all(out);
+  return std::string(Part(all, max_chars / 3, false)) + " ... " +
+         std::string(Part(all, max_chars - max_chars / 3, true));
+}
+
 }  // namespace
 
 std::string OneLineMessage(std::string_view text, std::size_t max_chars) {
@@ -29,10 +73,6 @@ std::string OneLineMessage(std::string_view text, std::size_t max_chars) {
   }
   std::string out;
   for (std::size_t i = 0; i < text.size();) {
-    if (out.size() >= max_chars) {
-      out += "...";
-      break;
-    }
     const char c = text[i];
     if (c == '\n' || c == '\r' || c == '\t') {
       if (!out.empty() && out.back() != ' ') out.push_back(' ');
@@ -62,7 +102,7 @@ std::string OneLineMessage(std::string_view text, std::size_t max_chars) {
     if (c != ' ' || single.empty() || single.back() != ' ') single.push_back(c);
   }
   while (!single.empty() && single.back() == ' ') single.pop_back();
-  return single;
+  return Shorten(single, max_chars);
 }
 
 }  // namespace fp

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <map>
 
+#include "fp/common/error.h"
 #include "fp/evaluation/bag_of_words.h"
 #include "fp/evaluation/fourier_signature.h"
 #include "fp/evaluation/place_descriptor.h"
@@ -12,6 +13,37 @@
 #include "fp/evaluation/sift_descriptors.h"
 
 namespace fp {
+namespace {
+
+// Histograms are compared bin by bin: every descriptor of a kind, of the references and of the
+// queries, must have as many values as the first; else an error naming the file and the
+// fingerprint (a descriptor file cut or written by another configuration).
+void CheckSizes(const char* kind, const std::vector<std::vector<float>>& refs,
+                const std::vector<Fingerprint>& ref_fps, const std::string& ref_file,
+                const std::vector<std::vector<float>>& queries,
+                const std::vector<Fingerprint>& query_fps, const std::string& query_file) {
+  const std::vector<float>* first = nullptr;
+  const std::string* first_id = nullptr;
+  const std::string* first_file = nullptr;
+  const auto check = [&](const std::vector<std::vector<float>>& ds,
+                         const std::vector<Fingerprint>& fps, const std::string& file) {
+    for (std::size_t i = 0; i < ds.size(); ++i) {
+      if (ds[i].empty()) continue;
+      if (!first) {
+        first = &ds[i], first_id = &fps[i].id, first_file = &file;
+        continue;
+      }
+      if (ds[i].size() == first->size()) continue;
+      throw Error(file + ": the " + kind + " descriptor of fingerprint '" + fps[i].id + "' has " +
+                  std::to_string(ds[i].size()) + " values, that of '" + *first_id + "' (" +
+                  *first_file + ") " + std::to_string(first->size()));
+    }
+  };
+  check(refs, ref_fps, ref_file);
+  check(queries, query_fps, query_file);
+}
+
+}  // namespace
 
 std::optional<RecognitionResult> EvaluateFusedWithColour(
     const std::string& name, const RecognitionSets& sets, const Ranker& matcher,
@@ -26,6 +58,8 @@ std::optional<RecognitionResult> EvaluateFusedWithColour(
   if (std::none_of(r.begin(), r.end(), [](const auto& v) { return !v.empty(); })) {
     return std::nullopt;
   }
+  CheckSizes("colour", r, sets.references, reference_descriptors, q, sets.queries,
+             query_descriptors);
   return EvaluateRecognition(name, sets,
                              FusedRanker(matcher, DescriptorRanker(r, q), weight, sets.held_out));
 }
@@ -43,6 +77,10 @@ std::vector<RecognitionResult> EvaluateBaselines(const RecognitionSets& sets,
     const auto q = DescriptorsOf(query_desc, sets.queries, query_descriptors, kind);
     const bool any = std::any_of(r.begin(), r.end(), [](const auto& v) { return !v.empty(); });
     if (!any) continue;  // that sensor was not used (or a file without that key)
+    if (kind != DescriptorKind::kFourier) {
+      CheckSizes(kind == DescriptorKind::kColour ? "colour" : "range", r, sets.references,
+                 reference_descriptors, q, sets.queries, query_descriptors);
+    }
     if (kind == DescriptorKind::kFourier) {
       rows.push_back(EvaluateRecognition("fourier_signature", sets, FourierSignatureRanker(r, q)));
     } else {

@@ -215,7 +215,11 @@ CalibrationRunResult RunCalibration(const CalibrationRunOptions& o,
                                  OdometrySource::kScanMatched);
   }
   CalibrationRunResult result;
-  result.samples = CollectExperience(sequence, eo, cfg.matching);
+  try {
+    result.samples = CollectExperience(sequence, eo, cfg.matching);
+  } catch (const Error& e) {
+    throw Error(o.experience + ": " + e.what());  // the experience's own problem: name it
+  }
   log(std::to_string(sequence.size()) + " fingerprints, " + std::to_string(result.samples.size()) +
       " re-observation samples");
   if (result.samples.empty()) {
