@@ -853,6 +853,15 @@ def cases(shared):
                               b"FLASER 2 1.5\x00x 1 0 0 0 0 0 0 1 host 1\n"),
         check=no_file("x.rawlog"))
 
+    # Few samples fitted: Ceres' internals warned through glog on stderr ("Logging before
+    # InitGoogleLogging()"); the tool's own lines only.
+    def no_glog(w, r):
+        text = r.stderr.decode("utf-8", "replace")
+        bad = [l for l in text.splitlines() if l.strip() and not l.startswith("fp-calibrate: ")]
+        return "lines not the tool's on stderr: %r" % bad[:3] if bad else None
+    add("calibrate_hold_out_most_quiet", "fp-calibrate",
+        ["-i", rawlog, "-t", truth, "-o", "c.ini", "--hold-out", "0.9"], 0, r"", check=no_glog)
+
     # The plot fails last (past the limit): the config and the JSON are not replaced either.
     add("calibrate_outputs_committed_together", "fp-calibrate",
         ["-i", rawlog, "-t", truth, "-o", "c.ini", "--json", "c.json", "--plot", "p.png", "--fit",

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <limits>
 
+#include "quiet_solver.h"
+
 namespace fp {
 namespace {
 
@@ -227,6 +229,7 @@ BestFit FitFromStarts(const std::vector<ReobservationSample>& samples, const Sta
   ceres::GradientProblemSolver::Options so;
   so.max_num_iterations = 200;
   so.logging_type = ceres::SILENT;
+  QuietSolverLog();
   ceres::GradientProblemSolver::Summary summary;
   BestFit best;
   double best_ll = -std::numeric_limits<double>::infinity();

@@ -17,6 +17,7 @@
 #include "fp/evaluation/recognition_protocol.h"
 #include "fp/matching/global_alignment.h"
 #include "fp/matching/heading_window.h"
+#include "quiet_solver.h"
 
 namespace fp {
 namespace {
@@ -399,6 +400,7 @@ DiscriminativeResult FitDiscriminatively(const std::vector<Fingerprint>& sequenc
       [&](const double* q) { objective->Refresh(q); }, 4);
   ceres::GradientProblemSolver::Options so;
   so.logging_type = ceres::SILENT;
+  QuietSolverLog();
   so.update_state_every_iteration = true;
   so.callbacks.push_back(&stopping);
   ceres::GradientProblemSolver::Summary summary;

@@ -14,6 +14,7 @@
 #include "fp/calibration/experience.h"
 #include "fp/matching/global_alignment.h"
 #include "fp/matching/matcher.h"
+#include "quiet_solver.h"
 
 namespace fp {
 namespace {
@@ -237,6 +238,7 @@ NewPlaceFit FitNewPlaceLikelihood(const std::vector<Fingerprint>& sequence,
   ceres::GradientProblem problem(new Objective(fit, m));
   ceres::GradientProblemSolver::Options so;
   so.logging_type = ceres::SILENT;
+  QuietSolverLog();
   so.max_num_iterations = options.max_iterations;
   ceres::GradientProblemSolver::Summary summary;
   ceres::Solve(so, problem, &theta, &summary);
