@@ -108,6 +108,22 @@ def fingerprint_line(n, ident="q"):
                                                   ",".join("%.6f" % (i * step) for i in range(n)))
 
 
+def random_fingerprints(path, n, labels, seed=5):
+    """Fingerprints of n random features each, with poses, one per label given."""
+    import random
+    rng = random.Random(seed)
+    alphabet = "vABCDEFGHIJKLMNOPcebfn"
+    lines = []
+    for i, label in enumerate(labels):
+        bearings = sorted(rng.uniform(0, 6.283) for _ in range(n))
+        lines.append("id=%d label=%s pose=%f,%f,%f symbols=%s u=%s bearing=%s\n" % (
+            i, label, rng.uniform(0, 10), rng.uniform(0, 10), rng.uniform(0, 6.28),
+            "".join(rng.choice(alphabet) for _ in range(n)),
+            ",".join("%.3f" % rng.uniform(0, 1) for _ in range(n)),
+            ",".join("%.6f" % b for b in bearings)))
+    write(path, "".join(lines), "w")
+
+
 MAP_NODE = ("node id=0 type=room doors=none visits=1 pose=0,0,0 driven=0\n"
             "fingerprint symbols=cv u=0.9,0.8 bearing=0.1,1.2 value=2,35\n")
 
@@ -129,20 +145,24 @@ def map_text(node_line=None, edge_line=None, nodes=2):
 class Case:
     def __init__(self, name, tool, args, rc, message, setup=None, check=None, stdin=None,
                  limit_file_size=None, kill_after=None, timeout=TIMEOUT_S, max_rss_mb=None,
-                 xfsz_default=False):
+                 xfsz_default=False, max_cpu_s=None):
         self.name, self.tool, self.args, self.rc, self.message = name, tool, args, rc, message
         self.setup, self.check, self.stdin = setup, check, stdin
         self.limit_file_size, self.timeout = limit_file_size, timeout
         self.max_rss_mb = max_rss_mb  # the tool's peak resident memory must stay below this
         # With the file-size limit, SIGXFSZ left at its default (a shell's), not ignored.
         self.xfsz_default = xfsz_default
+        # The tool's CPU time (user + system) must stay below this: a bound on work that a
+        # loaded machine's wall clock would blur.
+        self.max_cpu_s = max_cpu_s
 
 
 class Finished:
     """What subprocess.run returns, with the child's peak resident memory (wait4's rusage)."""
-    def __init__(self, returncode, stdout, stderr, max_rss_kb):
+    def __init__(self, returncode, stdout, stderr, max_rss_kb, cpu_s=0.0):
         self.returncode, self.stdout, self.stderr = returncode, stdout, stderr
         self.max_rss_kb = max_rss_kb
+        self.cpu_s = cpu_s
 
 
 def run_tool(build, tool, args, work, limit_file_size=None, timeout=TIMEOUT_S, xfsz_default=False):
@@ -186,7 +206,8 @@ def run_tool(build, tool, args, work, limit_file_size=None, timeout=TIMEOUT_S, x
     p.returncode = os.waitstatus_to_exitcode(status)  # reaped: Popen must not wait again
     if state["killed"]:
         raise subprocess.TimeoutExpired(exe, timeout)
-    return Finished(p.returncode, drained["out"], drained["err"], usage.ru_maxrss)
+    return Finished(p.returncode, drained["out"], drained["err"], usage.ru_maxrss,
+                    usage.ru_utime + usage.ru_stime)
 
 
 def one_line_problem(stderr):
@@ -231,6 +252,8 @@ def run_case(build, case, work):
     if case.max_rss_mb is not None and r.max_rss_kb > case.max_rss_mb * 1024:
         problems.append("peak resident memory %d MB, more than %d MB" %
                         (r.max_rss_kb // 1024, case.max_rss_mb))
+    if case.max_cpu_s is not None and r.cpu_s > case.max_cpu_s:
+        problems.append("%.1f s of CPU, more than %.1f s" % (r.cpu_s, case.max_cpu_s))
     if case.check and not problems:
         why = case.check(work, r)
         if why:
@@ -861,6 +884,37 @@ def cases(shared):
         return "lines not the tool's on stderr: %r" % bad[:3] if bad else None
     add("calibrate_hold_out_most_quiet", "fp-calibrate",
         ["-i", rawlog, "-t", truth, "-o", "c.ini", "--hold-out", "0.9"], 0, r"", check=no_glog)
+
+    # Caps for the sizes keys set: sectors of the range profile (50,000,000 ran for minutes,
+    # 2,000,000,000 ended in "std::bad_alloc" naming nothing), the tour's step and length (a
+    # step of 1e-6 m or a plan at 1e6 m per pixel asked for 1e8 poses), a simulated laser's reach.
+    add("topology_sectors_huge", "topo-slam", ["-i", rawlog, "-d", "D", "-c", "c.ini"], 1,
+        r"c\.ini: \[topology\] sectors=50000000: must be in \[8, 36000\]",
+        setup=config("[topology]\nsectors = 50000000\n"), check=no_file("D"))
+    add("topology_sectors_out_of_memory", "topo-slam", ["-i", rawlog, "-d", "D", "-c", "c.ini"], 1,
+        r"c\.ini: \[topology\] sectors=2000000000: must be in \[8, 36000\]",
+        setup=config("[topology]\nsectors = 2000000000\n"), check=no_file("D"))
+    add("path_step_tiny", "fp-simulate", S + ["-w", "path", "-c", "c.ini"], 1,
+        r"c\.ini: \[path\] step=1e-06: must be >= 0\.01",
+        setup=config("[path]\nstep = 1e-6\n"), check=no_file("x.rawlog"))
+    add("plan_resolution_huge", "fp-simulate", S + ["-w", "path", "--resolution", "1e6"], 1,
+        r"\[path\] step=1: the tour of \S+ m would take \d+ frames, more than 100000",
+        check=no_file("x.rawlog"), max_rss_mb=1024)
+    add("simulated_laser_range_huge", "fp-simulate", S + ["-w", "path", "-c", "c.ini"], 1,
+        r"c\.ini: \[simulated_laser\] max_range=1e\+30: must be in \(0, 1000\]",
+        setup=config("[simulated_laser]\nmax_range = 1e30\n"), check=no_file("x.rawlog"))
+
+    # Matching within a known heading traces alignments: two pairs of 1024 features took most of
+    # a minute; at most 512 features (a pair well under a second), a clear error beyond.
+    add("heading_window_features_cap", "fp-eval",
+        ["-i", "big.fp", "--heading-window", "15", "-m", "global_alignment_uncertainty"], 1,
+        r"^fp-eval: big\.fp: fingerprint '0' has 1024 features; --heading-window matches at "
+        r"most 512", setup=lambda w: random_fingerprints(os.path.join(w, "big.fp"), 1024,
+                                                           ["a", "a", "b", "b"]))
+    add("heading_window_512_features", "fp-eval",
+        ["-i", "big.fp", "--heading-window", "15", "-m", "global_alignment_uncertainty"], 0, r"",
+        setup=lambda w: random_fingerprints(os.path.join(w, "big.fp"), 512, ["a", "a", "b", "b"]),
+        max_cpu_s=4)
 
     # The plot fails last (past the limit): the config and the JSON are not replaced either.
     add("calibrate_outputs_committed_together", "fp-calibrate",

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 #include "fp/common/error.h"
 
@@ -119,6 +120,25 @@ MatchResult GlobalAlignment::Match(const Fingerprint& reference, const Fingerpri
   double best = 0.0;
   const int rotation = BestRotation(t, &best);
   return Traceback(t, reference, query, rotation);
+}
+
+MatchResult GlobalAlignment::BestAgreeing(
+    const Fingerprint& reference, const Fingerprint& query,
+    const std::function<bool(const MatchResult&)>& agrees) const {
+  const PairTable t = Tabulate(reference, query);
+  const int rotations = std::max(t.n, 1);
+  std::vector<std::pair<double, int>> order(static_cast<std::size_t>(rotations));
+  std::vector<double> row;
+  for (int k = 0; k < rotations; ++k) order[k] = {RotationCost(t, k, row), k};
+  std::sort(order.begin(), order.end());
+  for (const auto& [cost, k] : order) {
+    if (!(cost < std::numeric_limits<double>::infinity())) break;
+    MatchResult m = Traceback(t, reference, query, k);
+    if (agrees(m)) return m;
+  }
+  MatchResult none;
+  none.cost = std::numeric_limits<double>::infinity();
+  return none;
 }
 
 MatchResult GlobalAlignment::MatchAtRotation(const Fingerprint& reference, const Fingerprint& query,

@@ -10,6 +10,7 @@
 #include "fp/calibration/experience.h"
 #include "fp/calibration/new_place_fit.h"
 #include "fp/common/error.h"
+#include "fp/matching/heading_window.h"
 #include "fp/model/fingerprint_io.h"
 #include "fp/pipeline/config.h"
 #include "fp/pipeline/extraction_run.h"
@@ -213,6 +214,16 @@ CalibrationRunResult RunCalibration(const CalibrationRunOptions& o,
     // Without truth, the passes are told apart by the drive estimate topo-slam uses.
     sequence = ExtractFromRawlog(o.experience, o.truth, cfg, stats, {}, nullptr,
                                  OdometrySource::kScanMatched);
+  }
+  if (heading_window && *heading_window < M_PI) {
+    for (const Fingerprint& f : sequence) {
+      if (f.size() > kMaxHeadingWindowFeatures) {
+        throw Error(o.experience + ": fingerprint '" + f.id + "' has " + std::to_string(f.size()) +
+                    " features; --heading-window matches at most " +
+                    std::to_string(kMaxHeadingWindowFeatures) +
+                    " (each rotation's alignment is traced: the work grows as the cube)");
+      }
+    }
   }
   CalibrationRunResult result;
   try {

@@ -50,7 +50,7 @@ Direction DirectionOf(double bearing) {
 const OptionTable<PlaceTopologyOptions>& PlaceTopologyOptions::Table() {
   using O = PlaceTopologyOptions;
   static const OptionTable<O> table{{
-      IntegerKey("sectors", &O::sectors, AtLeast(8)),
+      IntegerKey("sectors", &O::sectors, Interval('[', 8, kMaxSectors, ']')),
       RealKey("max_range", &O::max_range, Above(0)),
       RealKey("passage_range", &O::passage_range, Above(0)),
       RealKey("room_open_fraction", &O::room_open_fraction, Interval('(', 0, 1, ']')),

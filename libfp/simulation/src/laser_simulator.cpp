@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "fp/common/error.h"
+#include "fp/sensors/rawlog_io.h"
 
 namespace fp {
 
@@ -14,7 +15,8 @@ const OptionTable<SimulatedLaserOptions>& SimulatedLaserOptions::Table() {
   using O = SimulatedLaserOptions;
   static const OptionTable<O> table{{
       IntegerKey("rays", &O::rays, Interval('[', 2, kMaxRays, ']')),
-      RealKey("max_range", &O::max_range, Above(0)),
+      RealKey("max_range", &O::max_range, Interval('(', 0, kMaxLaserRange, ']'),
+              "rawlog_io.h kMaxLaserRange: no laser reaches farther"),
       RealKey("range_noise", &O::range_noise, AtLeast(0)),
       RealKey("dropout_probability", &O::dropout_probability, Interval('[', 0, 1, ']')),
       IntegerKey("intensity_wall", &O::intensity_wall),

@@ -7,13 +7,14 @@
 #include <queue>
 
 #include "fp/common/error.h"
+#include "fp/common/text_format.h"
 
 namespace fp {
 
 const OptionTable<TourOptions>& TourOptions::Table() {
   using O = TourOptions;
   static const OptionTable<O> table{{
-      RealKey("step", &O::step, Above(0)),
+      RealKey("step", &O::step, AtLeast(0.01), "1 cm: a step below is no drive of a robot"),
       RealKey("clearance", &O::clearance, AtLeast(0)),
       RealKey("comfort", &O::comfort, Above(0)),
       RealKey("wall_cost", &O::wall_cost, AtLeast(0)),
@@ -216,6 +217,12 @@ void SampleAlongPath(const Polyline& smooth, double step, Tour& tour) {
                                      smooth[i].second - smooth[i - 1].second);
   }
   tour.length = arc.back();
+  if (tour.length / step + 1.0 > kMaxTourFrames) {
+    throw Error(
+        Printf("[path] step=%g: the tour of %g m would take %.0f frames, more than %.0f "
+               "(a larger step, or a plan's resolution?)",
+               step, tour.length, std::floor(tour.length / step) + 1.0, kMaxTourFrames));
+  }
   const double look = std::max(0.3, 0.5 * step);
   std::size_t j = 0, ahead = 0;
   for (double s = 0.0; s <= tour.length + 1e-9; s += step) {

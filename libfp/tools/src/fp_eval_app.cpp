@@ -14,6 +14,7 @@
 #include "fp/evaluation/recognition_protocol.h"
 #include "fp/evaluation/recognition_report.h"
 #include "fp/evaluation/recognition_sets.h"
+#include "fp/matching/heading_window.h"
 #include "fp/pipeline/config.h"
 #include "fp/tools/apps.h"
 
@@ -107,6 +108,12 @@ class FpEvalApp : public App {
           if (!f.pose) {
             throw Error(*file + ": fingerprint '" + f.id +
                         "' has no pose; --heading-window takes the heading from the poses");
+          }
+          if (f.size() > kMaxHeadingWindowFeatures) {
+            throw Error(*file + ": fingerprint '" + f.id + "' has " + std::to_string(f.size()) +
+                        " features; --heading-window matches at most " +
+                        std::to_string(kMaxHeadingWindowFeatures) +
+                        " (each rotation's alignment is traced: the work grows as the cube)");
           }
         }
       }

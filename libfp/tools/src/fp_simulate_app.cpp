@@ -80,6 +80,10 @@ class FpSimulateApp : public App {
                        ": must be in [0, 4294967295]");
     }
     in_range(people_, 0, kMaxPeople);
+    if (resolution_.isSet()) {
+      RequireOption(resolution_.getValue() > 0, "--resolution", resolution_.getValue(),
+                    "> 0 (m per pixel)");
+    }
     RequirePath("--output", output_.getValue());
     if (truth_.isSet()) RequirePath("--truth-out", truth_.getValue());
     RefuseSameFiles({{"--floorplan", floorplan_.getValue(), ""},

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "fp/common/error.h"
 #include "fp/matching/global_alignment.h"
@@ -94,6 +96,62 @@ TEST(MatchWithinHeading, NoRotationInTheWindowCostsInfinity) {
   const MatchResult none = MatchWithinHeading(ga, p.reference, p.query, 45.678 * kDeg, 0.0);
   EXPECT_EQ(none.cost, std::numeric_limits<double>::infinity());
   EXPECT_TRUE(none.path.empty());
+}
+
+// Global alignment costs every rotation first and traces only the cheapest until one agrees:
+// the same result, bit for bit, as tracing every rotation (the definition), on pairs of
+// random places seen from random headings, with windows wide and narrow.
+TEST(MatchWithinHeading, CheapestFirstEqualsTracingEveryRotation) {
+  const GlobalAlignment ga(CostModel(CostOptions()), true);
+  for (unsigned seed = 0; seed < 40; ++seed) {
+    const TurnedPair p = MakeTurnedPair(seed, (seed * 37 % 360) * kDeg);
+    const TurnedPair other = MakeTurnedPair(seed + 1000, 0.0);
+    for (const Fingerprint* query : {&p.query, &other.query}) {
+      for (const double window : {5 * kDeg, 20 * kDeg, 60 * kDeg}) {
+        const double heading = (seed * 53 % 360) * kDeg;
+        const MatchResult got = MatchWithinHeading(ga, p.reference, *query, heading, window);
+        MatchResult want;
+        want.cost = std::numeric_limits<double>::infinity();
+        for (int k = 0; k < static_cast<int>(query->size()); ++k) {
+          const MatchResult m = ga.MatchAtRotation(p.reference, *query, k);
+          const bool read_from_heading =
+              std::abs(std::remainder(
+                  p.reference.features.front().bearing - query->features[k].bearing - heading,
+                  2 * M_PI)) <= window;
+          const bool agrees = read_from_heading ||
+                              std::abs(std::remainder(m.heading - heading, 2 * M_PI)) <= window;
+          if (agrees && m.cost < want.cost) want = m;
+        }
+        EXPECT_EQ(got.cost, want.cost) << seed;
+        EXPECT_EQ(got.rotation, want.rotation) << seed;
+        EXPECT_EQ(got.heading, want.heading) << seed;
+        EXPECT_EQ(got.path.size(), want.path.size()) << seed;
+      }
+    }
+  }
+}
+
+// Past kMaxHeadingWindowFeatures the work would grow as the cube: an error naming the
+// fingerprint.
+TEST(MatchWithinHeading, TooManyFeaturesIsAnError) {
+  const GlobalAlignment ga(CostModel(CostOptions()), true);
+  std::vector<Feature> fs;
+  for (std::size_t i = 0; i <= kMaxHeadingWindowFeatures; ++i) {
+    fs.push_back(
+        {'v', 2 * M_PI * static_cast<double>(i) / (kMaxHeadingWindowFeatures + 2), 0.9, 1.0});
+  }
+  Fingerprint big;
+  big.id = "big";
+  big.features = fs;
+  const TurnedPair p = MakeTurnedPair(1, 0.0);
+  try {
+    MatchWithinHeading(ga, p.reference, big, 0.0, 10 * kDeg);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("fingerprint 'big' has 513 features"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_NO_THROW(MatchWithinHeading(ga, p.reference, big, 0.0, M_PI));  // all rotations
 }
 
 TEST(MinimumEnergy, MatchAtTheBestRotationIsTheMatch) {

@@ -7,6 +7,8 @@
 // once per pair and shared by all rotations, and rotations only re-index its columns.
 #pragma once
 
+#include <functional>
+
 #include "fp/matching/cost_model.h"
 #include "fp/matching/matcher.h"
 
@@ -29,6 +31,13 @@ class GlobalAlignment : public Matcher {
   /// Throws fp::Error for a rotation out of range (as CostAtRotation).
   MatchResult MatchAtRotation(const Fingerprint& reference, const Fingerprint& query,
                               int rotation) const override;
+
+  /// The cheapest rotation (lowest k on ties) whose match `agrees` accepts, with its path and
+  /// heading; cost +inf, rotation 0 and no path when none does. The pair's cost table is made
+  /// once and every rotation's cost computed without a path; paths are traced cheapest first
+  /// only until one agrees (MatchWithinHeading: the heading is only known from a path).
+  MatchResult BestAgreeing(const Fingerprint& reference, const Fingerprint& query,
+                           const std::function<bool(const MatchResult&)>& agrees) const;
 
   /// Cost of aligning the reference with the query read from its feature `rotation`
   /// (0 <= rotation < query.size(), or 0 for an empty query).

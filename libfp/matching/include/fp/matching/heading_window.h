@@ -11,13 +11,20 @@
 
 namespace fp {
 
+/// The most features a fingerprint matched within a known heading may have. A rotation's
+/// heading needs its alignment's path (O(m·n)), and every rotation may need one: the work grows
+/// as the cube of the size. At 512 a pair takes well under a second (real photos give up to
+/// about 320 features); two of the 1024 a fingerprint file allows took most of a minute.
+inline constexpr std::size_t kMaxHeadingWindowFeatures = 512;
+
 /// The best of `matcher`'s rotations of `query` that agree with `heading` (the query robot's
 /// heading relative to the reference robot's) within `window` radians: a rotation agrees when
 /// its alignment's heading (MatchResult::heading) lies within the window, or when it reads the
 /// query from a feature whose bearing puts it in register with the reference's first feature
 /// (bearing(reference[0]) − bearing(query[k]) within the window). The result's heading is its
 /// alignment's, which in the second case may lie outside the window. Cost +inf, with rotation 0
-/// and no path, when no rotation agrees. A window of π or more is Match.
+/// and no path, when no rotation agrees. A window of π or more is Match. Throws fp::Error for a
+/// fingerprint of more than kMaxHeadingWindowFeatures features (below π).
 MatchResult MatchWithinHeading(const Matcher& matcher, const Fingerprint& reference,
                                const Fingerprint& query, double heading, double window);
 

@@ -28,10 +28,14 @@
 
 namespace fp {
 
+/// The most sectors of the polar range profile: 0.01° each. Every frame's profile is built and
+/// scanned sector by sector, so 50,000,000 ran for minutes and 2,000,000,000 ran out of memory.
+inline constexpr int kMaxSectors = 36000;
+
 /// INI section [topology].
 struct PlaceTopologyOptions : public TableOptions<PlaceTopologyOptions> {
   static constexpr const char* kSection = "topology";
-  int sectors = 180;
+  int sectors = 180;  ///< in [8, kMaxSectors]
   double max_range = 8.0;
   double passage_range = 3.5;
   double room_open_fraction = 0.5;

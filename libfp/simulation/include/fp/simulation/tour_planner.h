@@ -15,9 +15,14 @@
 namespace fp {
 
 /// Tour parameters; INI section [path].
+/// The most frames a tour may take: a tour's length over its step (a step of 1e-6 m, or a plan
+/// at --resolution 1e6 m per pixel, asked for 1e8 poses and more memory than there is). 100,000
+/// frames of the shared plans' sensors make a rawlog of about 700 MB.
+inline constexpr double kMaxTourFrames = 100000;
+
 struct TourOptions : public TableOptions<TourOptions> {
   static constexpr const char* kSection = "path";
-  double step = 1.0;       ///< step: metres travelled between two observations (> 0)
+  double step = 1.0;       ///< step: metres travelled between two observations (>= 0.01)
   double clearance = 0.3;  ///< clearance: minimum distance of the path to walls (m)
   double comfort = 1.0;    ///< comfort: closer than this to a wall costs extra (m)
   double wall_cost = 3.0;  ///< wall_cost: extra cost factor next to a wall
