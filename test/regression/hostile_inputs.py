@@ -682,7 +682,7 @@ def cases(shared):
                     len(rows), sorted(set(len(r) for r in rows)), frames)
             return None
         return check
-    # Timestamps out of what a rawlog's clock holds: refused at reading (they wrapped to
+    # The first scan stamped -5 or 1e300: a rawlog's clock cannot hold them (they wrapped to
     # 1844674407365.955 or became 0).
     def stamped(t):
         def setup(w):
@@ -691,7 +691,7 @@ def cases(shared):
                 f = line.split()
                 if f[0] == "FLASER":
                     n += 1
-                    if n == 3:
+                    if n == 1:
                         f[2 + int(f[1]) + 6] = t
                 lines.append(" ".join(f) + "\n")
             write(os.path.join(w, "t.log"), "".join(lines), "w")
@@ -705,13 +705,23 @@ def cases(shared):
         add("carmen_pose_huge_truth_lines", "fp-simulate",
             ["--carmen", "far.log", "-o", "x.rawlog", "--truth-out", "t.truth"], 0, r"",
             setup=far_pose, check=truth_lines(148))
+        def sane_stamps(w, _r):
+            stamps = [float(l.split()[0]) for l in open(os.path.join(w, "t.truth"))
+                      if not l.startswith("#")]
+            if any(t > 1e10 or t < 0 for t in stamps):
+                return "truth stamps out of the clock's range: %r" % [
+                    t for t in stamps if t > 1e10 or t < 0][:3]
+            if any(b <= a for a, b in zip(stamps, stamps[1:])):
+                return "truth stamps not increasing"
+            return None
+        # A scan stamped before 0 is placed 0.1 s after the previous one (the clock wrapped it).
         add("carmen_timestamp_negative", "fp-simulate",
-            ["--carmen", "t.log", "-o", "x.rawlog", "--truth-out", "t.truth"], 1,
-            r"^fp-simulate: t\.log:\d+: FLASER: timestamp '-5' is not in \[0, 1e10\] s",
-            setup=stamped("-5"), check=no_file("x.rawlog", "t.truth"))
+            ["--carmen", "t.log", "-o", "x.rawlog", "--truth-out", "t.truth"], 0,
+            r"wrote 148 sensory frames",
+            setup=stamped("-5"), check=sane_stamps)
         add("carmen_timestamp_huge", "fp-simulate",
             ["--carmen", "t.log", "-o", "x.rawlog", "--truth-out", "t.truth"], 1,
-            r"^fp-simulate: t\.log:\d+: FLASER: timestamp '1e300' is not in \[0, 1e10\] s",
+            r"^fp-simulate: t\.log:\d+: FLASER: timestamp '1e300' is not in \[-1e10, 1e10\] s",
             setup=stamped("1e300"), check=no_file("x.rawlog", "t.truth"))
         add("carmen_laser_offset_huge", "fp-simulate", ["--carmen", "off.log", "-o", "x.rawlog"],
             1, r"^fp-simulate: off\.log:1: PARAM robot_frontlaser_offset '1e300': the laser is "

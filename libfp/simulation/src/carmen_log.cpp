@@ -58,14 +58,14 @@ class LineFields {
     }
     return v;
   }
-  // A timestamp (s, since 1970 or since the log's start) within what a rawlog's clock holds:
-  // mrpt::Clock counts 100 ns ticks in 64 bits from 1601, so a negative time wraps round and
-  // 1e300 overflows. 1e10 s is three centuries, beyond any log.
+  // A timestamp (s, since 1970 or since the log's start): 1e10 s is three centuries, beyond any
+  // log, and 1e300 would overflow a rawlog's clock (mrpt::Clock, 100 ns ticks in 64 bits). A
+  // time below 0 is the replay's to place (ReplayCarmen).
   double Timestamp(std::size_t i) const {
     const double t = Number(i, "timestamp");
-    if (!(t >= 0.0 && t <= kMaxCarmenTimestamp)) {
+    if (!(std::abs(t) <= kMaxCarmenTimestamp)) {
       throw ParseError(name_, line_,
-                       tokens_[0] + ": timestamp '" + tokens_[i] + "' is not in [0, 1e10] s");
+                       tokens_[0] + ": timestamp '" + tokens_[i] + "' is not in [-1e10, 1e10] s");
     }
     return t;
   }

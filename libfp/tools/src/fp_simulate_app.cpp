@@ -110,7 +110,8 @@ class FpSimulateApp : public App {
                              Progress);
       if (summary.timestamps_fixed > 0) {
         std::cerr << "fp-simulate: " << carmen_.getValue() << ": " << summary.timestamps_fixed
-                  << " scans were not newer than the previous one; re-stamped 0.1 s after it\n";
+                  << " scans were not newer than the previous one (or before 0); re-stamped 0.1 s "
+                     "after it (the first at 0)\n";
       }
     } else {
       summary = SimulateFloorplan(Request(), cfg, Progress);

@@ -31,7 +31,7 @@ struct CarmenScan {
 
 /// The laser scans of the log at `path`, in file order. Throws fp::Error "path: reason" if the
 /// file cannot be read, "path:line: reason" for a malformed laser line (too few fields, a field
-/// that is not a number, a bad reading count, a timestamp outside [0, 1e10] s), and "path: no
+/// that is not a number, a bad reading count, a timestamp outside [-1e10, 1e10] s), and "path: no
 /// FLASER or ROBOTLASER1 message".
 std::vector<CarmenScan> ReadCarmenLog(const std::string& path);
 

@@ -46,7 +46,7 @@ struct SimulationSummary {
   double path_length = 0.0;     ///< metres (path mode, CARMEN)
   std::size_t wall_stretches = 0;
   std::size_t reflectors = 0;
-  std::size_t timestamps_fixed = 0;  ///< CARMEN scans re-stamped 0.1 s after a non-older one
+  std::size_t timestamps_fixed = 0;  ///< CARMEN scans re-stamped: not newer, or before 0
 };
 
 /// Called after each frame with (frames done, frames in total).
