@@ -155,9 +155,9 @@ SimulationSummary ReplayCarmen(const std::string& log, const std::string& output
     const CarmenScan& s = scans[i];
     // Some logs (e.g. orebro) stamp every message 0: keep time strictly increasing, as rawlog
     // readers expect, by placing such a scan kCarmenFixStep after the previous one. A time
-    // below 0 (the infinite corridor's log counts down from -0.4 s) has no place on a rawlog's
-    // clock either: mrpt::Clock::fromDouble wraps it round to 1.8e12 s, in the rawlog and the
-    // truth alike. The first scan is then placed at 0, the others as above.
+    // below 0 (a log stamped from its start, counting down, as the infinite corridor's) has no
+    // place on a rawlog's clock either: mrpt::Clock::fromDouble wraps it round, in the rawlog and
+    // the truth alike. The first scan is then placed at 0, the others as above.
     double time = s.timestamp;
     if (i == 0 && time < 0.0) {
       time = 0.0;

@@ -29,7 +29,7 @@
 namespace fp {
 
 /// The most sectors of the polar range profile: 0.01° each. Every frame's profile is built and
-/// scanned sector by sector, so 50,000,000 ran for minutes and 2,000,000,000 ran out of memory.
+/// scanned sector by sector: the time and memory grow with the count.
 inline constexpr int kMaxSectors = 36000;
 
 /// INI section [topology].

@@ -16,8 +16,7 @@ namespace fp {
 
 /// Tour parameters; INI section [path].
 /// The most frames a tour may take: a tour's length over its step (a step of 1e-6 m, or a plan
-/// at --resolution 1e6 m per pixel, asked for 1e8 poses and more memory than there is). 100,000
-/// frames of the shared plans' sensors make a rawlog of about 700 MB.
+/// at --resolution 1e6 m per pixel, asks for more poses than memory holds).
 inline constexpr double kMaxTourFrames = 100000;
 
 struct TourOptions : public TableOptions<TourOptions> {
