@@ -22,6 +22,7 @@ const OptionTable<CostOptions>& CostOptions::Table() {
       RealKey("appearance_scale", &O::appearance_scale, Above(0)),
       RealKey("lower_ring_weight", &O::lower_ring_weight, AtLeast(0)),
       RealKey("ringed_occlusion_cost", &O::ringed_occlusion_cost, AtLeast(0)),
+      RealKey("colour_weight", &O::colour_weight, Interval('[', 0, 1, ']')),
       RealKey("probability_temperature", &O::probability_temperature, Above(0)),
       RealKey("min_energy_occlusion", &O::min_energy_occlusion, AtLeast(0)),
       RealKey("min_energy_mismatch", &O::min_energy_mismatch, AtLeast(0)),

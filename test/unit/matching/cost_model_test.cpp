@@ -65,5 +65,24 @@ TEST(CostModel, InvalidAppearanceOptionsAreNamed) {
       Error);
 }
 
+// [matching] colour_weight is a weight of the recommended recogniser (recommended_recogniser.h):
+// in [0, 1], both ends included; outside, an error naming it.
+TEST(CostModel, TheColourWeightIsAWeight) {
+  CostOptions o;
+  for (const double w : {0.0, 0.45, 1.0}) {
+    o.colour_weight = w;
+    EXPECT_NO_THROW(o.Validate()) << w;
+  }
+  for (const double w : {-0.1, 1.5}) {
+    o.colour_weight = w;
+    try {
+      o.Validate();
+      ADD_FAILURE() << w;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("colour_weight"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fp

@@ -54,6 +54,15 @@ struct CostOptions : public TableOptions<CostOptions> {
   /// 0.4, against occlusion_cost's 0.6 (docs/results.md "Matching costs";
   /// docs/design.md "The lower band"). No effect on fingerprints without a lower band.
   double ringed_occlusion_cost = 0.4;
+  /// The colour histogram's weight in the recommended recogniser (fp-eval's row
+  /// global_alignment_uncertainty_colour, fp-match's ranking with --descriptors): the alignment
+  /// with uncertainty's costs and the colour histogram's χ², each divided by its median over the
+  /// references, mixed as (1 − colour_weight) · alignment + colour_weight · colour (FusedRanker,
+  /// evaluation/rankers.h), in [0, 1]; 0 is the fingerprint alone. Not a cost of the alignment
+  /// itself: the matchers and topo-slam do not read it. fp-calibrate --images fits it on labelled
+  /// photos; 0.3, unfitted, is what Table 1's simulated offices chose (docs/design.md "Fused with
+  /// colour").
+  double colour_weight = 0.3;
   /// τ of the likelihood exp(-cost / τ) (see MatchLikelihood in matcher.h). 1 rather than 2: the
   /// likelihood of a revisit (cost ≈ 1) against a neighbour (cost ≈ 6) must outweigh the motion
   /// model's preference for the neighbour, and τ = 2 flattens it too much
