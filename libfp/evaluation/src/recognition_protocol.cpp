@@ -171,6 +171,8 @@ void TallyQuery(const Fingerprint& query, QueryScores s, const std::vector<Finge
   if (!order.empty()) {
     ++res.confusion[static_cast<std::size_t>(truth)][static_cast<std::size_t>(order.front())];
   }
+  res.top_labels.push_back(order.empty() ? std::string()
+                                         : res.labels[static_cast<std::size_t>(order.front())]);
   const int right = lr.best_ref[static_cast<std::size_t>(truth)];
   t.all_costs.push_back(std::move(s.costs));
   t.right_ref.push_back(right);

@@ -32,8 +32,33 @@ std::string FormatRecognitionTable(const std::vector<RecognitionResult>& results
   return out;
 }
 
+std::string FormatPerQuery(const RecognitionResult& row, const std::vector<Fingerprint>& queries) {
+  // Columns as wide as their widest entry; a longer entry widens its line only.
+  std::size_t id_width = 5, label_width = 5, top_width = 9;
+  for (const Fingerprint& q : queries) {
+    id_width = std::max(id_width, std::min<std::size_t>(q.id.size(), 40));
+    label_width = std::max(label_width, std::min<std::size_t>(q.label.size(), 60));
+  }
+  for (const std::string& top : row.top_labels) {
+    top_width = std::max(top_width, std::min<std::size_t>(top.size(), 60));
+  }
+  const auto pad = [](const std::string& text, std::size_t width) {
+    return text + std::string(width > text.size() ? width - text.size() : 0, ' ');
+  };
+  std::string out = "per query, " + row.name + ":\n  " + pad("query", id_width) + "  " +
+                    pad("label", label_width) + "  " + pad("top label", top_width) + "  rank\n";
+  for (std::size_t q = 0; q < queries.size() && q < row.ranks.size(); ++q) {
+    const std::string top =
+        q < row.top_labels.size() && !row.top_labels[q].empty() ? row.top_labels[q] : "-";
+    out += "  " + pad(queries[q].id, id_width) + "  " + pad(queries[q].label, label_width) + "  " +
+           pad(top, top_width) + "  " + std::to_string(row.ranks[q]) + "\n";
+  }
+  return out;
+}
+
 namespace {
-void WriteResult(JsonWriter& w, const RecognitionResult& r) {
+void WriteResult(JsonWriter& w, const RecognitionResult& r,
+                 const std::vector<Fingerprint>* queries) {
   w.Key(r.name).BeginObject();
   w.Key("success_rate").Number(r.success_rate);
   w.Key("mean_rank").Number(r.mean_rank);
@@ -57,6 +82,22 @@ void WriteResult(JsonWriter& w, const RecognitionResult& r) {
     w.Key("heading_error_median_deg").Number(r.heading_error_median_deg);
   }
   if (r.fitted_temperature) w.Key("fitted_temperature").Number(*r.fitted_temperature);
+  if (queries) {
+    w.Key("per_query").BeginArray();
+    for (std::size_t q = 0; q < queries->size() && q < r.ranks.size(); ++q) {
+      w.BeginObject();
+      w.Key("query").String((*queries)[q].id);
+      w.Key("label").String((*queries)[q].label);
+      if (q < r.top_labels.size() && !r.top_labels[q].empty()) {
+        w.Key("top_label").String(r.top_labels[q]);
+      } else {
+        w.Key("top_label").Null();
+      }
+      w.Key("rank").Integer(r.ranks[q]);
+      w.EndObject();
+    }
+    w.EndArray();
+  }
   w.EndObject();
 }
 }  // namespace
@@ -64,7 +105,9 @@ void WriteResult(JsonWriter& w, const RecognitionResult& r) {
 std::string FormatRecognitionJson(const std::vector<RecognitionResult>& matchers,
                                   const std::vector<RecognitionResult>& baselines,
                                   const std::string& protocol,
-                                  std::optional<double> heading_window_deg) {
+                                  std::optional<double> heading_window_deg,
+                                  std::optional<std::string> recommended,
+                                  const std::vector<Fingerprint>* queries) {
   JsonWriter w;
   w.BeginObject();
   w.Key("protocol").String(protocol);
@@ -78,11 +121,16 @@ std::string FormatRecognitionJson(const std::vector<RecognitionResult>& matchers
   w.Key("queries").Integer(any ? any->queries : 0);
   w.Key("references").Integer(any ? any->references : 0);
   w.Key("matchers").BeginObject();
-  for (const auto& r : matchers) WriteResult(w, r);
+  for (const auto& r : matchers) WriteResult(w, r, queries);
   w.EndObject();
   w.Key("baselines").BeginObject();
-  for (const auto& r : baselines) WriteResult(w, r);
+  for (const auto& r : baselines) WriteResult(w, r, queries);
   w.EndObject();
+  if (recommended) {
+    w.Key("recommended").String(*recommended);
+  } else {
+    w.Key("recommended").Null();
+  }
   w.EndObject();
   return w.str();
 }

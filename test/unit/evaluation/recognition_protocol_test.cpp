@@ -56,6 +56,7 @@ TEST(PlaceRecognition, AQueryNothingScoresIsWrongAndPredictsNoLabel) {
   EXPECT_EQ(r.right, 1);
   EXPECT_DOUBLE_EQ(r.success_rate, 0.5);
   EXPECT_EQ(r.ranks, (std::vector<int>{1, 3}));  // not ranked: after both reference labels
+  EXPECT_EQ(r.top_labels, (std::vector<std::string>{"a", ""}));
   EXPECT_EQ(r.confusion[0][0], 1);
   EXPECT_EQ(r.confusion[1][0] + r.confusion[1][1], 0);
 }
@@ -72,6 +73,7 @@ TEST(PlaceRecognition, RanksCountFromTheWrongSide) {
   EXPECT_EQ(r.ranks[0], 1);
   EXPECT_EQ(r.ranks[1], 2);
   EXPECT_EQ(r.ranks[2], 4);  // no reference for 'zzz': R + 1
+  EXPECT_EQ(r.top_labels, (std::vector<std::string>{"a", "a", "a"}));
   EXPECT_NEAR(r.success_rate, 1.0 / 3, 1e-12);
   EXPECT_NEAR(r.mean_rank, 7.0 / 3, 1e-12);
   EXPECT_EQ(r.heading_samples, 0);

@@ -53,6 +53,9 @@ struct RecognitionResult {
   double heading_error_median_deg = 0.0;
   std::optional<double> fitted_temperature;
   std::vector<int> ranks;  ///< per query
+  /// Per query: the label ranked first, empty when no reference scored finitely (added with
+  /// fp-eval --per-query).
+  std::vector<std::string> top_labels;
 };
 
 /// Runs the protocol for one ranker. `held_out`, when not empty, gives per query the index of
