@@ -58,7 +58,7 @@ fp_unit_tests(events place_event_trigger_test.cpp place_event_detector_test.cpp)
 fp_unit_tests(evaluation recognition_protocol_test.cpp rankers_test.cpp recognition_sets_test.cpp
   recognition_report_test.cpp appearance_histogram_test.cpp
   fourier_signature_test.cpp place_descriptor_test.cpp visual_vocabulary_test.cpp
-  bag_of_words_test.cpp)
+  bag_of_words_test.cpp recommended_recogniser_test.cpp)
 fp_unit_tests(calibration experience_test.cpp calibration_test.cpp discriminative_fit_test.cpp)
 target_compile_definitions(fp_calibration_tests PRIVATE
   FP_CALIBRATION_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/calibration/data")

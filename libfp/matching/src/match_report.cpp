@@ -18,6 +18,10 @@ std::size_t Shown(std::size_t n, std::size_t top) {
 
 }  // namespace
 
+std::string RankingName(const QueryRanking& ranking) {
+  return ranking.name.empty() ? std::string(MatcherName(ranking.matcher)) : ranking.name;
+}
+
 std::vector<QueryRanking> MatchAll(const std::vector<Fingerprint>& references,
                                    const std::vector<Fingerprint>& queries,
                                    const std::vector<MatcherKind>& kinds,
@@ -26,9 +30,12 @@ std::vector<QueryRanking> MatchAll(const std::vector<Fingerprint>& references,
   for (MatcherKind kind : kinds) {
     const auto matcher = MakeMatcher(kind, options);
     for (std::size_t q = 0; q < queries.size(); ++q) {
-      out.push_back(
-          {q, kind,
-           RankReferences(*matcher, references, queries[q], options.probability_temperature)});
+      QueryRanking ranking;
+      ranking.query = q;
+      ranking.matcher = kind;
+      ranking.ranked =
+          RankReferences(*matcher, references, queries[q], options.probability_temperature);
+      out.push_back(std::move(ranking));
     }
   }
   return out;
@@ -43,7 +50,7 @@ std::string FormatMatchText(const std::vector<Fingerprint>& references,
     const Fingerprint& q = queries[r.query];
     std::snprintf(line, sizeof(line), "query %s%s%s (%zu features), %s:\n",
                   NameOf(q, r.query).c_str(), q.label.empty() ? "" : " label ", q.label.c_str(),
-                  q.size(), std::string(MatcherName(r.matcher)).c_str());
+                  q.size(), RankingName(r).c_str());
     out += line;
     for (std::size_t i = 0; i < Shown(r.ranked.size(), top); ++i) {
       const RankedReference& rr = r.ranked[i];
@@ -71,7 +78,7 @@ std::string FormatMatchJson(const std::vector<Fingerprint>& references,
     w.BeginObject();
     w.Key("query").String(NameOf(q, r.query));
     w.Key("label").String(q.label);
-    w.Key("matcher").String(MatcherName(r.matcher));
+    w.Key("matcher").String(RankingName(r));
     w.Key("ranked").BeginArray();
     for (std::size_t i = 0; i < Shown(r.ranked.size(), top); ++i) {
       const RankedReference& rr = r.ranked[i];

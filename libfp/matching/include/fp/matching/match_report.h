@@ -13,7 +13,13 @@ struct QueryRanking {
   std::size_t query = 0;  ///< index into the query list
   MatcherKind matcher = MatcherKind::kGlobalAlignmentWithUncertainty;
   std::vector<RankedReference> ranked;  ///< best first
+  /// The ranking's name in the reports when it is not the matcher's own (a ranking that fuses
+  /// the matcher with something else); empty: MatcherName(matcher).
+  std::string name;
 };
+
+/// The name the reports give a ranking.
+std::string RankingName(const QueryRanking& ranking);
 
 /// For each query and each matcher kind, the ranked references.
 std::vector<QueryRanking> MatchAll(const std::vector<Fingerprint>& references,
