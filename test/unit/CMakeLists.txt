@@ -59,7 +59,8 @@ fp_unit_tests(evaluation recognition_protocol_test.cpp rankers_test.cpp recognit
   recognition_report_test.cpp appearance_histogram_test.cpp
   fourier_signature_test.cpp place_descriptor_test.cpp visual_vocabulary_test.cpp
   bag_of_words_test.cpp recommended_recogniser_test.cpp)
-fp_unit_tests(calibration experience_test.cpp calibration_test.cpp discriminative_fit_test.cpp)
+fp_unit_tests(calibration experience_test.cpp calibration_test.cpp discriminative_fit_test.cpp
+  colour_weight_fit_test.cpp)
 target_compile_definitions(fp_calibration_tests PRIVATE
   FP_CALIBRATION_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/calibration/data")
 fp_unit_tests(report slam_report_test.cpp slam_evaluation_test.cpp loop_closure_evaluation_test.cpp
