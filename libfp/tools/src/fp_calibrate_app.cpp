@@ -1,11 +1,15 @@
-// fp-calibrate: its command line over the calibration run (pipeline/calibration_run.h), which
-// fits the uncertainty bounds of paper §3 from experience and the bounds, alignment costs and τ
-// discriminatively, with Ceres, into the base config (comments kept) that the other tools read.
+// fp-calibrate: its command line over the calibration runs, which fit from experience into the
+// base config (comments kept) that the other tools read: from a drive (pipeline/calibration_run.h)
+// the uncertainty bounds of paper §3 and the bounds, alignment costs and τ discriminatively, with
+// Ceres; from labelled photos (--images, pipeline/photo_calibration_run.h) the colour weight of the
+// recommended recogniser.
 #include <iostream>
 #include <string>
 
 #include "fp/common/atomic_file.h"
+#include "fp/common/error.h"
 #include "fp/pipeline/calibration_run.h"
+#include "fp/pipeline/photo_calibration_run.h"
 #include "fp/report/calibration_report.h"
 #include "fp/tools/apps.h"
 
@@ -21,9 +25,18 @@ class FpCalibrateApp : public App {
             "costs and tau so that revisits are matched to their own place, from experience: a "
             "rawlog with revisits (fingerprints are extracted at its places, [extract]; poses "
             "from --truth, else the scan-matched odometry) or a time-ordered fingerprint file "
-            "(.fp), in which places are passed more than once."),
-        input_("i", "input", "Experience: a rawlog, or time-ordered fingerprints (.fp)", true, "",
-               "EXPERIENCE.rawlog", cmd()),
+            "(.fp), in which places are passed more than once. With --images instead: labelled "
+            "360° photos, on which the colour weight of the recommended recogniser ([matching] "
+            "colour_weight: fp-eval's headline row, fp-match's default) is fitted with each photo "
+            "held out in turn."),
+        input_("i", "input", "Experience: a rawlog, or time-ordered fingerprints (.fp)", false, "",
+               "EXPERIENCE.rawlog"),
+        images_("", "images",
+                "Labelled 360° photos, a CSV as fp-extract --images reads (path,label[,x,y,phi]): "
+                "fit the colour weight of the recommended recogniser on them, into -c's config "
+                "(default: the photos' profile, apps/fp-extract/photos.ini); -i's options do not "
+                "apply",
+                false, "", "LIST.csv"),
         truth_("t", "truth", "Rawlog input: its ground truth (passes associated by true pose)",
                false, "", "T.truth", cmd()),
         config_("c", "config", "Base INI config", false, "", "BASE.ini", cmd()),
@@ -59,9 +72,15 @@ class FpCalibrateApp : public App {
                         "Recognition fit: the robot's heading will be known to within +-DEG "
                         "(fp-eval --heading-window): the fit matches within it too, from the "
                         "fingerprints' poses (default: all rotations)",
-                        false, -1.0, "DEG", cmd()) {}
+                        false, -1.0, "DEG", cmd()) {
+    cmd().xorAdd(input_, images_);
+  }
 
   void Run() override {
+    if (images_.isSet()) {
+      RunOnPhotos();
+      return;
+    }
     // Every output checked before the experience is read and fitted.
     for (const std::string& out : {output_.getValue(), json_.getValue(), plot_.getValue()}) {
       if (!out.empty()) CheckWritable(out);
@@ -94,7 +113,31 @@ class FpCalibrateApp : public App {
   }
 
  private:
-  TCLAP::ValueArg<std::string> input_, truth_, config_, output_, json_, plot_;
+  // --images: the colour weight fitted on labelled photos (photo_calibration_run.h).
+  void RunOnPhotos() {
+    // -i's options say how to read and fit a drive; given here they would be silently ignored.
+    for (const TCLAP::Arg* a : std::initializer_list<const TCLAP::Arg*>{
+             &truth_, &plot_, &fit_min_max_, &associate_, &radius_, &apart_, &fit_, &place_radius_,
+             &iterations_, &hold_out_, &heading_window_}) {
+      if (a->isSet()) {
+        throw Error("--" + a->getName() +
+                    ": only with -i (--images fits the colour weight of the photos' recogniser)");
+      }
+    }
+    for (const std::string& out : {output_.getValue(), json_.getValue()}) {
+      if (!out.empty()) CheckWritable(out);
+    }
+    PhotoCalibrationOptions o;
+    o.images = images_.getValue();
+    o.base_config = config_.getValue();
+    const PhotoCalibrationResult r = RunPhotoCalibration(
+        o, [](const std::string& line) { std::cerr << "fp-calibrate: " << line << "\n"; });
+    WriteFileAtomically(output_.getValue(), r.config);
+    std::cout << r.text;
+    if (!json_.getValue().empty()) WriteFileAtomically(json_.getValue(), r.json);
+  }
+
+  TCLAP::ValueArg<std::string> input_, images_, truth_, config_, output_, json_, plot_;
   TCLAP::SwitchArg fit_min_max_;
   TCLAP::ValueArg<std::string> associate_;
   TCLAP::ValueArg<double> radius_;

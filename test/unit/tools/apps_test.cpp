@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <cstdio>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -262,6 +263,83 @@ TEST(Tools, FpCalibrateWritesIntoTheCommentedDefaultsWithoutABase) {
   EXPECT_NE(ini.find("# base: the defaults"), std::string::npos) << ini;
   EXPECT_NE(ini.find("# Paper §3: u = min if value <= low_bound"), std::string::npos) << ini;
   EXPECT_NO_THROW(LoadConfig(out));
+}
+
+// Four drawn photos of two places (posts on a grey wall, the second place's posts elsewhere and
+// its walls tinted), each place's second photo turned by a quarter: their list, fingerprints and
+// descriptors as fp-extract --images --descriptors writes them.
+struct DrawnPhotos {
+  std::string dir, list, fp, desc;
+};
+DrawnPhotos DrawPhotos(const std::string& name) {
+  DrawnPhotos d;
+  d.dir = test::TempPath(name);
+  mrpt::system::createDirectory(d.dir);
+  std::string csv;
+  for (int place = 0; place < 2; ++place) {
+    cv::Mat photo(512, 1024, CV_8UC3,
+                  place == 0 ? cv::Scalar(170, 170, 170) : cv::Scalar(150, 170, 200));
+    for (const int x : place == 0 ? std::vector<int>{100, 300, 700} : std::vector<int>{200, 500}) {
+      photo(cv::Rect(x, 0, 30, 512)).setTo(cv::Scalar(40, 40, 40));
+    }
+    photo(cv::Rect(600, 300, 100, 212)).setTo(cv::Scalar(30, 90, 160));
+    for (int turn = 0; turn < 2; ++turn) {
+      cv::Mat turned = photo;
+      if (turn == 1) cv::hconcat(photo.colRange(256, 1024), photo.colRange(0, 256), turned);
+      const std::string file = "p" + std::to_string(place) + std::to_string(turn) + ".png";
+      EXPECT_TRUE(cv::imwrite(d.dir + "/" + file, turned));
+      csv += file + ",place" + std::to_string(place) + "\n";
+    }
+  }
+  d.list = d.dir + "/list.csv";
+  d.fp = d.dir + "/photos.fp";
+  d.desc = d.dir + "/photos.desc";
+  std::ofstream(d.list) << csv;
+  const Outcome o =
+      Launch(*MakeFpExtractApp(), {"--images", d.list, "-o", d.fp, "--descriptors", d.desc});
+  EXPECT_EQ(o.status, kExitOk) << o.err;
+  return d;
+}
+
+// fp-calibrate --images: the colour weight fitted on the photos, written into the photos' profile
+// (so that the same file serves fp-extract, fp-eval and fp-match) under a header, and its report;
+// a drive's options are refused, and so is a list in which no place has two photos.
+TEST(Tools, FpCalibrateImagesFitsTheColourWeightIntoThePhotosProfile) {
+  const DrawnPhotos photos = DrawPhotos("calibrate_photos");
+  const std::string out = photos.dir + "/fit.ini";
+  const std::string json = photos.dir + "/fit.json";
+  testing::internal::CaptureStdout();
+  const Outcome o =
+      Launch(*MakeFpCalibrateApp(), {"--images", photos.list, "-o", out, "--json", json});
+  const std::string text = testing::internal::GetCapturedStdout();
+  ASSERT_EQ(o.status, kExitOk) << o.err;
+  EXPECT_NE(text.find("colour weight of the recommended recogniser"), std::string::npos) << text;
+  const std::string ini = ReadWholeFile(out);
+  EXPECT_EQ(ini.rfind("# fp-calibrate, ", 0), 0u) << ini;
+  EXPECT_NE(ini.find("# fitted: [matching] colour_weight"), std::string::npos) << ini;
+  EXPECT_NE(ini.find("\nband_layers = 5\n"), std::string::npos) << "the profile's keys: " << ini;
+  const Config fitted = LoadConfigOver(out, PhotosProfile());
+  EXPECT_EQ(FormatConfig(LoadConfigOver(out, Config())), FormatConfig(fitted))
+      << "the file holds the profile";
+  const std::string report = ReadWholeFile(json);
+  char after[64];
+  std::snprintf(after, sizeof(after), "\"after\": %g", fitted.matching.colour_weight);
+  EXPECT_NE(report.find(after), std::string::npos) << after << "\n" << report;
+  EXPECT_NE(report.find("\"queries\": 4"), std::string::npos) << report;
+  EXPECT_NE(report.find("\"cross_validated\""), std::string::npos) << report;
+
+  const Outcome drive_option =
+      Launch(*MakeFpCalibrateApp(), {"--images", photos.list, "-o", out, "--fit", "recognition"});
+  EXPECT_EQ(drive_option.status, kExitFailure);
+  EXPECT_NE(drive_option.err.find("--fit: only with -i"), std::string::npos) << drive_option.err;
+  const std::string single = photos.dir + "/single.csv";
+  std::ofstream(single) << "p00.png,one\np10.png,two\n";
+  const Outcome nothing = Launch(*MakeFpCalibrateApp(), {"--images", single, "-o", out});
+  EXPECT_EQ(nothing.status, kExitFailure);
+  EXPECT_NE(nothing.err.find(single + ": no place (label) has two photos"), std::string::npos)
+      << nothing.err;
+  EXPECT_EQ(Launch(*MakeFpCalibrateApp(), {"--images", single, "-i", "x.fp", "-o", out}).status,
+            kExitUsage);
 }
 
 }  // namespace
