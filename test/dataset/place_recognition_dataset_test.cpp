@@ -190,7 +190,7 @@ void ExpectFloors(const std::string& profile, bool per_room,
       rows.push_back(EvaluateRecognition(std::string(MatcherName(kind)), sets, ranker));
       if (kind == MatcherKind::kGlobalAlignmentWithUncertainty) {  // as fp-eval adds it
         auto fused = EvaluateFusedWithColour(std::string(MatcherName(kind)) + "_colour", sets,
-                                             ranker, desc_file, desc_file, kDefaultColourWeight);
+                                             ranker, desc_file, desc_file, CostOptions().colour_weight);
         ASSERT_TRUE(fused.has_value()) << "the photos have colour descriptors";
         rows.push_back(std::move(*fused));
       }

@@ -14,6 +14,7 @@
 #include "fp/evaluation/recognition_protocol.h"
 #include "fp/evaluation/recognition_report.h"
 #include "fp/evaluation/recognition_sets.h"
+#include "fp/evaluation/recommended_recogniser.h"
 #include "fp/pipeline/config.h"
 #include "fp/tools/apps.h"
 
@@ -60,11 +61,17 @@ class FpEvalApp : public App {
                         "that heading on (default: unknown, all rotations)",
                         false, -1.0, "DEG", cmd()),
         colour_weight_("", "colour-weight",
-                       "With --descriptors and a camera: also the row "
-                       "global_alignment_uncertainty_colour, that matcher's costs fused with the "
-                       "colour histogram's (each divided by its median over the references) at "
-                       "this weight of colour, in [0, 1]; 0: no such row",
-                       false, kDefaultColourWeight, "W", cmd()) {
+                       "With --descriptors and a camera: the row "
+                       "global_alignment_uncertainty_colour, the recommended recogniser, that "
+                       "matcher's costs fused with the colour histogram's (each divided by its "
+                       "median over the references) at this weight of colour, in [0, 1]; 0: no "
+                       "such row (default: [matching] colour_weight of -c, which fp-calibrate "
+                       "--images fits on labelled photos; 0.3 unfitted)",
+                       false, 0.0, "W", cmd()),
+        per_query_("", "per-query",
+                   "Also print the recommended row query by query (its id, its label, the top "
+                   "label, the rank), and give every row's in the JSON",
+                   cmd()) {
     RetireLetter('d', "the descriptors are --descriptors (-d is topo-slam's output folder)");
   }
 
@@ -75,13 +82,15 @@ class FpEvalApp : public App {
       heading_window = HeadingWindowRadians("--heading-window", heading_window_.getValue());
       heading_window_deg = heading_window_.getValue();
     }
-    const double colour_weight = colour_weight_.getValue();
-    if (!(colour_weight >= 0.0 && colour_weight <= 1.0)) {
+    if (colour_weight_.isSet() &&
+        !(colour_weight_.getValue() >= 0.0 && colour_weight_.getValue() <= 1.0)) {
       char text[64];
-      std::snprintf(text, sizeof(text), "%g", colour_weight);
+      std::snprintf(text, sizeof(text), "%g", colour_weight_.getValue());
       throw UsageError(std::string("--colour-weight ") + text + ": must be between 0 and 1");
     }
     const Config cfg = LoadConfig(config_.getValue());
+    const double colour_weight =
+        colour_weight_.isSet() ? colour_weight_.getValue() : cfg.matching.colour_weight;
     const auto kinds = ParseMatcherList(matchers_.getValue(), "--matchers");
     const RecognitionSets sets = ReadRecognitionSets(protocol_.getValue(), input_.getValue(),
                                                      refs_.getValue(), queries_.getValue());
@@ -106,6 +115,7 @@ class FpEvalApp : public App {
                                                ? descriptors_.getValue()
                                                : query_descriptors_.getValue();
     std::vector<RecognitionResult> results;
+    bool fused_run = false;
     for (MatcherKind kind : kinds) {
       const auto matcher = MakeMatcher(kind, cfg.matching);
       const Ranker ranker =
@@ -115,10 +125,11 @@ class FpEvalApp : public App {
       // colour"), on the scores just computed.
       if (kind == MatcherKind::kGlobalAlignmentWithUncertainty && colour_weight > 0.0 &&
           !descriptors_.getValue().empty()) {
-        if (auto fused = EvaluateFusedWithColour(std::string(MatcherName(kind)) + "_colour", sets,
-                                                 ranker, descriptors_.getValue(), query_descriptors,
-                                                 colour_weight)) {
+        if (auto fused =
+                EvaluateFusedWithColour(kFusedWithColour, sets, ranker, descriptors_.getValue(),
+                                        query_descriptors, colour_weight)) {
           results.push_back(std::move(*fused));
+          fused_run = true;
         }
       }
     }
@@ -127,24 +138,61 @@ class FpEvalApp : public App {
     if (!descriptors_.getValue().empty()) {
       baselines = EvaluateBaselines(sets, descriptors_.getValue(), query_descriptors);
     }
-    std::vector<RecognitionResult> rows = results;
-    rows.insert(rows.end(), baselines.begin(), baselines.end());
+    // The row to trust heads the table (recommended_recogniser.h).
+    const std::string recommended = RecommendedRecogniser(colour_weight, fused_run);
+    std::vector<RecognitionResult> rows;
+    for (const auto* set : {&results, &baselines}) {
+      for (const RecognitionResult& r : *set) {
+        rows.insert(r.name == recommended ? rows.begin() : rows.end(), r);
+      }
+    }
+    const bool recommended_run = !rows.empty() && rows.front().name == recommended;
     std::cout << "protocol: " << sets.protocol << "\n"
               << sets.references.size() << " references"
               << (sets.held_out.empty() ? "" : " (each query's own entry held out)") << ", "
               << sets.queries.size() << " queries\n"
+              << "recommended: " << recommended
+              << RecommendationNote(colour_weight, fused_run, recommended_run) << "\n"
               << FormatRecognitionTable(rows);
+    if (per_query_.getValue() && !rows.empty())
+      std::cout << FormatPerQuery(rows.front(), sets.queries);
     if (!json_.getValue().empty()) {
-      WriteFileAtomically(json_.getValue(), FormatRecognitionJson(results, baselines, sets.protocol,
-                                                                  heading_window_deg));
+      WriteFileAtomically(
+          json_.getValue(),
+          FormatRecognitionJson(
+              results, baselines, sets.protocol, heading_window_deg,
+              recommended_run ? std::optional<std::string>(recommended) : std::nullopt,
+              per_query_.getValue() ? &sets.queries : nullptr));
     }
   }
 
  private:
+  // Why that row is recommended, and where its colour weight came from.
+  std::string RecommendationNote(double colour_weight, bool fused_run, bool recommended_run) {
+    if (!recommended_run) return ", not run (see -m)";
+    char weight[32];
+    std::snprintf(weight, sizeof(weight), "%g", colour_weight);
+    const std::string source =
+        colour_weight_.isSet() ? "--colour-weight"
+        : config_.getValue().empty()
+            ? "[matching] colour_weight, unfitted: fp-calibrate --images fits it to your photos"
+            : "[matching] colour_weight of " + config_.getValue();
+    if (fused_run) {
+      return " (the fingerprint fused with the colour histogram, colour weight " +
+             std::string(weight) + " from " + source + ")";
+    }
+    if (colour_weight == 0.0) {
+      return " (colour weight 0 from " + source + ": the fingerprint alone)";
+    }
+    return " (the fingerprint alone: fusing it with the colour histogram needs --descriptors "
+           "with a camera's)";
+  }
+
   TCLAP::ValueArg<std::string> input_, refs_, queries_, protocol_, matchers_, config_, json_,
       descriptors_, query_descriptors_;
   TCLAP::ValueArg<double> heading_window_;
   TCLAP::ValueArg<double> colour_weight_;
+  TCLAP::SwitchArg per_query_;
 };
 
 }  // namespace

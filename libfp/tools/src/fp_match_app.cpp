@@ -1,8 +1,14 @@
 // fp-match: ranks reference fingerprints for each query fingerprint with one or all of the
-// three matchers of paper §4.
+// three matchers of paper §4, or (the default with --descriptors) with the recommended recogniser,
+// the matcher with uncertainty fused with the colour histogram (recommended_recogniser.h).
+#include <algorithm>
+#include <cstdio>
 #include <iostream>
 
 #include "fp/common/atomic_file.h"
+#include "fp/common/error.h"
+#include "fp/evaluation/place_descriptor.h"
+#include "fp/evaluation/recommended_recogniser.h"
 #include "fp/matching/match_report.h"
 #include "fp/model/fingerprint_io.h"
 #include "fp/pipeline/config.h"
@@ -11,21 +17,45 @@
 namespace fp {
 namespace {
 
+// The colour histograms of `fingerprints` from the descriptor file `file` (one error naming the
+// file for a missing id); empty when the file has none (no camera).
+std::vector<std::vector<float>> ColourOf(const std::string& file,
+                                         const std::vector<Fingerprint>& fingerprints) {
+  auto colour =
+      DescriptorsOf(ReadDescriptorFile(file), fingerprints, file, DescriptorKind::kColour);
+  if (std::none_of(colour.begin(), colour.end(), [](const auto& v) { return !v.empty(); })) {
+    colour.clear();
+  }
+  return colour;
+}
+
 class FpMatchApp : public App {
  public:
   FpMatchApp()
       : App("fp-match",
             "fp-match: for each query fingerprint, the reference fingerprints ranked by matching "
-            "cost (all cyclic rotations), with match probability and heading."),
+            "cost (all cyclic rotations), with match probability and heading. By default the "
+            "recommended recogniser: with --descriptors, global_alignment_uncertainty fused with "
+            "the colour histogram at [matching] colour_weight (fp-calibrate --images fits it on "
+            "labelled photos); without, or at weight 0, global_alignment_uncertainty."),
         refs_("r", "references", "Reference fingerprint file (.fp)", true, "", "REFS.fp", cmd()),
         queries_("q", "queries", "Query fingerprint file (.fp)", true, "", "QUERIES.fp", cmd()),
         matcher_("m", "matchers",
                  "all, or a comma list of min_energy, global_alignment, "
-                 "global_alignment_uncertainty (its former name --matcher works too)",
-                 false, "global_alignment_uncertainty", "LIST", cmd()),
+                 "global_alignment_uncertainty, global_alignment_uncertainty_colour (needs "
+                 "--descriptors); default: the recommended recogniser (its former name --matcher "
+                 "works too)",
+                 false, "", "LIST", cmd()),
         config_("c", "config", "INI config ([matching] section)", false, "", "CONFIG.ini", cmd()),
         top_("k", "top", "References shown per query (0 = all)", false, 5, "K", cmd()),
-        json_("", "json", "Also write the report as JSON to FILE", false, "", "FILE", cmd()) {
+        json_("", "json", "Also write the report as JSON to FILE", false, "", "FILE", cmd()),
+        descriptors_("", "descriptors",
+                     "The references' descriptors (.desc, fp-extract --descriptors): their colour "
+                     "histograms, for the recommended recogniser",
+                     false, "", "REFS.desc", cmd()),
+        query_descriptors_("", "query-descriptors",
+                           "The queries' descriptors (default: --descriptors)", false, "",
+                           "QUERIES.desc", cmd()) {
     KeepOldName("matcher", "matchers");  // fp-eval's name for the same list
   }
 
@@ -33,13 +63,61 @@ class FpMatchApp : public App {
     if (top_.getValue() < 0) {
       throw UsageError("-k " + std::to_string(top_.getValue()) + ": must be >= 0 (0 = all)");
     }
+    if (query_descriptors_.isSet() && !descriptors_.isSet()) {
+      throw UsageError("--query-descriptors: needs --descriptors (the references')");
+    }
     if (!json_.getValue().empty()) CheckWritable(json_.getValue());
     const Config cfg = LoadConfig(config_.getValue());
-    const auto kinds = ParseMatcherList(matcher_.getValue(), "--matchers");
+    // The list without the fused recogniser's name, which the matchers' parser does not know.
+    bool fused = false;
+    std::string list;
+    for (const std::string& name : Names(matcher_.getValue())) {
+      if (name == kFusedWithColour) {
+        fused = true;
+        continue;
+      }
+      if (name != "all" && !ParseMatcherName(name)) {
+        throw Error("--matchers: unknown matcher '" + name +
+                    "' (use all, min_energy, global_alignment, global_alignment_uncertainty, " +
+                    kFusedWithColour + ")");
+      }
+      list += (list.empty() ? "" : ",") + name;
+    }
+    std::vector<MatcherKind> kinds;
+    if (!list.empty()) kinds = ParseMatcherList(list, "--matchers");
     const auto references = ReadFingerprintFile(refs_.getValue());
     const auto queries = ReadFingerprintFile(queries_.getValue());
     if (references.empty()) throw Error(refs_.getValue() + ": no fingerprints in the file");
-    const auto rankings = MatchAll(references, queries, kinds, cfg.matching);
+    std::vector<std::vector<float>> reference_colour, query_colour;
+    if (descriptors_.isSet()) {
+      const std::string& qd =
+          query_descriptors_.isSet() ? query_descriptors_.getValue() : descriptors_.getValue();
+      reference_colour = ColourOf(descriptors_.getValue(), references);
+      query_colour = ColourOf(qd, queries);
+      if (reference_colour.empty() != query_colour.empty()) {
+        throw Error((reference_colour.empty() ? descriptors_.getValue() : qd) +
+                    ": no colour histogram (no camera), where the other descriptors have one");
+      }
+    }
+    const bool have_colour = !reference_colour.empty();
+    if (matcher_.getValue().empty()) {  // the recommended recogniser
+      fused = RecommendedRecogniser(cfg.matching.colour_weight, have_colour) == kFusedWithColour;
+      if (!fused) {
+        NoteWhyAlone(cfg.matching.colour_weight, references, queries);
+        kinds.push_back(MatcherKind::kGlobalAlignmentWithUncertainty);
+      }
+    } else if (fused && !have_colour) {
+      throw Error(std::string("--matchers ") + kFusedWithColour +
+                  ": needs the colour histograms of a camera, --descriptors (fp-extract "
+                  "--descriptors)");
+    }
+    auto rankings = MatchAll(references, queries, kinds, cfg.matching);
+    if (fused) {
+      for (QueryRanking& r :
+           RankFusedWithColour(references, queries, reference_colour, query_colour, cfg.matching)) {
+        rankings.push_back(std::move(r));
+      }
+    }
     std::cout << FormatMatchText(references, queries, rankings, top_.getValue());
     if (!json_.getValue().empty()) {
       WriteFileAtomically(json_.getValue(),
@@ -48,10 +126,37 @@ class FpMatchApp : public App {
   }
 
  private:
+  // The comma list's names (none for an empty list); "all" stays one name.
+  static std::vector<std::string> Names(const std::string& list) {
+    std::vector<std::string> names;
+    if (list.empty()) return names;
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t comma = list.find(',', start);
+      names.push_back(list.substr(start, comma == std::string::npos ? comma : comma - start));
+      if (comma == std::string::npos) return names;
+      start = comma + 1;
+    }
+  }
+
+  // Photos (the photos' profile makes rings) ranked by the fingerprint alone although a colour
+  // weight is set: one line saying what the recommended recogniser needs.
+  void NoteWhyAlone(double colour_weight, const std::vector<Fingerprint>& references,
+                    const std::vector<Fingerprint>& queries) {
+    const auto photo = [](const Fingerprint& f) { return HasRings(f); };
+    if (colour_weight > 0.0 && !descriptors_.isSet() &&
+        (std::any_of(references.begin(), references.end(), photo) ||
+         std::any_of(queries.begin(), queries.end(), photo))) {
+      std::cerr << "fp-match: photos ranked by global_alignment_uncertainty alone; the recommended "
+                   "recogniser also weighs their colour histograms, given by --descriptors "
+                   "(fp-extract --descriptors)\n";
+    }
+  }
+
   TCLAP::ValueArg<std::string> refs_, queries_, matcher_, config_;
   // int, not unsigned: TCLAP reads "-3" into an unsigned as 4294967293.
   TCLAP::ValueArg<int> top_;
-  TCLAP::ValueArg<std::string> json_;
+  TCLAP::ValueArg<std::string> json_, descriptors_, query_descriptors_;
 };
 
 }  // namespace

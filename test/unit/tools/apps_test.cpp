@@ -342,5 +342,85 @@ TEST(Tools, FpCalibrateImagesFitsTheColourWeightIntoThePhotosProfile) {
             kExitUsage);
 }
 
+// fp-eval names the row to trust: the fused row with a camera's colour histograms and a colour
+// weight, the matcher with uncertainty otherwise; --per-query lists that row query by query.
+TEST(Tools, FpEvalNamesTheRecommendedRow) {
+  const DrawnPhotos photos = DrawPhotos("eval_photos");
+  const std::string json = photos.dir + "/eval.json";
+  const auto eval = [&](std::vector<std::string> more) {
+    std::vector<std::string> args{"-i", photos.fp, "--protocol", "leave-one-out", "--json", json};
+    args.insert(args.end(), more.begin(), more.end());
+    testing::internal::CaptureStdout();
+    const Outcome o = Launch(*MakeFpEvalApp(), args);
+    const std::string out = testing::internal::GetCapturedStdout();
+    EXPECT_EQ(o.status, kExitOk) << o.err;
+    return out;
+  };
+  const std::string fused = eval({"--descriptors", photos.desc, "--per-query"});
+  EXPECT_NE(fused.find("recommended: global_alignment_uncertainty_colour (the fingerprint fused "
+                       "with the colour histogram, colour weight 0.3 from [matching] "
+                       "colour_weight, unfitted"),
+            std::string::npos)
+      << fused;
+  // The headline row: the first of the table.
+  EXPECT_NE(fused.find("heading err\nglobal_alignment_uncertainty_colour "), std::string::npos)
+      << fused;
+  EXPECT_NE(fused.find("per query, global_alignment_uncertainty_colour:"), std::string::npos)
+      << fused;
+  EXPECT_NE(fused.find("place1  "), std::string::npos) << fused;
+  const std::string report = ReadWholeFile(json);
+  EXPECT_NE(report.find("\"recommended\": \"global_alignment_uncertainty_colour\""),
+            std::string::npos)
+      << report;
+  EXPECT_NE(report.find("\"per_query\""), std::string::npos) << report;
+  const std::string zero = photos.dir + "/zero.ini";
+  std::ofstream(zero) << "[matching]\ncolour_weight = 0\n";
+  const std::string alone = eval({"--descriptors", photos.desc, "-c", zero});
+  EXPECT_NE(alone.find("recommended: global_alignment_uncertainty (colour weight 0 from "
+                       "[matching] colour_weight of " +
+                       zero + ": the fingerprint alone)"),
+            std::string::npos)
+      << alone;
+  EXPECT_EQ(alone.find("global_alignment_uncertainty_colour"), std::string::npos) << alone;
+  EXPECT_NE(ReadWholeFile(json).find("\"recommended\": \"global_alignment_uncertainty\""),
+            std::string::npos);
+  const std::string other = eval({"-m", "min_energy"});
+  EXPECT_NE(other.find("recommended: global_alignment_uncertainty, not run"), std::string::npos)
+      << other;
+  EXPECT_NE(ReadWholeFile(json).find("\"recommended\": null"), std::string::npos);
+}
+
+// fp-match ranks photos by the recommended recogniser when given their descriptors, and says
+// what it lacks when not; the fused ranking can also be asked for by name, never without colour.
+TEST(Tools, FpMatchRanksPhotosByTheRecommendedRecogniser) {
+  const DrawnPhotos photos = DrawPhotos("match_photos");
+  std::string notes;  // what the tool said on stderr besides an error
+  const auto match = [&](std::vector<std::string> more, Outcome* outcome) {
+    std::vector<std::string> args{"-r", photos.fp, "-q", photos.fp, "-k", "2"};
+    args.insert(args.end(), more.begin(), more.end());
+    testing::internal::CaptureStdout();
+    testing::internal::CaptureStderr();
+    *outcome = Launch(*MakeFpMatchApp(), args);
+    notes = testing::internal::GetCapturedStderr();
+    return testing::internal::GetCapturedStdout();
+  };
+  Outcome o{};
+  const std::string fused = match({"--descriptors", photos.desc}, &o);
+  EXPECT_EQ(o.status, kExitOk) << o.err;
+  EXPECT_NE(fused.find("), global_alignment_uncertainty_colour:"), std::string::npos) << fused;
+  EXPECT_EQ(fused.find("), global_alignment_uncertainty:"), std::string::npos) << fused;
+  const std::string alone = match({}, &o);
+  EXPECT_EQ(o.status, kExitOk) << o.err;
+  EXPECT_NE(alone.find("), global_alignment_uncertainty:"), std::string::npos) << alone;
+  EXPECT_NE(notes.find("given by --descriptors"), std::string::npos) << notes;
+  match({"-m", "global_alignment_uncertainty_colour"}, &o);
+  EXPECT_EQ(o.status, kExitFailure);
+  EXPECT_NE(o.err.find("needs the colour histograms"), std::string::npos) << o.err;
+  match({"-m", "global_alignment_uncertanity"}, &o);
+  EXPECT_EQ(o.status, kExitFailure);
+  EXPECT_NE(o.err.find("unknown matcher 'global_alignment_uncertanity'"), std::string::npos)
+      << o.err;
+}
+
 }  // namespace
 }  // namespace fp

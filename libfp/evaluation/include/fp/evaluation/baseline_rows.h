@@ -13,11 +13,6 @@
 
 namespace fp {
 
-/// fp-eval's weight of colour in the fused row (--colour-weight): 0.3, so that the order of the
-/// features still leads and colour, which errs on other queries than the alignment, tips the close
-/// ones (docs/results.md "Fused with colour"; docs/design.md "Fused with colour").
-inline constexpr double kDefaultColourWeight = 0.3;
-
 /// The row `name` of `matcher` fused (FusedRanker, `weight`) with the colour histogram of the
 /// descriptor files (as EvaluateBaselines reads them); nullopt when no reference has a colour
 /// descriptor (no camera).
