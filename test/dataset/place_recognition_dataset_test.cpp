@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <mrpt/system/filesystem.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -20,11 +21,13 @@
 #include "fp/evaluation/recognition_protocol.h"
 #include "fp/evaluation/recognition_report.h"
 #include "fp/evaluation/recognition_sets.h"
+#include "fp/evaluation/recommended_recogniser.h"
 #include "fp/evaluation/sift_descriptors.h"
 #include "fp/matching/matcher.h"
 #include "fp/model/fingerprint_io.h"
 #include "fp/pipeline/config.h"
 #include "fp/pipeline/extraction_run.h"
+#include "fp/pipeline/photo_calibration_run.h"
 #include "fp/test/source_dir.h"
 #include "fp/test/temp_paths.h"
 
@@ -32,6 +35,9 @@ namespace fp {
 namespace {
 
 const std::string kPanoramas = std::string(FP_SHARED_DIR) + "/datasets/panoramas/labels.csv";
+// The same photos labelled by room (each hall its own place): what a place recogniser is judged
+// on (the dataset's README).
+const std::string kRoomLabels = std::string(FP_SHARED_DIR) + "/datasets/panoramas/labels_rooms.csv";
 
 struct Floor {
   double success_rate;  ///< at least
@@ -189,8 +195,9 @@ void ExpectFloors(const std::string& profile, bool per_room,
       const Ranker ranker = Memoised(MatcherRanker(*matcher, sets.references, sets.queries));
       rows.push_back(EvaluateRecognition(std::string(MatcherName(kind)), sets, ranker));
       if (kind == MatcherKind::kGlobalAlignmentWithUncertainty) {  // as fp-eval adds it
-        auto fused = EvaluateFusedWithColour(std::string(MatcherName(kind)) + "_colour", sets,
-                                             ranker, desc_file, desc_file, CostOptions().colour_weight);
+        auto fused =
+            EvaluateFusedWithColour(std::string(MatcherName(kind)) + "_colour", sets, ranker,
+                                    desc_file, desc_file, CostOptions().colour_weight);
         ASSERT_TRUE(fused.has_value()) << "the photos have colour descriptors";
         rows.push_back(std::move(*fused));
       }
@@ -229,6 +236,72 @@ TEST(PlaceRecognitionOnPhotos, ThePhotosProfileKeepsItsFiguresWithBothLabellings
       << "the photos' profile has five band layers";
   ExpectFloors("photos", false, WithPhotosProfile(kFloors, false));
   ExpectFloors("photos", true, WithPhotosProfile(kSameRoomFloors, true));
+}
+
+// The recommended recogniser on the room labels, as a user gets it: fp-calibrate --images fits
+// the colour weight on the photos (each held out in turn), and fp-eval, given that config, heads
+// its table with the recommended row. Under both protocols that row must be at least as good as
+// every other row and baseline, and strictly better than every baseline first-per-label; and keep
+// its figures: measured (right %, mean rank) first-per-label 91.67 1.25, leave-one-out 100.00
+// 1.00 (the fit keeps colour weight 0 on these photos: the matcher with uncertainty alone),
+// floored one query below and 0.3 above as above.
+TEST(PlaceRecognitionOnPhotos, TheRecommendedRecogniserFittedOnRoomLabelsLeadsEveryRow) {
+  if (!mrpt::system::fileExists(kRoomLabels))
+    GTEST_SKIP() << kRoomLabels << " not available (the shared real photos, docs/design.md)";
+  PhotoCalibrationOptions o;
+  o.images = kRoomLabels;
+  const PhotoCalibrationResult fit = RunPhotoCalibration(o, [](const std::string&) {});
+  std::printf("%s", fit.text.c_str());
+  const std::string ini = test::TempPath("rooms_fit.ini");
+  WriteFileAtomically(ini, fit.config);
+  const Config cfg = LoadConfig(ini);
+  ASSERT_EQ(cfg.matching.colour_weight, fit.fit.weight());
+  ASSERT_TRUE(cfg.camera.lower_band) << "the fit's config is the photos' profile";
+  ExtractionStats stats;
+  std::vector<PlaceDescriptor> descriptors;
+  const auto fps = ExtractFromImageList(kRoomLabels, cfg, stats, {}, &descriptors);
+  const std::string fp_file = test::TempPath("rooms.fp");
+  const std::string desc_file = test::TempPath("rooms.desc");
+  WriteFingerprintFile(fp_file, fps);
+  WriteFileAtomically(desc_file, FormatDescriptorFile(descriptors));
+  WriteSiftFile(SiftFileFor(desc_file), descriptors);
+  const std::map<std::string, Floor> floors = {{kFirstPerLabel, {0.83, 1.55}},
+                                               {kLeaveOneOut, {0.92, 1.30}}};
+  for (const std::string protocol : {kFirstPerLabel, kLeaveOneOut}) {
+    const RecognitionSets sets = ReadRecognitionSets(protocol, fp_file, "", "");
+    std::vector<RecognitionResult> rows;
+    bool fused = false;
+    for (const MatcherKind kind : AllMatcherKinds()) {
+      const auto matcher = MakeMatcher(kind, cfg.matching);
+      const Ranker ranker = Memoised(MatcherRanker(*matcher, sets.references, sets.queries));
+      rows.push_back(EvaluateRecognition(std::string(MatcherName(kind)), sets, ranker));
+      if (kind == MatcherKind::kGlobalAlignmentWithUncertainty && cfg.matching.colour_weight > 0) {
+        auto row = EvaluateFusedWithColour(kFusedWithColour, sets, ranker, desc_file, desc_file,
+                                           cfg.matching.colour_weight);
+        ASSERT_TRUE(row.has_value()) << "the photos have colour descriptors";
+        rows.push_back(std::move(*row));
+        fused = true;
+      }
+    }
+    const std::vector<RecognitionResult> baselines = EvaluateBaselines(sets, desc_file, desc_file);
+    ASSERT_EQ(baselines.size(), 3u) << "colour histogram, Fourier signature, bag of words";
+    rows.insert(rows.end(), baselines.begin(), baselines.end());
+    std::printf("rooms, protocol %s\n%s", protocol.c_str(), FormatRecognitionTable(rows).c_str());
+    const std::string recommended = RecommendedRecogniser(cfg.matching.colour_weight, fused);
+    const auto it = std::find_if(rows.begin(), rows.end(),
+                                 [&](const RecognitionResult& r) { return r.name == recommended; });
+    ASSERT_NE(it, rows.end()) << recommended;
+    for (const RecognitionResult& r : rows) {
+      EXPECT_GE(it->success_rate, r.success_rate) << protocol << ": " << r.name;
+    }
+    for (const RecognitionResult& b : baselines) {
+      if (protocol == kFirstPerLabel) {
+        EXPECT_GT(it->success_rate, b.success_rate) << protocol << ": " << b.name;
+      }
+    }
+    EXPECT_GE(it->success_rate, floors.at(protocol).success_rate) << protocol;
+    EXPECT_LE(it->mean_rank, floors.at(protocol).mean_rank) << protocol;
+  }
 }
 
 }  // namespace
