@@ -1,7 +1,7 @@
 # The tools' configuration (one INI, a section per component) and their runs.
 fp_layer(pipeline
   SOURCES config.cpp place_event_source.cpp extraction_run.cpp topo_slam_run.cpp
-          calibration_run.cpp photo_calibration_run.cpp
+          calibration_run.cpp colour_weight_run.cpp
   DEPS fp_sensors fp_events fp_slam fp_evaluation fp_calibration fp_report)
 # Two INI files compiled in, so that an installed tool needs no source tree; re-generated when
 # either changes. The commented defaults, apps/topo-slam/topo-slam.ini (DefaultConfigText in

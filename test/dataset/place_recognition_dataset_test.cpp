@@ -25,9 +25,9 @@
 #include "fp/evaluation/sift_descriptors.h"
 #include "fp/matching/matcher.h"
 #include "fp/model/fingerprint_io.h"
+#include "fp/pipeline/colour_weight_run.h"
 #include "fp/pipeline/config.h"
 #include "fp/pipeline/extraction_run.h"
-#include "fp/pipeline/photo_calibration_run.h"
 #include "fp/test/source_dir.h"
 #include "fp/test/temp_paths.h"
 
@@ -248,9 +248,9 @@ TEST(PlaceRecognitionOnPhotos, ThePhotosProfileKeepsItsFiguresWithBothLabellings
 TEST(PlaceRecognitionOnPhotos, TheRecommendedRecogniserFittedOnRoomLabelsLeadsEveryRow) {
   if (!mrpt::system::fileExists(kRoomLabels))
     GTEST_SKIP() << kRoomLabels << " not available (the shared real photos, docs/design.md)";
-  PhotoCalibrationOptions o;
+  ColourWeightRunOptions o;
   o.images = kRoomLabels;
-  const PhotoCalibrationResult fit = RunPhotoCalibration(o, [](const std::string&) {});
+  const ColourWeightRunResult fit = RunColourWeightCalibration(o, [](const std::string&) {});
   std::printf("%s", fit.text.c_str());
   const std::string ini = test::TempPath("rooms_fit.ini");
   WriteFileAtomically(ini, fit.config);

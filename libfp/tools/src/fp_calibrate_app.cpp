@@ -1,15 +1,15 @@
 // fp-calibrate: its command line over the calibration runs, which fit from experience into the
 // base config (comments kept) that the other tools read: from a drive (pipeline/calibration_run.h)
 // the uncertainty bounds of paper §3 and the bounds, alignment costs and τ discriminatively, with
-// Ceres; from labelled photos (--images, pipeline/photo_calibration_run.h) the colour weight of the
-// recommended recogniser.
+// Ceres; from labelled photos (--images) or labelled fingerprints with their descriptors (-i .fp
+// --descriptors; pipeline/colour_weight_run.h) the colour weight of the recommended recogniser.
 #include <iostream>
 #include <string>
 
 #include "fp/common/atomic_file.h"
 #include "fp/common/error.h"
 #include "fp/pipeline/calibration_run.h"
-#include "fp/pipeline/photo_calibration_run.h"
+#include "fp/pipeline/colour_weight_run.h"
 #include "fp/report/calibration_report.h"
 #include "fp/tools/apps.h"
 
@@ -25,10 +25,10 @@ class FpCalibrateApp : public App {
             "costs and tau so that revisits are matched to their own place, from experience: a "
             "rawlog with revisits (fingerprints are extracted at its places, [extract]; poses "
             "from --truth, else the scan-matched odometry) or a time-ordered fingerprint file "
-            "(.fp), in which places are passed more than once. With --images instead: labelled "
-            "360° photos, on which the colour weight of the recommended recogniser ([matching] "
-            "colour_weight: fp-eval's headline row, fp-match's default) is fitted with each photo "
-            "held out in turn."),
+            "(.fp), in which places are passed more than once. With --images instead (or -i "
+            "LABELLED.fp with --descriptors): labelled 360° photos, on which the colour weight of "
+            "the recommended recogniser ([matching] colour_weight: fp-eval's headline row, "
+            "fp-match's default) is fitted with each photo held out in turn."),
         input_("i", "input", "Experience: a rawlog, or time-ordered fingerprints (.fp)", false, "",
                "EXPERIENCE.rawlog"),
         images_("", "images",
@@ -43,6 +43,12 @@ class FpCalibrateApp : public App {
         output_("o", "output", "Calibrated INI config to write", true, "", "CALIBRATED.ini", cmd()),
         json_("", "json", "Write the report as JSON", false, "", "REPORT.json", cmd()),
         plot_("", "plot", "Write the fitted curves as PNG", false, "", "FIT.png", cmd()),
+        descriptors_("", "descriptors",
+                     "With -i LABELLED.fp: the fingerprints' descriptors (fp-extract "
+                     "--descriptors); then the colour weight is fitted on them, as with --images, "
+                     "into -c's config (default: the commented defaults), instead of the drive's "
+                     "fits",
+                     false, "", "D.desc", cmd()),
         fit_min_max_("", "fit-min-max", "Also fit min and max per type", cmd()),
         associate_("", "associate",
                    "Same place by 'label' or by 'pose' (within --radius); default: pose for a "
@@ -77,8 +83,8 @@ class FpCalibrateApp : public App {
   }
 
   void Run() override {
-    if (images_.isSet()) {
-      RunOnPhotos();
+    if (images_.isSet() || descriptors_.isSet()) {
+      RunColourWeight();
       return;
     }
     // Every output checked before the experience is read and fitted.
@@ -113,31 +119,49 @@ class FpCalibrateApp : public App {
   }
 
  private:
-  // --images: the colour weight fitted on labelled photos (photo_calibration_run.h).
-  void RunOnPhotos() {
-    // -i's options say how to read and fit a drive; given here they would be silently ignored.
+  // --images, or -i LABELLED.fp --descriptors: the colour weight fitted on labelled places
+  // (colour_weight_run.h).
+  void RunColourWeight() {
+    if (descriptors_.isSet() && images_.isSet()) {
+      throw Error("--descriptors: only with -i LABELLED.fp (--images computes its own)");
+    }
+    if (descriptors_.isSet() && !IsFingerprintFile(input_.getValue())) {
+      throw Error("--descriptors: only with a fingerprint file (-i LABELLED.fp), not '" +
+                  input_.getValue() + "'");
+    }
+    // The drive fits' options; given here they would be silently ignored.
     for (const TCLAP::Arg* a : std::initializer_list<const TCLAP::Arg*>{
              &truth_, &plot_, &fit_min_max_, &associate_, &radius_, &apart_, &fit_, &place_radius_,
              &iterations_, &hold_out_, &heading_window_}) {
       if (a->isSet()) {
         throw Error("--" + a->getName() +
-                    ": only with -i (--images fits the colour weight of the photos' recogniser)");
+                    ": only for a drive's fits (the colour weight has none: --images, "
+                    "--descriptors)");
       }
     }
     for (const std::string& out : {output_.getValue(), json_.getValue()}) {
       if (!out.empty()) CheckWritable(out);
     }
-    PhotoCalibrationOptions o;
+    ColourWeightRunOptions o;
     o.images = images_.getValue();
+    if (descriptors_.isSet()) {
+      o.fingerprints = input_.getValue();
+      o.descriptors = descriptors_.getValue();
+    }
     o.base_config = config_.getValue();
-    const PhotoCalibrationResult r = RunPhotoCalibration(
+    const ColourWeightRunResult r = RunColourWeightCalibration(
         o, [](const std::string& line) { std::cerr << "fp-calibrate: " << line << "\n"; });
     WriteFileAtomically(output_.getValue(), r.config);
     std::cout << r.text;
     if (!json_.getValue().empty()) WriteFileAtomically(json_.getValue(), r.json);
   }
 
-  TCLAP::ValueArg<std::string> input_, images_, truth_, config_, output_, json_, plot_;
+  static bool IsFingerprintFile(const std::string& path) {
+    return path.size() >= 3 && path.compare(path.size() - 3, 3, ".fp") == 0;
+  }
+
+  TCLAP::ValueArg<std::string> input_, images_, truth_, config_, output_, json_, plot_,
+      descriptors_;
   TCLAP::SwitchArg fit_min_max_;
   TCLAP::ValueArg<std::string> associate_;
   TCLAP::ValueArg<double> radius_;

@@ -331,15 +331,33 @@ TEST(Tools, FpCalibrateImagesFitsTheColourWeightIntoThePhotosProfile) {
   const Outcome drive_option =
       Launch(*MakeFpCalibrateApp(), {"--images", photos.list, "-o", out, "--fit", "recognition"});
   EXPECT_EQ(drive_option.status, kExitFailure);
-  EXPECT_NE(drive_option.err.find("--fit: only with -i"), std::string::npos) << drive_option.err;
+  EXPECT_NE(drive_option.err.find("--fit: only for a drive's fits"), std::string::npos)
+      << drive_option.err;
   const std::string single = photos.dir + "/single.csv";
   std::ofstream(single) << "p00.png,one\np10.png,two\n";
   const Outcome nothing = Launch(*MakeFpCalibrateApp(), {"--images", single, "-o", out});
   EXPECT_EQ(nothing.status, kExitFailure);
-  EXPECT_NE(nothing.err.find(single + ": no place (label) has two photos"), std::string::npos)
+  EXPECT_NE(nothing.err.find(single + ": no place (label) has two entries"), std::string::npos)
       << nothing.err;
   EXPECT_EQ(Launch(*MakeFpCalibrateApp(), {"--images", single, "-i", "x.fp", "-o", out}).status,
             kExitUsage);
+
+  // The same fit on fingerprints already extracted, into the commented defaults.
+  testing::internal::CaptureStdout();
+  const Outcome extracted = Launch(*MakeFpCalibrateApp(), {"-i", photos.fp, "--descriptors",
+                                                           photos.desc, "-o", out, "--json", json});
+  testing::internal::GetCapturedStdout();
+  ASSERT_EQ(extracted.status, kExitOk) << extracted.err;
+  const std::string from_fp = ReadWholeFile(out);
+  EXPECT_NE(from_fp.find("# base: the defaults"), std::string::npos) << from_fp;
+  EXPECT_NE(from_fp.find("\ncolour_weight = "), std::string::npos) << from_fp;
+  EXPECT_EQ(LoadConfig(out).matching.colour_weight, fitted.matching.colour_weight)
+      << "the same photos, the same weight";
+  const Outcome rawlog =
+      Launch(*MakeFpCalibrateApp(), {"-i", "tour.rawlog", "--descriptors", photos.desc, "-o", out});
+  EXPECT_EQ(rawlog.status, kExitFailure);
+  EXPECT_NE(rawlog.err.find("--descriptors: only with a fingerprint file"), std::string::npos)
+      << rawlog.err;
 }
 
 // fp-eval names the row to trust: the fused row with a camera's colour histograms and a colour

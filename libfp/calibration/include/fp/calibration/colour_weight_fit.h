@@ -2,7 +2,8 @@
 // the matcher with uncertainty fused with the colour histogram at [matching] colour_weight) on
 // labelled photos, as fp-calibrate --images does — the paper's spirit of learning the model from
 // experience, for the one number that says how much the colours between the features count
-// beside their order.
+// beside their order. ("Photos" below: any labelled places with a colour histogram, a robot
+// camera's too.)
 //
 // Held out as the protocols hold out (no photo is ever its own reference): each photo of a place
 // with several photos is in turn the query, each other photo of its place in turn that place's
