@@ -303,6 +303,22 @@ def cases(shared):
         ["-i", rawlog, "-t", truth, "-o", "c.ini", "--heading-window", "-5"], 2,
         r"^fp-calibrate: --heading-window -5: must be between 0 and 180 degrees",
         check=no_file("c.ini"))
+    add("colour_weight_in_config_out_of_range", "fp-eval", ["-i", DEMO_REFS, "-c", "c.ini"], 1,
+        r"^fp-eval: c\.ini: \[matching\] colour_weight=1\.5: ",
+        setup=config("[matching]\ncolour_weight = 1.5\n"))
+    add("calibrate_images_without_a_repeated_place", "fp-calibrate",
+        ["--images", "one.csv", "-o", "c.ini"], 1,
+        r"^fp-calibrate: one\.csv: no place \(label\) has two entries",
+        setup=lambda w: write(os.path.join(w, "one.csv"), "a.jpg,kitchen\nb.jpg,hall\n", "w"),
+        check=no_file("c.ini"))
+    add("calibrate_images_with_a_drive_option", "fp-calibrate",
+        ["--images", "one.csv", "-o", "c.ini", "--hold-out", "0.5"], 1,
+        r"^fp-calibrate: --hold-out: only for a drive's fits", check=no_file("c.ini"))
+    add("match_descriptors_missing", "fp-match", M + ["--descriptors", "none.desc"], 1,
+        r"^fp-match: none\.desc: ")
+    add("match_fused_without_descriptors", "fp-match",
+        M + ["-m", "global_alignment_uncertainty_colour"], 1,
+        r"^fp-match: --matchers global_alignment_uncertainty_colour: needs the colour histograms")
     add("old_matcher_name_works", "fp-match", M + ["--matcher", "min_energy"], 0, r"")
     add("integer_overflow_argument", "fp-match", M + ["-k", "99999999999"], 2, r"^fp-match: .*-k")
     add("negative_top", "fp-match", M + ["-k", "-3"], 2, r"^fp-match: .*-k")
