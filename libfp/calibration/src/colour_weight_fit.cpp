@@ -114,7 +114,8 @@ QueryScore Score(const QueryTerms& t, const PhotoSet& set, int places, double w)
 std::vector<double> Grid(double step) {
   std::vector<double> weights;
   const int n = static_cast<int>(std::floor(1.0 / step + 1e-9));
-  for (int i = 0; i <= n; ++i) weights.push_back(std::min(1.0, i * step));
+  // Rounded so that 3 · 0.05 is 0.15 in the reports, not 0.15000000000000002.
+  for (int i = 0; i <= n; ++i) weights.push_back(std::min(1.0, std::round(i * step * 1e12) / 1e12));
   if (weights.back() < 1.0) weights.push_back(1.0);
   return weights;
 }

@@ -1,6 +1,9 @@
 // fp-eval: the paper's Table 1 protocol (§6) on labelled fingerprints — right classifications
 // and mean rank per matcher, with recall@k, confusion matrices, heading errors and the fitted
-// cost → probability temperature, and the peer baselines in the same harness.
+// cost → probability temperature, and the peer baselines in the same harness, headed by the row to
+// trust (recommended_recogniser.h).
+#include <mrpt/config/CConfigFile.h>
+
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -172,11 +175,15 @@ class FpEvalApp : public App {
     if (!recommended_run) return ", not run (see -m)";
     char weight[32];
     std::snprintf(weight, sizeof(weight), "%g", colour_weight);
+    // A config that does not name the key leaves it at its unfitted default.
+    const bool in_config =
+        !config_.getValue().empty() && mrpt::config::CConfigFile(config_.getValue())
+                                           .keyExists(CostOptions::kSection, "colour_weight");
     const std::string source =
         colour_weight_.isSet() ? "--colour-weight"
-        : config_.getValue().empty()
-            ? "[matching] colour_weight, unfitted: fp-calibrate --images fits it to your photos"
-            : "[matching] colour_weight of " + config_.getValue();
+        : in_config
+            ? "[matching] colour_weight of " + config_.getValue()
+            : "[matching] colour_weight, unfitted: fp-calibrate --images fits it to your photos";
     if (fused_run) {
       return " (the fingerprint fused with the colour histogram, colour weight " +
              std::string(weight) + " from " + source + ")";
