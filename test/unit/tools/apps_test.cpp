@@ -284,8 +284,13 @@ DrawnPhotos DrawPhotos(const std::string& name) {
     }
     photo(cv::Rect(600, 300, 100, 212)).setTo(cv::Scalar(30, 90, 160));
     for (int turn = 0; turn < 2; ++turn) {
-      cv::Mat turned = photo;
-      if (turn == 1) cv::hconcat(photo.colRange(256, 1024), photo.colRange(0, 256), turned);
+      // A new matrix: hconcat into one that shares the photo's pixels would overlap them.
+      cv::Mat turned;
+      if (turn == 1) {
+        cv::hconcat(photo.colRange(256, 1024), photo.colRange(0, 256), turned);
+      } else {
+        turned = photo;
+      }
       const std::string file = "p" + std::to_string(place) + std::to_string(turn) + ".png";
       EXPECT_TRUE(cv::imwrite(d.dir + "/" + file, turned));
       csv += file + ",place" + std::to_string(place) + "\n";
