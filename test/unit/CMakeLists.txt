@@ -52,6 +52,7 @@ fp_unit_tests(slam
   fingerprint_update_test.cpp
   topo_slam_test.cpp
   topo_slam_scans_test.cpp
+  topo_slam_scale_test.cpp
   map_graph_test.cpp
 )
 fp_unit_tests(events place_event_trigger_test.cpp place_event_detector_test.cpp)

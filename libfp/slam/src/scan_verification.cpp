@@ -67,6 +67,7 @@ std::optional<ScanAlignment> ScanVerifier::AlignWithinDrift(const ScanCheckQuery
   std::optional<ScanAlignment> best;
   for (const Pose2D& seed : seeds) {
     const ScanAlignment a = aligner_.Align(*node_scans_[s], scan, seed);
+    ++alignments_;
     // ICP may slide far from its start (along a corridor, or into a turned fit of sparse
     // points); a fit the odometry cannot have drifted to is not this place.
     const bool plausible =
@@ -139,6 +140,7 @@ ScanVerifications ScanVerifier::Verify(const ScanCheckQuery& q, const std::vecto
       for (int h = 0; h < kGlobalHeadings; ++h) {
         const ScanAlignment b = aligner_.Align(*node_scans_[s], scan,
                                                Pose2D{0.0, 0.0, 2.0 * M_PI * h / kGlobalHeadings});
+        ++alignments_;
         if (h == 0 || b.overlap > a.overlap) a = b;
       }
     }

@@ -56,6 +56,7 @@ TopoSlam::TopoSlam(TopoSlamOptions options, TopoMap initial)
     // Anywhere on the map: all of the uniform belief is pooled (nothing to track yet).
     belief_.assign(map_.size(), 0.0);
     pooled_ = 1.0;
+    maybe_lost_ = true;
   }
 }
 
@@ -99,13 +100,16 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
     return out;
   }
   // A robot sure of its place at the previous event is near the nodes its motion reaches; so is
-  // one unsure between nodes that explained that event well (little of the belief pooled).
-  // Otherwise (global localization, a kidnapping) it may be anywhere: the whole map's top_k.
+  // one unsure between nodes that explained that event at least as well as an average place
+  // (the pool did not gain mass). Otherwise (global localization, a kidnapping) it may be
+  // anywhere: the whole map's top_k.
   const bool sure_just_before = last_node_ >= 0 && last_node_event_ == out.event - 1;
   const LocalizationOptions& lo = options_.localization;
-  const bool lost = !sure_just_before && pooled_ >= lo.search.lost_pooled_mass;
+  const bool lost = !sure_just_before && maybe_lost_;
+  maybe_lost_ = false;
   const Localization loc = Localize(e, last_world, lost);
   if (lost && lo.search.align_nodes == NodeAlignment::kPlausible) ++map_searches_;
+  searched_nodes_ += loc.searched_nodes;
   fingerprint_alignments_ += static_cast<std::uint64_t>(
       std::count(loc.aligned.begin(), loc.aligned.end(), static_cast<char>(1)));
   frame_.Reframe(map_, loc.alignments, e.odometry);
@@ -138,7 +142,13 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
                             .Cost(static_cast<std::size_t>(best),
                                   nodes_by_fingerprint_.PrepareQuery(e.fingerprint))
                             .cost;
-  if (lo.search.align_nodes == NodeAlignment::kPlausible) PoolUnlikelyNodes(loc.aligned);
+  if (lo.search.align_nodes == NodeAlignment::kPlausible) {
+    PoolUnlikelyNodes(loc.aligned);
+    // The nodes tracked explained this event worse than an average place when the pool (the
+    // nodes not aligned, which take the average's likelihood) holds more of the posterior than
+    // it held of the prior.
+    maybe_lost_ = pooled_ >= lo.search.lost_pooled_mass && pooled_ > loc.untracked_prior;
+  }
   // Sure of a node: the belief's entropy is low and its mass is on that node, not on "a place
   // not in the map" (which, with mapping off, the robot may be sure of too).
   const bool sure = loc.entropy < lo.gate.entropy_threshold &&
@@ -242,6 +252,12 @@ TopoSlam::Localization TopoSlam::Localize(const PlaceEvent& e,
     if (!loc.aligned[s]) log_likelihood[s] = log_likelihood[n];
   }
   loc.alignments = scans_.Verify(ScanQuery(e), prior, loc.aligned, log_likelihood);
+  double prior_nodes = 0.0, prior_untracked = 0.0;
+  for (std::size_t s = 0; s < n; ++s) {
+    prior_nodes += prior[s];
+    if (!loc.aligned[s]) prior_untracked += prior[s];
+  }
+  loc.untracked_prior = prior_nodes > 0.0 ? prior_untracked / prior_nodes : 0.0;
   loc.nodes = UpdateBelief(prior, log_likelihood);
   loc.entropy = Entropy(loc.nodes);
   loc.new_place = loc.nodes[n];
@@ -264,10 +280,12 @@ void TopoSlam::AlignLowestCosts(const MapQuery& query, Localization& loc) const 
   for (std::size_t s = 0; s < loc.aligned.size(); ++s) {
     if (loc.aligned[s]) known.push_back({s, loc.costs[s], loc.rotations[s]});
   }
-  for (const MapMatch& m : nodes_by_fingerprint_.TopK(query, k, known).matches) {
+  const TopKResult top = nodes_by_fingerprint_.TopK(query, k, known);
+  for (const MapMatch& m : top.matches) {
     loc.aligned[m.index] = 1;
     loc.costs[m.index] = m.cost;
   }
+  loc.searched_nodes = top.stats.nodes;
 }
 
 void TopoSlam::PoolUnlikelyNodes(const std::vector<char>& aligned) {

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
@@ -79,6 +80,8 @@ class ScanVerifier {
   void Reserve(std::size_t nodes) { node_scans_.reserve(nodes); }
   /// Whether node `s` has a scan to check against.
   bool HasScan(std::size_t s) const { return !node_scans_[s]->empty(); }
+  /// ICP alignments run so far (each start of each check counts one).
+  std::uint64_t alignments() const { return alignments_; }
 
   /// The nodes with scans whose poses are comparable with the odometry's (ids from
   /// `first_comparable_node`), at most `count`, nearest `robot` first.
@@ -112,6 +115,7 @@ class ScanVerifier {
   MotionModelOptions motion_;
   ScanAligner aligner_;
   std::vector<std::unique_ptr<PreparedScan>> node_scans_;  ///< per node, ready to align
+  mutable std::uint64_t alignments_ = 0;
 };
 
 }  // namespace fp

@@ -99,6 +99,11 @@ class TopoSlam {
   /// Events that searched the whole map for its top_k (align_nodes = plausible: the robot may
   /// have been lost).
   std::uint64_t map_searches() const { return map_searches_; }
+  /// Nodes the whole-map searches looked at so far, by their bounds or exactly: the searches'
+  /// work, which grows with the map.
+  std::uint64_t searched_nodes() const { return searched_nodes_; }
+  /// ICP alignments of the event's scan against the nodes' so far (the scan check's work).
+  std::uint64_t scan_alignments() const { return scans_.alignments(); }
 
  private:
   /// The POMDP step of one event: the posterior over the nodes and over "a place not in the
@@ -111,6 +116,10 @@ class TopoSlam {
     std::vector<int> rotations;  ///< their best rotations
     std::vector<char> aligned;   ///< whether each node's fingerprint was aligned exactly
     ScanVerifications alignments;
+    /// The share of the prior over the nodes that the nodes not aligned held.
+    double untracked_prior = 0.0;
+    /// Nodes a search of the whole map looked at (bounds or exact costs; 0 without a search).
+    std::size_t searched_nodes = 0;
   };
   /// `search_all`: also align the top_k nodes of lowest cost (align_nodes = plausible): the
   /// robot may be lost.
@@ -157,10 +166,13 @@ class TopoSlam {
   TopoMap map_;
   std::vector<double> belief_;
   double pooled_ = 0.0;  ///< belief mass no node holds (align_nodes = plausible), spread over all
+  /// The nodes tracked explained the last event worse than an average place (Process).
+  bool maybe_lost_ = false;
   int events_ = 0;
   int loop_closures_ = 0;
   std::uint64_t fingerprint_alignments_ = 0;
   std::uint64_t map_searches_ = 0;
+  std::uint64_t searched_nodes_ = 0;
   std::optional<Pose2D> last_odometry_;
   int last_node_ = -1;          ///< node of the previous event when the robot was sure of it
   int first_session_node_ = 0;  ///< nodes from here on were made in this session
