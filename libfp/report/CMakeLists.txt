@@ -3,7 +3,7 @@
 # and report, its pictures (map.png, entropy.png) and 3D scene, and fp-calibrate's report and
 # plot; the charts they draw on (OpenCV).
 fp_layer(report
-  SOURCES node_truth.cpp slam_evaluation.cpp mapped_ground_evaluation.cpp
+  SOURCES node_truth.cpp node_pose_error.cpp slam_evaluation.cpp mapped_ground_evaluation.cpp
           loop_closure_evaluation.cpp slam_report.cpp slam_plots.cpp map_drawing.cpp map_scene.cpp
           chart.cpp calibration_report.cpp
   DEPS fp_slam fp_calibration fp_opencv mrpt::opengl)

@@ -53,6 +53,7 @@ fp_unit_tests(slam
   topo_slam_test.cpp
   topo_slam_scans_test.cpp
   topo_slam_scale_test.cpp
+  pose_graph_test.cpp
   map_graph_test.cpp
 )
 fp_unit_tests(events place_event_trigger_test.cpp place_event_detector_test.cpp)
@@ -63,7 +64,7 @@ fp_unit_tests(evaluation recognition_protocol_test.cpp rankers_test.cpp recognit
 fp_unit_tests(calibration experience_test.cpp calibration_test.cpp discriminative_fit_test.cpp)
 target_compile_definitions(fp_calibration_tests PRIVATE
   FP_CALIBRATION_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/calibration/data")
-fp_unit_tests(report slam_report_test.cpp slam_evaluation_test.cpp loop_closure_evaluation_test.cpp
+fp_unit_tests(report node_pose_error_test.cpp slam_report_test.cpp slam_evaluation_test.cpp loop_closure_evaluation_test.cpp
   map_scene_test.cpp calibration_report_test.cpp)
 # Synthetic box worlds and the small_office demo world.
 fp_unit_tests(simulation

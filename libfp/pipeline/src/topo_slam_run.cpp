@@ -57,6 +57,7 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
   so.mapping = in.mapping;
   so.localization = cfg.localization;
   so.map_update = cfg.map_update;
+  so.relaxation = cfg.relaxation;
   so.matching = cfg.matching;
   TopoSlam slam(so, in.initial);
   PlaceEventSource places(cfg.PlaceEvents(), PlaceMode::kEvents);
@@ -114,6 +115,8 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
   s.loop_closures = slam.loop_closures();
   for (const auto& o : result.trace) s.map_writes += o.map_written ? 1 : 0;
   s.accuracy_radius = in.accuracy_radius;
+  s.relaxations = slam.relaxations();
+  s.node_pose_error = EvaluateNodePoses(result.map, slam.poses_as_made());
   s.evaluation = EvaluateSlam(result.map, result.trace, in.accuracy_radius,
                               cfg.localization.gate.entropy_threshold);
   s.timings = {{"read", t_read},
@@ -121,6 +124,7 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
                {"topology", places.topology_seconds()},
                {"extraction", places.extract_seconds()},
                {"localization", t_slam},
+               {"relaxation", slam.relaxation_seconds()},
                {"total", std::chrono::duration<double>(Clock::now() - start).count()}};
   return result;
 }

@@ -108,6 +108,14 @@ std::string FormatSlamReportJson(const TopoMap& map, const SlamRunSummary& s) {
     w.Key("places").Integer(s.evaluation->places);
     WriteLoopClosure(w, s.evaluation->loop_closure);
   }
+  w.Key("relaxations").Integer(s.relaxations);
+  if (s.node_pose_error) {
+    w.Key("node_pose_error").BeginObject();
+    w.Key("nodes").Integer(s.node_pose_error->nodes);
+    w.Key("rms_as_made_m").Number(s.node_pose_error->rms_as_made_m);
+    w.Key("rms_final_m").Number(s.node_pose_error->rms_final_m);
+    w.EndObject();
+  }
   w.Key("timing_s").BeginObject();
   for (const auto& [stage, seconds] : s.timings) w.Key(stage).Number(seconds);
   w.EndObject();
@@ -234,6 +242,14 @@ std::string FormatSlamReportText(const TopoMap& map, const SlamRunSummary& s) {
     out += line;
     out += LoopClosureText(e.loop_closure);
     out += MappedGroundText(e.mapped_ground);
+    if (s.node_pose_error) {
+      std::snprintf(line, sizeof(line),
+                    "  node poses against the truth (RMS after the best rigid fit, %d nodes): "
+                    "%.2f m as made, %.2f m in the final map (%d relaxations)\n",
+                    s.node_pose_error->nodes, s.node_pose_error->rms_as_made_m,
+                    s.node_pose_error->rms_final_m, s.relaxations);
+      out += line;
+    }
   } else {
     out += "  no ground truth: accuracy and purity not measured\n";
   }

@@ -24,8 +24,8 @@ bool OdometryFrame::Anchor(TopoMap& map, int node_id, const ScanVerification& at
   return true;
 }
 
-void OdometryFrame::Reframe(const TopoMap& map, const ScanVerifications& checked,
-                            const Pose2D& odometry) {
+std::optional<int> OdometryFrame::Reframe(const TopoMap& map, const ScanVerifications& checked,
+                                          const Pose2D& odometry) {
   // The best fit among the nodes checked whose poses are comparable with the odometry's.
   const ScanVerification* fit = nullptr;
   int fit_node = -1;
@@ -36,10 +36,10 @@ void OdometryFrame::Reframe(const TopoMap& map, const ScanVerifications& checked
       fit_node = static_cast<int>(v->first);
     }
   }
-  if (!fit || fit->alignment.overlap < options_.reframe_overlap) return;
+  if (!fit || fit->alignment.overlap < options_.reframe_overlap) return std::nullopt;
   // The robot stands at node ⊕ alignment.
-  const Pose2D robot = ComposePose(map.node(fit_node).pose, fit->alignment.pose);
-  map_from_odometry_ = ComposePose(robot, RelativePose(odometry, Pose2D{}));
+  Relocate(ComposePose(map.node(fit_node).pose, fit->alignment.pose), odometry);
+  return fit_node;
 }
 
 }  // namespace fp

@@ -1,6 +1,7 @@
 #include "fp/slam/topo_slam.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -49,6 +50,11 @@ TopoSlam::TopoSlam(TopoSlamOptions options, TopoMap initial)
     nodes_by_fingerprint_.Add(node.fingerprint.Unpack());
   }
   near_grid_.Reset(map_, frame_.FirstComparableNode());
+  for (const MapNode& node : map_.nodes()) poses_as_made_.push_back(node.pose);
+  if (options_.mapping && map_.empty() && options_.relaxation.relax) {
+    relaxation_.emplace(options_.relaxation);
+  }
+  options_.relaxation.Validate();
   options_.localization.Validate();
   options_.map_update.Validate();
   options_.matching.Validate();
@@ -82,6 +88,7 @@ int TopoSlam::CreateNode(const PlaceEvent& e) {
     node.truth_rooms.push_back(e.truth->room);
   }
   const int id = map_.AddNode(std::move(node));
+  poses_as_made_.push_back(map_.nodes().back().pose);
   near_grid_.Add(map_, id);  // this session's nodes always compare with the odometry
   return id;
 }
@@ -96,7 +103,10 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
   last_odometry_ = e.odometry;
   if (last_world) driven_ += std::hypot(e.odometry.x - last_world->x, e.odometry.y - last_world->y);
   if (map_.empty()) {
-    if (options_.mapping) StartMap(e, out);
+    if (options_.mapping) {
+      StartMap(e, out);
+      RecordForRelaxation(e, out, out.best_node, -1, std::nullopt, {});
+    }
     return out;
   }
   // A robot sure of its place at the previous event is near the nodes its motion reaches; so is
@@ -112,7 +122,7 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
   searched_nodes_ += loc.searched_nodes;
   fingerprint_alignments_ += static_cast<std::uint64_t>(
       std::count(loc.aligned.begin(), loc.aligned.end(), static_cast<char>(1)));
-  frame_.Reframe(map_, loc.alignments, e.odometry);
+  const std::optional<int> reframed_on = frame_.Reframe(map_, loc.alignments, e.odometry);
   const bool was_sure =
       last_node_ >= 0 && out.event - last_node_event_ <= lo.gate.max_unsure_events;
   const Pose2D from_last = was_sure ? RelativePose(last_node_odometry_, e.odometry) : Pose2D{};
@@ -120,6 +130,7 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
   if (options_.mapping && loc.new_place > *std::max_element(loc.nodes.begin(), loc.nodes.end())) {
     // No node matches well enough for this drive: a new place.
     AddPlace(e, was_sure, from_last, out);
+    RecordForRelaxation(e, out, out.best_node, -1, reframed_on, loc.alignments);
     return out;
   }
   // Off the map (localization only) or not: the belief over the known nodes.
@@ -157,6 +168,9 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
   if (sure) {
     RememberSure(best, out.event, e.odometry);
     AnchorOnNode(best, loc, e.odometry);
+  }
+  if (options_.mapping) {
+    RecordForRelaxation(e, out, -1, sure ? best : -1, reframed_on, loc.alignments);
   }
   return out;
 }
@@ -379,6 +393,33 @@ void TopoSlam::AnchorOnNode(int node, const Localization& loc, const Pose2D& odo
   if (!was_anchored) near_grid_.Reset(map_, frame_.FirstComparableNode());
   // The drift from here on is counted from this node's making (pomdp.h, drift_per_metre).
   driven_ = map_.node(node).driven_m;
+}
+
+void TopoSlam::RecordForRelaxation(const PlaceEvent& e, const EventOutcome& out, int made, int at,
+                                   std::optional<int> reframed_on,
+                                   const ScanVerifications& checked) {
+  if (!relaxation_) return;
+  relaxation_->AddEvent(e.odometry, frame_.MapPose(e.odometry));
+  if (made >= 0) relaxation_->NodeMadeAtLastEvent(made);
+  // Where the scans put the robot at node `s`, when they were checked and say it is there.
+  const auto scan_fit = [&](int s) -> std::optional<ScanAlignment> {
+    const auto v = checked.find(static_cast<std::size_t>(s));
+    if (v == checked.end() || !(v->second.evidence > 0.0)) return std::nullopt;
+    return v->second.alignment;
+  };
+  if (at >= 0) relaxation_->LastEventAtNode(at, scan_fit(at));
+  if (reframed_on && *reframed_on != at) {
+    relaxation_->LastEventAtNode(*reframed_on,
+                                 checked.at(static_cast<std::size_t>(*reframed_on)).alignment);
+  }
+  if (!out.loop_closure) return;
+  const auto start = std::chrono::steady_clock::now();
+  if (const std::optional<Pose2D> robot = relaxation_->Relax(map_)) {
+    frame_.Relocate(*robot, e.odometry);
+    near_grid_.Reset(map_, frame_.FirstComparableNode());
+  }
+  relaxation_seconds_ +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void TopoSlam::RememberSure(int node, int event, const Pose2D& odometry) {

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "fp/report/loop_closure_evaluation.h"
+#include "fp/report/node_pose_error.h"
+#include "fp/report/node_truth.h"
 #include "fp/report/slam_evaluation.h"
 #include "fp/slam/topo_slam.h"
 #include "fp/test/synthetic_scans.h"
@@ -73,8 +75,9 @@ std::vector<Pose2D> Tour(double step) {
 }
 
 // Events along `laps` laps of the tour, with odometry that turns 1 % too much and drives 3 % too
-// far: after a lap (52 m) it is metres off.
-std::vector<PlaceEvent> Drive(int laps, double t0, const Pose2D& odometry_start) {
+// far (`scale`, `turn`): after a lap (52 m) it is metres off.
+std::vector<PlaceEvent> Drive(int laps, double t0, const Pose2D& odometry_start,
+                              double scale = 1.03, double turn = 1.01) {
   const auto walls = Hall();
   const std::vector<Pose2D> tour = Tour(1.5);
   std::vector<PlaceEvent> events;
@@ -84,7 +87,7 @@ std::vector<PlaceEvent> Drive(int laps, double t0, const Pose2D& odometry_start)
     for (const Pose2D& truth : tour) {
       if (last) {
         Pose2D step = RelativePose(*last, truth);
-        step.x *= 1.03, step.y *= 1.03, step.phi *= 1.01;
+        step.x *= scale, step.y *= scale, step.phi *= turn;
         odometry = ComposePose(odometry, step);
       }
       last = truth;
@@ -124,6 +127,48 @@ TEST(TopoSlamScans, ClosesTheLoopByScansWhereFingerprintsTellNothing) {
   EXPECT_EQ(l.false_merges, 0);
   EXPECT_LE(run.map.size(), per_lap + per_lap / 5);  // the second lap makes (almost) no node
   EXPECT_GE(run.loop_closures, 1);
+}
+
+TEST(TopoSlamScans, ALoopThatClosesRelaxesTheNodesTowardsWhereTheyAre) {
+  // Two laps with an odometry that turns 4 % too much: the first lap's nodes are made metres off,
+  // where the drift put them; the loop closes early in the second, and relaxing the map moves
+  // them back.
+  const std::vector<PlaceEvent> events = Drive(2, 0.0, Pose2D{}, 1.03, 1.04);
+  const auto error = [&](bool relax, std::vector<Pose2D>* as_made, int* relaxations) {
+    TopoSlamOptions options;
+    options.relaxation.relax = relax;
+    TopoSlam slam(options);
+    std::vector<EventOutcome> trace;
+    for (const PlaceEvent& e : events) trace.push_back(slam.Process(e));
+    if (as_made) *as_made = slam.poses_as_made();
+    if (relaxations) *relaxations = slam.relaxations();
+    std::vector<Pose2D> poses;
+    std::vector<std::optional<Pose2D>> truth;
+    for (const MapNode& n : slam.map().nodes()) {
+      poses.push_back(n.pose);
+      truth.push_back(NodeTruthPosition(n));
+    }
+    return RigidRmsError(poses, truth).value_or(1e9);
+  };
+  std::vector<Pose2D> as_made;
+  int relaxations = 0;
+  const double relaxed = error(true, &as_made, &relaxations);
+  const double kept = error(false, nullptr, nullptr);
+  EXPECT_GE(relaxations, 1);
+  EXPECT_LT(relaxed, 0.75 * kept) << relaxed << " m against " << kept << " m";
+  EXPECT_LT(relaxed, 0.5);
+  // The poses as made are those of the map without relaxation.
+  {
+    TopoSlamOptions options;
+    options.relaxation.relax = false;
+    TopoSlam slam(options);
+    for (const PlaceEvent& e : events) slam.Process(e);
+    ASSERT_EQ(slam.poses_as_made().size(), slam.map().size());
+    for (std::size_t i = 0; i < slam.map().size(); ++i) {
+      EXPECT_EQ(slam.poses_as_made()[i], slam.map().nodes()[i].pose);
+    }
+  }
+  EXPECT_FALSE(as_made.empty());
 }
 
 // A place seen from `truth` with the odometry at `odometry`.

@@ -23,6 +23,7 @@
 #include "fp/sensors/place_topology.h"
 #include "fp/slam/fingerprint_update.h"
 #include "fp/slam/localization_options.h"
+#include "fp/slam/map_relaxation.h"
 
 namespace fp {
 
@@ -42,6 +43,7 @@ struct Config {
   ScanOdometryOptions scan_odometry;  ///< [scan_odometry]
   LocalizationOptions localization;   ///< [localization]
   MapUpdateOptions map_update;        ///< [mapping]
+  MapRelaxationOptions relaxation;    ///< [relaxation]
 
   /// The parts that the components take (each takes only its own options).
   PlaceExtractorOptions Extraction() const;
@@ -63,6 +65,7 @@ struct Config {
     visit(c.scan_odometry);
     visit(c.localization);
     visit(c.map_update);
+    visit(c.relaxation);
   }
 };
 

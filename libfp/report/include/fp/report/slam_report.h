@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "fp/report/node_pose_error.h"
 #include "fp/report/slam_evaluation.h"
 #include "fp/slam/topo_map.h"
 #include "fp/slam/topo_slam.h"
@@ -25,6 +26,9 @@ struct SlamRunSummary {
   int frames_with_scans = 0;   ///< of them, with a 2D laser scan
   int frames_with_images = 0;  ///< with a camera image
   std::optional<SlamEvaluation> evaluation;
+  /// The nodes' pose error against the truth (node_pose_error.h), with a truth.
+  std::optional<NodePoseError> node_pose_error;
+  int relaxations = 0;  ///< of the map, when loops closed (slam/map_relaxation.h)
   double accuracy_radius = 2.0;
   StageTimings timings;
 };

@@ -9,6 +9,8 @@
 // (first_anchor_overlap), and it moves the nodes this session made so far into the map's frame.
 #pragma once
 
+#include <optional>
+
 #include "fp/common/pose.h"
 #include "fp/slam/scan_verification.h"
 #include "fp/slam/topo_map.h"
@@ -51,7 +53,15 @@ class OdometryFrame {
   /// Where one of the `checked` nodes of comparable pose fits the event's scan almost exactly
   /// (reframe_overlap), the frame is re-anchored there (this session's nodes stay where they
   /// are; the robot need not be at that node's place, only see its walls).
-  void Reframe(const TopoMap& map, const ScanVerifications& checked, const Pose2D& odometry);
+  /// Returns the node it re-anchored on, if any.
+  std::optional<int> Reframe(const TopoMap& map, const ScanVerifications& checked,
+                             const Pose2D& odometry);
+
+  /// The robot stands at `robot` in the map's frame with odometry reading `odometry` (where a
+  /// relaxed map puts it, map_relaxation.h): the frame is re-anchored there.
+  void Relocate(const Pose2D& robot, const Pose2D& odometry) {
+    map_from_odometry_ = ComposePose(robot, RelativePose(odometry, Pose2D{}));
+  }
 
  private:
   AnchoringOptions options_;

@@ -44,6 +44,7 @@
 #include "fp/matching/map_matcher.h"
 #include "fp/slam/fingerprint_update.h"
 #include "fp/slam/localization_options.h"
+#include "fp/slam/map_relaxation.h"
 #include "fp/slam/node_grid.h"
 #include "fp/slam/odometry_frame.h"
 #include "fp/slam/pomdp.h"
@@ -57,6 +58,7 @@ struct TopoSlamOptions {
   LocalizationOptions localization;
   MapUpdateOptions map_update;
   CostOptions matching;
+  MapRelaxationOptions relaxation;
 };
 
 /// One line of the trace.
@@ -104,6 +106,11 @@ class TopoSlam {
   std::uint64_t searched_nodes() const { return searched_nodes_; }
   /// ICP alignments of the event's scan against the nodes' so far (the scan check's work).
   std::uint64_t scan_alignments() const { return scans_.alignments(); }
+  /// Each node's pose when it was made (the map's poses before any relaxation moved them).
+  const std::vector<Pose2D>& poses_as_made() const { return poses_as_made_; }
+  /// Relaxations of the map (map_relaxation.h) so far, and the seconds they took.
+  int relaxations() const { return relaxation_ ? relaxation_->relaxations() : 0; }
+  double relaxation_seconds() const { return relaxation_seconds_; }
 
  private:
   /// The POMDP step of one event: the posterior over the nodes and over "a place not in the
@@ -153,6 +160,11 @@ class TopoSlam {
   // The robot is sure it is at `node`: where the node's scan fit puts it, the odometry's frame
   // is re-anchored (odometry_frame.h) and the drift is counted from the node's making.
   void AnchorOnNode(int node, const Localization& loc, const Pose2D& odometry);
+  // The event's vertex and edges in the pose graph (map_relaxation.h): made node `made`, or at
+  // node `at` (sure of it) and `reframed_on` (its scan fits almost exactly); a loop closed:
+  // the map is relaxed and the odometry's frame re-anchored where it puts the robot.
+  void RecordForRelaxation(const PlaceEvent& event, const EventOutcome& out, int made, int at,
+                           std::optional<int> reframed_on, const ScanVerifications& checked);
 
   TopoSlamOptions options_;
   GlobalAlignment matcher_;  ///< paths for the map update
@@ -177,8 +189,12 @@ class TopoSlam {
   int last_node_ = -1;          ///< node of the previous event when the robot was sure of it
   int first_session_node_ = 0;  ///< nodes from here on were made in this session
   OdometryFrame frame_;         ///< where the odometry lies in the map's frame
-  int last_node_event_ = -1;    ///< the event at which the robot was last sure (of last_node_)
-  Pose2D last_node_odometry_;   ///< and its odometry then
+  /// The pose graph of this session's events (a map begun in this session, mapping on).
+  std::optional<MapRelaxation> relaxation_;
+  double relaxation_seconds_ = 0.0;
+  std::vector<Pose2D> poses_as_made_;
+  int last_node_event_ = -1;   ///< the event at which the robot was last sure (of last_node_)
+  Pose2D last_node_odometry_;  ///< and its odometry then
 };
 
 }  // namespace fp
