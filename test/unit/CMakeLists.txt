@@ -54,6 +54,7 @@ fp_unit_tests(slam
   topo_slam_scans_test.cpp
   topo_slam_scale_test.cpp
   pose_graph_test.cpp
+  scan_verification_test.cpp
   map_graph_test.cpp
 )
 fp_unit_tests(events place_event_trigger_test.cpp place_event_detector_test.cpp)

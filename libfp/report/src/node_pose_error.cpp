@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include "fp/report/node_truth.h"
-
 namespace fp {
 
 std::optional<double> RigidRmsError(const std::vector<Pose2D>& estimated,
@@ -45,7 +43,8 @@ std::optional<NodePoseError> EvaluateNodePoses(const TopoMap& map,
   std::vector<std::optional<Pose2D>> truth;
   for (const MapNode& node : map.nodes()) {
     final_poses.push_back(node.pose);
-    truth.push_back(NodeTruthPosition(node));
+    truth.push_back(node.truth_poses.empty() ? std::nullopt
+                                             : std::optional<Pose2D>(node.truth_poses.front()));
   }
   const std::optional<double> after = RigidRmsError(final_poses, truth);
   const std::optional<double> before = RigidRmsError(as_made, truth);

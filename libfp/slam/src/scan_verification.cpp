@@ -116,8 +116,13 @@ ScanVerifications ScanVerifier::Verify(const ScanCheckQuery& q, const std::vecto
   take_best(by_both, k - (k + 1) / 2);
   // A node not verified (or whose fit the odometry rules out) counts as the worst a scan can
   // say, "not here"; one without a scan (no lasers) is left out.
+  // That holds for the nodes whose poses compare with the odometry's: the nearest of them are
+  // always checked, so one left out lies away from where the odometry puts the robot. A node of
+  // a loaded map not yet anchored on is not placed by the odometry at all: unchecked, nothing is
+  // known of it, and it is left neutral (as the new-place state is), so that a robot put down in
+  // the map does not rule out all but the few nodes it checked, nor find itself "off the map".
   std::vector<double> evidence(n, 0.0);
-  for (std::size_t s = 0; s < n; ++s) {
+  for (std::size_t s = static_cast<std::size_t>(q.first_comparable_node); s < n; ++s) {
     if (!node_scans_[s]->empty()) evidence[s] = kWorstScanEvidence;
   }
   const PreparedScan scan(*q.scan);

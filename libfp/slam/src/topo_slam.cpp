@@ -123,6 +123,7 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
   fingerprint_alignments_ += static_cast<std::uint64_t>(
       std::count(loc.aligned.begin(), loc.aligned.end(), static_cast<char>(1)));
   const std::optional<int> reframed_on = frame_.Reframe(map_, loc.alignments, e.odometry);
+  DropAnchorWhenContradicted(loc);
   const bool was_sure =
       last_node_ >= 0 && out.event - last_node_event_ <= lo.gate.max_unsure_events;
   const Pose2D from_last = was_sure ? RelativePose(last_node_odometry_, e.odometry) : Pose2D{};
@@ -393,6 +394,30 @@ void TopoSlam::AnchorOnNode(int node, const Localization& loc, const Pose2D& odo
   if (!was_anchored) near_grid_.Reset(map_, frame_.FirstComparableNode());
   // The drift from here on is counted from this node's making (pomdp.h, drift_per_metre).
   driven_ = map_.node(node).driven_m;
+}
+
+void TopoSlam::DropAnchorWhenContradicted(const Localization& loc) {
+  // Three events in a row: one or two may see what the map does not hold (people, a door).
+  constexpr int kContradictingEvents = 3;
+  const bool loaded_map_only =
+      first_session_node_ > 0 && map_.size() == static_cast<std::size_t>(first_session_node_);
+  if (!frame_.anchored() || !loaded_map_only) {
+    contradicted_events_ = 0;
+    return;
+  }
+  bool fits = false;
+  for (const auto& [s, v] : loc.alignments) fits = fits || v.evidence > 0.0;
+  const bool off_map = loc.new_place > *std::max_element(loc.nodes.begin(), loc.nodes.end());
+  contradicted_events_ = !fits && off_map ? contradicted_events_ + 1 : 0;
+  if (contradicted_events_ < kContradictingEvents) return;
+  frame_.Unanchor();
+  near_grid_.Reset(map_, frame_.FirstComparableNode());
+  // Lost: anywhere on the map, as at the start.
+  belief_.assign(map_.size(), 0.0);
+  pooled_ = 1.0;
+  maybe_lost_ = true;
+  last_node_ = -1;
+  contradicted_events_ = 0;
 }
 
 void TopoSlam::RecordForRelaxation(const PlaceEvent& e, const EventOutcome& out, int made, int at,

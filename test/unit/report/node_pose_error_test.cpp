@@ -41,7 +41,7 @@ TEST(NodePoseError, MeasuresTheMapAndThePosesAsMade) {
   for (int i = 0; i < 3; ++i) {
     MapNode n;
     n.pose = {2.0 * i, 0.0, 0.0};
-    n.truth_poses = {{2.0 * i, 0.0, 0.0}};
+    n.truth_poses = {{2.0 * i, 0.0, 0.0}, {2.0 * i + 1.0, 1.0, 0.0}};  // made, then merged
     map.AddNode(n);
     as_made.push_back({2.0 * i, i == 1 ? 0.3 : 0.0, 0.0});  // the middle one was made off
   }

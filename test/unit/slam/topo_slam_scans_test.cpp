@@ -8,7 +8,6 @@
 
 #include "fp/report/loop_closure_evaluation.h"
 #include "fp/report/node_pose_error.h"
-#include "fp/report/node_truth.h"
 #include "fp/report/slam_evaluation.h"
 #include "fp/slam/topo_slam.h"
 #include "fp/test/synthetic_scans.h"
@@ -142,13 +141,8 @@ TEST(TopoSlamScans, ALoopThatClosesRelaxesTheNodesTowardsWhereTheyAre) {
     for (const PlaceEvent& e : events) trace.push_back(slam.Process(e));
     if (as_made) *as_made = slam.poses_as_made();
     if (relaxations) *relaxations = slam.relaxations();
-    std::vector<Pose2D> poses;
-    std::vector<std::optional<Pose2D>> truth;
-    for (const MapNode& n : slam.map().nodes()) {
-      poses.push_back(n.pose);
-      truth.push_back(NodeTruthPosition(n));
-    }
-    return RigidRmsError(poses, truth).value_or(1e9);
+    const std::optional<NodePoseError> e = EvaluateNodePoses(slam.map(), slam.poses_as_made());
+    return e ? e->rms_final_m : 1e9;
   };
   std::vector<Pose2D> as_made;
   int relaxations = 0;
@@ -225,6 +219,34 @@ TEST(TopoSlamScans, LocalizesGloballyOnTheMapFromAnotherOdometryFrame) {
   ASSERT_TRUE(g.accuracy_after_convergence.has_value());
   EXPECT_GE(*g.accuracy_after_convergence, 0.9)
       << g.correct_after_convergence << " of " << g.events_after_convergence;
+}
+
+TEST(TopoSlamScans, ARobotCarriedOffDropsItsAnchorAndFindsItselfAgain) {
+  const MappingRun mapped = Mapping(TopoSlamOptions(), Drive(1, 0.0, Pose2D{}));
+  TopoSlamOptions localization;
+  localization.mapping = false;
+  TopoSlam robot(localization, mapped.map);
+  const std::vector<PlaceEvent> lap = Drive(1, 100.0, Pose2D{-40.0, 17.0, 2.0});
+  const std::size_t half = lap.size() / 2;
+  // The first half of a lap: the robot finds itself and anchors on the map.
+  for (std::size_t i = 0; i < half; ++i) robot.Process(lap[i]);
+  // Then it is carried to the start of the lap while its odometry goes on as if it drove on:
+  // where the anchor puts it, the map's walls are not the ones it sees.
+  std::vector<EventOutcome> after;
+  for (std::size_t i = 0; i < half; ++i) {
+    PlaceEvent e = lap[i];
+    e.timestamp = 200.0 + static_cast<double>(i);
+    e.odometry = ComposePose(lap[half].odometry, RelativePose(lap[0].odometry, lap[i].odometry));
+    after.push_back(robot.Process(e));
+  }
+  const auto ev =
+      EvaluateSlam(robot.map(), after, 2.5, localization.localization.gate.entropy_threshold);
+  ASSERT_TRUE(ev.has_value());
+  const MappedGroundEvaluation& g = ev->mapped_ground;
+  ASSERT_TRUE(g.events_to_converge.has_value()) << "never right again";
+  EXPECT_LE(*g.events_to_converge, 10);
+  ASSERT_TRUE(g.accuracy_after_convergence.has_value());
+  EXPECT_GE(*g.accuracy_after_convergence, 0.8);
 }
 
 TEST(TopoSlamScans, OnALoadedMapTheNodeNearestWhereAFitPutsTheRobotGetsItsEvidence) {

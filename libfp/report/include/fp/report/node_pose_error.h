@@ -1,5 +1,6 @@
-// How far the map's node poses are from the truth: the RMS distance between each node's
-// position and its true position (node_truth.h) after the best rigid alignment of the two
+// How far the map's node poses are from the truth: the RMS distance between each node's pose
+// and where the robot truly stood when it made the node (the first of MapNode::truth_poses: a
+// node's pose is the robot's pose at its making), after the best rigid alignment of the two
 // (rotation and translation, no scale: Umeyama's least-squares solution, Kabsch's in the plane),
 // since a map's frame is the first odometry's, not the truth's. Measured on the final poses and
 // on the poses the nodes were made at (TopoSlam::poses_as_made): what the relaxation of the map

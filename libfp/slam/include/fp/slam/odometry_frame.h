@@ -57,6 +57,11 @@ class OdometryFrame {
   std::optional<int> Reframe(const TopoMap& map, const ScanVerifications& checked,
                              const Pose2D& odometry);
 
+  /// The anchor onto a map of another session is dropped: its poses are not compared with the
+  /// odometry's again until the robot anchors anew (a wrong anchor, or a robot carried off).
+  /// Only while this session has made no node (they would be in the dropped frame).
+  void Unanchor() { anchored_ = false; }
+
   /// The robot stands at `robot` in the map's frame with odometry reading `odometry` (where a
   /// relaxed map puts it, map_relaxation.h): the frame is re-anchored there.
   void Relocate(const Pose2D& robot, const Pose2D& odometry) {
