@@ -123,7 +123,7 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
   fingerprint_alignments_ += static_cast<std::uint64_t>(
       std::count(loc.aligned.begin(), loc.aligned.end(), static_cast<char>(1)));
   const std::optional<int> reframed_on = frame_.Reframe(map_, loc.alignments, e.odometry);
-  DropAnchorWhenContradicted(loc);
+  DropAnchorWhenContradicted(e, loc);
   const bool was_sure =
       last_node_ >= 0 && out.event - last_node_event_ <= lo.gate.max_unsure_events;
   const Pose2D from_last = was_sure ? RelativePose(last_node_odometry_, e.odometry) : Pose2D{};
@@ -396,9 +396,12 @@ void TopoSlam::AnchorOnNode(int node, const Localization& loc, const Pose2D& odo
   driven_ = map_.node(node).driven_m;
 }
 
-void TopoSlam::DropAnchorWhenContradicted(const Localization& loc) {
+void TopoSlam::DropAnchorWhenContradicted(const PlaceEvent& e, const Localization& loc) {
   // Three events in a row: one or two may see what the map does not hold (people, a door).
   constexpr int kContradictingEvents = 3;
+  // Where the anchor puts the robot this near a node, the robot is on the map's ground: the
+  // node's walls should fit. Farther from every node it may just have left the mapped part.
+  constexpr double kOnMappedGround = 2.0;  // metres
   const bool loaded_map_only =
       first_session_node_ > 0 && map_.size() == static_cast<std::size_t>(first_session_node_);
   if (!frame_.anchored() || !loaded_map_only) {
@@ -408,7 +411,14 @@ void TopoSlam::DropAnchorWhenContradicted(const Localization& loc) {
   bool fits = false;
   for (const auto& [s, v] : loc.alignments) fits = fits || v.evidence > 0.0;
   const bool off_map = loc.new_place > *std::max_element(loc.nodes.begin(), loc.nodes.end());
-  contradicted_events_ = !fits && off_map ? contradicted_events_ + 1 : 0;
+  const Pose2D robot = frame_.MapPose(e.odometry);
+  std::vector<int> near;
+  near_grid_.Within(robot.x, robot.y, kOnMappedGround, near);
+  const bool on_mapped_ground = std::any_of(near.begin(), near.end(), [&](int s) {
+    const Pose2D& p = map_.node(s).pose;
+    return std::hypot(p.x - robot.x, p.y - robot.y) <= kOnMappedGround;
+  });
+  contradicted_events_ = !fits && off_map && on_mapped_ground ? contradicted_events_ + 1 : 0;
   if (contradicted_events_ < kContradictingEvents) return;
   frame_.Unanchor();
   near_grid_.Reset(map_, frame_.FirstComparableNode());

@@ -161,10 +161,10 @@ class TopoSlam {
   // is re-anchored (odometry_frame.h) and the drift is counted from the node's making.
   void AnchorOnNode(int node, const Localization& loc, const Pose2D& odometry);
   // On a map of another session, after anchoring and before this session made a node: where
-  // the anchor puts the robot, no checked node's scan fits and the robot believes itself off
-  // the map, event after event, so the anchor is wrong (or the robot was carried off): it is
-  // dropped and the robot is lost again (odometry_frame.h, Unanchor).
-  void DropAnchorWhenContradicted(const Localization& loc);
+  // the anchor puts the robot near a node, no checked node's scan fits and the robot believes
+  // itself off the map, event after event, so the anchor is wrong (or the robot was carried
+  // off): it is dropped and the robot is lost again (odometry_frame.h, Unanchor).
+  void DropAnchorWhenContradicted(const PlaceEvent& event, const Localization& loc);
   // The event's vertex and edges in the pose graph (map_relaxation.h): made node `made`, or at
   // node `at` (sure of it) and `reframed_on` (its scan fits almost exactly); a loop closed:
   // the map is relaxed and the odometry's frame re-anchored where it puts the robot.
