@@ -400,12 +400,15 @@ void TopoSlam::DropAnchorWhenContradicted(const PlaceEvent& e, const Localizatio
   // Three events in a row: one or two may see what the map does not hold (people, a door).
   constexpr int kContradictingEvents = 3;
   // Where the anchor puts the robot this near a node, the robot is on the map's ground: the
-  // node's walls should fit. Farther from every node it may just have left the mapped part.
+  // node's walls should fit. Farther from every node it may just have left the mapped part, so
+  // it takes longer for the anchor to be given up there.
   constexpr double kOnMappedGround = 2.0;  // metres
+  constexpr int kContradictingEventsOffTheMap = 10;
   const bool loaded_map_only =
       first_session_node_ > 0 && map_.size() == static_cast<std::size_t>(first_session_node_);
   if (!frame_.anchored() || !loaded_map_only) {
     contradicted_events_ = 0;
+    contradicted_on_ground_ = 0;
     return;
   }
   bool fits = false;
@@ -418,8 +421,17 @@ void TopoSlam::DropAnchorWhenContradicted(const PlaceEvent& e, const Localizatio
     const Pose2D& p = map_.node(s).pose;
     return std::hypot(p.x - robot.x, p.y - robot.y) <= kOnMappedGround;
   });
-  contradicted_events_ = !fits && off_map && on_mapped_ground ? contradicted_events_ + 1 : 0;
-  if (contradicted_events_ < kContradictingEvents) return;
+  if (fits || !off_map) {
+    contradicted_events_ = 0;
+    contradicted_on_ground_ = 0;
+    return;
+  }
+  ++contradicted_events_;
+  if (on_mapped_ground) ++contradicted_on_ground_;
+  if (contradicted_on_ground_ < kContradictingEvents &&
+      contradicted_events_ < kContradictingEventsOffTheMap) {
+    return;
+  }
   frame_.Unanchor();
   near_grid_.Reset(map_, frame_.FirstComparableNode());
   // Lost: anywhere on the map, as at the start.
@@ -428,6 +440,7 @@ void TopoSlam::DropAnchorWhenContradicted(const PlaceEvent& e, const Localizatio
   maybe_lost_ = true;
   last_node_ = -1;
   contradicted_events_ = 0;
+  contradicted_on_ground_ = 0;
 }
 
 void TopoSlam::RecordForRelaxation(const PlaceEvent& e, const EventOutcome& out, int made, int at,

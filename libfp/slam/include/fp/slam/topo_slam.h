@@ -160,10 +160,11 @@ class TopoSlam {
   // The robot is sure it is at `node`: where the node's scan fit puts it, the odometry's frame
   // is re-anchored (odometry_frame.h) and the drift is counted from the node's making.
   void AnchorOnNode(int node, const Localization& loc, const Pose2D& odometry);
-  // On a map of another session, after anchoring and before this session made a node: where
-  // the anchor puts the robot near a node, no checked node's scan fits and the robot believes
-  // itself off the map, event after event, so the anchor is wrong (or the robot was carried
-  // off): it is dropped and the robot is lost again (odometry_frame.h, Unanchor).
+  // On a map of another session, after anchoring and before this session made a node: no
+  // checked node's scan fits and the robot believes itself off the map, event after event (a
+  // few where the anchor puts it near a node, more elsewhere), so the anchor is wrong (or the
+  // robot was carried off): it is dropped and the robot is lost again (odometry_frame.h,
+  // Unanchor).
   void DropAnchorWhenContradicted(const PlaceEvent& event, const Localization& loc);
   // The event's vertex and edges in the pose graph (map_relaxation.h): made node `made`, or at
   // node `at` (sure of it) and `reframed_on` (its scan fits almost exactly); a loop closed:
@@ -191,10 +192,11 @@ class TopoSlam {
   std::uint64_t map_searches_ = 0;
   std::uint64_t searched_nodes_ = 0;
   std::optional<Pose2D> last_odometry_;
-  int last_node_ = -1;           ///< node of the previous event when the robot was sure of it
-  int first_session_node_ = 0;   ///< nodes from here on were made in this session
-  OdometryFrame frame_;          ///< where the odometry lies in the map's frame
-  int contradicted_events_ = 0;  ///< events in a row that contradicted the anchor
+  int last_node_ = -1;              ///< node of the previous event when the robot was sure of it
+  int first_session_node_ = 0;      ///< nodes from here on were made in this session
+  OdometryFrame frame_;             ///< where the odometry lies in the map's frame
+  int contradicted_events_ = 0;     ///< events in a row that contradicted the anchor
+  int contradicted_on_ground_ = 0;  ///< of them, where it put the robot near a node
   /// The pose graph of this session's events (a map begun in this session, mapping on).
   std::optional<MapRelaxation> relaxation_;
   double relaxation_seconds_ = 0.0;
