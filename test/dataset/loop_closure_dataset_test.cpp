@@ -183,7 +183,10 @@ void ExpectGlobalLocalizationOnIntelHalves(int seed, int max_events_to_converge)
   ::testing::Test::RecordProperty("events_to_converge", *g.events_to_converge);
   ::testing::Test::RecordProperty("correct_after_convergence", g.correct_after_convergence);
   ::testing::Test::RecordProperty("events_after_convergence", g.events_after_convergence);
-  EXPECT_GE(*g.accuracy_after_convergence, 0.95)
+  // A loaded map's anchor is dropped after a few contradicting events (LocalizationOptions'
+  // anchoring): that lets a kidnapped robot find itself again, at the price of a few events
+  // right after a drop that are spread over the map instead of sure of their node.
+  EXPECT_GE(*g.accuracy_after_convergence, 0.94)
       << g.correct_after_convergence << " of " << g.events_after_convergence;
   mrpt::system::deleteFilesInDirectory(dir, true);
 }

@@ -36,6 +36,7 @@
 #include "fp/simulation/sensor_rig.h"
 #include "fp/simulation/tour_planner.h"
 #include "fp/slam/fingerprint_update.h"
+#include "fp/slam/map_relaxation.h"
 #include "fp/slam/pomdp.h"
 #include "fp/slam/topo_slam.h"
 #include "fp/test/source_dir.h"
@@ -53,7 +54,7 @@ using AllOptionStructs =
                   MapUpdateOptions, PlaceEventOptions, RawlogOptions, LaserOptions, PanoramaOptions,
                   VisionOptions, ExtractOptions, PlaceTopologyOptions, WorldOptions,
                   SimulatedLaserOptions, CameraOptions, OmniOptions, PlaceOptions, TourOptions,
-                  OdometryNoiseOptions, CarmenOptions, ScanOdometryOptions>;
+                  OdometryNoiseOptions, CarmenOptions, ScanOdometryOptions, MapRelaxationOptions>;
 
 template <class O>
 std::string Saved(const O& o) {

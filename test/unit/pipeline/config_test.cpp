@@ -120,7 +120,7 @@ TEST(ExtractConfig, SampleIniListsTheDefaults) {
     // Sections fp-extract does not read are documented in topo-slam.ini and fp-match.ini.
     if (eq == std::string::npos || section == "[matching]" || section == "[topology]" ||
         section == "[events]" || section == "[scan_odometry]" || section == "[localization]" ||
-        section == "[mapping]") {
+        section == "[mapping]" || section == "[relaxation]") {
       continue;
     }
     std::string key = line.substr(0, eq);
