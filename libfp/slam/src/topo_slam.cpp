@@ -1,6 +1,7 @@
 #include "fp/slam/topo_slam.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -49,6 +50,11 @@ TopoSlam::TopoSlam(TopoSlamOptions options, TopoMap initial)
     nodes_by_fingerprint_.Add(node.fingerprint.Unpack());
   }
   near_grid_.Reset(map_, frame_.FirstComparableNode());
+  for (const MapNode& node : map_.nodes()) poses_as_made_.push_back(node.pose);
+  if (options_.mapping && map_.empty() && options_.relaxation.relax) {
+    relaxation_.emplace(options_.relaxation);
+  }
+  options_.relaxation.Validate();
   options_.localization.Validate();
   options_.map_update.Validate();
   options_.matching.Validate();
@@ -56,6 +62,7 @@ TopoSlam::TopoSlam(TopoSlamOptions options, TopoMap initial)
     // Anywhere on the map: all of the uniform belief is pooled (nothing to track yet).
     belief_.assign(map_.size(), 0.0);
     pooled_ = 1.0;
+    maybe_lost_ = true;
   }
 }
 
@@ -81,6 +88,7 @@ int TopoSlam::CreateNode(const PlaceEvent& e) {
     node.truth_rooms.push_back(e.truth->room);
   }
   const int id = map_.AddNode(std::move(node));
+  poses_as_made_.push_back(map_.nodes().back().pose);
   near_grid_.Add(map_, id);  // this session's nodes always compare with the odometry
   return id;
 }
@@ -95,20 +103,27 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
   last_odometry_ = e.odometry;
   if (last_world) driven_ += std::hypot(e.odometry.x - last_world->x, e.odometry.y - last_world->y);
   if (map_.empty()) {
-    if (options_.mapping) StartMap(e, out);
+    if (options_.mapping) {
+      StartMap(e, out);
+      RecordForRelaxation(e, out, out.best_node, -1, std::nullopt, {});
+    }
     return out;
   }
   // A robot sure of its place at the previous event is near the nodes its motion reaches; so is
-  // one unsure between nodes that explained that event well (little of the belief pooled).
-  // Otherwise (global localization, a kidnapping) it may be anywhere: the whole map's top_k.
+  // one unsure between nodes that explained that event at least as well as an average place
+  // (the pool did not gain mass). Otherwise (global localization, a kidnapping) it may be
+  // anywhere: the whole map's top_k.
   const bool sure_just_before = last_node_ >= 0 && last_node_event_ == out.event - 1;
   const LocalizationOptions& lo = options_.localization;
-  const bool lost = !sure_just_before && pooled_ >= lo.search.lost_pooled_mass;
+  const bool lost = !sure_just_before && maybe_lost_;
+  maybe_lost_ = false;
   const Localization loc = Localize(e, last_world, lost);
   if (lost && lo.search.align_nodes == NodeAlignment::kPlausible) ++map_searches_;
+  searched_nodes_ += loc.searched_nodes;
   fingerprint_alignments_ += static_cast<std::uint64_t>(
       std::count(loc.aligned.begin(), loc.aligned.end(), static_cast<char>(1)));
-  frame_.Reframe(map_, loc.alignments, e.odometry);
+  const std::optional<int> reframed_on = frame_.Reframe(map_, loc.alignments, e.odometry);
+  DropAnchorWhenContradicted(e, loc);
   const bool was_sure =
       last_node_ >= 0 && out.event - last_node_event_ <= lo.gate.max_unsure_events;
   const Pose2D from_last = was_sure ? RelativePose(last_node_odometry_, e.odometry) : Pose2D{};
@@ -116,6 +131,7 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
   if (options_.mapping && loc.new_place > *std::max_element(loc.nodes.begin(), loc.nodes.end())) {
     // No node matches well enough for this drive: a new place.
     AddPlace(e, was_sure, from_last, out);
+    RecordForRelaxation(e, out, out.best_node, -1, reframed_on, loc.alignments);
     return out;
   }
   // Off the map (localization only) or not: the belief over the known nodes.
@@ -138,7 +154,13 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
                             .Cost(static_cast<std::size_t>(best),
                                   nodes_by_fingerprint_.PrepareQuery(e.fingerprint))
                             .cost;
-  if (lo.search.align_nodes == NodeAlignment::kPlausible) PoolUnlikelyNodes(loc.aligned);
+  if (lo.search.align_nodes == NodeAlignment::kPlausible) {
+    PoolUnlikelyNodes(loc.aligned);
+    // The nodes tracked explained this event worse than an average place when the pool (the
+    // nodes not aligned, which take the average's likelihood) holds more of the posterior than
+    // it held of the prior.
+    maybe_lost_ = pooled_ >= lo.search.lost_pooled_mass && pooled_ > loc.untracked_prior;
+  }
   // Sure of a node: the belief's entropy is low and its mass is on that node, not on "a place
   // not in the map" (which, with mapping off, the robot may be sure of too).
   const bool sure = loc.entropy < lo.gate.entropy_threshold &&
@@ -147,6 +169,9 @@ EventOutcome TopoSlam::Process(const PlaceEvent& e) {
   if (sure) {
     RememberSure(best, out.event, e.odometry);
     AnchorOnNode(best, loc, e.odometry);
+  }
+  if (options_.mapping) {
+    RecordForRelaxation(e, out, -1, sure ? best : -1, reframed_on, loc.alignments);
   }
   return out;
 }
@@ -242,6 +267,12 @@ TopoSlam::Localization TopoSlam::Localize(const PlaceEvent& e,
     if (!loc.aligned[s]) log_likelihood[s] = log_likelihood[n];
   }
   loc.alignments = scans_.Verify(ScanQuery(e), prior, loc.aligned, log_likelihood);
+  double prior_nodes = 0.0, prior_untracked = 0.0;
+  for (std::size_t s = 0; s < n; ++s) {
+    prior_nodes += prior[s];
+    if (!loc.aligned[s]) prior_untracked += prior[s];
+  }
+  loc.untracked_prior = prior_nodes > 0.0 ? prior_untracked / prior_nodes : 0.0;
   loc.nodes = UpdateBelief(prior, log_likelihood);
   loc.entropy = Entropy(loc.nodes);
   loc.new_place = loc.nodes[n];
@@ -264,10 +295,12 @@ void TopoSlam::AlignLowestCosts(const MapQuery& query, Localization& loc) const 
   for (std::size_t s = 0; s < loc.aligned.size(); ++s) {
     if (loc.aligned[s]) known.push_back({s, loc.costs[s], loc.rotations[s]});
   }
-  for (const MapMatch& m : nodes_by_fingerprint_.TopK(query, k, known).matches) {
+  const TopKResult top = nodes_by_fingerprint_.TopK(query, k, known);
+  for (const MapMatch& m : top.matches) {
     loc.aligned[m.index] = 1;
     loc.costs[m.index] = m.cost;
   }
+  loc.searched_nodes = top.stats.nodes;
 }
 
 void TopoSlam::PoolUnlikelyNodes(const std::vector<char>& aligned) {
@@ -361,6 +394,80 @@ void TopoSlam::AnchorOnNode(int node, const Localization& loc, const Pose2D& odo
   if (!was_anchored) near_grid_.Reset(map_, frame_.FirstComparableNode());
   // The drift from here on is counted from this node's making (pomdp.h, drift_per_metre).
   driven_ = map_.node(node).driven_m;
+}
+
+void TopoSlam::DropAnchorWhenContradicted(const PlaceEvent& e, const Localization& loc) {
+  // Three events in a row: one or two may see what the map does not hold (people, a door).
+  constexpr int kContradictingEvents = 3;
+  // Where the anchor puts the robot this near a node, the robot is on the map's ground: the
+  // node's walls should fit. Farther from every node it may just have left the mapped part, so
+  // it takes longer for the anchor to be given up there.
+  constexpr double kOnMappedGround = 2.0;  // metres
+  constexpr int kContradictingEventsOffTheMap = 10;
+  const bool loaded_map_only =
+      first_session_node_ > 0 && map_.size() == static_cast<std::size_t>(first_session_node_);
+  if (!frame_.anchored() || !loaded_map_only) {
+    contradicted_events_ = 0;
+    contradicted_on_ground_ = 0;
+    return;
+  }
+  bool fits = false;
+  for (const auto& [s, v] : loc.alignments) fits = fits || v.evidence > 0.0;
+  const bool off_map = loc.new_place > *std::max_element(loc.nodes.begin(), loc.nodes.end());
+  const Pose2D robot = frame_.MapPose(e.odometry);
+  std::vector<int> near;
+  near_grid_.Within(robot.x, robot.y, kOnMappedGround, near);
+  const bool on_mapped_ground = std::any_of(near.begin(), near.end(), [&](int s) {
+    const Pose2D& p = map_.node(s).pose;
+    return std::hypot(p.x - robot.x, p.y - robot.y) <= kOnMappedGround;
+  });
+  if (fits || !off_map) {
+    contradicted_events_ = 0;
+    contradicted_on_ground_ = 0;
+    return;
+  }
+  ++contradicted_events_;
+  if (on_mapped_ground) ++contradicted_on_ground_;
+  if (contradicted_on_ground_ < kContradictingEvents &&
+      contradicted_events_ < kContradictingEventsOffTheMap) {
+    return;
+  }
+  frame_.Unanchor();
+  near_grid_.Reset(map_, frame_.FirstComparableNode());
+  // Lost: anywhere on the map, as at the start.
+  belief_.assign(map_.size(), 0.0);
+  pooled_ = 1.0;
+  maybe_lost_ = true;
+  last_node_ = -1;
+  contradicted_events_ = 0;
+  contradicted_on_ground_ = 0;
+}
+
+void TopoSlam::RecordForRelaxation(const PlaceEvent& e, const EventOutcome& out, int made, int at,
+                                   std::optional<int> reframed_on,
+                                   const ScanVerifications& checked) {
+  if (!relaxation_) return;
+  relaxation_->AddEvent(e.odometry, frame_.MapPose(e.odometry));
+  if (made >= 0) relaxation_->NodeMadeAtLastEvent(made);
+  // Where the scans put the robot at node `s`, when they were checked and say it is there.
+  const auto scan_fit = [&](int s) -> std::optional<ScanAlignment> {
+    const auto v = checked.find(static_cast<std::size_t>(s));
+    if (v == checked.end() || !(v->second.evidence > 0.0)) return std::nullopt;
+    return v->second.alignment;
+  };
+  if (at >= 0) relaxation_->LastEventAtNode(at, scan_fit(at));
+  if (reframed_on && *reframed_on != at) {
+    relaxation_->LastEventAtNode(*reframed_on,
+                                 checked.at(static_cast<std::size_t>(*reframed_on)).alignment);
+  }
+  if (!out.loop_closure) return;
+  const auto start = std::chrono::steady_clock::now();
+  if (const std::optional<Pose2D> robot = relaxation_->Relax(map_)) {
+    frame_.Relocate(*robot, e.odometry);
+    near_grid_.Reset(map_, frame_.FirstComparableNode());
+  }
+  relaxation_seconds_ +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void TopoSlam::RememberSure(int node, int event, const Pose2D& odometry) {

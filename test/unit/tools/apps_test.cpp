@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <cstdio>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -262,6 +263,186 @@ TEST(Tools, FpCalibrateWritesIntoTheCommentedDefaultsWithoutABase) {
   EXPECT_NE(ini.find("# base: the defaults"), std::string::npos) << ini;
   EXPECT_NE(ini.find("# Paper §3: u = min if value <= low_bound"), std::string::npos) << ini;
   EXPECT_NO_THROW(LoadConfig(out));
+}
+
+// Four drawn photos of two places (posts on a grey wall, the second place's posts elsewhere and
+// its walls tinted), each place's second photo turned by a quarter: their list, fingerprints and
+// descriptors as fp-extract --images --descriptors writes them.
+struct DrawnPhotos {
+  std::string dir, list, fp, desc;
+};
+DrawnPhotos DrawPhotos(const std::string& name) {
+  DrawnPhotos d;
+  d.dir = test::TempPath(name);
+  mrpt::system::createDirectory(d.dir);
+  std::string csv;
+  for (int place = 0; place < 2; ++place) {
+    cv::Mat photo(512, 1024, CV_8UC3,
+                  place == 0 ? cv::Scalar(170, 170, 170) : cv::Scalar(150, 170, 200));
+    for (const int x : place == 0 ? std::vector<int>{100, 300, 700} : std::vector<int>{200, 500}) {
+      photo(cv::Rect(x, 0, 30, 512)).setTo(cv::Scalar(40, 40, 40));
+    }
+    photo(cv::Rect(600, 300, 100, 212)).setTo(cv::Scalar(30, 90, 160));
+    for (int turn = 0; turn < 2; ++turn) {
+      // A new matrix: hconcat into one that shares the photo's pixels would overlap them.
+      cv::Mat turned;
+      if (turn == 1) {
+        cv::hconcat(photo.colRange(256, 1024), photo.colRange(0, 256), turned);
+      } else {
+        turned = photo;
+      }
+      const std::string file = "p" + std::to_string(place) + std::to_string(turn) + ".png";
+      EXPECT_TRUE(cv::imwrite(d.dir + "/" + file, turned));
+      csv += file + ",place" + std::to_string(place) + "\n";
+    }
+  }
+  d.list = d.dir + "/list.csv";
+  d.fp = d.dir + "/photos.fp";
+  d.desc = d.dir + "/photos.desc";
+  std::ofstream(d.list) << csv;
+  const Outcome o =
+      Launch(*MakeFpExtractApp(), {"--images", d.list, "-o", d.fp, "--descriptors", d.desc});
+  EXPECT_EQ(o.status, kExitOk) << o.err;
+  return d;
+}
+
+// fp-calibrate --images: the colour weight fitted on the photos, written into the photos' profile
+// (so that the same file serves fp-extract, fp-eval and fp-match) under a header, and its report;
+// a drive's options are refused, and so is a list in which no place has two photos.
+TEST(Tools, FpCalibrateImagesFitsTheColourWeightIntoThePhotosProfile) {
+  const DrawnPhotos photos = DrawPhotos("calibrate_photos");
+  const std::string out = photos.dir + "/fit.ini";
+  const std::string json = photos.dir + "/fit.json";
+  testing::internal::CaptureStdout();
+  const Outcome o =
+      Launch(*MakeFpCalibrateApp(), {"--images", photos.list, "-o", out, "--json", json});
+  const std::string text = testing::internal::GetCapturedStdout();
+  ASSERT_EQ(o.status, kExitOk) << o.err;
+  EXPECT_NE(text.find("colour weight of the recommended recogniser"), std::string::npos) << text;
+  const std::string ini = ReadWholeFile(out);
+  EXPECT_EQ(ini.rfind("# fp-calibrate, ", 0), 0u) << ini;
+  EXPECT_NE(ini.find("# fitted: [matching] colour_weight"), std::string::npos) << ini;
+  EXPECT_NE(ini.find("\nband_layers = 5\n"), std::string::npos) << "the profile's keys: " << ini;
+  const Config fitted = LoadConfigOver(out, PhotosProfile());
+  EXPECT_EQ(FormatConfig(LoadConfigOver(out, Config())), FormatConfig(fitted))
+      << "the file holds the profile";
+  const std::string report = ReadWholeFile(json);
+  char after[64];
+  std::snprintf(after, sizeof(after), "\"after\": %g", fitted.matching.colour_weight);
+  EXPECT_NE(report.find(after), std::string::npos) << after << "\n" << report;
+  EXPECT_NE(report.find("\"queries\": 4"), std::string::npos) << report;
+  EXPECT_NE(report.find("\"cross_validated\""), std::string::npos) << report;
+
+  const Outcome drive_option =
+      Launch(*MakeFpCalibrateApp(), {"--images", photos.list, "-o", out, "--fit", "recognition"});
+  EXPECT_EQ(drive_option.status, kExitFailure);
+  EXPECT_NE(drive_option.err.find("--fit: only for a drive's fits"), std::string::npos)
+      << drive_option.err;
+  const std::string single = photos.dir + "/single.csv";
+  std::ofstream(single) << "p00.png,one\np10.png,two\n";
+  const Outcome nothing = Launch(*MakeFpCalibrateApp(), {"--images", single, "-o", out});
+  EXPECT_EQ(nothing.status, kExitFailure);
+  EXPECT_NE(nothing.err.find(single + ": no place (label) has two entries"), std::string::npos)
+      << nothing.err;
+  EXPECT_EQ(Launch(*MakeFpCalibrateApp(), {"--images", single, "-i", "x.fp", "-o", out}).status,
+            kExitUsage);
+
+  // The same fit on fingerprints already extracted, into the commented defaults.
+  testing::internal::CaptureStdout();
+  const Outcome extracted = Launch(*MakeFpCalibrateApp(), {"-i", photos.fp, "--descriptors",
+                                                           photos.desc, "-o", out, "--json", json});
+  testing::internal::GetCapturedStdout();
+  ASSERT_EQ(extracted.status, kExitOk) << extracted.err;
+  const std::string from_fp = ReadWholeFile(out);
+  EXPECT_NE(from_fp.find("# base: the defaults"), std::string::npos) << from_fp;
+  EXPECT_NE(from_fp.find("\ncolour_weight = "), std::string::npos) << from_fp;
+  EXPECT_EQ(LoadConfig(out).matching.colour_weight, fitted.matching.colour_weight)
+      << "the same photos, the same weight";
+  const Outcome rawlog =
+      Launch(*MakeFpCalibrateApp(), {"-i", "tour.rawlog", "--descriptors", photos.desc, "-o", out});
+  EXPECT_EQ(rawlog.status, kExitFailure);
+  EXPECT_NE(rawlog.err.find("--descriptors: only with a fingerprint file"), std::string::npos)
+      << rawlog.err;
+}
+
+// fp-eval names the row to trust: the fused row with a camera's colour histograms and a colour
+// weight, the matcher with uncertainty otherwise; --per-query lists that row query by query.
+TEST(Tools, FpEvalNamesTheRecommendedRow) {
+  const DrawnPhotos photos = DrawPhotos("eval_photos");
+  const std::string json = photos.dir + "/eval.json";
+  const auto eval = [&](std::vector<std::string> more) {
+    std::vector<std::string> args{"-i", photos.fp, "--protocol", "leave-one-out", "--json", json};
+    args.insert(args.end(), more.begin(), more.end());
+    testing::internal::CaptureStdout();
+    const Outcome o = Launch(*MakeFpEvalApp(), args);
+    const std::string out = testing::internal::GetCapturedStdout();
+    EXPECT_EQ(o.status, kExitOk) << o.err;
+    return out;
+  };
+  const std::string fused = eval({"--descriptors", photos.desc, "--per-query"});
+  EXPECT_NE(fused.find("recommended: global_alignment_uncertainty_colour (the fingerprint fused "
+                       "with the colour histogram, colour weight 0.3 from [matching] "
+                       "colour_weight, unfitted"),
+            std::string::npos)
+      << fused;
+  // The headline row: the first of the table.
+  EXPECT_NE(fused.find("heading err\nglobal_alignment_uncertainty_colour "), std::string::npos)
+      << fused;
+  EXPECT_NE(fused.find("per query, global_alignment_uncertainty_colour:"), std::string::npos)
+      << fused;
+  EXPECT_NE(fused.find("place1  "), std::string::npos) << fused;
+  const std::string report = ReadWholeFile(json);
+  EXPECT_NE(report.find("\"recommended\": \"global_alignment_uncertainty_colour\""),
+            std::string::npos)
+      << report;
+  EXPECT_NE(report.find("\"per_query\""), std::string::npos) << report;
+  const std::string zero = photos.dir + "/zero.ini";
+  std::ofstream(zero) << "[matching]\ncolour_weight = 0\n";
+  const std::string alone = eval({"--descriptors", photos.desc, "-c", zero});
+  EXPECT_NE(alone.find("recommended: global_alignment_uncertainty (colour weight 0 from "
+                       "[matching] colour_weight of " +
+                       zero + ": the fingerprint alone)"),
+            std::string::npos)
+      << alone;
+  EXPECT_EQ(alone.find("global_alignment_uncertainty_colour"), std::string::npos) << alone;
+  EXPECT_NE(ReadWholeFile(json).find("\"recommended\": \"global_alignment_uncertainty\""),
+            std::string::npos);
+  const std::string other = eval({"-m", "min_energy"});
+  EXPECT_NE(other.find("recommended: global_alignment_uncertainty, not run"), std::string::npos)
+      << other;
+  EXPECT_NE(ReadWholeFile(json).find("\"recommended\": null"), std::string::npos);
+}
+
+// fp-match ranks photos by the recommended recogniser when given their descriptors, and says
+// what it lacks when not; the fused ranking can also be asked for by name, never without colour.
+TEST(Tools, FpMatchRanksPhotosByTheRecommendedRecogniser) {
+  const DrawnPhotos photos = DrawPhotos("match_photos");
+  std::string notes;  // what the tool said on stderr besides an error
+  const auto match = [&](std::vector<std::string> more, Outcome* outcome) {
+    std::vector<std::string> args{"-r", photos.fp, "-q", photos.fp, "-k", "2"};
+    args.insert(args.end(), more.begin(), more.end());
+    testing::internal::CaptureStdout();
+    testing::internal::CaptureStderr();
+    *outcome = Launch(*MakeFpMatchApp(), args);
+    notes = testing::internal::GetCapturedStderr();
+    return testing::internal::GetCapturedStdout();
+  };
+  Outcome o{};
+  const std::string fused = match({"--descriptors", photos.desc}, &o);
+  EXPECT_EQ(o.status, kExitOk) << o.err;
+  EXPECT_NE(fused.find("), global_alignment_uncertainty_colour:"), std::string::npos) << fused;
+  EXPECT_EQ(fused.find("), global_alignment_uncertainty:"), std::string::npos) << fused;
+  const std::string alone = match({}, &o);
+  EXPECT_EQ(o.status, kExitOk) << o.err;
+  EXPECT_NE(alone.find("), global_alignment_uncertainty:"), std::string::npos) << alone;
+  EXPECT_NE(notes.find("given by --descriptors"), std::string::npos) << notes;
+  match({"-m", "global_alignment_uncertainty_colour"}, &o);
+  EXPECT_EQ(o.status, kExitFailure);
+  EXPECT_NE(o.err.find("needs the colour histograms"), std::string::npos) << o.err;
+  match({"-m", "global_alignment_uncertanity"}, &o);
+  EXPECT_EQ(o.status, kExitFailure);
+  EXPECT_NE(o.err.find("unknown matcher 'global_alignment_uncertanity'"), std::string::npos)
+      << o.err;
 }
 
 }  // namespace
