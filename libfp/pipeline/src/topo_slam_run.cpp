@@ -57,6 +57,7 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
   so.mapping = in.mapping;
   so.localization = cfg.localization;
   so.map_update = cfg.map_update;
+  so.relaxation = cfg.relaxation;
   so.matching = cfg.matching;
   TopoSlam slam(so, in.initial);
   PlaceEventSource places(cfg.PlaceEvents(), PlaceMode::kEvents);
@@ -106,6 +107,8 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
   }
 
   reader.CheckSelectedLabelsSeen();
+  reader.CheckSensorsSeen();
+  if (truth) truth->CheckFrames(reader.frames(), in.rawlog);
   result.warnings = reader.warnings();
   if (odometry.wheels_still()) {
     result.warnings.push_back(in.rawlog +
@@ -113,18 +116,15 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
                               "is the scan matching's alone ([scan_odometry])");
   }
   SlamRunSummary& s = result.summary;
-  if (s.frames_with_scans == 0 && s.frames_with_images == 0) {
-    // Nothing describes a place: an empty map with exit 0 would look like a run.
-    throw Error(in.rawlog + ": none of its " + std::to_string(s.frames) +
-                " frames has a 2D laser scan (CObservation2DRangeScan) or a camera image "
-                "(CObservationImage): nothing to describe places with");
-  }
+  s.ranges_dropped = static_cast<long long>(reader.ranges_dropped());
   result.map = slam.map();
   s.input = in.rawlog;
   s.events = static_cast<int>(result.trace.size());
   s.loop_closures = slam.loop_closures();
   for (const auto& o : result.trace) s.map_writes += o.map_written ? 1 : 0;
   s.accuracy_radius = in.accuracy_radius;
+  s.relaxations = slam.relaxations();
+  s.node_pose_error = EvaluateNodePoses(result.map, slam.poses_as_made());
   s.evaluation = EvaluateSlam(result.map, result.trace, in.accuracy_radius,
                               cfg.localization.gate.entropy_threshold);
   s.timings = {{"read", t_read},
@@ -132,6 +132,7 @@ TopoSlamRunResult RunTopoSlam(const Config& cfg, const TopoSlamInputs& in,
                {"topology", places.topology_seconds()},
                {"extraction", places.extract_seconds()},
                {"localization", t_slam},
+               {"relaxation", slam.relaxation_seconds()},
                {"total", std::chrono::duration<double>(Clock::now() - start).count()}};
   return result;
 }

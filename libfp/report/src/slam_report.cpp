@@ -4,6 +4,7 @@
 #include <type_traits>
 
 #include "fp/common/json_writer.h"
+#include "fp/common/text_format.h"
 
 namespace fp {
 
@@ -11,23 +12,19 @@ std::string FormatTraceCsv(const std::vector<EventOutcome>& trace) {
   std::string out =
       "event,time,odom_x,odom_y,odom_phi,best_node,belief,entropy,cost,map_written,new_node,"
       "loop_closure,truth_x,truth_y,truth_phi,truth_room,new_place_belief\n";
-  char line[512];
   for (const EventOutcome& o : trace) {
-    std::snprintf(line, sizeof(line), "%d,%.6f,%.4f,%.4f,%.5f,%d,%.6g,%.6g,%.6g,%d,%d,%d", o.event,
-                  o.timestamp, o.odometry.x, o.odometry.y, o.odometry.phi, o.best_node,
-                  o.best_belief, o.entropy, o.best_cost, o.map_written ? 1 : 0, o.new_node ? 1 : 0,
-                  o.loop_closure ? 1 : 0);
-    out += line;
+    // Printf, not a fixed buffer: %f of a huge pose has hundreds of digits.
+    out += Printf("%d,%.6f,%.4f,%.4f,%.5f,%d,%.6g,%.6g,%.6g,%d,%d,%d", o.event, o.timestamp,
+                  o.odometry.x, o.odometry.y, o.odometry.phi, o.best_node, o.best_belief, o.entropy,
+                  o.best_cost, o.map_written ? 1 : 0, o.new_node ? 1 : 0, o.loop_closure ? 1 : 0);
     if (o.truth) {
-      std::snprintf(line, sizeof(line), ",%.4f,%.4f,%.5f,%d", o.truth->pose.x, o.truth->pose.y,
-                    o.truth->pose.phi, o.truth->room);
+      out += Printf(",%.4f,%.4f,%.5f,%d", o.truth->pose.x, o.truth->pose.y, o.truth->pose.phi,
+                    o.truth->room);
     } else {
-      std::snprintf(line, sizeof(line), ",,,,");
+      out += ",,,,";
     }
-    out += line;
     // Last, after the truth columns, so that every other column keeps its place.
-    std::snprintf(line, sizeof(line), ",%.6g\n", o.new_place_belief);
-    out += line;
+    out += Printf(",%.6g\n", o.new_place_belief);
   }
   return out;
 }
@@ -102,11 +99,20 @@ std::string FormatSlamReportJson(const TopoMap& map, const SlamRunSummary& s) {
   w.Key("frames").Integer(s.frames);
   w.Key("frames_with_scans").Integer(s.frames_with_scans);
   w.Key("frames_with_images").Integer(s.frames_with_images);
+  w.Key("ranges_dropped").Integer(s.ranges_dropped);
   if (s.evaluation) {
     WriteLocalization(w, *s.evaluation, s.accuracy_radius);
     w.Key("node_purity").Number(s.evaluation->node_purity);
     w.Key("places").Integer(s.evaluation->places);
     WriteLoopClosure(w, s.evaluation->loop_closure);
+  }
+  w.Key("relaxations").Integer(s.relaxations);
+  if (s.node_pose_error) {
+    w.Key("node_pose_error").BeginObject();
+    w.Key("nodes").Integer(s.node_pose_error->nodes);
+    w.Key("rms_as_made_m").Number(s.node_pose_error->rms_as_made_m);
+    w.Key("rms_final_m").Number(s.node_pose_error->rms_final_m);
+    w.EndObject();
   }
   w.Key("timing_s").BeginObject();
   for (const auto& [stage, seconds] : s.timings) w.Key(stage).Number(seconds);
@@ -214,11 +220,11 @@ std::string LoopClosureText(const LoopClosureEvaluation& l) {
 std::string FormatSlamReportText(const TopoMap& map, const SlamRunSummary& s) {
   std::string out;
   char line[256];
+  // The input apart: a long path would not fit the line buffer.
+  out += "topo-slam on " + s.input + "\n";
   std::snprintf(line, sizeof(line),
-                "topo-slam on %s\n  events %d, map writes %d\n  map: %zu nodes, %zu edges, %d "
-                "loop closures\n",
-                s.input.c_str(), s.events, s.map_writes, map.size(), map.edges().size(),
-                s.loop_closures);
+                "  events %d, map writes %d\n  map: %zu nodes, %zu edges, %d loop closures\n",
+                s.events, s.map_writes, map.size(), map.edges().size(), s.loop_closures);
   out += line;
   std::snprintf(line, sizeof(line), "  sensors: %d frames, %d with laser scans, %d with images%s\n",
                 s.frames, s.frames_with_scans, s.frames_with_images,
@@ -226,6 +232,12 @@ std::string FormatSlamReportText(const TopoMap& map, const SlamRunSummary& s) {
                 : s.frames_with_scans == 0 ? " (no laser: fingerprints from the camera alone)"
                                            : "");
   out += line;
+  if (s.ranges_dropped > 0) {
+    std::snprintf(line, sizeof(line),
+                  "  laser ranges dropped as read: %lld (not finite, negative or too far)\n",
+                  s.ranges_dropped);
+    out += line;
+  }
   if (s.evaluation) {
     const SlamEvaluation& e = *s.evaluation;
     out += LocalizationText(e, s.accuracy_radius);
@@ -234,6 +246,14 @@ std::string FormatSlamReportText(const TopoMap& map, const SlamRunSummary& s) {
     out += line;
     out += LoopClosureText(e.loop_closure);
     out += MappedGroundText(e.mapped_ground);
+    if (s.node_pose_error) {
+      std::snprintf(line, sizeof(line),
+                    "  node poses against the truth (RMS after the best rigid fit, %d nodes): "
+                    "%.2f m as made, %.2f m in the final map (%d relaxations)\n",
+                    s.node_pose_error->nodes, s.node_pose_error->rms_as_made_m,
+                    s.node_pose_error->rms_final_m, s.relaxations);
+      out += line;
+    }
   } else {
     out += "  no ground truth: accuracy and purity not measured\n";
   }

@@ -8,6 +8,7 @@
 #include <mrpt/obs/CObservationOdometry.h>
 #include <mrpt/obs/CSensoryFrame.h>
 #include <mrpt/poses/CPose2D.h>
+#include <mrpt/poses/CPose3D.h>
 #include <mrpt/serialization/CArchive.h>
 #include <mrpt/system/filesystem.h>
 
@@ -17,6 +18,7 @@
 #include "fp/common/error.h"
 #include "fp/common/error_text.h"
 #include "fp/common/input_file.h"
+#include "fp/common/text_format.h"
 #include "fp/sensors/gzip_stream.h"
 
 namespace fp {
@@ -64,6 +66,21 @@ namespace {
 
 Pose2D ToPose(const mrpt::poses::CPose2D& p) {
   return Pose2D{p.x(), p.y(), p.phi()};
+}
+
+// Makes the ranges that cannot be true invalid (rawlog_io.h kMaxLaserRange); returns how many.
+std::size_t DropAbsurdRanges(mrpt::obs::CObservation2DRangeScan& scan) {
+  if (!(scan.maxRange > 0.0f && scan.maxRange <= kMaxLaserRange)) scan.maxRange = kMaxLaserRange;
+  std::size_t dropped = 0;
+  for (std::size_t i = 0; i < scan.getScanSize(); ++i) {
+    const float r = scan.getScanRange(i);
+    if (r >= 0.0f && r <= kMaxLaserRange) continue;
+    // An invalid ray keeps a finite range too, as simulated and replayed scans do.
+    scan.setScanRange(i, scan.maxRange);
+    if (scan.getScanRangeValidity(i)) ++dropped;
+    scan.setScanRangeValidity(i, false);
+  }
+  return dropped;
 }
 
 }  // namespace
@@ -150,7 +167,21 @@ void RawlogReader::AddObservation(SensorFrame& frame,
     frame.timestamp = mrpt::Clock::toDouble(obs->timestamp);
   }
   if (auto scan = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(obs)) {
-    frame.scans.push_back(faults_.Repair(scan));
+    const mrpt::poses::CPose3D& at = scan->sensorPose;
+    const bool on_robot = std::abs(at.x()) <= kMaxSensorOffset &&
+                          std::abs(at.y()) <= kMaxSensorOffset &&
+                          std::abs(at.z()) <= kMaxSensorOffset && std::isfinite(at.yaw()) &&
+                          std::isfinite(at.pitch()) && std::isfinite(at.roll());
+    if (!on_robot) {
+      throw Error(path_ + ": rawlog entry " + std::to_string(entry_ - 1) + ": 2D scan '" +
+                  scan->sensorLabel + "' has its sensor at " +
+                  Printf("(%g, %g, %g)", at.x(), at.y(), at.z()) +
+                  " on the robot: more than 100 m off or not finite (corrupt data?)");
+    }
+    // The converter's faults undone first: its max range is a default that marks no echo.
+    scan = faults_.Repair(scan);
+    ranges_dropped_ += DropAbsurdRanges(*scan);
+    frame.scans.push_back(scan);
   } else if (auto image = std::dynamic_pointer_cast<mrpt::obs::CObservationImage>(obs)) {
     frame.images.push_back(image);
   } else if (auto odo = std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(obs)) {
@@ -165,6 +196,8 @@ bool RawlogReader::Next(SensorFrame& frame) {
   bool have_observation = false;
   const auto close_frame = [&]() {
     ++next_index_;
+    frames_with_scans_ += frame.scans.empty() ? 0 : 1;
+    frames_with_images_ += frame.images.empty() ? 0 : 1;
     if (!frame.odometry) frame.odometry = odometry_;
     return true;
   };
@@ -243,6 +276,13 @@ void RawlogReader::CheckSelectedLabelsSeen() const {
   };
   check(lasers_wanted_, lasers_seen_, "laser_labels", "2D laser scan");
   check(cameras_wanted_, cameras_seen_, "camera_labels", "camera image");
+}
+
+void RawlogReader::CheckSensorsSeen() const {
+  if (frames_with_scans_ > 0 || frames_with_images_ > 0) return;
+  throw Error(path_ + ": none of its " + std::to_string(next_index_) +
+              " frames has a 2D laser scan (CObservation2DRangeScan) or a camera image "
+              "(CObservationImage): nothing to describe places with");
 }
 
 std::vector<SensorFrame> ReadRawlog(const std::string& path, const RawlogOptions& options) {

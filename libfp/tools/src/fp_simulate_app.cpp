@@ -80,6 +80,20 @@ class FpSimulateApp : public App {
                        ": must be in [0, 4294967295]");
     }
     in_range(people_, 0, kMaxPeople);
+    if (resolution_.isSet()) {
+      RequireOption(resolution_.getValue() > 0, "--resolution", resolution_.getValue(),
+                    "> 0 (m per pixel)");
+    }
+    RequirePath("--output", output_.getValue());
+    if (truth_.isSet()) RequirePath("--truth-out", truth_.getValue());
+    RefuseSameFiles({{"--floorplan", floorplan_.getValue(), ""},
+                     {"--rooms-image", rooms_image_.getValue(), ""},
+                     {"--changed-floorplan", changed_.getValue(), ""},
+                     {"--wall-colours", wall_colours_.getValue(), ""},
+                     {"--carmen", carmen_.getValue(), ""},
+                     {"--photos", photos_.getValue(), ""},
+                     {"--config", config_.getValue(), ""}},
+                    {{"--output", output_.getValue(), ""}, {"--truth-out", truth_.getValue(), ""}});
     // Both outputs checked before the simulation, which may take long.
     CheckWritable(output_.getValue());
     if (!truth_.getValue().empty()) CheckWritable(truth_.getValue());
@@ -96,7 +110,8 @@ class FpSimulateApp : public App {
                              Progress);
       if (summary.timestamps_fixed > 0) {
         std::cerr << "fp-simulate: " << carmen_.getValue() << ": " << summary.timestamps_fixed
-                  << " scans were not newer than the previous one; re-stamped 0.1 s after it\n";
+                  << " scans were not newer than the previous one (or before 0); re-stamped 0.1 s "
+                     "after it (the first at 0)\n";
       }
     } else {
       summary = SimulateFloorplan(Request(), cfg, Progress);

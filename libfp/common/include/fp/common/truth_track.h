@@ -2,12 +2,14 @@
 // (truth_io.h), checked against the rawlog as it is read:
 //  - ours (one line per frame): frame i's truth is line i, and its timestamp must be the
 //    frame's (within 1 ms) — a truth file of another rawlog, or of a cut one, is an error, not
-//    a silently shifted truth; unless the rawlog's own times are lost (its frames stamped
-//    alike, as carmen2rawlog writes them: rawlog_io.h), when line i is frame i's truth unchecked;
+//    a silently shifted truth, and so is a file with more lines than the rawlog has frames;
+//    unless the rawlog's own times are lost (its frames stamped alike, as carmen2rawlog writes
+//    them: rawlog_io.h), when line i is frame i's truth unchecked;
 //  - MRPT's trajectories: the pose at the frame's timestamp, the record stamped within 1 ms of
 //    it or else interpolated between the two records around it (x, y linearly, phi along the
 //    shorter arc) when they lie at most kMaxTruthGapS apart; room and place -1. A frame outside
-//    the trajectory, or in a longer gap, is an error, and so is a rawlog whose times are lost.
+//    the trajectory, or in a longer gap, is an error, and so are two poses at one timestamp and
+//    a rawlog whose times are lost.
 #pragma once
 
 #include <cstddef>
@@ -33,6 +35,10 @@ class TruthTrack {
   /// rawlog's frames are stamped alike, so that their stamps say nothing (see above).
   TruthRecord At(std::size_t index, double timestamp, const std::string& rawlog,
                  bool times_lost = false) const;
+  /// After the whole rawlog, `frames` frames: throws fp::Error naming both files when a truth of
+  /// ours has another number of lines (frames are checked one by one as they come, so a rawlog
+  /// cut at its end, or a truth with lines to spare, would otherwise pass).
+  void CheckFrames(std::size_t frames, const std::string& rawlog) const;
 
   TruthFormat format() const { return format_; }
   const std::vector<TruthRecord>& records() const { return records_; }

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "fp/report/node_pose_error.h"
 #include "fp/report/slam_evaluation.h"
 #include "fp/slam/topo_map.h"
 #include "fp/slam/topo_slam.h"
@@ -21,10 +22,14 @@ struct SlamRunSummary {
   int events = 0;
   int loop_closures = 0;
   int map_writes = 0;
-  int frames = 0;              ///< sensory frames read
-  int frames_with_scans = 0;   ///< of them, with a 2D laser scan
-  int frames_with_images = 0;  ///< with a camera image
+  int frames = 0;                ///< sensory frames read
+  int frames_with_scans = 0;     ///< of them, with a 2D laser scan
+  int frames_with_images = 0;    ///< with a camera image
+  long long ranges_dropped = 0;  ///< laser ranges made invalid as read (not finite, too far)
   std::optional<SlamEvaluation> evaluation;
+  /// The nodes' pose error against the truth (node_pose_error.h), with a truth.
+  std::optional<NodePoseError> node_pose_error;
+  int relaxations = 0;  ///< of the map, when loops closed (slam/map_relaxation.h)
   double accuracy_radius = 2.0;
   StageTimings timings;
 };

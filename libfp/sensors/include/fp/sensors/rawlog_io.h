@@ -41,6 +41,17 @@ class GzipInputStream;
 /// largest valid object expected, an 8192x8192 colour image, takes 192 MiB.
 inline constexpr std::size_t kMaxRawlogAllocation = std::size_t{256} << 20;
 
+/// The farthest laser range believed (m): a range beyond it, or not finite, is made invalid as
+/// it is read (a corrupt or hostile log; MRPT's ICP crashes on ranges near 1e25, whose squares
+/// overflow a float), and a scan's maxRange beyond it is lowered to it. 2D laser scanners reach
+/// a few hundred metres at most.
+inline constexpr float kMaxLaserRange = 1000.0f;
+
+/// The farthest a scan's sensor may sit from the robot's origin (m): a sensorPose farther, or
+/// not finite, is corrupt data (a laser offset of 1e300 puts every point there, and MRPT's ICP
+/// crashes on them), refused as it is read.
+inline constexpr double kMaxSensorOffset = 100.0;
+
 /// INI section [rawlog].
 struct RawlogOptions : public TableOptions<RawlogOptions> {
   static constexpr const char* kSection = "rawlog";
@@ -84,8 +95,9 @@ class RawlogReader {
   RawlogReader& operator=(const RawlogReader&) = delete;
 
   /// The next frame into `frame`; false at the end of the log. Throws fp::Error
-  /// "PATH: rawlog entry N: reason" on a truncated or corrupt file or an object that is not
-  /// rawlog content. Frames without any scan or image are still returned (callers skip them).
+  /// "PATH: rawlog entry N: reason" on a truncated or corrupt file, an object that is not
+  /// rawlog content or a scan whose sensor pose is not on the robot (kMaxSensorOffset). Frames
+  /// without any scan or image are still returned (callers skip them).
   bool Next(SensorFrame& frame);
 
   /// The format, known after the first Next() (kUnknown before, and for an empty log).
@@ -105,6 +117,17 @@ class RawlogReader {
   const std::vector<std::string>& warnings() const { return faults_.warnings(); }
   /// True when the rawlog's times do not tell its frames apart (converted_log_faults.h).
   bool times_lost() const { return faults_.times_lost(); }
+  /// After the whole log: throws fp::Error naming the rawlog when none of its frames had a 2D
+  /// laser scan or a camera image (an empty log, or one of other sensors only: nothing
+  /// describes a place, and an empty result would look like a run).
+  void CheckSensorsSeen() const;
+  /// Frames returned so far, and of them those with a scan / with an image.
+  std::size_t frames() const { return next_index_; }
+  std::size_t frames_with_scans() const { return frames_with_scans_; }
+  std::size_t frames_with_images() const { return frames_with_images_; }
+  /// Laser ranges read so far that were marked valid but were not finite, negative or beyond
+  /// kMaxLaserRange, made invalid.
+  std::size_t ranges_dropped() const { return ranges_dropped_; }
 
  private:
   /// Reads one object; nullptr at a clean end of file.
@@ -117,6 +140,7 @@ class RawlogReader {
   std::uint64_t file_size_ = 0;
   std::size_t entry_ = 0;
   std::size_t next_index_ = 0;
+  std::size_t frames_with_scans_ = 0, frames_with_images_ = 0, ranges_dropped_ = 0;
   RawlogFormat format_ = RawlogFormat::kUnknown;
   std::optional<Pose2D> odometry_;
   std::set<std::string> lasers_wanted_, cameras_wanted_;  ///< empty: all
