@@ -43,6 +43,7 @@ fp_unit_tests(matching
   heading_window_test.cpp
   all_rotation_alignment_test.cpp
   map_matcher_test.cpp
+  match_report_test.cpp
   scan_alignment_test.cpp
   fast/alignment_bounds_test.cpp
   fast/windowed_rotation_bound_test.cpp

@@ -298,19 +298,25 @@ Fingerprint ParseFingerprint(std::string_view line, const std::string& file,
   return f;
 }
 
-std::vector<Fingerprint> ReadFingerprints(std::istream& in, const std::string& name) {
+std::vector<Fingerprint> ReadFingerprints(std::istream& in, const std::string& name,
+                                          std::vector<std::size_t>* line_numbers) {
   std::vector<Fingerprint> out;
   std::string line;
   ContentLineReader lines(in, name);
-  while (lines.Next(line)) out.push_back(ParseFingerprint(line, name, lines.number()));
+  if (line_numbers) line_numbers->clear();
+  while (lines.Next(line)) {
+    out.push_back(ParseFingerprint(line, name, lines.number()));
+    if (line_numbers) line_numbers->push_back(lines.number());
+  }
   return out;
 }
 
-std::vector<Fingerprint> ReadFingerprintFile(const std::string& path) {
+std::vector<Fingerprint> ReadFingerprintFile(const std::string& path,
+                                             std::vector<std::size_t>* line_numbers) {
   RequireRegularFile(path, "fingerprint file");
   std::ifstream in(path);
   if (!in) throw Error(path + ": cannot open fingerprint file");
-  return ReadFingerprints(in, path);
+  return ReadFingerprints(in, path, line_numbers);
 }
 
 std::string FormatFingerprintFile(const std::vector<Fingerprint>& fingerprints) {

@@ -34,7 +34,9 @@ class FpMatchApp : public App {
   FpMatchApp()
       : App("fp-match",
             "fp-match: for each query fingerprint, the reference fingerprints ranked by matching "
-            "cost (all cyclic rotations), with match probability and heading. By default the "
+            "cost (all cyclic rotations), each named by its label, id and file:line, with its "
+            "relative score p (exp(-cost / tau) normalised over the references: not a "
+            "calibrated probability) and heading. By default the "
             "recommended recogniser: with --descriptors, global_alignment_uncertainty fused with "
             "the colour histogram at [matching] colour_weight (fp-calibrate --images fits it on "
             "labelled photos); without, or at weight 0, global_alignment_uncertainty."),
@@ -92,8 +94,10 @@ class FpMatchApp : public App {
     }
     std::vector<MatcherKind> kinds;
     if (!list.empty()) kinds = ParseMatcherList(list, "--matchers");
-    const auto references = ReadFingerprintFile(refs_.getValue());
-    const auto queries = ReadFingerprintFile(queries_.getValue());
+    FingerprintSources reference_sources{refs_.getValue(), {}};
+    FingerprintSources query_sources{queries_.getValue(), {}};
+    const auto references = ReadFingerprintFile(refs_.getValue(), &reference_sources.lines);
+    const auto queries = ReadFingerprintFile(queries_.getValue(), &query_sources.lines);
     if (references.empty()) throw Error(refs_.getValue() + ": no fingerprints in the file");
     std::vector<std::vector<float>> reference_colour, query_colour;
     if (descriptors_.isSet()) {
@@ -125,10 +129,12 @@ class FpMatchApp : public App {
         rankings.push_back(std::move(r));
       }
     }
-    std::cout << FormatMatchText(references, queries, rankings, top_.getValue());
+    std::cout << FormatMatchText(references, queries, rankings, top_.getValue(), reference_sources,
+                                 query_sources);
     if (!json_.getValue().empty()) {
       WriteFileAtomically(json_.getValue(),
-                          FormatMatchJson(references, queries, rankings, top_.getValue()));
+                          FormatMatchJson(references, queries, rankings, top_.getValue(),
+                                          reference_sources, query_sources));
     }
   }
 

@@ -147,11 +147,14 @@ TEST(FingerprintIo, ReadsFileWithCommentsAndBlankLines) {
       "id=a label=r1 symbols=cn u=0.5,0.2 bearing=0,3 value=1,3\n"
       "   # indented comment\n"
       "symbols= u= bearing=\n");
-  const auto fps = ReadFingerprints(in, "mem.fp");
+  std::vector<std::size_t> lines;
+  const auto fps = ReadFingerprints(in, "mem.fp", &lines);
   ASSERT_EQ(fps.size(), 2u);
   EXPECT_EQ(fps[0].symbols(), "cn");
   EXPECT_EQ(fps[0].label, "r1");
   EXPECT_TRUE(fps[1].empty());
+  // Each record's line in the file, comments and blank lines counted.
+  EXPECT_EQ(lines, (std::vector<std::size_t>{3, 5}));
 }
 
 void ExpectParseError(const std::string& line, const std::string& reason) {

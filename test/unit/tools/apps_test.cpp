@@ -98,8 +98,14 @@ TEST(Tools, FpMatchRanksTheDemoFingerprints) {
                                                demo + "queries.fp", "-k", "2", "--json", json});
   const std::string out = testing::internal::GetCapturedStdout();
   EXPECT_EQ(o.status, kExitOk) << o.err;
-  EXPECT_FALSE(out.empty());
+  // Every reference named by its label and its file and line; p said to be a relative score.
+  EXPECT_EQ(out.rfind("p: a relative score", 0), 0u) << out;
+  EXPECT_NE(out.find("label room_3 ("), std::string::npos) << out;
+  EXPECT_NE(out.find("queries.fp:"), std::string::npos) << out;
+  EXPECT_NE(out.find("  room_3 "), std::string::npos) << out;
+  EXPECT_NE(out.find("references.fp:2 "), std::string::npos) << out;
   EXPECT_TRUE(mrpt::system::fileExists(json));
+  EXPECT_NE(ReadWholeFile(json).find("\"file\": \"" + demo + "references.fp\""), std::string::npos);
   mrpt::system::deleteFile(json);
 }
 

@@ -27,14 +27,30 @@ std::vector<QueryRanking> MatchAll(const std::vector<Fingerprint>& references,
                                    const std::vector<MatcherKind>& kinds,
                                    const CostOptions& options);
 
-/// Text report; at most `top` references per ranking (0 = all).
+/// Where the fingerprints of a list were read: the file and each one's line in it
+/// (ReadFingerprintFile's line numbers); empty when not known.
+struct FingerprintSources {
+  std::string file;
+  std::vector<std::size_t> lines;
+  /// "FILE:LINE" of fingerprint `index`, or "" when not known.
+  std::string Where(std::size_t index) const;
+};
+
+/// Text report; at most `top` references per ranking (0 = all). It opens with a line saying that
+/// p is a relative score; each query's block names it (id, label, features, file:line) and lists
+/// its references in aligned columns, by label first, then id and file:line, cost, p and heading.
 std::string FormatMatchText(const std::vector<Fingerprint>& references,
                             const std::vector<Fingerprint>& queries,
-                            const std::vector<QueryRanking>& rankings, std::size_t top);
+                            const std::vector<QueryRanking>& rankings, std::size_t top,
+                            const FingerprintSources& reference_sources = {},
+                            const FingerprintSources& query_sources = {});
 
-/// JSON report (schema in the README, "fp-match"); at most `top` references per ranking.
+/// JSON report (schema in the README, "fp-match"); at most `top` references per ranking. With
+/// sources, each query and each ranked reference also has its "file" and "line".
 std::string FormatMatchJson(const std::vector<Fingerprint>& references,
                             const std::vector<Fingerprint>& queries,
-                            const std::vector<QueryRanking>& rankings, std::size_t top);
+                            const std::vector<QueryRanking>& rankings, std::size_t top,
+                            const FingerprintSources& reference_sources = {},
+                            const FingerprintSources& query_sources = {});
 
 }  // namespace fp

@@ -35,11 +35,15 @@ std::string FormatFingerprint(const Fingerprint& fingerprint);
 Fingerprint ParseFingerprint(std::string_view line, const std::string& file = "<string>",
                              std::size_t line_number = 1);
 
-/// Reads every fingerprint of a stream; `name` is used in error messages.
-std::vector<Fingerprint> ReadFingerprints(std::istream& in, const std::string& name);
+/// Reads every fingerprint of a stream; `name` is used in error messages. With `line_numbers`,
+/// also each fingerprint's line (1-based, counting comment and blank lines), for reports that
+/// point at the record.
+std::vector<Fingerprint> ReadFingerprints(std::istream& in, const std::string& name,
+                                          std::vector<std::size_t>* line_numbers = nullptr);
 
 /// Reads a fingerprint file; throws fp::Error naming the file when it is missing or malformed.
-std::vector<Fingerprint> ReadFingerprintFile(const std::string& path);
+std::vector<Fingerprint> ReadFingerprintFile(const std::string& path,
+                                             std::vector<std::size_t>* line_numbers = nullptr);
 
 /// All fingerprints as file content, with a header comment naming the format.
 std::string FormatFingerprintFile(const std::vector<Fingerprint>& fingerprints);
