@@ -224,7 +224,8 @@ std::map<std::string, SectionCheck> SectionChecks(OptionStructs<O...>) {
 TEST(OptionStructs, EachSampleIniListsEveryKeyOfItsSectionsWithTheDefault) {
   const auto checks = SectionChecks(AllOptionStructs());
   for (const char* sample : {"apps/fp-match/fp-match.ini", "apps/fp-extract/fp-extract.ini",
-                             "apps/topo-slam/topo-slam.ini", "apps/fp-simulate/fp-simulate.ini"}) {
+                             "apps/topo-slam/topo-slam.ini", "apps/fp-simulate/fp-simulate.ini",
+                             "apps/fp-eval/fp-eval.ini", "apps/fp-calibrate/fp-calibrate.ini"}) {
     mrpt::config::CConfigFile ini(test::SourceDir() + "/" + sample);
     std::vector<std::string> sections;
     ini.getAllSections(sections);

@@ -25,7 +25,8 @@ namespace {
 TEST(Config, SampleConfigsHoldTheDefaultsAndTopoSlamsListsEveryKey) {
   const std::string defaults = FormatConfig(Config());
   for (const char* sample : {"/apps/fp-match/fp-match.ini", "/apps/fp-extract/fp-extract.ini",
-                             "/apps/topo-slam/topo-slam.ini"}) {
+                             "/apps/topo-slam/topo-slam.ini", "/apps/fp-eval/fp-eval.ini",
+                             "/apps/fp-calibrate/fp-calibrate.ini"}) {
     const Config c = LoadConfig(test::SourceDir() + sample);
     EXPECT_EQ(FormatConfig(c), defaults) << sample;
   }
