@@ -41,7 +41,7 @@ const cv::Scalar kWhite(255, 255, 255);
 // Map panels: a square chart of equal scale on both axes, with room for the tick labels above
 // (the panel's caption) and below (ticks, axis name).
 constexpr int kPanel = 700;
-constexpr int kChartLeft = 72, kChartTop = 70, kChartSize = 600;
+constexpr int kChartLeft = 72, kChartTop = 86, kChartSize = 600;
 constexpr int kBelowChart = 52;
 constexpr int kNodeRadius = 5;
 constexpr double kIdScale = 0.42;
@@ -299,7 +299,7 @@ std::string RenderMapPng(const TopoMap& map, const std::vector<EventOutcome>& tr
   } else {
     std::snprintf(caption, sizeof(caption), "map (poses: the odometry, re-anchored)");
   }
-  DrawText(img, caption, {kChartLeft, kChartTop - 30});
+  DrawText(img, caption, {kChartLeft, kChartTop - 34});
   if (truth) {
     const Chart right = FitChart(img, {kPanel + kChartLeft, kChartTop}, all);
     if (plan) DrawFloorPlan(img, right, *plan);
@@ -315,7 +315,7 @@ std::string RenderMapPng(const TopoMap& map, const std::vector<EventOutcome>& tr
     DrawNodeIds(img, map, at_truth, right.area());
     out.truth_panel = right.area();
     DrawText(img, "truth: the trajectory, each node at its places' mean",
-             {kPanel + kChartLeft, kChartTop - 30});
+             {kPanel + kChartLeft, kChartTop - 34});
   }
   out.legend_area = cv::Rect(10, legend_top, width - 20, legend_rows * kTextRow);
   DrawLegend(img, out.legend_area, legend);
@@ -328,7 +328,7 @@ std::string RenderEntropyPng(const std::vector<EventOutcome>& trace, double alph
                              const std::string& run_name, EntropyPictureInfo* info) {
   // Two charts over the events: the entropy with α above, the best node's belief below; between
   // them a strip of the events that made a node and one of those that closed a loop.
-  const int w = 1100, left = 110, right = 30;
+  const int w = 1100, left = 130, right = 30;
   const int strip = 16;
   const cv::Rect entropy_area(left, 66, w - left - right, 200);
   const cv::Rect new_node_strip(left, 320, w - left - right, strip);
