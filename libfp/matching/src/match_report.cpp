@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "fp/common/json_writer.h"
+#include "fp/common/text_format.h"
 
 namespace fp {
 namespace {
@@ -62,10 +63,10 @@ std::string FormatMatchText(const std::vector<Fingerprint>& references,
   for (const QueryRanking& r : rankings) {
     const Fingerprint& q = queries[r.query];
     const std::string q_where = query_sources.Where(r.query);
-    std::snprintf(line, sizeof(line), "query %s%s%s (%zu features%s%s), %s:\n",
-                  NameOf(q, r.query).c_str(), q.label.empty() ? "" : " label ", q.label.c_str(),
-                  q.size(), q_where.empty() ? "" : ", ", q_where.c_str(), RankingName(r).c_str());
-    out += line;
+    // Printf: ids, labels and paths of any length.
+    out += Printf("query %s%s%s (%zu features%s%s), %s:\n", NameOf(q, r.query).c_str(),
+                  q.label.empty() ? "" : " label ", q.label.c_str(), q.size(),
+                  q_where.empty() ? "" : ", ", q_where.c_str(), RankingName(r).c_str());
     // The columns as wide as their widest entry in this block, so that long labels keep them
     // aligned.
     const std::size_t shown = Shown(r.ranked.size(), top);

@@ -356,10 +356,10 @@ std::string TauWhy(const DiscriminativeResult& r) {
   const double after = r.after.costs.probability_temperature;
   if (!(before > 0) || !(after > 0) || (after / before < 1.5 && before / after < 1.5)) return "";
   const char* pull = after < before
-                         ? "being surer of the first place pays more than the queries ranked "
-                           "wrong cost: tau fell"
-                         : "the queries ranked wrong cost more, sure, than the others gain: "
-                           "tau rose";
+                         ? "a sharper P (a smaller tau) gains more on those than it loses on "
+                           "the queries ranked wrong: tau fell"
+                         : "a sharper P would lose more on the queries ranked wrong than it gains "
+                           "on the others: tau rose";
   char line[512];
   std::snprintf(line, sizeof(line),
                 "  why tau moved: P(place) is proportional to exp(-cost / tau), and the fit takes "

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "fp/common/error.h"
+#include "fp/common/text_format.h"
 #include "fp/report/chart.h"
 #include "fp/report/map_drawing.h"
 #include "fp/report/node_truth.h"
@@ -274,10 +275,10 @@ std::string RenderMapPng(const TopoMap& map, const std::vector<EventOutcome>& tr
   all.insert(all.end(), true_path.begin(), true_path.end());
   all.insert(all.end(), node_truth.begin(), node_truth.end());
 
-  char title[256];
-  std::snprintf(title, sizeof(title), "%s%s%zu nodes, %zu edges, %zu loop closures",
-                run_name.empty() ? "" : FileName(run_name).c_str(), run_name.empty() ? "" : ": ",
-                map.size(), map.edges().size(), closures.size());
+  const std::string title =
+      Printf("%s%s%zu nodes, %zu edges, %zu loop closures",
+             run_name.empty() ? "" : FileName(run_name).c_str(), run_name.empty() ? "" : ": ",
+             map.size(), map.edges().size(), closures.size());
   DrawTitle(img, title, {12, 28});
 
   const Chart left = FitChart(img, {kChartLeft, kChartTop}, all);
