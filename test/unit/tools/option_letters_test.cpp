@@ -1,5 +1,5 @@
-// The option scheme of the six tools (README "Option letters"): every short letter a tool's
-// --help lists is the README table's letter, with the table's long option, in exactly the tools
+// The option scheme of the six tools (docs/tools.md "Option letters"): every short letter a
+// tool's --help lists is the table's letter, with the table's long option, in exactly the tools
 // the table names; the letters that meant something else before are exit status 2 with one
 // line that gives the new spelling.
 
@@ -62,9 +62,9 @@ std::map<char, std::string> HelpLetters(App& app) {
   return letters;
 }
 
-// The README's table under "### Option letters": | `-i` | `--input` | meaning | tools |.
+// The table under "### Option letters" in docs/tools.md: | `-i` | `--input` | meaning | tools |.
 std::map<char, Letter> ReadmeScheme() {
-  std::ifstream readme(test::SourceDir() + "/README.md");
+  std::ifstream readme(test::SourceDir() + "/docs/tools.md");
   std::map<char, Letter> scheme;
   bool in_section = false;
   const std::regex row(R"(^\| `-([A-Za-z0-9])` \| `--([A-Za-z0-9-]+)` \|[^|]*\| ([^|]*) \|$)");
@@ -86,7 +86,7 @@ std::map<char, Letter> ReadmeScheme() {
 
 TEST(OptionLetters, EveryToolsHelpMatchesTheReadmeScheme) {
   const std::map<char, Letter> scheme = ReadmeScheme();
-  ASSERT_GE(scheme.size(), 10u) << "README.md: the \"Option letters\" table was not found";
+  ASSERT_GE(scheme.size(), 10u) << "docs/tools.md: the \"Option letters\" table was not found";
   std::map<char, Letter> seen;
   for (const auto& [name, make] : Tools()) {
     const auto app = make();
@@ -95,9 +95,9 @@ TEST(OptionLetters, EveryToolsHelpMatchesTheReadmeScheme) {
       s.tools.insert(name);
       const auto it = scheme.find(letter);
       ASSERT_NE(it, scheme.end()) << name << ": -" << letter << " (--" << long_name
-                                  << ") is not in README \"Option letters\"";
+                                  << ") is not in docs/tools.md \"Option letters\"";
       EXPECT_EQ(long_name, it->second.long_name) << name << ": -" << letter << " is --" << long_name
-                                                 << ", the README says --" << it->second.long_name;
+                                                 << ", docs/tools.md says --" << it->second.long_name;
     }
   }
   for (const auto& [letter, s] : scheme) {
@@ -105,7 +105,7 @@ TEST(OptionLetters, EveryToolsHelpMatchesTheReadmeScheme) {
     const std::set<std::string> tools =
         it == seen.end() ? std::set<std::string>() : it->second.tools;
     EXPECT_EQ(tools, s.tools) << "-" << letter << ": the tools whose --help lists it differ from "
-                              << "the README's";
+                              << "docs/tools.md's";
   }
 }
 
