@@ -36,3 +36,10 @@ add_test(NAME citations COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scri
 add_test(NAME citations_self_test
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-citations --self-test)
 set_tests_properties(citations citations_self_test PROPERTIES LABELS lint)
+
+# Every relative link in the tracked Markdown resolves (anchors included) and every repository
+# path a page names in backticks exists (scripts/check-doc-links); the check catches each kind.
+add_test(NAME doc_links COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-doc-links)
+add_test(NAME doc_links_self_test
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-doc-links --self-test)
+set_tests_properties(doc_links doc_links_self_test PROPERTIES LABELS lint)

@@ -57,6 +57,13 @@ add_test(NAME readme_own_data
                  ${PROJECT_BINARY_DIR})
 set_tests_properties(readme_own_data PROPERTIES LABELS regression SKIP_RETURN_CODE 77)
 
+# The example of every tool page (apps/<tool>/README.md), run as written, and docs/outputs.md
+# naming every key and column those runs wrote.
+add_test(NAME tool_page_examples
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tool_page_examples.py
+                 ${PROJECT_BINARY_DIR})
+set_tests_properties(tool_page_examples PROPERTIES LABELS regression)
+
 # scripts/batch (GNU parallel) on a job that runs and one that fails (exit 77: no MRPT dataset).
 add_test(NAME batch_runs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch_test.sh ${PROJECT_BINARY_DIR})
