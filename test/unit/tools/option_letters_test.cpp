@@ -96,8 +96,9 @@ TEST(OptionLetters, EveryToolsHelpMatchesTheReadmeScheme) {
       const auto it = scheme.find(letter);
       ASSERT_NE(it, scheme.end()) << name << ": -" << letter << " (--" << long_name
                                   << ") is not in docs/tools.md \"Option letters\"";
-      EXPECT_EQ(long_name, it->second.long_name) << name << ": -" << letter << " is --" << long_name
-                                                 << ", docs/tools.md says --" << it->second.long_name;
+      EXPECT_EQ(long_name, it->second.long_name)
+          << name << ": -" << letter << " is --" << long_name << ", docs/tools.md says --"
+          << it->second.long_name;
     }
   }
   for (const auto& [letter, s] : scheme) {
