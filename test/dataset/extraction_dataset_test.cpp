@@ -184,9 +184,9 @@ TEST(Panoramas, RobustExtractionBeatsNaiveAndTheHistogram) {
   if (!mrpt::system::fileExists(kPanoramas)) GTEST_SKIP() << kPanoramas << " not available";
   const Table t = EvaluatePanoramas();
   ASSERT_EQ(t.robust[0].queries, 19);
-  // Measured at the defaults (README): success 0.316 / 0.316 / 0.421 and mean rank
-  // 5.95 / 5.63 / 5.37 (min_energy / global_alignment / with uncertainty); naive 0.053–0.105,
-  // 10.8–13.3; histogram 0.263 (intersection) and 0.316 (χ²), 12.74.
+  // Measured at the defaults (docs/results.md "Camera features"): success 0.316 / 0.316 / 0.421 and
+  // mean rank 5.95 / 5.63 / 5.37 (min_energy / global_alignment / with uncertainty); naive
+  // 0.053–0.105, 10.8–13.3; histogram 0.263 (intersection) and 0.316 (χ²), 12.74.
   const double best_histogram = std::max(t.intersection.success_rate, t.chi2.success_rate);
   for (int k = 0; k < 3; ++k) {
     EXPECT_GE(t.robust[k].success_rate, 0.30) << k;

@@ -2,7 +2,7 @@
 // the figures of the loop-closure issue, with the definitions of report.json
 // (loop_closure_evaluation.h, mapped_ground_evaluation.h). The floors are the issue's targets
 // where topo-slam meets them, else just under the figure measured when this was written; the
-// measured figures are in the comments (README "topo-slam on real logs").
+// measured figures are in the comments (docs/results.md "Loop closing on the real logs and plans").
 #include <gtest/gtest.h>
 #include <mrpt/system/filesystem.h>
 #include <zlib.h>

@@ -2,7 +2,8 @@
 // places (docs/design.md, FP_SHARED_DIR), the fingerprints and the peer baselines' descriptors as
 // fp-extract --images --descriptors writes them, scored as fp-eval scores them under both protocols
 // (first-per-label and leave-one-out). Every matcher and baseline row must keep its measured
-// figures (floors a little below them, README "fp-eval"); k-means is seeded, so the bag of words is
+// figures (floors a little below them, docs/results.md "Place recognition on the
+// real photos"); k-means is seeded, so the bag of words is
 // deterministic. The same with each hall of one building a place of its own (revisits of one
 // room), and with the photos' profile (apps/fp-extract/photos.ini, what fp-extract --images
 // starts from). Skipped when the photos are not installed.
@@ -44,8 +45,9 @@ struct Floor {
   double mean_rank;     ///< at most
 };
 
-// Measured at the robot camera's defaults (README "fp-eval"; right %, mean rank), floored one query
-// below (success) and 0.3 above (mean rank), so that a platform's rounding cannot fail CI:
+// Measured at the robot camera's defaults (docs/results.md "Place recognition on the real photos";
+// right %, mean rank), floored one query below (success) and 0.3 above (mean rank), so that a
+// platform's rounding cannot fail CI:
 //  first-per-label: min_energy 31.58 5.95, global_alignment 31.58 5.63, with uncertainty
 //    42.11 5.37, with uncertainty fused with colour 47.37 4.68, colour_histogram 31.58 12.74,
 //    fourier_signature 42.11 6.05, bag_of_words 63.16 4.84;

@@ -309,7 +309,7 @@ def cases(shared):
         r"^topo-slam: .*map_out.*--help", check=no_file("D"))
     add("option_of_another_tool", "fp-extract", ["-i", rawlog, "-k", "3", "-o", "x.fp"], 2,
         r"^fp-extract: .*--help", check=no_file("x.fp"))
-    # Letters that changed meaning (README "Option letters"): exit 2 with the new spelling,
+    # Letters that changed meaning (docs/tools.md "Option letters"): exit 2 with the new spelling,
     # before anything is read or written; renamed long options keep working.
     add("retired_out_dir_letter", "topo-slam", ["-i", rawlog, "-o", "D"], 2,
         r"^topo-slam: -o: no longer an option of topo-slam .*-d, --out-dir", check=no_file("D"))

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # scripts/loop-closure-table (ctest loop_closure_table, label "regression") on a folder laid out
 # as the datasets are, with one real CARMEN log (freiburg-101) and one plan (Freiburg52_scan)
-# from ../shared/datasets: every job runs, the rows carry the figures README "topo-slam on real
-# logs and plans" gives for them, and bad arguments get one clear error. Exit 77 (skipped)
+# from ../shared/datasets: every job runs, the rows carry the figures docs/results.md "Loop closing
+# on the real logs and plans" gives for them, and bad arguments get one clear error. Exit 77 (skipped)
 # without the shared datasets. Usage: loop_closure_table_test.sh BUILD_DIR SHARED_DATASETS
 set -uo pipefail
 build="$1"
@@ -29,7 +29,7 @@ for job in freiburg-101_s1 freiburg-101_s1_h1 Freiburg52_scan_s1 Freiburg52_scan
            freiburg-101_s1_h2; do
   grep -q "^$job .* ok$" "$work/table.txt" || fail "no ok row for $job"
 done
-# Recognised revisits as README's table has them (seed 1): 31 of 31, 9 of 10 with both sensor
+# Recognised revisits as docs/results.md's table has them (seed 1): 31 of 31, 9 of 10 with both sensor
 # sets, no false merge.
 grep -Eq '^freiburg-101_s1 .* 31 +31 \(100\.0 %\) +0 of ' "$work/table.txt" ||
   fail "freiburg-101: not 31 of 31 revisits without a false merge"
