@@ -34,7 +34,7 @@ DEMO_QUERIES = os.path.join(ROOT, "datasets", "demo", "queries.fp")
 PLAN = os.path.join(ROOT, "datasets", "small_office", "small_office.png")
 ROOMS = os.path.join(ROOT, "datasets", "small_office", "small_office_gt_segmentation.png")
 TIMEOUT_S = 60
-# Real data beside the checkout (README "Real data"): cases that need it are left out without it.
+# Real data beside the checkout (docs/design.md, "Real data the project does not own"): cases that need it are left out without it.
 SHARED = os.path.join(ROOT, "..", "shared", "datasets")
 PANORAMAS = os.path.join(SHARED, "panoramas")
 CARMEN_INTEL = os.path.join(SHARED, "carmen", "intel-corrected.log.gz")

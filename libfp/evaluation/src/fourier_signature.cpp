@@ -87,7 +87,7 @@ double FourierSignatureDistance(const std::vector<float>& a, const std::vector<f
   const int used = UsedCoefficients(stored_coefficients, coefficients);
   // The paper's dissimilarity: the DC term (the band's mean grey) included and nothing normalised.
   // Dividing by the DC term would cancel exposure, but it ranks real photos worse
-  // (README "fp-eval").
+  // (apps/fp-eval/README.md).
   double sum = 0.0;
   for (int band = 0; band < bands; ++band) {
     for (int k = 0; k < used; ++k) {

@@ -177,8 +177,8 @@ int RunApp(App& app, int argc, const char* const* argv, std::ostream& err) {
     err << app.name() << ": " << OneLineMessage(e.what()) << "\n";
     return kExitUsage;
   } catch (const std::bad_alloc&) {
-    // What asked is not known here; the caps (README "Exit statuses and limits") name it where
-    // a size is set. Still one line and exit 1, never "std::bad_alloc" alone.
+    // What asked is not known here; the caps (docs/tools.md "Exit statuses and limits") name it
+    // where a size is set. Still one line and exit 1, never "std::bad_alloc" alone.
     err << app.name()
         << ": out of memory: an input or a config value asks for more than this machine has "
            "(README \"Exit statuses and limits\" lists the caps)\n";

@@ -24,11 +24,11 @@
 // costs per feature starts Ceres' gradient solver (L-BFGS, analytic gradient). The last events
 // in time are kept out of the fit; the fit is kept only if it also raises their objective.
 //
-// Two other objectives are not used (README "fp-calibrate"; docs/results.md "Calibration"): the two
-// classes' means averaged with equal weight, which a drive with many revisits per new place pushes
-// towards d = 0 (every event a new place); and a choice between "new" and only the place the drive
-// points to, at the odds new_place_weight, whose d makes topo-slam map more nodes and recognise
-// fewer revisits than the base.
+// Two other objectives are not used (apps/fp-calibrate/README.md; docs/results.md "Calibration"):
+// the two classes' means averaged with equal weight, which a drive with many revisits per new place
+// pushes towards d = 0 (every event a new place); and a choice between "new" and only the place the
+// drive points to, at the odds new_place_weight, whose d makes topo-slam map more nodes and
+// recognise fewer revisits than the base.
 #pragma once
 
 #include <cstddef>

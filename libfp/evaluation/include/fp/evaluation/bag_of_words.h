@@ -17,7 +17,7 @@ namespace fp {
 
 enum class BagOfWordsScore { kL1, kCosine };
 
-/// The defaults are the best of a few tried on real photos (README "fp-eval").
+/// The defaults are the best of a few tried on real photos (apps/fp-eval/README.md).
 struct BagOfWordsOptions {
   VisualVocabularyOptions vocabulary;
   BagOfWordsScore score = BagOfWordsScore::kL1;

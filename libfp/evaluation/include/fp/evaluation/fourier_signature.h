@@ -19,7 +19,7 @@ namespace fp {
 
 struct Panorama;
 
-/// The defaults are the best of a few tried on real photos (README "fp-eval"): the whole
+/// The defaults are the best of a few tried on real photos (apps/fp-eval/README.md): the whole
 /// panorama in 8 bands, 16 coefficients each.
 struct FourierSignatureOptions {
   int bands = 8;

@@ -1,5 +1,5 @@
 // fp-eval's output: the paper-like text table and the JSON report of the protocol's results
-// (recognition_protocol.h; schema in README "fp-eval").
+// (recognition_protocol.h; schema in apps/fp-eval/README.md).
 #pragma once
 
 #include <optional>

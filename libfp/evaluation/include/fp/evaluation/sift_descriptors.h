@@ -16,7 +16,7 @@ namespace fp {
 struct Panorama;
 struct PlaceDescriptor;
 
-/// The defaults are the best of a few tried on real photos (README "fp-eval").
+/// The defaults are the best of a few tried on real photos (apps/fp-eval/README.md).
 struct SiftOptions {
   int max_features = 1000;  ///< the strongest keypoints kept (cv::SIFT nfeatures)
   double low_deg = -90.0;   ///< elevation range searched (degrees, up > 0), clipped to the image

@@ -15,7 +15,7 @@
 namespace fp {
 
 /// The defaults (up to 1000 words) are the best of a few tried on real photos with the bag of
-/// words (README "fp-eval"); DBoW2's branching factor.
+/// words (apps/fp-eval/README.md); DBoW2's branching factor.
 struct VisualVocabularyOptions {
   int branching = 10;
   int depth = 3;

@@ -14,7 +14,7 @@ namespace fp {
 /// The most features a fingerprint matched within a known heading may have. A rotation's
 /// heading needs its alignment's path (O(m·n)), and every rotation may need one: the work grows
 /// as the cube of the size, so the cap is below kMaxFingerprintFeatures and above what real
-/// photos give (README "Exit statuses and limits" has the figures).
+/// photos give (docs/tools.md "Exit statuses and limits" has the figures).
 inline constexpr std::size_t kMaxHeadingWindowFeatures = 512;
 
 /// The best of `matcher`'s rotations of `query` that agree with `heading` (the query robot's

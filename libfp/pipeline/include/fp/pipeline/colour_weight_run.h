@@ -29,7 +29,7 @@ struct ColourWeightRunOptions {
 struct ColourWeightRunResult {
   std::string config;  ///< the calibrated INI file's content
   std::string text;    ///< the report for people (stdout)
-  std::string json;    ///< the report as JSON (README "fp-calibrate")
+  std::string json;    ///< the report as JSON (apps/fp-calibrate/README.md)
   ColourWeightFit fit;
 };
 

@@ -1,5 +1,5 @@
 // Whether a topo-slam run recognised the places it came back to, measured on its trace against
-// the ground truth (README "topo-slam report"). Events are compared only with events at least
+// the ground truth (docs/outputs.md, report.json). Events are compared only with events at least
 // `lag_events` earlier, so that standing still or creeping along is not counted as a revisit.
 //  - A node's held events at event i: the events j <= i - lag whose best node is i's.
 //  - True revisit: event i lies within `revisit_radius` of some event j <= i - lag.

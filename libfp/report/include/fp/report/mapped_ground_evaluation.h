@@ -1,4 +1,4 @@
-// How global localization on a given map did (README "topo-slam report"): a robot that starts
+// How global localization on a given map did (docs/outputs.md, report.json): a robot that starts
 // somewhere, or drives off the map for a while, can only be expected to localize where the map
 // is. An event is *on mapped ground* when its true position lies within `radius` of some node's
 // position (the mean true position of the node's places). Convergence is counted from the first

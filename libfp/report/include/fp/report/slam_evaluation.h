@@ -1,4 +1,4 @@
-// How well a topo-slam run did, measured against the ground truth (README "topo-slam report").
+// How well a topo-slam run did, measured against the ground truth (docs/outputs.md, report.json).
 //  - A node's position is the mean true position of the places merged into it.
 //  - An event is correctly localized when its believed node's position is within
 //    `radius` (2 m by default) of the event's true position.

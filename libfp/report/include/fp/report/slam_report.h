@@ -1,5 +1,5 @@
 // What topo-slam writes for scripts and people about a run: the per-event trace (CSV) and the
-// report (JSON and text). Schemas in README "topo-slam"; the pictures are slam_plots.h.
+// report (JSON and text). Schemas in apps/topo-slam/README.md; the pictures are slam_plots.h.
 #pragma once
 
 #include <optional>
@@ -34,7 +34,7 @@ struct SlamRunSummary {
   StageTimings timings;
 };
 
-/// trace.csv: a header line, then one line per event (README "trace.csv").
+/// trace.csv: a header line, then one line per event (docs/outputs.md, trace.csv).
 std::string FormatTraceCsv(const std::vector<EventOutcome>& trace);
 
 /// report.json.

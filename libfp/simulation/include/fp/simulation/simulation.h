@@ -17,8 +17,8 @@
 
 namespace fp {
 
-/// Caps of what a request may ask for (README "Exit statuses and limits"): the frames and their
-/// truth stay in memory, and each person is placed by rejection sampling around the robot.
+/// Caps of what a request may ask for (docs/tools.md "Exit statuses and limits"): the frames and
+/// their truth stay in memory, and each person is placed by rejection sampling around the robot.
 inline constexpr int kMaxPlacesPerRoom = 10000;
 inline constexpr int kMaxPeople = 1000;
 

@@ -44,7 +44,7 @@ class App {
 
  protected:
   TCLAP::CmdLine& cmd() { return cmd_; }
-  /// A short letter this tool once had with a meaning that the option scheme (README "Option
+  /// A short letter this tool once had with a meaning that the option scheme (docs/tools.md "Option
   /// letters") gives another: on the command line it is a UsageError that says `hint` (the new
   /// spelling), never read as something else. Not shown by --help.
   void RetireLetter(char letter, std::string hint);
