@@ -766,7 +766,9 @@ def cases(shared):
         setup=config("[matching]\nprobability_temperature = 1e-5\n"))
 
     def some_probability(w, r):
-        rows = re.findall(rb"  p ([0-9.]+)  ", r.stdout)
+        # A ranking row: rank, label, id, FILE:LINE, cost, p, heading.
+        rows = [line.split()[-2] for line in r.stdout.splitlines()
+                if re.match(rb"\s+\d+\s+\S+\s+\S+\s+\S+:\d+\s", line)]
         return None if rows and any(float(p) > 0 for p in rows) else "every probability is 0"
     add("temperature_low_probabilities", "fp-match", M + ["-c", "c.ini"], 0, r"",
         setup=config("[matching]\nprobability_temperature = 0.001\n"), check=some_probability)
