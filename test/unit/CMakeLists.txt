@@ -13,7 +13,7 @@ endfunction()
 
 fp_unit_tests(common allocation_cap_test.cpp line_reader_test.cpp option_table_test.cpp option_structs_test.cpp pose_test.cpp
   truth_track_test.cpp atomic_file_test.cpp error_text_test.cpp strict_number_test.cpp
-  truth_io_test.cpp ini_edit_test.cpp gzip_bytes_test.cpp)
+  truth_io_test.cpp ini_edit_test.cpp gzip_bytes_test.cpp file_kind_test.cpp)
 fp_unit_tests(model
   feature_test.cpp
   uncertainty_test.cpp
