@@ -304,6 +304,39 @@ def cases(shared):
     add("help_does_nothing", "topo-slam", ["-i", rawlog, "-d", "D", "--help"], 0, r"",
         check=no_file("D"))
     add("help_alone", "topo-slam", ["--help"], 0, r"")
+
+    # A file of another kind given to a tool's main input: one line naming what it is and what
+    # the option wants, before any reader parses it (docs/tools.md "Input files").
+    plain_rawlog = lambda w: write(os.path.join(w, "plain.rawlog"),
+                                   b"\x8dCSensoryFrame\x02\x01\x00\x00\x00" + noise(64))
+    add("kind_slam_input_fp", "topo-slam", ["-i", tour_fp, "-d", "D"], 1,
+        r"^topo-slam: .*\.fp: a fingerprint file; --input wants a rawlog "
+        r"\(fp-extract -i X\.rawlog -o .*\.fp made it\)$", check=no_file("D"))
+    add("kind_slam_map_in_fp", "topo-slam", ["-i", rawlog, "--map-in", tour_fp, "-d", "D"], 1,
+        r"^topo-slam: .*\.fp: a fingerprint file; --map-in wants a map file", check=no_file("D"))
+    add("kind_extract_input_desc", "fp-extract", ["-i", tour_desc, "-o", "x.fp"], 1,
+        r"^fp-extract: .*\.desc: a descriptor file; --input wants a rawlog",
+        check=no_file("x.fp"))
+    add("kind_extract_images_png", "fp-extract", ["--images", PLAN, "-o", "x.fp"], 1,
+        r"^fp-extract: .*small_office\.png: a PNG image; --images wants a CSV photo list",
+        check=no_file("x.fp"))
+    add("kind_match_references_gzip_rawlog", "fp-match", ["-r", rawlog, "-q", DEMO_QUERIES], 1,
+        r"^fp-match: .*\.rawlog: a gzip file \(a rawlog or a CARMEN log\); --references wants "
+        r"a fingerprint file")
+    add("kind_match_queries_plain_rawlog", "fp-match", ["-r", DEMO_REFS, "-q", "plain.rawlog"], 1,
+        r"^fp-match: plain\.rawlog: an MRPT rawlog; --queries wants a fingerprint file "
+        r"\(fp-extract -i plain\.rawlog -o X\.fp makes its fingerprints\)$", setup=plain_rawlog)
+    add("kind_eval_input_desc", "fp-eval", ["-i", tour_desc], 1,
+        r"^fp-eval: .*\.desc: a descriptor file; --input wants a fingerprint file")
+    add("kind_calibrate_input_truth", "fp-calibrate", ["-i", truth, "-o", "x.ini"], 1,
+        r"^fp-calibrate: .*\.truth: a ground truth file; --input wants a rawlog or a fingerprint "
+        r"file", check=no_file("x.ini"))
+    add("kind_simulate_floorplan_fp", "fp-simulate", ["-f", tour_fp, "-o", "x.rawlog"], 1,
+        r"^fp-simulate: .*\.fp: a fingerprint file; --floorplan wants an image",
+        check=no_file("x.rawlog"))
+    add("kind_simulate_carmen_ini", "fp-simulate", ["--carmen", "c.ini", "-o", "x.rawlog"], 1,
+        r"^fp-simulate: c\.ini: an INI file; --carmen wants a CARMEN log",
+        setup=config("[simulated_laser]\nrays = 180\n"), check=no_file("x.rawlog"))
     add("version", "fp-match", ["--version"], 0, r"")
     add("mistyped_option", "topo-slam", ["-i", rawlog, "-d", "D", "--map_out", "m"], 2,
         r"^topo-slam: .*map_out.*--help", check=no_file("D"))
@@ -371,8 +404,11 @@ def cases(shared):
         setup=config("probability_temperature = 2\n[matching]\n"))
     add("config_random_bytes", "fp-match", M + ["-c", "c.ini"], 1, r"c\.ini: not an INI file \(binary content",
         setup=lambda w: write(os.path.join(w, "c.ini"), noise(16384)))
-    add("config_is_png", "fp-match", M + ["-c", PLAN], 1, r"small_office\.png: not an INI file \(binary content")
-    add("config_is_fp", "fp-match", M + ["-c", DEMO_REFS], 1, r"references\.fp:\d+: not an INI file: key before the first \[section\]")
+    # A file of another known kind is named for what it is (docs/tools.md "Input files").
+    add("config_is_png", "fp-match", M + ["-c", PLAN], 1,
+        r"small_office\.png: a PNG image; --config wants an INI config")
+    add("config_is_fp", "fp-match", M + ["-c", DEMO_REFS], 1,
+        r"references\.fp: a fingerprint file; --config wants an INI config")
     add("config_is_directory", "fp-match", M + ["-c", "."], 1, r"\.: .*(directory|not a regular)")
     add("config_is_fifo", "fp-match", M + ["-c", "pipe"], 1, r"pipe: .*not a regular file", timeout=20,
         setup=lambda w: os.mkfifo(os.path.join(w, "pipe")))

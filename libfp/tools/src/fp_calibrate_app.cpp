@@ -14,6 +14,7 @@
 #include "fp/pipeline/colour_weight_run.h"
 #include "fp/report/calibration_report.h"
 #include "fp/tools/apps.h"
+#include "fp/tools/input_kind.h"
 
 namespace fp {
 namespace {
@@ -116,6 +117,15 @@ class FpCalibrateApp : public App {
                     {{"--output", output_.getValue(), "--config"},
                      {"--json", json_.getValue(), ""},
                      {"--plot", plot_.getValue(), ""}});
+    // Each input is what its option reads, told by its first bytes (input_kind.h).
+    RequireInputKind("--input", input_.getValue(),
+                     {FileKind::kRawlog, FileKind::kGzip, FileKind::kFingerprints},
+                     "a rawlog or a fingerprint file");
+    RequireInputKind("--images", images_.getValue(), {FileKind::kPhotoList}, "a CSV photo list");
+    RequireInputKind("--truth", truth_.getValue(), {FileKind::kGroundTruth}, "a ground truth");
+    RequireInputKind("--config", config_.getValue(), {FileKind::kIni}, "an INI config");
+    RequireInputKind("--descriptors", descriptors_.getValue(), {FileKind::kDescriptors},
+                     "a descriptor file");
     if (images_.isSet() || descriptors_.isSet()) {
       RunColourWeight();
       return;

@@ -21,6 +21,7 @@
 #include "fp/matching/heading_window.h"
 #include "fp/pipeline/config.h"
 #include "fp/tools/apps.h"
+#include "fp/tools/input_kind.h"
 
 namespace fp {
 namespace {
@@ -89,6 +90,19 @@ class FpEvalApp : public App {
          {"--descriptors", descriptors_.getValue(), ""},
          {"--query-descriptors", query_descriptors_.getValue(), ""}},
         {{"--json", json_.getValue(), ""}});
+    // Each input is what its option reads, told by its first bytes (input_kind.h).
+    RequireInputKind("--input", input_.getValue(), {FileKind::kFingerprints}, "a fingerprint file");
+    if (refs_.getValue() != kFirstPerLabel) {
+      RequireInputKind("--references", refs_.getValue(), {FileKind::kFingerprints},
+                       "a fingerprint file");
+    }
+    RequireInputKind("--queries", queries_.getValue(), {FileKind::kFingerprints},
+                     "a fingerprint file");
+    RequireInputKind("--config", config_.getValue(), {FileKind::kIni}, "an INI config");
+    RequireInputKind("--descriptors", descriptors_.getValue(), {FileKind::kDescriptors},
+                     "a descriptor file");
+    RequireInputKind("--query-descriptors", query_descriptors_.getValue(), {FileKind::kDescriptors},
+                     "a descriptor file");
     if (!json_.getValue().empty()) CheckWritable(json_.getValue());  // before the evaluation
     std::optional<double> heading_window, heading_window_deg;
     if (heading_window_.isSet()) {

@@ -15,6 +15,7 @@
 #include "fp/pipeline/config.h"
 #include "fp/pipeline/extraction_run.h"
 #include "fp/tools/apps.h"
+#include "fp/tools/input_kind.h"
 
 namespace fp {
 namespace {
@@ -81,6 +82,12 @@ class FpExtractApp : public App {
                     {{"--output", output_.getValue(), ""},
                      {"--descriptors", descriptors_.getValue(), ""},
                      {"--descriptors (its SIFT file)", sift, ""}});
+    // Each input is what its option reads, told by its first bytes (input_kind.h).
+    RequireInputKind("--input", input_.getValue(), {FileKind::kRawlog, FileKind::kGzip},
+                     "a rawlog");
+    RequireInputKind("--images", images_.getValue(), {FileKind::kPhotoList}, "a CSV photo list");
+    RequireInputKind("--truth", truth_.getValue(), {FileKind::kGroundTruth}, "a ground truth");
+    RequireInputKind("--config", config_.getValue(), {FileKind::kIni}, "an INI config");
     // Every output checked before the extraction, which may take long.
     CheckWritable(output_.getValue());
     if (!descriptors_.getValue().empty()) CheckWritable(descriptors_.getValue());

@@ -13,6 +13,7 @@
 #include "fp/model/fingerprint_io.h"
 #include "fp/pipeline/config.h"
 #include "fp/tools/apps.h"
+#include "fp/tools/input_kind.h"
 
 namespace fp {
 namespace {
@@ -75,6 +76,16 @@ class FpMatchApp : public App {
                      {"--descriptors", descriptors_.getValue(), ""},
                      {"--query-descriptors", query_descriptors_.getValue(), ""}},
                     {{"--json", json_.getValue(), ""}});
+    // Each input is what its option reads, told by its first bytes (input_kind.h).
+    RequireInputKind("--references", refs_.getValue(), {FileKind::kFingerprints},
+                     "a fingerprint file");
+    RequireInputKind("--queries", queries_.getValue(), {FileKind::kFingerprints},
+                     "a fingerprint file");
+    RequireInputKind("--config", config_.getValue(), {FileKind::kIni}, "an INI config");
+    RequireInputKind("--descriptors", descriptors_.getValue(), {FileKind::kDescriptors},
+                     "a descriptor file");
+    RequireInputKind("--query-descriptors", query_descriptors_.getValue(), {FileKind::kDescriptors},
+                     "a descriptor file");
     if (!json_.getValue().empty()) CheckWritable(json_.getValue());
     const Config cfg = LoadConfig(config_.getValue());
     // The list without the fused recogniser's name, which the matchers' parser does not know.

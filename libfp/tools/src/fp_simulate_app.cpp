@@ -7,6 +7,7 @@
 #include "fp/simulation/photo_replay.h"
 #include "fp/simulation/simulation.h"
 #include "fp/tools/apps.h"
+#include "fp/tools/input_kind.h"
 
 namespace fp {
 namespace {
@@ -94,6 +95,16 @@ class FpSimulateApp : public App {
                      {"--photos", photos_.getValue(), ""},
                      {"--config", config_.getValue(), ""}},
                     {{"--output", output_.getValue(), ""}, {"--truth-out", truth_.getValue(), ""}});
+    // Each input is what its option reads, told by its first bytes (input_kind.h).
+    for (TCLAP::ValueArg<std::string>* image :
+         {&floorplan_, &rooms_image_, &changed_, &wall_colours_}) {
+      RequireInputKind("--" + image->getName(), image->getValue(),
+                       {FileKind::kPng, FileKind::kJpeg}, "an image");
+    }
+    RequireInputKind("--carmen", carmen_.getValue(), {FileKind::kCarmenLog, FileKind::kGzip},
+                     "a CARMEN log");
+    RequireInputKind("--photos", photos_.getValue(), {FileKind::kPhotoList}, "a CSV photo list");
+    RequireInputKind("--config", config_.getValue(), {FileKind::kIni}, "an INI config");
     // Both outputs checked before the simulation, which may take long.
     CheckWritable(output_.getValue());
     if (!truth_.getValue().empty()) CheckWritable(truth_.getValue());

@@ -23,6 +23,7 @@
 #include "fp/slam/map_graph.h"
 #include "fp/slam/map_io.h"
 #include "fp/tools/apps.h"
+#include "fp/tools/input_kind.h"
 
 namespace fp {
 namespace {
@@ -80,6 +81,14 @@ class TopoSlamApp : public App {
                      {"--map-in", map_in_.getValue(), ""},
                      {"--floorplan", floorplan_.getValue(), ""}},
                     outputs);
+    // Each input is what its option reads, told by its first bytes (input_kind.h).
+    RequireInputKind("--input", input_.getValue(), {FileKind::kRawlog, FileKind::kGzip},
+                     "a rawlog");
+    RequireInputKind("--truth", truth_.getValue(), {FileKind::kGroundTruth}, "a ground truth");
+    RequireInputKind("--config", config_.getValue(), {FileKind::kIni}, "an INI config");
+    RequireInputKind("--map-in", map_in_.getValue(), {FileKind::kMap}, "a map file");
+    RequireInputKind("--floorplan", floorplan_.getValue(), {FileKind::kPng, FileKind::kJpeg},
+                     "a floor plan image");
     const Config cfg = LoadConfig(config_.getValue());
     CheckTopoSlamConfig(cfg);  // before any output is made
     TopoSlamInputs in;
