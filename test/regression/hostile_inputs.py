@@ -305,6 +305,33 @@ def cases(shared):
         check=no_file("D"))
     add("help_alone", "topo-slam", ["--help"], 0, r"")
 
+    # --help teaches: the required options first and marked, a default shown, the example of the
+    # tool's page last (docs/tools.md "Help").
+    def help_teaches(tool, required, default=None):
+        def check(_w, r):
+            text = r.stdout.decode()
+            if "\nRequired:\n" not in text or "\nOptions:\n" not in text:
+                return "no Required: and Options: sections"
+            head, rest = text.split("\nOptions:\n", 1)
+            for option in required:
+                if not re.search(r"--%s\b.*\n\s+\(required" % option, head):
+                    return "--%s not among the required options, marked" % option
+            if default and default not in rest:
+                return "%r not shown" % default
+            if not re.search(r"\nExample .*:\n\n   %s -" % tool, text):
+                return "no example line"
+            return None
+        return check
+    for tool, required, default in [
+            ("topo-slam", ["input", "out-dir"], "(default: 2)"),
+            ("fp-simulate", ["output"], "(default: places)"),
+            ("fp-extract", ["output", "input", "images"], None),
+            ("fp-match", ["references", "queries"], "(default: 5)"),
+            ("fp-eval", [], "(default: all)"),
+            ("fp-calibrate", ["output", "input", "images"], "(default: 0.25)")]:
+        add("help_teaches_" + tool.replace("-", "_"), tool, ["--help"], 0, r"",
+            check=help_teaches(tool, required, default))
+
     # A file of another kind given to a tool's main input: one line naming what it is and what
     # the option wants, before any reader parses it (docs/tools.md "Input files").
     plain_rawlog = lambda w: write(os.path.join(w, "plain.rawlog"),

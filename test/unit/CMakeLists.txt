@@ -88,7 +88,7 @@ find_package(ZLIB REQUIRED)
 target_link_libraries(fp_simulation_tests PRIVATE ZLIB::ZLIB)  # carmen_log_test writes gzip
 target_link_libraries(fp_common_tests PRIVATE ZLIB::ZLIB)  # gzip_bytes_test inflates
 fp_unit_tests(pipeline config_test.cpp extraction_run_test.cpp calibration_run_test.cpp)
-fp_unit_tests(tools app_test.cpp apps_test.cpp option_letters_test.cpp)
+fp_unit_tests(tools app_test.cpp apps_test.cpp option_letters_test.cpp help_test.cpp)
 if(FP_SANITIZE)
   # As libfp/report/CMakeLists.txt: MRPT's opengl objects are allocated misaligned by MRPT itself.
   set_source_files_properties(report/map_scene_test.cpp PROPERTIES COMPILE_OPTIONS

@@ -7,8 +7,10 @@
 #include <cstdio>
 #include <iostream>
 #include <list>
+#include <map>
 #include <new>
 #include <optional>
+#include <sstream>
 #include <vector>
 
 #include "fp/common/atomic_file.h"
@@ -31,7 +33,122 @@ class App::Output : public TCLAP::StdOutput {
   }
   std::optional<std::string> message;
 
+  // --help: the usage line, the description, the required options first and marked as such,
+  // then the others in the order they were declared (TCLAP's own lists them last declared
+  // first), each with its default where it has one, and the example command line last.
+  void usage(TCLAP::CmdLineInterface& c) override {
+    std::ostream& os = std::cout;
+    const std::vector<TCLAP::Arg*> args = Declared(c);
+    std::string line = name;
+    for (const TCLAP::Arg* a : args) {
+      if (!a->isRequired()) continue;
+      const std::vector<TCLAP::Arg*> group = XorGroup(c, a);
+      if (group.empty()) {
+        line += " " + a->shortID();
+      } else if (group.front() == a) {
+        std::string one_of;
+        for (const TCLAP::Arg* g : group) one_of += (one_of.empty() ? "" : " | ") + g->shortID();
+        line += " {" + one_of + "}";
+      }
+    }
+    os << "\nUSAGE:\n\n";
+    spacePrint(os, line + " [OPTIONS]", 75, 3, 3);
+    os << "\nWhere:\n\n";
+    spacePrint(os, c.getMessage(), 75, 3, 0);
+    os << "\nRequired:\n\n";
+    for (const TCLAP::Arg* a : args) {
+      if (a->isRequired()) Print(os, c, *a);
+    }
+    os << "Options:\n\n";
+    for (const TCLAP::Arg* a : args) {
+      if (!a->isRequired()) Print(os, c, *a);
+    }
+    if (!example.empty()) {
+      // On one line, to be copied whole.
+      os << "Example (apps/" << name << "/README.md \"Example\" makes its inputs):\n\n   "
+         << example << "\n";
+    }
+    os << std::endl;
+  }
+
+  // Each option's default as declared, set before the command line is parsed (options given
+  // before --help must not show as defaults); none for an empty text, a switch, or an option
+  // whose own text tells where its default lives.
+  void RecordDefaults(TCLAP::CmdLineInterface& c) {
+    for (TCLAP::Arg* a : c.getArgList()) {
+      const std::string text = Default(a);
+      if (!text.empty() && a->getDescription().find("default") == std::string::npos) {
+        defaults[a] = text;
+      }
+    }
+  }
+
+  std::string name;     // the tool's, not argv[0]
+  std::string example;  // SetExample's
+  std::map<const TCLAP::Arg*, std::string> defaults;
+
  private:
+  template <typename T>
+  static bool NumberDefault(TCLAP::Arg* a, std::string& text) {
+    auto* v = dynamic_cast<TCLAP::ValueArg<T>*>(a);
+    if (v == nullptr) return false;
+    std::ostringstream out;
+    out << v->getValue();
+    text = out.str();
+    return true;
+  }
+  static std::string Default(TCLAP::Arg* a) {
+    if (auto* s = dynamic_cast<TCLAP::ValueArg<std::string>*>(a)) return s->getValue();
+    std::string text;
+    if (NumberDefault<double>(a, text) || NumberDefault<int>(a, text) ||
+        NumberDefault<long long>(a, text) || NumberDefault<unsigned>(a, text)) {
+      return text;
+    }
+    return "";
+  }
+
+  // The options in the order they were declared, TCLAP's own (--, --version, --help) last.
+  static std::vector<TCLAP::Arg*> Declared(TCLAP::CmdLineInterface& c) {
+    const std::list<TCLAP::Arg*>& list = c.getArgList();  // the last declared first
+    std::vector<TCLAP::Arg*> own, tclap;
+    for (auto it = list.rbegin(); it != list.rend(); ++it) {
+      const std::string& n = (*it)->getName();
+      const bool builtin = n == "help" || n == "version" || n == TCLAP::Arg::ignoreNameString();
+      (builtin ? tclap : own).push_back(*it);
+    }
+    own.insert(own.end(), tclap.begin(), tclap.end());
+    return own;
+  }
+
+  // The options of which one is required together with `a`; empty when `a` stands alone.
+  static std::vector<TCLAP::Arg*> XorGroup(TCLAP::CmdLineInterface& c, const TCLAP::Arg* a) {
+    for (const std::vector<TCLAP::Arg*>& group : c.getXorHandler().getXorList()) {
+      if (std::find(group.begin(), group.end(), a) != group.end()) return group;
+    }
+    return {};
+  }
+
+  void Print(std::ostream& os, TCLAP::CmdLineInterface& c, const TCLAP::Arg& a) {
+    std::string text = a.getDescription();
+    // TCLAP starts a required option's text with "(required)  " or "(OR required)  ".
+    if (a.isRequired() && text.rfind("(", 0) == 0) {
+      const std::size_t end = text.find(")  ");
+      if (end != std::string::npos) text.erase(0, end + 3);
+    }
+    if (a.isRequired()) {
+      std::string others;
+      for (const TCLAP::Arg* g : XorGroup(c, &a)) {
+        if (g != &a) others += (others.empty() ? "" : " or ") + Spelling(*g);
+      }
+      text = (others.empty() ? "(required)  " : "(required, or instead " + others + ")  ") + text;
+    }
+    const auto d = defaults.find(&a);
+    if (d != defaults.end()) text += " (default: " + d->second + ")";
+    spacePrint(os, a.longID(), 75, 3, 3);
+    spacePrint(os, text, 75, 5, 0);
+    os << "\n";
+  }
+
   // "--out-dir (-d)" (or "--map-in" for an option without a letter).
   static std::string Spelling(const TCLAP::Arg& a) {
     return "--" + a.getName() + (a.getFlag().empty() ? "" : " (-" + a.getFlag() + ")");
@@ -63,12 +180,17 @@ App::App(std::string name, const std::string& description)
   // CmdLine owns the StdOutput it made only until another output is set.
   delete cmd_.getOutput();
   cmd_.setOutput(output_.get());
+  output_->name = name_;
 }
 
 App::~App() = default;
 
 void App::RetireLetter(char letter, std::string hint) {
   retired_[letter] = std::move(hint);
+}
+
+void App::SetExample(std::string command_line) {
+  output_->example = std::move(command_line);
 }
 
 void App::KeepOldName(const std::string& old_name, const std::string& new_name) {
@@ -107,6 +229,7 @@ bool App::Initialize(int argc, const char* const* argv) {
   // TCLAP's parse takes an array of C strings, the program name first.
   std::vector<const char*> args = {argc > 0 ? argv[0] : name_.c_str()};
   for (const std::string& a : today) args.push_back(a.c_str());
+  output_->RecordDefaults(cmd_);
   const bool parsed = cmd_.parse(static_cast<int>(args.size()), args.data());
   if (output_->message) throw UsageError(*output_->message + " (see " + name_ + " --help)");
   return parsed;

@@ -82,6 +82,9 @@ class FpCalibrateApp : public App {
                         "(fp-eval --heading-window): the fit matches within it too, from the "
                         "fingerprints' poses (default: all rotations)",
                         false, -1.0, "DEG", cmd()) {
+    SetExample(
+        "fp-calibrate -i out/tour.rawlog -t out/tour.truth -o out/calibrated.ini --json "
+        "out/calibration.json --plot out/calibration.png");
     cmd().xorAdd(input_, images_);
   }
 

@@ -77,6 +77,7 @@ class FpEvalApp : public App {
                    "Also print the recommended row query by query (its id, its label, the top "
                    "label, the rank), and give every row's in the JSON",
                    cmd()) {
+    SetExample("fp-eval -i out/places.fp --descriptors out/places.desc");
     RetireLetter('d', "the descriptors are --descriptors (-d is topo-slam's output folder)");
   }
 

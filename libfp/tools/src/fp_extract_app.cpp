@@ -66,6 +66,9 @@ class FpExtractApp : public App {
                      "Fourier signature; the SIFT descriptors of the bag of words beside it, "
                      "OUT.desc.sift.yml.gz) for fp-eval",
                      false, "", "OUT.desc", cmd()) {
+    SetExample(
+        "fp-extract -i out/places.rawlog -t out/places.truth -o out/places.fp --descriptors "
+        "out/places.desc");
     cmd().xorAdd(input_, images_);
   }
 

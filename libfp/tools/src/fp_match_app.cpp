@@ -59,6 +59,7 @@ class FpMatchApp : public App {
         query_descriptors_("", "query-descriptors",
                            "The queries' descriptors (default: --descriptors)", false, "",
                            "QUERIES.desc", cmd()) {
+    SetExample("fp-match -r datasets/demo/references.fp -q datasets/demo/queries.fp -k 2");
     KeepOldName("matcher", "matchers");  // fp-eval's name for the same list
   }
 

@@ -58,6 +58,10 @@ class FpSimulateApp : public App {
         output_("o", "output", "Output rawlog", true, "", "OUT.rawlog", cmd()),
         truth_("", "truth-out", "Ground truth to write (its former name --truth works too)", false,
                "", "OUT.truth", cmd()) {
+    SetExample(
+        "fp-simulate -f datasets/small_office/small_office.png --rooms-image "
+        "datasets/small_office/small_office_gt_segmentation.png -w path --seed 1 -o "
+        "out/tour.rawlog --truth-out out/tour.truth");
     KeepOldName("truth", "truth-out");
     RetireLetter('t',
                  "the truth to write is --truth-out (-t is a truth to read, in topo-slam, "

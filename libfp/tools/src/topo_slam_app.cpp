@@ -57,9 +57,12 @@ class TopoSlamApp : public App {
                    "simulated in: dark pixels are walls, origin at its bottom-left corner)",
                    false, "", "PLAN.png", cmd()),
         floorplan_resolution_("", "floorplan-resolution",
-                              "Metres per pixel of --floorplan (fp-simulate's default)", false,
-                              0.05, "M", cmd()),
+                              "Metres per pixel of --floorplan (as fp-simulate's --resolution)",
+                              false, 0.05, "M", cmd()),
         quiet_("", "quiet", "No progress on stderr", cmd()) {
+    SetExample(
+        "topo-slam -i out/tour.rawlog -t out/tour.truth -f datasets/small_office/small_office.png "
+        "--map-out out/tour.map -d out/mapping --quiet");
     RetireLetter('o', "the output folder is -d, --out-dir (-o is an output file in every tool)");
     RetireLetter('q', "no progress is --quiet (-q is the query fingerprints of fp-match, fp-eval)");
   }

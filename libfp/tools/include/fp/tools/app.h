@@ -48,6 +48,9 @@ class App {
   /// letters") gives another: on the command line it is a UsageError that says `hint` (the new
   /// spelling), never read as something else. Not shown by --help.
   void RetireLetter(char letter, std::string hint);
+  /// The command line that --help shows last, as the tool's page (apps/<tool>/README.md,
+  /// "Example") runs it.
+  void SetExample(std::string command_line);
   /// A long option renamed: `--old_name` keeps working as `--new_name`.
   void KeepOldName(const std::string& old_name, const std::string& new_name);
 
