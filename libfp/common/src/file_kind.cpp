@@ -116,6 +116,12 @@ FileKind SniffBytes(std::string_view head) {
   const std::string_view first = FirstContentLine(lines);
   if (first.empty() || !whole_first) return FileKind::kUnknown;
   if (first.front() == '[' && first.back() == ']') return FileKind::kIni;
+  // The formats' own first lines, when a file has no header comment (written by hand).
+  if (StartsWith(first, "fp-topomap ")) return FileKind::kMap;
+  if (first.find("symbols=") != std::string_view::npos &&
+      first.find("bearing=") != std::string_view::npos) {
+    return FileKind::kFingerprints;
+  }
   if (IsCarmenMessage(first)) return FileKind::kCarmenLog;
   if (IsPhotoListLine(first)) return FileKind::kPhotoList;
   return FileKind::kUnknown;

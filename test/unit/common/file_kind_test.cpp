@@ -26,6 +26,9 @@ TEST(FileKind, EachKindFromItsFirstBytes) {
   EXPECT_EQ(SniffBytes("# ground truth v1: timestamp x y phi room place\n0 1 2 0 3 4\n"),
             FileKind::kGroundTruth);
   EXPECT_EQ(SniffBytes("# fingerprint topological map; see README\nnode id=0\n"), FileKind::kMap);
+  EXPECT_EQ(SniffBytes("fp-topomap 1\nnode id=0\n"), FileKind::kMap);
+  EXPECT_EQ(SniffBytes("# mine\nid=q symbols=cv u=0.9,0.8 bearing=0.1,1.2\n"),
+            FileKind::kFingerprints);
   EXPECT_EQ(SniffBytes("# place descriptors v1 (peer baselines): id label colour\n"),
             FileKind::kDescriptors);
   EXPECT_EQ(SniffBytes("# a comment\n; another\n\n[matching]\ncolour_weight = 0.3\n"),

@@ -13,9 +13,10 @@ enum class FileKind {
   kUnknown,       ///< too short, unreadable, or none of the kinds below: the reader decides
   kGzip,          ///< gzip: a compressed rawlog or a gzipped CARMEN log
   kRawlog,        ///< an uncompressed MRPT rawlog (MRPT's serialization of an object)
-  kFingerprints,  ///< "# fingerprints v1" (fingerprint_io.h)
+  kFingerprints,  ///< "# fingerprints v1" (fingerprint_io.h), or a first line with symbols=
+                  ///< bearing=
   kGroundTruth,   ///< "# ground truth v1" (truth_io.h)
-  kMap,           ///< "# fingerprint topological map" (map_io.h)
+  kMap,           ///< "# fingerprint topological map" or "fp-topomap 1" (map_io.h)
   kDescriptors,   ///< "# place descriptors v1" (place_descriptor.h)
   kIni,           ///< an INI file: its first line that is not blank or a comment is "[section]"
   kCarmenLog,     ///< a CARMEN log: its first message is PARAM, FLASER, ODOM, ROBOTLASER1, ...
