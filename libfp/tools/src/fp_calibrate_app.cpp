@@ -14,6 +14,7 @@
 #include "fp/pipeline/colour_weight_run.h"
 #include "fp/report/calibration_report.h"
 #include "fp/tools/apps.h"
+#include "fp/tools/input_kind.h"
 
 namespace fp {
 namespace {
@@ -81,6 +82,9 @@ class FpCalibrateApp : public App {
                         "(fp-eval --heading-window): the fit matches within it too, from the "
                         "fingerprints' poses (default: all rotations)",
                         false, -1.0, "DEG", cmd()) {
+    SetExample(
+        "fp-calibrate -i out/tour.rawlog -t out/tour.truth -o out/calibrated.ini --json "
+        "out/calibration.json --plot out/calibration.png");
     cmd().xorAdd(input_, images_);
   }
 
@@ -116,6 +120,15 @@ class FpCalibrateApp : public App {
                     {{"--output", output_.getValue(), "--config"},
                      {"--json", json_.getValue(), ""},
                      {"--plot", plot_.getValue(), ""}});
+    // Each input is what its option reads, told by its first bytes (input_kind.h).
+    RequireInputKind("--input", input_.getValue(),
+                     {FileKind::kRawlog, FileKind::kGzip, FileKind::kFingerprints},
+                     "a rawlog or a fingerprint file");
+    RequireInputKind("--images", images_.getValue(), {FileKind::kPhotoList}, "a CSV photo list");
+    RequireInputKind("--truth", truth_.getValue(), {FileKind::kGroundTruth}, "a ground truth");
+    RequireInputKind("--config", config_.getValue(), {FileKind::kIni}, "an INI config");
+    RequireInputKind("--descriptors", descriptors_.getValue(), {FileKind::kDescriptors},
+                     "a descriptor file");
     if (images_.isSet() || descriptors_.isSet()) {
       RunColourWeight();
       return;

@@ -21,6 +21,7 @@
 #include "fp/matching/heading_window.h"
 #include "fp/pipeline/config.h"
 #include "fp/tools/apps.h"
+#include "fp/tools/input_kind.h"
 
 namespace fp {
 namespace {
@@ -76,6 +77,7 @@ class FpEvalApp : public App {
                    "Also print the recommended row query by query (its id, its label, the top "
                    "label, the rank), and give every row's in the JSON",
                    cmd()) {
+    SetExample("fp-eval -i out/places.fp --descriptors out/places.desc");
     RetireLetter('d', "the descriptors are --descriptors (-d is topo-slam's output folder)");
   }
 
@@ -89,6 +91,19 @@ class FpEvalApp : public App {
          {"--descriptors", descriptors_.getValue(), ""},
          {"--query-descriptors", query_descriptors_.getValue(), ""}},
         {{"--json", json_.getValue(), ""}});
+    // Each input is what its option reads, told by its first bytes (input_kind.h).
+    RequireInputKind("--input", input_.getValue(), {FileKind::kFingerprints}, "a fingerprint file");
+    if (refs_.getValue() != kFirstPerLabel) {
+      RequireInputKind("--references", refs_.getValue(), {FileKind::kFingerprints},
+                       "a fingerprint file");
+    }
+    RequireInputKind("--queries", queries_.getValue(), {FileKind::kFingerprints},
+                     "a fingerprint file");
+    RequireInputKind("--config", config_.getValue(), {FileKind::kIni}, "an INI config");
+    RequireInputKind("--descriptors", descriptors_.getValue(), {FileKind::kDescriptors},
+                     "a descriptor file");
+    RequireInputKind("--query-descriptors", query_descriptors_.getValue(), {FileKind::kDescriptors},
+                     "a descriptor file");
     if (!json_.getValue().empty()) CheckWritable(json_.getValue());  // before the evaluation
     std::optional<double> heading_window, heading_window_deg;
     if (heading_window_.isSet()) {

@@ -23,6 +23,7 @@
 #include "fp/slam/map_graph.h"
 #include "fp/slam/map_io.h"
 #include "fp/tools/apps.h"
+#include "fp/tools/input_kind.h"
 
 namespace fp {
 namespace {
@@ -56,9 +57,12 @@ class TopoSlamApp : public App {
                    "simulated in: dark pixels are walls, origin at its bottom-left corner)",
                    false, "", "PLAN.png", cmd()),
         floorplan_resolution_("", "floorplan-resolution",
-                              "Metres per pixel of --floorplan (fp-simulate's default)", false,
-                              0.05, "M", cmd()),
+                              "Metres per pixel of --floorplan (as fp-simulate's --resolution)",
+                              false, 0.05, "M", cmd()),
         quiet_("", "quiet", "No progress on stderr", cmd()) {
+    SetExample(
+        "topo-slam -i out/tour.rawlog -t out/tour.truth -f datasets/small_office/small_office.png "
+        "--map-out out/tour.map -d out/mapping --quiet");
     RetireLetter('o', "the output folder is -d, --out-dir (-o is an output file in every tool)");
     RetireLetter('q', "no progress is --quiet (-q is the query fingerprints of fp-match, fp-eval)");
   }
@@ -80,6 +84,14 @@ class TopoSlamApp : public App {
                      {"--map-in", map_in_.getValue(), ""},
                      {"--floorplan", floorplan_.getValue(), ""}},
                     outputs);
+    // Each input is what its option reads, told by its first bytes (input_kind.h).
+    RequireInputKind("--input", input_.getValue(), {FileKind::kRawlog, FileKind::kGzip},
+                     "a rawlog");
+    RequireInputKind("--truth", truth_.getValue(), {FileKind::kGroundTruth}, "a ground truth");
+    RequireInputKind("--config", config_.getValue(), {FileKind::kIni}, "an INI config");
+    RequireInputKind("--map-in", map_in_.getValue(), {FileKind::kMap}, "a map file");
+    RequireInputKind("--floorplan", floorplan_.getValue(), {FileKind::kPng, FileKind::kJpeg},
+                     "a floor plan image");
     const Config cfg = LoadConfig(config_.getValue());
     CheckTopoSlamConfig(cfg);  // before any output is made
     TopoSlamInputs in;
