@@ -968,11 +968,14 @@ def cases(shared):
         check=no_file("x.rawlog"))
 
     # Few samples fitted: Ceres' internals warned through glog on stderr ("Logging before
-    # InitGoogleLogging()"); the tool's own lines only.
+    # InitGoogleLogging()"); the tool's own lines only, and none quoting Ceres' summaries.
     def no_glog(w, r):
-        text = r.stderr.decode("utf-8", "replace")
-        bad = [l for l in text.splitlines() if l.strip() and not l.startswith("fp-calibrate: ")]
-        return "lines not the tool's on stderr: %r" % bad[:3] if bad else None
+        text = r.stderr.decode("utf-8", "replace") + r.stdout.decode("utf-8", "replace")
+        bad = [l for l in r.stderr.decode("utf-8", "replace").splitlines()
+               if l.strip() and not l.startswith("fp-calibrate: ")]
+        bad += [l for l in text.splitlines()
+                if "SOLVER_TERMINATE" in l or "Ceres Solver Report" in l or "User callback" in l]
+        return "lines not the tool's own words: %r" % bad[:3] if bad else None
     add("calibrate_hold_out_most_quiet", "fp-calibrate",
         ["-i", rawlog, "-t", truth, "-o", "c.ini", "--hold-out", "0.9"], 0, r"", check=no_glog)
 

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "quiet_solver.h"
+#include "solver_outcome.h"
 
 namespace fp {
 namespace {
@@ -253,7 +254,8 @@ BestFit FitFromStarts(const std::vector<ReobservationSample>& samples, const Sta
     if (ll > best_ll) {
       best_ll = ll;
       best.bounds = candidate;
-      best.report = summary.BriefReport();
+      best.report = std::to_string(summary.iterations.empty() ? 0 : summary.iterations.size() - 1) +
+                    " iterations, " + SolverOutcome(summary);
     }
   }
   return best;

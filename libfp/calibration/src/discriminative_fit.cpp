@@ -18,6 +18,7 @@
 #include "fp/matching/global_alignment.h"
 #include "fp/matching/heading_window.h"
 #include "quiet_solver.h"
+#include "solver_outcome.h"
 
 namespace fp {
 namespace {
@@ -431,7 +432,7 @@ DiscriminativeResult FitDiscriminatively(const std::vector<Fingerprint>& sequenc
               " places, " + std::to_string(fit.queries.size()) + " fitted and " +
               std::to_string(held.queries.size()) + " held-out queries; kept iteration " +
               std::to_string(r.best_iteration) + " of " + std::to_string(r.iterations) + " (" +
-              summary.message + ")";
+              SolverOutcome(summary) + ")";
   return r;
 }
 

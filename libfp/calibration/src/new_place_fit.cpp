@@ -15,6 +15,7 @@
 #include "fp/matching/global_alignment.h"
 #include "fp/matching/matcher.h"
 #include "quiet_solver.h"
+#include "solver_outcome.h"
 
 namespace fp {
 namespace {
@@ -263,7 +264,7 @@ NewPlaceFit FitNewPlaceLikelihood(const std::vector<Fingerprint>& sequence,
   r.fit_after = fit_after;
   r.held_out_after = held_after;
   r.fitted = true;
-  r.message = "new_node_dissimilarity from " + counts + " (" + summary.message + ")";
+  r.message = "new_node_dissimilarity from " + counts + " (" + SolverOutcome(summary) + ")";
   return r;
 }
 
