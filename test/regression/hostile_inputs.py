@@ -310,8 +310,10 @@ def cases(shared):
     def help_teaches(tool, required, default=None):
         def check(_w, r):
             text = r.stdout.decode()
-            if "\nRequired:\n" not in text or "\nOptions:\n" not in text:
-                return "no Required: and Options: sections"
+            # A tool without a required option (fp-eval) has no Required: heading.
+            if ("\nRequired:\n" in text) != bool(required) or "\nOptions:\n" not in text:
+                return "Required: heading %s, or no Options: section" % (
+                    "missing" if required else "without a required option")
             head, rest = text.split("\nOptions:\n", 1)
             for option in required:
                 if not re.search(r"--%s\b.*\n\s+\(required" % option, head):

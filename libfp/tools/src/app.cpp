@@ -55,9 +55,15 @@ class App::Output : public TCLAP::StdOutput {
     spacePrint(os, line + " [OPTIONS]", 75, 3, 3);
     os << "\nWhere:\n\n";
     spacePrint(os, c.getMessage(), 75, 3, 0);
-    os << "\nRequired:\n\n";
-    for (const TCLAP::Arg* a : args) {
-      if (a->isRequired()) Print(os, c, *a);
+    // A tool whose inputs are one of several (fp-eval) has no required option.
+    if (std::any_of(args.begin(), args.end(),
+                    [](const TCLAP::Arg* a) { return a->isRequired(); })) {
+      os << "\nRequired:\n\n";
+      for (const TCLAP::Arg* a : args) {
+        if (a->isRequired()) Print(os, c, *a);
+      }
+    } else {
+      os << "\n";
     }
     os << "Options:\n\n";
     for (const TCLAP::Arg* a : args) {

@@ -32,15 +32,14 @@ class FpEvalApp : public App {
       : App("fp-eval",
             "fp-eval: place recognition as in the paper's Table 1. Either --references REFS.fp "
             "--queries QUERIES.fp, or -i LABELLED.fp with --protocol first-per-label (the "
-            "default; also --references first-per-label: the first fingerprint of each label is "
+            "default: the first fingerprint of each label is "
             "its reference, the others are queries; adding --queries OTHER.fp takes the queries "
             "from OTHER.fp instead, its fingerprints that are not the first of their label, e.g. "
             "the same places in a changed world) or --protocol leave-one-out (every fingerprint "
             "whose label has two or more is a query against all the others; single places are "
             "distractors only)."),
         input_("i", "input", "Labelled fingerprints (.fp)", false, "", "LABELLED.fp", cmd()),
-        refs_("r", "references", "Reference fingerprints (.fp), or first-per-label", false, "",
-              "REFS.fp", cmd()),
+        refs_("r", "references", "Reference fingerprints (.fp)", false, "", "REFS.fp", cmd()),
         queries_("q", "queries", "Query fingerprints (.fp)", false, "", "QUERIES.fp", cmd()),
         protocol_("p", "protocol",
                   "How -i's labelled fingerprints split: first-per-label (default) or "
