@@ -216,8 +216,10 @@ std::vector<LegendEntry> MapLegend(const TopoMap& map, bool loop_closures, bool 
       {PlaceType::kTIntersection, "T"},   {PlaceType::kCrossIntersection, "+"},
       {PlaceType::kRoom, "room"},         {PlaceType::kUnknown, "type unknown"}};
   for (const auto& [type, name] : types) {
+    // A copy: C++17 lambdas cannot capture a structured binding.
+    const PlaceType t = type;
     const bool drawn = std::any_of(map.nodes().begin(), map.nodes().end(),
-                                   [&](const MapNode& n) { return n.place.type == type; });
+                                   [t](const MapNode& n) { return n.place.type == t; });
     if (drawn) entries.push_back({name, TypeColour(type), LegendEntry::Mark::kDot});
   }
   if (!map.edges().empty()) entries.push_back({"edge", kEdgeColour, LegendEntry::Mark::kLine});
