@@ -37,6 +37,12 @@ add_test(NAME table1_offices_calibrated_lab_intel
                  offices-calibrated lab_intel ${CMAKE_CURRENT_BINARY_DIR}/table1_offices)
 set_tests_properties(table1_offices_calibrated_lab_intel PROPERTIES LABELS regression
                      ENVIRONMENT "FP_BIN_DIR=${PROJECT_BINARY_DIR}/apps")
+# The same on lab_a_scan, whose fit would take tau below its range (fp-calibrate keeps it in).
+add_test(NAME table1_offices_calibrated_lab_a_scan
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/table1_regression.py
+                 offices-calibrated lab_a_scan ${CMAKE_CURRENT_BINARY_DIR}/table1_offices)
+set_tests_properties(table1_offices_calibrated_lab_a_scan PROPERTIES LABELS regression
+                     ENVIRONMENT "FP_BIN_DIR=${PROJECT_BINARY_DIR}/apps")
 # The same on seed 3's lab_a_scan, whose tour's recognition fit recognises fewer held-out
 # revisits than the base: fp-calibrate keeps the base (MostRecognising; 61.43 % with the fit).
 add_test(NAME table1_offices_calibrated_seed3_lab_a_scan

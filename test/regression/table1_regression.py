@@ -79,11 +79,15 @@ MEASURED_KNOWN_HEADING = {
                   "global_alignment_uncertainty": (82.86, 1.34),
                   "global_alignment_uncertainty_colour": (91.43, 1.14)},
 }
-# The same with --calibrate (one plan).
+# The same with --calibrate.
 MEASURED_CALIBRATED = {
     "lab_intel": {"min_energy": (78.57, 1.41), "global_alignment": (85.71, 1.24),
                   "global_alignment_uncertainty": (88.57, 1.23),
                   "global_alignment_uncertainty_colour": (92.86, 1.11)},
+    # Its tour's recognition fit takes tau down to the key's lower end (0.001), where it stays.
+    "lab_a_scan": {"min_energy": (77.14, 1.54), "global_alignment": (91.43, 1.24),
+                   "global_alignment_uncertainty": (92.86, 1.17),
+                   "global_alignment_uncertainty_colour": (94.29, 1.13)},
 }
 # The same with --seed 3 (one plan).
 MEASURED_CALIBRATED_SEED3 = {

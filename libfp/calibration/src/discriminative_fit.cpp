@@ -8,10 +8,10 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <future>
 #include <iterator>
 #include <limits>
 #include <map>
-#include <thread>
 
 #include "fp/calibration/experience.h"
 #include "fp/evaluation/recognition_protocol.h"
@@ -41,15 +41,18 @@ struct TypeRange {
 // The costs the fit moves (each as its logarithm), τ among them; the cross-modality cost is the
 // unit. Every parameter costs a full evaluation per gradient, so only those that pay are here; the
 // appearance, virtual-partial, segment-end and hue-step costs do not raise Table 1
-// (docs/results.md "Calibration").
+// (docs/results.md "Calibration"). A cost whose key has a bounded range (τ: cost_model.cpp) is
+// clamped into it: the solver's trial steps may go anywhere, and a value the INI would refuse
+// must not be tried (Validate throws) nor written.
 struct FittedCost {
   const char* key;
   double CostOptions::*member;
+  double lo = 0.0, hi = std::numeric_limits<double>::infinity();  ///< the key's range
 };
 const FittedCost kFittedCosts[] = {
     {"occlusion_cost", &CostOptions::occlusion_cost},
     {"same_modality_cost", &CostOptions::same_modality_cost},
-    {"probability_temperature", &CostOptions::probability_temperature},
+    {"probability_temperature", &CostOptions::probability_temperature, 1e-3, 1e3},
 };
 
 // The layout of the solver's parameter vector: three per fitted type (low, high, min), then
@@ -87,7 +90,9 @@ class Layout {
       b.min_u = b.max_u * Sigmoid(p[i + 2]);
       i += 3;
     }
-    for (const FittedCost& c : kFittedCosts) m.costs.*c.member = std::exp(p[i++]);
+    for (const FittedCost& c : kFittedCosts) {
+      m.costs.*c.member = std::clamp(std::exp(p[i++]), c.lo, c.hi);
+    }
     return m;
   }
 
@@ -255,9 +260,11 @@ class Objective : public ceres::FirstOrderFunction {
       }
     };
     if (values.size() > 1) {
-      std::thread other(run, 1, 2);
+      // std::async, not std::thread: an exception of either half reaches the caller (a joinable
+      // std::thread unwound by one would end the process), and the future waits for its half.
+      auto other = std::async(std::launch::async, run, 1, 2);
       run(0, 2);
-      other.join();
+      other.get();
     } else {
       run(0, 1);
     }

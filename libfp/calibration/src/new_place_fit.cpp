@@ -7,9 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <limits>
 #include <map>
-#include <thread>
 
 #include "fp/calibration/experience.h"
 #include "fp/matching/global_alignment.h"
@@ -109,9 +109,11 @@ std::vector<Event> Align(const std::vector<Fingerprint>& sequence,
       if (e.own >= 0) e.own_log = ll[static_cast<std::size_t>(e.own)];
     }
   };
-  std::thread other(run, 1, 2);
+  // std::async, not std::thread: an exception of either half reaches the caller (a joinable
+  // std::thread unwound by one would end the process), and the future waits for its half.
+  auto other = std::async(std::launch::async, run, 1, 2);
   run(0, 2);
-  other.join();
+  other.get();
   return events;
 }
 
