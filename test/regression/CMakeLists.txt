@@ -57,6 +57,16 @@ add_test(NAME table1_tour_seed_needs_calibrate
 set_tests_properties(table1_tour_seed_needs_calibrate PROPERTIES LABELS regression
                      PASS_REGULAR_EXPRESSION "^table1: --tour-seed is the seed of --calibrate's tour[^\n]*\nexit 2\n$")
 
+# scripts/table1-sweep refuses what it cannot run, with one line and exit 2, before any cell.
+add_test(NAME table1_sweep_bad_seeds
+         COMMAND bash -c "'${PROJECT_SOURCE_DIR}/scripts/table1-sweep' --out '${CMAKE_CURRENT_BINARY_DIR}/sweep' --seeds 5-1 2>&1; echo \"exit $?\"")
+set_tests_properties(table1_sweep_bad_seeds PROPERTIES LABELS regression
+                     PASS_REGULAR_EXPRESSION "^table1-sweep: --seeds: the range '5-1' is empty\nexit 2\n$")
+add_test(NAME table1_sweep_unknown_plan
+         COMMAND bash -c "'${PROJECT_SOURCE_DIR}/scripts/table1-sweep' --out '${CMAKE_CURRENT_BINARY_DIR}/sweep' --plans-dir '${PROJECT_SOURCE_DIR}/docs' --plans nowhere 2>&1; echo \"exit $?\"")
+set_tests_properties(table1_sweep_unknown_plan PROPERTIES LABELS regression
+                     PASS_REGULAR_EXPRESSION "^table1-sweep: --plans: 'nowhere' has no nowhere.png and nowhere_gt_segmentation.png in [^\n]*\nexit 2\n$")
+
 # The README's "Your own data" example, run as written (exit 77: its MRPT dataset is absent).
 add_test(NAME readme_own_data
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/readme_own_data.py
