@@ -17,6 +17,11 @@ constexpr double kMaxHeadingCorrection = 0.5;
 constexpr double kWorstScanEvidence = -1.0;
 // How far (in drift sigmas) a scan fit may move the robot from where the odometry puts it.
 constexpr double kPlausibleDriftSigmas = 5.0;
+// Where the odometry may have drifted more than this many place radii since a node was made, the
+// nodes checked (the nearest to a guess that may be places off) do not rule that node out when
+// it lies within kUncheckedReachSigmas drift sigmas of the guess.
+constexpr double kUncertainDriftRadii = 2.0;
+constexpr double kUncheckedReachSigmas = 2.0;
 
 }  // namespace
 
@@ -27,6 +32,10 @@ ScanVerifier::~ScanVerifier() = default;
 
 void ScanVerifier::AddNode(const PlaceScan& scan) {
   node_scans_.push_back(std::make_unique<PreparedScan>(scan));
+}
+
+double ScanVerifier::DriftSigma(const ScanCheckQuery& q, const MapNode& node) const {
+  return motion_.odometry_sigma + motion_.drift_per_metre * std::abs(q.driven - node.driven_m);
 }
 
 double ScanVerifier::Evidence(double overlap, double distance) const {
@@ -54,8 +63,7 @@ std::vector<std::size_t> ScanVerifier::NearestNodes(const TopoMap& map, int firs
 std::optional<ScanAlignment> ScanVerifier::AlignWithinDrift(const ScanCheckQuery& q, std::size_t s,
                                                             const PreparedScan& scan,
                                                             const Pose2D& guess) const {
-  const double drift = motion_.odometry_sigma +
-                       motion_.drift_per_metre * std::abs(q.driven - q.map->nodes()[s].driven_m);
+  const double drift = DriftSigma(q, q.map->nodes()[s]);
   // ICP reaches about its first correspondence distance; where the odometry may have drifted
   // farther than a place is wide, it also starts a drift sigma away on either axis.
   std::vector<Pose2D> seeds{guess};
@@ -121,9 +129,24 @@ ScanVerifications ScanVerifier::Verify(const ScanCheckQuery& q, const std::vecto
   // a loaded map not yet anchored on is not placed by the odometry at all: unchecked, nothing is
   // known of it, and it is left neutral (as the new-place state is), so that a robot put down in
   // the map does not rule out all but the few nodes it checked, nor find itself "off the map".
+  // A node of comparable pose is left neutral too where the odometry may have drifted farther
+  // since its making than the few places the checked nodes cover, and it lies within that drift
+  // of the robot: it may be the robot's place as well as any checked one (a corridor of
+  // look-alike doors after a long drive), and the look-alikes nearest a drifted guess must not
+  // win for having been checked.
   std::vector<double> evidence(n, 0.0);
   for (std::size_t s = static_cast<std::size_t>(q.first_comparable_node); s < n; ++s) {
     if (!node_scans_[s]->empty()) evidence[s] = kWorstScanEvidence;
+  }
+  for (const std::size_t s : eligible) {
+    if (static_cast<int>(s) < q.first_comparable_node) continue;
+    const MapNode& node = map.nodes()[s];
+    const double drift = DriftSigma(q, node);
+    if (drift > kUncertainDriftRadii * options_.scan_place_radius &&
+        std::hypot(node.pose.x - q.robot.x, node.pose.y - q.robot.y) <=
+            kUncheckedReachSigmas * drift) {
+      evidence[s] = 0.0;
+    }
   }
   const PreparedScan scan(*q.scan);
   for (const std::size_t s : candidates) {

@@ -63,6 +63,40 @@ TEST(ScanVerification, ANodeLeftUncheckedIsNotHereOnlyWhereTheOdometryPlacesIt) 
   }
 }
 
+// After a long drive since the nodes were made, the odometry's guess may be places off: the
+// nodes not checked within that drift of the guess may be the robot's place too (a corridor of
+// look-alike doors), and are left neutral; one beyond it is still "not here".
+TEST(ScanVerification, ANodeLeftUncheckedWithinALongDriftIsNotRuledOut) {
+  ScanCheckOptions options;
+  options.scan_candidates = 1;
+  options.scan_candidates_near = 0;
+  options.share_map_scan_fits = false;
+  const MotionModelOptions motion;  // drift sigma = odometry_sigma + drift_per_metre · driven
+  const PlaceScan event = LRoom(0.0);
+  const std::vector<double> prior{0.5, 0.3, 0.2};
+  const std::vector<char> aligned{1, 1, 1};
+  for (const double driven : {0.0, 80.0}) {
+    ThreeNodes s(options);
+    ScanCheckQuery q;
+    q.scan = &event;
+    q.map = &s.map;
+    q.driven = driven;  // every node made at 0 m
+    std::vector<double> ll(3, 0.0);
+    s.verifier.Verify(q, prior, aligned, ll);
+    EXPECT_GT(ll[0], 0.0);
+    const double drift = motion.odometry_sigma + motion.drift_per_metre * driven;
+    SCOPED_TRACE("drift sigma " + std::to_string(drift) + " m");
+    if (drift < 2.0 * options.scan_place_radius) {
+      EXPECT_DOUBLE_EQ(ll[1], -options.scan_weight);
+      EXPECT_DOUBLE_EQ(ll[2], -options.scan_weight);
+    } else {
+      // 1.7 m: node 1, 2 m from the guess, is within two drift sigmas of it; node 2, 4 m, is not.
+      EXPECT_DOUBLE_EQ(ll[1], 0.0);
+      EXPECT_DOUBLE_EQ(ll[2], -options.scan_weight);
+    }
+  }
+}
+
 TEST(ScanVerification, CountsItsAlignments) {
   ScanCheckOptions options;
   options.scan_candidates = 2;

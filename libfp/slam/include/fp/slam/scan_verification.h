@@ -7,7 +7,9 @@
 // `scan_candidates` nodes (half the most probable from the drive, half from the drive and the
 // fingerprint) and the `scan_candidates_near` nodes nearest where the odometry puts the robot; a
 // node not checked, or whose fit the odometry rules out, counts as −1 ("not here"), so that no
-// node is favoured for having escaped the check. 0 candidates: off.
+// node is favoured for having escaped the check, unless the odometry may have drifted several
+// places since the node was made and the node lies within that drift of the robot: then it
+// counts as 0, as a node not checked of another session does. 0 candidates: off.
 #pragma once
 
 #include <cstddef>
@@ -107,6 +109,8 @@ class ScanVerifier {
   std::optional<ScanAlignment> AlignWithinDrift(const ScanCheckQuery& q, std::size_t s,
                                                 const PreparedScan& scan,
                                                 const Pose2D& guess) const;
+  // The odometry's drift (a standard deviation, metres) between node's making and now.
+  double DriftSigma(const ScanCheckQuery& q, const MapNode& node) const;
   // A fit's evidence that the robot is at a node: its overlap, less a Gaussian term in the
   // distance from the node where it puts the robot.
   double Evidence(double overlap, double distance) const;
