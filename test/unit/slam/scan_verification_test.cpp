@@ -31,11 +31,18 @@ struct ThreeNodes {
   }
 };
 
-TEST(ScanVerification, ANodeLeftUncheckedIsNotHereOnlyWhereTheOdometryPlacesIt) {
+// Only the most probable node checked, no nearest nodes, no sharing of fits: every other node
+// is one left unchecked.
+ScanCheckOptions OnlyTheMostProbableChecked() {
   ScanCheckOptions options;
-  options.scan_candidates = 1;  // only the most probable node is checked
+  options.scan_candidates = 1;
   options.scan_candidates_near = 0;
   options.share_map_scan_fits = false;
+  return options;
+}
+
+TEST(ScanVerification, ANodeLeftUncheckedIsNotHereOnlyWhereTheOdometryPlacesIt) {
+  const ScanCheckOptions options = OnlyTheMostProbableChecked();
   const PlaceScan event = LRoom(0.0);
   const std::vector<double> prior{0.5, 0.3, 0.2};
   const std::vector<char> aligned{1, 1, 1};
@@ -67,10 +74,7 @@ TEST(ScanVerification, ANodeLeftUncheckedIsNotHereOnlyWhereTheOdometryPlacesIt) 
 // nodes not checked within that drift of the guess may be the robot's place too (a corridor of
 // look-alike doors), and are left neutral; one beyond it is still "not here".
 TEST(ScanVerification, ANodeLeftUncheckedWithinALongDriftIsNotRuledOut) {
-  ScanCheckOptions options;
-  options.scan_candidates = 1;
-  options.scan_candidates_near = 0;
-  options.share_map_scan_fits = false;
+  const ScanCheckOptions options = OnlyTheMostProbableChecked();
   const MotionModelOptions motion;  // drift sigma = odometry_sigma + drift_per_metre · driven
   const PlaceScan event = LRoom(0.0);
   const std::vector<double> prior{0.5, 0.3, 0.2};
